@@ -24,6 +24,8 @@ struct DepthFrame {
 /// The frames of all cameras for one instant.
 struct FrameSet {
   double time = 0;  ///< s
+  /// Which set of its source this is (0, 1, ...; a recording's frame number), -1 = unknown.
+  long index = -1;
   std::vector<DepthFrame> frames;
 };
 

@@ -12,6 +12,7 @@ add_library(harness STATIC
   render_job.cpp
   robot_args.cpp
   run_job.cpp
+  sim_frame_source.cpp
   scenario.cpp
   scenario_tree.cpp
   sim_frames.cpp

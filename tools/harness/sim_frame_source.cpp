@@ -1,0 +1,78 @@
+#include "harness/sim_frame_source.hpp"
+
+#include "harness/sim_frames.hpp"
+#include "sim/scene_builder.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace armsight::harness {
+
+SimFrameSource::SimFrameSource(const Scenario& s, std::vector<int> cameras) : s_(s), served_(std::move(cameras)) {
+  if (s.cameras.empty()) throw std::invalid_argument("scenario '" + s.name + "' has no camera");
+  if (served_.empty()) {
+    for (size_t i = 0; i < s.cameras.size(); ++i) served_.push_back(static_cast<int>(i));
+  }
+  for (int i : served_) {
+    if (i < 0 || i >= static_cast<int>(s.cameras.size())) {
+      throw std::invalid_argument("scenario '" + s.name + "': no camera #" + std::to_string(i));
+    }
+    const sim::CameraConfig& c = s.cameras[i];
+    tracker::SourceCamera sc;
+    sc.name = c.name;
+    sc.intrinsics = c.intrinsics;
+    sc.rate_hz = c.rate_hz;
+    sc.has_extrinsics = true;
+    sc.T_world_camera = c.T_world_camera;
+    cameras_.push_back(sc);
+  }
+  for (const auto& c : s.cameras) all_.push_back(&c);
+  rate_ = s.cameras[served_.front()].rate_hz;
+  frames_ = static_cast<long>(std::floor(s.duration_s * rate_ + 1e-9)) + 1;
+  scene_ = sim::BuildScene(s.robot, s.environment);
+  playback_ = std::make_unique<sim::WorldPlayback>(s.robot, s.environment, s.trajectory, s.physics);
+  pose_ = TruthPoser(s, state_);
+  state_ = playback_->AdvanceTo(0.0);
+}
+
+SimFrameSource::~SimFrameSource() = default;
+
+std::string SimFrameSource::Describe() const { return "sim:" + s_.file; }
+
+std::optional<double> SimFrameSource::PeekTime() const {
+  if (next_ >= frames_) return std::nullopt;
+  return next_ / rate_;
+}
+
+bool SimFrameSource::Advance() {
+  if (next_ >= frames_) return false;
+  if (fail_after_ >= 0 && next_ >= fail_after_) {
+    throw std::runtime_error(Describe() + ": stopped delivering frames after frame " + std::to_string(next_ - 1) +
+                             " (fail_after " + std::to_string(fail_after_) + ")");
+  }
+  state_ = playback_->AdvanceTo(next_ / rate_);
+  playback_->TakeContacts();
+  return true;
+}
+
+bool SimFrameSource::Skip() {
+  if (!Advance()) return false;
+  ++next_;
+  return true;
+}
+
+std::optional<tracker::FrameSet> SimFrameSource::Next() {
+  if (!Advance()) return std::nullopt;
+  if (!renderer_) renderer_ = std::make_unique<sim::Renderer>();  // created on the thread that renders
+  const long k = next_++;
+  tracker::FrameSet set;
+  set.time = k / rate_;
+  set.index = k;
+  for (int ci : served_) {
+    const sim::CameraConfig& c = s_.cameras[ci];
+    set.frames.push_back(ToDepthFrame(c, sim::CaptureFrame(*renderer_, scene_, pose_, c, set.time, sim::FrameSeed(s_.seed, ci, k), all_)));
+  }
+  return set;
+}
+
+}  // namespace armsight::harness

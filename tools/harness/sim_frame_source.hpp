@@ -1,0 +1,60 @@
+#pragma once
+/// @file The simulator as a FrameSource: a scenario's cameras rendered with their sensor models
+/// at the frame clock, the scene posed at the ground truth. `armsight run` tracks it; the
+/// simulated OpenNI2 device (tools/openni2_driver) serves it one camera per device.
+///
+/// Frame clock (docs/architecture.md, "Timing modes"): the first served camera's rate; every
+/// served camera captures at each frame instant t_k = k / rate, k = 0 .. floor(duration * rate).
+/// Frame k of camera i is seeded by sim::FrameSeed(scenario.seed, i, k), i the camera's index in
+/// the scenario, so a device serving one camera gives the very frames `run` tracks.
+
+#include "harness/scenario.hpp"
+#include "sim/camera_capture.hpp"
+#include "sim/scene.hpp"
+#include "sim/world_playback.hpp"
+#include "tracker/frame_source.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace armsight::harness {
+
+class SimFrameSource : public tracker::FrameSource {
+ public:
+  /// `cameras`: indices into scenario.cameras to serve (empty: all). `scenario` must outlive the
+  /// source. Throws std::invalid_argument for an index out of range.
+  explicit SimFrameSource(const Scenario& scenario, std::vector<int> cameras = {});
+  ~SimFrameSource() override;
+  SimFrameSource(const SimFrameSource&) = delete;  // the poser holds the address of state_
+  SimFrameSource& operator=(const SimFrameSource&) = delete;
+
+  std::string Describe() const override;
+  const std::vector<tracker::SourceCamera>& Cameras() const override { return cameras_; }
+  std::optional<tracker::FrameSet> Next() override;
+  std::optional<double> PeekTime() const override;
+  bool Skip() override;
+
+  /// Number of frame sets the scenario has.
+  long frames() const { return frames_; }
+  /// The ground truth (world joint state) at the last set produced or skipped.
+  const sim::JointState& truth() const { return state_; }
+  /// Makes Next()/Skip() throw after `n` sets, as a camera that stops delivering (tests; the
+  /// simulated device's fail_after). -1 = never.
+  void FailAfter(long n) { fail_after_ = n; }
+
+ private:
+  bool Advance();  // steps the world to the next frame instant; false at the end
+  const Scenario& s_;
+  std::vector<int> served_;
+  std::vector<tracker::SourceCamera> cameras_;
+  std::vector<const sim::CameraConfig*> all_;
+  double rate_ = 30;
+  long frames_ = 0, next_ = 0, fail_after_ = -1;
+  sim::Scene scene_;
+  std::unique_ptr<sim::WorldPlayback> playback_;
+  sim::JointState state_;
+  sim::ScenePoser pose_;
+  std::unique_ptr<sim::Renderer> renderer_;
+};
+
+}  // namespace armsight::harness

@@ -1,0 +1,39 @@
+#pragma once
+/// @file Opening a frame source by URI, as `armsight track --source URI` does:
+///
+///   openni2:            the first OpenNI2 device
+///   openni2:any         every connected OpenNI2 device, one camera each
+///   openni2:DEVICE_URI  one device by its OpenNI2 URI (as OpenNI2 lists it)
+///   oni:FILE            an OpenNI2 recording, played through OpenNI2's OniFile driver
+///   dir:PATH            a folder as `armsight render` writes it
+///
+/// Throws std::runtime_error naming the URI for an unknown scheme or a source that cannot be
+/// opened.
+
+#include "tracker/frame_source.hpp"
+
+#include <map>
+#include <memory>
+#include <string>
+
+namespace armsight::tracker {
+
+struct SourceOptions {
+  /// Recordings and devices that support playback speed (`.oni`, the simulated device): 1 =
+  /// real time; 0 = as fast as the reader takes them, every frame delivered (`--speed max`).
+  double speed = 1.0;
+  /// Recordings: start at this frame (seek).
+  long start_frame = 0;
+  /// OpenNI2 devices: the depth mode; 0 = the device's current mode.
+  int width = 0, height = 0;
+  double fps = 0;
+  /// OpenNI2 devices: camera name -> a camera_info YAML (ROS format) whose intrinsics replace
+  /// those derived from the device's field of view.
+  std::map<std::string, std::string> camera_info;
+  /// A device or recording that delivers no frame for this long has failed.
+  double timeout_s = 10;
+};
+
+std::unique_ptr<FrameSource> OpenFrameSource(const std::string& uri, const SourceOptions& options = {});
+
+}  // namespace armsight::tracker
