@@ -51,7 +51,7 @@ std::vector<CameraConfig> RigFromYaml(const YAML::Node& cameras, const YamlReade
     const YAML::Node c = cameras[i];
     const std::string path = key_path + "[" + std::to_string(i) + "]";
     r.CheckKeys(c, path, {"name", "preset", "position", "look_at", "up", "xyz", "rpy_deg", "rate_hz",
-                          "time_offset_s", "intrinsics", "sensor"});
+                          "time_offset_s", "intrinsics", "sensor", "T_world_camera"});
     CameraConfig cam;
     cam.name = r.Text(c, "name", path, "camera_" + std::to_string(i));
     if (!names.insert(cam.name).second) r.Fail(c["name"], path + ".name", "duplicate camera name '" + cam.name + "'");
@@ -67,15 +67,32 @@ std::vector<CameraConfig> RigFromYaml(const YAML::Node& cameras, const YamlReade
     cam.time_offset_s = r.Number(c, "time_offset_s", path, 0.0);
     if (c["intrinsics"]) ApplyIntrinsics(c["intrinsics"], r, path + ".intrinsics", cam.intrinsics);
     cam.sensor = SensorPreset(preset.sensor_preset);
-    if (c["sensor"]) cam.sensor = SensorModelFromYaml(c["sensor"], r, path + ".sensor", cam.sensor);
+    if (c["sensor"] && c["sensor"].IsScalar()) {  // a preset name, as cameras.yaml of `armsight render` records it
+      try {
+        cam.sensor = SensorPreset(c["sensor"].Scalar());
+      } catch (const std::invalid_argument& e) {
+        r.Fail(c["sensor"], path + ".sensor", e.what());
+      }
+    } else if (c["sensor"]) {
+      cam.sensor = SensorModelFromYaml(c["sensor"], r, path + ".sensor", cam.sensor);
+    }
 
     const bool look = c["position"] || c["look_at"];
     const bool rpy = c["xyz"] || c["rpy_deg"];
-    if (look == rpy) {
-      r.Fail(c, path, "give the pose as either position + look_at or xyz + rpy_deg");
+    const bool matrix = static_cast<bool>(c["T_world_camera"]);
+    if (look + rpy + matrix != 1) {
+      r.Fail(c, path, "give the pose as one of position + look_at, xyz + rpy_deg, or T_world_camera {xyz, quaternion_wxyz}");
     }
     try {
-      if (look) {
+      if (matrix) {
+        const YAML::Node T = c["T_world_camera"];
+        r.CheckKeys(T, path + ".T_world_camera", {"xyz", "quaternion_wxyz"});
+        const Eigen::VectorXd q = r.Vector(T, "quaternion_wxyz", path + ".T_world_camera", 4);
+        if (!(q.norm() > 1e-9)) r.Fail(T["quaternion_wxyz"], path + ".T_world_camera.quaternion_wxyz", "expected a non-zero quaternion");
+        cam.T_world_camera = Eigen::Isometry3d::Identity();
+        cam.T_world_camera.translation() = r.Vector3(T, "xyz", path + ".T_world_camera");
+        cam.T_world_camera.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+      } else if (look) {
         const Eigen::Vector3d up = c["up"] ? r.Vector3(c, "up", path) : Eigen::Vector3d::UnitZ();
         cam.T_world_camera = LookAt(r.Vector3(c, "position", path), r.Vector3(c, "look_at", path), up);
       } else {

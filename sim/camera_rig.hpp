@@ -26,10 +26,12 @@ struct CameraConfig {
   void ValidateOrThrow() const;
 };
 
-/// Parses a `cameras:` list. Each camera: name, preset, and a pose as either
-/// `position` + `look_at` (+ optional `up`, default [0, 0, 1]) or `xyz` + `rpy_deg`; optional
+/// Parses a `cameras:` list. Each camera: name, preset, and a pose as one of
+/// `position` + `look_at` (+ optional `up`, default [0, 0, 1]), `xyz` + `rpy_deg`, or
+/// `T_world_camera: {xyz, quaternion_wxyz}` (as `armsight render` writes cameras.yaml); optional
 /// `rate_hz`, `time_offset_s`, `intrinsics` {width, height, fx, fy, cx, cy, distortion: [k1, k2,
-/// p1, p2, k3]} (any subset overrides the preset's) and `sensor` {preset, parameters...}.
+/// p1, p2, k3]} (any subset overrides the preset's) and `sensor` {preset, parameters...} or
+/// just a sensor preset name.
 std::vector<CameraConfig> RigFromYaml(const YAML::Node& cameras, const YamlReader& reader,
                                       const std::string& key_path = "cameras");
 

@@ -32,7 +32,7 @@ endif()
 # the tracker library itself never links it)
 file(GLOB TRACKER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tracker/*_test.cpp)
 if(TRACKER_TESTS)
-  armsight_test(tracker_test SOURCES ${TRACKER_TESTS} LIBS tracker sim ${PCL_LIBRARIES})
+  armsight_test(tracker_test SOURCES ${TRACKER_TESTS} LIBS tracker sim ${PCL_LIBRARIES} opencv_core opencv_imgcodecs)
   target_include_directories(tracker_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 endif()
 
@@ -41,6 +41,7 @@ armsight_test(tools_test
           tools/render_test.cpp tools/calibrate_test.cpp
           tools/plot_test.cpp tools/regression_test.cpp tools/sweep_test.cpp
           tools/scenario_test.cpp tools/run_test.cpp tools/sweep_real_test.cpp
+          tools/scoring_test.cpp tools/track_test.cpp
   LIBS harness)
 add_dependencies(tools_test armsight armsight-make-models)
 # A stand-in for `armsight run` in the sweep engine's tests (tests/tools/stub_run.cpp).

@@ -10,6 +10,7 @@ add_executable(armsight
   armsight/cmd_render.cpp
   armsight/cmd_run.cpp
   armsight/cmd_sweep.cpp
+  armsight/cmd_track.cpp
 )
 target_include_directories(armsight PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(armsight PRIVATE harness CLI11::CLI11)

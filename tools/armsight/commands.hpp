@@ -10,4 +10,5 @@ void AddModel(CLI::App& app);
 void AddRender(CLI::App& app);
 void AddRun(CLI::App& app);
 void AddSweep(CLI::App& app);
+void AddTrack(CLI::App& app);
 }  // namespace armsight::cli

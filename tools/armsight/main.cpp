@@ -15,8 +15,13 @@ int main(int argc, char** argv) {
   armsight::cli::AddRun(app);
   armsight::cli::AddCalibrate(app);
   armsight::cli::AddSweep(app);
+  armsight::cli::AddTrack(app);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {  // a clean stop with its own exit code (track: Ctrl-C = 130)
+    const auto subs = app.get_subcommands();
+    std::cerr << "armsight" << (subs.empty() ? "" : " " + subs.front()->get_name()) << ": " << e.what() << "\n";
+    return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const std::exception& e) {

@@ -12,6 +12,8 @@ add_library(harness STATIC
   render_job.cpp
   robot_args.cpp
   run_job.cpp
+  run_outputs.cpp
+  scoring.cpp
   sim_frame_source.cpp
   scenario.cpp
   scenario_tree.cpp
@@ -20,7 +22,10 @@ add_library(harness STATIC
   sweep_runner.cpp
   sweep_spec.cpp
   sweep_table.cpp
+  track_job.cpp
   tracker_yaml.cpp
+  tracking_loop.cpp
+  truth_table.cpp
 )
 target_include_directories(harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(harness PRIVATE ARMSIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

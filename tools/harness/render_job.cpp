@@ -32,7 +32,7 @@ std::string Frame(const std::string& stem, int f, const char* ext) {
 
 void WriteRigYaml(const fs::path& path, const std::vector<sim::CameraConfig>& cameras) {
   std::ofstream f(path);
-  f << std::setprecision(12) << "# The rig as rendered: intrinsics and T_world_camera (optical frame) per camera.\ncameras:\n";
+  f << std::setprecision(17) << "# The rig as rendered: intrinsics and T_world_camera (optical frame) per camera.\ncameras:\n";
   for (const auto& c : cameras) {
     const Eigen::Quaterniond q(c.T_world_camera.linear());
     const Eigen::Vector3d p = c.T_world_camera.translation();
@@ -69,13 +69,16 @@ RenderSummary RenderScenario(const Scenario& s, const RenderOptions& options, co
   std::ofstream truth(out / "truth.csv");
   truth << "frame,camera,t";
   for (int i = 0; i < s.robot.dof(); ++i) truth << ",q_true_" << i + 1;
-  truth << "\n" << std::setprecision(10);
+  truth << "\n" << std::setprecision(17);
 
   std::vector<const sim::CameraConfig*> all;
   for (const auto& c : s.cameras) all.push_back(&c);
+  std::vector<std::ofstream> stamps;  // per camera: frame,t (what `dir:` sources read back)
   for (const auto& c : s.cameras) {
     fs::create_directories(out / c.name);
     WriteCameraInfo((out / c.name / "camera_info.yaml").string(), c.name, c.intrinsics);
+    stamps.emplace_back(out / c.name / "timestamps.csv");
+    stamps.back() << "frame,t\n" << std::setprecision(17);
   }
   sim::Renderer renderer;
   RenderSummary summary;
@@ -114,6 +117,7 @@ RenderSummary RenderScenario(const Scenario& s, const RenderOptions& options, co
     const std::string preview = (dir / Frame("preview", f, "png")).string();
     WriteDepthPreview(preview, frame.depth, frame.truth.label, w, h, title.str(), 0.5, 2.5);
     if (f == 0) first_previews.push_back(cv::imread(preview));
+    stamps[ci] << f << "," << frame.time << "\n";
     truth << f << "," << c.name << "," << t;
     for (int i = 0; i < state.q.size(); ++i) truth << "," << state.q[i] * 180.0 / M_PI;
     truth << "\n";
@@ -151,6 +155,9 @@ RenderSummary RenderScenario(const Scenario& s, const RenderOptions& options, co
   summary.preview_path = (out / "preview.png").string();
   if (!cv::imwrite(summary.preview_path, sheet)) throw std::runtime_error("cannot write " + summary.preview_path);
   if (!truth) throw std::runtime_error("cannot write " + (out / "truth.csv").string());
+  for (size_t ci = 0; ci < stamps.size(); ++ci) {
+    if (!stamps[ci]) throw std::runtime_error("cannot write " + (out / s.cameras[ci].name / "timestamps.csv").string());
+  }
   if (!contacts) throw std::runtime_error("cannot write " + (out / "contacts.csv").string());
   return summary;
 }

@@ -10,6 +10,7 @@
 ///    estimate is the last one finished by then.
 
 #include "harness/scenario.hpp"
+#include "harness/scoring.hpp"
 
 #include <functional>
 #include <string>
@@ -25,21 +26,9 @@ struct RunOptions {
   std::function<void(int, int)> progress;
 };
 
-struct RunSummary {
-  int frames = 0;
-  int frames_tracked = 0;
-  int frames_dropped = 0;
-  int frames_no_observation = 0;
-  int frames_lost = 0;
-  int lost_events = 0;
-  std::vector<double> joint_rms_deg, joint_max_deg;
-  double joint_rms_deg_mean = 0;  ///< over Scenario::scored_joints
-  double tcp_rms_mm = 0, tcp_max_mm = 0;
-  double tracker_ms_median = 0, tracker_ms_p95 = 0;
-  std::string report_path;
-};
 
-/// Writes into `out_dir`: frames.csv, summary.json, timing.csv, report.md, plots/*.png and
+/// The simulator (SimFrameSource) -> the tracking loop -> records -> scoring -> writers, as
+/// `armsight track` does with other sources. Writes into `out_dir`: frames.csv, summary.json, timing.csv, report.md, plots/*.png and
 /// overlays/*.png (see README "armsight run"). In lockstep mode frames.csv and summary.json
 /// hold no measured times (their tracker_ms fields are empty / null) so that the same scenario
 /// and seed give byte-identical files; timing.csv has the measured times in both modes.

@@ -21,6 +21,28 @@ std::string Relative(const std::string& base_dir, const std::string& p) {
 }
 }  // namespace
 
+std::vector<int> ScoredJointsFromYaml(const YAML::Node& sc, const sim::YamlReader& r, int dof) {
+  std::vector<int> joints;
+  for (int j = 0; j < dof; ++j) joints.push_back(j);
+  if (!sc) return joints;
+  r.CheckKeys(sc, "scoring", {"joints"});
+  if (const YAML::Node js = sc["joints"]) {
+    if (!js.IsSequence() || js.size() == 0) r.Fail(js, "scoring.joints", "expected a non-empty list of joint numbers (1-based)");
+    joints.clear();
+    for (const auto& v : js) {
+      int j = 0;
+      try {
+        j = v.as<int>();
+      } catch (const YAML::Exception&) {
+        r.Fail(v, "scoring.joints", "expected a joint number, got '" + v.Scalar() + "'");
+      }
+      if (j < 1 || j > dof) r.Fail(v, "scoring.joints", "joint " + std::to_string(j) + " out of range 1.." + std::to_string(dof));
+      joints.push_back(j - 1);
+    }
+  }
+  return joints;
+}
+
 Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides) {
   const ScenarioTree tree = LoadScenarioTree(path, overrides);
   const YAML::Node& root = tree.root;
@@ -101,24 +123,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
     s.timing.slowdown = r.Number(t, "slowdown", "timing", 1.0);
     if (!(s.timing.slowdown > 0) || !std::isfinite(s.timing.slowdown)) r.Fail(t["slowdown"], "timing.slowdown", "expected a number > 0");
   }
-  for (int j = 0; j < s.robot.dof(); ++j) s.scored_joints.push_back(j);
-  if (const YAML::Node sc = root["scoring"]) {
-    r.CheckKeys(sc, "scoring", {"joints"});
-    if (const YAML::Node js = sc["joints"]) {
-      if (!js.IsSequence() || js.size() == 0) r.Fail(js, "scoring.joints", "expected a non-empty list of joint numbers (1-based)");
-      s.scored_joints.clear();
-      for (const auto& v : js) {
-        int j = 0;
-        try {
-          j = v.as<int>();
-        } catch (const YAML::Exception&) {
-          r.Fail(v, "scoring.joints", "expected a joint number, got '" + v.Scalar() + "'");
-        }
-        if (j < 1 || j > s.robot.dof()) r.Fail(v, "scoring.joints", "joint " + std::to_string(j) + " out of range 1.." + std::to_string(s.robot.dof()));
-        s.scored_joints.push_back(j - 1);
-      }
-    }
-  }
+  s.scored_joints = ScoredJointsFromYaml(root["scoring"], r, s.robot.dof());
   const double seed = r.Number(root, "seed", "scenario", 1.0);
   if (seed < 0 || seed != std::floor(seed)) r.Fail(root["seed"], "seed", "expected a non-negative whole number");
   s.seed = static_cast<std::uint64_t>(seed);

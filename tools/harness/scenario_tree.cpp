@@ -73,6 +73,8 @@ bool IsIndex(const std::string& s) {
   return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
 }
 
+}  // namespace
+
 void ApplyOverride(YAML::Node& root, const std::string& assignment, sim::YamlReader& reader) {
   const size_t eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) throw std::runtime_error("--set " + assignment + ": expected key=value");
@@ -136,8 +138,6 @@ void ApplyOverride(YAML::Node& root, const std::string& assignment, sim::YamlRea
   root.reset(child);
   reader.AddSource("--set " + assignment, value, false);
 }
-
-}  // namespace
 
 ScenarioTree LoadScenarioTree(const std::string& path, const std::vector<std::string>& overrides) {
   ScenarioTree t{YAML::Node(), sim::YamlReader(path)};

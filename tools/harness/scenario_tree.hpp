@@ -24,4 +24,8 @@ struct ScenarioTree {
 /// override without '=' or through a non-map ("--set seed.x=1: 'seed' is not a map").
 ScenarioTree LoadScenarioTree(const std::string& path, const std::vector<std::string>& overrides = {});
 
+/// Applies one "key.path=value" override to `root` (as LoadScenarioTree does for each), the
+/// value registered with `reader` as its own source ("--set key=value") for messages.
+void ApplyOverride(YAML::Node& root, const std::string& assignment, sim::YamlReader& reader);
+
 }  // namespace armsight::harness

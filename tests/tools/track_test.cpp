@@ -1,0 +1,260 @@
+// `armsight track` (harness/track_job.hpp) on a `dir:` render of a scenario: the rig round trip
+// (cameras.yaml read back as a rig), the estimates matching `armsight run` of the same scenario
+// to the depth quantisation, scoring against the render's truth.csv, and bad input: a rig
+// without a camera, a corrupt frame part-way (everything before it written), Ctrl-C.
+#include "harness/render_job.hpp"
+#include "harness/run_job.hpp"
+#include "harness/sim_frame_source.hpp"
+#include "harness/track_job.hpp"
+#include "harness/tracking_loop.hpp"
+#include "tracker/source_uri.hpp"
+#include "tracker/tracker_factory.hpp"
+#include "sim/camera_rig.hpp"
+
+#include "test_util.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <thread>
+
+namespace armsight::harness {
+namespace {
+
+using test::ReadText;
+using test::TempDir;
+
+std::string Paper() { return test::SourceDir() + "/scenarios/paper_2xr200.yaml"; }
+
+std::vector<std::vector<std::string>> Csv(const std::string& path) {
+  std::ifstream f(path);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  while (std::getline(f, line)) {
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    std::string c;
+    while (std::getline(s, c, ',')) cells.push_back(c);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+/// The paper scenario for 0.25 s (16 frames at 60 Hz), rendered once and run once for all tests.
+class TrackDir : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir();
+    scenario_ = new Scenario(LoadScenario(Paper(), {"duration_s=0.25"}));
+    RenderOptions r;
+    r.frames = 16;
+    RenderScenario(*scenario_, r, *dir_ / "render");
+    RunOptions o;
+    o.overlays = 0;
+    run_ = new RunSummary(RunScenario(*scenario_, *dir_ / "run", o));
+  }
+  static void TearDownTestSuite() {
+    delete run_;
+    delete scenario_;
+    delete dir_;
+  }
+  static TempDir* dir_;
+  static Scenario* scenario_;
+  static RunSummary* run_;
+};
+TempDir* TrackDir::dir_ = nullptr;
+Scenario* TrackDir::scenario_ = nullptr;
+RunSummary* TrackDir::run_ = nullptr;
+
+TEST_F(TrackDir, TheRendersCamerasYamlIsARigThatReadsBackExactly) {
+  const std::vector<sim::CameraConfig> rig = sim::LoadRig(*dir_ / "render/cameras.yaml");
+  ASSERT_EQ(rig.size(), scenario_->cameras.size());
+  for (size_t i = 0; i < rig.size(); ++i) {
+    const sim::CameraConfig& a = rig[i];
+    const sim::CameraConfig& b = scenario_->cameras[i];
+    EXPECT_EQ(a.name, b.name);
+    EXPECT_EQ(a.preset, b.preset);
+    EXPECT_EQ(a.sensor.preset, b.sensor.preset);
+    EXPECT_EQ(a.rate_hz, b.rate_hz);
+    EXPECT_EQ(a.intrinsics.width, b.intrinsics.width);
+    EXPECT_EQ(a.intrinsics.fx, b.intrinsics.fx);
+    EXPECT_EQ(a.intrinsics.cy, b.intrinsics.cy);
+    EXPECT_NEAR((a.T_world_camera.matrix() - b.T_world_camera.matrix()).norm(), 0, 1e-15);
+  }
+}
+
+TEST_F(TrackDir, MatchesTheRunOfTheSameScenarioToTheDepthQuantisation) {
+  TrackOptions o;
+  o.sources = {"dir:" + (*dir_ / "render")};
+  o.overlays = 1;
+  const TrackSummary t = TrackSources(o, *dir_ / "track");
+  EXPECT_TRUE(t.error.empty()) << t.error;
+  EXPECT_TRUE(t.has_truth);
+  EXPECT_EQ(t.scores.frames, 16);
+  EXPECT_EQ(t.scores.frames_scored, 16);
+  EXPECT_EQ(t.scores.lost_events, 0);
+  // Frame by frame against the run: the same estimates but for the 1 mm quantisation of the
+  // 16-bit PNGs (R200 noise at 1.5 m is about 6 mm, its own depth steps about 2.6 mm).
+  const auto run = Csv(*dir_ / "run/frames.csv"), track = Csv(*dir_ / "track/frames.csv");
+  ASSERT_EQ(run.size(), 17u);
+  ASSERT_EQ(track.size(), 17u);
+  EXPECT_EQ(run[0], track[0]);  // the same columns
+  double worst_wrist = 0, worst_arm = 0;
+  for (size_t k = 1; k < run.size(); ++k) {
+    EXPECT_EQ(run[k][0], track[k][0]) << "time stamps";
+    for (int j = 0; j < 6; ++j) {
+      EXPECT_EQ(run[k][1 + j], track[k][1 + j]) << "truth, frame " << k - 1 << " joint " << j + 1;
+      const double d = std::abs(std::stod(run[k][7 + j]) - std::stod(track[k][7 + j]));
+      (j < 3 ? worst_arm : worst_wrist) = std::max(j < 3 ? worst_arm : worst_wrist, j < 5 ? d : 0.0);
+    }
+  }
+  std::printf("track dir: vs run, worst per-frame difference: joints 1-3 %.4f deg, joints 4-5 %.4f deg\n", worst_arm, worst_wrist);
+  // The 1 mm rounding moves single estimates by a fraction of the tracker's own per-frame std
+  // (joints 1-3 about 0.05 deg, the wrist 0.3-0.5 deg); that the rounding is the only
+  // difference is shown exactly by the next test.
+  EXPECT_LT(worst_arm, 0.15);
+  EXPECT_LT(worst_wrist, 1.0);
+  for (int j = 0; j < 3; ++j) EXPECT_NEAR(t.scores.joint_rms_deg[j], run_->joint_rms_deg[j], 0.05) << "joint " << j + 1;
+  for (int j = 3; j < 5; ++j) EXPECT_NEAR(t.scores.joint_rms_deg[j], run_->joint_rms_deg[j], 0.25) << "joint " << j + 1;
+  EXPECT_NEAR(t.scores.tcp_rms_mm, run_->tcp_rms_mm, 0.5);
+  // estimates.csv: every frame, the tracker's std per joint, the outputs a person looks at.
+  const auto est = Csv(*dir_ / "track/estimates.csv");
+  ASSERT_EQ(est.size(), 17u);
+  EXPECT_EQ(est[0][0], "t");
+  EXPECT_EQ(est[0][2], "q_est_1");
+  EXPECT_EQ(est[0][8], "q_std_1");
+  EXPECT_LT(std::stod(est[5][8]), 0.2);  // joint 1 std, deg
+  for (const char* f : {"summary.json", "report.md", "plots/joint_estimates.png", "plots/joint_std.png", "plots/tracker_ms.png",
+                        "plots/joint_error.png", "plots/tcp_error.png", "overlays/overlay_000000_r200_front.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(*dir_ / ("track/" + std::string(f)))) << f;
+  }
+  const nlohmann::json j = nlohmann::json::parse(ReadText(*dir_ / "track/summary.json"));
+  EXPECT_EQ(j["ended"], "end of source");
+  EXPECT_EQ(j["frames"], 16);
+  EXPECT_EQ(j["joint_rms_deg"].size(), 6u);
+}
+
+/// The simulator's frames with the depth rounded to whole millimetres, as a 16-bit PNG holds it.
+class MillimetreSource : public tracker::FrameSource {
+ public:
+  explicit MillimetreSource(const Scenario& s) : sim_(s) {}
+  std::string Describe() const override { return "mm:" + sim_.Describe(); }
+  const std::vector<tracker::SourceCamera>& Cameras() const override { return sim_.Cameras(); }
+  std::optional<tracker::FrameSet> Next() override {
+    std::optional<tracker::FrameSet> set = sim_.Next();
+    if (!set) return set;
+    for (auto& f : set->frames) {
+      for (float& d : f.depth) {
+        const double mm = std::isfinite(d) && d > 0 ? std::round(d * 1000.0) : 0.0;  // as WriteDepthPng
+        d = mm > 65535 ? 0.0f : static_cast<std::uint16_t>(mm) * 1e-3f;             // as ReadDepthPngMm
+      }
+    }
+    return set;
+  }
+  const SimFrameSource& sim() const { return sim_; }
+
+ private:
+  SimFrameSource sim_;
+};
+
+TEST_F(TrackDir, TheRenderTrackedIsTheRunsFramesRoundedToMillimetres) {
+  // Two routes to one result: the dir: source reading the render, and the simulator's own frames
+  // rounded to mm in memory, tracked by the same tracker from the same start.
+  auto track = [&](tracker::FrameSource& source) {
+    std::unique_ptr<tracker::Tracker> t = tracker::MakeTracker(scenario_->robot, scenario_->tracker.config);
+    const Eigen::VectorXd q0 = scenario_->trajectory->Position(0);
+    t->Reset(q0);
+    return RunTrackingLoop(source, *t, q0, {});
+  };
+  MillimetreSource mm(*scenario_);
+  std::unique_ptr<tracker::FrameSource> dir = tracker::OpenFrameSource("dir:" + (*dir_ / "render"));
+  const LoopResult a = track(mm), b = track(*dir);
+  ASSERT_EQ(a.records.size(), 16u);
+  ASSERT_EQ(b.records.size(), 16u);
+  double worst = 0;
+  for (size_t k = 0; k < a.records.size(); ++k) {
+    EXPECT_EQ(a.records[k].t, b.records[k].t);
+    EXPECT_EQ(a.records[k].iterations, b.records[k].iterations);
+    worst = std::max(worst, (a.records[k].q_est - b.records[k].q_est).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst * 180 / M_PI, 1e-6);  // the extrinsics' 17-digit round trip through a quaternion
+}
+
+TEST_F(TrackDir, AScenarioRigGivesTheSameExtrinsicsAsCamerasYaml) {
+  TrackOptions o;
+  o.sources = {"dir:" + (*dir_ / "render")};
+  o.rig_path = test::SourceDir() + "/scenarios/rigs/paper_2xr200.yaml";
+  o.overlays = 0;
+  o.source.start_frame = 10;
+  const TrackSummary t = TrackSources(o, *dir_ / "track_rig");
+  EXPECT_TRUE(t.error.empty()) << t.error;
+  EXPECT_EQ(t.scores.frames, 6);
+  EXPECT_EQ(t.start_from, "the truth at frame 10");
+  EXPECT_LT(t.scores.joint_rms_deg[0], 0.2);
+}
+
+TEST_F(TrackDir, ARigWithoutOneOfTheCamerasIsAnErrorNamingBothSides) {
+  test::WriteText(*dir_ / "one_camera.yaml", "cameras:\n  - name: r200_front\n    preset: realsense_r200\n    xyz: [1.3, 0, 1.28]\n    rpy_deg: [0, 30, 180]\n");
+  const auto r = test::RunCommand(test::Armsight() + " track --source dir:" + (*dir_ / "render") + " --rig " + (*dir_ / "one_camera.yaml") +
+                                  " --out " + (*dir_ / "x"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "armsight track: error: rig " + (*dir_ / "one_camera.yaml") + " has no camera 'r200_left' of the source dir:" +
+                       (*dir_ / "render") + " (the source's cameras: r200_front, r200_left; the rig's: r200_front)\n");
+}
+
+TEST_F(TrackDir, ACorruptFramePartWayKeepsEveryRowBefore) {
+  std::filesystem::copy(*dir_ / "render", *dir_ / "corrupt", std::filesystem::copy_options::recursive);
+  ASSERT_TRUE(cv::imwrite(*dir_ / "corrupt/r200_left/depth_000005.png", cv::Mat(4, 4, CV_8UC1, cv::Scalar(9))));
+  const auto r = test::RunCommand(test::Armsight() + " track --source dir:" + (*dir_ / "corrupt") + " --out " + (*dir_ / "c") + " --quiet");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "armsight track: error: " + (*dir_ / "corrupt/r200_left/depth_000005.png") +
+                       ": expected a 16-bit single-channel depth PNG (millimetres), got 8-bit with 1 channel(s) (the 5 frame(s) before are written to " +
+                       (*dir_ / "c") + ")\n");
+  const auto est = Csv(*dir_ / "c/estimates.csv");
+  ASSERT_EQ(est.size(), 6u);
+  for (const auto& row : est) EXPECT_EQ(row.size(), est[0].size());
+  const nlohmann::json j = nlohmann::json::parse(ReadText(*dir_ / "c/summary.json"));
+  EXPECT_EQ(j["ended"], "error");
+  EXPECT_EQ(j["frames"], 5);
+  EXPECT_TRUE(std::filesystem::exists(*dir_ / "c/report.md"));
+}
+
+TEST_F(TrackDir, CtrlCStopsCleanlyWithEveryFinishedRowWritten) {
+  const std::string out = *dir_ / "stopped";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string src = "dir:" + (*dir_ / "render");
+    execl(test::Armsight().c_str(), "armsight", "track", "--source", src.c_str(), "--tracker", "paper", "--out", out.c_str(),
+          "--quiet", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // The paper tracker takes ~0.2 s a frame: stop after the second row.
+  const auto t0 = std::chrono::steady_clock::now();
+  while (Csv(out + "/estimates.csv").size() < 3 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const auto est = Csv(out + "/estimates.csv");
+  EXPECT_GE(est.size(), 3u);
+  EXPECT_LT(est.size(), 17u);
+  for (const auto& row : est) EXPECT_EQ(row.size(), est[0].size());
+  const nlohmann::json j = nlohmann::json::parse(ReadText(out + "/summary.json"));
+  EXPECT_EQ(j["ended"], "stopped");
+  EXPECT_EQ(j["frames"].get<size_t>(), est.size() - 1);
+}
+
+}  // namespace
+}  // namespace armsight::harness

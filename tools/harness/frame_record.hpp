@@ -1,0 +1,30 @@
+#pragma once
+/// @file One record per frame of a tracking run (`armsight run` and `armsight track`): what the
+/// source delivered, what the tracker made of it, and the ground truth when the source has one.
+
+#include <Eigen/Core>
+
+#include <optional>
+
+namespace armsight::harness {
+
+struct FrameRecord {
+  long index = -1;  ///< the source's frame set index
+  double t = 0;     ///< s, the set's time stamp
+  std::optional<Eigen::VectorXd> q_true;  ///< rad, when the source carries ground truth
+  /// rad: the estimate in force at t (in realtime mode the last update finished by then).
+  Eigen::VectorXd q_est;
+  Eigen::VectorXd q_std;        ///< rad, its per-joint std (the tracker's own)
+  bool lost = false;            ///< the estimate in force is flagged lost
+  bool dropped = false;         ///< the tracker was busy: this frame was not tracked
+  // Of the update run on this frame (when not dropped):
+  std::optional<double> tracker_ms;
+  int iterations = 0;
+  double residual_m = 0;
+  int inliers = 0, points = 0;
+  bool converged = false;
+  bool no_observation = false;
+  bool update_lost = false;  ///< this update flagged the track lost
+};
+
+}  // namespace armsight::harness

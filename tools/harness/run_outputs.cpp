@@ -1,0 +1,177 @@
+#include "harness/run_outputs.hpp"
+
+#include "harness/plot.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+namespace armsight::harness {
+namespace {
+
+constexpr double kDeg = 180.0 / M_PI;
+
+double Round(double v, int digits) {
+  const double p = std::pow(10.0, digits);
+  return std::isfinite(v) ? std::round(v * p) / p : v;
+}
+
+}  // namespace
+
+std::string FixedOrNan(double v, int digits) {
+  if (!std::isfinite(v)) return "nan";
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+void WriteFramesCsv(const std::string& path, const std::vector<FrameRecord>& records, const RunSummary& scores,
+                    bool with_times) {
+  std::ofstream f(path);
+  const int dof = records.empty() ? 0 : static_cast<int>(records.front().q_est.size());
+  f << "t";
+  for (const char* c : {"q_true_", "q_est_", "err_"}) {
+    for (int j = 0; j < dof; ++j) f << "," << c << j + 1;
+  }
+  f << ",tcp_err_mm,tracker_ms,iterations,converged,dropped,lost,no_observation\n";
+  for (size_t i = 0; i < records.size(); ++i) {
+    const FrameRecord& r = records[i];
+    if (!r.q_true) continue;
+    f << FixedOrNan(r.t, 6);
+    for (int j = 0; j < dof; ++j) f << "," << FixedOrNan((*r.q_true)[j] * kDeg);
+    for (int j = 0; j < dof; ++j) f << "," << FixedOrNan(r.q_est[j] * kDeg);
+    for (int j = 0; j < dof; ++j) f << "," << FixedOrNan((r.q_est[j] - (*r.q_true)[j]) * kDeg);
+    f << "," << FixedOrNan(scores.tcp_err_mm[i], 4) << ",";
+    if (r.tracker_ms && with_times) f << FixedOrNan(*r.tracker_ms, 3);
+    f << "," << r.iterations << "," << r.converged << "," << r.dropped << "," << r.lost << "," << r.no_observation << "\n";
+  }
+  if (!f) throw std::runtime_error("cannot write " + path);
+}
+
+void AppendScores(nlohmann::ordered_json& j, const RunSummary& s, const std::vector<int>& scored_joints, bool with_truth,
+                  bool with_times) {
+  j["frames"] = s.frames;
+  j["frames_tracked"] = s.frames_tracked;
+  j["frames_dropped"] = s.frames_dropped;
+  j["frames_no_observation"] = s.frames_no_observation;
+  j["frames_lost"] = s.frames_lost;
+  if (with_truth) {
+    std::vector<double> rms, mx;
+    for (size_t k = 0; k < s.joint_rms_deg.size(); ++k) rms.push_back(Round(s.joint_rms_deg[k], 6)), mx.push_back(Round(s.joint_max_deg[k], 6));
+    std::vector<int> scored;
+    for (int k : scored_joints) scored.push_back(k + 1);
+    j["joint_rms_deg"] = rms;
+    j["joint_max_deg"] = mx;
+    j["scored_joints"] = scored;
+    j["joint_rms_deg_mean"] = Round(s.joint_rms_deg_mean, 6);
+    j["tcp_rms_mm"] = Round(s.tcp_rms_mm, 4);
+    j["tcp_max_mm"] = Round(s.tcp_max_mm, 4);
+  }
+  if (with_times && s.frames_tracked > 0) {
+    j["tracker_ms_median"] = Round(s.tracker_ms_median, 3);
+    j["tracker_ms_p95"] = Round(s.tracker_ms_p95, 3);
+  } else {
+    j["tracker_ms_median"] = nullptr;  // lockstep: measured times only in timing.csv (determinism)
+    j["tracker_ms_p95"] = nullptr;
+  }
+  j["lost_events"] = s.lost_events;
+}
+
+void WriteJson(const std::string& path, const nlohmann::ordered_json& j) {
+  std::ofstream f(path);
+  f << j.dump(2) << "\n";
+  if (!f) throw std::runtime_error("cannot write " + path);
+}
+
+EstimatesCsv::EstimatesCsv(const std::string& path, int dof) : path_(path), f_(path), dof_(dof) {
+  if (!f_) throw std::runtime_error("cannot write " + path);
+  f_ << "t,index";
+  for (const char* c : {"q_est_", "q_std_"}) {
+    for (int j = 0; j < dof; ++j) f_ << "," << c << j + 1;
+  }
+  f_ << ",iterations,residual_mm,inliers,points,converged,dropped,lost,no_observation,tracker_ms\n";
+  f_.flush();
+}
+
+void EstimatesCsv::Write(const FrameRecord& r) {
+  f_ << FixedOrNan(r.t, 6) << "," << r.index;
+  for (int j = 0; j < dof_; ++j) f_ << "," << FixedOrNan(r.q_est[j] * kDeg);
+  // A joint the data cannot fix reports a huge or infinite std: written as given ("inf").
+  for (int j = 0; j < dof_; ++j) f_ << "," << (std::isinf(r.q_std[j]) ? "inf" : FixedOrNan(r.q_std[j] * kDeg));
+  f_ << "," << r.iterations << "," << FixedOrNan(r.residual_m * 1e3, 4) << "," << r.inliers << "," << r.points << ","
+     << r.converged << "," << r.dropped << "," << r.lost << "," << r.no_observation << ",";
+  if (r.tracker_ms) f_ << FixedOrNan(*r.tracker_ms, 3);
+  f_ << "\n";
+  f_.flush();
+  if (!f_) throw std::runtime_error("cannot write " + path_);
+}
+
+void WriteErrorPlots(const std::string& dir, const std::vector<FrameRecord>& records, const RunSummary& scores,
+                     const std::vector<int>& scored_joints, const PlotLabels& l) {
+  const int dof = records.empty() ? 0 : static_cast<int>(records.front().q_est.size());
+  std::vector<PlotSeries> joints(dof);
+  PlotSeries tcp{"TCP", {}, {}, {}};
+  for (int j = 0; j < dof; ++j) joints[j].name = "joint " + std::to_string(j + 1);
+  for (size_t i = 0; i < records.size(); ++i) {
+    const FrameRecord& r = records[i];
+    if (!r.q_true) continue;
+    for (int j = 0; j < dof; ++j) {
+      joints[j].x.push_back(r.t);
+      joints[j].y.push_back((r.q_est[j] - (*r.q_true)[j]) * kDeg);
+    }
+    tcp.x.push_back(r.t);
+    tcp.y.push_back(scores.tcp_err_mm[i]);
+  }
+  std::vector<PlotSeries> scored;
+  for (int j : scored_joints) scored.push_back(joints[j]);
+  PlotOptions o;
+  o.title = l.run + ": joint error (estimate - truth), " + l.tracker + ", " + l.mode;
+  o.x_label = "sim time [s]";
+  o.y_label = "error [deg]";
+  WriteLinePlot(dir + "/joint_error.png", scored, o);
+  o.title = l.run + ": TCP position error, " + l.tracker;
+  o.y_label = "error [mm]";
+  WriteLinePlot(dir + "/tcp_error.png", {tcp}, o);
+}
+
+bool WriteTimingPlot(const std::string& dir, const std::vector<FrameRecord>& records, const PlotLabels& l) {
+  PlotSeries ms{l.tracker, {}, {}, {}};
+  for (const FrameRecord& r : records) {
+    if (r.tracker_ms) ms.x.push_back(r.t), ms.y.push_back(*r.tracker_ms);
+  }
+  if (ms.x.empty()) return false;
+  PlotOptions o;
+  o.title = l.run + ": tracker compute time per update (this machine)";
+  o.x_label = "sim time [s]";
+  o.y_label = "time [ms]";
+  WriteLinePlot(dir + "/tracker_ms.png", {ms}, o);
+  return true;
+}
+
+void WriteEstimatePlots(const std::string& dir, const std::vector<FrameRecord>& records, const PlotLabels& l) {
+  const int dof = records.empty() ? 0 : static_cast<int>(records.front().q_est.size());
+  std::vector<PlotSeries> q(dof), sd(dof);
+  for (int j = 0; j < dof; ++j) q[j].name = sd[j].name = "joint " + std::to_string(j + 1);
+  constexpr double kCapDeg = 1e3;  // std above this: the joint is unobservable; drawn at the cap
+  for (const FrameRecord& r : records) {
+    for (int j = 0; j < dof; ++j) {
+      q[j].x.push_back(r.t);
+      q[j].y.push_back(r.q_est[j] * kDeg);
+      if (r.dropped) continue;
+      sd[j].x.push_back(r.t);
+      sd[j].y.push_back(std::min(r.q_std[j] * kDeg, kCapDeg));
+    }
+  }
+  PlotOptions o;
+  o.title = l.run + ": joint estimates, " + l.tracker;
+  o.x_label = "time [s]";
+  o.y_label = "joint angle [deg]";
+  WriteLinePlot(dir + "/joint_estimates.png", q, o);
+  o.title = l.run + ": the tracker's per-joint std (1000 = unobservable)";
+  o.y_label = "std [deg]";
+  o.y_log = true;
+  WriteLinePlot(dir + "/joint_std.png", sd, o);
+}
+
+}  // namespace armsight::harness

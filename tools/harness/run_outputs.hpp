@@ -1,0 +1,65 @@
+#pragma once
+/// @file The files a tracking run writes from its records (README "armsight run" / "armsight
+/// track"): frames.csv (scored against truth), estimates.csv (streamed, one row per finished
+/// frame), the summary's score keys, and the plots.
+
+#include "harness/frame_record.hpp"
+#include "harness/scoring.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace armsight::harness {
+
+/// "%.{digits}f", or "nan".
+std::string FixedOrNan(double v, int digits = 6);
+
+/// frames.csv: t, q_true_*, q_est_*, err_* (deg), tcp_err_mm, tracker_ms (only when
+/// `with_times`: lockstep runs leave it empty so that they are byte-identical), iterations,
+/// converged, dropped, lost, no_observation. Records without truth are skipped.
+void WriteFramesCsv(const std::string& path, const std::vector<FrameRecord>& records, const RunSummary& scores,
+                    bool with_times);
+
+/// The score keys of summary.json, appended to `j` in the contract's order: frames,
+/// frames_tracked, frames_dropped, frames_no_observation, frames_lost, and, when
+/// `with_truth`, joint_rms_deg, joint_max_deg, scored_joints (1-based), joint_rms_deg_mean,
+/// tcp_rms_mm, tcp_max_mm; then tracker_ms_median/p95 (null unless `with_times`), lost_events.
+void AppendScores(nlohmann::ordered_json& j, const RunSummary& scores, const std::vector<int>& scored_joints,
+                  bool with_truth, bool with_times);
+
+/// Writes `j` pretty-printed; throws std::runtime_error naming the file.
+void WriteJson(const std::string& path, const nlohmann::ordered_json& j);
+
+/// estimates.csv, written as the run goes: every row is flushed when its frame is finished, so
+/// a run stopped by Ctrl-C or a failing source leaves every finished row intact.
+/// Columns: t, index, q_est_* (deg), q_std_* (deg), iterations, residual_mm, inliers, points,
+/// converged, dropped, lost, no_observation, tracker_ms.
+class EstimatesCsv {
+ public:
+  EstimatesCsv(const std::string& path, int dof);  ///< throws std::runtime_error naming the file
+  void Write(const FrameRecord& r);
+ private:
+  std::string path_;
+  std::ofstream f_;
+  int dof_;
+};
+
+struct PlotLabels {
+  std::string run;      ///< the scenario's or the source's name, for titles
+  std::string tracker;  ///< the tracker's name
+  std::string mode;     ///< "lockstep", "realtime", "live"
+};
+
+/// plots/joint_error.png (scored joints) and plots/tcp_error.png, from records with truth.
+void WriteErrorPlots(const std::string& dir, const std::vector<FrameRecord>& records, const RunSummary& scores,
+                     const std::vector<int>& scored_joints, const PlotLabels& labels);
+/// plots/tracker_ms.png, when any frame was tracked (returns whether it wrote it).
+bool WriteTimingPlot(const std::string& dir, const std::vector<FrameRecord>& records, const PlotLabels& labels);
+/// plots/joint_estimates.png (deg over time) and plots/joint_std.png (the tracker's per-joint
+/// std, log scale; unobservable joints at the top).
+void WriteEstimatePlots(const std::string& dir, const std::vector<FrameRecord>& records, const PlotLabels& labels);
+
+}  // namespace armsight::harness

@@ -1,0 +1,73 @@
+#include "harness/scoring.hpp"
+
+#include "robots/kinematics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace armsight::harness {
+
+int TcpLink(const RobotModel& robot) {
+  for (const char* name : {"gripper_tcp", "tool0"}) {
+    if (robot.FindLink(name) >= 0) return robot.FindLink(name);
+  }
+  return static_cast<int>(robot.links.size()) - 1;
+}
+
+double Percentile(std::vector<double> v, double p) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(v.begin(), v.end());
+  const double x = p * (v.size() - 1);
+  const size_t i = static_cast<size_t>(x);
+  return i + 1 < v.size() ? v[i] + (x - i) * (v[i + 1] - v[i]) : v[i];
+}
+
+RunSummary ScoreRecords(const std::vector<FrameRecord>& records, const RobotModel& robot, const std::vector<int>& scored) {
+  constexpr double kDeg = 180.0 / M_PI;
+  const int dof = robot.dof();
+  const int tcp = TcpLink(robot);
+  RunSummary s;
+  s.frames = static_cast<int>(records.size());
+  s.joint_rms_deg.assign(dof, 0);
+  s.joint_max_deg.assign(dof, 0);
+  std::vector<double> times_ms;
+  double tcp_se = 0;
+  bool was_lost = false;
+  for (const FrameRecord& r : records) {
+    if (!r.dropped) {
+      ++s.frames_tracked;
+      s.frames_no_observation += r.no_observation;
+      if (r.tracker_ms) times_ms.push_back(*r.tracker_ms);
+      if (r.update_lost && !was_lost) ++s.lost_events;
+      was_lost = r.update_lost;
+    }
+    s.frames_lost += r.lost;
+    if (!r.q_true) {
+      s.tcp_err_mm.push_back(std::numeric_limits<double>::quiet_NaN());
+      continue;
+    }
+    ++s.frames_scored;
+    for (int j = 0; j < dof; ++j) {
+      const double e = std::abs(r.q_est[j] - (*r.q_true)[j]) * kDeg;
+      s.joint_rms_deg[j] += e * e;
+      s.joint_max_deg[j] = std::max(s.joint_max_deg[j], e);
+    }
+    const LinkPoses Tt = ForwardKinematics(robot, *r.q_true), Te = ForwardKinematics(robot, r.q_est);
+    const double e = (Tt[tcp].translation() - Te[tcp].translation()).norm() * 1e3;
+    s.tcp_err_mm.push_back(e);
+    tcp_se += e * e;
+    s.tcp_max_mm = std::max(s.tcp_max_mm, e);
+  }
+  s.frames_dropped = s.frames - s.frames_tracked;
+  if (s.frames_scored > 0) {
+    for (double& v : s.joint_rms_deg) v = std::sqrt(v / s.frames_scored);
+    for (int j : scored) s.joint_rms_deg_mean += s.joint_rms_deg[j] / scored.size();
+    s.tcp_rms_mm = std::sqrt(tcp_se / s.frames_scored);
+  }
+  s.tracker_ms_median = Percentile(times_ms, 0.5);
+  s.tracker_ms_p95 = Percentile(times_ms, 0.95);
+  return s;
+}
+
+}  // namespace armsight::harness

@@ -1,0 +1,41 @@
+#pragma once
+/// @file Scoring a tracking run's records against their ground truth: per-joint RMS and maximum
+/// error, TCP position error, frame counts, lost events, tracker time percentiles. The same for
+/// `armsight run` (the simulator's truth) and `armsight track` (a recording's truth.csv).
+
+#include "harness/frame_record.hpp"
+#include "robots/robot_model.hpp"
+
+#include <string>
+#include <vector>
+
+namespace armsight::harness {
+
+struct RunSummary {
+  int frames = 0;
+  int frames_tracked = 0;
+  int frames_dropped = 0;
+  int frames_no_observation = 0;
+  int frames_lost = 0;
+  int lost_events = 0;  ///< updates that raised `lost` after one that did not
+  /// Frames with ground truth; the error figures below are over these (0: no truth, all zero).
+  int frames_scored = 0;
+  std::vector<double> joint_rms_deg, joint_max_deg;
+  double joint_rms_deg_mean = 0;  ///< over the scored joints
+  double tcp_rms_mm = 0, tcp_max_mm = 0;
+  std::vector<double> tcp_err_mm;  ///< per record, NaN without truth
+  double tracker_ms_median = 0, tracker_ms_p95 = 0;  ///< NaN when nothing was tracked
+  std::string report_path;
+};
+
+/// The link whose origin is the TCP: gripper_tcp, else tool0, else the last link.
+int TcpLink(const RobotModel& robot);
+
+/// `scored_joints`: 0-based joints in joint_rms_deg_mean.
+RunSummary ScoreRecords(const std::vector<FrameRecord>& records, const RobotModel& robot,
+                        const std::vector<int>& scored_joints);
+
+/// Linear-interpolated percentile (p in [0, 1]); NaN for an empty list.
+double Percentile(std::vector<double> values, double p);
+
+}  // namespace armsight::harness

@@ -1,0 +1,208 @@
+#include "harness/track_job.hpp"
+
+#include "harness/joint_args.hpp"
+#include "harness/overlay.hpp"
+#include "harness/robot_args.hpp"
+#include "harness/run_outputs.hpp"
+#include "harness/scenario.hpp"
+#include "harness/scenario_tree.hpp"
+#include "harness/tracker_yaml.hpp"
+#include "harness/tracking_loop.hpp"
+#include "harness/truth_table.hpp"
+#include "sim/camera_rig.hpp"
+#include "tracker/tracker_factory.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace armsight::harness {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::unique_ptr<tracker::FrameSource> OpenSources(const TrackOptions& o) {
+  if (o.sources.empty()) throw std::runtime_error("no --source given");
+  std::vector<std::unique_ptr<tracker::FrameSource>> sources;
+  for (const auto& uri : o.sources) sources.push_back(tracker::OpenFrameSource(uri, o.source));
+  std::unique_ptr<tracker::FrameSource> source = tracker::CombineSources(std::move(sources));
+  if (!o.rig_path.empty()) {
+    std::vector<tracker::CameraExtrinsics> rig;
+    for (const auto& c : sim::LoadRig(o.rig_path)) rig.push_back({c.name, c.T_world_camera});
+    return tracker::ApplyExtrinsics(std::move(source), rig, "rig " + o.rig_path);
+  }
+  for (const auto& c : source->Cameras()) {
+    if (!c.has_extrinsics) {
+      throw std::runtime_error(source->Describe() + ": camera '" + c.name +
+                               "' has no extrinsics: give --rig FILE (a rig file, as `armsight calibrate` writes it)");
+    }
+  }
+  return source;
+}
+
+/// The truth file that comes with the first `dir:` source, if any.
+std::string DefaultTruth(const TrackOptions& o) {
+  for (const auto& uri : o.sources) {
+    if (uri.rfind("dir:", 0) == 0 && fs::exists(fs::path(uri.substr(4)) / "truth.csv")) return (fs::path(uri.substr(4)) / "truth.csv").string();
+  }
+  return "";
+}
+
+void WriteTrackReport(const fs::path& out, const TrackOptions& o, const tracker::FrameSource& source, const TrackSummary& t,
+                      const std::string& tracker, const std::vector<int>& scored, const std::vector<std::string>& overlays) {
+  const RunSummary& s = t.scores;
+  std::ofstream f(out / "report.md");
+  f << "# " << source.Describe() << " — " << tracker << " tracker\n\n";
+  f << source.Cameras().size() << " camera(s):";
+  for (const auto& c : source.Cameras()) f << " " << c.name << " (" << c.intrinsics.width << "x" << c.intrinsics.height << ")";
+  f << "; extrinsics from " << (o.rig_path.empty() ? "the source" : "`" + o.rig_path + "`") << "; start pose from "
+    << t.start_from << ".\n\n";
+  f << s.frames << " frames, " << s.frames_tracked << " tracked, " << s.frames_no_observation << " without observation, "
+    << s.frames_lost << " with the track lost (" << s.lost_events << " lost event(s)); tracker median "
+    << FixedOrNan(s.tracker_ms_median, 2) << " ms, p95 " << FixedOrNan(s.tracker_ms_p95, 2) << " ms per update on this machine.\n\n";
+  if (!t.error.empty()) f << "**The run ended early:** " << t.error << "\n\n";
+  if (t.stopped) f << "**Stopped on request** (Ctrl-C); everything up to then is here.\n\n";
+  if (t.has_truth) {
+    f << "Scored against `" << (o.truth_path.empty() ? DefaultTruth(o) : o.truth_path) << "` (" << s.frames_scored
+      << " frames):\n\n| joint | RMS error [deg] | max error [deg] | scored |\n|---|---|---|---|\n";
+    for (size_t j = 0; j < s.joint_rms_deg.size(); ++j) {
+      const bool sc = std::find(scored.begin(), scored.end(), static_cast<int>(j)) != scored.end();
+      f << "| " << j + 1 << " | " << FixedOrNan(s.joint_rms_deg[j], 3) << " | " << FixedOrNan(s.joint_max_deg[j], 3) << " | "
+        << (sc ? "yes" : "no") << " |\n";
+    }
+    f << "\nMean joint RMS over scored joints: **" << FixedOrNan(s.joint_rms_deg_mean, 3) << " deg**; TCP RMS **"
+      << FixedOrNan(s.tcp_rms_mm, 2) << " mm** (max " << FixedOrNan(s.tcp_max_mm, 2) << " mm).\n\n";
+    f << "![joint error](plots/joint_error.png)\n\n![TCP error](plots/tcp_error.png)\n\n";
+  } else {
+    f << "No ground truth: the figures below are the tracker's own.\n\n";
+  }
+  f << "![joint estimates](plots/joint_estimates.png)\n\n![per-joint std](plots/joint_std.png)\n\n";
+  if (fs::exists(out / "plots" / "tracker_ms.png")) f << "![tracker time](plots/tracker_ms.png)\n\n";
+  if (!overlays.empty()) {
+    f << "## Overlays (model at the estimate over the captured depth)\n\n";
+    for (const auto& p : overlays) f << "![" << p << "](" << p << ")\n";
+  }
+  if (!f) throw std::runtime_error("cannot write " + (out / "report.md").string());
+}
+
+}  // namespace
+
+TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
+  const fs::path out(out_dir);
+  // Settings first: a mistake should not wait for a device.
+  sim::YamlReader reader("track");
+  YAML::Node root(YAML::NodeType::Map);
+  root["tracker"]["method"] = o.tracker_method;
+  for (const auto& a : o.set) ApplyOverride(root, a, reader);
+  reader.CheckKeys(root, "", {"tracker", "scoring"});
+  const TrackerSection section = TrackerFromYaml(root["tracker"], reader);
+  if (section.prior.enabled) throw std::runtime_error("tracker.prior: simulated encoders need the simulator's truth; not available in track");
+  const RobotModel robot = LoadRobotWithTool(o.robot_path.empty() ? BundledRobotPath() : o.robot_path, o.tool_path, true);
+  const int dof = robot.dof();
+  const std::vector<int> scored = ScoredJointsFromYaml(root["scoring"], reader, dof);
+
+  std::unique_ptr<tracker::FrameSource> source = OpenSources(o);
+  std::optional<TruthTable> truth;
+  const std::string truth_path = o.truth_path.empty() ? DefaultTruth(o) : o.truth_path;
+  if (!truth_path.empty()) truth = TruthTable::Load(truth_path, dof, source->Cameras().front().name);
+
+  TrackSummary summary;
+  Eigen::VectorXd q0 = Eigen::VectorXd::Zero(dof);
+  summary.start_from = "home";
+  if (!o.start_q.empty()) {
+    q0 = ParseJointValues(o.start_q, robot, "--start-q");
+    summary.start_from = "--start-q";
+  } else if (truth && truth->size() > 0) {
+    const long first = o.source.start_frame;
+    if (truth->At(first)) {
+      q0 = *truth->At(first);
+      summary.start_from = "the truth at frame " + std::to_string(first);
+    }
+  }
+  std::unique_ptr<tracker::Tracker> tracker = tracker::MakeTracker(robot, section.config);
+  tracker->Reset(q0);
+
+  fs::create_directories(out / "plots");
+  fs::create_directories(out / "overlays");
+  EstimatesCsv estimates((out / "estimates.csv").string(), dof);
+  const std::vector<SurfaceCloud> overlay_models = o.overlays > 0 ? OverlayModels(robot) : std::vector<SurfaceCloud>{};
+  std::vector<std::string> overlay_files;
+  std::optional<tracker::FrameSet> last_set;
+  tracker::TrackResult last_result;
+  long last_index = -1;
+  auto overlay = [&](const tracker::FrameSet& set, const tracker::TrackResult& r, long index) {
+    for (const auto& d : set.frames) {
+      char name[96];
+      std::snprintf(name, sizeof name, "overlay_%06ld_%s.png", index, d.camera.c_str());
+      std::ostringstream title;
+      title << d.camera << "  t=" << FixedOrNan(set.time, 2) << " s  " << tracker->name() << " estimate" << (r.lost ? "  LOST" : "");
+      WriteOverlay((out / "overlays" / name).string(), d, robot, overlay_models, r.q, title.str());
+      overlay_files.push_back(std::string("overlays/") + name);
+    }
+  };
+
+  const auto start = std::chrono::steady_clock::now();
+  double last_line = -1;
+  long n = 0, lost = 0;
+  LoopOptions loop;
+  if (truth) loop.truth = [&](long index, double) { return truth->At(index); };
+  loop.stop = o.stop;
+  loop.on_record = [&](const FrameRecord& r, const tracker::FrameSet* set, const tracker::TrackResult* result) {
+    estimates.Write(r);
+    ++n;
+    lost += r.lost;
+    if (set && o.overlays > 0) {
+      if (overlay_files.empty()) overlay(*set, *result, r.index);
+      else if (o.overlays > 1) last_set = *set, last_result = *result, last_index = r.index;
+    }
+    if (o.progress) {
+      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (el - last_line >= 0.25 || last_line < 0) {
+        last_line = el;
+        std::ostringstream line;
+        line << "track: frame " << r.index << ", t = " << FixedOrNan(r.t, 2) << " s, " << n << " frames in "
+             << FixedOrNan(el, 0) << " s (" << FixedOrNan(n / std::max(el, 1e-9), 1) << "/s), " << lost << " lost";
+        o.progress(line.str(), false);
+      }
+    }
+  };
+  LoopResult result = RunTrackingLoop(*source, *tracker, q0, loop);
+  summary.error = result.error;
+  summary.stopped = result.stopped;
+  if (last_set && last_index >= 0) overlay(*last_set, last_result, last_index);
+
+  summary.has_truth = truth.has_value() && std::any_of(result.records.begin(), result.records.end(), [](const FrameRecord& r) { return r.q_true.has_value(); });
+  summary.scores = ScoreRecords(result.records, robot, scored);
+  nlohmann::ordered_json j;
+  j["source"] = source->Describe();
+  j["tracker"] = tracker->name();
+  j["rig"] = o.rig_path.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(o.rig_path);
+  j["truth"] = summary.has_truth ? nlohmann::ordered_json(truth_path) : nlohmann::ordered_json(nullptr);
+  j["start"] = summary.start_from;
+  j["ended"] = summary.stopped ? "stopped" : summary.error.empty() ? "end of source" : "error";
+  j["error"] = summary.error.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(summary.error);
+  AppendScores(j, summary.scores, scored, summary.has_truth, true);
+  WriteJson((out / "summary.json").string(), j);
+  const PlotLabels labels{source->Describe(), tracker->name(), "live"};
+  if (!result.records.empty()) {
+    if (summary.has_truth) {
+      WriteFramesCsv((out / "frames.csv").string(), result.records, summary.scores, true);
+      WriteErrorPlots((out / "plots").string(), result.records, summary.scores, scored, labels);
+    }
+    WriteEstimatePlots((out / "plots").string(), result.records, labels);
+    WriteTimingPlot((out / "plots").string(), result.records, labels);
+  }
+  WriteTrackReport(out, o, *source, summary, tracker->name(), scored, overlay_files);
+  summary.report_path = (out / "report.md").string();
+  if (o.progress) {
+    std::ostringstream line;
+    line << "track: " << n << " frames, " << summary.scores.lost_events << " lost event(s), " << (summary.stopped ? "stopped" : summary.error.empty() ? "end of source" : "source failed");
+    o.progress(line.str(), true);
+  }
+  return summary;
+}
+
+}  // namespace armsight::harness

@@ -1,0 +1,188 @@
+#include "tracker/dir_frame_source.hpp"
+
+#include "tracker/camera_info.hpp"
+
+#include <opencv2/imgcodecs.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace armsight::tracker {
+namespace fs = std::filesystem;
+
+std::vector<float> ReadDepthPngMm(const std::string& path, int width, int height) {
+  if (!fs::exists(path)) throw std::runtime_error(path + ": no such file");
+  const cv::Mat img = cv::imread(path, cv::IMREAD_UNCHANGED);
+  if (img.empty()) throw std::runtime_error(path + ": not a readable image (truncated or corrupt?)");
+  if (img.depth() != CV_16U || img.channels() != 1) {
+    const int bits = img.depth() == CV_8U || img.depth() == CV_8S ? 8 : img.depth() == CV_16U || img.depth() == CV_16S ? 16 : 32;
+    throw std::runtime_error(path + ": expected a 16-bit single-channel depth PNG (millimetres), got " +
+                             std::to_string(bits) + "-bit with " + std::to_string(img.channels()) + " channel(s)");
+  }
+  if ((width > 0 && img.cols != width) || (height > 0 && img.rows != height)) {
+    throw std::runtime_error(path + ": image is " + std::to_string(img.cols) + "x" + std::to_string(img.rows) +
+                             ", the camera's camera_info says " + std::to_string(width) + "x" + std::to_string(height));
+  }
+  std::vector<float> depth(static_cast<size_t>(img.rows) * img.cols);
+  for (int v = 0; v < img.rows; ++v) {
+    const auto* row = img.ptr<std::uint16_t>(v);
+    for (int u = 0; u < img.cols; ++u) depth[static_cast<size_t>(v) * img.cols + u] = row[u] * 1e-3f;
+  }
+  return depth;
+}
+
+namespace {
+
+std::string FrameFile(const fs::path& dir, long k) {
+  char name[40];
+  std::snprintf(name, sizeof name, "depth_%06ld.png", k);
+  return (dir / name).string();
+}
+
+class DirFrameSource : public FrameSource {
+ public:
+  DirFrameSource(const std::string& path, const SourceOptions& options) : root_(path), next_(options.start_frame) {
+    if (!fs::is_directory(root_)) throw std::runtime_error("dir:" + path + ": no such folder");
+    if (fs::exists(root_ / "cameras.yaml")) {
+      ReadRig(root_ / "cameras.yaml");
+    } else if (fs::exists(root_ / "camera_info.yaml")) {
+      AddCamera(root_, root_.filename().string());
+    } else {
+      std::vector<fs::path> dirs;
+      for (const auto& e : fs::directory_iterator(root_)) {
+        if (e.is_directory() && fs::exists(e.path() / "camera_info.yaml")) dirs.push_back(e.path());
+      }
+      std::sort(dirs.begin(), dirs.end());
+      for (const auto& d : dirs) AddCamera(d, d.filename().string());
+    }
+    if (cameras_.empty()) {
+      throw std::runtime_error("dir:" + path + ": no camera (expected cameras.yaml or sub-folders holding camera_info.yaml)");
+    }
+    frames_ = -1;
+    for (const auto& d : dirs_) {
+      long n = 0;
+      while (fs::exists(FrameFile(d, n))) ++n;
+      frames_ = frames_ < 0 ? n : std::min(frames_, n);
+    }
+    if (frames_ == 0) throw std::runtime_error("dir:" + path + ": no depth_000000.png in " + dirs_.front().string());
+    if (options.start_frame < 0 || options.start_frame >= frames_) {
+      throw std::runtime_error("dir:" + path + ": start frame " + std::to_string(options.start_frame) + " is out of range 0.." +
+                               std::to_string(frames_ - 1));
+    }
+  }
+
+  std::string Describe() const override { return "dir:" + root_.string(); }
+  const std::vector<SourceCamera>& Cameras() const override { return cameras_; }
+
+  std::optional<double> PeekTime() const override {
+    if (next_ >= frames_) return std::nullopt;
+    return Time(0, next_);
+  }
+  bool Skip() override {
+    if (next_ >= frames_) return false;
+    ++next_;
+    return true;
+  }
+  std::optional<FrameSet> Next() override {
+    if (next_ >= frames_) return std::nullopt;
+    const long k = next_++;
+    FrameSet set;
+    set.index = k;
+    set.time = Time(0, k);
+    for (size_t i = 0; i < cameras_.size(); ++i) {
+      DepthFrame f;
+      f.camera = cameras_[i].name;
+      f.intrinsics = cameras_[i].intrinsics;
+      f.T_world_camera = cameras_[i].T_world_camera;
+      f.time = Time(i, k);
+      f.depth = ReadDepthPngMm(FrameFile(dirs_[i], k), f.intrinsics.width, f.intrinsics.height);
+      set.frames.push_back(std::move(f));
+    }
+    return set;
+  }
+
+ private:
+  double Time(size_t camera, long k) const {
+    const auto& t = times_[camera];
+    if (static_cast<size_t>(k) < t.size()) return t[k];
+    const double rate = cameras_[camera].rate_hz > 0 ? cameras_[camera].rate_hz : 30.0;
+    return k / rate;
+  }
+
+  void ReadRig(const fs::path& file) {
+    YAML::Node root;
+    try {
+      root = YAML::LoadFile(file.string());
+    } catch (const YAML::Exception& e) {
+      throw std::runtime_error(file.string() + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
+    }
+    const YAML::Node cams = root["cameras"];
+    if (!cams || !cams.IsSequence()) throw std::runtime_error(file.string() + ": expected a 'cameras' list");
+    for (const auto& c : cams) {
+      const std::string name = c["name"] ? c["name"].as<std::string>("") : "";
+      if (name.empty()) throw std::runtime_error(file.string() + ":" + std::to_string(c.Mark().line + 1) + ": camera without a name");
+      AddCamera(root_ / name, name);
+      SourceCamera& sc = cameras_.back();
+      try {
+        if (c["rate_hz"]) sc.rate_hz = c["rate_hz"].as<double>();
+        if (const YAML::Node T = c["T_world_camera"]) {
+          const auto p = T["xyz"].as<std::vector<double>>();
+          const auto q = T["quaternion_wxyz"].as<std::vector<double>>();
+          if (p.size() != 3 || q.size() != 4) throw YAML::Exception(T.Mark(), "expected xyz (3) and quaternion_wxyz (4)");
+          sc.T_world_camera = Eigen::Isometry3d::Identity();
+          sc.T_world_camera.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+          sc.T_world_camera.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+          sc.has_extrinsics = true;
+        }
+      } catch (const YAML::Exception& e) {
+        throw std::runtime_error(file.string() + ":" + std::to_string(e.mark.line + 1) + ": camera '" + name + "': " + e.msg);
+      }
+    }
+  }
+
+  void AddCamera(const fs::path& dir, const std::string& name) {
+    if (!fs::is_directory(dir)) throw std::runtime_error("dir:" + root_.string() + ": no folder for camera '" + name + "' (" + dir.string() + ")");
+    SourceCamera c;
+    c.name = name;
+    c.intrinsics = ReadCameraInfo((dir / "camera_info.yaml").string());
+    cameras_.push_back(c);
+    dirs_.push_back(dir);
+    std::vector<double> t;
+    std::ifstream f(dir / "timestamps.csv");
+    std::string line;
+    if (f && std::getline(f, line)) {  // header "frame,t"
+      long k = 0;
+      while (std::getline(f, line)) {
+        std::istringstream s(line);
+        long idx = 0;
+        char comma = 0;
+        double ti = 0;
+        if (!(s >> idx >> comma >> ti) || comma != ',' || idx != k) {
+          throw std::runtime_error((dir / "timestamps.csv").string() + ":" + std::to_string(k + 2) + ": expected 'frame,t' for frame " + std::to_string(k));
+        }
+        t.push_back(ti);
+        ++k;
+      }
+    }
+    times_.push_back(std::move(t));
+  }
+
+  fs::path root_;
+  std::vector<SourceCamera> cameras_;
+  std::vector<fs::path> dirs_;
+  std::vector<std::vector<double>> times_;
+  long frames_ = 0, next_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<FrameSource> OpenDirSource(const std::string& path, const SourceOptions& options) {
+  return std::make_unique<DirFrameSource>(path, options);
+}
+
+}  // namespace armsight::tracker

@@ -1,0 +1,33 @@
+#pragma once
+/// @file `dir:PATH`: a folder as `armsight render` writes it, read back as a frame source.
+///
+///   PATH/cameras.yaml             optional: the cameras in order (name, rate_hz, and
+///                                 T_world_camera {xyz, quaternion_wxyz} = the extrinsics)
+///   PATH/CAMERA/camera_info.yaml  intrinsics (ROS camera_calibration format)
+///   PATH/CAMERA/depth_NNNNNN.png  16-bit depth in millimetres, 0 = invalid, N from 000000
+///   PATH/CAMERA/timestamps.csv    optional: `frame,t` (s); otherwise t = frame / rate_hz
+///
+/// Without cameras.yaml the cameras are the sub-folders holding a camera_info.yaml, by name;
+/// PATH may also be one camera's folder itself. Set k holds frame k of every camera; the stream
+/// has as many sets as every camera has consecutive frames from 0. Frames are read as fast as
+/// they are asked for (PeekTime is known, so a realtime emulation can pass over frames).
+
+#include "tracker/frame_source.hpp"
+#include "tracker/source_uri.hpp"
+
+#include <memory>
+#include <string>
+
+namespace armsight::tracker {
+
+/// Throws std::runtime_error naming the folder (or the file) for a missing folder, a folder
+/// with no camera, or a malformed camera_info.yaml / cameras.yaml. Next() throws for a PNG that
+/// is not 16-bit single-channel or not the camera's size.
+std::unique_ptr<FrameSource> OpenDirSource(const std::string& path, const SourceOptions& options = {});
+
+/// Reads a 16-bit millimetre depth PNG into metres (0 = invalid). Throws std::runtime_error
+/// naming the file for an unreadable image, another bit depth or channel count, or (when
+/// width/height > 0) another size.
+std::vector<float> ReadDepthPngMm(const std::string& path, int width = 0, int height = 0);
+
+}  // namespace armsight::tracker

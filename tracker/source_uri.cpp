@@ -1,0 +1,20 @@
+#include "tracker/source_uri.hpp"
+
+#include "tracker/dir_frame_source.hpp"
+
+#include <stdexcept>
+
+namespace armsight::tracker {
+
+std::unique_ptr<FrameSource> OpenFrameSource(const std::string& uri, const SourceOptions& options) {
+  const size_t colon = uri.find(':');
+  const std::string scheme = colon == std::string::npos ? "" : uri.substr(0, colon);
+  const std::string rest = colon == std::string::npos ? "" : uri.substr(colon + 1);
+  if (scheme == "dir") {
+    if (rest.empty()) throw std::runtime_error("source 'dir:': expected dir:PATH");
+    return OpenDirSource(rest, options);
+  }
+  throw std::runtime_error("source '" + uri + "': unknown kind; expected openni2:[URI|any], oni:FILE or dir:PATH");
+}
+
+}  // namespace armsight::tracker
