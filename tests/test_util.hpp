@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 
+#include <unistd.h>
+
 namespace armsight::test {
 
 inline std::string SourceDir() { return ARMSIGHT_SOURCE_DIR; }
@@ -24,7 +26,10 @@ class TempDir {
  public:
   TempDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string("armsight_") + (info ? info->test_suite_name() + std::string("_") + info->name() : "t");
+    // Outside a test (a suite's set-up, shared by the tests of one process): named by the process,
+    // since ctest runs each test in its own, in parallel.
+    std::string name = std::string("armsight_") + (info ? info->test_suite_name() + std::string("_") + info->name()
+                                                        : "suite_" + std::to_string(::getpid()));
     for (char& c : name) if (c == '/') c = '_';
     path_ = std::filesystem::temp_directory_path() / name;
     std::filesystem::remove_all(path_);

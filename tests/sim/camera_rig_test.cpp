@@ -99,14 +99,18 @@ std::string ErrorOf(const std::string& yaml) {
 TEST(CameraRig, ErrorsNameLineKeyAndSuggest) {
   EXPECT_EQ(ErrorOf("cameras:\n  - name: a\n    preset: realsense_r200\n    position: [1, 0, 1]\n    lookat: [0, 0, 0]\n"),
             ":5: cameras[0].lookat: unknown key (did you mean 'look_at'?); valid keys: name, preset, position, look_at, "
-            "up, xyz, rpy_deg, rate_hz, time_offset_s, intrinsics, sensor");
+            "up, xyz, rpy_deg, rate_hz, time_offset_s, intrinsics, sensor, T_world_camera");
   EXPECT_EQ(ErrorOf("cameras:\n  - {name: a, preset: r300, xyz: [0, 0, 1], rpy_deg: [0, 0, 0]}\n"),
             ":2: cameras[0].preset: camera preset: expected one of realsense_r200, kinect_v1, kinect_v2, "
             "azure_kinect_nfov, ideal_vga, got 'r300'");
   EXPECT_EQ(ErrorOf("cameras:\n  - {name: a, preset: kinect_v2, xyz: [0, 0, 1]}\n"),
             ":2: cameras[0]: missing key 'rpy_deg'");
   EXPECT_EQ(ErrorOf("cameras:\n  - {name: a, preset: kinect_v2, xyz: [0, 0, 1], rpy_deg: [0, 0, 0], position: [1, 1, 1]}\n"),
-            ":2: cameras[0]: give the pose as either position + look_at or xyz + rpy_deg");
+            ":2: cameras[0]: give the pose as one of position + look_at, xyz + rpy_deg, or T_world_camera {xyz, quaternion_wxyz}");
+  EXPECT_EQ(ErrorOf("cameras:\n  - {name: a, preset: kinect_v2, T_world_camera: {xyz: [0, 0, 1], quaternion_wxyz: [0, 0, 0, 0]}}\n"),
+            ":2: cameras[0].T_world_camera.quaternion_wxyz: expected a non-zero quaternion");
+  EXPECT_EQ(ErrorOf("cameras:\n  - {name: a, preset: kinect_v2, sensor: kinect_v3, xyz: [0, 0, 1], rpy_deg: [0, 0, 0]}\n").substr(0, 30),
+            ":2: cameras[0].sensor: sensor ");
   EXPECT_EQ(ErrorOf("cameras:\n  - {name: a, preset: kinect_v2, xyz: [0, 0, 1], rpy_deg: [0, 0, 0], sensor: {tof: {multipath_gian: 1}}}\n"),
             ":2: cameras[0].sensor.tof.multipath_gian: unknown parameter (did you mean 'multipath_gain'?)");
   EXPECT_EQ(ErrorOf("cameras:\n  - {name: a, preset: kinect_v2, xyz: [0, 0, 1], rpy_deg: [0, 0, 0], sensor: {structured_light: {noise: true}}}\n"),

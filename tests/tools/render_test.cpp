@@ -29,10 +29,11 @@ TEST(Render, WritesEveryFileAndIsByteIdenticalForOneSeed) {
     const fs::path rel = fs::relative(e.path(), dir / "a");
     EXPECT_TRUE(test::ReadText(e.path().string()) == test::ReadText((dir.path() / "b" / rel).string())) << rel;
   }
-  // cameras.yaml labels.yaml truth.csv contacts.csv preview.png 2 clouds; per camera: info + 3 x 2 images.
-  EXPECT_EQ(files, 7 + 2 * 7);
+  // cameras.yaml labels.yaml truth.csv contacts.csv preview.png 2 clouds; per camera: info,
+  // timestamps.csv + 3 x 2 images.
+  EXPECT_EQ(files, 7 + 2 * 8);
   for (const char* f : {"r200_front/depth_000001.png", "r200_left/label_000000.png", "r200_front/preview_000000.png",
-                        "r200_left/camera_info.yaml", "cloud_000001.pcd"}) {
+                        "r200_left/camera_info.yaml", "r200_left/timestamps.csv", "cloud_000001.pcd"}) {
     EXPECT_TRUE(fs::exists(dir / ("a/" + std::string(f)))) << f;
   }
   EXPECT_NE(test::ReadText(dir / "a/r200_front/camera_info.yaml").find("distortion_model: plumb_bob"), std::string::npos);

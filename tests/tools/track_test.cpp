@@ -57,9 +57,15 @@ class TrackDir : public ::testing::Test {
     RenderOptions r;
     r.frames = 16;
     RenderScenario(*scenario_, r, *dir_ / "render");
-    RunOptions o;
-    o.overlays = 0;
-    run_ = new RunSummary(RunScenario(*scenario_, *dir_ / "run", o));
+  }
+  /// `armsight run` of the same scenario (run on first use).
+  static const RunSummary& Run() {
+    if (!run_) {
+      RunOptions o;
+      o.overlays = 0;
+      run_ = new RunSummary(RunScenario(*scenario_, *dir_ / "run", o));
+    }
+    return *run_;
   }
   static void TearDownTestSuite() {
     delete run_;
@@ -103,6 +109,7 @@ TEST_F(TrackDir, MatchesTheRunOfTheSameScenarioToTheDepthQuantisation) {
   EXPECT_EQ(t.scores.lost_events, 0);
   // Frame by frame against the run: the same estimates but for the 1 mm quantisation of the
   // 16-bit PNGs (R200 noise at 1.5 m is about 6 mm, its own depth steps about 2.6 mm).
+  Run();
   const auto run = Csv(*dir_ / "run/frames.csv"), track = Csv(*dir_ / "track/frames.csv");
   ASSERT_EQ(run.size(), 17u);
   ASSERT_EQ(track.size(), 17u);
@@ -122,9 +129,9 @@ TEST_F(TrackDir, MatchesTheRunOfTheSameScenarioToTheDepthQuantisation) {
   // difference is shown exactly by the next test.
   EXPECT_LT(worst_arm, 0.15);
   EXPECT_LT(worst_wrist, 1.0);
-  for (int j = 0; j < 3; ++j) EXPECT_NEAR(t.scores.joint_rms_deg[j], run_->joint_rms_deg[j], 0.05) << "joint " << j + 1;
-  for (int j = 3; j < 5; ++j) EXPECT_NEAR(t.scores.joint_rms_deg[j], run_->joint_rms_deg[j], 0.25) << "joint " << j + 1;
-  EXPECT_NEAR(t.scores.tcp_rms_mm, run_->tcp_rms_mm, 0.5);
+  for (int j = 0; j < 3; ++j) EXPECT_NEAR(t.scores.joint_rms_deg[j], Run().joint_rms_deg[j], 0.05) << "joint " << j + 1;
+  for (int j = 3; j < 5; ++j) EXPECT_NEAR(t.scores.joint_rms_deg[j], Run().joint_rms_deg[j], 0.25) << "joint " << j + 1;
+  EXPECT_NEAR(t.scores.tcp_rms_mm, Run().tcp_rms_mm, 0.5);
   // estimates.csv: every frame, the tracker's std per joint, the outputs a person looks at.
   const auto est = Csv(*dir_ / "track/estimates.csv");
   ASSERT_EQ(est.size(), 17u);
