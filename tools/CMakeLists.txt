@@ -23,3 +23,6 @@ armsight_warnings(meshgen)
 add_executable(armsight-make-models meshgen/make_models.cpp)
 target_link_libraries(armsight-make-models PRIVATE meshgen)
 armsight_warnings(armsight-make-models)
+
+# The simulated OpenNI2 device (driver plugin) and build/openni2 (LD_LIBRARY_PATH for it).
+add_subdirectory(openni2_driver)

@@ -27,7 +27,7 @@ SimFrameSource::SimFrameSource(const Scenario& s, std::vector<int> cameras) : s_
     cameras_.push_back(sc);
   }
   for (const auto& c : s.cameras) all_.push_back(&c);
-  rate_ = s.cameras[served_.front()].rate_hz;
+  rate_ = s.cameras.front().rate_hz;  // run's frame clock, whichever cameras are served
   frames_ = static_cast<long>(std::floor(s.duration_s * rate_ + 1e-9)) + 1;
   scene_ = sim::BuildScene(s.robot, s.environment);
   playback_ = std::make_unique<sim::WorldPlayback>(s.robot, s.environment, s.trajectory, s.physics);

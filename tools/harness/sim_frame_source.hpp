@@ -3,8 +3,9 @@
 /// at the frame clock, the scene posed at the ground truth. `armsight run` tracks it; the
 /// simulated OpenNI2 device (tools/openni2_driver) serves it one camera per device.
 ///
-/// Frame clock (docs/architecture.md, "Timing modes"): the first served camera's rate; every
-/// served camera captures at each frame instant t_k = k / rate, k = 0 .. floor(duration * rate).
+/// Frame clock: the scenario's first camera's rate, as `armsight run` uses (harness/run_job.cpp),
+/// whichever cameras are served; every served camera captures at each frame instant
+/// t_k = k / rate, k = 0 .. floor(duration * rate).
 /// Frame k of camera i is seeded by sim::FrameSeed(scenario.seed, i, k), i the camera's index in
 /// the scenario, so a device serving one camera gives the very frames `run` tracks.
 
