@@ -49,6 +49,21 @@ armsight_warnings(armsight-stub-run)
 add_dependencies(tools_test armsight-stub-run)
 target_link_libraries(tools_test PRIVATE opencv_core opencv_imgcodecs)  # plot_test reads PNGs back
 
+# openni2_test: every tests/openni2/*_test.cpp, against the simulated OpenNI2 device
+# (tools/openni2_driver). LD_LIBRARY_PATH=build/openni2 makes OpenNI2 load it; ctest runs each
+# test in its own process, so each sets its ARMSIGHT_SIM_* environment before OpenNI2 starts.
+file(GLOB OPENNI2_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/openni2/*_test.cpp)
+add_executable(openni2_test ${OPENNI2_TESTS})
+target_include_directories(openni2_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tools)
+target_include_directories(openni2_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(openni2_test PRIVATE ARMSIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                ARMSIGHT_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+target_link_libraries(openni2_test PRIVATE GTest::gtest_main harness PkgConfig::OPENNI2 ${PCL_LIBRARIES})
+armsight_warnings(openni2_test)
+add_dependencies(openni2_test ArmsightSim armsight)
+gtest_discover_tests(openni2_test DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "LD_LIBRARY_PATH=${ARMSIGHT_OPENNI2_DIR}" TIMEOUT 120)
+
 # Independent reference: PyKDL builds the chain from the URDF XML itself and computes FK; the
 # script compares `armsight fk` with it for random configurations (bundled and third-party URDF).
 add_test(NAME fk_matches_pykdl_reference

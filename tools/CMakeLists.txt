@@ -7,6 +7,7 @@ add_executable(armsight
   armsight/cmd_dh.cpp
   armsight/cmd_fk.cpp
   armsight/cmd_model.cpp
+  armsight/cmd_record.cpp
   armsight/cmd_render.cpp
   armsight/cmd_run.cpp
   armsight/cmd_sweep.cpp

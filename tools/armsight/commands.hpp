@@ -7,6 +7,7 @@ void AddCalibrate(CLI::App& app);
 void AddDh(CLI::App& app);
 void AddFk(CLI::App& app);
 void AddModel(CLI::App& app);
+void AddRecord(CLI::App& app);
 void AddRender(CLI::App& app);
 void AddRun(CLI::App& app);
 void AddSweep(CLI::App& app);

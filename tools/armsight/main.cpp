@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   armsight::cli::AddModel(app);
   armsight::cli::AddRender(app);
   armsight::cli::AddRun(app);
+  armsight::cli::AddRecord(app);
   armsight::cli::AddCalibrate(app);
   armsight::cli::AddSweep(app);
   try {

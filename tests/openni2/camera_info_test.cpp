@@ -1,0 +1,62 @@
+#include "harness/frame_writer.hpp"
+#include "test_util.hpp"
+#include "tracker/camera_info.hpp"
+
+#include <gtest/gtest.h>
+
+namespace armsight {
+namespace {
+
+TEST(CameraInfo, ReadsWhatRenderWrites) {
+  test::TempDir tmp;
+  CameraIntrinsics K;
+  K.width = 628;
+  K.height = 468;
+  K.fx = 612.25;
+  K.fy = 611.5;
+  K.cx = 313.75;
+  K.cy = 233.125;
+  K.distortion = {0.1, -0.02, 0.001, -0.002, 0.003};
+  harness::WriteCameraInfo(tmp / "c.yaml", "cam_a", K);
+  std::string name;
+  const CameraIntrinsics R = tracker::ReadCameraInfo(tmp / "c.yaml", &name);
+  EXPECT_EQ(name, "cam_a");
+  EXPECT_EQ(R.width, 628);
+  EXPECT_EQ(R.height, 468);
+  EXPECT_DOUBLE_EQ(R.fx, 612.25);
+  EXPECT_DOUBLE_EQ(R.fy, 611.5);
+  EXPECT_DOUBLE_EQ(R.cx, 313.75);
+  EXPECT_DOUBLE_EQ(R.cy, 233.125);
+  EXPECT_DOUBLE_EQ(R.distortion.k1, 0.1);
+  EXPECT_DOUBLE_EQ(R.distortion.k2, -0.02);
+  EXPECT_DOUBLE_EQ(R.distortion.p1, 0.001);
+  EXPECT_DOUBLE_EQ(R.distortion.p2, -0.002);
+  EXPECT_DOUBLE_EQ(R.distortion.k3, 0.003);
+}
+
+TEST(CameraInfo, ErrorsNameTheFileAndTheKey) {
+  test::TempDir tmp;
+  test::WriteText(tmp / "bad.yaml", "image_width: 640\nimage_height: 480\ncamera_matrix: {rows: 3, cols: 3, data: [1, 0, 2]}\n");
+  try {
+    tracker::ReadCameraInfo(tmp / "bad.yaml");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), tmp / "bad.yaml" + ": camera_matrix.data: expected 9 numbers, got 3");
+  }
+  test::WriteText(tmp / "nowidth.yaml", "image_height: 480\n");
+  try {
+    tracker::ReadCameraInfo(tmp / "nowidth.yaml");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), tmp / "nowidth.yaml" + ": image_width: missing");
+  }
+  try {
+    tracker::ReadCameraInfo(tmp / "none.yaml");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), tmp / "none.yaml" + ": camera_info file not found");
+  }
+}
+
+}  // namespace
+}  // namespace armsight

@@ -1,0 +1,102 @@
+// armsight record of the simulated device, then oni: playback: the same frames, bit for bit.
+#include "frame_check.hpp"
+#include "sim_env.hpp"
+
+#include "harness/sim_frame_source.hpp"
+#include "tracker/source_uri.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace armsight {
+namespace {
+
+std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+// One camera's frames, rendered by the simulator as `armsight run` would.
+std::vector<tracker::DepthFrame> SimFrames(const harness::Scenario& s, int camera) {
+  harness::SimFrameSource sim(s, {camera});
+  std::vector<tracker::DepthFrame> frames;
+  while (auto set = sim.Next()) frames.push_back(set->frames.front());
+  return frames;
+}
+
+TEST(RecordPlayback, EveryFrameOfBothDevicesIsRecordedAndPlaysBackBitIdentical) {
+  test::UseSimDevice();
+  test::TempDir tmp;
+  const std::string out = tmp / "rec.oni";
+  const test::CommandResult r = test::RunCommand(test::SimEnvPrefix() + test::Armsight() +
+                                                 " record --source openni2:any --out " + out + " --speed max");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("recorded 7 frame set(s) of 2 camera(s)"), std::string::npos) << r.out;
+  const harness::Scenario s = test::LoadSimScenario();
+  for (int camera = 0; camera < 2; ++camera) {
+    const std::string name = s.cameras[static_cast<size_t>(camera)].name;
+    const std::string file = tmp / ("rec_" + name + ".oni");
+    ASSERT_TRUE(std::filesystem::exists(file)) << r.out;
+    const std::vector<tracker::DepthFrame> want = SimFrames(s, camera);
+    ASSERT_EQ(static_cast<long>(want.size()), test::kSimFrames);
+    tracker::SourceOptions o;
+    o.speed = 0;
+    auto source = tracker::OpenFrameSource("oni:" + file, o);
+    ASSERT_EQ(source->Cameras().size(), 1u);
+    EXPECT_EQ(source->Cameras()[0].name, "rec_" + name);  // the file's stem
+    EXPECT_EQ(source->Cameras()[0].intrinsics.width, s.cameras[static_cast<size_t>(camera)].intrinsics.width);
+    for (long k = 0; k < test::kSimFrames; ++k) {
+      const auto set = source->Next();
+      ASSERT_TRUE(set) << name << " frame " << k;
+      EXPECT_EQ(set->index, k);
+      EXPECT_NEAR(set->time, want[static_cast<size_t>(k)].time, 1e-6);
+      test::ExpectSameMillimetres(set->frames[0], want[static_cast<size_t>(k)]);
+    }
+    EXPECT_FALSE(source->Next().has_value()) << "the recording ends after its last frame";
+    // Seeking: start at frame 4.
+    o.start_frame = 4;
+    auto from4 = tracker::OpenFrameSource("oni:" + file, o);
+    for (long k = 4; k < test::kSimFrames; ++k) {
+      const auto set = from4->Next();
+      ASSERT_TRUE(set) << name << " frame " << k;
+      EXPECT_EQ(set->index, k);
+      EXPECT_NEAR(set->time, want[static_cast<size_t>(k)].time, 1e-6);
+      test::ExpectSameMillimetres(set->frames[0], want[static_cast<size_t>(k)]);
+    }
+    EXPECT_FALSE(from4->Next().has_value());
+  }
+
+  // A truncated recording (its first 2 kB) and a garbage file: errors naming the file.
+  const std::string truncated = tmp / "truncated.oni", garbage = tmp / "garbage.oni";
+  {
+    std::ifstream in(tmp / "rec_r200_front.oni", std::ios::binary);
+    std::vector<char> head(2048);
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    std::ofstream(truncated, std::ios::binary).write(head.data(), in.gcount());
+    std::ofstream g(garbage, std::ios::binary);
+    for (int i = 0; i < 4096; ++i) g.put(static_cast<char>((i * 7919) & 0xff));
+  }
+  for (const std::string& bad : {truncated, garbage}) {
+    const std::string e = ErrorOf([&] {
+      tracker::SourceOptions o;
+      o.speed = 0;
+      o.timeout_s = 2;
+      auto source = tracker::OpenFrameSource("oni:" + bad, o);
+      while (source->Next()) {
+      }
+    });
+    EXPECT_NE(e.find(bad), std::string::npos) << e;
+    EXPECT_NE(e.find("oni:" + bad), std::string::npos) << e;
+  }
+  const std::string missing = ErrorOf([&] { tracker::OpenFrameSource("oni:" + tmp / "none.oni"); });
+  EXPECT_NE(missing.find("recording not found: " + tmp / "none.oni"), std::string::npos) << missing;
+}
+
+}  // namespace
+}  // namespace armsight

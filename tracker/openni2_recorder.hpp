@@ -1,0 +1,39 @@
+#pragma once
+/// @file Recording OpenNI2 devices' depth streams into `.oni` files with OpenNI2's own
+/// openni::Recorder (lossless), as `armsight record` does.
+///
+/// One device: `out`. Several (`any`): one file per device, `<out stem>_<camera>.oni` beside
+/// `out`, because OpenNI2's OniFile player opens only the first depth stream of a file (its
+/// PlayerDevice::createStream takes the first source of the sensor type), so a second depth
+/// stream in one file could not be played back.
+///
+/// Every frame the reader takes is recorded; with speed 0 (`--speed max`) the devices that
+/// support a playback speed (the simulated device) run in OpenNI2's manual mode, one frame per
+/// wait, so every frame they make ends up in the file.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace armsight::tracker {
+
+struct RecordOptions {
+  std::string device;   ///< as after `openni2:`: "" first, "any" all, or a device URI
+  std::string out;      ///< .oni file
+  long frames = 0;      ///< frame sets to record; 0 = until the devices stop delivering
+  double speed = 1.0;   ///< devices with a playback speed: 1 real time, 0 every frame, fastest
+  double timeout_s = 5; ///< no frame for this long: the devices stopped (the end when frames = 0)
+};
+
+struct RecordSummary {
+  long frames = 0;                  ///< frame sets recorded (one frame per device each)
+  std::vector<std::string> cameras;
+  std::vector<std::string> files;   ///< one per camera
+  double seconds = 0;               ///< wall time
+};
+
+/// Throws std::runtime_error naming the source or file. `progress(sets)` after each set.
+/// With frames > 0, a device that stops before is an error ("... no frame for N s ...").
+RecordSummary RecordOni(const RecordOptions& options, const std::function<void(long)>& progress = {});
+
+}  // namespace armsight::tracker
