@@ -201,21 +201,23 @@ std::unique_ptr<FrameSource> OpenOniSource(const std::string& file, const Source
   openni::PlaybackControl* playback = dev->device->getPlaybackControl();
   if (playback == nullptr) throw std::runtime_error(describe + ": " + file + " is not played as a recording");
   playback->setRepeatEnabled(false);
-  openni2::SetPlaybackSpeed(*dev->device, options.speed, describe);
   const long total = playback->getNumberOfFrames(*dev->depth);
   if (total <= 0) throw std::runtime_error(describe + ": " + file + " has no depth frames");
   if (options.start_frame < 0 || options.start_frame >= total) {
     throw std::runtime_error(describe + ": start frame " + std::to_string(options.start_frame) + " outside the recording's " +
                              std::to_string(total) + " frames");
   }
-  openni::VideoStream* stream = dev->depth.get();
-  source->Add(std::move(dev), options, total, options.start_frame);
+  openni::Device* device = dev->device.get();
+  // start_frame: Debian's OniFile 2.2.0.33 crashes in PlaybackControl::seek (a segfault in its
+  // player thread, strcmp in SeekToFrame, on recordings made by openni::Recorder), so the frames
+  // before it are read and dropped instead, in manual mode (each exactly once).
+  openni2::SetPlaybackSpeed(*device, options.start_frame > 0 ? 0 : options.speed, describe);
+  source->Add(std::move(dev), options, total, 0);
   source->Start();
-  if (options.start_frame > 0) {
-    if (playback->seek(*stream, static_cast<int>(options.start_frame)) != openni::STATUS_OK) {
-      throw std::runtime_error(describe + ": cannot seek to frame " + std::to_string(options.start_frame) + ": " + openni2::LastError());
-    }
+  for (long k = 0; k < options.start_frame; ++k) {
+    if (!source->Next()) throw std::runtime_error(describe + ": ended before start frame " + std::to_string(options.start_frame));
   }
+  if (options.start_frame > 0) openni2::SetPlaybackSpeed(*device, options.speed, describe);
   return source;
 }
 

@@ -21,7 +21,8 @@
 /// Speed (recordings, and devices with DEVICE_PROPERTY_PLAYBACK_SPEED such as the simulated
 /// one): 1 = real time; 0 = every frame exactly once, as fast as the reader takes them (OpenNI2's
 /// manual mode, speed -1: a frame per wait). Recordings play once (no repeat), start at
-/// SourceOptions::start_frame (seek) and end (std::nullopt) after their last frame.
+/// SourceOptions::start_frame (the frames before it are read and dropped:
+/// Debian's OniFile crashes in PlaybackControl::seek, see the .cpp) and end (std::nullopt) after their last frame.
 ///
 /// A source that gets no frame for SourceOptions::timeout_s throws from Next():
 /// "SOURCE: no frame for N s after frame K (the device stopped delivering)".

@@ -37,7 +37,7 @@ TEST(OpenNI2Source, AnyGivesEveryFrameOfEveryCameraAsTheSimulatorRendersIt) {
   for (size_t i = 0; i < 2; ++i) {
     const auto& c = source->Cameras()[i];
     EXPECT_EQ(c.name, s.cameras[i].name);
-    EXPECT_EQ(c.rate_hz, 30);
+    EXPECT_EQ(c.rate_hz, 60);
     EXPECT_FALSE(c.has_extrinsics);
     // Intrinsics from the field of view: the scenario's (centred principal point, float FOV).
     EXPECT_NEAR(c.intrinsics.fx, s.cameras[i].intrinsics.fx, 1e-3 * s.cameras[i].intrinsics.fx);
@@ -103,7 +103,7 @@ TEST(OpenNI2Source, OneDeviceByUriAndAModeItDoesNotHave) {
   const std::string e = ErrorOf([&] { tracker::OpenFrameSource("openni2:" + test::SimUri("r200_left"), o); });
   EXPECT_NE(e.find("has no depth mode 1920x1080"), std::string::npos) << e;
   EXPECT_NE(e.find("its modes: "), std::string::npos) << e;
-  EXPECT_NE(e.find("@30 DEPTH_1_MM"), std::string::npos) << e;
+  EXPECT_NE(e.find("@60 DEPTH_1_MM"), std::string::npos) << e;
 }
 
 TEST(OpenNI2Source, UnknownDepthUnitIsAnError) {

@@ -59,7 +59,9 @@ TEST(RecordPlayback, EveryFrameOfBothDevicesIsRecordedAndPlaysBackBitIdentical) 
       test::ExpectSameMillimetres(set->frames[0], want[static_cast<size_t>(k)]);
     }
     EXPECT_FALSE(source->Next().has_value()) << "the recording ends after its last frame";
-    // Seeking: start at frame 4.
+    // Starting at frame 4. (OpenNI2 shares one player between opens of the same file, so the first
+    // source goes first.)
+    source.reset();
     o.start_frame = 4;
     auto from4 = tracker::OpenFrameSource("oni:" + file, o);
     for (long k = 4; k < test::kSimFrames; ++k) {

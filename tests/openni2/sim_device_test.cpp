@@ -37,7 +37,7 @@ TEST(SimDevice, ListsOneDevicePerCameraWithItsModeAndFieldOfView) {
     const openni::VideoMode& m = info->getSupportedVideoModes()[0];
     EXPECT_EQ(m.getResolutionX(), c.intrinsics.width);
     EXPECT_EQ(m.getResolutionY(), c.intrinsics.height);
-    EXPECT_EQ(m.getFps(), 30);
+    EXPECT_EQ(m.getFps(), 60);
     EXPECT_EQ(m.getPixelFormat(), openni::PIXEL_FORMAT_DEPTH_1_MM);
     openni::VideoStream depth;
     ASSERT_EQ(depth.create(d, openni::SENSOR_DEPTH), openni::STATUS_OK);
@@ -67,10 +67,10 @@ TEST(SimDevice, RealTimeDeliversAtTheCameraRate) {
     ASSERT_EQ(depth.readFrame(&f), openni::STATUS_OK);
     EXPECT_GT(f.getFrameIndex(), last);
     last = f.getFrameIndex();
-    EXPECT_EQ(f.getTimestamp(), static_cast<uint64_t>(std::llround(f.getFrameIndex() / 30.0 * 1e6)));
+    EXPECT_EQ(f.getTimestamp(), static_cast<uint64_t>(std::llround(f.getFrameIndex() / 60.0 * 1e6)));
   }
-  // Frame 2 is not due before 2/30 s.
-  EXPECT_GE(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 2 / 30.0 - 0.005);
+  // Frame 2 is not due before 2/60 s.
+  EXPECT_GE(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 2 / 60.0 - 0.005);
   depth.destroy();
   d.close();
   openni::OpenNI::shutdown();

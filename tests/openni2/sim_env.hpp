@@ -12,9 +12,9 @@
 
 namespace armsight::test {
 
-/// The short scenario of these tests: the paper's two R200s, 0.2 s = 7 frames at 30 Hz.
+/// The short scenario of these tests: the paper's two R200s (60 Hz), 0.1 s = 7 frames.
 inline std::string SimScenario() { return SourceDir() + "/scenarios/paper_2xr200.yaml"; }
-inline const char* kSimSet = "duration_s=0.2";
+inline const char* kSimSet = "duration_s=0.1";
 constexpr long kSimFrames = 7;
 
 inline void UseSimDevice(const char* fail_after = nullptr, const char* pixel_format = nullptr) {
