@@ -90,7 +90,12 @@ bool SimDepthStream::WaitForDeliveryTime() {
   for (;;) {
     if (stopping_) return false;
     if (speed_ < 0) {
-      if (triggered_) return true;
+      if (triggered_) {
+        // Consumed before the delivery: a trigger that comes after the reader got this frame
+        // asks for the next one (clearing it after the delivery could lose that request).
+        triggered_ = false;
+        return true;
+      }
       cv_.wait(lock);
     } else if (speed_ == 0) {
       return true;
@@ -120,7 +125,6 @@ void SimDepthStream::Run() {
       if (!WaitForDeliveryTime()) return;
       Deliver(*frame);
       std::lock_guard<std::mutex> lock(mu_);
-      triggered_ = false;  // the request is served; the next frame waits for the next trigger
       ++next_;
     }
   } catch (const std::exception& e) {

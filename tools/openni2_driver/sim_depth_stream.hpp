@@ -8,7 +8,8 @@
 ///   speed = 0   each frame as soon as it is made
 ///   speed < 0   manual: one frame per trigger (DeviceBase::tryManualTrigger, which OpenNI2's
 ///               waitForAnyStream calls while no frame is ready); triggers that arrive before
-///               the requested frame is delivered collapse into that one request
+///               the requested frame is delivered collapse into that one request, so a reader
+///               waiting on the stream gets every frame exactly once
 ///
 /// Frame k: frameIndex = k, timestamp = the frame's sim time in µs. After the feed's last
 /// frame, or after ARMSIGHT_SIM_FAIL_AFTER frames, or after an error (logged through OpenNI2's
