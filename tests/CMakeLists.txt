@@ -61,7 +61,7 @@ target_compile_definitions(openni2_test PRIVATE ARMSIGHT_SOURCE_DIR="${PROJECT_S
 target_link_libraries(openni2_test PRIVATE GTest::gtest_main harness PkgConfig::OPENNI2 ${PCL_LIBRARIES})
 armsight_warnings(openni2_test)
 add_dependencies(openni2_test ArmsightSim armsight)
-gtest_discover_tests(openni2_test DISCOVERY_TIMEOUT 60
+gtest_discover_tests(openni2_test DISCOVERY_TIMEOUT 60 TEST_PREFIX "openni2."
   PROPERTIES ENVIRONMENT "LD_LIBRARY_PATH=${ARMSIGHT_OPENNI2_DIR}" TIMEOUT 120)
 
 # Independent reference: PyKDL builds the chain from the URDF XML itself and computes FK; the
