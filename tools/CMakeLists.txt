@@ -7,6 +7,7 @@ add_executable(armsight
   armsight/cmd_dh.cpp
   armsight/cmd_fk.cpp
   armsight/cmd_model.cpp
+  armsight/cmd_record.cpp
   armsight/cmd_render.cpp
   armsight/cmd_run.cpp
   armsight/cmd_sweep.cpp
@@ -24,3 +25,6 @@ armsight_warnings(meshgen)
 add_executable(armsight-make-models meshgen/make_models.cpp)
 target_link_libraries(armsight-make-models PRIVATE meshgen)
 armsight_warnings(armsight-make-models)
+
+# The simulated OpenNI2 device (driver plugin) and build/openni2 (LD_LIBRARY_PATH for it).
+add_subdirectory(openni2_driver)

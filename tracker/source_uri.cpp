@@ -1,6 +1,7 @@
 #include "tracker/source_uri.hpp"
 
 #include "tracker/dir_frame_source.hpp"
+#include "tracker/openni2_frame_source.hpp"
 
 #include <stdexcept>
 
@@ -10,6 +11,8 @@ std::unique_ptr<FrameSource> OpenFrameSource(const std::string& uri, const Sourc
   const size_t colon = uri.find(':');
   const std::string scheme = colon == std::string::npos ? "" : uri.substr(0, colon);
   const std::string rest = colon == std::string::npos ? "" : uri.substr(colon + 1);
+  if (scheme == "openni2") return OpenOpenNI2Source(rest, options);
+  if (scheme == "oni") return OpenOniSource(rest, options);
   if (scheme == "dir") {
     if (rest.empty()) throw std::runtime_error("source 'dir:': expected dir:PATH");
     return OpenDirSource(rest, options);
