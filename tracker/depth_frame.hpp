@@ -6,10 +6,18 @@
 
 #include <Eigen/Geometry>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
 namespace armsight::tracker {
+
+/// A 16-bit depth sample in `metres_per_unit` (1e-3: millimetres, 1e-4: 100 µm) as metres; 0
+/// stays 0 (invalid). The one conversion every source of 16-bit depth uses (PNGs, OpenNI2
+/// devices, recordings), so that the same samples give bit-identical frames whatever their route.
+inline float DepthSampleToMetres(std::uint16_t sample, double metres_per_unit) {
+  return static_cast<float>(sample * metres_per_unit);
+}
 
 struct DepthFrame {
   std::string camera;

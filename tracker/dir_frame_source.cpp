@@ -31,7 +31,7 @@ std::vector<float> ReadDepthPngMm(const std::string& path, int width, int height
   std::vector<float> depth(static_cast<size_t>(img.rows) * img.cols);
   for (int v = 0; v < img.rows; ++v) {
     const auto* row = img.ptr<std::uint16_t>(v);
-    for (int u = 0; u < img.cols; ++u) depth[static_cast<size_t>(v) * img.cols + u] = row[u] * 1e-3f;
+    for (int u = 0; u < img.cols; ++u) depth[static_cast<size_t>(v) * img.cols + u] = DepthSampleToMetres(row[u], 1e-3);
   }
   return depth;
 }
@@ -74,6 +74,7 @@ class DirFrameSource : public FrameSource {
       throw std::runtime_error("dir:" + path + ": start frame " + std::to_string(options.start_frame) + " is out of range 0.." +
                                std::to_string(frames_ - 1));
     }
+    for (auto& c : cameras_) c.frames = frames_ - options.start_frame;
   }
 
   std::string Describe() const override { return "dir:" + root_.string(); }

@@ -21,6 +21,7 @@ struct SourceCamera {
   std::string name;             ///< matched by name with a rig file's cameras
   CameraIntrinsics intrinsics;  ///< what the frames' DepthFrame::intrinsics will be
   double rate_hz = 0;           ///< nominal frame rate; 0 = unknown
+  long frames = -1;             ///< how many frames the source will deliver; -1 = unknown (live)
   /// The source itself knows where the camera is (the simulator; a `dir:` recording's
   /// cameras.yaml). Real cameras do not: their extrinsics come from a rig file.
   bool has_extrinsics = false;

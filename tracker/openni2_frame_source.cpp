@@ -112,7 +112,7 @@ void OpenNI2FrameSource::Read(Camera& c, DepthFrame& out, long& index) {
   for (int v = 0; v < K.height; ++v) {
     const auto* row = reinterpret_cast<const std::uint16_t*>(bytes + static_cast<size_t>(v) * f.getStrideInBytes());
     float* dst = out.depth.data() + static_cast<size_t>(v) * K.width;
-    for (int u = 0; u < K.width; ++u) dst[u] = static_cast<float>(row[u] * unit);
+    for (int u = 0; u < K.width; ++u) dst[u] = DepthSampleToMetres(row[u], unit);
   }
   // Recordings: OniFile numbers frames from 1; live devices report their own index.
   index = c.total >= 0 ? c.next : f.getFrameIndex();
@@ -172,19 +172,26 @@ std::unique_ptr<FrameSource> OpenOpenNI2Source(const std::string& device, const 
   for (const std::string& uri : openni2::SelectDevices(device, describe)) {
     auto dev = openni2::OpenDepthDevice(uri, options, describe);
     openni2::SetPlaybackSpeed(*dev->device, options.speed, describe);
-    source->Add(std::move(dev), options, -1, 0);
+    // A device that knows where its stream ends (the simulated device serving a scenario or a
+    // render) says so as a recording does; a camera does not, and runs until stopped.
+    int frames = -1;
+    const bool ends = dev->depth->getProperty<int>(openni::STREAM_PROPERTY_NUMBER_OF_FRAMES, &frames) == openni::STATUS_OK && frames > 0;
+    source->Add(std::move(dev), options, ends ? frames : -1, 0);
   }
   source->Start();
   return source;
 }
 
-std::unique_ptr<FrameSource> OpenOniSource(const std::string& file, const SourceOptions& options) {
-  const std::string describe = "oni:" + file;
+std::unique_ptr<FrameSource> OpenOniSource(const std::string& uri, const SourceOptions& options) {
+  const std::string describe = "oni:" + uri;
+  const size_t hash = uri.rfind('#');
+  const std::string file = hash == std::string::npos ? uri : uri.substr(0, hash);
   if (!fs::is_regular_file(file)) throw std::runtime_error(describe + ": recording not found: " + file);
   auto source = std::make_unique<OpenNI2FrameSource>(describe, options.timeout_s);
   auto dev = std::make_unique<DepthDevice>();
   dev->uri = file;
-  dev->camera = fs::path(file).stem().string();
+  dev->camera = hash == std::string::npos ? fs::path(file).stem().string() : uri.substr(hash + 1);
+  if (dev->camera.empty()) throw std::runtime_error(describe + ": empty camera name after '#'");
   dev->device = std::make_unique<openni::Device>();
   if (dev->device->open(file.c_str()) != openni::STATUS_OK) {
     throw std::runtime_error(describe + ": OpenNI2 cannot open " + file + " (truncated or not an .oni recording?): " +

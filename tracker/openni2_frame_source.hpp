@@ -10,7 +10,7 @@
 /// frame index (a recording's frame number, 0 = its first frame). Intrinsics: from the stream's
 /// fields of view (fx = (w/2)/tan(hfov/2), cx = (w-1)/2, the same for y) unless
 /// SourceOptions::camera_info names a camera_info YAML for the camera. Camera names: the
-/// device's serial number, else its name, else its URI; a recording's: the file's stem.
+/// device's serial number, else its name, else its URI; a recording's: the file's stem, or NAME in `oni:FILE#NAME`.
 ///
 /// Several devices (`openni2:any`): each set holds one frame of every device, cameras in the
 /// order OpenNI2 lists the devices. Sets are grouped by order of arrival: a set is complete when

@@ -3,6 +3,7 @@
 #include "tracker/openni2_devices.hpp"
 #include "tracker/openni2_session.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -29,9 +30,8 @@ RecordSummary RecordOni(const RecordOptions& o, const std::function<void(long)>&
   if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
   std::vector<std::unique_ptr<openni::Recorder>> recorders;
   for (const auto& d : devices) {
-    const std::string file = devices.size() == 1
-                                 ? out.string()
-                                 : (out.parent_path() / (out.stem().string() + "_" + d->camera + ".oni")).string();
+    const std::string file = devices.size() == 1 ? out.string() : (out.parent_path() / out.stem() / (d->camera + ".oni")).string();
+    if (devices.size() > 1) fs::create_directories(out.parent_path() / out.stem());
     auto r = std::make_unique<openni::Recorder>();
     if (r->create(file.c_str()) != openni::STATUS_OK) {
       throw std::runtime_error(source + ": cannot create the recording " + file + ": " + openni2::LastError());
@@ -52,10 +52,18 @@ RecordSummary RecordOni(const RecordOptions& o, const std::function<void(long)>&
       throw std::runtime_error(source + ": cannot start the depth stream of '" + d->camera + "': " + openni2::LastError());
     }
   }
+  // Devices that know where their stream ends (the simulated device) end the recording there.
+  long frames = o.frames;
+  for (const auto& d : devices) {
+    int n = -1;
+    if (o.frames <= 0 && d->depth->getProperty<int>(openni::STREAM_PROPERTY_NUMBER_OF_FRAMES, &n) == openni::STATUS_OK && n > 0) {
+      frames = frames <= 0 ? n : std::min<long>(frames, n);
+    }
+  }
   const auto t0 = std::chrono::steady_clock::now();
   const int timeout_ms = static_cast<int>(std::lround(o.timeout_s * 1000));
   bool stopped = false;
-  while (!stopped && (o.frames <= 0 || sum.frames < o.frames)) {
+  while (!stopped && (frames <= 0 || sum.frames < frames)) {
     std::vector<bool> have(devices.size(), false);
     size_t got = 0;
     while (got < devices.size()) {
@@ -70,7 +78,7 @@ RecordSummary RecordOni(const RecordOptions& o, const std::function<void(long)>&
       int ready = -1;
       const openni::Status rc = openni::OpenNI::waitForAnyStream(waiting.data(), static_cast<int>(waiting.size()), &ready, timeout_ms);
       if (rc == openni::STATUS_TIME_OUT) {
-        if (o.frames <= 0) {
+        if (frames <= 0) {
           stopped = true;  // the end of what the devices deliver
           break;
         }

@@ -2,8 +2,8 @@
 /// @file Recording OpenNI2 devices' depth streams into `.oni` files with OpenNI2's own
 /// openni::Recorder (lossless), as `armsight record` does.
 ///
-/// One device: `out`. Several (`any`): one file per device, `<out stem>_<camera>.oni` beside
-/// `out`, because OpenNI2's OniFile player opens only the first depth stream of a file (its
+/// One device: `out`. Several (`any`): one file per device, `<out stem>/<camera>.oni` beside
+/// `out` (so that `oni:` names each camera as the rig does: by the file's stem), because OpenNI2's OniFile player opens only the first depth stream of a file (its
 /// PlayerDevice::createStream takes the first source of the sensor type), so a second depth
 /// stream in one file could not be played back.
 ///
@@ -20,7 +20,9 @@ namespace armsight::tracker {
 struct RecordOptions {
   std::string device;   ///< as after `openni2:`: "" first, "any" all, or a device URI
   std::string out;      ///< .oni file
-  long frames = 0;      ///< frame sets to record; 0 = until the devices stop delivering
+  /// Frame sets to record; 0 = as many as the devices say their streams have (the simulated
+  /// device), else until they stop delivering for timeout_s.
+  long frames = 0;
   double speed = 1.0;   ///< devices with a playback speed: 1 real time, 0 every frame, fastest
   double timeout_s = 5; ///< no frame for this long: the devices stopped (the end when frames = 0)
 };

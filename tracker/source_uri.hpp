@@ -4,7 +4,8 @@
 ///   openni2:            the first OpenNI2 device
 ///   openni2:any         every connected OpenNI2 device, one camera each
 ///   openni2:DEVICE_URI  one device by its OpenNI2 URI (as OpenNI2 lists it)
-///   oni:FILE            an OpenNI2 recording, played through OpenNI2's OniFile driver
+///   oni:FILE[#NAME]     an OpenNI2 recording, played through OpenNI2's OniFile driver; its
+///                       camera is named NAME, else by the file's stem
 ///   dir:PATH            a folder as `armsight render` writes it
 ///
 /// Throws std::runtime_error naming the URI for an unknown scheme or a source that cannot be

@@ -41,7 +41,7 @@ TEST(RecordPlayback, EveryFrameOfBothDevicesIsRecordedAndPlaysBackBitIdentical) 
   const harness::Scenario s = test::LoadSimScenario();
   for (int camera = 0; camera < 2; ++camera) {
     const std::string name = s.cameras[static_cast<size_t>(camera)].name;
-    const std::string file = tmp / ("rec_" + name + ".oni");
+    const std::string file = tmp / ("rec/" + name + ".oni");
     ASSERT_TRUE(std::filesystem::exists(file)) << r.out;
     const std::vector<tracker::DepthFrame> want = SimFrames(s, camera);
     ASSERT_EQ(static_cast<long>(want.size()), test::kSimFrames);
@@ -49,7 +49,7 @@ TEST(RecordPlayback, EveryFrameOfBothDevicesIsRecordedAndPlaysBackBitIdentical) 
     o.speed = 0;
     auto source = tracker::OpenFrameSource("oni:" + file, o);
     ASSERT_EQ(source->Cameras().size(), 1u);
-    EXPECT_EQ(source->Cameras()[0].name, "rec_" + name);  // the file's stem
+    EXPECT_EQ(source->Cameras()[0].name, name);  // the file's stem: the camera's name
     EXPECT_EQ(source->Cameras()[0].intrinsics.width, s.cameras[static_cast<size_t>(camera)].intrinsics.width);
     for (long k = 0; k < test::kSimFrames; ++k) {
       const auto set = source->Next();
@@ -77,7 +77,7 @@ TEST(RecordPlayback, EveryFrameOfBothDevicesIsRecordedAndPlaysBackBitIdentical) 
   // A truncated recording (its first 2 kB) and a garbage file: errors naming the file.
   const std::string truncated = tmp / "truncated.oni", garbage = tmp / "garbage.oni";
   {
-    std::ifstream in(tmp / "rec_r200_front.oni", std::ios::binary);
+    std::ifstream in(tmp / "rec/r200_front.oni", std::ios::binary);
     std::vector<char> head(2048);
     in.read(head.data(), static_cast<std::streamsize>(head.size()));
     std::ofstream(truncated, std::ios::binary).write(head.data(), in.gcount());
@@ -96,6 +96,8 @@ TEST(RecordPlayback, EveryFrameOfBothDevicesIsRecordedAndPlaysBackBitIdentical) 
     EXPECT_NE(e.find(bad), std::string::npos) << e;
     EXPECT_NE(e.find("oni:" + bad), std::string::npos) << e;
   }
+  // `#NAME` names the camera of a recording whatever the file is called.
+  EXPECT_EQ(tracker::OpenFrameSource("oni:" + (tmp / "rec/r200_left.oni") + "#left")->Cameras()[0].name, "left");
   const std::string missing = ErrorOf([&] { tracker::OpenFrameSource("oni:" + tmp / "none.oni"); });
   EXPECT_NE(missing.find("recording not found: " + tmp / "none.oni"), std::string::npos) << missing;
 }

@@ -161,7 +161,7 @@ class MillimetreSource : public tracker::FrameSource {
     for (auto& f : set->frames) {
       for (float& d : f.depth) {
         const double mm = std::isfinite(d) && d > 0 ? std::round(d * 1000.0) : 0.0;  // as WriteDepthPng
-        d = mm > 65535 ? 0.0f : static_cast<std::uint16_t>(mm) * 1e-3f;             // as ReadDepthPngMm
+        d = mm > 65535 ? 0.0f : tracker::DepthSampleToMetres(static_cast<std::uint16_t>(mm), 1e-3);
       }
     }
     return set;

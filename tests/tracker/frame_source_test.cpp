@@ -116,7 +116,7 @@ TEST(DirSource, ReadsFramesBackExactlyInTheRigsOrder) {
     for (const DepthFrame& f : set->frames) {
       ASSERT_EQ(f.depth.size(), 32u * 24u);
       EXPECT_EQ(f.depth[0], 0.0f);
-      EXPECT_EQ(f.depth[5 + 32 * 3], (1000 + 5 + 21 + 13 * k) * 1e-3f);
+      EXPECT_EQ(f.depth[5 + 32 * 3], static_cast<float>((1000 + 5 + 21 + 13 * k) * 1e-3));
     }
   }
   EXPECT_FALSE(s->PeekTime());

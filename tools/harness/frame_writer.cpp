@@ -49,19 +49,6 @@ void WriteLabelPng(const std::string& path, const std::vector<std::uint16_t>& la
   Write(path, img);
 }
 
-std::vector<float> ReadDepthPng(const std::string& path, int* width, int* height) {
-  const cv::Mat img = cv::imread(path, cv::IMREAD_UNCHANGED);
-  if (img.empty()) throw std::runtime_error("cannot read depth image " + path);
-  if (img.type() != CV_16UC1) throw std::runtime_error(path + ": expected a 16-bit single-channel PNG");
-  std::vector<float> depth(static_cast<size_t>(img.rows) * img.cols);
-  for (int v = 0; v < img.rows; ++v) {
-    for (int u = 0; u < img.cols; ++u) depth[static_cast<size_t>(v) * img.cols + u] = img.at<std::uint16_t>(v, u) * 1e-3f;
-  }
-  if (width) *width = img.cols;
-  if (height) *height = img.rows;
-  return depth;
-}
-
 void WriteDepthPreview(const std::string& path, const std::vector<float>& depth_m,
                        const std::vector<std::uint16_t>& labels, int width, int height,
                        const std::string& title, double near_m, double far_m) {

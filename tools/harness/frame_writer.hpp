@@ -15,8 +15,7 @@ namespace armsight::harness {
 void WriteDepthPng(const std::string& path, const std::vector<float>& depth_m, int width, int height);
 /// 16-bit PNG of labels.
 void WriteLabelPng(const std::string& path, const std::vector<std::uint16_t>& labels, int width, int height);
-/// Reads a depth PNG written by WriteDepthPng back into metres (0 = invalid).
-std::vector<float> ReadDepthPng(const std::string& path, int* width = nullptr, int* height = nullptr);
+/// (Read back with tracker::ReadDepthPngMm, tracker/dir_frame_source.hpp.)
 
 /// Colourised depth (turbo colour map over [near_m, far_m], invalid black) beside the labels
 /// (one colour per label), with a title and a depth scale bar. RGB PNG.

@@ -28,7 +28,8 @@ SimFrameSource::SimFrameSource(const Scenario& s, std::vector<int> cameras) : s_
   }
   for (const auto& c : s.cameras) all_.push_back(&c);
   rate_ = s.cameras.front().rate_hz;  // run's frame clock, whichever cameras are served
-  frames_ = static_cast<long>(std::floor(s.duration_s * rate_ + 1e-9)) + 1;
+  frames_ = FrameCount(s);
+  for (auto& c : cameras_) c.frames = frames_;
   scene_ = sim::BuildScene(s.robot, s.environment);
   playback_ = std::make_unique<sim::WorldPlayback>(s.robot, s.environment, s.trajectory, s.physics);
   pose_ = TruthPoser(s, state_);
@@ -36,6 +37,10 @@ SimFrameSource::SimFrameSource(const Scenario& s, std::vector<int> cameras) : s_
 }
 
 SimFrameSource::~SimFrameSource() = default;
+
+long SimFrameSource::FrameCount(const Scenario& s) {
+  return static_cast<long>(std::floor(s.duration_s * s.cameras.front().rate_hz + 1e-9)) + 1;
+}
 
 std::string SimFrameSource::Describe() const { return "sim:" + s_.file; }
 

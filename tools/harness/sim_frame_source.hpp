@@ -37,6 +37,8 @@ class SimFrameSource : public tracker::FrameSource {
 
   /// Number of frame sets the scenario has.
   long frames() const { return frames_; }
+  /// The same, before a source is made: floor(duration * rate of the first camera) + 1.
+  static long FrameCount(const Scenario& scenario);
   /// The ground truth (world joint state) at the last set produced or skipped.
   const sim::JointState& truth() const { return state_; }
   /// Makes Next()/Skip() throw after `n` sets, as a camera that stops delivering (tests; the

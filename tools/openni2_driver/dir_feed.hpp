@@ -1,11 +1,11 @@
 #pragma once
-/// @file A camera of a folder written by `armsight render` as a CameraFeed: the 16-bit mm PNGs
-/// <dir>/<camera>/depth_NNNNNN.png in order until the first missing one, the intrinsics from
-/// <dir>/<camera>/camera_info.yaml, the rate from <dir>/cameras.yaml (rate_hz). Frame k's time is
-/// k / rate. (A stand-in until tracker::OpenDirSource is merged.)
+/// @file A camera of a folder written by `armsight render` as a CameraFeed: tracker's `dir:`
+/// source (tracker/dir_frame_source.hpp) on that camera's folder, so the device serves exactly
+/// what `armsight track --source dir:` reads (16-bit mm PNGs, camera_info.yaml, timestamps.csv).
 
 #include "openni2_driver/camera_feed.hpp"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -21,11 +21,11 @@ class DirFeed : public CameraFeed {
  private:
   std::string dir_;
   tracker::SourceCamera camera_;
-  long next_ = 0;
+  std::unique_ptr<tracker::FrameSource> source_;  // opened on first use (the device's thread)
 };
 
-/// The cameras of a render folder, in cameras.yaml order. Throws std::runtime_error naming the
-/// folder or file when it is not a render folder.
+/// The cameras of a render folder, in cameras.yaml order, with their frame counts. Throws
+/// std::runtime_error naming the folder or file when it is not a render folder.
 std::vector<tracker::SourceCamera> ReadRenderFolderCameras(const std::string& dir);
 
 }  // namespace armsight::openni2_driver

@@ -171,6 +171,8 @@ OniBool SimDepthStream::isPropertySupported(int id) {
     case ONI_STREAM_PROPERTY_MIRRORING:
     case ONI_STREAM_PROPERTY_CROPPING:
       return TRUE;
+    case ONI_STREAM_PROPERTY_NUMBER_OF_FRAMES:  // as a recording has: where the stream ends
+      return camera_.frames >= 0;
     default:
       return FALSE;
   }
@@ -186,6 +188,9 @@ OniStatus SimDepthStream::getProperty(int id, void* data, int* size) {
       return Put(data, size, static_cast<float>(VerticalFov(camera_.intrinsics)));
     case ONI_STREAM_PROPERTY_MAX_VALUE:
       return Put(data, size, 65535);
+    case ONI_STREAM_PROPERTY_NUMBER_OF_FRAMES:
+      if (camera_.frames < 0) return ONI_STATUS_NOT_SUPPORTED;
+      return Put(data, size, static_cast<int>(camera_.frames));
     case ONI_STREAM_PROPERTY_MIN_VALUE:
       return Put(data, size, 0);
     case ONI_STREAM_PROPERTY_STRIDE:

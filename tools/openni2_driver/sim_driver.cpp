@@ -40,6 +40,7 @@ class SimDriver : public oni::driver::DriverBase {
           c.name = scenario->cameras[i].name;
           c.intrinsics = scenario->cameras[i].intrinsics;
           c.rate_hz = scenario->cameras[i].rate_hz;
+          c.frames = harness::SimFrameSource::FrameCount(*scenario);
           Add(c, ScenarioFeed::UriOf(*scenario, index),
               [scenario, index] { return std::make_unique<ScenarioFeed>(scenario, index); });
         }

@@ -1,0 +1,111 @@
+// End to end, no camera attached: `armsight track` on the simulated OpenNI2 device (openni2:),
+// on its recording made with OpenNI2's Recorder (oni:), and on the scenario's render (dir:),
+// against the direct `armsight run` of the same scenario. The three sources carry the same
+// 16-bit millimetre depth, so they agree with each other to the time stamps' microsecond
+// rounding; with the run (float depth) to the effect of the 1 mm quantisation.
+#include "harness/render_job.hpp"
+#include "harness/run_job.hpp"
+#include "sim_env.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace armsight {
+namespace {
+
+std::vector<std::vector<std::string>> Csv(const std::string& path) {
+  std::ifstream f(path);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  while (std::getline(f, line)) {
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    std::string c;
+    while (std::getline(s, c, ',')) cells.push_back(c);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+/// Largest |a - b| over the joint columns [first, first + n) of two CSVs with the same rows.
+double WorstDifference(const std::vector<std::vector<std::string>>& a, const std::vector<std::vector<std::string>>& b, int first,
+                       int n) {
+  double worst = 0;
+  for (size_t k = 1; k < a.size() && k < b.size(); ++k) {
+    for (int j = first; j < first + n; ++j) worst = std::max(worst, std::abs(std::stod(a[k][j]) - std::stod(b[k][j])));
+  }
+  return worst;
+}
+
+TEST(TrackEndToEnd, TheSimulatedDeviceItsRecordingAndTheRenderMatchTheRun) {
+  test::UseSimDevice();
+  test::TempDir tmp;
+  const harness::Scenario s = test::LoadSimScenario();
+  harness::RunOptions ro;
+  ro.overlays = 0;
+  harness::RunScenario(s, tmp / "run", ro);
+  harness::RenderOptions render;
+  render.frames = test::kSimFrames;
+  harness::RenderScenario(s, render, tmp / "render");
+
+  const std::string rig = test::SourceDir() + "/scenarios/rigs/paper_2xr200.yaml";
+  // Intrinsics from the render's camera_info (the device's float field of view would round fx).
+  const std::string info = " --camera-info r200_front=" + (tmp / "render/r200_front/camera_info.yaml") +
+                           " --camera-info r200_left=" + (tmp / "render/r200_left/camera_info.yaml");
+  auto track = [&](const std::string& sources, const std::string& out) {
+    const test::CommandResult r = test::RunCommand(test::SimEnvPrefix() + test::Armsight() + " track " + sources + " --rig " + rig +
+                                                   " --speed max" + info + " --quiet --out " + (tmp / out));
+    EXPECT_EQ(r.exit_code, 0) << out << ": " << r.err;
+    return Csv(tmp / (out + "/estimates.csv"));
+  };
+  const auto live = track("--source openni2:any", "live");
+  const test::CommandResult rec = test::RunCommand(test::SimEnvPrefix() + test::Armsight() + " record --source openni2:any --out " +
+                                                   (tmp / "rec.oni") + " --speed max");
+  ASSERT_EQ(rec.exit_code, 0) << rec.err;
+  const auto oni = track("--source oni:" + (tmp / "rec/r200_front.oni") + " --source oni:" + (tmp / "rec/r200_left.oni"), "oni");
+  const auto dir = track("--source dir:" + (tmp / "render"), "dir");
+  // The render again with its time stamps in whole microseconds, as OpenNI2 carries them.
+  std::filesystem::copy(tmp / "render", tmp / "render_us", std::filesystem::copy_options::recursive);
+  for (const char* camera : {"r200_front", "r200_left"}) {
+    const std::string file = tmp / ("render_us/" + std::string(camera) + "/timestamps.csv");
+    std::ostringstream us;
+    us << "frame,t\n" << std::setprecision(17);
+    for (long k = 0; k < test::kSimFrames; ++k) us << k << "," << std::round(k / s.cameras[0].rate_hz * 1e6) * 1e-6 << "\n";
+    test::WriteText(file, us.str());
+  }
+  const auto dir_us = track("--source dir:" + (tmp / "render_us"), "dir_us");
+  const auto run = Csv(tmp / "run/frames.csv");
+
+  ASSERT_EQ(live.size(), static_cast<size_t>(test::kSimFrames + 1));
+  ASSERT_EQ(oni.size(), live.size());
+  ASSERT_EQ(dir.size(), live.size());
+  ASSERT_EQ(run.size(), live.size());
+  // estimates.csv: t, index, q_est_1..6, ...; frames.csv: t, q_true_1..6, q_est_1..6, ...
+  // The recording replays the device bit for bit, and the render with the device's time stamps
+  // is the device: every column but the measured tracker_ms.
+  auto same = [](const std::vector<std::string>& row) { return std::vector<std::string>(row.begin(), row.end() - 1); };
+  for (size_t k = 0; k < live.size(); ++k) {
+    EXPECT_EQ(same(oni[k]), same(live[k])) << "oni: row " << k;
+    EXPECT_EQ(same(dir_us[k]), same(live[k])) << "dir: (us time stamps) row " << k;
+  }
+  // The exact time stamps (1/60 s, not rounded to 1 us) move the estimates a little: the
+  // tracker's result depends on its constant-velocity prediction's start.
+  const double live_dir = WorstDifference(live, dir, 2, 6);
+  std::vector<std::vector<std::string>> run_est;
+  for (const auto& row : run) run_est.push_back({row[0], "", row[7], row[8], row[9], row[10], row[11], row[12]});
+  const double arm = WorstDifference(live, run_est, 2, 3), wrist = WorstDifference(live, run_est, 5, 2);
+  std::printf("openni2: = oni: = dir: (us time stamps); openni2: vs dir: %.4f deg; vs run: joints 1-3 %.4f deg, joints 4-5 %.4f deg\n",
+              live_dir, arm, wrist);
+  EXPECT_LT(live_dir, 0.15);
+  EXPECT_LT(arm, 0.15);
+  EXPECT_LT(wrist, 1.0);
+  for (size_t k = 1; k < live.size(); ++k) EXPECT_NEAR(std::stod(live[k][0]), std::stod(run[k][0]), 1e-6) << "time stamp " << k;
+}
+
+}  // namespace
+}  // namespace armsight
