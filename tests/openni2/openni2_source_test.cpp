@@ -112,6 +112,30 @@ TEST(OpenNI2Source, UnknownDepthUnitIsAnError) {
   EXPECT_NE(e.find("openni2:: camera 'r200_front' delivers SHIFT_9_2, not a depth unit"), std::string::npos) << e;
 }
 
+// A device reporting depth in 100 um units: read in metres, ten times finer than millimetres.
+TEST(OpenNI2Source, DepthIn100MicrometreUnitsIsHonoured) {
+  test::UseSimDevice(nullptr, "depth_100_um");
+  const harness::Scenario s = test::LoadSimScenario();
+  harness::SimFrameSource sim(s, {0});
+  tracker::SourceOptions o;
+  o.speed = 0;
+  auto source = tracker::OpenFrameSource("openni2:", o);
+  const tracker::FrameSet got = *source->Next();
+  const tracker::FrameSet want = *sim.Next();
+  ASSERT_EQ(got.frames[0].depth.size(), want.frames[0].depth.size());
+  double worst = 0;
+  long valid = 0;
+  for (size_t i = 0; i < want.frames[0].depth.size(); ++i) {
+    const float w = want.frames[0].depth[i], g = got.frames[0].depth[i];
+    if (!(w > 0) || w > 6.5) continue;
+    ++valid;
+    worst = std::max(worst, std::abs(static_cast<double>(g) - w));
+  }
+  EXPECT_GT(valid, 10000);
+  EXPECT_LE(worst, 0.05e-3 + 1e-7);  // half a 100 um step
+  EXPECT_GT(worst, 1e-6);            // but quantised
+}
+
 TEST(OpenNI2Source, CameraInfoReplacesTheFieldOfViewIntrinsics) {
   test::UseSimDevice();
   test::TempDir tmp;

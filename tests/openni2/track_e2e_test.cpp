@@ -107,5 +107,36 @@ TEST(TrackEndToEnd, TheSimulatedDeviceItsRecordingAndTheRenderMatchTheRun) {
   for (size_t k = 1; k < live.size(); ++k) EXPECT_NEAR(std::stod(live[k][0]), std::stod(run[k][0]), 1e-6) << "time stamp " << k;
 }
 
+TEST(TrackEndToEnd, ADeviceThatStopsPartWayEndsTheRunWithEveryRowBeforeWritten) {
+  test::UseSimDevice();
+  test::TempDir tmp;
+  const std::string rig = test::SourceDir() + "/scenarios/rigs/paper_2xr200.yaml";
+  const test::CommandResult r =
+      test::RunCommand("ARMSIGHT_SIM_FAIL_AFTER=3 " + test::SimEnvPrefix() + test::Armsight() + " track --source openni2:any --rig " +
+                       rig + " --speed max --timeout 1 --quiet --out " + (tmp / "t"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "armsight track: error: openni2:any: no frame for 1 s after frame 2 from camera 'r200_front' (the device stopped "
+                   "delivering) (the 3 frame(s) before are written to " + (tmp / "t") + ")\n");
+  const auto rows = Csv(tmp / "t/estimates.csv");
+  ASSERT_EQ(rows.size(), 4u);
+  for (const auto& row : rows) EXPECT_EQ(row.size(), rows[0].size());
+  EXPECT_TRUE(std::filesystem::exists(tmp / "t/report.md"));
+  EXPECT_NE(test::ReadText(tmp / "t/summary.json").find("\"ended\": \"error\""), std::string::npos);
+}
+
+TEST(TrackEndToEnd, NoDeviceAndABadUriAreErrorsBeforeAnyOutput) {
+  test::UseNoSimDevice();
+  test::TempDir tmp;
+  const std::string rig = test::SourceDir() + "/scenarios/rigs/paper_2xr200.yaml";
+  test::CommandResult r = test::RunCommand("env -u ARMSIGHT_SIM_SCENARIO " + test::Armsight() + " track --source openni2: --rig " + rig +
+                                           " --out " + (tmp / "a"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("armsight track: error: openni2:: no OpenNI2 device connected"), std::string::npos) << r.err;
+  r = test::RunCommand(test::Armsight() + " track --source oni:" + (tmp / "none.oni") + " --rig " + rig + " --out " + (tmp / "b"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "armsight track: error: oni:" + (tmp / "none.oni") + ": recording not found: " + (tmp / "none.oni") + "\n");
+  EXPECT_FALSE(std::filesystem::exists(tmp / "b/estimates.csv"));
+}
+
 }  // namespace
 }  // namespace armsight

@@ -13,4 +13,11 @@ inline std::uint16_t DepthToMm(float z_m) {
   return mm > 65535.0 ? 0 : static_cast<std::uint16_t>(mm);
 }
 
+/// The same in PIXEL_FORMAT_DEPTH_100_UM: nearest 0.1 mm, 0 beyond 6.5535 m.
+inline std::uint16_t DepthTo100Um(float z_m) {
+  if (!(z_m > 0)) return 0;
+  const double units = std::round(static_cast<double>(z_m) * 10000.0);
+  return units > 65535.0 ? 0 : static_cast<std::uint16_t>(units);
+}
+
 }  // namespace armsight::openni2_driver

@@ -21,7 +21,9 @@ OniStatus Put(void* data, int* size, const T& value) {
 
 OniVideoMode SimDepthStream::ModeOf(const tracker::SourceCamera& camera, const SimDriverConfig& config) {
   OniVideoMode m{};
-  m.pixelFormat = config.shift_format ? ONI_PIXEL_FORMAT_SHIFT_9_2 : ONI_PIXEL_FORMAT_DEPTH_1_MM;
+  m.pixelFormat = config.shift_format   ? ONI_PIXEL_FORMAT_SHIFT_9_2
+                  : config.format_100um ? ONI_PIXEL_FORMAT_DEPTH_100_UM
+                                        : ONI_PIXEL_FORMAT_DEPTH_1_MM;
   m.resolutionX = camera.intrinsics.width;
   m.resolutionY = camera.intrinsics.height;
   m.fps = static_cast<int>(std::lround(camera.rate_hz));
@@ -153,7 +155,11 @@ void SimDepthStream::Deliver(const tracker::DepthFrame& f) {
   frame->stride = w * static_cast<int>(sizeof(uint16_t));
   frame->dataSize = w * h * static_cast<int>(sizeof(uint16_t));
   auto* px = static_cast<uint16_t*>(frame->data);
-  for (size_t i = 0; i < f.depth.size(); ++i) px[i] = DepthToMm(f.depth[i]);
+  if (config_.format_100um) {
+    for (size_t i = 0; i < f.depth.size(); ++i) px[i] = DepthTo100Um(f.depth[i]);
+  } else {
+    for (size_t i = 0; i < f.depth.size(); ++i) px[i] = DepthToMm(f.depth[i]);
+  }
   raiseNewFrame(frame);
   getServices().releaseFrame(frame);
 }

@@ -58,8 +58,10 @@ SimDriverConfig ConfigFromEnvironment() {
   const std::string format = Env("ARMSIGHT_SIM_PIXEL_FORMAT");
   if (format == "shift") {
     c.shift_format = true;
+  } else if (format == "depth_100_um") {
+    c.format_100um = true;
   } else if (!format.empty() && format != "depth_1_mm") {
-    throw std::invalid_argument("ARMSIGHT_SIM_PIXEL_FORMAT: expected depth_1_mm or shift, got '" + format + "'");
+    throw std::invalid_argument("ARMSIGHT_SIM_PIXEL_FORMAT: expected depth_1_mm, depth_100_um or shift, got '" + format + "'");
   }
   return c;
 }

@@ -9,8 +9,9 @@
 ///                                     (<dir>/<camera>/depth_NNNNNN.png, camera_info.yaml,
 ///                                     <dir>/cameras.yaml); ignored when a scenario is given
 ///   ARMSIGHT_SIM_FAIL_AFTER=N         every device stops delivering after N frames (tests)
-///   ARMSIGHT_SIM_PIXEL_FORMAT=shift   the depth stream claims PIXEL_FORMAT_SHIFT_9_2 (tests of a
-///                                     reader's unknown-unit error); default: depth_1_mm
+///   ARMSIGHT_SIM_PIXEL_FORMAT=F       the depth stream's unit: depth_1_mm (default), depth_100_um
+///                                     (as some PrimeSense modes; 0 beyond 6.55 m), or shift (claims
+///                                     PIXEL_FORMAT_SHIFT_9_2: tests of a reader's unknown-unit error)
 ///
 /// Relative paths are resolved against $PWD (OpenNI2 changes the working directory while it loads
 /// drivers); give absolute paths where $PWD is not the program's directory (tools/openni2-env.sh
@@ -29,6 +30,7 @@ struct SimDriverConfig {
   std::string dir;                     ///< ARMSIGHT_SIM_DIR; "" = none
   long fail_after = -1;                ///< ARMSIGHT_SIM_FAIL_AFTER; -1 = never
   bool shift_format = false;           ///< ARMSIGHT_SIM_PIXEL_FORMAT=shift
+  bool format_100um = false;           ///< ARMSIGHT_SIM_PIXEL_FORMAT=depth_100_um
 };
 
 /// Reads the variables above. Throws std::invalid_argument naming the variable for a malformed
