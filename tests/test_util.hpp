@@ -6,9 +6,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -79,5 +81,30 @@ inline CommandResult RunCommand(const std::string& command) {
 }
 
 inline std::string Armsight() { return BinDir() + "/armsight"; }
+
+/// The message of the exception `f` throws, or "(no error)".
+inline std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+/// A CSV file as rows of cells (no quoting: armsight's CSVs have none).
+inline std::vector<std::vector<std::string>> ReadCsv(const std::string& path) {
+  std::ifstream f(path);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  while (std::getline(f, line)) {
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    std::string c;
+    while (std::getline(s, c, ',')) cells.push_back(c);
+    rows.push_back(cells);
+  }
+  return rows;
+}
 
 }  // namespace armsight::test

@@ -14,14 +14,7 @@
 namespace armsight {
 namespace {
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::ErrorOf;
 
 // Every frame of both devices, exactly once, equal to what `armsight run` tracks (SimFrameSource).
 TEST(OpenNI2Source, AnyGivesEveryFrameOfEveryCameraAsTheSimulatorRendersIt) {

@@ -13,14 +13,7 @@
 namespace armsight {
 namespace {
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::ErrorOf;
 
 // One camera's frames, rendered by the simulator as `armsight run` would.
 std::vector<tracker::DepthFrame> SimFrames(const harness::Scenario& s, int camera) {

@@ -18,20 +18,6 @@
 namespace armsight {
 namespace {
 
-std::vector<std::vector<std::string>> Csv(const std::string& path) {
-  std::ifstream f(path);
-  std::vector<std::vector<std::string>> rows;
-  std::string line;
-  while (std::getline(f, line)) {
-    std::vector<std::string> cells;
-    std::stringstream s(line);
-    std::string c;
-    while (std::getline(s, c, ',')) cells.push_back(c);
-    rows.push_back(cells);
-  }
-  return rows;
-}
-
 /// Largest |a - b| over the joint columns [first, first + n) of two CSVs with the same rows.
 double WorstDifference(const std::vector<std::vector<std::string>>& a, const std::vector<std::vector<std::string>>& b, int first,
                        int n) {
@@ -61,7 +47,7 @@ TEST(TrackEndToEnd, TheSimulatedDeviceItsRecordingAndTheRenderMatchTheRun) {
     const test::CommandResult r = test::RunCommand(test::SimEnvPrefix() + test::Armsight() + " track " + sources + " --rig " + rig +
                                                    " --speed max" + info + " --quiet --out " + (tmp / out));
     EXPECT_EQ(r.exit_code, 0) << out << ": " << r.err;
-    return Csv(tmp / (out + "/estimates.csv"));
+    return test::ReadCsv(tmp / (out + "/estimates.csv"));
   };
   const auto live = track("--source openni2:any", "live");
   const test::CommandResult rec = test::RunCommand(test::SimEnvPrefix() + test::Armsight() + " record --source openni2:any --out " +
@@ -79,7 +65,7 @@ TEST(TrackEndToEnd, TheSimulatedDeviceItsRecordingAndTheRenderMatchTheRun) {
     test::WriteText(file, us.str());
   }
   const auto dir_us = track("--source dir:" + (tmp / "render_us"), "dir_us");
-  const auto run = Csv(tmp / "run/frames.csv");
+  const auto run = test::ReadCsv(tmp / "run/frames.csv");
 
   ASSERT_EQ(live.size(), static_cast<size_t>(test::kSimFrames + 1));
   ASSERT_EQ(oni.size(), live.size());
@@ -117,7 +103,7 @@ TEST(TrackEndToEnd, ADeviceThatStopsPartWayEndsTheRunWithEveryRowBeforeWritten) 
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err, "armsight track: error: openni2:any: no frame for 1 s after frame 2 from camera 'r200_front' (the device stopped "
                    "delivering) (the 3 frame(s) before are written to " + (tmp / "t") + ")\n");
-  const auto rows = Csv(tmp / "t/estimates.csv");
+  const auto rows = test::ReadCsv(tmp / "t/estimates.csv");
   ASSERT_EQ(rows.size(), 4u);
   for (const auto& row : rows) EXPECT_EQ(row.size(), rows[0].size());
   EXPECT_TRUE(std::filesystem::exists(tmp / "t/report.md"));

@@ -60,14 +60,7 @@ int DataRows(const std::string& csv) {
   return text.empty() ? 0 : static_cast<int>(std::count(text.begin(), text.end(), '\n')) - 1;
 }
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::ErrorOf;
 
 TEST(SweepGrid, OrderIdsNamedValuesAndSeeds) {
   test::TempDir dir;

@@ -34,20 +34,6 @@ using test::TempDir;
 
 std::string Paper() { return test::SourceDir() + "/scenarios/paper_2xr200.yaml"; }
 
-std::vector<std::vector<std::string>> Csv(const std::string& path) {
-  std::ifstream f(path);
-  std::vector<std::vector<std::string>> rows;
-  std::string line;
-  while (std::getline(f, line)) {
-    std::vector<std::string> cells;
-    std::stringstream s(line);
-    std::string c;
-    while (std::getline(s, c, ',')) cells.push_back(c);
-    rows.push_back(cells);
-  }
-  return rows;
-}
-
 /// The paper scenario for 0.25 s (16 frames at 60 Hz), rendered once and run once for all tests.
 class TrackDir : public ::testing::Test {
  protected:
@@ -110,7 +96,7 @@ TEST_F(TrackDir, MatchesTheRunOfTheSameScenarioToTheDepthQuantisation) {
   // Frame by frame against the run: the same estimates but for the 1 mm quantisation of the
   // 16-bit PNGs (R200 noise at 1.5 m is about 6 mm, its own depth steps about 2.6 mm).
   Run();
-  const auto run = Csv(*dir_ / "run/frames.csv"), track = Csv(*dir_ / "track/frames.csv");
+  const auto run = test::ReadCsv(*dir_ / "run/frames.csv"), track = test::ReadCsv(*dir_ / "track/frames.csv");
   ASSERT_EQ(run.size(), 17u);
   ASSERT_EQ(track.size(), 17u);
   EXPECT_EQ(run[0], track[0]);  // the same columns
@@ -133,7 +119,7 @@ TEST_F(TrackDir, MatchesTheRunOfTheSameScenarioToTheDepthQuantisation) {
   for (int j = 3; j < 5; ++j) EXPECT_NEAR(t.scores.joint_rms_deg[j], Run().joint_rms_deg[j], 0.25) << "joint " << j + 1;
   EXPECT_NEAR(t.scores.tcp_rms_mm, Run().tcp_rms_mm, 0.5);
   // estimates.csv: every frame, the tracker's std per joint, the outputs a person looks at.
-  const auto est = Csv(*dir_ / "track/estimates.csv");
+  const auto est = test::ReadCsv(*dir_ / "track/estimates.csv");
   ASSERT_EQ(est.size(), 17u);
   EXPECT_EQ(est[0][0], "t");
   EXPECT_EQ(est[0][2], "q_est_1");
@@ -225,7 +211,7 @@ TEST_F(TrackDir, ACorruptFramePartWayKeepsEveryRowBefore) {
   EXPECT_EQ(r.err, "armsight track: error: " + (*dir_ / "corrupt/r200_left/depth_000005.png") +
                        ": expected a 16-bit single-channel depth PNG (millimetres), got 8-bit with 1 channel(s) (the 5 frame(s) before are written to " +
                        (*dir_ / "c") + ")\n");
-  const auto est = Csv(*dir_ / "c/estimates.csv");
+  const auto est = test::ReadCsv(*dir_ / "c/estimates.csv");
   ASSERT_EQ(est.size(), 6u);
   for (const auto& row : est) EXPECT_EQ(row.size(), est[0].size());
   const nlohmann::json j = nlohmann::json::parse(ReadText(*dir_ / "c/summary.json"));
@@ -246,7 +232,7 @@ TEST_F(TrackDir, CtrlCStopsCleanlyWithEveryFinishedRowWritten) {
   }
   // The paper tracker takes ~0.2 s a frame: stop after the second row.
   const auto t0 = std::chrono::steady_clock::now();
-  while (Csv(out + "/estimates.csv").size() < 3 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60)) {
+  while (test::ReadCsv(out + "/estimates.csv").size() < 3 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60)) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   kill(pid, SIGINT);
@@ -254,7 +240,7 @@ TEST_F(TrackDir, CtrlCStopsCleanlyWithEveryFinishedRowWritten) {
   waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 130);
-  const auto est = Csv(out + "/estimates.csv");
+  const auto est = test::ReadCsv(out + "/estimates.csv");
   EXPECT_GE(est.size(), 3u);
   EXPECT_LT(est.size(), 17u);
   for (const auto& row : est) EXPECT_EQ(row.size(), est[0].size());

@@ -19,14 +19,11 @@ namespace {
 using test::TempDir;
 using test::WriteText;
 
+/// The message of the exception `f` throws (a failure when it throws none).
 std::string ExpectThrow(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no exception";
-  return "";
+  const std::string e = test::ErrorOf(f);
+  EXPECT_NE(e, "(no error)");
+  return e;
 }
 
 void WriteInfo(const std::string& path, int w, int h, double fx = 300, double cx = 159.5) {
