@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -46,7 +47,8 @@ std::string FrameFile(const fs::path& dir, long k) {
 
 class DirFrameSource : public FrameSource {
  public:
-  DirFrameSource(const std::string& path, const SourceOptions& options) : root_(path), next_(options.start_frame) {
+  DirFrameSource(const std::string& path, const SourceOptions& options)
+      : root_(path), camera_info_(options.camera_info), next_(options.start_frame) {
     if (!fs::is_directory(root_)) throw std::runtime_error("dir:" + path + ": no such folder");
     if (fs::exists(root_ / "cameras.yaml")) {
       ReadRig(root_ / "cameras.yaml");
@@ -151,6 +153,15 @@ class DirFrameSource : public FrameSource {
     SourceCamera c;
     c.name = name;
     c.intrinsics = ReadCameraInfo((dir / "camera_info.yaml").string());
+    if (const auto other = camera_info_.find(name); other != camera_info_.end()) {  // --camera-info
+      const CameraIntrinsics K = ReadCameraInfo(other->second);
+      if (K.width != c.intrinsics.width || K.height != c.intrinsics.height) {
+        throw std::runtime_error("dir:" + root_.string() + ": camera '" + name + "': " + other->second + " is for " +
+                                 std::to_string(K.width) + "x" + std::to_string(K.height) + ", the recording is " +
+                                 std::to_string(c.intrinsics.width) + "x" + std::to_string(c.intrinsics.height));
+      }
+      c.intrinsics = K;
+    }
     cameras_.push_back(c);
     dirs_.push_back(dir);
     std::vector<double> t;
@@ -174,6 +185,7 @@ class DirFrameSource : public FrameSource {
   }
 
   fs::path root_;
+  std::map<std::string, std::string> camera_info_;
   std::vector<SourceCamera> cameras_;
   std::vector<fs::path> dirs_;
   std::vector<std::vector<double>> times_;

@@ -9,7 +9,8 @@
 ///
 /// Without cameras.yaml the cameras are the sub-folders holding a camera_info.yaml, by name;
 /// PATH may also be one camera's folder itself. Set k holds frame k of every camera; the stream
-/// has as many sets as every camera has consecutive frames from 0. Frames are read as fast as
+/// has as many sets as every camera has consecutive frames from 0. SourceOptions::camera_info
+/// replaces a camera's intrinsics (same size), start_frame skips the first frames. Frames are read as fast as
 /// they are asked for (PeekTime is known, so a realtime emulation can pass over frames).
 
 #include "tracker/frame_source.hpp"

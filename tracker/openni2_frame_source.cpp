@@ -77,6 +77,7 @@ void OpenNI2FrameSource::Add(std::unique_ptr<DepthDevice> dev, const SourceOptio
     c.info.intrinsics = FromFieldOfView(*dev->depth, dev->mode);
   }
   c.total = total;
+  c.info.frames = total < 0 ? -1 : total - start;
   c.next = start;
   c.dev = std::move(dev);
   infos_.push_back(c.info);

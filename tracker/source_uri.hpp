@@ -28,8 +28,8 @@ struct SourceOptions {
   /// OpenNI2 devices: the depth mode; 0 = the device's current mode.
   int width = 0, height = 0;
   double fps = 0;
-  /// OpenNI2 devices: camera name -> a camera_info YAML (ROS format) whose intrinsics replace
-  /// those derived from the device's field of view.
+  /// Camera name -> a camera_info YAML (ROS format) whose intrinsics replace the source's own
+  /// (an OpenNI2 device's field of view; a render's camera_info.yaml).
   std::map<std::string, std::string> camera_info;
   /// A device or recording that delivers no frame for this long has failed.
   double timeout_s = 10;

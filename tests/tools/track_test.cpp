@@ -2,6 +2,7 @@
 // (cameras.yaml read back as a rig), the estimates matching `armsight run` of the same scenario
 // to the depth quantisation, scoring against the render's truth.csv, and bad input: a rig
 // without a camera, a corrupt frame part-way (everything before it written), Ctrl-C.
+#include "harness/frame_writer.hpp"
 #include "harness/render_job.hpp"
 #include "harness/run_job.hpp"
 #include "harness/sim_frame_source.hpp"
@@ -201,6 +202,23 @@ TEST_F(TrackDir, ARigWithoutOneOfTheCamerasIsAnErrorNamingBothSides) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err, "armsight track: error: rig " + (*dir_ / "one_camera.yaml") + " has no camera 'r200_left' of the source dir:" +
                        (*dir_ / "render") + " (the source's cameras: r200_front, r200_left; the rig's: r200_front)\n");
+}
+
+TEST_F(TrackDir, CameraInfoOverridesAndMustNameACameraOfTheSource) {
+  // Another camera_info for one camera replaces its intrinsics (and so moves the estimate).
+  CameraIntrinsics K = scenario_->cameras[0].intrinsics;
+  K.fx *= 1.02;
+  WriteCameraInfo(*dir_ / "front_info.yaml", "r200_front", K);
+  tracker::SourceOptions so;
+  so.camera_info["r200_front"] = *dir_ / "front_info.yaml";
+  std::unique_ptr<tracker::FrameSource> s = tracker::OpenFrameSource("dir:" + (*dir_ / "render"), so);
+  EXPECT_DOUBLE_EQ(s->Next()->frames[0].intrinsics.fx, K.fx);
+  EXPECT_DOUBLE_EQ(s->Cameras()[1].intrinsics.fx, scenario_->cameras[1].intrinsics.fx);
+  const auto r = test::RunCommand(test::Armsight() + " track --source dir:" + (*dir_ / "render") + " --camera-info r200_back=" +
+                                  (*dir_ / "front_info.yaml") + " --out " + (*dir_ / "ci"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "armsight track: error: --camera-info r200_back=" + (*dir_ / "front_info.yaml") + ": the source dir:" +
+                       (*dir_ / "render") + " has no camera 'r200_back' (its cameras: r200_front, r200_left)\n");
 }
 
 TEST_F(TrackDir, ACorruptFramePartWayKeepsEveryRowBefore) {

@@ -29,6 +29,15 @@ std::unique_ptr<tracker::FrameSource> OpenSources(const TrackOptions& o) {
   std::vector<std::unique_ptr<tracker::FrameSource>> sources;
   for (const auto& uri : o.sources) sources.push_back(tracker::OpenFrameSource(uri, o.source));
   std::unique_ptr<tracker::FrameSource> source = tracker::CombineSources(std::move(sources));
+  for (const auto& [name, file] : o.source.camera_info) {
+    const auto& cams = source->Cameras();
+    if (std::none_of(cams.begin(), cams.end(), [&n = name](const tracker::SourceCamera& c) { return c.name == n; })) {
+      std::string names;
+      for (const auto& c : cams) names += (names.empty() ? "" : ", ") + c.name;
+      throw std::runtime_error("--camera-info " + name + "=" + file + ": the source " + source->Describe() + " has no camera '" +
+                               name + "' (its cameras: " + names + ")");
+    }
+  }
   if (!o.rig_path.empty()) {
     std::vector<tracker::CameraExtrinsics> rig;
     for (const auto& c : sim::LoadRig(o.rig_path)) rig.push_back({c.name, c.T_world_camera});
