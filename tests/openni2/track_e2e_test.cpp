@@ -6,6 +6,7 @@
 #include "harness/render_job.hpp"
 #include "harness/run_job.hpp"
 #include "sim_env.hpp"
+#include "tracker/source_uri.hpp"
 
 #include <gtest/gtest.h>
 
@@ -122,6 +123,40 @@ TEST(TrackEndToEnd, NoDeviceAndABadUriAreErrorsBeforeAnyOutput) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err, "armsight track: error: oni:" + (tmp / "none.oni") + ": recording not found: " + (tmp / "none.oni") + "\n");
   EXPECT_FALSE(std::filesystem::exists(tmp / "b/estimates.csv"));
+}
+
+}  // namespace
+}  // namespace armsight
+
+namespace armsight {
+namespace {
+
+// ARMSIGHT_SIM_DIR: the device serves a render folder; through openni2: it is the dir: source,
+// frame for frame, and it ends where the render ends.
+TEST(SimDeviceDir, ServesARenderExactlyAsTheDirSourceReadsIt) {
+  test::UseNoSimDevice();
+  test::TempDir tmp;
+  const harness::Scenario s = test::LoadSimScenario();
+  harness::RenderOptions render;
+  render.frames = 4;
+  harness::RenderScenario(s, render, tmp / "render");
+  ::setenv("ARMSIGHT_SIM_DIR", (tmp / "render").c_str(), 1);
+  tracker::SourceOptions o;
+  o.speed = 0;
+  auto device = tracker::OpenFrameSource("openni2:any", o);
+  auto dir = tracker::OpenFrameSource("dir:" + (tmp / "render"));
+  ASSERT_EQ(device->Cameras().size(), 2u);
+  EXPECT_EQ(device->Cameras()[0].frames, 4);
+  for (int k = 0; k < 4; ++k) {
+    const auto a = device->Next(), b = dir->Next();
+    ASSERT_TRUE(a && b) << k;
+    EXPECT_NEAR(a->time, b->time, 1e-6);
+    for (size_t i = 0; i < 2; ++i) {
+      EXPECT_EQ(a->frames[i].camera, b->frames[i].camera);
+      EXPECT_EQ(a->frames[i].depth, b->frames[i].depth) << "frame " << k << " camera " << i;
+    }
+  }
+  EXPECT_FALSE(device->Next()) << "the device ends with the render";
 }
 
 }  // namespace
