@@ -75,7 +75,7 @@ void WriteTrackReport(const fs::path& out, const TrackOptions& o, const tracker:
   if (!t.error.empty()) f << "**The run ended early:** " << t.error << "\n\n";
   if (t.stopped) f << "**Stopped on request** (Ctrl-C); everything up to then is here.\n\n";
   if (t.has_truth) {
-    f << "Scored against `" << (o.truth_path.empty() ? DefaultTruth(o) : o.truth_path) << "` (" << s.frames_scored
+    f << "Scored against `" << t.truth_path << "` (" << s.frames_scored
       << " frames):\n\n| joint | RMS error [deg] | max error [deg] | scored |\n|---|---|---|---|\n";
     for (size_t j = 0; j < s.joint_rms_deg.size(); ++j) {
       const bool sc = std::find(scored.begin(), scored.end(), static_cast<int>(j)) != scored.end();
@@ -184,6 +184,7 @@ TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
   if (last_set && last_index >= 0) overlay(*last_set, last_result, last_index);
 
   summary.has_truth = truth.has_value() && std::any_of(result.records.begin(), result.records.end(), [](const FrameRecord& r) { return r.q_true.has_value(); });
+  if (summary.has_truth) summary.truth_path = truth_path;
   summary.scores = ScoreRecords(result.records, robot, scored);
   nlohmann::ordered_json j;
   j["source"] = source->Describe();

@@ -40,6 +40,7 @@ struct TrackOptions {
 struct TrackSummary {
   RunSummary scores;
   bool has_truth = false;
+  std::string truth_path;  ///< the ground truth scored against ("" = none)
   std::string start_from;  ///< where the start pose came from ("--start-q", "truth", "home")
   std::string error;       ///< what failed (the source, the tracker); "" = the source ended
   bool stopped = false;    ///< stopped on request (Ctrl-C)
