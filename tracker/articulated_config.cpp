@@ -55,6 +55,9 @@ void ArticulatedConfig::ValidateOrThrow() const {
   Require(unobservable_std_rad > 0, "unobservable_std_rad", "> 0", unobservable_std_rad);
   Require(Positive(process_acceleration_std), "process_acceleration_std", "> 0", process_acceleration_std);
   Require(Positive(initial_velocity_std), "initial_velocity_std", "> 0", initial_velocity_std);
+  Require(manoeuvre_gate_sigma > 0, "manoeuvre_gate_sigma", "> 0", manoeuvre_gate_sigma);
+  Require(confirm_step_rad >= 0 && std::isfinite(confirm_step_rad), "confirm_step_rad", ">= 0", confirm_step_rad);
+  Require(confirm_min_std_rad >= 0, "confirm_min_std_rad", ">= 0", confirm_min_std_rad);
   Require(Positive(reset_std_rad), "reset_std_rad", "> 0", reset_std_rad);
   Require(Positive(measurement_std_scale), "measurement_std_scale", "> 0", measurement_std_scale);
   Require(NonNegative(max_extrapolation_s), "max_extrapolation_s", ">= 0", max_extrapolation_s);

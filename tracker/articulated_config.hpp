@@ -99,6 +99,14 @@ struct ArticulatedConfig {
   double process_acceleration_std = 3.0;
   /** Velocity uncertainty after a Reset or a recovery, rad/s. @pre > 0 */
   double initial_velocity_std = 3.0;
+  /** The filter's innovation gate, in standard deviations: a fit further than this from the
+      prediction restarts the joint's filter from the fit (a manoeuvre; see joint_filter.hpp).
+      @pre > 0 */
+  double manoeuvre_gate_sigma = 4.0;
+  /** Confirmation of an unconverged fit (ArticulatedTracker::Confirm): the step of the probes
+      along each joint, rad (0: no probes), and the std below which a joint is not probed. */
+  double confirm_step_rad = 5.0 * 3.14159265358979323846 / 180;
+  double confirm_min_std_rad = 0.3 * 3.14159265358979323846 / 180;
   /** Uncertainty of Reset's q0, rad. @pre > 0 */
   double reset_std_rad = 0.02;
   /** Multiplies each fit's std before fusion (> 1 when the sensor noise is spatially

@@ -83,8 +83,13 @@ SolveResult ArticulatedSolver::Solve(const Observation& obs, const SolveInput& i
   auto prior_cost = [&](const Eigen::VectorXd& q) {
     return (P.array() * (q - q_prior).array().square()).sum() + R * (q - in.q_prediction).squaredNorm();
   };
+  Eigen::VectorXd lo = lower_, hi = upper_;
+  if (in.lower.size() == dof && in.upper.size() == dof) {
+    lo = lo.cwiseMax(in.lower);
+    hi = hi.cwiseMin(in.upper).cwiseMax(lo);
+  }
   auto clamp = [&](Eigen::VectorXd q) {
-    for (int j = 0; j < dof; ++j) q[j] = std::clamp(q[j], lower_[j], upper_[j]);
+    for (int j = 0; j < dof; ++j) q[j] = std::clamp(q[j], lo[j], hi[j]);
     return q;
   };
 
@@ -183,11 +188,15 @@ SolveResult ArticulatedSolver::Solve(const Observation& obs, const SolveInput& i
   double lambda = config_.initial_damping;
   Eigen::MatrixXd H_data(dof, dof);
   LinkSums sums;
-  for (int it = 0; it < in.max_iterations; ++it) {
+  for (int it = 0; it < std::max(1, in.max_iterations); ++it) {
     const LinkPoses poses = ForwardKinematics(robot_, q);
     set_poses(poses);
     associate();
     const double F = evaluate(&sums) + prior_cost(q);
+    if (in.max_iterations == 0) {  // evaluation only: the statistics at q_start
+      out.cost = F;
+      break;
+    }
     // Joint-space normal equations: H = Σ_links J_lᵀ A_l J_l (J_l: FrameJacobian), g = Σ J_lᵀ b_l.
     H_data.setZero();
     Eigen::VectorXd grad = Eigen::VectorXd::Zero(dof);

@@ -22,7 +22,10 @@ struct SolveInput {
   Eigen::VectorXd q_start;       ///< rad
   Eigen::VectorXd q_prediction;  ///< rad, target of the weak prediction term
   const Prior* prior = nullptr;  ///< joints with a non-finite or non-positive std are ignored
-  int max_iterations = 1;
+  int max_iterations = 1;  ///< 0: no step, only the statistics at q_start
+  /// rad, a box inside the joint limits the fit must stay in (e.g. what the joint speed limits
+  /// allow since the last frame); empty: the joint limits.
+  Eigen::VectorXd lower, upper;
 };
 
 struct SolveResult {

@@ -17,10 +17,13 @@ ArticulatedTracker::ArticulatedTracker(const RobotModel& robot, const Articulate
 
 ArticulatedTracker::ArticulatedTracker(const RobotModel& robot, std::shared_ptr<const LinkModels> models,
                                        const ArticulatedConfig& config)
-    : robot_(robot), config_(config), filter_(config.process_acceleration_std, config.initial_velocity_std) {
+    : robot_(robot), config_(config), filter_(config.process_acceleration_std, config.initial_velocity_std, config.manoeuvre_gate_sigma) {
   config_.ValidateOrThrow();
   models_ = models ? std::move(models) : std::make_shared<const LinkModels>(robot_, config_);
   solver_ = std::make_unique<ArticulatedSolver>(robot_, *models_, config_);
+  max_velocity_ = Eigen::VectorXd::Zero(robot_.dof());
+  for (int j = 0; j < robot_.dof(); ++j) max_velocity_[j] = robot_.joints[robot_.q_joints[j]].max_velocity;
+  filter_.set_max_velocity(max_velocity_);
   Eigen::VectorXd q0 = Eigen::VectorXd::Zero(robot_.dof());
   const Eigen::VectorXd lo = robot_.LowerLimits(), hi = robot_.UpperLimits();
   for (int j = 0; j < robot_.dof(); ++j) q0[j] = std::clamp(0.0, lo[j], hi[j]);
@@ -68,6 +71,51 @@ double ArticulatedTracker::Score(const SolveResult& s) const {
   // the correspondence distance (m²). Unlike the inlier fraction alone, it sees a wrong wrist.
   const double d = config_.max_correspondence_m;
   return s.inlier_fraction * s.residual_m * s.residual_m + (1 - s.inlier_fraction) * d * d;
+}
+
+Eigen::Array<bool, Eigen::Dynamic, 1> ArticulatedTracker::Confirm(const Observation& obs, const SolveInput& in,
+                                                                 SolveResult& best, int& iterations) const {
+  // The fit must be the data's minimum at the scale that matters, not a point where the solver
+  // stopped (a fast joint, the flat valley of a small wrist): for each joint the data moves
+  // (std above confirm_min_std) the cost is probed at q ± confirm_step and q ± 2 confirm_step
+  // along that joint alone. From the lowest probe below the fit's cost the fit continues; when
+  // that reaches a better fit more than half a step away in some joint, the first fit was
+  // wrong by that much and the new one rests on a jump the motion did not predict: those joints
+  // are reported unconfirmed (std at least the step), never as a confident value.
+  Eigen::Array<bool, Eigen::Dynamic, 1> unconfirmed = Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(robot_.dof(), false);
+  if (!(config_.confirm_step_rad > 0)) return unconfirmed;
+  SolveInput probe = in;
+  probe.max_iterations = 0;
+  probe.q_start = best.q;
+  const double F0 = solver_->Solve(obs, probe).cost;
+  double F_best = F0;
+  Eigen::VectorXd q_lower;
+  Eigen::Array<bool, Eigen::Dynamic, 1> probed = unconfirmed;
+  for (int j = 0; j < robot_.dof(); ++j) {
+    // Joints the data cannot fix at all are held by the solver and report their huge std already.
+    if (!(best.q_std[j] > config_.confirm_min_std_rad && best.q_std[j] < config_.unobservable_std_rad)) continue;
+    probed[j] = true;
+    for (const double step : {-1.0, 1.0, -2.0, 2.0}) {
+      probe.q_start = best.q;
+      probe.q_start[j] += step * config_.confirm_step_rad;
+      const double F = solver_->Solve(obs, probe).cost;
+      if (F < F_best) {
+        F_best = F;
+        q_lower = probe.q_start;
+      }
+    }
+  }
+  if (q_lower.size() == 0) return unconfirmed;
+  SolveInput again = in;
+  again.q_start = q_lower;
+  SolveResult s = solver_->Solve(obs, again);
+  iterations += s.iterations;
+  // The continued fit's cost at its own final q (Solve's `cost` is at its last association).
+  probe.q_start = s.q;
+  if (!Passes(s) || !(solver_->Solve(obs, probe).cost < F0)) return unconfirmed;
+  unconfirmed = probed && (s.q - best.q).array().abs() > 0.5 * config_.confirm_step_rad;
+  best = std::move(s);
+  return unconfirmed;
 }
 
 TrackResult ArticulatedTracker::Update(const FrameSet& frames, const Prior* prior) {
@@ -123,6 +171,7 @@ TrackResult ArticulatedTracker::Update(const FrameSet& frames, const Prior* prio
         if (better) best = std::move(s);
       }
     }
+    const Eigen::Array<bool, Eigen::Dynamic, 1> unconfirmed = Confirm(obs, in, best, iterations);
     result.iterations = iterations;
     result.residual_m = best.residual_m;
     result.inliers = best.inliers;
@@ -143,6 +192,10 @@ TrackResult ArticulatedTracker::Update(const FrameSet& frames, const Prior* prio
       last_good_ = working_ = filter_.q().cwiseMax(robot_.LowerLimits()).cwiseMin(robot_.UpperLimits());
       result.q = last_good_;
       result.q_std = best.q_std;
+      for (int j = 0; j < robot_.dof(); ++j) {
+        if (unconfirmed[j]) result.q_std[j] = std::max(result.q_std[j], config_.confirm_step_rad);
+      }
+      result.unconfirmed = unconfirmed.any();
     } else {
       lost_ = true;
     }

@@ -18,6 +18,8 @@ namespace armsight::tracker {
 
 class ArticulatedSolver;
 struct SolveResult;
+struct SolveInput;
+class Observation;
 
 class ArticulatedTracker : public Tracker {
  public:
@@ -41,12 +43,16 @@ class ArticulatedTracker : public Tracker {
   std::vector<Eigen::VectorXd> Hypotheses(const Prior* prior) const;
   bool Passes(const SolveResult& s) const;
   double Score(const SolveResult& s) const;
+  /// Probes the fit's neighbours (see the definition); may replace `best` with a better fit.
+  Eigen::Array<bool, Eigen::Dynamic, 1> Confirm(const Observation& obs, const SolveInput& in, SolveResult& best,
+                                                int& iterations) const;
 
   RobotModel robot_;
   ArticulatedConfig config_;
   std::shared_ptr<const LinkModels> models_;
   std::unique_ptr<ArticulatedSolver> solver_;
   JointFilter filter_;
+  Eigen::VectorXd max_velocity_;  ///< rad/s per joint (URDF `velocity`; 0: not given)
   Eigen::VectorXd last_good_;  ///< the last estimate that passed the checks (held when lost)
   Eigen::VectorXd working_;    ///< where the next failed-track search continues from
   bool started_ = false;       ///< the filter has a time base (a frame passed since Reset)

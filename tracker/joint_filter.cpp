@@ -41,6 +41,19 @@ void JointFilter::Update(const Eigen::VectorXd& z, const Eigen::VectorXd& z_std,
       const double s = pqq + r;
       const double kq = pqq / s, kv = pqv / s;
       const double innovation = z[j] - q;
+      if (dt > 0 && innovation * innovation > gate_ * gate_ * s) {
+        // Manoeuvre: restart from z, velocity by finite difference (var (r + Pqq) / dt²).
+        v = (z[j] - q_[j]) / dt;
+        if (j < vmax_.size() && vmax_[j] > 0) v = std::clamp(v, -vmax_[j], vmax_[j]);
+        pvv = (r + Pqq_[j]) / (dt * dt);
+        pqv = r / dt;
+        q_[j] = z[j];
+        v_[j] = v;
+        Pqq_[j] = r;
+        Pqv_[j] = pqv;
+        Pvv_[j] = pvv;
+        continue;
+      }
       q += kq * innovation;
       v += kv * innovation;
       pvv -= kv * pqv;

@@ -2,6 +2,11 @@
 /// @file Temporal fusion of the articulated tracker's per-frame fits: per joint, a constant-
 /// velocity Kalman filter (state q, q̇; white-noise acceleration), its measurement the frame's
 /// fitted angle with the fit's own std. The prediction starts the next fit.
+///
+/// A measurement whose innovation ν = z - q̂ fails the gate ν² > g² (pqq + r) contradicts the
+/// constant-velocity model (the joint accelerated far more than the process noise allows): the
+/// joint is restarted from the measurement, its velocity from the finite difference to the
+/// previous estimate, instead of letting the filter lag behind a fast manoeuvre.
 
 #include <Eigen/Core>
 
@@ -11,16 +16,20 @@ class JointFilter {
  public:
   /// `acceleration_std`: rad/s², the white-noise acceleration (process noise);
   /// `initial_velocity_std`: rad/s, the velocity uncertainty after a (re)start.
-  JointFilter(double acceleration_std = 3.0, double initial_velocity_std = 3.0)
-      : accel_std_(acceleration_std), v0_std_(initial_velocity_std) {}
+  /// `gate_sigma`: the innovation gate g in standard deviations (+inf: never restart).
+  JointFilter(double acceleration_std = 3.0, double initial_velocity_std = 3.0, double gate_sigma = 4.0)
+      : accel_std_(acceleration_std), v0_std_(initial_velocity_std), gate_(gate_sigma) {}
 
+  /// Joint speed limits, rad/s (≤ 0 or +inf: none): a restart's velocity is clamped to them.
+  void set_max_velocity(const Eigen::VectorXd& max_velocity) { vmax_ = max_velocity; }
   /// Starts at q (std `q_std` per joint), velocity 0 ± initial_velocity_std.
   void Reset(const Eigen::VectorXd& q, const Eigen::VectorXd& q_std, double t);
   bool initialised() const { return q_.size() > 0; }
   /// Predicted angles and their std at time t (t before the last update: no motion).
   Eigen::VectorXd PredictedQ(double t) const;
   Eigen::VectorXd PredictedStd(double t) const;
-  /// Fuses a measurement z (std per joint; +inf: no information) at time t.
+  /// Fuses a measurement z (std per joint; +inf: no information) at time t; a joint failing
+  /// the gate is restarted from z (a manoeuvre).
   void Update(const Eigen::VectorXd& z, const Eigen::VectorXd& z_std, double t);
   const Eigen::VectorXd& q() const { return q_; }
   const Eigen::VectorXd& velocity() const { return v_; }
@@ -29,8 +38,9 @@ class JointFilter {
   double time() const { return t_; }
 
  private:
-  double accel_std_, v0_std_;
+  double accel_std_, v0_std_, gate_;
   Eigen::VectorXd q_, v_, Pqq_, Pqv_, Pvv_;  // per joint, the 2x2 covariance's entries
+  Eigen::VectorXd vmax_;
   double t_ = 0;
 };
 

@@ -29,6 +29,10 @@ struct TrackResult {
   bool converged = false;
   bool lost = false;            ///< residual/inlier checks failed: q is not to be trusted
   bool no_observation = false;  ///< nothing usable in the frames (empty, all NaN, only table)
+  /// Some joint's estimate is not confirmed by the data (a neighbouring value fits it as well or
+  /// better); its q_std is at least the tracker's probe step. Not lost, but not to be trusted
+  /// to better than that std.
+  bool unconfirmed = false;
   double time_ms = 0;           ///< compute time of this update (wall clock, this thread)
 };
 

@@ -47,9 +47,11 @@ void AddRun(CLI::App& app) {
     };
     const harness::RunSummary r = harness::RunScenario(s, args->out, options);
     if (args->quiet) return;
-    std::printf("%s (%s, %s): %d frames, %d tracked, %d dropped, %d lost event(s)\n", s.name.c_str(),
-                s.tracker.config.method.c_str(), s.timing.realtime ? "realtime" : "lockstep", r.frames, r.frames_tracked,
-                r.frames_dropped, r.lost_events);
+    std::printf("%s (%s, %s): %d frames, %d tracked, %d dropped, %d lost event(s), %d unconfirmed, %d confidently wrong "
+                "(> %.0f deg, no flag)\n",
+                s.name.c_str(), s.tracker.config.method.c_str(), s.timing.realtime ? "realtime" : "lockstep", r.frames,
+                r.frames_tracked, r.frames_dropped, r.lost_events, r.frames_unconfirmed, r.frames_wrong_unflagged,
+                harness::kWrongDeg);
     std::printf("joint RMS deg:");
     for (double v : r.joint_rms_deg) std::printf(" %.3f", v);
     std::printf("  (mean of scored joints %.3f)\nTCP RMS %.2f mm, max %.2f mm; tracker median %.2f ms, p95 %.2f ms\nreport: %s\n",

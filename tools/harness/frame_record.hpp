@@ -16,6 +16,7 @@ struct FrameRecord {
   Eigen::VectorXd q_est;
   Eigen::VectorXd q_std;        ///< rad, its per-joint std (the tracker's own)
   bool lost = false;            ///< the estimate in force is flagged lost
+  bool unconfirmed = false;     ///< the estimate in force has a joint the data did not confirm
   bool dropped = false;         ///< the tracker was busy: this frame was not tracked
   // Of the update run on this frame (when not dropped):
   std::optional<double> tracker_ms;

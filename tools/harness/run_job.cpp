@@ -26,7 +26,9 @@ void WriteRunReport(const fs::path& out, const Scenario& s, const RunSummary& su
   f << "Scenario: `" << s.file << "`. " << s.cameras.size() << " camera(s):";
   for (const auto& c : s.cameras) f << " " << c.name << " (" << c.sensor.preset << ")";
   f << ". " << sum.frames << " frames at " << rate << " Hz, " << sum.frames_tracked << " tracked, " << sum.frames_dropped
-    << " dropped, " << sum.frames_lost << " with the track lost (" << sum.lost_events << " lost event(s)).\n\n";
+    << " dropped, " << sum.frames_lost << " with the track lost (" << sum.lost_events << " lost event(s)), "
+    << sum.frames_unconfirmed << " with a joint the data did not confirm; " << sum.frames_wrong_unflagged
+    << " confidently wrong (a scored joint more than " << kWrongDeg << "° off without a flag).\n\n";
   f << "| joint | RMS error [deg] | max error [deg] | scored |\n|---|---|---|---|\n";
   for (size_t j = 0; j < sum.joint_rms_deg.size(); ++j) {
     const bool sc = std::find(s.scored_joints.begin(), s.scored_joints.end(), static_cast<int>(j)) != s.scored_joints.end();

@@ -34,7 +34,7 @@ void WriteFramesCsv(const std::string& path, const std::vector<FrameRecord>& rec
   for (const char* c : {"q_true_", "q_est_", "err_"}) {
     for (int j = 0; j < dof; ++j) f << "," << c << j + 1;
   }
-  f << ",tcp_err_mm,tracker_ms,iterations,converged,dropped,lost,no_observation\n";
+  f << ",tcp_err_mm,tracker_ms,iterations,converged,dropped,lost,no_observation,unconfirmed\n";
   for (size_t i = 0; i < records.size(); ++i) {
     const FrameRecord& r = records[i];
     if (!r.q_true) continue;
@@ -44,7 +44,8 @@ void WriteFramesCsv(const std::string& path, const std::vector<FrameRecord>& rec
     for (int j = 0; j < dof; ++j) f << "," << FixedOrNan((r.q_est[j] - (*r.q_true)[j]) * kDeg);
     f << "," << FixedOrNan(scores.tcp_err_mm[i], 4) << ",";
     if (r.tracker_ms && with_times) f << FixedOrNan(*r.tracker_ms, 3);
-    f << "," << r.iterations << "," << r.converged << "," << r.dropped << "," << r.lost << "," << r.no_observation << "\n";
+    f << "," << r.iterations << "," << r.converged << "," << r.dropped << "," << r.lost << "," << r.no_observation << ","
+      << r.unconfirmed << "\n";
   }
   if (!f) throw std::runtime_error("cannot write " + path);
 }
@@ -56,6 +57,7 @@ void AppendScores(nlohmann::ordered_json& j, const RunSummary& s, const std::vec
   j["frames_dropped"] = s.frames_dropped;
   j["frames_no_observation"] = s.frames_no_observation;
   j["frames_lost"] = s.frames_lost;
+  j["frames_unconfirmed"] = s.frames_unconfirmed;
   if (with_truth) {
     std::vector<double> rms, mx;
     for (size_t k = 0; k < s.joint_rms_deg.size(); ++k) rms.push_back(Round(s.joint_rms_deg[k], 6)), mx.push_back(Round(s.joint_max_deg[k], 6));
@@ -67,6 +69,7 @@ void AppendScores(nlohmann::ordered_json& j, const RunSummary& s, const std::vec
     j["joint_rms_deg_mean"] = Round(s.joint_rms_deg_mean, 6);
     j["tcp_rms_mm"] = Round(s.tcp_rms_mm, 4);
     j["tcp_max_mm"] = Round(s.tcp_max_mm, 4);
+    j["frames_wrong_unflagged"] = s.frames_wrong_unflagged;
   }
   if (with_times && s.frames_tracked > 0) {
     j["tracker_ms_median"] = Round(s.tracker_ms_median, 3);
@@ -90,7 +93,7 @@ EstimatesCsv::EstimatesCsv(const std::string& path, int dof) : path_(path), f_(p
   for (const char* c : {"q_est_", "q_std_"}) {
     for (int j = 0; j < dof; ++j) f_ << "," << c << j + 1;
   }
-  f_ << ",iterations,residual_mm,inliers,points,converged,dropped,lost,no_observation,tracker_ms\n";
+  f_ << ",iterations,residual_mm,inliers,points,converged,dropped,lost,no_observation,tracker_ms,unconfirmed\n";
   f_.flush();
 }
 
@@ -102,7 +105,7 @@ void EstimatesCsv::Write(const FrameRecord& r) {
   f_ << "," << r.iterations << "," << FixedOrNan(r.residual_m * 1e3, 4) << "," << r.inliers << "," << r.points << ","
      << r.converged << "," << r.dropped << "," << r.lost << "," << r.no_observation << ",";
   if (r.tracker_ms) f_ << FixedOrNan(*r.tracker_ms, 3);
-  f_ << "\n";
+  f_ << "," << r.unconfirmed << "\n";
   f_.flush();
   if (!f_) throw std::runtime_error("cannot write " + path_);
 }

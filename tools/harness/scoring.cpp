@@ -43,6 +43,7 @@ RunSummary ScoreRecords(const std::vector<FrameRecord>& records, const RobotMode
       was_lost = r.update_lost;
     }
     s.frames_lost += r.lost;
+    s.frames_unconfirmed += r.unconfirmed;
     if (!r.q_true) {
       s.tcp_err_mm.push_back(std::numeric_limits<double>::quiet_NaN());
       continue;
@@ -53,6 +54,14 @@ RunSummary ScoreRecords(const std::vector<FrameRecord>& records, const RobotMode
       s.joint_rms_deg[j] += e * e;
       s.joint_max_deg[j] = std::max(s.joint_max_deg[j], e);
     }
+    const bool flagged = r.lost || r.unconfirmed || r.no_observation;
+    bool wrong = false;
+    for (int j : scored) {
+      // A joint whose own std admits the error (kWrongDeg within 2σ) is not confidently wrong.
+      const bool admits = r.q_std.size() > j && !(r.q_std[j] * kDeg < kWrongDeg / 2);
+      wrong = wrong || (std::abs(r.q_est[j] - (*r.q_true)[j]) * kDeg > kWrongDeg && !admits);
+    }
+    s.frames_wrong_unflagged += wrong && !flagged;
     const LinkPoses Tt = ForwardKinematics(robot, *r.q_true), Te = ForwardKinematics(robot, r.q_est);
     const double e = (Tt[tcp].translation() - Te[tcp].translation()).norm() * 1e3;
     s.tcp_err_mm.push_back(e);

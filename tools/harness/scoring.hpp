@@ -17,6 +17,11 @@ struct RunSummary {
   int frames_dropped = 0;
   int frames_no_observation = 0;
   int frames_lost = 0;
+  int frames_unconfirmed = 0;  ///< estimate in force flagged unconfirmed (TrackResult::unconfirmed)
+  /// Scored frames where some scored joint is more than kWrongDeg off while the estimate carries
+  /// no flag (not lost, not unconfirmed, not held for lack of observation) and that joint's own
+  /// std is below kWrongDeg / 2: confidently wrong.
+  int frames_wrong_unflagged = 0;
   int lost_events = 0;  ///< updates that raised `lost` after one that did not
   /// Frames with ground truth; the error figures below are over these (0: no truth, all zero).
   int frames_scored = 0;
@@ -27,6 +32,9 @@ struct RunSummary {
   double tracker_ms_median = 0, tracker_ms_p95 = 0;  ///< NaN when nothing was tracked
   std::string report_path;
 };
+
+/// The error beyond which an unflagged estimate counts as confidently wrong, degrees.
+constexpr double kWrongDeg = 5.0;
 
 /// The link whose origin is the TCP: gripper_tcp, else tool0, else the last link.
 int TcpLink(const RobotModel& robot);

@@ -94,6 +94,8 @@ std::vector<Field<tracker::ArticulatedConfig>> ArticulatedFields() {
       Num("residual_sigma_m", &A::residual_sigma_m), Num("prediction_weight", &A::prediction_weight),
       Num("process_acceleration_std_deg_s2", &A::process_acceleration_std, kDeg),
       Num("initial_velocity_std_deg_s", &A::initial_velocity_std, kDeg), Num("reset_std_deg", &A::reset_std_rad, kDeg),
+      Num("manoeuvre_gate_sigma", &A::manoeuvre_gate_sigma), Num("confirm_step_deg", &A::confirm_step_rad, kDeg),
+      Num("confirm_min_std_deg", &A::confirm_min_std_rad, kDeg),
       Num("measurement_std_scale", &A::measurement_std_scale), Num("max_extrapolation_s", &A::max_extrapolation_s),
       Num("prior_weight_scale", &A::prior_weight_scale), Num("min_inlier_fraction", &A::min_inlier_fraction),
       Num("min_model_match_fraction", &A::min_model_match_fraction),

@@ -11,6 +11,7 @@ LoopResult RunTrackingLoop(tracker::FrameSource& source, tracker::Tracker& track
   Eigen::VectorXd estimate = q0;
   Eigen::VectorXd estimate_std = Eigen::VectorXd::Zero(q0.size());
   bool estimate_lost = false;
+  bool estimate_unconfirmed = false;
   struct Pending {
     double finish;
     tracker::TrackResult result;
@@ -33,6 +34,7 @@ LoopResult RunTrackingLoop(tracker::FrameSource& source, tracker::Tracker& track
           estimate = pending->result.q;
           estimate_std = pending->result.q_std;
           estimate_lost = pending->result.lost;
+          estimate_unconfirmed = pending->result.unconfirmed;
           pending.reset();
         }
         if (row.t + 1e-12 < busy_until) {  // the tracker is busy: pass over this set
@@ -43,6 +45,8 @@ LoopResult RunTrackingLoop(tracker::FrameSource& source, tracker::Tracker& track
           row.q_est = estimate;
           row.q_std = estimate_std;
           row.lost = estimate_lost;
+      row.unconfirmed = estimate_unconfirmed;
+          row.unconfirmed = estimate_unconfirmed;
           out.records.push_back(row);
           if (o.on_record) o.on_record(out.records.back(), nullptr, nullptr);
           continue;
@@ -71,10 +75,12 @@ LoopResult RunTrackingLoop(tracker::FrameSource& source, tracker::Tracker& track
         estimate = r.q;
         estimate_std = r.q_std;
         estimate_lost = r.lost;
+        estimate_unconfirmed = r.unconfirmed;
       }
       row.q_est = estimate;
       row.q_std = estimate_std;
       row.lost = estimate_lost;
+      row.unconfirmed = estimate_unconfirmed;
       out.records.push_back(row);
       if (o.on_record) o.on_record(out.records.back(), &*set, &r);
     }
