@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <exception>
 #include <limits>
 
 namespace armsight::tracker {
@@ -129,7 +128,9 @@ TrackResult ArticulatedTracker::Update(const FrameSet& frames, const Prior* prio
     return result;
   };
   if (prior && (prior->q.size() != robot_.dof() || prior->std.size() != robot_.dof())) prior = nullptr;
-  try {
+  // No catch-all here: frames the back-projection cannot use (bad intrinsics, wrong sizes, NaN)
+  // give no points and so `no_observation`; an exception is a bug or out of memory, not data.
+  {
     const Observation obs(frames, config_);
     result.points = static_cast<int>(obs.size());
     if (obs.size() < static_cast<size_t>(config_.min_observed_points)) {
@@ -200,12 +201,6 @@ TrackResult ArticulatedTracker::Update(const FrameSet& frames, const Prior* prio
       lost_ = true;
     }
     result.lost = lost_;
-  } catch (const std::exception&) {
-    // Frames the back-projection or the models cannot use are no observation, never an error.
-    result.no_observation = true;
-    if (!unseen_) unseen_since_ = std::isfinite(frames.time) ? frames.time : 0;
-    unseen_ = true;
-  }
   return finish();
 }
 

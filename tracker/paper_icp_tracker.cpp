@@ -288,7 +288,13 @@ TrackResult PaperIcpTracker::Update(const FrameSet& frames, const Prior* /*prior
       r.iterations += match.iterations;
       all_converged = all_converged && match.converged;
       const Eigen::Matrix4d F = icp.getFinalTransformation();
-      if (!F.allFinite()) continue;
+      if (!F.allFinite()) {
+        // A non-finite ICP result is no match: the joint is held and the link does not count.
+        match.matched = false;
+        match.converged = false;
+        all_converged = false;
+        continue;
+      }
       // ICP's correction D = F G^-1 (world frame), seen in the joint frame: G^-1 D G = G^-1 F,
       // i.e. Eq. (3) solved for T_alpha. Eq. (6): keep only its rotation about the joint axis
       // (the swing and the translation are discarded).
