@@ -201,6 +201,7 @@ TrackResult ArticulatedTracker::Update(const FrameSet& frames, const Prior* prio
       lost_ = true;
     }
     result.lost = lost_;
+  }
   return finish();
 }
 
