@@ -45,6 +45,7 @@ find_package(PCL 1.13 REQUIRED COMPONENTS common io kdtree search registration s
              segmentation filters features surface)
 set(CMAKE_DISABLE_FIND_PACKAGE_VTK OFF)
 
+add_subdirectory(config)
 add_subdirectory(robots)
 add_subdirectory(sim)
 add_subdirectory(tracker)

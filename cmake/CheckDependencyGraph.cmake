@@ -1,5 +1,6 @@
 # Enforces the one-way dependency graph of docs/architecture.md at configure time:
-#   robots <- sim (Bullet, OSMesa), robots <- tracker (PCL, nanoflann, OpenNI2), both <- harness.
+#   config (yaml-cpp, Eigen) <- robots <- sim (Bullet, OSMesa), robots <- tracker (PCL, nanoflann,
+#   OpenNI2), both <- harness.
 function(_armsight_collect_links target out)
   set(seen ${${out}})
   if(NOT TARGET ${target} OR ${target} IN_LIST seen)
@@ -39,6 +40,8 @@ function(armsight_forbid_links target)
   endforeach()
 endfunction()
 
+armsight_forbid_links(config "^robots$" "^sim$" "^tracker$" "^harness$" "BULLET" "[Bb]ullet" "OSMESA" "OSMesa" "pcl_" "OPENNI"
+                      "nanoflann" "urdfdom" "assimp" "opencv")
 armsight_forbid_links(robots "^sim$" "^tracker$" "^harness$" "BULLET" "[Bb]ullet" "OSMESA" "OSMesa" "pcl_" "OPENNI")
 armsight_forbid_links(tracker "^sim$" "^harness$" "BULLET" "[Bb]ullet" "OSMESA" "OSMesa")
 armsight_forbid_links(sim "^tracker$" "^harness$" "pcl_" "OPENNI" "nanoflann")

@@ -16,6 +16,6 @@ add_library(robots STATIC
 )
 target_include_directories(robots PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(robots
-  PUBLIC Eigen3::Eigen
+  PUBLIC Eigen3::Eigen config
   PRIVATE urdfdom::urdfdom_model assimp::assimp yaml-cpp PkgConfig::TINYXML PkgConfig::CONSOLE_BRIDGE)
 armsight_warnings(robots)

@@ -1,22 +1,33 @@
 #include "robots/camera.hpp"
 
+#include "robots/camera_fields.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace armsight {
 
-void CameraIntrinsics::ValidateOrThrow() const {
-  auto fail = [](const std::string& field, const std::string& expected, double got) {
-    throw std::invalid_argument("intrinsics." + field + ": expected " + expected + ", got " +
-                                std::to_string(got));
+const std::vector<config::Field<CameraIntrinsics>>& IntrinsicsFields() {
+  using K = CameraIntrinsics;
+  const config::Range side = config::Range::Closed(1, kMaxImageSide);
+  static const std::vector<config::Field<K>> fields = {
+      config::Integer("width", &K::width, side),
+      config::Integer("height", &K::height, side),
+      config::Number("fx", &K::fx, config::Range::Above(0)),
+      config::Number("fy", &K::fy, config::Range::Above(0)),
+      config::Number("cx", &K::cx, config::Range::Finite()),
+      config::Number("cy", &K::cy, config::Range::Finite()),
   };
-  if (width <= 0) fail("width", "> 0", width);
-  if (height <= 0) fail("height", "> 0", height);
-  if (!(fx > 0) || !std::isfinite(fx)) fail("fx", "> 0", fx);
-  if (!(fy > 0) || !std::isfinite(fy)) fail("fy", "> 0", fy);
-  if (!std::isfinite(cx)) fail("cx", "a finite number", cx);
-  if (!std::isfinite(cy)) fail("cy", "a finite number", cy);
+  return fields;
+}
+
+void CameraIntrinsics::ValidateOrThrow() const {
+  config::Validate(*this, IntrinsicsFields(), "intrinsics.");
+  const config::Check c("intrinsics.");
+  for (const double k : {distortion.k1, distortion.k2, distortion.p1, distortion.p2, distortion.k3}) {
+    c.InRange("distortion", k, config::Range::Finite());
+  }
 }
 
 Eigen::Vector2d Distort(const Distortion& d, const Eigen::Vector2d& xy) {

@@ -19,6 +19,9 @@ struct Distortion {
   bool IsZero() const { return k1 == 0 && k2 == 0 && p1 == 0 && p2 == 0 && k3 == 0; }
 };
 
+/// The largest image side (px) a camera may have: larger is a typo, not a camera.
+constexpr int kMaxImageSide = 16384;
+
 struct CameraIntrinsics {
   int width = 640;    ///< px
   int height = 480;   ///< px
@@ -27,7 +30,8 @@ struct CameraIntrinsics {
   double cx = 319.5;  ///< px; pixel centres are at integer coordinates
   double cy = 239.5;  ///< px
   Distortion distortion;
-  /// Throws std::invalid_argument naming the field ("intrinsics.fx: expected > 0, got -1").
+  /// Throws config::ConfigError (a std::invalid_argument) naming the field ("intrinsics.fx:
+  /// expected > 0, got -1"); width and height in [1, kMaxImageSide].
   void ValidateOrThrow() const;
 };
 

@@ -1,6 +1,6 @@
 #include "robots/dh.hpp"
 
-#include <yaml-cpp/yaml.h>
+#include "config/yaml_fields.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -8,88 +8,56 @@
 namespace armsight {
 namespace {
 
-[[noreturn]] void Fail(const std::string& path, const YAML::Node& node, const std::string& what) {
-  const int line = node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
-  throw std::runtime_error(path + (line > 0 ? ":" + std::to_string(line) : "") + ": " + what);
-}
-
-double Number(const std::string& path, const YAML::Node& parent, const std::string& key,
-              double scale) {
-  const YAML::Node n = parent[key];
-  if (!n) Fail(path, parent, "missing key '" + key + "'");
-  try {
-    return n.as<double>() * scale;
-  } catch (const YAML::Exception&) {
-    Fail(path, n, "key '" + key + "': expected a number, got '" + n.as<std::string>("?") + "'");
-  }
-}
-
-std::string Text(const std::string& path, const YAML::Node& parent, const std::string& key,
-                 const std::string& fallback, bool required) {
-  const YAML::Node n = parent[key];
-  if (!n) {
-    if (required) Fail(path, parent, "missing key '" + key + "'");
-    return fallback;
-  }
-  if (!n.IsScalar()) Fail(path, n, "key '" + key + "': expected a string");
-  return n.as<std::string>();
-}
+/// The table's header keys.
+struct DhHeader {
+  DhConvention convention = DhConvention::kStandard;
+  bool millimetres = false;
+  bool radians = false;
+  std::string base_frame = "base_link";
+  std::string tool_frame;
+};
 
 }  // namespace
 
 DhTable LoadDhTable(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw std::runtime_error("DH file not found: " + path);
-  } catch (const YAML::ParserException& e) {
-    throw std::runtime_error(path + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " +
-                             e.msg);
-  }
+  const YAML::Node root = config::YamlReader::LoadFile(path);
+  const config::YamlReader r(path);
+  using H = DhHeader;
+  static const std::vector<config::Field<H>> header_fields = {
+      config::Choice("convention", &H::convention,
+                     {{"standard", DhConvention::kStandard}, {"modified", DhConvention::kModified}}),
+      config::Choice("length_unit", &H::millimetres, std::vector<std::pair<std::string, bool>>{{"m", false}, {"mm", true}}),
+      config::Choice("angle_unit", &H::radians, std::vector<std::pair<std::string, bool>>{{"deg", false}, {"rad", true}}),
+      config::Text("base_frame", &H::base_frame),
+      config::Text("tool_frame", &H::tool_frame),
+  };
+  if (!root.IsMap()) r.Fail(root, "", "expected a map with a 'rows' list");
+  DhHeader h;
+  config::ReadFields(root, r, "", header_fields, h, {"rows"});
   DhTable table;
-  const std::string convention = Text(path, root, "convention", "standard", false);
-  if (convention == "standard") {
-    table.convention = DhConvention::kStandard;
-  } else if (convention == "modified") {
-    table.convention = DhConvention::kModified;
-  } else {
-    Fail(path, root["convention"], "convention: expected 'standard' or 'modified', got '" +
-                                       convention + "'");
-  }
-  const std::string length_unit = Text(path, root, "length_unit", "m", false);
-  const std::string angle_unit = Text(path, root, "angle_unit", "deg", false);
-  if (length_unit != "m" && length_unit != "mm") {
-    Fail(path, root["length_unit"], "length_unit: expected 'm' or 'mm', got '" + length_unit + "'");
-  }
-  if (angle_unit != "deg" && angle_unit != "rad") {
-    Fail(path, root["angle_unit"], "angle_unit: expected 'deg' or 'rad', got '" + angle_unit + "'");
-  }
-  const double m = length_unit == "mm" ? 1e-3 : 1.0;
-  const double rad = angle_unit == "deg" ? M_PI / 180.0 : 1.0;
-  table.base_frame = Text(path, root, "base_frame", "base_link", false);
-  table.tool_frame = Text(path, root, "tool_frame", "", false);
+  table.convention = h.convention;
+  table.base_frame = h.base_frame;
+  table.tool_frame = h.tool_frame;
+  const double m = h.millimetres ? 1e-3 : 1.0;
+  const double rad = h.radians ? 1.0 : M_PI / 180.0;
+  const config::Range any = config::Range::Finite();
+  const std::vector<config::Field<DhRow>> row_fields = {
+      config::Text("joint", &DhRow::joint).Required(),
+      config::Text("link", &DhRow::link),
+      config::Number("theta_offset", &DhRow::theta_offset, any, rad),
+      config::Number("d", &DhRow::d, any, m).Required(),
+      config::Number("a", &DhRow::a, any, m).Required(),
+      config::Number("alpha", &DhRow::alpha, any, rad).Required(),
+  };
   const YAML::Node rows = root["rows"];
   if (!rows || !rows.IsSequence() || rows.size() == 0) {
-    Fail(path, rows ? rows : root, "expected 'rows': a non-empty list of DH rows");
+    r.Fail(rows ? rows : root, "rows", "expected a non-empty list of DH rows");
   }
-  for (const YAML::Node& r : rows) {
-    if (!r.IsMap()) Fail(path, r, "expected a DH row with keys joint, link, theta_offset, d, a, alpha");
-    for (const auto& kv : r) {
-      const std::string key = kv.first.as<std::string>();
-      if (key != "joint" && key != "link" && key != "theta_offset" && key != "d" && key != "a" &&
-          key != "alpha") {
-        Fail(path, kv.first, "unknown key '" + key +
-                                 "' in DH row; expected joint, link, theta_offset, d, a, alpha");
-      }
-    }
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const std::string row_path = "rows[" + std::to_string(i) + "]";
+    if (!rows[i].IsMap()) r.Fail(rows[i], row_path, "expected a DH row with keys joint, link, theta_offset, d, a, alpha");
     DhRow row;
-    row.joint = Text(path, r, "joint", "", true);
-    row.link = Text(path, r, "link", "", false);
-    row.theta_offset = r["theta_offset"] ? Number(path, r, "theta_offset", rad) : 0.0;
-    row.d = Number(path, r, "d", m);
-    row.a = Number(path, r, "a", m);
-    row.alpha = Number(path, r, "alpha", rad);
+    config::ReadFields(rows[i], r, row_path, row_fields, row);
     table.rows.push_back(row);
   }
   return table;

@@ -1,5 +1,6 @@
 #include "robots/link_cloud.hpp"
 
+#include "config/check.hpp"
 #include "robots/primitives.hpp"
 
 #include <algorithm>
@@ -11,14 +12,9 @@
 namespace armsight {
 
 void LinkCloudOptions::ValidateOrThrow() const {
-  if (!(resolution > 0) || !std::isfinite(resolution)) {
-    throw std::invalid_argument("link cloud resolution: expected a positive length in m, got " +
-                                std::to_string(resolution));
-  }
-  if (view_subdivisions < 0 || view_subdivisions > 4) {
-    throw std::invalid_argument("link cloud view_subdivisions: expected 0..4, got " +
-                                std::to_string(view_subdivisions));
-  }
+  const config::Check c("link_cloud.");
+  c.InRange("resolution", resolution, config::Range::Above(0));
+  c.InRange("view_subdivisions", view_subdivisions, config::Range::Closed(0, 4));
 }
 
 namespace {

@@ -30,27 +30,25 @@ constexpr double kLimitTolerance = 1e-9;  // rad or m a command may exceed a lim
 
 }  // namespace
 
-void WorldConfig::ValidateOrThrow() const {
-  const auto fail = [](const std::string& field, const std::string& expected, const std::string& got) {
-    throw std::invalid_argument("world." + field + ": expected " + expected + ", got " + got);
+const std::vector<config::Field<WorldConfig>>& PhysicsFields() {
+  using W = WorldConfig;
+  static const std::vector<config::Field<W>> fields = {
+      config::Choice("mode", &W::kinematic, std::vector<std::pair<std::string, bool>>{{"kinematic", true}, {"dynamic", false}}),
+      config::Number("dt_s", &W::physics_dt, config::Range::Closed(1e-6, 1)),
   };
-  if (!(physics_dt > 0) || !std::isfinite(physics_dt)) fail("physics_dt", "> 0", Num(physics_dt));
-  if (!gravity.allFinite()) {
-    fail("gravity", "finite values", Num(gravity.x()) + " " + Num(gravity.y()) + " " + Num(gravity.z()));
-  }
-  if (!(position_gain >= 0) || !std::isfinite(position_gain)) {
-    fail("position_gain", ">= 0", Num(position_gain));
-  }
-  if (!(position_gain * physics_dt < 2)) {
-    fail("position_gain", "< 2 / physics_dt = " + Num(2 / physics_dt) + " 1/s", Num(position_gain));
-  }
-  if (solver_iterations < 1) fail("solver_iterations", ">= 1", std::to_string(solver_iterations));
-  if (!(collision_margin > 0) || !std::isfinite(collision_margin)) {
-    fail("collision_margin", "> 0", Num(collision_margin));
-  }
-  if (!(default_max_effort > 0) || !std::isfinite(default_max_effort)) {
-    fail("default_max_effort", "> 0", Num(default_max_effort));
-  }
+  return fields;
+}
+
+void WorldConfig::ValidateOrThrow() const {
+  config::Validate(*this, PhysicsFields(), "physics.");
+  const config::Check c("physics.");
+  for (int i = 0; i < 3; ++i) c.InRange("gravity[" + std::to_string(i) + "]", gravity[i], config::Range::Finite());
+  c.InRange("position_gain", position_gain, config::Range::AtLeast(0));
+  c.Require(position_gain * physics_dt < 2, "position_gain", "< 2 / dt_s = " + config::FormatNumber(2 / physics_dt) + " 1/s",
+            position_gain);
+  c.InRange("solver_iterations", solver_iterations, config::Range::Closed(1, 10000));
+  c.InRange("collision_margin", collision_margin, config::Range::Above(0));
+  c.InRange("default_max_effort", default_max_effort, config::Range::Above(0));
 }
 
 struct BulletWorld::Impl {

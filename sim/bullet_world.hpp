@@ -36,6 +36,7 @@
 /// Reset (which rebuilds the world).
 
 #include "robots/kinematics.hpp"
+#include "config/field.hpp"
 #include "robots/robot_model.hpp"
 #include "sim/environment.hpp"
 
@@ -65,9 +66,13 @@ struct WorldConfig {
   /// Joints without a URDF effort (0 = not given) get this effort, N m or N.
   double default_max_effort = 1000;
 
-  /// Throws std::invalid_argument "world.physics_dt: expected > 0, got 0".
+  /// Throws config::ConfigError naming the field as a scenario's `physics:` section spells it
+  /// ("physics.dt_s: expected > 0, got 0"; the others by their member names).
   void ValidateOrThrow() const;
 };
+
+/// The settings of a scenario's `physics:` section (mode: kinematic | dynamic, dt_s).
+const std::vector<config::Field<WorldConfig>>& PhysicsFields();
 
 struct ContactEvent {
   double time = 0;     ///< s, sim time of the configuration in which it was found

@@ -1,5 +1,7 @@
 #include "sim/camera_rig.hpp"
 
+#include "config/yaml_fields.hpp"
+#include "robots/camera_fields.hpp"
 #include "sim/camera_preset.hpp"
 #include "sim/sensor_model_yaml.hpp"
 
@@ -10,29 +12,22 @@
 namespace armsight::sim {
 
 void CameraConfig::ValidateOrThrow() const {
-  const std::string where = "camera '" + name + "': ";
+  intrinsics.ValidateOrThrow();
   try {
-    intrinsics.ValidateOrThrow();
     sensor.ValidateOrThrow();
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(where + e.what());
+  } catch (const config::ConfigError& e) {
+    throw e.Prefixed("sensor.");
   }
-  if (!(rate_hz > 0) || !std::isfinite(rate_hz)) {
-    throw std::invalid_argument(where + "rate_hz: expected > 0, got " + std::to_string(rate_hz));
-  }
-  if (!T_world_camera.matrix().allFinite()) throw std::invalid_argument(where + "pose is not finite");
+  const config::Check c;
+  c.InRange("rate_hz", rate_hz, config::Range::Above(0));
+  c.InRange("time_offset_s", time_offset_s, config::Range::Finite());
+  if (!T_world_camera.matrix().allFinite()) c.Fail("T_world_camera", "a finite pose", "non-finite values");
 }
 
 namespace {
 
-void ApplyIntrinsics(const YAML::Node& n, const YamlReader& r, const std::string& path, CameraIntrinsics& K) {
-  r.CheckKeys(n, path, {"width", "height", "fx", "fy", "cx", "cy", "distortion"});
-  K.width = r.Integer(n, "width", path, K.width);
-  K.height = r.Integer(n, "height", path, K.height);
-  K.fx = r.Number(n, "fx", path, K.fx);
-  K.fy = r.Number(n, "fy", path, K.fy);
-  K.cx = r.Number(n, "cx", path, K.cx);
-  K.cy = r.Number(n, "cy", path, K.cy);
+void ApplyIntrinsics(const YAML::Node& n, const config::YamlReader& r, const std::string& path, CameraIntrinsics& K) {
+  config::ReadFields(n, r, path, IntrinsicsFields(), K, {"distortion"});
   if (n["distortion"]) {
     const Eigen::VectorXd d = r.Vector(n, "distortion", path, 5);
     K.distortion = Distortion{d[0], d[1], d[2], d[3], d[4]};
@@ -41,7 +36,7 @@ void ApplyIntrinsics(const YAML::Node& n, const YamlReader& r, const std::string
 
 }  // namespace
 
-std::vector<CameraConfig> RigFromYaml(const YAML::Node& cameras, const YamlReader& r, const std::string& key_path) {
+std::vector<CameraConfig> RigFromYaml(const YAML::Node& cameras, const config::YamlReader& r, const std::string& key_path) {
   if (!cameras || !cameras.IsSequence() || cameras.size() == 0) {
     r.Fail(cameras, key_path, "expected a non-empty list of cameras");
   }
@@ -63,7 +58,7 @@ std::vector<CameraConfig> RigFromYaml(const YAML::Node& cameras, const YamlReade
       r.Fail(c["preset"], path + ".preset", e.what());
     }
     cam.intrinsics = preset.intrinsics;
-    cam.rate_hz = r.Number(c, "rate_hz", path, preset.rate_hz);
+    cam.rate_hz = c["rate_hz"] ? r.NumberAt(c["rate_hz"], path + ".rate_hz", config::Range::Above(0)) : preset.rate_hz;
     cam.time_offset_s = r.Number(c, "time_offset_s", path, 0.0);
     if (c["intrinsics"]) ApplyIntrinsics(c["intrinsics"], r, path + ".intrinsics", cam.intrinsics);
     cam.sensor = SensorPreset(preset.sensor_preset);
@@ -98,18 +93,18 @@ std::vector<CameraConfig> RigFromYaml(const YAML::Node& cameras, const YamlReade
       } else {
         cam.T_world_camera = CameraPoseFromXyzRpy(r.Vector3(c, "xyz", path), r.Vector3(c, "rpy_deg", path) * M_PI / 180.0);
       }
-      cam.ValidateOrThrow();
     } catch (const std::invalid_argument& e) {
       r.Fail(c, path, e.what());
     }
+    config::ValidateAt(r, c, path, [&] { cam.ValidateOrThrow(); });
     rig.push_back(cam);
   }
   return rig;
 }
 
 std::vector<CameraConfig> LoadRig(const std::string& path) {
-  const YAML::Node root = YamlReader::LoadFile(path);
-  const YamlReader r(path);
+  const YAML::Node root = config::YamlReader::LoadFile(path);
+  const config::YamlReader r(path);
   r.CheckKeys(root, "", {"cameras"});
   return RigFromYaml(root["cameras"], r, "cameras");
 }

@@ -3,7 +3,7 @@
 /// overrides, posed in the world frame (the robot's base_link frame).
 
 #include "sim/sensor_model.hpp"
-#include "sim/yaml_reader.hpp"
+#include "config/yaml_reader.hpp"
 
 #include "robots/camera.hpp"
 
@@ -32,7 +32,7 @@ struct CameraConfig {
 /// `rate_hz`, `time_offset_s`, `intrinsics` {width, height, fx, fy, cx, cy, distortion: [k1, k2,
 /// p1, p2, k3]} (any subset overrides the preset's) and `sensor` {preset, parameters...} or
 /// just a sensor preset name.
-std::vector<CameraConfig> RigFromYaml(const YAML::Node& cameras, const YamlReader& reader,
+std::vector<CameraConfig> RigFromYaml(const YAML::Node& cameras, const config::YamlReader& reader,
                                       const std::string& key_path = "cameras");
 
 /// Loads a rig file: a YAML map with a `cameras:` list.

@@ -1,5 +1,6 @@
 #include "sim/environment.hpp"
 
+#include "config/check.hpp"
 #include "robots/primitives.hpp"
 
 #include <algorithm>
@@ -12,34 +13,21 @@ namespace armsight::sim {
 
 namespace {
 
-std::string Num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
+const config::Check kCheck;
 
-[[noreturn]] void Fail(const std::string& field, const std::string& expected,
-                       const std::string& got) {
-  throw std::invalid_argument(field + ": expected " + expected + ", got " + got);
-}
-
-void CheckPositive(const std::string& field, double v) {
-  if (!(v > 0) || !std::isfinite(v)) Fail(field, "> 0", Num(v));
-}
+void CheckPositive(const std::string& field, double v) { kCheck.InRange(field, v, config::Range::Above(0)); }
 
 void CheckFinite(const std::string& field, const Eigen::Vector3d& v) {
-  if (!v.allFinite()) {
-    Fail(field, "finite values", Num(v.x()) + " " + Num(v.y()) + " " + Num(v.z()));
-  }
+  for (int i = 0; i < 3; ++i) kCheck.InRange(field + "[" + std::to_string(i) + "]", v[i], config::Range::Finite());
 }
 
 void CheckRigid(const std::string& field, const Eigen::Isometry3d& T) {
-  CheckFinite(field + ".translation", T.translation());
+  CheckFinite(field + ".xyz", T.translation());
   const Eigen::Matrix3d R = T.linear();
   const double orthonormality = (R.transpose() * R - Eigen::Matrix3d::Identity()).norm();
   if (!R.allFinite() || orthonormality > 1e-6 || R.determinant() < 0) {
-    Fail(field, "a rigid transform (orthonormal rotation, det +1)",
-         "|R^T R - I| = " + Num(orthonormality));
+    kCheck.Fail(field + ".rpy_deg", "a rigid transform (orthonormal rotation, det +1)",
+                "|R^T R - I| = " + config::FormatNumber(orthonormality));
   }
 }
 
@@ -92,9 +80,7 @@ Shape Shape::Sphere(double radius) {
 void Shape::ValidateOrThrow(const std::string& field) const {
   switch (type) {
     case ShapeType::kBox:
-      CheckPositive(field + ".box_size.x", box_size.x());
-      CheckPositive(field + ".box_size.y", box_size.y());
-      CheckPositive(field + ".box_size.z", box_size.z());
+      for (int i = 0; i < 3; ++i) CheckPositive(field + ".size[" + std::to_string(i) + "]", box_size[i]);
       break;
     case ShapeType::kCylinder:
       CheckPositive(field + ".radius", radius);
@@ -102,7 +88,7 @@ void Shape::ValidateOrThrow(const std::string& field) const {
       break;
     case ShapeType::kCapsule:
       CheckPositive(field + ".radius", radius);
-      if (!(length >= 0) || !std::isfinite(length)) Fail(field + ".length", ">= 0", Num(length));
+      kCheck.InRange(field + ".length", length, config::Range::AtLeast(0));
       break;
     case ShapeType::kSphere:
       CheckPositive(field + ".radius", radius);
@@ -148,46 +134,42 @@ Eigen::Isometry3d PathPose(const std::vector<Keyframe>& path, double t) {
 
 void Environment::ValidateOrThrow() const {
   if (table.enabled) {
-    CheckPositive("environment.table.size.x", table.size.x());
-    CheckPositive("environment.table.size.y", table.size.y());
-    CheckPositive("environment.table.size.z", table.size.z());
-    if (!table.offset_xy.allFinite()) {
-      Fail("environment.table.offset_xy", "finite values",
-           Num(table.offset_xy.x()) + " " + Num(table.offset_xy.y()));
+    for (int i = 0; i < 3; ++i) CheckPositive("environment.table.size[" + std::to_string(i) + "]", table.size[i]);
+    for (int i = 0; i < 2; ++i) {
+      kCheck.InRange("environment.table.offset_xy[" + std::to_string(i) + "]", table.offset_xy[i], config::Range::Finite());
     }
   }
   std::set<std::string> names{kTableName};
   const auto check_name = [&](const std::string& field, const std::string& name) {
-    if (name.empty()) Fail(field + ".name", "a non-empty name", "\"\"");
+    if (name.empty()) kCheck.Fail(field + ".name", "a non-empty name", "\"\"");
     if (!names.insert(name).second) {
-      Fail(field + ".name", "a unique name (\"" + std::string(kTableName) + "\" is the table's)",
+      kCheck.Fail(field + ".name", "a unique name (\"" + std::string(kTableName) + "\" is the table's)",
            "\"" + name + "\"");
     }
   };
   for (size_t i = 0; i < obstacles.size(); ++i) {
     const std::string field = Index("obstacles", i);
     check_name(field, obstacles[i].name);
-    obstacles[i].shape.ValidateOrThrow(field + ".shape");
-    CheckRigid(field + ".T_world_object", obstacles[i].T_world_object);
+    obstacles[i].shape.ValidateOrThrow(field);
+    CheckRigid(field, obstacles[i].T_world_object);
   }
   for (size_t i = 0; i < occluders.size(); ++i) {
     const MovingOccluder& o = occluders[i];
     const std::string field = Index("occluders", i);
     check_name(field, o.name);
-    o.shape.ValidateOrThrow(field + ".shape");
-    if (o.path.empty()) Fail(field + ".path", "at least one keyframe", "none");
+    o.shape.ValidateOrThrow(field);
+    if (o.path.empty()) kCheck.Fail(field + ".path", "at least one keyframe", "none");
     for (size_t j = 0; j < o.path.size(); ++j) {
       const Keyframe& k = o.path[j];
       const std::string kf = field + ".path[" + std::to_string(j) + "]";
-      if (!std::isfinite(k.time)) Fail(kf + ".time", "a finite time in s", Num(k.time));
+      kCheck.InRange(kf + ".t", k.time, config::Range::Finite());
       if (j > 0 && !(k.time > o.path[j - 1].time)) {
-        Fail(kf + ".time", "> " + Num(o.path[j - 1].time) + " (the previous keyframe)",
-             Num(k.time));
+        kCheck.Fail(kf + ".t", "> " + config::FormatNumber(o.path[j - 1].time) + " (the previous keyframe)", k.time);
       }
-      CheckFinite(kf + ".position", k.position);
+      CheckFinite(kf + ".xyz", k.position);
       const double norm = k.orientation.norm();
       if (!std::isfinite(norm) || std::abs(norm - 1) > 1e-6) {
-        Fail(kf + ".orientation", "a unit quaternion", "norm " + Num(norm));
+        kCheck.Fail(kf + ".rpy_deg", "a unit quaternion", "norm " + config::FormatNumber(norm));
       }
     }
   }

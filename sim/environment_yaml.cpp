@@ -1,5 +1,7 @@
 #include "sim/environment_yaml.hpp"
 
+#include "config/yaml_fields.hpp"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -12,7 +14,7 @@ Eigen::Quaterniond FromRpyDeg(const Eigen::Vector3d& rpy_deg) {
          Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX());
 }
 
-Shape ShapeFrom(const YAML::Node& n, const YamlReader& r, const std::string& path) {
+Shape ShapeFrom(const YAML::Node& n, const config::YamlReader& r, const std::string& path) {
   const std::string type = r.Text(n, "shape", path);
   Shape s;
   if (type == "box") {
@@ -26,17 +28,12 @@ Shape ShapeFrom(const YAML::Node& n, const YamlReader& r, const std::string& pat
   } else {
     r.Fail(n["shape"], path + ".shape", "expected box, cylinder, capsule or sphere, got '" + type + "'");
   }
-  try {
-    s.ValidateOrThrow(path);
-  } catch (const std::invalid_argument& e) {
-    r.Fail(n, path, e.what());
-  }
-  return s;
+  return s;  // validated with the environment
 }
 
 }  // namespace
 
-Environment EnvironmentFromYaml(const YAML::Node& node, const YamlReader& r, const std::string& key_path) {
+Environment EnvironmentFromYaml(const YAML::Node& node, const config::YamlReader& r, const std::string& key_path) {
   Environment env;
   if (!node) return env;
   r.CheckKeys(node, key_path, {"table", "obstacles", "occluders"});
@@ -80,19 +77,12 @@ Environment EnvironmentFromYaml(const YAML::Node& node, const YamlReader& r, con
         kf.time = r.Number(keys[k], "t", kp);
         kf.position = r.Vector3(keys[k], "xyz", kp);
         if (keys[k]["rpy_deg"]) kf.orientation = FromRpyDeg(r.Vector3(keys[k], "rpy_deg", kp));
-        if (!oc.path.empty() && !(kf.time > oc.path.back().time)) {
-          r.Fail(keys[k]["t"], kp + ".t", "keyframe times must increase");
-        }
         oc.path.push_back(kf);
       }
       env.occluders.push_back(oc);
     }
   }
-  try {
-    env.ValidateOrThrow();
-  } catch (const std::invalid_argument& e) {
-    r.Fail(node, key_path, e.what());
-  }
+  config::ValidateAt(r, node, key_path, [&] { env.ValidateOrThrow(); }, "environment.");
   return env;
 }
 

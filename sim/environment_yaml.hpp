@@ -16,13 +16,13 @@
 ///           - {t: 2.0, xyz: [0.8, 0.6, 0.5], rpy_deg: [90, 0, 0]}
 
 #include "sim/environment.hpp"
-#include "sim/yaml_reader.hpp"
+#include "config/yaml_reader.hpp"
 
 namespace armsight::sim {
 
 /// Throws std::runtime_error "FILE:LINE: environment.KEY: ..." for unknown keys, wrong types and
 /// invalid shapes or paths.
-Environment EnvironmentFromYaml(const YAML::Node& node, const YamlReader& reader,
+Environment EnvironmentFromYaml(const YAML::Node& node, const config::YamlReader& reader,
                                 const std::string& key_path = "environment");
 
 }  // namespace armsight::sim

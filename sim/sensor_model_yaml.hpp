@@ -8,12 +8,12 @@
 ///     # or, for ToF presets:  tof: {systematic_offset_m: 0.004, multipath_gain: 0.5}
 
 #include "sim/sensor_model.hpp"
-#include "sim/yaml_reader.hpp"
+#include "config/yaml_reader.hpp"
 
 namespace armsight::sim {
 
 /// Starts from `fallback` (or from `preset` when given) and applies the overrides; validates.
-SensorModel SensorModelFromYaml(const YAML::Node& node, const YamlReader& reader, const std::string& key_path,
+SensorModel SensorModelFromYaml(const YAML::Node& node, const config::YamlReader& reader, const std::string& key_path,
                                 const SensorModel& fallback);
 
 /// The YAML keys settable for a sensor type.

@@ -1,6 +1,6 @@
 #include "sim/trajectory_yaml.hpp"
 
-#include <yaml-cpp/yaml.h>
+#include "config/yaml_reader.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,76 +12,11 @@ namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
 
-std::string Join(const std::vector<std::string>& items) {
-  std::string s;
-  for (const auto& item : items) s += (s.empty() ? "" : ", ") + item;
-  return s;
+/// A cap: a number for every joint (one-entry vector) or a list of `dof`.
+Eigen::VectorXd Cap(const config::YamlReader& r, const YAML::Node& n, const std::string& path, int dof) {
+  if (n.IsSequence()) return r.VectorAt(n, path, dof, kDegToRad);
+  return Eigen::VectorXd::Constant(1, r.NumberAt(n, path) * kDegToRad);
 }
-
-/// Builds the "FILE:LINE: PATH: WHAT" messages.
-class Parser {
- public:
-  explicit Parser(const std::string& file) : file_(file) {}
-
-  [[noreturn]] void Fail(const YAML::Node& at, const std::string& path,
-                         const std::string& what) const {
-    const int line = at.Mark().line >= 0 ? at.Mark().line + 1 : 0;
-    throw std::runtime_error(file_ + (line > 0 ? ":" + std::to_string(line) : "") + ": " + path +
-                             ": " + what);
-  }
-
-  void CheckKeys(const YAML::Node& map, const std::string& path,
-                 const std::vector<std::string>& valid) const {
-    for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>("?");
-      if (std::find(valid.begin(), valid.end(), key) == valid.end()) {
-        Fail(kv.first, path + "." + key, "unknown key (valid: " + Join(valid) + ")");
-      }
-    }
-  }
-
-  YAML::Node Required(const YAML::Node& map, const std::string& key,
-                      const std::string& path) const {
-    const YAML::Node n = map[key];
-    if (!n) Fail(map, path, "missing key '" + key + "'");
-    return n;
-  }
-
-  double Number(const YAML::Node& n, const std::string& path) const {
-    if (!n.IsScalar()) Fail(n, path, std::string("expected a number, got a ") +
-                                         (n.IsSequence() ? "list" : n.IsMap() ? "map" : "null"));
-    double x = 0;
-    try {
-      x = n.as<double>();
-    } catch (const YAML::Exception&) {
-      Fail(n, path, "expected a number, got '" + n.Scalar() + "'");
-    }
-    if (!std::isfinite(x)) Fail(n, path, "expected a finite number, got '" + n.Scalar() + "'");
-    return x;
-  }
-
-  /// A list of `dof` numbers, each multiplied by `scale`.
-  Eigen::VectorXd List(const YAML::Node& n, const std::string& path, int dof,
-                       double scale) const {
-    if (!n.IsSequence()) Fail(n, path, "expected a list of " + std::to_string(dof) + " numbers");
-    if (static_cast<int>(n.size()) != dof) {
-      Fail(n, path, "expected " + std::to_string(dof) + " values, got " +
-                        std::to_string(n.size()));
-    }
-    Eigen::VectorXd v(dof);
-    for (int i = 0; i < dof; ++i) v[i] = Number(n[i], path + "[" + std::to_string(i) + "]") * scale;
-    return v;
-  }
-
-  /// A cap: a number for every joint (one-entry vector) or a list of `dof`.
-  Eigen::VectorXd Cap(const YAML::Node& n, const std::string& path, int dof, double scale) const {
-    if (n.IsSequence()) return List(n, path, dof, scale);
-    return Eigen::VectorXd::Constant(1, Number(n, path) * scale);
-  }
-
- private:
-  const std::string& file_;
-};
 
 /// YAML key of each Trajectory member named by TrajectoryError::field().
 std::string YamlKey(const std::string& field) {
@@ -111,15 +46,16 @@ void PutCap(YAML::Node& map, const std::string& key, const Eigen::VectorXd& rad)
 
 }  // namespace
 
-Trajectory TrajectoryFromYaml(const YAML::Node& node, const RobotModel& robot,
-                              const std::string& file) {
-  const Parser p(file);
-  const std::string root = "trajectory";
+Trajectory TrajectoryFromYaml(const YAML::Node& node, const RobotModel& robot, const std::string& file) {
+  return TrajectoryFromYaml(node, robot, config::YamlReader(file), "trajectory");
+}
+
+Trajectory TrajectoryFromYaml(const YAML::Node& node, const RobotModel& robot, const config::YamlReader& p,
+                              const std::string& root) {
   const int n = robot.dof();
   if (!node.IsMap()) p.Fail(node, root, "expected a map with keys start_deg, segments");
   p.CheckKeys(node, root, {"start_deg", "segments"});
-  const Eigen::VectorXd q0 =
-      p.List(p.Required(node, "start_deg", root), root + ".start_deg", n, kDegToRad);
+  const Eigen::VectorXd q0 = p.VectorAt(p.Required(node, "start_deg", root), root + ".start_deg", n, kDegToRad);
   const YAML::Node list = p.Required(node, "segments", root);
   if (!list.IsSequence() || list.size() == 0) {
     p.Fail(list, root + ".segments", "expected a non-empty list of segments");
@@ -135,30 +71,25 @@ Trajectory TrajectoryFromYaml(const YAML::Node& node, const RobotModel& robot,
     if (type == "move") {
       p.CheckKeys(s, path, {"type", "to_deg", "speed_deg_s", "accel_deg_s2"});
       MoveSegment m;
-      m.target = p.List(p.Required(s, "to_deg", path), path + ".to_deg", n, kDegToRad);
-      if (s["speed_deg_s"]) m.max_speed = p.Cap(s["speed_deg_s"], path + ".speed_deg_s", n, kDegToRad);
-      if (s["accel_deg_s2"]) {
-        m.max_accel = p.Cap(s["accel_deg_s2"], path + ".accel_deg_s2", n, kDegToRad);
-      }
+      m.target = p.VectorAt(p.Required(s, "to_deg", path), path + ".to_deg", n, kDegToRad);
+      if (s["speed_deg_s"]) m.max_speed = Cap(p, s["speed_deg_s"], path + ".speed_deg_s", n);
+      if (s["accel_deg_s2"]) m.max_accel = Cap(p, s["accel_deg_s2"], path + ".accel_deg_s2", n);
       segments.emplace_back(std::move(m));
     } else if (type == "sine") {
       p.CheckKeys(s, path, {"type", "amplitude_deg", "peak_speed_deg_s", "duration_s", "ramp_s"});
       SineSegment sine;
-      sine.amplitude =
-          p.List(p.Required(s, "amplitude_deg", path), path + ".amplitude_deg", n, kDegToRad);
-      sine.peak_speed = p.List(p.Required(s, "peak_speed_deg_s", path),
-                               path + ".peak_speed_deg_s", n, kDegToRad);
-      sine.duration = p.Number(p.Required(s, "duration_s", path), path + ".duration_s");
-      if (s["ramp_s"]) sine.ramp = p.Number(s["ramp_s"], path + ".ramp_s");
+      sine.amplitude = p.VectorAt(p.Required(s, "amplitude_deg", path), path + ".amplitude_deg", n, kDegToRad);
+      sine.peak_speed = p.VectorAt(p.Required(s, "peak_speed_deg_s", path), path + ".peak_speed_deg_s", n, kDegToRad);
+      sine.duration = p.Number(s, "duration_s", path);
+      if (s["ramp_s"]) sine.ramp = p.Number(s, "ramp_s", path);
       segments.emplace_back(std::move(sine));
     } else if (type == "hold") {
       p.CheckKeys(s, path, {"type", "duration_s"});
       HoldSegment hold;
-      hold.duration = p.Number(p.Required(s, "duration_s", path), path + ".duration_s");
+      hold.duration = p.Number(s, "duration_s", path);
       segments.emplace_back(hold);
     } else {
-      p.Fail(type_node, path + ".type",
-             "unknown segment type '" + type + "' (valid: move, sine, hold)");
+      p.Fail(type_node, path + ".type", "expected move, sine or hold, got '" + type + "'");
     }
   }
 

@@ -26,6 +26,9 @@
 namespace YAML {
 class Node;
 }
+namespace armsight::config {
+class YamlReader;
+}
 
 namespace armsight::sim {
 
@@ -37,6 +40,10 @@ namespace armsight::sim {
 /// LINE is yaml-cpp's Mark().line + 1 of the offending node; `file` is only used in messages.
 Trajectory TrajectoryFromYaml(const YAML::Node& node, const RobotModel& robot,
                               const std::string& file);
+/// The same, with `reader` naming each node's file (a scenario merged from several) and the
+/// section at `key_path`.
+Trajectory TrajectoryFromYaml(const YAML::Node& node, const RobotModel& robot, const config::YamlReader& reader,
+                              const std::string& key_path = "trajectory");
 
 /// The YAML form of a trajectory (its start and segments as given, in degrees), such that
 /// TrajectoryFromYaml of it gives the same motion (to rounding of the degree conversion).

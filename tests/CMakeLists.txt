@@ -89,3 +89,7 @@ armsight_warnings(armsight_benchmarks)
 add_test(NAME ci_regression_sweep
          COMMAND /bin/sh -c "rm -rf '${CMAKE_BINARY_DIR}/ci_regression' && '${CMAKE_BINARY_DIR}/bin/armsight' sweep '${PROJECT_SOURCE_DIR}/scenarios/sweeps/ci_regression.yaml' --out '${CMAKE_BINARY_DIR}/ci_regression' --jobs 2")
 set_tests_properties(ci_regression_sweep PROPERTIES TIMEOUT 900)
+
+# config_test: the configuration layer (config/) and the messages of every config section.
+file(GLOB CONFIG_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/config/*_test.cpp)
+armsight_test(config_test SOURCES ${CONFIG_TESTS} LIBS harness)

@@ -129,8 +129,8 @@ struct ArticulatedConfig {
   /** Iterations per recovery hypothesis. @pre >= 1 */
   int recovery_iterations = 30;
 
-  /// Throws std::invalid_argument naming the field ("articulated.max_iterations: expected >= 1,
-  /// got 0").
+  /// Throws config::ConfigError naming the field as the YAML spells it, in its units
+  /// ("articulated.max_step_deg: expected > 0, got -1"; tracker/tracker_fields.cpp).
   void ValidateOrThrow() const;
 };
 

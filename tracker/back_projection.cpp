@@ -1,16 +1,18 @@
 #include "tracker/back_projection.hpp"
 
+#include "tracker/tracker_fields.hpp"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
 namespace armsight::tracker {
 
-void BackProjectionConfig::ValidateOrThrow() const {
-  if (pixel_stride < 1) throw std::invalid_argument("preprocess.pixel_stride: expected >= 1, got " + std::to_string(pixel_stride));
-  if (workspace.isEmpty()) throw std::invalid_argument("preprocess.workspace: expected min < max");
-  if (!std::isfinite(table_clearance_m) || !std::isfinite(table_z_m)) throw std::invalid_argument("preprocess.table_clearance_m: expected a finite number");
-  if (!(min_depth_m >= 0 && max_depth_m > min_depth_m)) throw std::invalid_argument("preprocess.max_depth_m: expected > min_depth_m");
+void BackProjectionConfig::ValidateOrThrow(const std::string& prefix) const {
+  config::Validate(*this, BackProjectionFields(), prefix);
+  const config::Check c(prefix);
+  if (workspace.isEmpty()) c.Fail("workspace", "min < max", "an empty box");
+  c.Compare("max_depth_m", max_depth_m, ">", "min_depth_m", min_depth_m);
 }
 
 WorldCloud BackProject(const FrameSet& frames, const BackProjectionConfig& c) {

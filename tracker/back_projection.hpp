@@ -5,6 +5,7 @@
 #include "tracker/depth_frame.hpp"
 
 #include <Eigen/Geometry>
+#include <string>
 #include <vector>
 
 namespace armsight::tracker {
@@ -22,8 +23,9 @@ struct BackProjectionConfig {
   /** Drop depths outside this range, m. */
   double min_depth_m = 0.1;
   double max_depth_m = 8.0;
-  /// Throws std::invalid_argument naming the field.
-  void ValidateOrThrow() const;
+  /// Throws config::ConfigError naming the field after `prefix`, the section that holds these
+  /// settings ("articulated.pixel_stride: expected an integer in [1, 16384], got 0").
+  void ValidateOrThrow(const std::string& prefix = "back_projection.") const;
 };
 
 struct WorldCloud {

@@ -1,5 +1,7 @@
 #include "tracker/cloud_filters.hpp"
 
+#include "tracker/tracker_fields.hpp"
+
 #include <pcl/features/normal_3d.h>
 #include <pcl/filters/statistical_outlier_removal.h>
 #include <pcl/point_cloud.h>
@@ -15,13 +17,11 @@
 
 namespace armsight::tracker {
 
-void CloudFilterConfig::ValidateOrThrow() const {
-  auto fail = [](const std::string& f, const std::string& e) { throw std::invalid_argument("preprocess." + f + ": expected " + e); };
-  if (!(voxel_m >= 0)) fail("voxel_m", ">= 0");
-  if (outlier_k < 2) fail("outlier_k", ">= 2");
-  if (!(outlier_std > 0)) fail("outlier_std", "> 0");
-  if (!(mls_radius_m > 0)) fail("mls_radius_m", "> 0");
-  if (normal_k < 3) fail("normal_k", ">= 3");
+void CloudFilterConfig::ValidateOrThrow(const std::string& prefix) const {
+  config::Validate(*this, CloudFilterFields(), prefix);
+  const config::Check c(prefix);
+  c.InRange("outlier_k", outlier_k, config::Range::Closed(2, 1000));
+  c.InRange("normal_k", normal_k, config::Range::Closed(3, 1000));
 }
 
 namespace {

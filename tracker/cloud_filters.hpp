@@ -6,6 +6,7 @@
 #include "tracker/back_projection.hpp"
 
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 namespace armsight::tracker {
@@ -27,8 +28,8 @@ struct CloudFilterConfig {
       that saw the point. */
   bool normals = true;
   int normal_k = 16;  ///< @pre >= 3
-  /// Throws std::invalid_argument naming the field.
-  void ValidateOrThrow() const;
+  /// Throws config::ConfigError naming the field ("paper.voxel_m: expected >= 0, got -1").
+  void ValidateOrThrow(const std::string& prefix = "filter.") const;
 };
 
 struct FilteredCloud {

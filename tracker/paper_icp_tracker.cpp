@@ -65,13 +65,6 @@ class Tree : public pcl::search::KdTree<pcl::PointXYZ> {
   std::unique_ptr<Index> index_;
 };
 
-template <typename T>
-[[noreturn]] void Fail(const std::string& field, const std::string& expected, T got) {
-  std::ostringstream s;
-  s << "paper." << field << ": expected " << expected << ", got " << got;
-  throw std::invalid_argument(s.str());
-}
-
 // PCL IterativeClosestPoint with its iteration count visible. Double precision: the transform
 // is accumulated over up to 100 iterations (and float SVD trips GCC 12's -Warray-bounds in
 // Eigen's Umeyama).
@@ -124,26 +117,7 @@ Fit Inliers(const Cloud& model, const Eigen::Isometry3f& T_world_link, Tree& tre
 
 }  // namespace
 
-void PaperIcpConfig::ValidateOrThrow() const {
-  if (!(max_correspondence_distance_m > 0) || !std::isfinite(max_correspondence_distance_m))
-    Fail("max_correspondence_distance_m", "> 0", max_correspondence_distance_m);
-  if (max_iterations < 1) Fail("max_iterations", ">= 1", max_iterations);
-  if (!(transformation_epsilon >= 0)) Fail("transformation_epsilon", ">= 0", transformation_epsilon);
-  if (!(euclidean_fitness_epsilon >= 0)) Fail("euclidean_fitness_epsilon", ">= 0", euclidean_fitness_epsilon);
-  if (links.empty()) Fail("links", "at least one link", "none");
-  if (sweeps_per_update < 1) Fail("sweeps_per_update", ">= 1", sweeps_per_update);
-  if (!(model_resolution_m > 0) || !std::isfinite(model_resolution_m))
-    Fail("model_resolution_m", "> 0", model_resolution_m);
-  if (model_view_subdivisions < 0 || model_view_subdivisions > 4)
-    Fail("model_view_subdivisions", "0..4", model_view_subdivisions);
-  if (!(crop_margin_m >= 0) || !std::isfinite(crop_margin_m)) Fail("crop_margin_m", ">= 0", crop_margin_m);
-  if (min_points < 1) Fail("min_points", ">= 1", min_points);
-  if (min_correspondences < 3) Fail("min_correspondences", ">= 3", min_correspondences);
-  if (!(lost_min_inlier_fraction >= 0 && lost_min_inlier_fraction <= 1))
-    Fail("lost_min_inlier_fraction", "in [0, 1]", lost_min_inlier_fraction);
-  back_projection.ValidateOrThrow();
-  filter.ValidateOrThrow();
-}
+// PaperIcpConfig::ValidateOrThrow: tracker/paper_icp_config.cpp
 
 struct PaperIcpTracker::Impl {
   struct LinkModel {

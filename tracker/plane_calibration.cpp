@@ -4,6 +4,8 @@
 
 #include "tracker/camera_frame_points.hpp"
 
+#include "config/check.hpp"
+
 #include <pcl/ModelCoefficients.h>
 #include <pcl/point_types.h>
 #include <pcl/segmentation/sac_segmentation.h>
@@ -22,8 +24,8 @@ namespace {
 template <typename T>
 [[noreturn]] void Fail(const std::string& field, const std::string& expected, T got) {
   std::ostringstream s;
-  s << "plane_calibration." << field << ": expected " << expected << ", got " << got;
-  throw std::invalid_argument(s.str());
+  s << got;
+  config::Check("plane_calibration.").Fail(field, expected, s.str());
 }
 
 std::string Num(double v, int precision = 3) {

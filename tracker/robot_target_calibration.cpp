@@ -4,6 +4,8 @@
 #include "robots/link_cloud.hpp"
 #include "tracker/camera_frame_points.hpp"
 
+#include "config/check.hpp"
+
 #include <nanoflann.hpp>
 
 #include <Eigen/Cholesky>
@@ -23,8 +25,8 @@ namespace {
 template <typename T>
 [[noreturn]] void Fail(const std::string& field, const std::string& expected, T got) {
   std::ostringstream s;
-  s << "robot_target." << field << ": expected " << expected << ", got " << got;
-  throw std::invalid_argument(s.str());
+  s << got;
+  config::Check("robot_target.").Fail(field, expected, s.str());
 }
 
 bool Positive(double v) { return v > 0 && std::isfinite(v); }

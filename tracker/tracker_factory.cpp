@@ -1,5 +1,6 @@
 #include "tracker/tracker_factory.hpp"
 
+#include "config/check.hpp"
 #include "tracker/articulated_tracker.hpp"
 
 #include <stdexcept>
@@ -14,9 +15,7 @@ const std::vector<std::string>& TrackerMethods() {
 void TrackerConfig::ValidateOrThrow() const {
   if (method == "articulated") return articulated.ValidateOrThrow();
   if (method == "paper") return paper.ValidateOrThrow();
-  std::string valid;
-  for (const std::string& n : TrackerMethods()) valid += (valid.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("tracker.method: unknown method '" + method + "' (valid: " + valid + ")");
+  config::Check().Fail("method", config::OneOf(TrackerMethods()), "'" + method + "'");
 }
 
 std::unique_ptr<Tracker> MakeTracker(const RobotModel& robot, const TrackerConfig& config) {

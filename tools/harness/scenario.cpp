@@ -5,7 +5,7 @@
 #include "sim/sensor_model_yaml.hpp"
 #include "sim/environment_yaml.hpp"
 #include "sim/trajectory_yaml.hpp"
-#include "sim/yaml_reader.hpp"
+#include "config/yaml_fields.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -21,7 +21,7 @@ std::string Relative(const std::string& base_dir, const std::string& p) {
 }
 }  // namespace
 
-std::vector<int> ScoredJointsFromYaml(const YAML::Node& sc, const sim::YamlReader& r, int dof) {
+std::vector<int> ScoredJointsFromYaml(const YAML::Node& sc, const config::YamlReader& r, int dof) {
   std::vector<int> joints;
   for (int j = 0; j < dof; ++j) joints.push_back(j);
   if (!sc) return joints;
@@ -30,32 +30,50 @@ std::vector<int> ScoredJointsFromYaml(const YAML::Node& sc, const sim::YamlReade
     if (!js.IsSequence() || js.size() == 0) r.Fail(js, "scoring.joints", "expected a non-empty list of joint numbers (1-based)");
     joints.clear();
     for (const auto& v : js) {
-      int j = 0;
-      try {
-        j = v.as<int>();
-      } catch (const YAML::Exception&) {
-        r.Fail(v, "scoring.joints", "expected a joint number, got '" + v.Scalar() + "'");
-      }
-      if (j < 1 || j > dof) r.Fail(v, "scoring.joints", "joint " + std::to_string(j) + " out of range 1.." + std::to_string(dof));
+      const int j = r.IntegerAt(v, "scoring.joints", config::Range::Closed(1, dof));
       joints.push_back(j - 1);
     }
   }
   return joints;
 }
 
+namespace {
+
+/// The scenario's own scalars (the sections have their own fields).
+struct TopLevel {
+  std::string name;
+  double duration_s = -1;  ///< absent: the trajectory's duration
+  int seed = 1;
+};
+
+const std::vector<std::string>& SectionKeys() {
+  static const std::vector<std::string> keys = {"robot", "rig", "cameras", "sensor", "environment", "trajectory",
+                                                "joints_deg", "physics", "tracker", "timing", "scoring"};
+  return keys;
+}
+
+}  // namespace
+
 Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides) {
   const ScenarioTree tree = LoadScenarioTree(path, overrides);
   const YAML::Node& root = tree.root;
-  const sim::YamlReader& r = tree.reader;
-  r.CheckKeys(root, "scenario", {"name", "robot", "rig", "cameras", "sensor", "environment", "trajectory", "joints_deg",
-                                 "physics", "tracker", "timing", "scoring", "duration_s", "seed"});
+  const config::YamlReader& r = tree.reader;
+  static const std::vector<config::Field<TopLevel>> top_fields = {
+      config::Text("name", &TopLevel::name),
+      config::Number("duration_s", &TopLevel::duration_s, config::Range::Above(0)),
+      config::Integer("seed", &TopLevel::seed, config::Range::Closed(0, 2147483647)),
+  };
+  TopLevel top;
+  top.name = fs::path(path).stem().string();
+  if (!root.IsMap()) r.Fail(root, "", "expected a map of scenario keys");
+  config::ReadFields(root, r, "", top_fields, top, SectionKeys());
   const std::string dir = fs::path(path).parent_path().string();
   Scenario s;
   s.file = path;
-  s.name = r.Text(root, "name", "scenario", fs::path(path).stem().string());
+  s.name = top.name;
 
   const YAML::Node robot = root["robot"];
-  if (!robot) r.Fail(root, "scenario", "missing key 'robot'");
+  if (!robot) r.Fail(root, "", "missing key 'robot'");
   r.CheckKeys(robot, "robot", {"path", "tool"});
   s.robot_path = Relative(dir, r.Text(robot, "path", "robot"));
   s.tool_path = Relative(dir, r.Text(robot, "tool", "robot", ""));
@@ -67,7 +85,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
 
   if (root["rig"] && root["cameras"]) r.Fail(root["cameras"], "cameras", "give either 'rig' or 'cameras', not both");
   if (root["rig"]) {
-    const std::string rig = Relative(dir, r.Text(root, "rig", "scenario"));
+    const std::string rig = Relative(dir, r.Text(root, "rig", ""));
     try {
       s.cameras = sim::LoadRig(rig);
     } catch (const std::exception& e) {
@@ -76,7 +94,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   } else if (root["cameras"]) {
     s.cameras = sim::RigFromYaml(root["cameras"], r, "cameras");
   } else {
-    r.Fail(root, "scenario", "no camera: give 'rig' (a rig file) or a 'cameras' list");
+    r.Fail(root, "", "no camera: give 'rig' (a rig file) or a 'cameras' list");
   }
   if (s.cameras.empty()) r.Fail(root["rig"] ? root["rig"] : root["cameras"], "cameras", "no camera in the rig");
   if (const YAML::Node sensor = root["sensor"]) {
@@ -86,11 +104,11 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   s.environment = sim::EnvironmentFromYaml(root["environment"], r, "environment");
 
   if (root["trajectory"] && root["joints_deg"]) r.Fail(root["joints_deg"], "joints_deg", "give either 'trajectory' or 'joints_deg'");
-  const double duration = r.Number(root, "duration_s", "scenario", -1.0);
+  const double duration = top.duration_s;  // > 0, or -1: absent
   if (root["trajectory"]) {
-    s.trajectory = std::make_shared<sim::Trajectory>(sim::TrajectoryFromYaml(root["trajectory"], s.robot, r.FileOf(root["trajectory"])));
+    s.trajectory = std::make_shared<sim::Trajectory>(sim::TrajectoryFromYaml(root["trajectory"], s.robot, r, "trajectory"));
   } else {
-    const Eigen::VectorXd q = root["joints_deg"] ? Eigen::VectorXd(r.Vector(root, "joints_deg", "scenario", s.robot.dof()) * M_PI / 180.0)
+    const Eigen::VectorXd q = root["joints_deg"] ? Eigen::VectorXd(r.VectorAt(root["joints_deg"], "joints_deg", s.robot.dof()) * M_PI / 180.0)
                                                  : Eigen::VectorXd::Zero(s.robot.dof());
     try {
       s.trajectory = std::make_shared<sim::Trajectory>(s.robot, q, std::vector<sim::Segment>{sim::HoldSegment{std::max(duration, 1e-3)}});
@@ -98,35 +116,24 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
       r.Fail(root["joints_deg"], "joints_deg", e.what());
     }
   }
-  s.duration_s = duration >= 0 ? duration : s.trajectory->Duration();
-  if (!(s.duration_s > 0)) r.Fail(root["duration_s"], "duration_s", "expected > 0");
+  s.duration_s = duration > 0 ? duration : s.trajectory->Duration();
   s.physics.kinematic = true;
   if (const YAML::Node p = root["physics"]) {
-    r.CheckKeys(p, "physics", {"mode", "dt_s", "gravity"});
-    const std::string mode = r.Text(p, "mode", "physics", "kinematic");
-    if (mode != "kinematic" && mode != "dynamic") r.Fail(p["mode"], "physics.mode", "expected kinematic or dynamic, got '" + mode + "'");
-    s.physics.kinematic = mode == "kinematic";
-    s.physics.physics_dt = r.Number(p, "dt_s", "physics", s.physics.physics_dt);
+    config::ReadFields(p, r, "physics", sim::PhysicsFields(), s.physics, {"gravity"});
     if (!r.Bool(p, "gravity", "physics", true)) s.physics.gravity.setZero();
-    try {
-      s.physics.ValidateOrThrow();
-    } catch (const std::invalid_argument& e) {
-      r.Fail(p, "physics", e.what());
-    }
+    config::ValidateAt(r, root, "", [&] { s.physics.ValidateOrThrow(); });
   }
   s.tracker = TrackerFromYaml(root["tracker"], r);
   if (const YAML::Node t = root["timing"]) {
-    r.CheckKeys(t, "timing", {"mode", "slowdown"});
-    const std::string mode = r.Text(t, "mode", "timing", "lockstep");
-    if (mode != "lockstep" && mode != "realtime") r.Fail(t["mode"], "timing.mode", "expected lockstep or realtime, got '" + mode + "'");
-    s.timing.realtime = mode == "realtime";
-    s.timing.slowdown = r.Number(t, "slowdown", "timing", 1.0);
-    if (!(s.timing.slowdown > 0) || !std::isfinite(s.timing.slowdown)) r.Fail(t["slowdown"], "timing.slowdown", "expected a number > 0");
+    using T = Scenario::Timing;
+    static const std::vector<config::Field<T>> timing_fields = {
+        config::Choice("mode", &T::realtime, std::vector<std::pair<std::string, bool>>{{"lockstep", false}, {"realtime", true}}),
+        config::Number("slowdown", &T::slowdown, config::Range::Above(0)),
+    };
+    config::ReadFields(t, r, "timing", timing_fields, s.timing);
   }
   s.scored_joints = ScoredJointsFromYaml(root["scoring"], r, s.robot.dof());
-  const double seed = r.Number(root, "seed", "scenario", 1.0);
-  if (seed < 0 || seed != std::floor(seed)) r.Fail(root["seed"], "seed", "expected a non-negative whole number");
-  s.seed = static_cast<std::uint64_t>(seed);
+  s.seed = static_cast<std::uint64_t>(top.seed);
   return s;
 }
 

@@ -60,6 +60,6 @@ struct Scenario {
 Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
 
 /// A `scoring:` section's joints (1-based in YAML) as 0-based indices; absent: all `dof` joints.
-std::vector<int> ScoredJointsFromYaml(const YAML::Node& scoring, const sim::YamlReader& reader, int dof);
+std::vector<int> ScoredJointsFromYaml(const YAML::Node& scoring, const config::YamlReader& reader, int dof);
 
 }  // namespace armsight::harness

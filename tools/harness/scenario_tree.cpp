@@ -41,22 +41,22 @@ YAML::Node Merge(const YAML::Node& base, const YAML::Node& over) {
   return out;
 }
 
-YAML::Node LoadMerged(const std::string& path, sim::YamlReader& reader, std::vector<std::string>& chain) {
+YAML::Node LoadMerged(const std::string& path, config::YamlReader& reader, std::vector<std::string>& chain) {
   const std::string canonical = fs::weakly_canonical(path).string();
   for (const std::string& c : chain) {
     if (c == canonical) throw std::runtime_error(path + ": extends: cycle (" + chain.front() + " ... " + path + ")");
   }
   chain.push_back(canonical);
-  YAML::Node root = sim::YamlReader::LoadFile(path);
+  YAML::Node root = config::YamlReader::LoadFile(path);
   if (!root.IsMap()) throw std::runtime_error(path + ": expected a map of scenario keys");
   const fs::path dir = fs::path(path).parent_path();
   ResolvePaths(root, dir);
   YAML::Node base;
   bool has_base = false;
   if (const YAML::Node ext = root["extends"]) {
-    if (!ext.IsScalar()) sim::YamlReader(path).Fail(ext, "extends", "expected the path of a scenario file");
+    if (!ext.IsScalar()) config::YamlReader(path).Fail(ext, "extends", "expected the path of a scenario file");
     const std::string base_path = Absolute(dir, ext.as<std::string>());
-    if (!fs::exists(base_path)) sim::YamlReader(path).Fail(ext, "extends", "file not found: " + base_path);
+    if (!fs::exists(base_path)) config::YamlReader(path).Fail(ext, "extends", "file not found: " + base_path);
     base = LoadMerged(base_path, reader, chain);
     has_base = true;
   }
@@ -75,7 +75,7 @@ bool IsIndex(const std::string& s) {
 
 }  // namespace
 
-void ApplyOverride(YAML::Node& root, const std::string& assignment, sim::YamlReader& reader) {
+void ApplyOverride(YAML::Node& root, const std::string& assignment, config::YamlReader& reader) {
   const size_t eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) throw std::runtime_error("--set " + assignment + ": expected key=value");
   const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
@@ -86,6 +86,7 @@ void ApplyOverride(YAML::Node& root, const std::string& assignment, sim::YamlRea
     throw std::runtime_error("--set " + assignment + ": malformed value: " + e.msg);
   }
   if (!value.IsDefined() || value.IsNull()) value = YAML::Node(text);
+  config::YamlReader::CheckDuplicateKeys(value, "--set " + assignment, false);
   std::vector<std::string> parts;
   for (size_t a = 0;;) {
     const size_t b = key.find('.', a);
@@ -140,7 +141,7 @@ void ApplyOverride(YAML::Node& root, const std::string& assignment, sim::YamlRea
 }
 
 ScenarioTree LoadScenarioTree(const std::string& path, const std::vector<std::string>& overrides) {
-  ScenarioTree t{YAML::Node(), sim::YamlReader(path)};
+  ScenarioTree t{YAML::Node(), config::YamlReader(path)};
   std::vector<std::string> chain;
   t.root = LoadMerged(path, t.reader, chain);
   for (const std::string& o : overrides) ApplyOverride(t.root, o, t.reader);

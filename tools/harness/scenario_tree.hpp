@@ -6,7 +6,7 @@
 /// still points where its own file meant; a `--set` path is relative to the scenario's folder.
 /// A key set to null (`trajectory: ~`) removes what the base scenario gave it.
 
-#include "sim/yaml_reader.hpp"
+#include "config/yaml_reader.hpp"
 
 #include <string>
 #include <vector>
@@ -15,7 +15,7 @@ namespace armsight::harness {
 
 struct ScenarioTree {
   YAML::Node root;          ///< the merged document
-  sim::YamlReader reader;   ///< names, for any node, the file (or --set) it came from
+  config::YamlReader reader;   ///< names, for any node, the file (or --set) it came from
 };
 
 /// `overrides`: "key.path=value" with dotted keys and numeric list indices
@@ -26,6 +26,6 @@ ScenarioTree LoadScenarioTree(const std::string& path, const std::vector<std::st
 
 /// Applies one "key.path=value" override to `root` (as LoadScenarioTree does for each), the
 /// value registered with `reader` as its own source ("--set key=value") for messages.
-void ApplyOverride(YAML::Node& root, const std::string& assignment, sim::YamlReader& reader);
+void ApplyOverride(YAML::Node& root, const std::string& assignment, config::YamlReader& reader);
 
 }  // namespace armsight::harness

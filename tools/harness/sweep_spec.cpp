@@ -1,6 +1,6 @@
 #include "harness/sweep_spec.hpp"
 
-#include "sim/yaml_reader.hpp"
+#include "config/yaml_fields.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -21,7 +21,7 @@ std::string YamlText(const YAML::Node& n) {
   return e.c_str();
 }
 
-SetList ReadSets(const sim::YamlReader& r, const YAML::Node& map, const std::string& key_path) {
+SetList ReadSets(const config::YamlReader& r, const YAML::Node& map, const std::string& key_path) {
   if (!map.IsMap()) r.Fail(map, key_path, "expected a map of run keys to values (e.g. {tracker.method: paper})");
   SetList sets;
   for (const auto& kv : map) {
@@ -42,7 +42,7 @@ std::string Slug(const std::string& label) {
   return s.empty() ? "_" : s;
 }
 
-std::vector<std::string> TextList(const sim::YamlReader& r, const YAML::Node& n, const std::string& key_path) {
+std::vector<std::string> TextList(const config::YamlReader& r, const YAML::Node& n, const std::string& key_path) {
   if (!n) return {};
   if (n.IsScalar()) return {n.Scalar()};
   if (!n.IsSequence()) r.Fail(n, key_path, "expected a name or a list of names");
@@ -54,7 +54,7 @@ std::vector<std::string> TextList(const sim::YamlReader& r, const YAML::Node& n,
   return out;
 }
 
-SweepAxis ReadAxis(const sim::YamlReader& r, const YAML::Node& a, const std::string& path) {
+SweepAxis ReadAxis(const config::YamlReader& r, const YAML::Node& a, const std::string& path) {
   r.CheckKeys(a, path, {"name", "key", "values"});
   SweepAxis axis;
   axis.name = r.Text(a, "name", path);
@@ -92,25 +92,34 @@ SweepAxis ReadAxis(const sim::YamlReader& r, const YAML::Node& a, const std::str
 }  // namespace
 
 SweepSpec LoadSweep(const std::string& path) {
-  const YAML::Node root = sim::YamlReader::LoadFile(path);
-  const sim::YamlReader r(path);
-  r.CheckKeys(root, "sweep", {"name", "base", "set", "axes", "repetitions", "base_seed", "curves", "regression"});
+  const YAML::Node root = config::YamlReader::LoadFile(path);
+  const config::YamlReader r(path);
+  using S = SweepSpec;
+  static const std::vector<config::Field<S>> fields = {
+      config::Text("name", &S::name),
+      config::Text("base", &S::base_scenario).Required(),
+      config::Integer("repetitions", &S::repetitions, config::Range::Closed(1, 100000)),
+      config::Integer("base_seed", &S::base_seed, config::Range::Closed(0, 2147483647)),
+  };
   const fs::path dir = fs::path(path).parent_path();
   SweepSpec s;
   s.file = path;
-  s.name = r.Text(root, "name", "sweep", fs::path(path).stem().string());
-
-  const std::string base = r.Text(root, "base", "sweep");
+  s.name = fs::path(path).stem().string();
+  if (!root.IsMap()) r.Fail(root, "", "expected a map of sweep keys");
+  s.base_seed = -1;  // not given: the base scenario's
+  config::ReadFields(root, r, "", fields, s, {"set", "axes", "curves", "regression"});
+  const std::string base = s.base_scenario;
   s.base_scenario = fs::path(base).is_absolute() ? base : (dir / base).lexically_normal().string();
   if (!fs::is_regular_file(s.base_scenario)) r.Fail(root["base"], "base", "scenario not found: " + s.base_scenario);
-  s.base_seed = 1;
-  try {
-    const YAML::Node scenario = YAML::LoadFile(s.base_scenario);
-    if (scenario.IsMap() && scenario["seed"] && scenario["seed"].IsScalar()) s.base_seed = scenario["seed"].as<int>();
-  } catch (const YAML::Exception&) {
-    // The run reports a broken scenario; the seed then stays 1.
+  if (s.base_seed < 0) {
+    s.base_seed = 1;
+    try {
+      const YAML::Node scenario = config::YamlReader::LoadFile(s.base_scenario);
+      if (scenario.IsMap() && scenario["seed"]) s.base_seed = config::YamlReader(s.base_scenario).IntegerAt(scenario["seed"], "seed", config::Range::Closed(0, 2147483647));
+    } catch (const std::runtime_error&) {
+      // The run reports a broken scenario; the seed then stays 1.
+    }
   }
-  s.base_seed = r.Integer(root, "base_seed", "sweep", s.base_seed);
   if (root["set"]) s.set = ReadSets(r, root["set"], "set");
 
   if (const YAML::Node axes = root["axes"]) {
@@ -127,8 +136,6 @@ SweepSpec LoadSweep(const std::string& path) {
       s.axes.push_back(std::move(axis));
     }
   }
-  s.repetitions = r.Integer(root, "repetitions", "sweep", 1);
-  if (s.repetitions < 1) r.Fail(root["repetitions"], "repetitions", "expected >= 1, got " + std::to_string(s.repetitions));
 
   if (const YAML::Node curves = root["curves"]) {
     if (!curves.IsSequence()) r.Fail(curves, "curves", "expected a list of curves");
@@ -147,21 +154,17 @@ SweepSpec LoadSweep(const std::string& path) {
       curve.name = r.Text(c, "name", cpath, curve.y + "_vs_" + curve.x);
       curve.title = r.Text(c, "title", cpath, curve.y + " vs " + curve.x);
       curve.group = TextList(r, c["group"], cpath + ".group");
-      curve.x_scale = r.Text(c, "x_scale", cpath, "auto");
-      const std::string ys = r.Text(c, "y_scale", cpath, "linear");
-      if (ys != "linear" && ys != "log") r.Fail(c["y_scale"], cpath + ".y_scale", "expected linear or log, got '" + ys + "'");
-      curve.y_log = ys == "log";
+      static const std::vector<std::string> x_scales = {"auto", "linear", "symlog", "categorical"};
+      std::vector<std::pair<std::string, int>> x_choices;
+      for (size_t k = 0; k < x_scales.size(); ++k) x_choices.emplace_back(x_scales[k], static_cast<int>(k));
+      if (c["x_scale"]) curve.x_scale = x_scales[static_cast<size_t>(r.ChoiceAt(c["x_scale"], cpath + ".x_scale", x_choices))];
+      if (c["y_scale"]) curve.y_log = r.ChoiceAt(c["y_scale"], cpath + ".y_scale", {{"linear", 0}, {"log", 1}}) == 1;
       const auto unknown_axis = [&](const YAML::Node& at, const std::string& kpath, const std::string& n) {
-        const std::string near = sim::NearestName(n, axis_names);
-        r.Fail(at, kpath, "'" + n + "' is not an axis" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+        r.Fail(at, kpath, config::UnknownName("axis '" + n + "'", n, axis_names, "axes"));
       };
       if (!is_axis(curve.x)) unknown_axis(c["x"], cpath + ".x", curve.x);
       for (const auto& g : curve.group) {
         if (!is_axis(g)) unknown_axis(c["group"], cpath + ".group", g);
-      }
-      const std::string sc = curve.x_scale;
-      if (sc != "auto" && sc != "linear" && sc != "symlog" && sc != "categorical") {
-        r.Fail(c["x_scale"], cpath + ".x_scale", "expected auto, linear, symlog or categorical, got '" + sc + "'");
       }
       for (char& ch : curve.name) {
         if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_' && ch != '-' && ch != '.') ch = '_';
@@ -180,11 +183,14 @@ SweepSpec LoadSweep(const std::string& path) {
       for (const auto& kv : tols) {
         const std::string metric = kv.first.as<std::string>();
         const std::string tpath = "regression.tolerances." + metric;
-        r.CheckKeys(kv.second, tpath, {"abs", "rel"});
+        static const std::vector<config::Field<Tolerance>> tolerance_fields = {
+            config::Number("abs", &Tolerance::abs, config::Range::AtLeast(0)),
+            config::Number("rel", &Tolerance::rel, config::Range::AtLeast(0)),
+        };
         Tolerance t;
-        t.abs = r.Number(kv.second, "abs", tpath, 0.0);
-        t.rel = r.Number(kv.second, "rel", tpath, 0.0);
-        if (t.abs < 0 || t.rel < 0) r.Fail(kv.second, tpath, "expected abs and rel >= 0");
+        t.abs = 0;
+        t.rel = 0;
+        config::ReadFields(kv.second, r, tpath, tolerance_fields, t);
         spec.tolerances.emplace_back(metric, t);
       }
     }

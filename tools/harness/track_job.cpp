@@ -102,7 +102,7 @@ void WriteTrackReport(const fs::path& out, const TrackOptions& o, const tracker:
 TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
   const fs::path out(out_dir);
   // Settings first: a mistake should not wait for a device.
-  sim::YamlReader reader("track");
+  config::YamlReader reader("track");
   YAML::Node root(YAML::NodeType::Map);
   root["tracker"]["method"] = o.tracker_method;
   for (const auto& a : o.set) ApplyOverride(root, a, reader);

@@ -1,14 +1,13 @@
 #pragma once
-/// @file A scenario's `tracker:` section: the method by name and the settings of each, with the
-/// fields of tracker/articulated_config.hpp and tracker/paper_icp_tracker.hpp (angles as *_deg):
+/// @file A scenario's `tracker:` section: the tracker's settings (tracker/tracker_yaml.hpp) and,
+/// for simulated runs only, joint encoders:
 ///
 ///   tracker:
-///     method: articulated            # or paper
-///     articulated: {max_iterations: 8, loss: tukey, loss_scale_m: 0.02, ...}
-///     paper: {max_correspondence_distance_m: 0.003, max_iterations: 100, ...}
+///     method: articulated
+///     articulated: {...}
 ///     prior: {std_deg: 0.5, bias_deg: 0.0}   # optional joint encoders (truth + bias + noise)
 
-#include "sim/yaml_reader.hpp"
+#include "config/yaml_reader.hpp"
 #include "tracker/tracker_factory.hpp"
 
 namespace armsight::harness {
@@ -26,8 +25,7 @@ struct TrackerSection {
   EncoderPriorConfig prior;
 };
 
-/// Parses the section (absent: the defaults); errors name the file, line and key, valid keys
-/// listed for an unknown one.
-TrackerSection TrackerFromYaml(const YAML::Node& node, const sim::YamlReader& reader);
+/// Parses the section (absent: the defaults); errors name the file, line and key.
+TrackerSection TrackerFromYaml(const YAML::Node& node, const config::YamlReader& reader);
 
 }  // namespace armsight::harness

@@ -1,0 +1,106 @@
+#include "tracker/tracker_fields.hpp"
+
+namespace armsight::tracker {
+
+using config::Range;
+
+namespace {
+const Range kPositive = Range::Above(0), kNonNegative = Range::AtLeast(0), kFraction = Range::Closed(0, 1);
+constexpr double kMaxPoints = 1e7;  ///< more points than any camera set gives: a typo
+}  // namespace
+
+const std::vector<config::Field<BackProjectionConfig>>& BackProjectionFields() {
+  using B = BackProjectionConfig;
+  static const std::vector<config::Field<B>> f = {
+      config::Integer("pixel_stride", &B::pixel_stride, Range::Closed(1, 16384)),
+      config::Number("table_clearance_m", &B::table_clearance_m, Range::Finite()),
+      config::Number("table_z_m", &B::table_z_m, Range::Finite()),
+      config::Number("min_depth_m", &B::min_depth_m, kNonNegative),
+      config::Number("max_depth_m", &B::max_depth_m, kPositive),
+  };
+  return f;
+}
+
+const std::vector<config::Field<CloudFilterConfig>>& CloudFilterFields() {
+  using F = CloudFilterConfig;
+  static const std::vector<config::Field<F>> f = {
+      config::Number("voxel_m", &F::voxel_m, kNonNegative),
+      config::Flag("outlier_removal", &F::outlier_removal),
+      config::Number("outlier_std", &F::outlier_std, kPositive),
+      config::Flag("mls", &F::mls),
+      config::Number("mls_radius_m", &F::mls_radius_m, kPositive),
+  };
+  return f;
+}
+
+const std::vector<config::Field<ArticulatedConfig>>& ArticulatedFields() {
+  using A = ArticulatedConfig;
+  static const std::vector<config::Field<A>> f = config::Concat<A>(
+      {
+          config::Integer("max_observed_points", &A::max_observed_points, Range::Closed(1, kMaxPoints)),
+          config::Integer("min_observed_points", &A::min_observed_points, Range::Closed(1, kMaxPoints)),
+          config::Number("model_resolution_m", &A::model_resolution_m, kPositive),
+          config::Integer("model_view_subdivisions", &A::model_view_subdivisions, Range::Closed(0, 4)),
+          config::Number("model_to_observation_spacing_m", &A::model_to_observation_spacing_m, kPositive),
+          config::Choice("search", &A::search,
+                         {{"distance_field", CorrespondenceSearch::kDistanceField}, {"kd_tree", CorrespondenceSearch::kKdTree}}),
+          config::Number("field_voxel_m", &A::field_voxel_m, kPositive),
+          config::Number("max_correspondence_m", &A::max_correspondence_m, kPositive),
+          config::Choice("loss", &A::loss, {{"huber", RobustLoss::kHuber}, {"tukey", RobustLoss::kTukey}}),
+          config::Number("loss_scale_m", &A::loss_scale_m, kPositive),
+          config::Number("occlusion_margin_m", &A::occlusion_margin_m, kNonNegative),
+          config::Number("observation_to_model_weight", &A::observation_to_model_weight, kNonNegative),
+          config::Number("model_to_observation_weight", &A::model_to_observation_weight, kNonNegative),
+          config::Integer("max_iterations", &A::max_iterations, Range::Closed(1, 10000)),
+          config::Number("initial_damping", &A::initial_damping, kNonNegative),
+          config::Number("damping_factor", &A::damping_factor, Range::Above(1)),
+          config::Angle("max_step_deg", &A::max_step_rad, kPositive),
+          config::Integer("max_step_retries", &A::max_step_retries, Range::Closed(0, 100)),
+          config::Angle("step_tolerance_deg", &A::step_tolerance_rad, kPositive),
+          config::Number("cost_tolerance", &A::cost_tolerance, kNonNegative),
+          config::Number("residual_sigma_m", &A::residual_sigma_m, kPositive),
+          config::Number("prediction_weight", &A::prediction_weight, kNonNegative),
+          config::Angle("process_acceleration_std_deg_s2", &A::process_acceleration_std, kPositive),
+          config::Angle("initial_velocity_std_deg_s", &A::initial_velocity_std, kPositive),
+          config::Angle("reset_std_deg", &A::reset_std_rad, kPositive),
+          config::Number("measurement_std_scale", &A::measurement_std_scale, kPositive),
+          config::Number("max_extrapolation_s", &A::max_extrapolation_s, kNonNegative),
+          config::Number("prior_weight_scale", &A::prior_weight_scale, kNonNegative),
+          config::Number("min_inlier_fraction", &A::min_inlier_fraction, kFraction),
+          config::Number("min_model_match_fraction", &A::min_model_match_fraction, kFraction),
+          config::Number("min_occluded_inlier_fraction", &A::min_occluded_inlier_fraction, kFraction),
+          config::Number("min_occluded_model_match_fraction", &A::min_occluded_model_match_fraction, kFraction),
+          config::Number("max_residual_m", &A::max_residual_m, kPositive),
+          config::Flag("try_wrist_flips", &A::try_wrist_flips),
+          config::Angle("unobservable_std_deg", &A::unobservable_std_rad, kPositive),
+          config::Integer("recovery_iterations", &A::recovery_iterations, Range::Closed(1, 10000)),
+      },
+      config::Nested(&A::back_projection, BackProjectionFields()));
+  return f;
+}
+
+const std::vector<config::Field<PaperIcpConfig>>& PaperIcpFields() {
+  using P = PaperIcpConfig;
+  static const std::vector<config::Field<P>> f = config::Concat(
+      config::Concat<P>(
+          {
+              config::Number("max_correspondence_distance_m", &P::max_correspondence_distance_m, kPositive),
+              config::Integer("max_iterations", &P::max_iterations, Range::Closed(1, 100000)),
+              config::Number("transformation_epsilon", &P::transformation_epsilon, kNonNegative),
+              config::Number("euclidean_fitness_epsilon", &P::euclidean_fitness_epsilon, kNonNegative),
+              config::Integer("sweeps_per_update", &P::sweeps_per_update, Range::Closed(1, 1000)),
+              config::Flag("clamp_to_limits", &P::clamp_to_limits),
+              config::Number("model_resolution_m", &P::model_resolution_m, kPositive),
+              config::Integer("model_view_subdivisions", &P::model_view_subdivisions, Range::Closed(0, 4)),
+              config::Number("crop_margin_m", &P::crop_margin_m, kNonNegative),
+              config::Integer("min_points", &P::min_points, Range::Closed(1, kMaxPoints)),
+              config::Integer("min_correspondences", &P::min_correspondences, Range::Closed(3, kMaxPoints)),
+              config::Number("lost_min_inlier_fraction", &P::lost_min_inlier_fraction, kFraction),
+              config::TextList("links", &P::links, 1),
+          },
+          config::Nested(&P::filter, CloudFilterFields())),
+      config::Nested(&P::back_projection, BackProjectionFields()));
+  return f;
+}
+
+}  // namespace armsight::tracker
