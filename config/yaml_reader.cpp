@@ -62,8 +62,9 @@ YAML::Node YamlReader::LoadFile(const std::string& path) {
   return root;
 }
 
-void YamlReader::CheckDuplicateKeys(const YAML::Node& root, const std::string& source, bool lines) {
-  CheckDuplicates(root, "", source, lines);
+void YamlReader::CheckDuplicateKeys(const YAML::Node& root, const std::string& source, bool lines,
+                                    const std::string& path) {
+  CheckDuplicates(root, path, source, lines);
 }
 
 void YamlReader::AddSource(const std::string& name, const YAML::Node& root, bool lines) {

@@ -27,8 +27,9 @@ class YamlReader {
   /// duplicate key ("FILE:LINE: KEY_PATH: duplicate key (first at line N)").
   static YAML::Node LoadFile(const std::string& path);
   /// Throws std::runtime_error for a key given twice in one map anywhere below `root`; `source`
-  /// names the document (a file, or "--set k=v" with `lines` false).
-  static void CheckDuplicateKeys(const YAML::Node& root, const std::string& source, bool lines = true);
+  /// names the document (a file, or "--set k=v" with `lines` false); `path`: the key path of root.
+  static void CheckDuplicateKeys(const YAML::Node& root, const std::string& source, bool lines = true,
+                                 const std::string& path = "");
 
   [[noreturn]] void Fail(const YAML::Node& at, const std::string& key_path, const std::string& what) const;
   /// Rethrows a ConfigError from validating what was read from `section` (at `key_path`): its

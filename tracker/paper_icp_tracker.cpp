@@ -1,5 +1,7 @@
 #include "tracker/paper_icp_tracker.hpp"
 
+#include "config/check.hpp"
+
 #include "robots/kinematics.hpp"
 #include "robots/link_cloud.hpp"
 #include "tracker/joint_rotation.hpp"
@@ -64,6 +66,13 @@ class Tree : public pcl::search::KdTree<pcl::PointXYZ> {
   Adaptor adaptor_;
   std::unique_ptr<Index> index_;
 };
+
+template <typename T>
+[[noreturn]] void Fail(const std::string& field, const std::string& expected, T got) {
+  std::ostringstream s;
+  s << got;
+  config::Check("paper.").Fail(field, expected, s.str());
+}
 
 // PCL IterativeClosestPoint with its iteration count visible. Double precision: the transform
 // is accumulated over up to 100 iterations (and float SVD trips GCC 12's -Warray-bounds in

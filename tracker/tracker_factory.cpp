@@ -3,6 +3,7 @@
 #include "config/check.hpp"
 #include "tracker/articulated_tracker.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace armsight::tracker {
@@ -13,9 +14,13 @@ const std::vector<std::string>& TrackerMethods() {
 }
 
 void TrackerConfig::ValidateOrThrow() const {
-  if (method == "articulated") return articulated.ValidateOrThrow();
-  if (method == "paper") return paper.ValidateOrThrow();
-  config::Check().Fail("method", config::OneOf(TrackerMethods()), "'" + method + "'");
+  const auto& methods = TrackerMethods();
+  if (std::find(methods.begin(), methods.end(), method) == methods.end()) {
+    config::Check().Fail("method", config::OneOf(methods), "'" + method + "'");
+  }
+  // Both, so that a bad setting of the other method does not wait for a run that selects it.
+  articulated.ValidateOrThrow();
+  paper.ValidateOrThrow();
 }
 
 std::unique_ptr<Tracker> MakeTracker(const RobotModel& robot, const TrackerConfig& config) {

@@ -19,8 +19,8 @@ struct TrackerConfig {
   std::string method = "articulated";  ///< one of TrackerMethods()
   ArticulatedConfig articulated;
   PaperIcpConfig paper;
-  /// Throws std::invalid_argument for an unknown method (listing the valid ones) or a bad
-  /// setting of the selected method (naming the field).
+  /// Throws config::ConfigError (a std::invalid_argument) for an unknown method (listing the
+  /// valid ones) or a bad setting of either method ("articulated.max_step_deg: expected > 0, got -1").
   void ValidateOrThrow() const;
 };
 

@@ -122,7 +122,7 @@ TEST(ConfigReader, RethrowFindsTheKeyOrTheNearestNodeAbove) {
   const config::YamlReader r("s.yaml");
   const config::ConfigError e("paper.max_depth_m", "> paper.min_depth_m (0.5)", "0.3", "paper.min_depth_m");
   EXPECT_EQ(ErrorOf([&] { r.Rethrow(e, n["tracker"], "tracker"); }),
-            "s.yaml:2: tracker.paper.max_depth_m: expected > tracker.paper.min_depth_m (0.5), got 0.3");
+            "s.yaml:3: tracker.paper.max_depth_m: expected > tracker.paper.min_depth_m (0.5), got 0.3");
 }
 
 // ---- every section of a scenario ----

@@ -86,7 +86,7 @@ void ApplyOverride(YAML::Node& root, const std::string& assignment, config::Yaml
     throw std::runtime_error("--set " + assignment + ": malformed value: " + e.msg);
   }
   if (!value.IsDefined() || value.IsNull()) value = YAML::Node(text);
-  config::YamlReader::CheckDuplicateKeys(value, "--set " + assignment, false);
+  config::YamlReader::CheckDuplicateKeys(value, "--set " + assignment, false, key);
   std::vector<std::string> parts;
   for (size_t a = 0;;) {
     const size_t b = key.find('.', a);

@@ -8,7 +8,8 @@ namespace armsight::harness {
 TrackerSection TrackerFromYaml(const YAML::Node& node, const config::YamlReader& r) {
   TrackerSection s;
   s.config = tracker::TrackerConfigFromYaml(node, r, "tracker", {"prior"});
-  if (const YAML::Node p = node ? node["prior"] : YAML::Node()) {
+  if (!node) return s;
+  if (const YAML::Node p = node["prior"]) {
     using E = EncoderPriorConfig;
     static const std::vector<config::Field<E>> fields = {
         config::Angle("std_deg", &E::std_rad, config::Range::Above(0)),
