@@ -84,27 +84,27 @@ TEST(Dh, BadFilesNameFileLineAndKey) {
     LoadDhTable(dir / "a.yaml");
     FAIL();
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), (dir / "a.yaml") + ":3: key 'a': expected a number, got 'x'");
+    EXPECT_EQ(std::string(e.what()), (dir / "a.yaml") + ":3: rows[0].a: expected a number, got 'x'");
   }
   test::WriteText(dir / "b.yaml", "convention: sideways\nrows: []\n");
   try {
     LoadDhTable(dir / "b.yaml");
     FAIL();
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), (dir / "b.yaml") + ":1: convention: expected 'standard' or 'modified', got 'sideways'");
+    EXPECT_EQ(std::string(e.what()), (dir / "b.yaml") + ":1: convention: expected standard or modified, got 'sideways'");
   }
   test::WriteText(dir / "c.yaml", "rows:\n  - {joint: j1, d: 0.1, a: 0, alpha: 0, theta: 3}\n");
   try {
     LoadDhTable(dir / "c.yaml");
     FAIL();
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), (dir / "c.yaml") + ":2: unknown key 'theta' in DH row; expected joint, link, theta_offset, d, a, alpha");
+    EXPECT_EQ(std::string(e.what()), (dir / "c.yaml") + ":2: rows[0].theta: unknown key; valid keys: joint, link, theta_offset, d, a, alpha");
   }
   try {
     LoadDhTable(dir / "missing.yaml");
     FAIL();
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), "DH file not found: " + (dir / "missing.yaml"));
+    EXPECT_EQ(std::string(e.what()), "file not found: " + (dir / "missing.yaml"));
   }
 }
 

@@ -84,7 +84,7 @@ TEST(LinkCloud, DeterministicAndValidated) {
     SampleLinkCloud(s, bad);
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "link cloud resolution: expected a positive length in m, got -1.000000");
+    EXPECT_STREQ(e.what(), "link_cloud.resolution: expected > 0, got -1");
   }
 }
 
