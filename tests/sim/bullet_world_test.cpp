@@ -272,20 +272,20 @@ TEST_F(BulletWorldTest, ConfigValidationMessages) {
     edit(c);
     return ErrorOf([&] { c.ValidateOrThrow(); });
   };
-  EXPECT_EQ(message([](WorldConfig& c) { c.physics_dt = 0; }), "world.physics_dt: expected > 0, got 0");
+  EXPECT_EQ(message([](WorldConfig& c) { c.physics_dt = 0; }), "physics.dt_s: expected in [1e-06, 1], got 0");
   EXPECT_EQ(message([](WorldConfig& c) { c.position_gain = 2500; }),
-            "world.position_gain: expected < 2 / physics_dt = 2000 1/s, got 2500");
-  EXPECT_EQ(message([](WorldConfig& c) { c.position_gain = -1; }), "world.position_gain: expected >= 0, got -1");
-  EXPECT_EQ(message([](WorldConfig& c) { c.solver_iterations = 0; }), "world.solver_iterations: expected >= 1, got 0");
-  EXPECT_EQ(message([](WorldConfig& c) { c.collision_margin = 0; }), "world.collision_margin: expected > 0, got 0");
-  EXPECT_EQ(message([](WorldConfig& c) { c.gravity.z() = NAN; }), "world.gravity: expected finite values, got 0 0 nan");
-  EXPECT_EQ(message([](WorldConfig& c) { c.default_max_effort = 0; }), "world.default_max_effort: expected > 0, got 0");
+            "physics.position_gain: expected < 2 / dt_s = 2000 1/s, got 2500");
+  EXPECT_EQ(message([](WorldConfig& c) { c.position_gain = -1; }), "physics.position_gain: expected >= 0, got -1");
+  EXPECT_EQ(message([](WorldConfig& c) { c.solver_iterations = 0; }), "physics.solver_iterations: expected in [1, 10000], got 0");
+  EXPECT_EQ(message([](WorldConfig& c) { c.collision_margin = 0; }), "physics.collision_margin: expected > 0, got 0");
+  EXPECT_EQ(message([](WorldConfig& c) { c.gravity.z() = NAN; }), "physics.gravity[2]: expected a finite number, got nan");
+  EXPECT_EQ(message([](WorldConfig& c) { c.default_max_effort = 0; }), "physics.default_max_effort: expected > 0, got 0");
   EXPECT_EQ(message([](WorldConfig&) {}), "");
 
   // The constructor validates config and environment.
   WorldConfig bad;
   bad.physics_dt = -0.001;
-  EXPECT_EQ(ErrorOf([&] { BulletWorld(Robot(), Environment{}, bad); }), "world.physics_dt: expected > 0, got -0.001");
+  EXPECT_EQ(ErrorOf([&] { BulletWorld(Robot(), Environment{}, bad); }), "physics.dt_s: expected in [1e-06, 1], got -0.001");
   Environment env;
   env.occluders.push_back({"link_2", Shape::Sphere(0.1), {Keyframe{}}});
   EXPECT_EQ(ErrorOf([&] { BulletWorld(Robot(), env, WorldConfig{}); }),
@@ -293,7 +293,7 @@ TEST_F(BulletWorldTest, ConfigValidationMessages) {
   env.occluders[0].name = "ball";
   env.occluders[0].shape.radius = 0;
   EXPECT_EQ(ErrorOf([&] { BulletWorld(Robot(), env, WorldConfig{}); }),
-            "environment.occluders[0].shape.radius: expected > 0, got 0");
+            "environment.occluders[0].radius: expected > 0, got 0");
 }
 
 TEST_F(BulletWorldTest, CommandValidationNamesTheJoint) {

@@ -112,7 +112,7 @@ TEST(CameraRig, ErrorsNameLineKeyAndSuggest) {
   EXPECT_EQ(ErrorOf("cameras:\n  - {name: a, preset: kinect_v2, sensor: kinect_v3, xyz: [0, 0, 1], rpy_deg: [0, 0, 0]}\n").substr(0, 30),
             ":2: cameras[0].sensor: sensor ");
   EXPECT_EQ(ErrorOf("cameras:\n  - {name: a, preset: kinect_v2, xyz: [0, 0, 1], rpy_deg: [0, 0, 0], sensor: {tof: {multipath_gian: 1}}}\n"),
-            ":2: cameras[0].sensor.tof.multipath_gian: unknown parameter (did you mean 'multipath_gain'?)");
+            ":2: cameras[0].sensor.tof.multipath_gian: unknown key (did you mean 'multipath_gain'?); valid keys: modulation_frequency_hz, unwrap_frequency_hz, supersample, exposure_samples, phase_capture_s, min_amplitude, max_amplitude, noise, axial_c0_m, axial_c1, axial_c2_per_m, axial_angle_c3, noise_reference_albedo, amplitude_noise_exponent, max_sigma_m, flying_pixel_filter, flying_close_m, flying_far_m, flying_max_m, multipath_gain, multipath_window_px, multipath_stride_px, systematic_offset_m, systematic_scale, min_range_m, max_range_m");
   EXPECT_EQ(ErrorOf("cameras:\n  - {name: a, preset: kinect_v2, xyz: [0, 0, 1], rpy_deg: [0, 0, 0], sensor: {structured_light: {noise: true}}}\n"),
             ":2: cameras[0].sensor.structured_light: the sensor 'kinect_v2' is not structured light");
   EXPECT_EQ(ErrorOf("cameras: []\n"), ":1: cameras: expected a non-empty list of cameras");

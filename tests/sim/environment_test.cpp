@@ -110,7 +110,7 @@ TEST(Environment, ObjectsAreNumberedObstaclesThenOccluders) {
 TEST(Environment, ValidationNamesTheField) {
   Environment env;
   env.table.size.z() = 0;
-  EXPECT_EQ(ErrorOf(env), "environment.table.size.z: expected > 0, got 0");
+  EXPECT_EQ(ErrorOf(env), "environment.table.size[2]: expected > 0, got 0");
   env.table.enabled = false;  // a disabled table is not checked
   EXPECT_EQ(ErrorOf(env), "");
 
@@ -118,12 +118,11 @@ TEST(Environment, ValidationNamesTheField) {
   o.name = "post";
   o.shape = Shape::Cylinder(-0.1, 0.5);
   env.obstacles.push_back(o);
-  EXPECT_EQ(ErrorOf(env), "environment.obstacles[0].shape.radius: expected > 0, got -0.1");
+  EXPECT_EQ(ErrorOf(env), "environment.obstacles[0].radius: expected > 0, got -0.1");
   env.obstacles[0].shape.radius = 0.1;
   env.obstacles[0].T_world_object.linear() *= 2;
   EXPECT_EQ(ErrorOf(env),
-            "environment.obstacles[0].T_world_object: expected a rigid transform (orthonormal "
-            "rotation, det +1), got |R^T R - I| = 5.19615");
+            "environment.obstacles[0].rpy_deg: expected a rigid transform (orthonormal rotation, det +1), got |R^T R - I| = 5.19615");
   env.obstacles[0].T_world_object.setIdentity();
   env.obstacles.push_back(env.obstacles[0]);
   EXPECT_EQ(ErrorOf(env),
@@ -138,17 +137,17 @@ TEST(Environment, ValidationNamesTheField) {
   env.occluders.push_back(Arm());
   env.occluders[0].path[2].time = 2.0;
   EXPECT_EQ(ErrorOf(env),
-            "environment.occluders[0].path[2].time: expected > 2 (the previous keyframe), got 2");
+            "environment.occluders[0].path[2].t: expected > 2 (the previous keyframe), got 2");
   env.occluders[0].path[2].time = 4.0;
   env.occluders[0].path[1].orientation.coeffs() *= 2;
-  EXPECT_EQ(ErrorOf(env), "environment.occluders[0].path[1].orientation: expected a unit quaternion, got norm 2");
+  EXPECT_EQ(ErrorOf(env), "environment.occluders[0].path[1].rpy_deg: expected a unit quaternion, got norm 2");
   env.occluders[0].path.clear();
   EXPECT_EQ(ErrorOf(env), "environment.occluders[0].path: expected at least one keyframe, got none");
   env.occluders[0] = Arm();
   env.occluders[0].shape = Shape::Capsule(0.05, -1);
-  EXPECT_EQ(ErrorOf(env), "environment.occluders[0].shape.length: expected >= 0, got -1");
+  EXPECT_EQ(ErrorOf(env), "environment.occluders[0].length: expected >= 0, got -1");
   env.occluders[0].shape = Shape::Box({0.1, 0.2, 0});
-  EXPECT_EQ(ErrorOf(env), "environment.occluders[0].shape.box_size.z: expected > 0, got 0");
+  EXPECT_EQ(ErrorOf(env), "environment.occluders[0].size[2]: expected > 0, got 0");
   env.occluders[0].shape = Shape::Sphere(0.1);
   EXPECT_EQ(ErrorOf(env), "");
 }

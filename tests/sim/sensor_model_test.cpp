@@ -89,18 +89,18 @@ TEST(SensorModel, ValidationMessagesNameTheField) {
             "structured_light.interference_drop_probability: expected in [0, 1], got 1.5");
   sl = SensorPreset("kinect_v1");
   sl.structured_light.exposure_samples = 0;
-  EXPECT_EQ(ErrorOf([&] { sl.ValidateOrThrow(); }), "structured_light.exposure_samples: expected >= 1, got 0");
+  EXPECT_EQ(ErrorOf([&] { sl.ValidateOrThrow(); }), "structured_light.exposure_samples: expected an integer in [1, 64], got 0");
 
   SensorModel tof = SensorPreset("kinect_v2");
   tof.tof.modulation_frequency_hz = -1;
   EXPECT_EQ(ErrorOf([&] { tof.ValidateOrThrow(); }), "tof.modulation_frequency_hz: expected > 0, got -1");
   tof = SensorPreset("kinect_v2");
   tof.tof.supersample = 0;
-  EXPECT_EQ(ErrorOf([&] { tof.ValidateOrThrow(); }), "tof.supersample: expected >= 1, got 0");
+  EXPECT_EQ(ErrorOf([&] { tof.ValidateOrThrow(); }), "tof.supersample: expected an integer in [1, 16], got 0");
   tof = SensorPreset("kinect_v2");
   tof.tof.unwrap_frequency_hz = 1e9;
   EXPECT_EQ(ErrorOf([&] { tof.ValidateOrThrow(); }),
-            "tof.unwrap_frequency_hz: expected <= tof.modulation_frequency_hz (8e+07), got 1e+09");
+            "tof.unwrap_frequency_hz: expected <= tof.modulation_frequency_hz (80000000), got 1000000000");
   tof = SensorPreset("kinect_v2");
   tof.tof.multipath_gain = std::nan("");
   EXPECT_EQ(ErrorOf([&] { tof.ValidateOrThrow(); }), "tof.multipath_gain: expected >= 0, got nan");

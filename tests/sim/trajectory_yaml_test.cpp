@@ -101,10 +101,9 @@ TEST(TrajectoryYaml, ErrorMessagesNameFileLineAndKey) {
                           "    duration_s: 4\n")),
             "t.yaml:5: trajectory.segments[1].amplitude_deg: expected 6 values, got 5");
   EXPECT_EQ(YamlError(Doc("  - {type: hold, duration_s: 1, speed: 3}\n")),
-            "t.yaml:3: trajectory.segments[0].speed: unknown key (valid: type, duration_s)");
+            "t.yaml:3: trajectory.segments[0].speed: unknown key; valid keys: type, duration_s");
   EXPECT_EQ(YamlError(Doc("  - {type: move, to_deg: [0, 0, 0, 0, 0, 0], sped_deg_s: 3}\n")),
-            "t.yaml:3: trajectory.segments[0].sped_deg_s: unknown key (valid: type, to_deg, "
-            "speed_deg_s, accel_deg_s2)");
+            "t.yaml:3: trajectory.segments[0].sped_deg_s: unknown key (did you mean 'speed_deg_s'?); valid keys: type, to_deg, speed_deg_s, accel_deg_s2");
   EXPECT_EQ(YamlError(Doc("  - type: hold\n    duration_s: abc\n")),
             "t.yaml:4: trajectory.segments[0].duration_s: expected a number, got 'abc'");
   EXPECT_EQ(YamlError(Doc("  - {type: move, to_deg: [0, x, 0, 0, 0, 0]}\n")),
@@ -119,15 +118,14 @@ TEST(TrajectoryYaml, ErrorMessagesNameFileLineAndKey) {
                           "    peak_speed_deg_s: [90, 45, 0, 0, 0, 0]\n")),
             "t.yaml:4: trajectory.segments[1]: missing key 'duration_s'");
   EXPECT_EQ(YamlError(Doc("  - {type: spin, duration_s: 1}\n")),
-            "t.yaml:3: trajectory.segments[0].type: unknown segment type 'spin' (valid: move, "
-            "sine, hold)");
+            "t.yaml:3: trajectory.segments[0].type: expected move, sine or hold, got 'spin'");
   EXPECT_EQ(YamlError(Doc("  - {duration_s: 1}\n")),
             "t.yaml:3: trajectory.segments[0]: missing key 'type'");
   EXPECT_EQ(YamlError("start_deg: [0, 0, 0, 0, 0, 0]\n"), "t.yaml:1: trajectory: missing key 'segments'");
   EXPECT_EQ(YamlError("start_deg: [0, 0, 0, 0, 0, 0]\nsegments: []\n"),
             "t.yaml:2: trajectory.segments: expected a non-empty list of segments");
   EXPECT_EQ(YamlError("start: [0, 0, 0, 0, 0, 0]\nsegments: []\n"),
-            "t.yaml:1: trajectory.start: unknown key (valid: start_deg, segments)");
+            "t.yaml:1: trajectory.start: unknown key; valid keys: start_deg, segments");
   // What the Trajectory rejects, pointed at the YAML key of the offending value.
   EXPECT_EQ(YamlError(Doc("  - {type: hold, duration_s: 1}\n"
                           "  - type: move\n"
