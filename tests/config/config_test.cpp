@@ -17,15 +17,7 @@ namespace {
 using test::TempDir;
 using test::WriteText;
 
-template <typename F>
-std::string ErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::ErrorOf;
 
 // ---- the pieces ----
 

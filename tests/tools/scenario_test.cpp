@@ -81,12 +81,11 @@ TEST(Scenario, ErrorsNameFileLineAndKey) {
                       "timing: {mode: lockstep}\n");
   WriteText(dir / "typo.yaml", "extends: base.yaml\n\ntrackr: {method: paper}\n");
   EXPECT_EQ(ErrorOf(dir / "typo.yaml"),
-            dir / "typo.yaml" + ":3: scenario.trackr: unknown key (did you mean 'tracker'?); valid keys: name, robot, rig, cameras, "
-                                "sensor, environment, trajectory, joints_deg, physics, tracker, timing, scoring, duration_s, seed");
+            dir / "typo.yaml" + ":3: trackr: unknown key (did you mean 'tracker'?); valid keys: name, duration_s, seed, robot, rig, cameras, sensor, environment, trajectory, joints_deg, physics, tracker, timing, scoring");
   WriteText(dir / "method.yaml", "extends: base.yaml\ntracker:\n  method: icp\n");
-  EXPECT_EQ(ErrorOf(dir / "method.yaml"), dir / "method.yaml" + ":3: tracker.method: unknown method 'icp' (valid: articulated, paper)");
+  EXPECT_EQ(ErrorOf(dir / "method.yaml"), dir / "method.yaml" + ":3: tracker.method: expected articulated or paper, got 'icp'");
   WriteText(dir / "range.yaml", "extends: base.yaml\ntracker:\n  articulated:\n    max_iterations: 0\n");
-  EXPECT_EQ(ErrorOf(dir / "range.yaml"), dir / "range.yaml" + ":4: tracker.articulated.max_iterations: expected >= 1, got 0");
+  EXPECT_EQ(ErrorOf(dir / "range.yaml"), dir / "range.yaml" + ":4: tracker.articulated.max_iterations: expected an integer in [1, 10000], got 0");
   WriteText(dir / "setting.yaml", "extends: base.yaml\ntracker:\n  articulated: {max_iteration: 3}\n");
   EXPECT_EQ(ErrorOf(dir / "setting.yaml").rfind(dir / "setting.yaml" + ":3: tracker.articulated.max_iteration: unknown key "
                                                 "(did you mean 'max_iterations'?); valid keys: max_observed_points, ", 0), 0u)
@@ -100,14 +99,14 @@ TEST(Scenario, ErrorsNameFileLineAndKey) {
   WriteText(dir / "bad_base.yaml", "name: x\nrobot: {path: " + test::BundledRobot() + "}\nrig: " + test::SourceDir() +
                                        "/scenarios/rigs/paper_2xr200.yaml\njoints_deg: [0, 0, 0, 0, 0, 0]\ntiming: {slowdown: -2}\n");
   WriteText(dir / "inherits.yaml", "extends: bad_base.yaml\nseed: 3\n");
-  EXPECT_EQ(ErrorOf(dir / "inherits.yaml"), dir / "bad_base.yaml" + ":5: timing.slowdown: expected a number > 0");
+  EXPECT_EQ(ErrorOf(dir / "inherits.yaml"), dir / "bad_base.yaml" + ":5: timing.slowdown: expected > 0, got -2");
   // --set values: wrong type, out of range, malformed.
   EXPECT_EQ(ErrorOf(base, {"timing.slowdown=fast"}), "--set timing.slowdown=fast: timing.slowdown: expected a number, got 'fast'");
   EXPECT_EQ(ErrorOf(base, {"timing.mode=sometimes"}),
             "--set timing.mode=sometimes: timing.mode: expected lockstep or realtime, got 'sometimes'");
   EXPECT_EQ(ErrorOf(base, {"seed"}), "--set seed: expected key=value");
   EXPECT_EQ(ErrorOf(base, {"joints_deg.9=1"}), "--set joints_deg.9=1: index 9 is past the end of the list (6 items)");
-  EXPECT_EQ(ErrorOf(base, {"scoring.joints=[0]"}), "--set scoring.joints=[0]: scoring.joints: joint 0 out of range 1..6");
+  EXPECT_EQ(ErrorOf(base, {"scoring.joints=[0]"}), "--set scoring.joints=[0]: scoring.joints: expected an integer in [1, 6], got 0");
 }
 
 }  // namespace

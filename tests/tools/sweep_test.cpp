@@ -117,8 +117,7 @@ TEST(SweepErrors, ExactMessages) {
   test::WriteText(dir / "typo.yaml", "name: t\nbase: base.yaml\naxis: []\n");
   EXPECT_EQ(ErrorOf([&] { harness::LoadSweep(dir / "typo.yaml"); }),
             dir / "typo.yaml" +
-                ":3: sweep.axis: unknown key (did you mean 'axes'?); valid keys: name, base, set, axes, repetitions, "
-                "base_seed, curves, regression");
+                ":3: axis: unknown key (did you mean 'axes'?); valid keys: name, base, repetitions, base_seed, set, axes, curves, regression");
   test::WriteText(dir / "nobase.yaml", "name: t\nbase: nope.yaml\n");
   EXPECT_EQ(ErrorOf([&] { harness::LoadSweep(dir / "nobase.yaml"); }),
             dir / "nobase.yaml" + ":2: base: scenario not found: " + dir / "nope.yaml");
@@ -129,7 +128,7 @@ TEST(SweepErrors, ExactMessages) {
   test::WriteText(dir / "curve.yaml", "base: base.yaml\naxes:\n  - {name: speed, key: s, values: [1]}\n"
                                       "curves:\n  - {x: sped, y: tcp_rms_mm}\n");
   EXPECT_EQ(ErrorOf([&] { harness::LoadSweep(dir / "curve.yaml"); }),
-            dir / "curve.yaml" + ":5: curves[0].x: 'sped' is not an axis (did you mean 'speed'?)");
+            dir / "curve.yaml" + ":5: curves[0].x: unknown axis 'sped' (did you mean 'speed'?); valid axes: speed");
   EXPECT_EQ(ErrorOf([] { harness::ParseShard("3/2"); }), "--shard: expected I/N with 1 <= I <= N (e.g. 3/16), got '3/2'");
   EXPECT_EQ(ErrorOf([] { harness::ParseShard("0/2"); }), "--shard: expected I/N with 1 <= I <= N (e.g. 3/16), got '0/2'");
   EXPECT_EQ(ErrorOf([] { harness::ParseShard("1-2"); }), "--shard: expected I/N with 1 <= I <= N (e.g. 3/16), got '1-2'");
