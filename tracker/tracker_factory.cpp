@@ -18,9 +18,8 @@ void TrackerConfig::ValidateOrThrow() const {
   if (std::find(methods.begin(), methods.end(), method) == methods.end()) {
     config::Check().Fail("method", config::OneOf(methods), "'" + method + "'");
   }
-  // Both, so that a bad setting of the other method does not wait for a run that selects it.
-  articulated.ValidateOrThrow();
-  paper.ValidateOrThrow();
+  if (method == "articulated") articulated.ValidateOrThrow();
+  if (method == "paper") paper.ValidateOrThrow();
 }
 
 std::unique_ptr<Tracker> MakeTracker(const RobotModel& robot, const TrackerConfig& config) {

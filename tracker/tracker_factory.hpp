@@ -20,7 +20,8 @@ struct TrackerConfig {
   ArticulatedConfig articulated;
   PaperIcpConfig paper;
   /// Throws config::ConfigError (a std::invalid_argument) for an unknown method (listing the
-  /// valid ones) or a bad setting of either method ("articulated.max_step_deg: expected > 0, got -1").
+  /// valid ones) or a bad setting of the selected method ("articulated.max_step_deg: expected > 0,
+  /// got -1").
   void ValidateOrThrow() const;
 };
 

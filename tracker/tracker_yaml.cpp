@@ -15,7 +15,13 @@ TrackerConfig TrackerConfigFromYaml(const YAML::Node& node, const config::YamlRe
   c.method = r.Text(node, "method", key_path, c.method);
   if (const YAML::Node a = node["articulated"]) config::ReadFields(a, r, key_path + ".articulated", ArticulatedFields(), c.articulated);
   if (const YAML::Node p = node["paper"]) config::ReadFields(p, r, key_path + ".paper", PaperIcpFields(), c.paper);
-  config::ValidateAt(r, node, key_path, [&] { c.ValidateOrThrow(); });
+  config::ValidateAt(r, node, key_path, [&] {
+    c.ValidateOrThrow();
+    // A section given for the other method is checked too: its mistake should not wait for a
+    // run that selects it.
+    if (node["articulated"]) c.articulated.ValidateOrThrow();
+    if (node["paper"]) c.paper.ValidateOrThrow();
+  });
   return c;
 }
 

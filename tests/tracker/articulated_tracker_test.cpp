@@ -55,7 +55,7 @@ TEST(ArticulatedConfig, ValidatesAndNamesTheField) {
     c.ValidateOrThrow();
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "articulated.max_iterations: expected >= 1, got 0");
+    EXPECT_STREQ(e.what(), "articulated.max_iterations: expected an integer in [1, 10000], got 0");
   }
   ArticulatedConfig d;
   d.loss_scale_m = -1;

@@ -16,7 +16,7 @@ TEST(TrackerFactory, UnknownMethodListsTheValidOnes) {
     c.ValidateOrThrow();
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "tracker.method: unknown method 'icp' (valid: articulated, paper)");
+    EXPECT_STREQ(e.what(), "method: expected articulated or paper, got 'icp'");
   }
   TrackerConfig d;
   d.method = "paper";
