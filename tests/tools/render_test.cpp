@@ -74,10 +74,10 @@ TEST(Render, ScenarioErrorsAreClear) {
   EXPECT_EQ(r.err, "armsight render: error: file not found: " + (dir / "missing.yaml") + "\n");
   test::WriteText(dir / "nocam.yaml", "robot: {path: " + test::BundledRobot() + "}\n");
   r = RunCommand(Armsight() + " render " + (dir / "nocam.yaml") + " --out " + (dir / "o"));
-  EXPECT_EQ(r.err, "armsight render: error: " + (dir / "nocam.yaml") + ":1: scenario: no camera: give 'rig' (a rig file) or a 'cameras' list\n");
+  EXPECT_EQ(r.err, "armsight render: error: " + (dir / "nocam.yaml") + ":1: no camera: give 'rig' (a rig file) or a 'cameras' list\n");
   test::WriteText(dir / "typo.yaml", Scenario("sead: 3\n"));
   r = RunCommand(Armsight() + " render " + (dir / "typo.yaml") + " --out " + (dir / "o"));
-  EXPECT_NE(r.err.find(":6: scenario.sead: unknown key (did you mean 'seed'?)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(":6: sead: unknown key (did you mean 'seed'?)"), std::string::npos) << r.err;
   test::WriteText(dir / "bad.yaml", "robot: {path: [1, 2\n");
   r = RunCommand(Armsight() + " render " + (dir / "bad.yaml") + " --out " + (dir / "o"));
   EXPECT_NE(r.err.find("malformed YAML"), std::string::npos) << r.err;

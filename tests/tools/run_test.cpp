@@ -94,7 +94,7 @@ TEST(Run, ThePaperTrackerBySetOnTheCommandLine) {
   EXPECT_EQ(Summary(dir / "p")["tracker"], "paper");
   const auto bad = test::RunCommand(test::Armsight() + " run " + Paper() + " --out " + dir / "q" + " --set tracker.method=icp");
   EXPECT_EQ(bad.exit_code, 1);
-  EXPECT_NE(bad.err.find("tracker.method: unknown method 'icp' (valid: articulated, paper)"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("tracker.method: expected articulated or paper, got 'icp'"), std::string::npos) << bad.err;
   const auto missing = test::RunCommand(test::Armsight() + " run " + dir / "none.yaml" + " --out " + dir / "q");
   EXPECT_EQ(missing.exit_code, 1);
   EXPECT_NE(missing.err.find("armsight run: error: file not found: " + dir / "none.yaml"), std::string::npos) << missing.err;
