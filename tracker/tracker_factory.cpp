@@ -1,7 +1,9 @@
 #include "tracker/tracker_factory.hpp"
 
+#include "config/check.hpp"
 #include "tracker/articulated_tracker.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace armsight::tracker {
@@ -12,11 +14,12 @@ const std::vector<std::string>& TrackerMethods() {
 }
 
 void TrackerConfig::ValidateOrThrow() const {
-  if (method == "articulated") return articulated.ValidateOrThrow();
-  if (method == "paper") return paper.ValidateOrThrow();
-  std::string valid;
-  for (const std::string& n : TrackerMethods()) valid += (valid.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("tracker.method: unknown method '" + method + "' (valid: " + valid + ")");
+  const auto& methods = TrackerMethods();
+  if (std::find(methods.begin(), methods.end(), method) == methods.end()) {
+    config::Check().Fail("method", config::OneOf(methods), "'" + method + "'");
+  }
+  if (method == "articulated") articulated.ValidateOrThrow();
+  if (method == "paper") paper.ValidateOrThrow();
 }
 
 std::unique_ptr<Tracker> MakeTracker(const RobotModel& robot, const TrackerConfig& config) {
