@@ -17,6 +17,17 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(ARMSIGHT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ARMSIGHT_WERROR "Treat warnings in project code as errors" OFF)
+# libFuzzer targets (fuzz/, tools/fuzz.sh): clang only; instruments all project code with
+# coverage, AddressSanitizer and UndefinedBehaviorSanitizer.
+option(ARMSIGHT_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
+if(ARMSIGHT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "ARMSIGHT_FUZZ needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14), got ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Warnings apply to project targets only (third-party headers are SYSTEM via imported targets).
 function(armsight_warnings target)
@@ -49,6 +60,9 @@ add_subdirectory(robots)
 add_subdirectory(sim)
 add_subdirectory(tracker)
 add_subdirectory(tools)
+if(ARMSIGHT_BUILD_TESTS OR ARMSIGHT_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(ARMSIGHT_BUILD_TESTS)
   enable_testing()

@@ -9,6 +9,7 @@ add_library(robots STATIC
   mesh_io.cpp
   primitives.cpp
   resource_path.cpp
+  robot_checks.cpp
   robot_model.cpp
   surface_cloud.cpp
   tool_mount.cpp

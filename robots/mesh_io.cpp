@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <sstream>
 #include <stdexcept>
 #include <utility>
 
@@ -27,6 +28,7 @@ void CollectNode(const aiScene* scene, const aiNode* node, const Eigen::Matrix4d
   const Eigen::Matrix4d T = T_parent * ToEigen(node->mTransformation);
   const size_t first_triangle = out.triangles.size();
   for (unsigned k = 0; k < node->mNumMeshes; ++k) {
+    if (node->mMeshes[k] >= scene->mNumMeshes) throw std::runtime_error("a node refers to a mesh that does not exist");
     const aiMesh* am = scene->mMeshes[node->mMeshes[k]];
     const int offset = static_cast<int>(out.vertices.size());
     for (unsigned v = 0; v < am->mNumVertices; ++v) {
@@ -36,6 +38,9 @@ void CollectNode(const aiScene* scene, const aiNode* node, const Eigen::Matrix4d
     for (unsigned f = 0; f < am->mNumFaces; ++f) {
       const aiFace& face = am->mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines carry no surface
+      for (unsigned i = 0; i < 3; ++i) {
+        if (face.mIndices[i] >= am->mNumVertices) throw std::runtime_error("a face refers to a vertex that does not exist");
+      }
       out.triangles.emplace_back(offset + static_cast<int>(face.mIndices[0]),
                                  offset + static_cast<int>(face.mIndices[1]),
                                  offset + static_cast<int>(face.mIndices[2]));
@@ -70,8 +75,19 @@ Mesh LoadMesh(const std::string& path) {
     throw std::runtime_error("cannot read mesh " + path + ": " + importer.GetErrorString());
   }
   Mesh mesh;
-  CollectNode(scene, scene->mRootNode, Eigen::Matrix4d::Identity(), mesh);
+  try {
+    CollectNode(scene, scene->mRootNode, Eigen::Matrix4d::Identity(), mesh);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("mesh " + path + ": " + e.what());
+  }
   if (mesh.triangles.empty()) throw std::runtime_error("mesh " + path + " has no triangles");
+  for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+    if (!mesh.vertices[i].allFinite()) {
+      std::ostringstream msg;
+      msg << "mesh " << path << ": vertex " << i << " is not finite (" << mesh.vertices[i].transpose() << ")";
+      throw std::runtime_error(msg.str());
+    }
+  }
   return mesh;
 }
 

@@ -10,7 +10,7 @@ namespace armsight {
 /// Loads every triangle of the file into one mesh, with the file's node transforms applied and
 /// units as authored (a COLLADA `<unit>` is honoured; its up axis is not: URDF meshes are
 /// authored in the link frame, as RViz and Gazebo read them). Throws std::runtime_error naming
-/// the file when it is missing, unreadable, or holds no triangles.
+/// the file when it is missing, unreadable, holds no triangles or a vertex that is not finite.
 Mesh LoadMesh(const std::string& path);
 
 /// Writes binary STL (the header names armsight). Throws on I/O failure.

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -35,9 +36,74 @@ namespace {
 struct SourceMap {
   std::map<std::string, int> joint_line;
   std::map<std::string, int> joint_order;  // document order
+  std::map<std::string, int> link_line;
   // Per link, the <mesh> elements of <visual> then <collision>, in document order.
   std::map<std::string, std::vector<int>> visual_mesh_lines, collision_mesh_lines;
 };
+
+/// Checks that attribute `attr` of `e`, when present, holds `count` finite numbers
+/// (urdfdom logs an error for one that is not a number and drops the element: a link would
+/// silently lose its mass or its geometry).
+void CheckNumbers(const std::string& source, const TiXmlElement* e, const char* attr, size_t count,
+                  const std::string& where) {
+  if (e == nullptr) return;
+  const char* text = e->Attribute(attr);
+  if (text == nullptr) return;
+  std::istringstream words(text);
+  std::vector<std::string> tokens;
+  for (std::string w; words >> w;) tokens.push_back(w);
+  const std::string what = where + " <" + e->ValueStr() + " " + attr + "=\"" + text + "\">";
+  if (tokens.size() != count) {
+    Fail(source, e->Row(), what + ": expected " + std::to_string(count) + (count == 1 ? " number" : " numbers") +
+                               ", got " + std::to_string(tokens.size()));
+  }
+  for (const std::string& t : tokens) {
+    char* end = nullptr;
+    const double v = std::strtod(t.c_str(), &end);
+    if (end == t.c_str() || *end != '\0') Fail(source, e->Row(), what + ": '" + t + "' is not a number");
+    if (!std::isfinite(v)) Fail(source, e->Row(), what + ": expected finite numbers, got " + t);
+  }
+}
+
+void CheckOrigin(const std::string& source, const TiXmlElement* parent, const std::string& where) {
+  const TiXmlElement* o = parent->FirstChildElement("origin");
+  CheckNumbers(source, o, "xyz", 3, where);
+  CheckNumbers(source, o, "rpy", 3, where);
+}
+
+/// The numbers of a link's <inertial>, <visual> and <collision> elements.
+void CheckLinkNumbers(const std::string& source, const TiXmlElement* link, const std::string& where) {
+  if (const TiXmlElement* in = link->FirstChildElement("inertial")) {
+    const std::string w = where + " <inertial>";
+    CheckOrigin(source, in, w);
+    CheckNumbers(source, in->FirstChildElement("mass"), "value", 1, w);
+    for (const char* a : {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"}) {
+      CheckNumbers(source, in->FirstChildElement("inertia"), a, 1, w);
+    }
+  }
+  for (const char* tag : {"visual", "collision"}) {
+    for (const TiXmlElement* v = link->FirstChildElement(tag); v; v = v->NextSiblingElement(tag)) {
+      const std::string w = where + " <" + tag + ">";
+      CheckOrigin(source, v, w);
+      const TiXmlElement* g = v->FirstChildElement("geometry");
+      if (g == nullptr) continue;
+      CheckNumbers(source, g->FirstChildElement("box"), "size", 3, w);
+      CheckNumbers(source, g->FirstChildElement("cylinder"), "radius", 1, w);
+      CheckNumbers(source, g->FirstChildElement("cylinder"), "length", 1, w);
+      CheckNumbers(source, g->FirstChildElement("sphere"), "radius", 1, w);
+      CheckNumbers(source, g->FirstChildElement("mesh"), "scale", 3, w);
+    }
+  }
+}
+
+void CheckJointNumbers(const std::string& source, const TiXmlElement* joint, const std::string& where) {
+  CheckOrigin(source, joint, where);
+  CheckNumbers(source, joint->FirstChildElement("axis"), "xyz", 3, where);
+  for (const char* a : {"lower", "upper", "effort", "velocity"}) {
+    CheckNumbers(source, joint->FirstChildElement("limit"), a, 1, where);
+  }
+  for (const char* a : {"multiplier", "offset"}) CheckNumbers(source, joint->FirstChildElement("mimic"), a, 1, where);
+}
 
 SourceMap ValidateXml(const std::string& xml, const std::string& source) {
   TiXmlDocument doc;
@@ -73,6 +139,7 @@ SourceMap ValidateXml(const std::string& xml, const std::string& source) {
     if ((t == "revolute" || t == "prismatic") && j->FirstChildElement("limit") == nullptr) {
       Fail(source, j->Row(), where + " (" + t + ") has no <limit> element");
     }
+    CheckJointNumbers(source, j, where);
     map.joint_line[name] = j->Row();
     map.joint_order[name] = order++;
   }
@@ -80,6 +147,8 @@ SourceMap ValidateXml(const std::string& xml, const std::string& source) {
        l = l->NextSiblingElement("link")) {
     const char* name = l->Attribute("name");
     if (name == nullptr) Fail(source, l->Row(), "<link> has no name attribute");
+    map.link_line[name] = l->Row();
+    CheckLinkNumbers(source, l, "link '" + std::string(name) + "'");
     for (const char* tag : {"visual", "collision"}) {
       auto& lines = std::string(tag) == "visual" ? map.visual_mesh_lines[name]
                                                  : map.collision_mesh_lines[name];
@@ -98,8 +167,10 @@ class CapturingHandler : public console_bridge::OutputHandler {
  public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
     if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages += (messages.empty() ? "" : "; ") + text;
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) errors += (errors.empty() ? "" : "; ") + text;
   }
   std::string messages;
+  std::string errors;  ///< urdfdom goes on after an error, dropping the element it could not read
 };
 
 urdf::ModelInterfaceSharedPtr ParseWithUrdfdom(const std::string& xml, const std::string& source) {
@@ -114,6 +185,7 @@ urdf::ModelInterfaceSharedPtr ParseWithUrdfdom(const std::string& xml, const std
                         (handler.messages.empty() ? std::string("(no reason given)")
                                                   : handler.messages));
   }
+  if (!handler.errors.empty()) Fail(source, 0, "urdfdom: " + handler.errors);
   return model;
 }
 
@@ -126,6 +198,43 @@ Eigen::Isometry3d ToIsometry(const urdf::Pose& p) {
   return T;
 }
 
+std::string Numbers(std::initializer_list<double> values) {
+  std::ostringstream out;
+  for (double v : values) out << (out.tellp() > 0 ? " " : "") << v;
+  return out.str();
+}
+
+/// Every value finite and > 0 (a size, a radius), else "WHAT: expected positive finite ..., got ...".
+void RequirePositive(const std::string& source, int line, const std::string& what,
+                     std::initializer_list<double> values) {
+  for (double v : values) {
+    if (!(std::isfinite(v) && v > 0)) {
+      Fail(source, line, what + ": expected positive finite values, got " + Numbers(values));
+    }
+  }
+}
+
+void RequireFinite(const std::string& source, int line, const std::string& what,
+                   std::initializer_list<double> values) {
+  for (double v : values) {
+    if (!std::isfinite(v)) Fail(source, line, what + ": expected finite values, got " + Numbers(values));
+  }
+}
+
+/// An <origin xyz rpy>: urdfdom keeps the rotation as a quaternion; a NaN in rpy makes it NaN.
+void RequireFinitePose(const std::string& source, int line, const std::string& what, const urdf::Pose& p) {
+  double roll = 0, pitch = 0, yaw = 0;
+  p.rotation.getRPY(roll, pitch, yaw);
+  const bool finite = std::isfinite(p.position.x) && std::isfinite(p.position.y) && std::isfinite(p.position.z) &&
+                      std::isfinite(p.rotation.x) && std::isfinite(p.rotation.y) && std::isfinite(p.rotation.z) &&
+                      std::isfinite(p.rotation.w);
+  if (!finite) {
+    Fail(source, line, what + " <origin>: expected finite xyz and rpy, got xyz " +
+                           Numbers({p.position.x, p.position.y, p.position.z}) + ", rpy " +
+                           Numbers({roll, pitch, yaw}));
+  }
+}
+
 class GeometryLoader {
  public:
   GeometryLoader(std::string source) : source_(std::move(source)) {
@@ -136,23 +245,37 @@ class GeometryLoader {
   /// Geometry of one <visual>/<collision>, in the link frame.
   Mesh Load(const urdf::Geometry& g, const urdf::Pose& origin, const std::string& what, int line,
             std::vector<std::string>& mesh_files) {
+    RequireFinitePose(source_, line, what, origin);
     Mesh mesh;
     switch (g.type) {
       case urdf::Geometry::BOX: {
         const auto& b = static_cast<const urdf::Box&>(g);
+        RequirePositive(source_, line, what + " <box size>", {b.dim.x, b.dim.y, b.dim.z});
         mesh = MakeBox({b.dim.x, b.dim.y, b.dim.z});
         break;
       }
       case urdf::Geometry::CYLINDER: {
         const auto& c = static_cast<const urdf::Cylinder&>(g);
+        RequirePositive(source_, line, what + " <cylinder radius>", {c.radius});
+        RequirePositive(source_, line, what + " <cylinder length>", {c.length});
         mesh = MakeCylinder(c.radius, c.length, 32);
         break;
       }
-      case urdf::Geometry::SPHERE:
-        mesh = MakeSphere(static_cast<const urdf::Sphere&>(g).radius, 2);
+      case urdf::Geometry::SPHERE: {
+        const double radius = static_cast<const urdf::Sphere&>(g).radius;
+        RequirePositive(source_, line, what + " <sphere radius>", {radius});
+        mesh = MakeSphere(radius, 2);
         break;
+      }
       case urdf::Geometry::MESH: {
         const auto& m = static_cast<const urdf::Mesh&>(g);
+        // A negative scale mirrors (Mesh::Scaled keeps the triangles outward); zero flattens.
+        for (double v : {m.scale.x, m.scale.y, m.scale.z}) {
+          if (!std::isfinite(v) || v == 0) {
+            Fail(source_, line, what + " <mesh scale>: expected finite non-zero factors, got " +
+                                    Numbers({m.scale.x, m.scale.y, m.scale.z}));
+          }
+        }
         std::string path;
         try {
           path = ResolveResourceUri(m.filename, urdf_dir_);
@@ -221,6 +344,13 @@ RobotModel ParseUrdf(const std::string& xml, const std::string& source,
     if (parent_joint >= 0) model.joints[parent_joint].child_link = link_index;
     if (ulink->inertial) {
       const auto& in = *ulink->inertial;
+      const int line = lines.link_line.count(link.name) ? lines.link_line.at(link.name) : 0;
+      const std::string what = "link '" + link.name + "' <inertial>";
+      RequireFinitePose(source, line, what, in.origin);
+      if (!(std::isfinite(in.mass) && in.mass >= 0)) {
+        Fail(source, line, what + " <mass value>: expected a finite mass >= 0 kg, got " + Numbers({in.mass}));
+      }
+      RequireFinite(source, line, what + " <inertia>", {in.ixx, in.ixy, in.ixz, in.iyy, in.iyz, in.izz});
       const Eigen::Isometry3d T = ToIsometry(in.origin);
       Eigen::Matrix3d I;
       I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
@@ -259,9 +389,12 @@ RobotModel ParseUrdf(const std::string& xml, const std::string& source,
       j.name = uj->name;
       j.type = ToJointType(uj->type);
       j.parent_link = link_index;
+      const int joint_line = lines.joint_line.at(j.name);
+      RequireFinitePose(source, joint_line, "joint '" + j.name + "'", uj->parent_to_joint_origin_transform);
       j.T_parent_joint = ToIsometry(uj->parent_to_joint_origin_transform);
       if (j.type != JointType::kFixed) {
         const Eigen::Vector3d axis(uj->axis.x, uj->axis.y, uj->axis.z);
+        RequireFinite(source, joint_line, "joint '" + j.name + "' <axis xyz>", {axis.x(), axis.y(), axis.z()});
         if (!(axis.norm() > 1e-9)) {
           Fail(source, lines.joint_line.at(j.name), "joint '" + j.name + "' has a zero axis");
         }
@@ -275,6 +408,8 @@ RobotModel ParseUrdf(const std::string& xml, const std::string& source,
         j.upper = uj->limits->upper;
       }
       if (uj->limits) {
+        RequireFinite(source, joint_line, "joint '" + j.name + "' <limit>",
+                      {uj->limits->lower, uj->limits->upper, uj->limits->velocity, uj->limits->effort});
         j.max_velocity = uj->limits->velocity;
         j.max_effort = uj->limits->effort;
       }
@@ -311,6 +446,8 @@ RobotModel ParseUrdf(const std::string& xml, const std::string& source,
                                                     mimic->joint_name +
                                                     "', which is not an independent joint");
     }
+    RequireFinite(source, lines.joint_line.at(j.name), "joint '" + j.name + "' <mimic multiplier offset>",
+                  {mimic->multiplier, mimic->offset});
     j.mimic_q_index = leader->q_index;
     j.mimic_multiplier = mimic->multiplier;
     j.mimic_offset = mimic->offset;

@@ -89,3 +89,7 @@ armsight_warnings(armsight_benchmarks)
 add_test(NAME ci_regression_sweep
          COMMAND /bin/sh -c "rm -rf '${CMAKE_BINARY_DIR}/ci_regression' && '${CMAKE_BINARY_DIR}/bin/armsight' sweep '${PROJECT_SOURCE_DIR}/scenarios/sweeps/ci_regression.yaml' --out '${CMAKE_BINARY_DIR}/ci_regression' --jobs 2")
 set_tests_properties(ci_regression_sweep PROPERTIES TIMEOUT 900)
+
+# Every input of fuzz/regressions/<target>/ (inputs the fuzzers found, fixed since) replayed
+# through the same entry functions as the libFuzzer targets (fuzz/entries), in the gcc build.
+armsight_test(fuzz_regressions_test SOURCES fuzz_regressions_test.cpp LIBS fuzz_entries)

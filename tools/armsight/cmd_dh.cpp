@@ -2,6 +2,7 @@
 
 #include "harness/robot_args.hpp"
 #include "robots/dh_check.hpp"
+#include "robots/robot_checks.hpp"
 #include "robots/urdf_loader.hpp"
 
 #include <cmath>
@@ -34,6 +35,7 @@ void AddDh(CLI::App& app) {
     UrdfLoadOptions o;
     o.load_geometry = false;
     const RobotModel model = LoadRobot(args->robot, o);
+    CheckTrackable(model);
     const std::string table_path =
         args->table.empty() ? (std::filesystem::path(FindUrdf(args->robot)).parent_path() / "dh.yaml").string()
                             : args->table;

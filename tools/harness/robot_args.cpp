@@ -1,5 +1,6 @@
 #include "harness/robot_args.hpp"
 
+#include "robots/robot_checks.hpp"
 #include "robots/tool_mount.hpp"
 #include "robots/urdf_loader.hpp"
 
@@ -15,6 +16,7 @@ RobotModel LoadRobotWithTool(const std::string& robot_path, const std::string& t
   UrdfLoadOptions options;
   options.load_geometry = load_geometry;
   RobotModel robot = LoadRobot(robot_path, options);
+  CheckTrackable(robot);
   if (tool_path.empty()) return robot;
   const std::string path = tool_path == "gripper" ? BundledGripperPath() : tool_path;
   return MountTool(robot, LoadRobot(path, options), "tool0");

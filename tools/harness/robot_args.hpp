@@ -13,7 +13,8 @@ std::string BundledRobotPath();
 std::string BundledGripperPath();
 
 /// Loads `robot_path` (folder or URDF) and, when `tool_path` is not empty, mounts that tool on
-/// the robot's tool0. `tool_path` "gripper" names the bundled gripper.
+/// the robot's tool0. `tool_path` "gripper" names the bundled gripper. Throws for a robot
+/// without movable joints (CheckTrackable).
 RobotModel LoadRobotWithTool(const std::string& robot_path, const std::string& tool_path,
                              bool load_geometry);
 

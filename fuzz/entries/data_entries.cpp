@@ -1,0 +1,31 @@
+// Fuzz entries for recorded data: PCD clouds and `dir:` render folders (depth PNGs,
+// camera_info.yaml, timestamps.csv, cameras.yaml).
+#include "fuzz_entries.hpp"
+#include "scratch_dir.hpp"
+
+#include "robots/surface_cloud.hpp"
+#include "tracker/dir_frame_source.hpp"
+
+namespace armsight::fuzz {
+
+void Pcd(const std::uint8_t* data, std::size_t size) {
+  const std::string path = WriteScratch("cloud.pcd", std::string(reinterpret_cast<const char*>(data), size));
+  ReadPcd(path);
+}
+
+void DepthDir(const std::uint8_t* data, std::size_t size) {
+  const auto parts = SplitInput(data, size, 4);
+  RemoveScratch("depth");
+  WriteScratch("depth/cam/camera_info.yaml", parts[0]);
+  if (!parts[1].empty()) WriteScratch("depth/cam/timestamps.csv", parts[1]);
+  if (!parts[2].empty()) WriteScratch("depth/cameras.yaml", parts[2]);
+  if (!parts[3].empty()) {
+    WriteScratch("depth/cam/depth_000000.png", parts[3]);
+    WriteScratch("depth/cam/depth_000001.png", parts[3]);
+  }
+  const auto source = tracker::OpenDirSource(ScratchDir() + "/depth");
+  for (int k = 0; k < 3 && source->Next(); ++k) {
+  }
+}
+
+}  // namespace armsight::fuzz
