@@ -4,6 +4,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -33,6 +34,11 @@ void CollectNode(const aiScene* scene, const aiNode* node, const Eigen::Matrix4d
     const int offset = static_cast<int>(out.vertices.size());
     for (unsigned v = 0; v < am->mNumVertices; ++v) {
       const aiVector3D& p = am->mVertices[v];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+        std::ostringstream msg;
+        msg << "vertex " << out.vertices.size() << " is not finite (" << p.x << ' ' << p.y << ' ' << p.z << ")";
+        throw std::runtime_error(msg.str());
+      }
       out.vertices.push_back((T * Eigen::Vector4d(p.x, p.y, p.z, 1.0)).head<3>());
     }
     for (unsigned f = 0; f < am->mNumFaces; ++f) {
@@ -84,7 +90,7 @@ Mesh LoadMesh(const std::string& path) {
   for (size_t i = 0; i < mesh.vertices.size(); ++i) {
     if (!mesh.vertices[i].allFinite()) {
       std::ostringstream msg;
-      msg << "mesh " << path << ": vertex " << i << " is not finite (" << mesh.vertices[i].transpose() << ")";
+      msg << "mesh " << path << ": vertex " << i << " is not finite after the node transforms";
       throw std::runtime_error(msg.str());
     }
   }

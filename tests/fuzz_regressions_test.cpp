@@ -9,6 +9,9 @@
 
 #include <glob.h>
 
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -101,6 +104,10 @@ class FuzzRegression : public ::testing::TestWithParam<Case> {};
 
 TEST_P(FuzzRegression, GivesTheExpectedOutcome) {
   const fs::path expected_file = GetParam().file.string() + ".expected";
+  // For a new regression input: ARMSIGHT_FUZZ_WRITE_EXPECTED=1 writes what it gives now (to review).
+  if (std::getenv("ARMSIGHT_FUZZ_WRITE_EXPECTED") && !fs::exists(expected_file)) {
+    std::ofstream(expected_file) << Outcome(GetParam()) << "\n";
+  }
   ASSERT_TRUE(fs::exists(expected_file)) << "every regression input needs its " << expected_file;
   std::string expected = ReadBytes(expected_file);
   while (!expected.empty() && expected.back() == '\n') expected.pop_back();

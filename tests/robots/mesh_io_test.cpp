@@ -86,6 +86,22 @@ TEST(MeshIo, MissingAndBrokenFilesAreClearErrors) {
   }
 }
 
+TEST(MeshIo, EmptyNanAndTriangleFreeFilesNameTheFile) {
+  TempDir dir;
+  const auto error = [&](const std::string& name, const std::string& text) {
+    test::WriteText(dir / name, text);
+    return test::ErrorOf([&] { LoadMesh(dir / name); });
+  };
+  EXPECT_EQ(error("empty.stl", ""), "cannot read mesh " + (dir / "empty.stl") + ": File is empty");
+  EXPECT_EQ(error("nan.obj", "v 0 0 0\nv 1 0 0\nv 0 nan 0\nf 1 2 3\n"),
+            "mesh " + (dir / "nan.obj") + ": vertex 2 is not finite (0 nan 0)");
+  EXPECT_EQ(error("inf.obj", "v 0 0 0\nv 1 0 0\nv 0 1 inf\nf 1 2 3\n"),
+            "mesh " + (dir / "inf.obj") + ": vertex 2 is not finite (0 1 inf)");
+  // Points and lines only: no surface.
+  EXPECT_EQ(error("lines.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\nl 2 3\n"),
+            "mesh " + (dir / "lines.obj") + " has no triangles");
+}
+
 TEST(MeshIo, BundledMeshesAreClosedAndOutward) {
   const RobotModel robot = LoadRobot(test::BundledRobot());
   int meshes = 0;

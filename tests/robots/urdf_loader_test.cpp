@@ -1,6 +1,7 @@
 #include "robots/kinematics.hpp"
 #include "robots/mesh_io.hpp"
 #include "robots/primitives.hpp"
+#include "robots/robot_checks.hpp"
 #include "robots/urdf_loader.hpp"
 #include "test_util.hpp"
 
@@ -179,6 +180,93 @@ TEST(UrdfLoader, UrdfdomErrorsEndUpInTheMessage) {
   });
   EXPECT_EQ(e.rfind("x.urdf: urdfdom cannot parse the URDF: ", 0), 0u) << e;
   EXPECT_NE(e.find("ghost"), std::string::npos) << e;
+}
+
+// A two-link robot with one revolute joint; `visual` is base_link's <visual> content and
+// `inertial` l1's <inertial> content (line 2 and 3 of the text).
+const char* const kInertia = "<inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/>";
+
+std::string OneJointUrdf(const std::string& visual,
+                         const std::string& inertial = std::string("<mass value=\"1\"/>") + kInertia) {
+  return "<robot name=\"r\">\n"
+         "  <link name=\"base_link\"><visual>" + visual + "</visual></link>\n"
+         "  <link name=\"l1\"><inertial>" + inertial + "</inertial></link>\n"
+         "  <joint name=\"j1\" type=\"revolute\"><parent link=\"base_link\"/><child link=\"l1\"/>"
+         "<axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n"
+         "</robot>\n";
+}
+
+TEST(UrdfLoader, RobotWithoutMovableJointsIsNotTrackable) {
+  const RobotModel none = ParseUrdf("<robot name=\"r\"><link name=\"base_link\"/></robot>", "r.urdf");
+  const std::string expected =
+      "URDF r.urdf: robot 'r' has no movable joints; armsight needs a chain of revolute, continuous or "
+      "prismatic joints to track or pose a robot";
+  EXPECT_EQ(ErrorOf([&] { CheckTrackable(none); }), expected);
+  const RobotModel fixed = ParseUrdf("<robot name=\"r\"><link name=\"base_link\"/><link name=\"tool0\"/>"
+                                     "<joint name=\"j\" type=\"fixed\"><parent link=\"base_link\"/>"
+                                     "<child link=\"tool0\"/></joint></robot>", "r.urdf");
+  EXPECT_EQ(ErrorOf([&] { CheckTrackable(fixed); }), expected);
+  EXPECT_NO_THROW(CheckTrackable(ParseUrdf(OneJointUrdf("<geometry><box size=\"1 1 1\"/></geometry>"), "r.urdf")));
+}
+
+TEST(UrdfLoader, NonFiniteNumbersNameLinkElementAndAttribute) {
+  // urdfdom logs "not a float" and drops the element (the link loses its mass or geometry):
+  // armsight refuses instead, naming the line, link, element and attribute.
+  const auto error = [](const std::string& urdf) { return ErrorOf([&] { ParseUrdf(urdf, "r.urdf"); }); };
+  EXPECT_EQ(error(OneJointUrdf("<geometry><box size=\"1 1 1\"/></geometry>", "<mass value=\"nan\"/>")),
+            "r.urdf:3: link 'l1' <inertial> <mass value=\"nan\">: expected finite numbers, got nan");
+  EXPECT_EQ(error(OneJointUrdf("<geometry><box size=\"nan 0.1 0.1\"/></geometry>")),
+            "r.urdf:2: link 'base_link' <visual> <box size=\"nan 0.1 0.1\">: expected finite numbers, got nan");
+  EXPECT_EQ(error(OneJointUrdf("<geometry><cylinder radius=\"inf\" length=\"1\"/></geometry>")),
+            "r.urdf:2: link 'base_link' <visual> <cylinder radius=\"inf\">: expected finite numbers, got inf");
+  EXPECT_EQ(error(OneJointUrdf("<origin xyz=\"nan 0 0\"/><geometry><box size=\"1 1 1\"/></geometry>")),
+            "r.urdf:2: link 'base_link' <visual> <origin xyz=\"nan 0 0\">: expected finite numbers, got nan");
+  EXPECT_EQ(error(OneJointUrdf("<origin rpy=\"0 x 0\"/><geometry><box size=\"1 1 1\"/></geometry>")),
+            "r.urdf:2: link 'base_link' <visual> <origin rpy=\"0 x 0\">: 'x' is not a number");
+  EXPECT_EQ(error(OneJointUrdf("<geometry><mesh filename=\"m.stl\" scale=\"1 1\"/></geometry>")),
+            "r.urdf:2: link 'base_link' <visual> <mesh scale=\"1 1\">: expected 3 numbers, got 2");
+  EXPECT_EQ(error(OneJointUrdf("<geometry><box size=\"1 1 1\"/></geometry>",
+                               "<mass value=\"1\"/><inertia ixx=\"nan\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/>")),
+            "r.urdf:3: link 'l1' <inertial> <inertia ixx=\"nan\">: expected finite numbers, got nan");
+  std::string joint = OneJointUrdf("<geometry><box size=\"1 1 1\"/></geometry>");
+  joint.replace(joint.find("upper=\"1\""), 9, "upper=\"nan\"");
+  EXPECT_EQ(error(joint), "r.urdf:4: joint 'j1' <limit upper=\"nan\">: expected finite numbers, got nan");
+}
+
+TEST(UrdfLoader, NonPositiveSizesAndZeroScaleNameLinkAndElement) {
+  const auto error = [](const std::string& urdf) { return ErrorOf([&] { ParseUrdf(urdf, "r.urdf"); }); };
+  EXPECT_EQ(error(OneJointUrdf("<geometry><box size=\"0.1 -1 0.1\"/></geometry>")),
+            "r.urdf:2: link 'base_link' <visual> <box size>: expected positive finite values, got 0.1 -1 0.1");
+  EXPECT_EQ(error(OneJointUrdf("<geometry><box size=\"0 0.1 0.1\"/></geometry>")),
+            "r.urdf:2: link 'base_link' <visual> <box size>: expected positive finite values, got 0 0.1 0.1");
+  EXPECT_EQ(error(OneJointUrdf("<geometry><cylinder radius=\"0\" length=\"1\"/></geometry>")),
+            "r.urdf:2: link 'base_link' <visual> <cylinder radius>: expected positive finite values, got 0");
+  EXPECT_EQ(error(OneJointUrdf("<geometry><sphere radius=\"-0.1\"/></geometry>")),
+            "r.urdf:2: link 'base_link' <visual> <sphere radius>: expected positive finite values, got -0.1");
+  EXPECT_EQ(error(OneJointUrdf("<geometry><box size=\"1 1 1\"/></geometry>", std::string("<mass value=\"-2\"/>") + kInertia)),
+            "r.urdf:3: link 'l1' <inertial> <mass value>: expected a finite mass >= 0 kg, got -2");
+  TempDir dir;
+  WriteStl(MakeBox({1, 1, 1}), dir / "m.stl");
+  test::WriteText(dir / "r.urdf", OneJointUrdf("<geometry><mesh filename=\"m.stl\" scale=\"1 0 1\"/></geometry>"));
+  EXPECT_EQ(ErrorOf([&] { LoadRobot(dir / "r.urdf"); }),
+            (dir / "r.urdf") + ":2: link 'base_link' <visual> <mesh scale>: expected finite non-zero factors, got 1 0 1");
+  // A negative scale mirrors: allowed, and the triangles stay outward.
+  test::WriteText(dir / "r.urdf", OneJointUrdf("<geometry><mesh filename=\"m.stl\" scale=\"-1 1 1\"/></geometry>"));
+  EXPECT_GT(SignedVolume(LoadRobot(dir / "r.urdf").links[0].visual), 0.99);
+}
+
+TEST(UrdfLoader, BadMeshFilesNameTheUrdfLineAndTheMesh) {
+  TempDir dir;
+  const std::string urdf = OneJointUrdf("<geometry><mesh filename=\"m.stl\"/></geometry>");
+  test::WriteText(dir / "r.urdf", urdf);
+  const auto error = [&] { return ErrorOf([&] { LoadRobot(dir / "r.urdf"); }); };
+  const std::string at = (dir / "r.urdf") + ":2: link 'base_link' <visual>: ";
+  EXPECT_EQ(error(), at + "mesh file not found: 'm.stl' (looked at " + (dir / "m.stl") + ")");
+  test::WriteText(dir / "m.stl", "");
+  EXPECT_EQ(error(), at + "cannot read mesh " + (dir / "m.stl") + ": File is empty");
+  test::WriteText(dir / "m.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex nan 0 0\nvertex 1 0 0\n"
+                                 "vertex 0 1 0\nendloop\nendfacet\nendsolid x\n");
+  EXPECT_EQ(error(), at + "mesh " + (dir / "m.stl") + ": vertex 0 is not finite (nan 0 0)");
 }
 
 }  // namespace
