@@ -2,7 +2,7 @@
 # Builds the libFuzzer targets (fuzz/, clang, ASan + UBSan) in build-fuzz/ and runs each for a
 # given time, keeping what they find:
 #   bash tools/fuzz.sh [SECONDS_PER_TARGET] [TARGET...]     # default 60 s, every target
-# Targets: scenario sweep rig urdf mesh_stl mesh_obj mesh_dae dh pcd depth_dir.
+# Targets: urdf mesh_stl mesh_obj mesh_dae dh pcd depth_dir rig scenario sweep.
 # Per target: corpus build-fuzz/fuzz/corpus/T (seeded from fuzz/seeds.txt and
 # fuzz/regressions/T, kept between runs), crashes/timeouts/OOMs build-fuzz/fuzz/crashes/T/,
 # log build-fuzz/fuzz/logs/T.log; a summary line per target at the end. A crash is fixed in the
@@ -13,7 +13,7 @@ cd "$(dirname "$0")/.."
 root=$(pwd)
 secs=${1:-60}
 shift || true
-all=(scenario sweep rig urdf mesh_stl mesh_obj mesh_dae dh pcd depth_dir)
+all=(urdf mesh_stl mesh_obj mesh_dae dh pcd depth_dir rig scenario sweep)
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=("${all[@]}")
 dir=build-fuzz

@@ -1,11 +1,13 @@
-// Fuzz entries for robot descriptions: URDF text (with a fuzzed mesh it may refer to) and
-// mesh files read by assimp.
+// Fuzz entries for the robots library's readers: URDF text (with a fuzzed mesh it may refer
+// to), mesh files read by assimp, DH tables, PCD clouds.
 #include "fuzz_entries.hpp"
 #include "scratch_dir.hpp"
 
+#include "robots/dh.hpp"
 #include "robots/kinematics.hpp"
 #include "robots/mesh_io.hpp"
 #include "robots/robot_checks.hpp"
+#include "robots/surface_cloud.hpp"
 #include "robots/urdf_loader.hpp"
 
 namespace armsight::fuzz {
@@ -39,5 +41,16 @@ void Urdf(const std::uint8_t* data, std::size_t size) {
 void MeshStl(const std::uint8_t* data, std::size_t size) { Mesh("stl", data, size); }
 void MeshObj(const std::uint8_t* data, std::size_t size) { Mesh("obj", data, size); }
 void MeshDae(const std::uint8_t* data, std::size_t size) { Mesh("dae", data, size); }
+
+void DhTable(const std::uint8_t* data, std::size_t size) {
+  const std::string path = WriteScratch("dh.yaml", std::string(reinterpret_cast<const char*>(data), size));
+  const armsight::DhTable table = LoadDhTable(path);
+  DhForwardKinematics(table, Eigen::VectorXd::Zero(static_cast<Eigen::Index>(table.rows.size())));
+}
+
+void Pcd(const std::uint8_t* data, std::size_t size) {
+  const std::string path = WriteScratch("cloud.pcd", std::string(reinterpret_cast<const char*>(data), size));
+  ReadPcd(path);
+}
 
 }  // namespace armsight::fuzz

@@ -1,12 +1,9 @@
-// Fuzz entries for the YAML configuration files: scenarios (with extends and --set), sweeps,
-// rigs, DH tables.
+// Fuzz entries for the harness's files: scenarios (with extends and --set) and sweeps.
 #include "fuzz_entries.hpp"
 #include "scratch_dir.hpp"
 
 #include "harness/scenario.hpp"
 #include "harness/sweep_spec.hpp"
-#include "robots/dh.hpp"
-#include "sim/camera_rig.hpp"
 
 #include <sstream>
 
@@ -47,18 +44,6 @@ void Sweep(const std::uint8_t* data, std::size_t size) {
   WriteOrRemove("scenarios/base.yaml", parts[1]);
   const harness::SweepSpec spec = harness::LoadSweep(path);
   harness::ExpandGrid(spec);
-}
-
-void Rig(const std::uint8_t* data, std::size_t size) {
-  const std::string path =
-      WriteScratch("scenarios/rigs_fuzz.yaml", std::string(reinterpret_cast<const char*>(data), size));
-  sim::LoadRig(path);
-}
-
-void DhTable(const std::uint8_t* data, std::size_t size) {
-  const std::string path = WriteScratch("dh.yaml", std::string(reinterpret_cast<const char*>(data), size));
-  const armsight::DhTable table = LoadDhTable(path);
-  DhForwardKinematics(table, Eigen::VectorXd::Zero(static_cast<Eigen::Index>(table.rows.size())));
 }
 
 }  // namespace armsight::fuzz

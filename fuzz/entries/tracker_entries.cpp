@@ -1,17 +1,11 @@
-// Fuzz entries for recorded data: PCD clouds and `dir:` render folders (depth PNGs,
+// Fuzz entry for the tracker's recorded data: `dir:` render folders (depth PNGs,
 // camera_info.yaml, timestamps.csv, cameras.yaml).
 #include "fuzz_entries.hpp"
 #include "scratch_dir.hpp"
 
-#include "robots/surface_cloud.hpp"
 #include "tracker/dir_frame_source.hpp"
 
 namespace armsight::fuzz {
-
-void Pcd(const std::uint8_t* data, std::size_t size) {
-  const std::string path = WriteScratch("cloud.pcd", std::string(reinterpret_cast<const char*>(data), size));
-  ReadPcd(path);
-}
 
 void DepthDir(const std::uint8_t* data, std::size_t size) {
   const auto parts = SplitInput(data, size, 4);
