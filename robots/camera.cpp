@@ -17,6 +17,9 @@ void CameraIntrinsics::ValidateOrThrow() const {
   if (!(fy > 0) || !std::isfinite(fy)) fail("fy", "> 0", fy);
   if (!std::isfinite(cx)) fail("cx", "a finite number", cx);
   if (!std::isfinite(cy)) fail("cy", "a finite number", cy);
+  for (double k : {distortion.k1, distortion.k2, distortion.p1, distortion.p2, distortion.k3}) {
+    if (!std::isfinite(k)) fail("distortion", "finite coefficients [k1, k2, p1, p2, k3]", k);
+  }
 }
 
 Eigen::Vector2d Distort(const Distortion& d, const Eigen::Vector2d& xy) {

@@ -14,8 +14,11 @@ namespace {
 }
 
 std::vector<double> Data(const std::string& path, const YAML::Node& root, const char* key, size_t min_n, size_t max_n) {
-  const YAML::Node data = root[key]["data"];
-  if (!root[key] || !data || !data.IsSequence()) Fail(path, root, std::string(key) + ".data: missing");
+  const YAML::Node section = root[key];
+  if (!section || !section.IsMap() || !section["data"] || !section["data"].IsSequence()) {
+    Fail(path, section ? section : root, std::string(key) + ".data: missing");
+  }
+  const YAML::Node data = section["data"];
   if (data.size() < min_n || data.size() > max_n) {
     Fail(path, data, std::string(key) + ".data: expected " + std::to_string(min_n) +
                          (min_n == max_n ? "" : " to " + std::to_string(max_n)) + " numbers, got " + std::to_string(data.size()));

@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -124,19 +125,34 @@ class DirFrameSource : public FrameSource {
     } catch (const YAML::Exception& e) {
       throw std::runtime_error(file.string() + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
     }
-    const YAML::Node cams = root["cameras"];
+    const YAML::Node cams = root.IsMap() ? root["cameras"] : YAML::Node();
     if (!cams || !cams.IsSequence()) throw std::runtime_error(file.string() + ": expected a 'cameras' list");
     for (const auto& c : cams) {
+      const std::string at = file.string() + ":" + std::to_string(c.Mark().line + 1) + ": ";
+      if (!c.IsMap()) throw std::runtime_error(at + "expected a camera (name, rate_hz, T_world_camera)");
       const std::string name = c["name"] ? c["name"].as<std::string>("") : "";
-      if (name.empty()) throw std::runtime_error(file.string() + ":" + std::to_string(c.Mark().line + 1) + ": camera without a name");
+      if (name.empty()) throw std::runtime_error(at + "camera without a name");
+      // The name is a sub-folder of the render: never a path that leaves it.
+      if (name == "." || name == ".." || name.find('/') != std::string::npos) {
+        throw std::runtime_error(at + "camera name '" + name + "' is not a folder name");
+      }
       AddCamera(root_ / name, name);
       SourceCamera& sc = cameras_.back();
       try {
-        if (c["rate_hz"]) sc.rate_hz = c["rate_hz"].as<double>();
+        if (c["rate_hz"]) {
+          sc.rate_hz = c["rate_hz"].as<double>();
+          if (!(std::isfinite(sc.rate_hz) && sc.rate_hz > 0)) {
+            throw YAML::Exception(c["rate_hz"].Mark(), "rate_hz: expected a finite rate > 0 Hz");
+          }
+        }
         if (const YAML::Node T = c["T_world_camera"]) {
           const auto p = T["xyz"].as<std::vector<double>>();
           const auto q = T["quaternion_wxyz"].as<std::vector<double>>();
           if (p.size() != 3 || q.size() != 4) throw YAML::Exception(T.Mark(), "expected xyz (3) and quaternion_wxyz (4)");
+          const Eigen::Vector4d qv(q[0], q[1], q[2], q[3]);
+          if (!Eigen::Vector3d(p[0], p[1], p[2]).allFinite() || !qv.allFinite() || !(qv.norm() > 1e-9)) {
+            throw YAML::Exception(T.Mark(), "expected finite xyz and a finite, non-zero quaternion_wxyz");
+          }
           sc.T_world_camera = Eigen::Isometry3d::Identity();
           sc.T_world_camera.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
           sc.T_world_camera.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();

@@ -53,8 +53,8 @@ const std::vector<Target>& Targets();
 std::vector<std::string> SplitInput(const std::uint8_t* data, std::size_t size, std::size_t max_parts);
 
 /// Whether a rejection says what was wrong in the user's terms: not a bare allocation failure,
-/// a library's internal message ("vector::reserve", "stoi", "bad conversion", "map::at") or an
-/// empty one.
+/// a library's internal message ("vector::reserve", "stoi", "bad conversion", "map::at", a raw
+/// "yaml-cpp: error at line ..." that names no file) or an empty one.
 bool IsClearError(const std::exception& e);
 /// IsClearError's reason for refusing `e` ("" when clear).
 std::string UnclearReason(const std::exception& e);

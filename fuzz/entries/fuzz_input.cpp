@@ -31,8 +31,9 @@ std::string UnclearReason(const std::exception& e) {
   const std::string what = e.what();
   if (what.empty()) return "an empty message";
   // Messages of the standard library and yaml-cpp that name no key or file.
+  // yaml-cpp's own messages start "yaml-cpp: error at line L, column C: ..." and name no file.
   for (const char* internal : {"vector::", "basic_string", "map::at", "_M_", "stoi", "stol", "stoul",
-                               "stod", "stof", "bad conversion", "bad_function_call", "std::"}) {
+                               "stod", "stof", "bad conversion", "bad_function_call", "std::", "yaml-cpp:"}) {
     if (what.rfind(internal, 0) == 0) return "a library-internal message";
   }
   return "";
