@@ -1,4 +1,8 @@
 find_package(GTest REQUIRED)
+# tools/sanitize.sh sets 5: tests run several times slower under ASan + UBSan.
+set(ARMSIGHT_TEST_TIMEOUT_SCALE 1 CACHE STRING "Factor on the ctest timeouts of the slow tests")
+math(EXPR ARMSIGHT_OPENNI2_TIMEOUT "120 * ${ARMSIGHT_TEST_TIMEOUT_SCALE}")
+math(EXPR ARMSIGHT_SWEEP_TIMEOUT "900 * ${ARMSIGHT_TEST_TIMEOUT_SCALE}")
 include(GoogleTest)
 
 # armsight_test(NAME SOURCES... LIBS ...): one GoogleTest executable, its tests registered in ctest.
@@ -63,7 +67,7 @@ target_link_libraries(openni2_test PRIVATE GTest::gtest_main harness PkgConfig::
 armsight_warnings(openni2_test)
 add_dependencies(openni2_test ArmsightSim armsight)
 gtest_discover_tests(openni2_test DISCOVERY_TIMEOUT 60 TEST_PREFIX "openni2."
-  PROPERTIES ENVIRONMENT "LD_LIBRARY_PATH=${ARMSIGHT_OPENNI2_DIR}" TIMEOUT 120)
+  PROPERTIES ENVIRONMENT "LD_LIBRARY_PATH=${ARMSIGHT_OPENNI2_DIR}" TIMEOUT ${ARMSIGHT_OPENNI2_TIMEOUT})
 
 # Independent reference: PyKDL builds the chain from the URDF XML itself and computes FK; the
 # script compares `armsight fk` with it for random configurations (bundled and third-party URDF).
@@ -88,7 +92,7 @@ armsight_warnings(armsight_benchmarks)
 # lost track where it did not. About 2 minutes on 2 cores.
 add_test(NAME ci_regression_sweep
          COMMAND /bin/sh -c "rm -rf '${CMAKE_BINARY_DIR}/ci_regression' && '${CMAKE_BINARY_DIR}/bin/armsight' sweep '${PROJECT_SOURCE_DIR}/scenarios/sweeps/ci_regression.yaml' --out '${CMAKE_BINARY_DIR}/ci_regression' --jobs 2")
-set_tests_properties(ci_regression_sweep PROPERTIES TIMEOUT 900)
+set_tests_properties(ci_regression_sweep PROPERTIES TIMEOUT ${ARMSIGHT_SWEEP_TIMEOUT})
 
 # Every input of fuzz/regressions/<target>/ (inputs the fuzzers found, fixed since) replayed
 # through the same entry functions as the libFuzzer targets (fuzz/entries), in the gcc build.

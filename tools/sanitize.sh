@@ -28,16 +28,14 @@ cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   ${CXX:+-DCMAKE_CXX_COMPILER="$CXX"} \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
+  -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" -DARMSIGHT_TEST_TIMEOUT_SCALE=5 \
   "${launcher[@]}" >/dev/null
 cmake --build "$dir" -j"$jobs"
 built=$(date +%s)
 echo "sanitize: build took $(( (built - start) / 60 )) min $(( (built - start) % 60 )) s"
 
-# Tests that scale their work (ARMSIGHT_SANITIZE=1) do less under the sanitizers; none is skipped.
-export ARMSIGHT_SANITIZE=1
 status=0
-ctest --test-dir "$dir" -j"$jobs" --output-on-failure --timeout 1800 || status=$?
+ctest --test-dir "$dir" -j"$jobs" --output-on-failure --timeout 3000 || status=$?
 done_=$(date +%s)
 echo "sanitize: tests took $(( (done_ - built) / 60 )) min $(( (done_ - built) % 60 )) s (exit $status)"
 exit $status

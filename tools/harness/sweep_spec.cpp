@@ -3,6 +3,7 @@
 #include "sim/yaml_reader.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <cctype>
 #include <filesystem>
 #include <stdexcept>
@@ -194,8 +195,25 @@ SweepSpec LoadSweep(const std::string& path) {
 }
 
 std::vector<SweepRun> ExpandGrid(const SweepSpec& spec) {
+  // A grid is run, one process per run: more than a million runs is a typo, not a sweep.
+  constexpr size_t kMaxRuns = 1000000;
+  const auto too_many = [&] {
+    throw std::invalid_argument(spec.file + ": the grid (repetitions x the values of every axis) has more than " +
+                                std::to_string(kMaxRuns) + " runs");
+  };
+  if (spec.repetitions < 1) {
+    throw std::invalid_argument(spec.file + ": repetitions: expected >= 1, got " + std::to_string(spec.repetitions));
+  }
   size_t total = static_cast<size_t>(spec.repetitions);
-  for (const auto& a : spec.axes) total *= a.values.size();
+  if (total > kMaxRuns) too_many();
+  for (const auto& a : spec.axes) {
+    total *= a.values.size();
+    if (total > kMaxRuns) too_many();
+  }
+  if (static_cast<long long>(spec.base_seed) + spec.repetitions - 1 > std::numeric_limits<int>::max()) {
+    throw std::invalid_argument(spec.file + ": base_seed + repetitions - 1 exceeds the largest seed, " +
+                                std::to_string(std::numeric_limits<int>::max()));
+  }
   const int width = std::max<int>(3, static_cast<int>(std::to_string(total > 0 ? total - 1 : 0).size()));
   std::vector<SweepRun> runs;
   runs.reserve(total);
