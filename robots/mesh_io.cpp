@@ -3,13 +3,16 @@
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <tinyxml.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -61,12 +64,52 @@ void CollectNode(const aiScene* scene, const aiNode* node, const Eigen::Matrix4d
   for (unsigned c = 0; c < node->mNumChildren; ++c) CollectNode(scene, node->mChildren[c], T, out);
 }
 
+/// Every "#id" reference of a COLLADA file (`source`, `url`, `target` attributes) names an
+/// element of the file. assimp 5.2's COLLADA reader can loop for minutes on a file whose
+/// references dangle, so they are checked before it reads the file.
+void CheckColladaReferences(const std::string& path) {
+  TiXmlDocument doc;
+  if (!doc.LoadFile(path.c_str())) {
+    throw std::runtime_error("cannot read mesh " + path + ": malformed XML (line " + std::to_string(doc.ErrorRow()) +
+                             "): " + doc.ErrorDesc());
+  }
+  std::set<std::string> ids;
+  std::vector<std::pair<const TiXmlElement*, const char*>> refs;
+  std::vector<const TiXmlElement*> pending = {doc.RootElement()};
+  while (!pending.empty()) {
+    const TiXmlElement* e = pending.back();
+    pending.pop_back();
+    if (e == nullptr) continue;
+    if (const char* id = e->Attribute("id")) ids.insert(id);
+    for (const char* attr : {"source", "url", "target"}) {
+      if (const char* ref = e->Attribute(attr); ref != nullptr && ref[0] == '#') refs.emplace_back(e, attr);
+    }
+    for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) pending.push_back(c);
+  }
+  for (const auto& [e, attr] : refs) {
+    const std::string ref = e->Attribute(attr);
+    // `target` may address a part of an element ("#node/transform.X").
+    const std::string id = std::string(attr) == "target" ? ref.substr(1, ref.find_first_of("/.(") - 1) : ref.substr(1);
+    if (!ids.count(id)) {
+      throw std::runtime_error("cannot read mesh " + path + ":" + std::to_string(e->Row()) + ": <" + e->ValueStr() + " " +
+                               attr + "=\"" + ref + "\"> names no element of the file");
+    }
+  }
+}
+
+bool IsCollada(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".dae";
+}
+
 }  // namespace
 
 Mesh LoadMesh(const std::string& path) {
   if (!std::filesystem::exists(path)) {
     throw std::runtime_error("mesh file not found: " + path);
   }
+  if (IsCollada(path)) CheckColladaReferences(path);
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   // Drop normals, colours and texture coordinates so that JoinIdenticalVertices merges by
