@@ -7,6 +7,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -64,10 +65,10 @@ void CollectNode(const aiScene* scene, const aiNode* node, const Eigen::Matrix4d
   for (unsigned c = 0; c < node->mNumChildren; ++c) CollectNode(scene, node->mChildren[c], T, out);
 }
 
-/// Every "#id" reference of a COLLADA file (`source`, `url`, `target` attributes) names an
-/// element of the file. assimp 5.2's COLLADA reader can loop for minutes on a file whose
-/// references dangle, so they are checked before it reads the file.
-void CheckColladaReferences(const std::string& path) {
+/// What assimp 5.2's COLLADA reader can loop on for minutes, checked before it reads the file:
+/// every "#id" reference (`source`, `url`, `target` attributes) names an element of the file,
+/// and the number lists (<p>, <vcount>, <v>, <float_array>, <int_array>) hold numbers only.
+void CheckCollada(const std::string& path) {
   TiXmlDocument doc;
   if (!doc.LoadFile(path.c_str())) {
     throw std::runtime_error("cannot read mesh " + path + ": malformed XML (line " + std::to_string(doc.ErrorRow()) +
@@ -81,6 +82,18 @@ void CheckColladaReferences(const std::string& path) {
     pending.pop_back();
     if (e == nullptr) continue;
     if (const char* id = e->Attribute("id")) ids.insert(id);
+    const std::string tag = e->ValueStr();
+    if ((tag == "p" || tag == "vcount" || tag == "v" || tag == "float_array" || tag == "int_array") && e->GetText()) {
+      std::istringstream words(e->GetText());
+      for (std::string w; words >> w;) {
+        char* end = nullptr;
+        std::strtod(w.c_str(), &end);
+        if (end == w.c_str() || *end != '\0') {
+          throw std::runtime_error("cannot read mesh " + path + ":" + std::to_string(e->Row()) + ": <" + tag +
+                                   "> holds something other than numbers");
+        }
+      }
+    }
     for (const char* attr : {"source", "url", "target"}) {
       if (const char* ref = e->Attribute(attr); ref != nullptr && ref[0] == '#') refs.emplace_back(e, attr);
     }
@@ -109,7 +122,7 @@ Mesh LoadMesh(const std::string& path) {
   if (!std::filesystem::exists(path)) {
     throw std::runtime_error("mesh file not found: " + path);
   }
-  if (IsCollada(path)) CheckColladaReferences(path);
+  if (IsCollada(path)) CheckCollada(path);
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   // Drop normals, colours and texture coordinates so that JoinIdenticalVertices merges by

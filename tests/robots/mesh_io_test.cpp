@@ -102,6 +102,24 @@ TEST(MeshIo, EmptyNanAndTriangleFreeFilesNameTheFile) {
             "mesh " + (dir / "lines.obj") + " has no triangles");
 }
 
+TEST(MeshIo, ColladaWithDanglingReferencesOrGarbageIndicesIsRefusedBeforeAssimp) {
+  // assimp 5.2 loops for minutes on both (found by fuzz/ mesh_dae).
+  TempDir dir;
+  const std::string good = test::ReadText(test::SourceDir() + "/fuzz/seeds/mesh_dae/triangle.dae");
+  const auto error = [&](const std::string& from, const std::string& to) {
+    std::string text = good;
+    text.replace(text.find(from), from.size(), to);
+    test::WriteText(dir / "m.dae", text);
+    return test::ErrorOf([&] { LoadMesh(dir / "m.dae"); });
+  };
+  EXPECT_EQ(error("source=\"#tri-pos-array\"", "source=\"#tri-pms-array\""),
+            "cannot read mesh " + (dir / "m.dae") + ":10: <accessor source=\"#tri-pms-array\"> names no element of the file");
+  EXPECT_EQ(error("<p>0 2 1", "<p>0 2 \x1e 1"),
+            "cannot read mesh " + (dir / "m.dae") + ":18: <p> holds something other than numbers");
+  test::WriteText(dir / "m.dae", good);
+  EXPECT_EQ(LoadMesh(dir / "m.dae").triangles.size(), 4u);
+}
+
 TEST(MeshIo, BundledMeshesAreClosedAndOutward) {
   const RobotModel robot = LoadRobot(test::BundledRobot());
   int meshes = 0;
