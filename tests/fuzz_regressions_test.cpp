@@ -27,6 +27,8 @@ struct Case {
   fs::path file;
 };
 
+void PrintTo(const Case& c, std::ostream* os) { *os << c.target << " " << c.file.filename().string(); }
+
 std::string ReadBytes(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream s;
