@@ -3,12 +3,18 @@
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <tinyxml.h>
 
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <set>
+#include <sstream>
 #include <stdexcept>
 #include <utility>
 
@@ -27,15 +33,24 @@ void CollectNode(const aiScene* scene, const aiNode* node, const Eigen::Matrix4d
   const Eigen::Matrix4d T = T_parent * ToEigen(node->mTransformation);
   const size_t first_triangle = out.triangles.size();
   for (unsigned k = 0; k < node->mNumMeshes; ++k) {
+    if (node->mMeshes[k] >= scene->mNumMeshes) throw std::runtime_error("a node refers to a mesh that does not exist");
     const aiMesh* am = scene->mMeshes[node->mMeshes[k]];
     const int offset = static_cast<int>(out.vertices.size());
     for (unsigned v = 0; v < am->mNumVertices; ++v) {
       const aiVector3D& p = am->mVertices[v];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+        std::ostringstream msg;
+        msg << "vertex " << out.vertices.size() << " is not finite (" << p.x << ' ' << p.y << ' ' << p.z << ")";
+        throw std::runtime_error(msg.str());
+      }
       out.vertices.push_back((T * Eigen::Vector4d(p.x, p.y, p.z, 1.0)).head<3>());
     }
     for (unsigned f = 0; f < am->mNumFaces; ++f) {
       const aiFace& face = am->mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines carry no surface
+      for (unsigned i = 0; i < 3; ++i) {
+        if (face.mIndices[i] >= am->mNumVertices) throw std::runtime_error("a face refers to a vertex that does not exist");
+      }
       out.triangles.emplace_back(offset + static_cast<int>(face.mIndices[0]),
                                  offset + static_cast<int>(face.mIndices[1]),
                                  offset + static_cast<int>(face.mIndices[2]));
@@ -50,12 +65,64 @@ void CollectNode(const aiScene* scene, const aiNode* node, const Eigen::Matrix4d
   for (unsigned c = 0; c < node->mNumChildren; ++c) CollectNode(scene, node->mChildren[c], T, out);
 }
 
+/// What assimp 5.2's COLLADA reader can loop on for minutes, checked before it reads the file:
+/// every "#id" reference (`source`, `url`, `target` attributes) names an element of the file,
+/// and the number lists (<p>, <vcount>, <v>, <float_array>, <int_array>) hold numbers only.
+void CheckCollada(const std::string& path) {
+  TiXmlDocument doc;
+  if (!doc.LoadFile(path.c_str())) {
+    throw std::runtime_error("cannot read mesh " + path + ": malformed XML (line " + std::to_string(doc.ErrorRow()) +
+                             "): " + doc.ErrorDesc());
+  }
+  std::set<std::string> ids;
+  std::vector<std::pair<const TiXmlElement*, const char*>> refs;
+  std::vector<const TiXmlElement*> pending = {doc.RootElement()};
+  while (!pending.empty()) {
+    const TiXmlElement* e = pending.back();
+    pending.pop_back();
+    if (e == nullptr) continue;
+    if (const char* id = e->Attribute("id")) ids.insert(id);
+    const std::string tag = e->ValueStr();
+    if ((tag == "p" || tag == "vcount" || tag == "v" || tag == "float_array" || tag == "int_array") && e->GetText()) {
+      std::istringstream words(e->GetText());
+      for (std::string w; words >> w;) {
+        char* end = nullptr;
+        std::strtod(w.c_str(), &end);
+        if (end == w.c_str() || *end != '\0') {
+          throw std::runtime_error("cannot read mesh " + path + ":" + std::to_string(e->Row()) + ": <" + tag +
+                                   "> holds something other than numbers");
+        }
+      }
+    }
+    for (const char* attr : {"source", "url", "target"}) {
+      if (const char* ref = e->Attribute(attr); ref != nullptr && ref[0] == '#') refs.emplace_back(e, attr);
+    }
+    for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) pending.push_back(c);
+  }
+  for (const auto& [e, attr] : refs) {
+    const std::string ref = e->Attribute(attr);
+    // `target` may address a part of an element ("#node/transform.X").
+    const std::string id = std::string(attr) == "target" ? ref.substr(1, ref.find_first_of("/.(") - 1) : ref.substr(1);
+    if (!ids.count(id)) {
+      throw std::runtime_error("cannot read mesh " + path + ":" + std::to_string(e->Row()) + ": <" + e->ValueStr() + " " +
+                               attr + "=\"" + ref + "\"> names no element of the file");
+    }
+  }
+}
+
+bool IsCollada(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".dae";
+}
+
 }  // namespace
 
 Mesh LoadMesh(const std::string& path) {
   if (!std::filesystem::exists(path)) {
     throw std::runtime_error("mesh file not found: " + path);
   }
+  if (IsCollada(path)) CheckCollada(path);
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   // Drop normals, colours and texture coordinates so that JoinIdenticalVertices merges by
@@ -70,8 +137,19 @@ Mesh LoadMesh(const std::string& path) {
     throw std::runtime_error("cannot read mesh " + path + ": " + importer.GetErrorString());
   }
   Mesh mesh;
-  CollectNode(scene, scene->mRootNode, Eigen::Matrix4d::Identity(), mesh);
+  try {
+    CollectNode(scene, scene->mRootNode, Eigen::Matrix4d::Identity(), mesh);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("mesh " + path + ": " + e.what());
+  }
   if (mesh.triangles.empty()) throw std::runtime_error("mesh " + path + " has no triangles");
+  for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+    if (!mesh.vertices[i].allFinite()) {
+      std::ostringstream msg;
+      msg << "mesh " << path << ": vertex " << i << " is not finite after the node transforms";
+      throw std::runtime_error(msg.str());
+    }
+  }
   return mesh;
 }
 

@@ -86,6 +86,40 @@ TEST(MeshIo, MissingAndBrokenFilesAreClearErrors) {
   }
 }
 
+TEST(MeshIo, EmptyNanAndTriangleFreeFilesNameTheFile) {
+  TempDir dir;
+  const auto error = [&](const std::string& name, const std::string& text) {
+    test::WriteText(dir / name, text);
+    return test::ErrorOf([&] { LoadMesh(dir / name); });
+  };
+  EXPECT_EQ(error("empty.stl", ""), "cannot read mesh " + (dir / "empty.stl") + ": File is empty");
+  EXPECT_EQ(error("nan.obj", "v 0 0 0\nv 1 0 0\nv 0 nan 0\nf 1 2 3\n"),
+            "mesh " + (dir / "nan.obj") + ": vertex 2 is not finite (0 nan 0)");
+  EXPECT_EQ(error("inf.obj", "v 0 0 0\nv 1 0 0\nv 0 1 inf\nf 1 2 3\n"),
+            "mesh " + (dir / "inf.obj") + ": vertex 2 is not finite (0 1 inf)");
+  // Points and lines only: no surface.
+  EXPECT_EQ(error("lines.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\nl 2 3\n"),
+            "mesh " + (dir / "lines.obj") + " has no triangles");
+}
+
+TEST(MeshIo, ColladaWithDanglingReferencesOrGarbageIndicesIsRefusedBeforeAssimp) {
+  // assimp 5.2 loops for minutes on both (found by fuzz/ mesh_dae).
+  TempDir dir;
+  const std::string good = test::ReadText(test::SourceDir() + "/fuzz/seeds/mesh_dae/triangle.dae");
+  const auto error = [&](const std::string& from, const std::string& to) {
+    std::string text = good;
+    text.replace(text.find(from), from.size(), to);
+    test::WriteText(dir / "m.dae", text);
+    return test::ErrorOf([&] { LoadMesh(dir / "m.dae"); });
+  };
+  EXPECT_EQ(error("source=\"#tri-pos-array\"", "source=\"#tri-pms-array\""),
+            "cannot read mesh " + (dir / "m.dae") + ":10: <accessor source=\"#tri-pms-array\"> names no element of the file");
+  EXPECT_EQ(error("<p>0 2 1", "<p>0 2 \x1e 1"),
+            "cannot read mesh " + (dir / "m.dae") + ":18: <p> holds something other than numbers");
+  test::WriteText(dir / "m.dae", good);
+  EXPECT_EQ(LoadMesh(dir / "m.dae").triangles.size(), 4u);
+}
+
 TEST(MeshIo, BundledMeshesAreClosedAndOutward) {
   const RobotModel robot = LoadRobot(test::BundledRobot());
   int meshes = 0;
