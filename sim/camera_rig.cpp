@@ -1,6 +1,7 @@
 #include "sim/camera_rig.hpp"
 
 #include "sim/camera_preset.hpp"
+#include "sim/safe_name.hpp"
 #include "sim/sensor_model_yaml.hpp"
 
 #include <cmath>
@@ -10,6 +11,7 @@
 namespace armsight::sim {
 
 void CameraConfig::ValidateOrThrow() const {
+  if (!IsSafeName(name)) throw std::invalid_argument("camera name: " + UnsafeNameMessage(name));
   const std::string where = "camera '" + name + "': ";
   try {
     intrinsics.ValidateOrThrow();
@@ -54,6 +56,7 @@ std::vector<CameraConfig> RigFromYaml(const YAML::Node& cameras, const YamlReade
                           "time_offset_s", "intrinsics", "sensor", "T_world_camera"});
     CameraConfig cam;
     cam.name = r.Text(c, "name", path, "camera_" + std::to_string(i));
+    if (!IsSafeName(cam.name)) r.Fail(c["name"], path + ".name", UnsafeNameMessage(cam.name));
     if (!names.insert(cam.name).second) r.Fail(c["name"], path + ".name", "duplicate camera name '" + cam.name + "'");
     cam.preset = r.Text(c, "preset", path);
     CameraPreset preset;

@@ -1,9 +1,11 @@
 #include "armsight/commands.hpp"
+#include "armsight/cli_checks.hpp"
 
 #include "harness/calibrate_job.hpp"
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 namespace armsight::cli {
 
@@ -12,6 +14,7 @@ void AddCalibrate(CLI::App& app) {
     std::string scenario;
     std::string out;
     harness::CalibrateOptions options;
+    bool force = false;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -21,11 +24,18 @@ void AddCalibrate(CLI::App& app) {
   cmd->add_option("scenario", args->scenario, "scenario YAML (its rig and sensor noise are used)")->required();
   cmd->add_option("--out", args->out, "folder for calibrated_rig.yaml (the estimate, in the rig format)");
   cmd->add_option("--poses", args->options.robot_poses, "robot poses (trajectory samples) per camera")
-      ->capture_default_str()->check(CLI::Range(1, 10));
-  cmd->add_option("--perturb-mm", args->options.perturb_mm, "start this far from the true position, mm")->capture_default_str();
-  cmd->add_option("--perturb-deg", args->options.perturb_deg, "start this far from the true orientation, deg")->capture_default_str();
+      ->capture_default_str()->check(IntegerBetween(1, 10));
+  cmd->add_option("--perturb-mm", args->options.perturb_mm, "start this far from the true position, mm")
+      ->capture_default_str()
+      ->check(Between(0, 1000));
+  cmd->add_option("--perturb-deg", args->options.perturb_deg, "start this far from the true orientation, deg")
+      ->capture_default_str()
+      ->check(Between(0, 180));
+  AddForce(cmd, args->force);
   cmd->callback([args] {
     const harness::Scenario s = harness::LoadScenario(args->scenario);
+    std::optional<harness::OutputDir> dir;  // checked before the work, not after
+    if (!args->out.empty()) dir.emplace(args->out, args->force);
     const auto result = harness::CalibrateScenario(s, args->options);
     std::printf("%-12s %-14s %9s %9s  %-26s %s\n", "camera", "method", "error mm", "error deg", "dof determined", "");
     for (const auto& r : result) {
@@ -38,11 +48,12 @@ void AddCalibrate(CLI::App& app) {
       if (!r.reason.empty()) std::printf("  %s\n", r.reason.c_str());
     }
     std::printf("(a plane fixes only roll, pitch and height: x, y and yaw stay at the starting guess)\n");
-    if (!args->out.empty()) {
-      std::filesystem::create_directories(args->out);
-      const std::string rig = (std::filesystem::path(args->out) / "calibrated_rig.yaml").string();
-      harness::WriteCalibratedRig(rig, s, result);
-      std::printf("wrote %s\n", rig.c_str());
+    if (dir) {
+      InOutputDir(*dir, [&](const std::string& folder) {
+        harness::WriteCalibratedRig((std::filesystem::path(folder) / "calibrated_rig.yaml").string(), s, result);
+        return 0;
+      });
+      std::printf("wrote %s\n", (std::filesystem::path(args->out) / "calibrated_rig.yaml").c_str());
     }
   });
 }

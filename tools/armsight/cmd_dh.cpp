@@ -1,4 +1,5 @@
 #include "armsight/commands.hpp"
+#include "armsight/cli_checks.hpp"
 
 #include "harness/robot_args.hpp"
 #include "robots/dh_check.hpp"
@@ -27,9 +28,9 @@ void AddDh(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--table", args->table, "DH YAML (default: dh.yaml beside the robot's URDF)");
   cmd->add_option("--samples", args->samples, "random configurations")->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--tol-mm", args->tol_mm, "position tolerance, mm")->capture_default_str();
-  cmd->add_option("--tol-deg", args->tol_deg, "rotation tolerance, degrees")->capture_default_str();
+      ->check(IntegerBetween(1, 1000000));
+  cmd->add_option("--tol-mm", args->tol_mm, "position tolerance, mm")->capture_default_str()->check(Positive());
+  cmd->add_option("--tol-deg", args->tol_deg, "rotation tolerance, degrees")->capture_default_str()->check(Positive());
   cmd->callback([args] {
     UrdfLoadOptions o;
     o.load_geometry = false;

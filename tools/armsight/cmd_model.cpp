@@ -1,9 +1,11 @@
 #include "armsight/commands.hpp"
+#include "armsight/cli_checks.hpp"
 
 #include "harness/joint_args.hpp"
 #include "harness/model_report.hpp"
 #include "harness/robot_args.hpp"
 
+#include <filesystem>
 #include <iostream>
 
 namespace armsight::cli {
@@ -16,6 +18,7 @@ void AddModel(CLI::App& app) {
     std::string out;
     double resolution_mm = 4.0;
     int view_subdivisions = 1;
+    bool force = false;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -28,11 +31,12 @@ void AddModel(CLI::App& app) {
   cmd->add_option("--out", args->out, "output folder")->required();
   cmd->add_option("--resolution", args->resolution_mm, "link-cloud point spacing, mm")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(Between(0.5, 100));
   cmd->add_option("--views", args->view_subdivisions,
                   "view-sphere subdivisions (0: 12 views, 1: 42, 2: 162)")
       ->capture_default_str()
-      ->check(CLI::Range(0, 4));
+      ->check(IntegerBetween(0, 4));
+  AddForce(cmd, args->force);
   cmd->callback([args] {
     const RobotModel model = harness::LoadRobotWithTool(args->robot, args->tool, true);
     harness::ModelReportOptions options;
@@ -41,7 +45,9 @@ void AddModel(CLI::App& app) {
     options.q = args->q.empty() ? Eigen::VectorXd::Zero(model.dof())
                                 : harness::ParseJointValues(args->q, model);
     for (const auto& w : harness::LimitWarnings(model, options.q)) std::cerr << "warning: " << w << "\n";
-    std::cout << "wrote " << harness::WriteModelReport(model, options, args->out) << "\n";
+    harness::OutputDir dir(args->out, args->force);
+    InOutputDir(dir, [&](const std::string& folder) { return harness::WriteModelReport(model, options, folder); });
+    std::cout << "wrote " << (std::filesystem::path(args->out) / "report.md").string() << "\n";
   });
 }
 

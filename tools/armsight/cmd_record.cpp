@@ -1,4 +1,5 @@
 #include "armsight/commands.hpp"
+#include "armsight/cli_checks.hpp"
 
 #include "tracker/openni2_recorder.hpp"
 
@@ -25,14 +26,14 @@ void AddRecord(CLI::App& app) {
   cmd->add_option("--out", args->out, "the .oni file")->required();
   cmd->add_option("--frames", args->frames, "frame sets to record (0: until the devices stop delivering)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(IntegerBetween(0, 1000000000));
   cmd->add_option("--speed", args->speed,
                   "devices with a playback speed (the simulated device): 1 real time, S > 0, or max: every frame, "
                   "as fast as they are made")
       ->capture_default_str();
   cmd->add_option("--timeout", args->timeout_s, "s without a frame after which the devices have stopped")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(Between(0.001, 86400));
   cmd->callback([args] {
     const std::string scheme = "openni2:";
     if (args->source.compare(0, scheme.size(), scheme) != 0) {

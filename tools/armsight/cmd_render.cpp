@@ -1,4 +1,5 @@
 #include "armsight/commands.hpp"
+#include "armsight/cli_checks.hpp"
 
 #include "harness/render_job.hpp"
 #include "harness/scenario.hpp"
@@ -7,6 +8,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 namespace armsight::cli {
@@ -16,6 +18,7 @@ void AddRender(CLI::App& app) {
     std::string scenario;
     std::string out;
     int frames = 1;
+    bool force = false;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -25,21 +28,26 @@ void AddRender(CLI::App& app) {
   cmd->add_option("--out", args->out, "output folder")->required();
   cmd->add_option("--frames", args->frames, "frames per camera, at each camera's rate from t = 0")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(IntegerBetween(1, 100000));
+  AddForce(cmd, args->force);
   cmd->callback([args] {
     const harness::Scenario s = harness::LoadScenario(args->scenario);
     const bool tty = isatty(STDERR_FILENO);
     const auto start = std::chrono::steady_clock::now();
     harness::RenderOptions options;
     options.frames = args->frames;
-    const harness::RenderSummary r = harness::RenderScenario(s, options, args->out, [&](int done, int total) {
-      if (!tty) return;
-      const double s_elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::fprintf(stderr, "\rrender: %d/%d camera frames, %.1f s", done, total, s_elapsed);
-      if (done == total) std::fprintf(stderr, "\n");
+    harness::OutputDir dir(args->out, args->force);
+    const harness::RenderSummary r = InOutputDir(dir, [&](const std::string& folder) {
+      return harness::RenderScenario(s, options, folder, [&](int done, int total) {
+        if (!tty) return;
+        const double s_elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::fprintf(stderr, "\rrender: %d/%d camera frames, %.1f s", done, total, s_elapsed);
+        if (done == total) std::fprintf(stderr, "\n");
+      });
     });
     std::printf("rendered %d frame(s) x %d camera(s) of %s into %s (%.1f %% of pixels valid)\npreview: %s\n", r.frames,
-                r.cameras, s.name.c_str(), args->out.c_str(), 100.0 * r.valid_fraction, r.preview_path.c_str());
+                r.cameras, s.name.c_str(), args->out.c_str(), 100.0 * r.valid_fraction,
+                (std::filesystem::path(args->out) / "preview.png").c_str());
   });
 }
 

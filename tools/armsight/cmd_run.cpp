@@ -1,4 +1,5 @@
 #include "armsight/commands.hpp"
+#include "armsight/cli_checks.hpp"
 
 #include "harness/run_job.hpp"
 #include "harness/scenario.hpp"
@@ -7,6 +8,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 
 namespace armsight::cli {
 
@@ -17,6 +19,7 @@ void AddRun(CLI::App& app) {
     std::vector<std::string> set;
     bool quiet = false;
     int overlays = 3;
+    bool force = false;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -30,8 +33,9 @@ void AddRun(CLI::App& app) {
                   "(--set tracker.method=paper --set timing.mode=realtime --set 'joints_deg=[0,10,0,0,0,0]'); repeatable")
       ->take_all();
   cmd->add_option("--overlays", args->overlays, "overlay pictures (first, ..., last tracked frame)")
-      ->capture_default_str()->check(CLI::Range(0, 100));
+      ->capture_default_str()->check(IntegerBetween(0, 100));
   cmd->add_flag("--quiet", args->quiet, "no progress line and no summary on stdout");
+  AddForce(cmd, args->force);
   cmd->callback([args] {
     const harness::Scenario s = harness::LoadScenario(args->scenario, args->set);
     const bool tty = !args->quiet && isatty(STDERR_FILENO);
@@ -45,15 +49,28 @@ void AddRun(CLI::App& app) {
       std::fprintf(stderr, "\rrun %s: frame %d/%d, %.0f s elapsed, eta %.0f s   ", s.name.c_str(), done, total, el, eta);
       if (done == total) std::fprintf(stderr, "\n");
     };
-    const harness::RunSummary r = harness::RunScenario(s, args->out, options);
-    if (args->quiet) return;
-    std::printf("%s (%s, %s): %d frames, %d tracked, %d dropped, %d lost event(s)\n", s.name.c_str(),
-                s.tracker.config.method.c_str(), s.timing.realtime ? "realtime" : "lockstep", r.frames, r.frames_tracked,
-                r.frames_dropped, r.lost_events);
-    std::printf("joint RMS deg:");
-    for (double v : r.joint_rms_deg) std::printf(" %.3f", v);
-    std::printf("  (mean of scored joints %.3f)\nTCP RMS %.2f mm, max %.2f mm; tracker median %.2f ms, p95 %.2f ms\nreport: %s\n",
-                r.joint_rms_deg_mean, r.tcp_rms_mm, r.tcp_max_mm, r.tracker_ms_median, r.tracker_ms_p95, r.report_path.c_str());
+    harness::RunHealth health;
+    options.health = &health;
+    harness::OutputDir dir(args->out, args->force);
+    const harness::RunSummary r =
+        InOutputDir(dir, [&](const std::string& folder) { return harness::RunScenario(s, folder, options); });
+    // Warnings go to stderr even with --quiet: a sweep's log keeps them.
+    for (const auto& w : health.warnings) std::fprintf(stderr, "armsight run: warning: %s\n", w.c_str());
+    const std::string report = (std::filesystem::path(args->out) / "report.md").string();
+    if (!args->quiet) {
+      std::printf("%s (%s, %s): %d frames, %d tracked, %d dropped, %d lost event(s)\n", s.name.c_str(),
+                  s.tracker.config.method.c_str(), s.timing.realtime ? "realtime" : "lockstep", r.frames, r.frames_tracked,
+                  r.frames_dropped, r.lost_events);
+      std::printf("joint RMS deg:");
+      for (double v : r.joint_rms_deg) std::printf(" %.3f", v);
+      std::printf("  (mean of scored joints %.3f)\nTCP RMS %.2f mm, max %.2f mm; tracker median %.2f ms, p95 %.2f ms\nreport: %s\n",
+                  r.joint_rms_deg_mean, r.tcp_rms_mm, r.tcp_max_mm, r.tracker_ms_median, r.tracker_ms_p95, report.c_str());
+    }
+    if (health.degraded()) {
+      throw CLI::RuntimeError("degraded: " + std::to_string(health.warnings.size()) +
+                                  " warning(s) above; summary.json has \"status\": \"degraded\" (" + report + ")",
+                              harness::kDegradedExitCode);
+    }
   });
 }
 

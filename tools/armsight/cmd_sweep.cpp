@@ -1,4 +1,5 @@
 #include "armsight/commands.hpp"
+#include "armsight/cli_checks.hpp"
 
 #include "harness/regression.hpp"
 #include "harness/sweep_report.hpp"
@@ -47,6 +48,7 @@ void AddSweep(CLI::App& app) {
     int jobs = 1;
     std::string shard;
     bool resume = false;
+    bool force = false;
     std::vector<std::string> merge;
     std::string baseline;
     bool update_baseline = false;
@@ -58,9 +60,11 @@ void AddSweep(CLI::App& app) {
                "into DIR/sweep.csv (one row per run), DIR/<curve>.png and DIR/report.md. See docs/sweeps.md.");
   cmd->add_option("sweep", args->sweep, "sweep YAML (e.g. scenarios/sweeps/paper_reproduction.yaml)")->required();
   cmd->add_option("--out", args->out, "output folder")->required();
-  cmd->add_option("--jobs", args->jobs, "runs at once (child processes)")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--jobs", args->jobs, "runs at once (child processes)")->capture_default_str()->check(IntegerBetween(1, 256));
   cmd->add_option("--shard", args->shard, "run only shard I of N (1-based; run k belongs to shard k mod N + 1)");
   cmd->add_flag("--resume", args->resume, "continue a sweep in --out: skip the runs that already have a row in sweep.csv");
+  cmd->add_flag("--force", args->force,
+                "replace a non-empty --out (without --resume: the earlier folder is deleted when this sweep completes)");
   cmd->add_option("--merge", args->merge, "merge the sweep.csv of these shard folders into --out (runs nothing)")
       ->expected(1, -1);
   cmd->add_option("--baseline", args->baseline,
@@ -76,6 +80,11 @@ void AddSweep(CLI::App& app) {
     const std::string csv = (std::filesystem::path(args->out) / "sweep.csv").string();
     if (!args->merge.empty()) {
       if (sharded || args->resume) throw std::runtime_error("--merge runs nothing: it takes no --shard or --resume");
+      if (!args->force && !harness::IsMissingOrEmpty(args->out)) {
+        const long files = harness::CountFiles(args->out);
+        throw std::runtime_error("--out '" + args->out + "' is not empty (it holds " + std::to_string(files) +
+                                 (files == 1 ? " file" : " files") + "); pass --force to merge into it");
+      }
       std::vector<std::string> missing;
       table = harness::MergeSweeps(spec, args->merge, args->out, &missing);
       std::printf("merged %zu folder(s): %zu of %zu runs into %s\n", args->merge.size(), table.rows.size(),
@@ -90,10 +99,12 @@ void AddSweep(CLI::App& app) {
       options.jobs = args->jobs;
       options.shard = shard;
       options.resume = args->resume;
+      options.force = args->force;
       const bool tty = ::isatty(STDERR_FILENO);
       if (tty) options.progress = PrintProgress;
       const harness::SweepOutcome r = harness::RunSweep(spec, options);
       if (tty) std::fprintf(stderr, "\n");
+      for (const auto& n : r.notes) std::fprintf(stderr, "armsight sweep: warning: %s\n", n.c_str());
       if (r.interrupted) {
         std::fprintf(stderr,
                      "armsight sweep: interrupted: %d of %d runs have a row in %s; run the same command with --resume "
@@ -107,6 +118,10 @@ void AddSweep(CLI::App& app) {
       if (r.failed > 0) {
         std::fprintf(stderr, "armsight sweep: warning: %d run(s) failed, e.g. %s (log: %s/runs/%s/log.txt)\n", r.failed,
                      r.failed_ids.front().c_str(), args->out.c_str(), r.failed_ids.front().c_str());
+      }
+      if (r.degraded > 0) {
+        std::fprintf(stderr, "armsight sweep: warning: %d run(s) degraded (status \"degraded\"), e.g. %s (log: %s/runs/%s/log.txt)\n",
+                     r.degraded, r.degraded_ids.front().c_str(), args->out.c_str(), r.degraded_ids.front().c_str());
       }
       table = harness::ReadCsv(csv);
     }

@@ -1,4 +1,5 @@
 #include "armsight/commands.hpp"
+#include "armsight/cli_checks.hpp"
 
 #include "harness/track_job.hpp"
 
@@ -8,6 +9,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 
 namespace armsight::cli {
@@ -26,6 +28,7 @@ void AddTrack(CLI::App& app) {
     std::vector<std::string> camera_info;
     std::string out;
     bool quiet = false;
+    bool force = false;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -57,18 +60,19 @@ void AddTrack(CLI::App& app) {
                   "recordings and simulated devices: playback speed (1 = real time), or 'max' = every frame, as fast as "
                   "the tracker takes them")
       ->capture_default_str();
-  cmd->add_option("--start-frame", args->o.source.start_frame, "recordings: start at this frame")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--start-frame", args->o.source.start_frame, "recordings: start at this frame")->check(IntegerBetween(0, 1000000000));
   cmd->add_option("--depth-mode", args->mode, "OpenNI2 devices: WIDTHxHEIGHT@FPS, e.g. 640x480@30 (default: the device's)");
   cmd->add_option("--camera-info", args->camera_info,
                   "CAMERA=FILE: intrinsics of that camera from a camera_info YAML instead of the device's field of view; repeatable")
       ->take_all();
   cmd->add_option("--timeout", args->o.source.timeout_s, "a source that delivers no frame for this many seconds has failed")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(Between(0.001, 86400));
   cmd->add_option("--overlays", args->o.overlays, "overlay pictures: 1 = the first tracked frame, 2 = also the last")
       ->capture_default_str()
-      ->check(CLI::Range(0, 2));
+      ->check(IntegerBetween(0, 2));
   cmd->add_flag("--quiet", args->quiet, "no progress lines and no summary on stdout");
+  AddForce(cmd, args->force);
   cmd->callback([args] {
     harness::TrackOptions& o = args->o;
     if (args->speed == "max") {
@@ -115,9 +119,20 @@ void AddTrack(CLI::App& app) {
     std::signal(SIGINT, OnInterrupt);
     std::signal(SIGTERM, OnInterrupt);
     o.stop = [] { return g_stop.load(); };
-    const harness::TrackSummary t = harness::TrackSources(o, args->out);
+    harness::OutputDir dir(args->out, args->force);
+    // A source that fails part-way is a failed run (kept as <out>.failed); Ctrl-C is a complete
+    // but interrupted one (committed, summary.json "status": "interrupted").
+    const harness::TrackSummary t = InOutputDir(dir, [&](const std::string& folder) {
+      harness::TrackSummary r = harness::TrackSources(o, folder);
+      if (!r.error.empty()) {
+        throw std::runtime_error(r.error + " (the " + std::to_string(r.scores.frames) + " frame(s) before are written to " +
+                                 dir.failed_path() + ")");
+      }
+      return r;
+    });
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
+    for (const auto& w : t.health.warnings) std::fprintf(stderr, "armsight track: warning: %s\n", w.c_str());
     if (!args->quiet) {
       const harness::RunSummary& s = t.scores;
       std::printf("%d frames, %d tracked, %d without observation, %d lost event(s); tracker median %.2f ms\n", s.frames,
@@ -127,10 +142,14 @@ void AddTrack(CLI::App& app) {
         for (double v : s.joint_rms_deg) std::printf(" %.3f", v);
         std::printf("  (mean of scored joints %.3f)\nTCP RMS %.2f mm, max %.2f mm\n", s.joint_rms_deg_mean, s.tcp_rms_mm, s.tcp_max_mm);
       }
-      std::printf("report: %s\n", t.report_path.c_str());
+      std::printf("report: %s\n", (std::filesystem::path(args->out) / "report.md").c_str());
     }
-    if (!t.error.empty()) throw std::runtime_error(t.error + " (the " + std::to_string(t.scores.frames) + " frame(s) before are written to " + args->out + ")");
     if (t.stopped) throw CLI::RuntimeError("stopped (Ctrl-C); everything up to then is written to " + args->out, 130);
+    if (t.health.degraded()) {
+      throw CLI::RuntimeError("degraded: " + std::to_string(t.health.warnings.size()) +
+                                  " warning(s) above; summary.json has \"status\": \"degraded\"",
+                              harness::kDegradedExitCode);
+    }
   });
 }
 

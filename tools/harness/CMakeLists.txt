@@ -6,11 +6,14 @@ add_library(harness STATIC
   fk_json.cpp
   joint_args.cpp
   model_report.cpp
+  output_dir.cpp
   overlay.cpp
   plot.cpp
   regression.cpp
   render_job.cpp
   robot_args.cpp
+  resource_log.cpp
+  run_health.cpp
   run_job.cpp
   run_outputs.cpp
   scoring.cpp

@@ -1,5 +1,6 @@
 #include "harness/model_report.hpp"
 
+#include "harness/output_dir.hpp"
 #include "harness/cloud_preview.hpp"
 #include "harness/fk_json.hpp"
 #include "robots/kinematics.hpp"
@@ -42,7 +43,7 @@ std::string WriteModelReport(const RobotModel& model, const ModelReportOptions& 
     const Link& link = model.links[i];
     const SurfaceCloud cloud = SampleLinkCloud(link.visual, options.cloud);
     if (!link.visual.empty()) {
-      WritePcd(cloud, (out / "link_clouds" / (link.name + ".pcd")).string());
+      WritePcd(cloud, SafeJoin(out / "link_clouds", link.name + ".pcd", "link '" + link.name + "' cloud").string());
       ColouredCloud posed{link.name, {}, PartColour(parts.size())};
       for (size_t k = 0; k < cloud.size(); ++k) {
         posed.cloud.points.push_back(poses[i] * cloud.points[k]);

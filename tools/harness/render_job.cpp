@@ -1,5 +1,6 @@
 #include "harness/render_job.hpp"
 
+#include "harness/output_dir.hpp"
 #include "harness/frame_writer.hpp"
 #include "harness/sim_frames.hpp"
 #include "robots/kinematics.hpp"
@@ -75,9 +76,9 @@ RenderSummary RenderScenario(const Scenario& s, const RenderOptions& options, co
   for (const auto& c : s.cameras) all.push_back(&c);
   std::vector<std::ofstream> stamps;  // per camera: frame,t (what `dir:` sources read back)
   for (const auto& c : s.cameras) {
-    fs::create_directories(out / c.name);
-    WriteCameraInfo((out / c.name / "camera_info.yaml").string(), c.name, c.intrinsics);
-    stamps.emplace_back(out / c.name / "timestamps.csv");
+    fs::create_directories(SafeJoin(out, c.name, "camera name"));
+    WriteCameraInfo((SafeJoin(out, c.name, "camera name") / "camera_info.yaml").string(), c.name, c.intrinsics);
+    stamps.emplace_back(SafeJoin(out, c.name, "camera name") / "timestamps.csv");
     stamps.back() << "frame,t\n" << std::setprecision(17);
   }
   sim::Renderer renderer;
@@ -109,7 +110,7 @@ RenderSummary RenderScenario(const Scenario& s, const RenderOptions& options, co
     }
     const sim::CapturedFrame frame = sim::CaptureFrame(renderer, scene, pose, c, t, sim::FrameSeed(s.seed, ci, f), all);
     const int w = c.intrinsics.width, h = c.intrinsics.height;
-    const fs::path dir = out / c.name;
+    const fs::path dir = SafeJoin(out, c.name, "camera name");
     WriteDepthPng((dir / Frame("depth", f, "png")).string(), frame.depth, w, h);
     WriteLabelPng((dir / Frame("label", f, "png")).string(), frame.truth.label, w, h);
     std::ostringstream title;

@@ -1,12 +1,15 @@
 #include "harness/run_job.hpp"
 
+#include "harness/output_dir.hpp"
 #include "harness/overlay.hpp"
+#include "harness/resource_log.hpp"
 #include "harness/run_outputs.hpp"
 #include "harness/sim_frame_source.hpp"
 #include "harness/tracking_loop.hpp"
 #include "tracker/tracker_factory.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -19,7 +22,7 @@ namespace fs = std::filesystem;
 namespace {
 
 void WriteRunReport(const fs::path& out, const Scenario& s, const RunSummary& sum, const std::string& tracker, double rate,
-                    const std::vector<std::string>& overlay_files) {
+                    const std::vector<std::string>& overlay_files, const RunHealth& health) {
   std::ofstream f(out / "report.md");
   f << "# " << s.name << " — " << tracker << " tracker, " << (s.timing.realtime ? "realtime" : "lockstep") << " (seed "
     << s.seed << ")\n\n";
@@ -27,6 +30,9 @@ void WriteRunReport(const fs::path& out, const Scenario& s, const RunSummary& su
   for (const auto& c : s.cameras) f << " " << c.name << " (" << c.sensor.preset << ")";
   f << ". " << sum.frames << " frames at " << rate << " Hz, " << sum.frames_tracked << " tracked, " << sum.frames_dropped
     << " dropped, " << sum.frames_lost << " with the track lost (" << sum.lost_events << " lost event(s)).\n\n";
+  if (health.degraded()) f << "**Degraded: this result cannot be trusted as a whole.**\n\n";
+  for (const auto& w : health.warnings) f << "- warning: " << w << "\n";
+  if (!health.warnings.empty()) f << "\n";
   f << "| joint | RMS error [deg] | max error [deg] | scored |\n|---|---|---|---|\n";
   for (size_t j = 0; j < sum.joint_rms_deg.size(); ++j) {
     const bool sc = std::find(s.scored_joints.begin(), s.scored_joints.end(), static_cast<int>(j)) != s.scored_joints.end();
@@ -63,6 +69,8 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   const Eigen::VectorXd q0 = source.truth().q;
   tracker->Reset(q0);  // the known start pose, as in the paper
 
+  CoverageCounter coverage;
+  ResourceLog resources((out / "resources.csv").string(), std::max(1L, std::lround(s.cameras.front().rate_hz)));
   std::ofstream timing(out / "timing.csv");
   timing << "t,tracker_ms,iterations,points\n";
   size_t next_overlay = 0;
@@ -86,24 +94,28 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   }
   loop.on_record = [&](const FrameRecord& r, const tracker::FrameSet* set, const tracker::TrackResult* result) {
     if (set) {
+      coverage.Add(*set, source.robot_pixels());
       timing << FixedOrNan(r.t, 6) << "," << FixedOrNan(*r.tracker_ms, 3) << "," << r.iterations << "," << r.points << "\n";
       if (next_overlay < overlay_at.size() && r.index >= overlay_at[next_overlay]) {
         while (next_overlay < overlay_at.size() && r.index >= overlay_at[next_overlay]) ++next_overlay;
         for (const auto& d : set->frames) {
-          char name[96];
-          std::snprintf(name, sizeof name, "overlay_%06ld_%s.png", r.index, d.camera.c_str());
+          char index[32];
+          std::snprintf(index, sizeof index, "overlay_%06ld_", r.index);
+          const std::string name = index + d.camera + ".png";
           std::ostringstream title;
           title << d.camera << "  t=" << FixedOrNan(r.t, 2) << " s  " << tracker->name() << " estimate" << (result->lost ? "  LOST" : "");
-          WriteOverlay((out / "overlays" / name).string(), d, robot, overlay_models, result->q, title.str());
+          WriteOverlay(SafeJoin(out / "overlays", name, "camera '" + d.camera + "' overlay").string(), d, robot, overlay_models, result->q, title.str());
           overlay_files.push_back(std::string("overlays/") + name);
         }
       }
     }
+    resources.Add(r);
     if (options.progress) options.progress(static_cast<int>(r.index + 1), static_cast<int>(n));
   };
   const LoopResult result = RunTrackingLoop(source, *tracker, q0, loop);
   if (!result.error.empty()) throw std::runtime_error(result.error);
   if (!timing) throw std::runtime_error("cannot write " + (out / "timing.csv").string());
+  resources.Finish();
 
   RunSummary sum = ScoreRecords(result.records, robot, s.scored_joints);
   WriteFramesCsv((out / "frames.csv").string(), result.records, sum, s.timing.realtime);
@@ -114,12 +126,20 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   j["slowdown"] = s.timing.slowdown;
   j["seed"] = s.seed;
   AppendScores(j, sum, s.scored_joints, true, s.timing.realtime);
+  // Measured, so only in realtime mode (lockstep summaries are byte-identical); resources.csv has them always.
+  const auto measured = [&](double v) { return s.timing.realtime ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); };
+  j["rss_growth_mb"] = measured(resources.RssGrowthMb());
+  j["frame_ms_slope_per_min"] = measured(resources.FrameMsSlopePerMin());
+  const RunHealth health = AssessRun(coverage.cameras(), sum);
+  j["status"] = health.status;
+  j["warnings"] = health.warnings;
   WriteJson((out / "summary.json").string(), j);
 
   const PlotLabels labels{s.name, tracker->name(), s.timing.realtime ? "realtime" : "lockstep"};
   WriteErrorPlots((out / "plots").string(), result.records, sum, s.scored_joints, labels);
   WriteTimingPlot((out / "plots").string(), result.records, labels);
-  WriteRunReport(out, s, sum, tracker->name(), s.cameras.front().rate_hz, overlay_files);
+  WriteRunReport(out, s, sum, tracker->name(), s.cameras.front().rate_hz, overlay_files, health);
+  if (options.health) *options.health = health;
   sum.report_path = (out / "report.md").string();
   return sum;
 }

@@ -9,6 +9,7 @@
 ///    frames that arrive while it is busy are dropped (and not even rendered); at any frame the
 ///    estimate is the last one finished by then.
 
+#include "harness/run_health.hpp"
 #include "harness/scenario.hpp"
 #include "harness/scoring.hpp"
 
@@ -24,6 +25,9 @@ struct RunOptions {
   int overlays = 3;
   /// Called after every sim frame with (done, total).
   std::function<void(int, int)> progress;
+  /// When given: whether the result can be trusted as a whole (also in summary.json `status`,
+  /// `warnings` and report.md).
+  RunHealth* health = nullptr;
 };
 
 

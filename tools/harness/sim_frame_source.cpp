@@ -73,9 +73,16 @@ std::optional<tracker::FrameSet> SimFrameSource::Next() {
   tracker::FrameSet set;
   set.time = k / rate_;
   set.index = k;
+  robot_pixels_.clear();
   for (int ci : served_) {
     const sim::CameraConfig& c = s_.cameras[ci];
-    set.frames.push_back(ToDepthFrame(c, sim::CaptureFrame(*renderer_, scene_, pose_, c, set.time, sim::FrameSeed(s_.seed, ci, k), all_)));
+    const sim::CapturedFrame f = sim::CaptureFrame(*renderer_, scene_, pose_, c, set.time, sim::FrameSeed(s_.seed, ci, k), all_);
+    long robot = 0;
+    for (size_t i = 0; i < f.depth.size() && i < f.truth.label.size(); ++i) {
+      robot += f.depth[i] > 0 && f.truth.label[i] >= sim::kFirstLinkLabel && f.truth.label[i] < sim::kFirstObstacleLabel;
+    }
+    robot_pixels_.push_back(robot);
+    set.frames.push_back(ToDepthFrame(c, f));
   }
   return set;
 }

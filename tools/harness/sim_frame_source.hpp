@@ -41,6 +41,9 @@ class SimFrameSource : public tracker::FrameSource {
   static long FrameCount(const Scenario& scenario);
   /// The ground truth (world joint state) at the last set produced or skipped.
   const sim::JointState& truth() const { return state_; }
+  /// Per served camera, the pixels of the last set produced that see a robot link with a valid
+  /// depth (the renderer's labels): 0 = that camera did not see the robot.
+  const std::vector<long>& robot_pixels() const { return robot_pixels_; }
   /// Makes Next()/Skip() throw after `n` sets, as a camera that stops delivering (tests; the
   /// simulated device's fail_after). -1 = never.
   void FailAfter(long n) { fail_after_ = n; }
@@ -58,6 +61,7 @@ class SimFrameSource : public tracker::FrameSource {
   sim::JointState state_;
   sim::ScenePoser pose_;
   std::unique_ptr<sim::Renderer> renderer_;
+  std::vector<long> robot_pixels_;
 };
 
 }  // namespace armsight::harness

@@ -1,5 +1,7 @@
 #include "harness/sweep_report.hpp"
 
+#include "harness/output_dir.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -125,7 +127,7 @@ std::vector<std::string> WriteSweepReport(const SweepSpec& spec, const SweepTabl
   for (const auto& curve : spec.curves) {
     PlotOptions options;
     const auto series = CurveSeries(spec, curve, table, &options);
-    const std::string png = (fs::path(out_dir) / (curve.name + ".png")).string();
+    const std::string png = SafeJoin(out_dir, curve.name + ".png", "curve '" + curve.name + "'").string();
     WriteLinePlot(png, series, options);
     pngs.push_back(png);
   }

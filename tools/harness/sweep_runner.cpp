@@ -1,5 +1,8 @@
 #include "harness/sweep_runner.hpp"
 
+#include "harness/output_dir.hpp"
+#include "harness/run_health.hpp"
+
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
@@ -13,6 +16,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -84,28 +88,71 @@ pid_t Spawn(const std::vector<std::string>& args, const std::string& log) {
   return pid;
 }
 
+/// Appends one whole line, or nothing: a failed or short write (a full disk, a file size limit)
+/// is cut back to the old length before the error is thrown.
 void AppendLine(const std::string& path, const std::string& line) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
   if (fd < 0) throw std::runtime_error("cannot append to " + path + ": " + std::strerror(errno));
+  struct stat st {};
+  const off_t old_size = ::fstat(fd, &st) == 0 ? st.st_size : -1;
   size_t off = 0;
   while (off < line.size()) {
     const ssize_t n = ::write(fd, line.data() + off, line.size() - off);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
+      const int err = n < 0 ? errno : ENOSPC;
+      if (old_size >= 0) (void)!::ftruncate(fd, old_size);
       ::close(fd);
-      throw std::runtime_error("cannot append to " + path + ": " + std::strerror(errno));
+      throw std::runtime_error("cannot append a row to " + path + ": " + std::strerror(err) +
+                               " (the sweep stopped; sweep.csv holds every finished run: free space and --resume)");
     }
     off += static_cast<size_t>(n);
+  }
+  if (::fdatasync(fd) != 0 && errno != EINVAL) {
+    const int err = errno;
+    if (old_size >= 0) (void)!::ftruncate(fd, old_size);
+    ::close(fd);
+    throw std::runtime_error("cannot append a row to " + path + ": " + std::strerror(err));
   }
   ::close(fd);
 }
 
+/// Removes what an earlier attempt left of run `id` in `runs`: the folder, its partial and
+/// failed folders, its log.
+void ClearRun(const fs::path& runs, const std::string& id) {
+  std::error_code ec;
+  fs::remove_all(runs / id, ec);
+  fs::remove_all(runs / (id + ".failed"), ec);
+  fs::remove(runs / (id + ".log"), ec);
+  const std::string partial = id + ".partial-";
+  for (fs::directory_iterator it(runs, ec), end; !ec && it != end; it.increment(ec)) {
+    if (it->path().filename().string().rfind(partial, 0) == 0) fs::remove_all(it->path(), ec);
+  }
+}
+
+/// After a run ended: its failed folder (if that is all there is) becomes runs/ID, and its log
+/// moves to runs/ID/log.txt.
+void SettleRun(const fs::path& runs, const std::string& id) {
+  std::error_code ec;
+  const fs::path dir = runs / id;
+  if (!fs::exists(dir, ec) && fs::exists(runs / (id + ".failed"), ec)) fs::rename(runs / (id + ".failed"), dir, ec);
+  fs::create_directories(dir, ec);
+  fs::rename(runs / (id + ".log"), dir / "log.txt", ec);
+}
+
 std::string StatusText(int wait_status) {
   if (WIFEXITED(wait_status)) {
-    return WEXITSTATUS(wait_status) == 0 ? "ok" : "failed (exit " + std::to_string(WEXITSTATUS(wait_status)) + ")";
+    if (WEXITSTATUS(wait_status) == 0) return "ok";
+    if (WEXITSTATUS(wait_status) == kDegradedExitCode) return "degraded";
+    return "failed (exit " + std::to_string(WEXITSTATUS(wait_status)) + ")";
   }
   if (WIFSIGNALED(wait_status)) return "failed (signal " + std::to_string(WTERMSIG(wait_status)) + ")";
   return "failed";
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 bool HasSummaryColumns(const SweepTable& t, size_t fixed) { return t.header.size() > fixed + 1; }
@@ -173,12 +220,30 @@ SweepOutcome RunSweep(const SweepSpec& spec, const SweepOptions& o) {
   const std::string& csv = outcome.csv_path;
   const std::vector<std::string> fixed = FixedColumns(spec);
 
+  fs::path replaced;  // --force: the earlier folder, deleted when this sweep completes
+  if (!o.resume && !IsMissingOrEmpty(o.out_dir)) {
+    if (!fs::is_directory(o.out_dir)) throw std::runtime_error("--out '" + o.out_dir + "' is not a folder");
+    if (!o.force) {
+      const long files = CountFiles(o.out_dir);
+      throw std::runtime_error("--out '" + o.out_dir + "' is not empty (it holds " + std::to_string(files) +
+                               (files == 1 ? " file" : " files") + "); pass --resume to continue the sweep in it, or --force to replace it");
+    }
+    fs::path out = fs::path(o.out_dir).lexically_normal();
+    if (out.filename().empty()) out = out.parent_path();
+    replaced = out.string() + ".old-" + std::to_string(::getpid());
+    fs::remove_all(replaced);
+    fs::rename(out, replaced);
+  }
   fs::create_directories(fs::path(o.out_dir) / "runs");
+  fs::remove(fs::path(o.out_dir) / "report.md");  // written when the sweep completes, never stale
   SweepTable table;  // header (and, on resume, the rows found)
   std::set<std::string> done;
   if (fs::exists(csv)) {
-    if (!o.resume) {
-      throw std::runtime_error(csv + " exists (an earlier sweep): pass --resume to continue it, or pick another --out");
+    const std::string text = ReadText(csv);
+    if (!text.empty() && text.back() != '\n') {
+      const long line = std::count(text.begin(), text.end(), '\n') + 1;
+      outcome.notes.push_back(csv + ":" + std::to_string(line) +
+                              ": a cut-short last line was dropped (a sweep killed while writing it?); its run is redone");
     }
     table = ReadCsv(csv, /*drop_unterminated_last_line=*/true);
     if (!table.header.empty()) {
@@ -279,13 +344,12 @@ SweepOutcome RunSweep(const SweepSpec& spec, const SweepOptions& o) {
     while (true) {
       while (!g_stop && running.size() < static_cast<size_t>(o.jobs) && next < todo.size()) {
         const SweepRun& run = *todo[next++];
-        const fs::path dir = fs::path(o.out_dir) / "runs" / run.id;
-        fs::remove_all(dir);
-        fs::create_directories(dir);
-        std::vector<std::string> args = {o.runner, "run", spec.base_scenario, "--out", dir.string()};
+        const fs::path runs = fs::path(o.out_dir) / "runs";
+        ClearRun(runs, run.id);
+        std::vector<std::string> args = {o.runner, "run", spec.base_scenario, "--out", (runs / run.id).string()};
         for (const auto& [k, v] : run.sets) args.insert(args.end(), {"--set", k + "=" + v});
         args.push_back("--quiet");
-        running[Spawn(args, (dir / "log.txt").string())] = {&run, std::chrono::steady_clock::now()};
+        running[Spawn(args, (runs / (run.id + ".log")).string())] = {&run, std::chrono::steady_clock::now()};
         report(true);
       }
       if (running.empty() || g_stop) break;
@@ -303,9 +367,10 @@ SweepOutcome RunSweep(const SweepSpec& spec, const SweepOptions& o) {
         ++runs_timed;
         it = running.erase(it);
         if (g_stop) break;  // interrupted: no row, a resume redoes it
+        SettleRun(fs::path(o.out_dir) / "runs", run.id);
         std::string status = StatusText(st);
         nlohmann::json summary;
-        if (status == "ok") {
+        if (status == "ok" || status == "degraded") {
           const fs::path path = fs::path(o.out_dir) / "runs" / run.id / "summary.json";
           std::ifstream in(path);
           try {
@@ -315,8 +380,10 @@ SweepOutcome RunSweep(const SweepSpec& spec, const SweepOptions& o) {
           }
         }
         record(run, status, summary);
-        if (status == "ok") {
+        if (status == "ok" || status == "degraded") {
           ++outcome.ok;
+          outcome.degraded += status == "degraded";
+          if (status == "degraded") outcome.degraded_ids.push_back(run.id);
         } else {
           ++outcome.failed;
           ++failed_now;
@@ -346,6 +413,7 @@ SweepOutcome RunSweep(const SweepSpec& spec, const SweepOptions& o) {
     empty.header.push_back("status");
     WriteCsvAtomic(csv, empty);
   }
+  if (!replaced.empty()) fs::remove_all(replaced);
   return outcome;
 }
 

@@ -1,9 +1,12 @@
 #include "harness/sweep_table.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -127,15 +130,30 @@ void WriteCsvAtomic(const std::string& path, const SweepTable& table) {
   std::string text = CsvLine(table.header);
   for (const auto& r : table.rows) text += CsvLine(r);
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + tmp);
+  // One write into a temporary file, fsync, rename: the table is the old one or the new one,
+  // whole, whatever happens (a kill, a full disk, a file size limit).
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
+  const auto fail = [&](int err) {
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw std::runtime_error("cannot write " + path + ": " + std::strerror(err) + " (it is left as it was)");
+  };
+  size_t off = 0;
+  while (off < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + off, text.size() - off);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) fail(n < 0 ? errno : ENOSPC);
+    off += static_cast<size_t>(n);
   }
+  if (::fsync(fd) != 0 && errno != EINVAL) fail(errno);
+  ::close(fd);
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("cannot write " + path + ": " + ec.message());
+  if (ec) {
+    ::unlink(tmp.c_str());
+    throw std::runtime_error("cannot write " + path + ": " + ec.message());
+  }
 }
 
 std::vector<std::string> SummaryColumns(const nlohmann::json& summary) {

@@ -1,7 +1,9 @@
 #include "harness/track_job.hpp"
 
 #include "harness/joint_args.hpp"
+#include "harness/output_dir.hpp"
 #include "harness/overlay.hpp"
+#include "harness/run_health.hpp"
 #include "harness/robot_args.hpp"
 #include "harness/run_outputs.hpp"
 #include "harness/scenario.hpp"
@@ -10,6 +12,7 @@
 #include "harness/tracking_loop.hpp"
 #include "harness/truth_table.hpp"
 #include "sim/camera_rig.hpp"
+#include "sim/safe_name.hpp"
 #include "tracker/tracker_factory.hpp"
 
 #include <algorithm>
@@ -72,7 +75,10 @@ void WriteTrackReport(const fs::path& out, const TrackOptions& o, const tracker:
   f << s.frames << " frames, " << s.frames_tracked << " tracked, " << s.frames_no_observation << " without observation, "
     << s.frames_lost << " with the track lost (" << s.lost_events << " lost event(s)); tracker median "
     << FixedOrNan(s.tracker_ms_median, 2) << " ms, p95 " << FixedOrNan(s.tracker_ms_p95, 2) << " ms per update on this machine.\n\n";
-  if (!t.error.empty()) f << "**The run ended early:** " << t.error << "\n\n";
+  if (!t.error.empty()) f << "**The run failed part-way:** " << t.error << "\n\n";
+  if (t.health.degraded()) f << "**Degraded: this result cannot be trusted as a whole.**\n\n";
+  for (const auto& w : t.health.warnings) f << "- warning: " << w << "\n";
+  if (!t.health.warnings.empty()) f << "\n";
   if (t.stopped) f << "**Stopped on request** (Ctrl-C); everything up to then is here.\n\n";
   if (t.has_truth) {
     f << "Scored against `" << t.truth_path << "` (" << s.frames_scored
@@ -114,6 +120,9 @@ TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
   const std::vector<int> scored = ScoredJointsFromYaml(root["scoring"], reader, dof);
 
   std::unique_ptr<tracker::FrameSource> source = OpenSources(o);
+  for (const auto& c : source->Cameras()) {  // names become file names (overlays)
+    if (!sim::IsSafeName(c.name)) throw std::runtime_error(source->Describe() + ": camera name: " + sim::UnsafeNameMessage(c.name));
+  }
   std::optional<TruthTable> truth;
   const std::string truth_path = o.truth_path.empty() ? DefaultTruth(o) : o.truth_path;
   if (!truth_path.empty()) truth = TruthTable::Load(truth_path, dof, source->Cameras().front().name);
@@ -144,11 +153,12 @@ TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
   long last_index = -1;
   auto overlay = [&](const tracker::FrameSet& set, const tracker::TrackResult& r, long index) {
     for (const auto& d : set.frames) {
-      char name[96];
-      std::snprintf(name, sizeof name, "overlay_%06ld_%s.png", index, d.camera.c_str());
+      char prefix[32];
+      std::snprintf(prefix, sizeof prefix, "overlay_%06ld_", index);
+      const std::string name = prefix + d.camera + ".png";
       std::ostringstream title;
       title << d.camera << "  t=" << FixedOrNan(set.time, 2) << " s  " << tracker->name() << " estimate" << (r.lost ? "  LOST" : "");
-      WriteOverlay((out / "overlays" / name).string(), d, robot, overlay_models, r.q, title.str());
+      WriteOverlay(SafeJoin(out / "overlays", name, "camera '" + d.camera + "' overlay").string(), d, robot, overlay_models, r.q, title.str());
       overlay_files.push_back(std::string("overlays/") + name);
     }
   };
@@ -156,11 +166,13 @@ TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
   const auto start = std::chrono::steady_clock::now();
   double last_line = -1;
   long n = 0, lost = 0;
+  CoverageCounter coverage;
   LoopOptions loop;
   if (truth) loop.truth = [&](long index, double) { return truth->At(index); };
   loop.stop = o.stop;
   loop.on_record = [&](const FrameRecord& r, const tracker::FrameSet* set, const tracker::TrackResult* result) {
     estimates.Write(r);
+    if (set) coverage.Add(*set);
     ++n;
     lost += r.lost;
     if (set && o.overlays > 0) {
@@ -186,6 +198,7 @@ TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
   summary.has_truth = truth.has_value() && std::any_of(result.records.begin(), result.records.end(), [](const FrameRecord& r) { return r.q_true.has_value(); });
   if (summary.has_truth) summary.truth_path = truth_path;
   summary.scores = ScoreRecords(result.records, robot, scored);
+  summary.health = AssessRun(coverage.cameras(), summary.scores);
   nlohmann::ordered_json j;
   j["source"] = source->Describe();
   j["tracker"] = tracker->name();
@@ -195,6 +208,8 @@ TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
   j["ended"] = summary.stopped ? "stopped" : summary.error.empty() ? "end of source" : "error";
   j["error"] = summary.error.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(summary.error);
   AppendScores(j, summary.scores, scored, summary.has_truth, true);
+  j["status"] = !summary.error.empty() ? "failed" : summary.stopped ? "interrupted" : summary.health.status;
+  j["warnings"] = summary.health.warnings;
   WriteJson((out / "summary.json").string(), j);
   const PlotLabels labels{source->Describe(), tracker->name(), "live"};
   if (!result.records.empty()) {

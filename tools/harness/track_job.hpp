@@ -4,6 +4,7 @@
 /// `armsight run`. When the source carries ground truth (a `dir:` folder with `truth.csv`), it
 /// is scored exactly as `run` scores against the simulator.
 
+#include "harness/run_health.hpp"
 #include "harness/scoring.hpp"
 #include "tracker/source_uri.hpp"
 
@@ -44,6 +45,9 @@ struct TrackSummary {
   std::string start_from;  ///< where the start pose came from ("--start-q", "truth", "home")
   std::string error;       ///< what failed (the source, the tracker); "" = the source ended
   bool stopped = false;    ///< stopped on request (Ctrl-C)
+  /// Cameras without a valid pixel, a tracker lost on every frame (harness/run_health.hpp);
+  /// summary.json `status` is "failed" (error), "interrupted" (stopped), else this one's.
+  RunHealth health;
   std::string report_path;
 };
 
