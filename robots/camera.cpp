@@ -11,8 +11,9 @@ void CameraIntrinsics::ValidateOrThrow() const {
     throw std::invalid_argument("intrinsics." + field + ": expected " + expected + ", got " +
                                 std::to_string(got));
   };
-  if (width <= 0) fail("width", "> 0", width);
-  if (height <= 0) fail("height", "> 0", height);
+  // At most 16384 pixels a side: larger is a typo, and would not fit in memory (a 100000^2 image).
+  if (width <= 0 || width > 16384) fail("width", "1..16384", width);
+  if (height <= 0 || height > 16384) fail("height", "1..16384", height);
   if (!(fx > 0) || !std::isfinite(fx)) fail("fx", "> 0", fx);
   if (!(fy > 0) || !std::isfinite(fy)) fail("fy", "> 0", fy);
   if (!std::isfinite(cx)) fail("cx", "a finite number", cx);

@@ -103,12 +103,13 @@ TEST(TrackEndToEnd, ADeviceThatStopsPartWayEndsTheRunWithEveryRowBeforeWritten) 
                        rig + " --speed max --timeout 1 --quiet --out " + (tmp / "t"));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err, "armsight track: error: openni2:any: no frame for 1 s after frame 2 from camera 'r200_front' (the device stopped "
-                   "delivering) (the 3 frame(s) before are written to " + (tmp / "t") + ")\n");
-  const auto rows = test::ReadCsv(tmp / "t/estimates.csv");
+                   "delivering) (the 3 frame(s) before are written to " + (tmp / "t.failed") + ")\n");
+  EXPECT_FALSE(std::filesystem::exists(tmp / "t"));  // a failed run is kept aside, never at --out
+  const auto rows = test::ReadCsv(tmp / "t.failed/estimates.csv");
   ASSERT_EQ(rows.size(), 4u);
   for (const auto& row : rows) EXPECT_EQ(row.size(), rows[0].size());
-  EXPECT_TRUE(std::filesystem::exists(tmp / "t/report.md"));
-  EXPECT_NE(test::ReadText(tmp / "t/summary.json").find("\"ended\": \"error\""), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(tmp / "t.failed/report.md"));
+  EXPECT_NE(test::ReadText(tmp / "t.failed/summary.json").find("\"ended\": \"error\""), std::string::npos);
 }
 
 TEST(TrackEndToEnd, NoDeviceAndABadUriAreErrorsBeforeAnyOutput) {

@@ -3,6 +3,7 @@
 // summary.json computed from the --set values. Keys under `stub.` steer it and are not hashed:
 //   stub.sleep_ms=N   sleep N ms (default 50)
 //   stub.fail=CODE    print an error on stderr and exit with CODE
+//   stub.degraded=1   write the summary, then exit with 4 (armsight run: a degraded result)
 // joint_rms_deg grows with any `*peak_speed_deg_s` value (0.2 + 0.01·speed) plus a hash-based
 // offset, so curves have a shape.
 #include <chrono>
@@ -79,5 +80,6 @@ int main(int argc, char** argv) {
                 1.0 + 0.05 * speed + u(rng), 3.0 + u(rng), 10 + u(rng), 12 + u(rng));
   f << buf;
   std::printf("stub run: wrote %s/summary.json\n", out.c_str());
-  return f ? 0 : 1;
+  if (!f) return 1;
+  return sets.count("stub.degraded") ? 4 : 0;
 }

@@ -221,21 +221,26 @@ TEST_F(TrackDir, CameraInfoOverridesAndMustNameACameraOfTheSource) {
                        (*dir_ / "render") + " has no camera 'r200_back' (its cameras: r200_front, r200_left)\n");
 }
 
-TEST_F(TrackDir, ACorruptFramePartWayKeepsEveryRowBefore) {
+TEST_F(TrackDir, ACorruptFramePartWayKeepsEveryRowBeforeAsAFailedRunBesideTheEarlierOne) {
   std::filesystem::copy(*dir_ / "render", *dir_ / "corrupt", std::filesystem::copy_options::recursive);
   ASSERT_TRUE(cv::imwrite(*dir_ / "corrupt/r200_left/depth_000005.png", cv::Mat(4, 4, CV_8UC1, cv::Scalar(9))));
-  const auto r = test::RunCommand(test::Armsight() + " track --source dir:" + (*dir_ / "corrupt") + " --out " + (*dir_ / "c") + " --quiet");
+  test::WriteText(*dir_ / "c/summary.json", "{\"status\": \"ok\"}\n");  // an earlier run's result
+  const auto r = test::RunCommand(test::Armsight() + " track --source dir:" + (*dir_ / "corrupt") + " --out " + (*dir_ / "c") +
+                                  " --quiet --force");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err, "armsight track: error: " + (*dir_ / "corrupt/r200_left/depth_000005.png") +
                        ": expected a 16-bit single-channel depth PNG (millimetres), got 8-bit with 1 channel(s) (the 5 frame(s) before are written to " +
-                       (*dir_ / "c") + ")\n");
-  const auto est = test::ReadCsv(*dir_ / "c/estimates.csv");
+                       (*dir_ / "c.failed") + ")\n");
+  EXPECT_EQ(ReadText(*dir_ / "c/summary.json"), "{\"status\": \"ok\"}\n");  // left as it was: the failure does not replace it
+  const auto est = test::ReadCsv(*dir_ / "c.failed/estimates.csv");
   ASSERT_EQ(est.size(), 6u);
   for (const auto& row : est) EXPECT_EQ(row.size(), est[0].size());
-  const nlohmann::json j = nlohmann::json::parse(ReadText(*dir_ / "c/summary.json"));
+  const nlohmann::json j = nlohmann::json::parse(ReadText(*dir_ / "c.failed/summary.json"));
   EXPECT_EQ(j["ended"], "error");
+  EXPECT_EQ(j["status"], "failed");
   EXPECT_EQ(j["frames"], 5);
-  EXPECT_TRUE(std::filesystem::exists(*dir_ / "c/report.md"));
+  EXPECT_TRUE(std::filesystem::exists(*dir_ / "c.failed/report.md"));
+  EXPECT_EQ(ReadText(*dir_ / "c.failed/FAILED").rfind(*dir_ / "corrupt/r200_left/depth_000005.png: expected a 16-bit", 0), 0u);
 }
 
 TEST_F(TrackDir, CtrlCStopsCleanlyWithEveryFinishedRowWritten) {
@@ -248,9 +253,11 @@ TEST_F(TrackDir, CtrlCStopsCleanlyWithEveryFinishedRowWritten) {
           "--quiet", static_cast<char*>(nullptr));
     _exit(127);
   }
-  // The paper tracker takes ~0.2 s a frame: stop after the second row.
+  // The paper tracker takes ~0.2 s a frame: stop after the second row (streamed, row by row,
+  // into the run's partial folder; renamed onto --out when it ends).
+  const std::string partial = out + ".partial-" + std::to_string(pid);
   const auto t0 = std::chrono::steady_clock::now();
-  while (test::ReadCsv(out + "/estimates.csv").size() < 3 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60)) {
+  while (test::ReadCsv(partial + "/estimates.csv").size() < 3 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60)) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   kill(pid, SIGINT);
@@ -264,6 +271,8 @@ TEST_F(TrackDir, CtrlCStopsCleanlyWithEveryFinishedRowWritten) {
   for (const auto& row : est) EXPECT_EQ(row.size(), est[0].size());
   const nlohmann::json j = nlohmann::json::parse(ReadText(out + "/summary.json"));
   EXPECT_EQ(j["ended"], "stopped");
+  EXPECT_EQ(j["status"], "interrupted");  // complete up to the stop: committed onto --out
+  EXPECT_FALSE(std::filesystem::exists(partial));
   EXPECT_EQ(j["frames"].get<size_t>(), est.size() - 1);
 }
 

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 
 namespace armsight::cli {
@@ -79,6 +80,18 @@ inline CLI::Validator IntegerBetween(long long lo, long long hi) {
         return "";
       },
       range, "INT");
+}
+
+/// A file to read: a folder is refused here (its readers would report a bare read error); a
+/// missing file is left to the reader, which names it.
+inline CLI::Validator InputFile() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        std::error_code ec;
+        if (std::filesystem::is_directory(text, ec)) return "expected a file, got the folder '" + text + "'";
+        return "";
+      },
+      "FILE", "INPUT_FILE");
 }
 
 }  // namespace armsight::cli

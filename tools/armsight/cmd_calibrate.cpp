@@ -21,7 +21,7 @@ void AddCalibrate(CLI::App& app) {
       "calibrate", "Estimate every camera's extrinsics from rendered frames with the paper's table-plane "
                    "method (roll, pitch, height only) and with the robot as target (all six), and print "
                    "them against the simulator's truth.");
-  cmd->add_option("scenario", args->scenario, "scenario YAML (its rig and sensor noise are used)")->required();
+  cmd->add_option("scenario", args->scenario, "scenario YAML (its rig and sensor noise are used)")->required()->check(InputFile());
   cmd->add_option("--out", args->out, "folder for calibrated_rig.yaml (the estimate, in the rig format)");
   cmd->add_option("--poses", args->options.robot_poses, "robot poses (trajectory samples) per camera")
       ->capture_default_str()->check(IntegerBetween(1, 10));

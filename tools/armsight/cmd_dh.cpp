@@ -26,7 +26,7 @@ void AddDh(CLI::App& app) {
             "Exit code 0: they agree; 3: they do not.");
   cmd->add_option("--robot", args->robot, "robot folder (holding one URDF) or URDF file")
       ->capture_default_str();
-  cmd->add_option("--table", args->table, "DH YAML (default: dh.yaml beside the robot's URDF)");
+  cmd->add_option("--table", args->table, "DH YAML (default: dh.yaml beside the robot's URDF)")->check(InputFile());
   cmd->add_option("--samples", args->samples, "random configurations")->capture_default_str()
       ->check(IntegerBetween(1, 1000000));
   cmd->add_option("--tol-mm", args->tol_mm, "position tolerance, mm")->capture_default_str()->check(Positive());

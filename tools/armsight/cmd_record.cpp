@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -52,7 +53,7 @@ void AddRecord(CLI::App& app) {
       } catch (const std::exception&) {
         throw std::invalid_argument("--speed: expected a number > 0 or max, got '" + args->speed + "'");
       }
-      if (!(o.speed > 0)) throw std::invalid_argument("--speed: expected a number > 0 or max, got '" + args->speed + "'");
+      if (!(o.speed > 0) || !std::isfinite(o.speed)) throw std::invalid_argument("--speed: expected a number > 0 or max, got '" + args->speed + "'");
     }
     const bool tty = isatty(STDERR_FILENO);
     const tracker::RecordSummary s = tracker::RecordOni(o, [&](long n) {

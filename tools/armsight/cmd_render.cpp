@@ -24,7 +24,7 @@ void AddRender(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "render", "Render a scenario's cameras: per camera and frame a 16-bit depth PNG (mm), a label PNG, "
                 "a colourised preview and camera_info YAML; per frame a fused world-frame PCD.");
-  cmd->add_option("scenario", args->scenario, "scenario YAML (e.g. scenarios/paper_2xr200.yaml)")->required();
+  cmd->add_option("scenario", args->scenario, "scenario YAML (e.g. scenarios/paper_2xr200.yaml)")->required()->check(InputFile());
   cmd->add_option("--out", args->out, "output folder")->required();
   cmd->add_option("--frames", args->frames, "frames per camera, at each camera's rate from t = 0")
       ->capture_default_str()

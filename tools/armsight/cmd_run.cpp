@@ -26,7 +26,7 @@ void AddRun(CLI::App& app) {
       "run", "Run a scenario: simulated cameras feed the tracker frame by frame, every estimate is scored "
              "against the simulator's truth. Writes frames.csv, summary.json, timing.csv, report.md, "
              "plots/ and overlays/ into --out.");
-  cmd->add_option("scenario", args->scenario, "scenario YAML (e.g. scenarios/paper_2xr200.yaml)")->required();
+  cmd->add_option("scenario", args->scenario, "scenario YAML (e.g. scenarios/paper_2xr200.yaml)")->required()->check(InputFile());
   cmd->add_option("--out", args->out, "output folder")->required();
   cmd->add_option("--set", args->set,
                   "override a scenario key, KEY=VALUE with dotted keys and list indices, the value as YAML "

@@ -58,7 +58,7 @@ void AddSweep(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "sweep", "Run a sweep (scenarios/sweeps/*.yaml): every combination of its axes and seeds as an `armsight run`, "
                "into DIR/sweep.csv (one row per run), DIR/<curve>.png and DIR/report.md. See docs/sweeps.md.");
-  cmd->add_option("sweep", args->sweep, "sweep YAML (e.g. scenarios/sweeps/paper_reproduction.yaml)")->required();
+  cmd->add_option("sweep", args->sweep, "sweep YAML (e.g. scenarios/sweeps/paper_reproduction.yaml)")->required()->check(InputFile());
   cmd->add_option("--out", args->out, "output folder")->required();
   cmd->add_option("--jobs", args->jobs, "runs at once (child processes)")->capture_default_str()->check(IntegerBetween(1, 256));
   cmd->add_option("--shard", args->shard, "run only shard I of N (1-based; run k belongs to shard k mod N + 1)");

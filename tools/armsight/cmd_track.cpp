@@ -8,6 +8,7 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -46,7 +47,8 @@ void AddTrack(CLI::App& app) {
   cmd->add_option("--tool", args->o.tool_path, "tool mounted on tool0: a folder/URDF, or 'gripper' (the bundled one)");
   cmd->add_option("--rig", args->o.rig_path,
                   "rig file with every camera's extrinsics, matched by name (the format `armsight calibrate` writes, "
-                  "or a render's cameras.yaml); default for dir: sources: their cameras.yaml");
+                  "or a render's cameras.yaml); default for dir: sources: their cameras.yaml")
+      ->check(InputFile());
   cmd->add_option("--out", args->out, "output folder")->required();
   cmd->add_option("--tracker", args->o.tracker_method, "articulated or paper")->capture_default_str();
   cmd->add_option("--set", args->o.set,
@@ -55,7 +57,8 @@ void AddTrack(CLI::App& app) {
       ->take_all();
   cmd->add_option("--start-q", args->o.start_q,
                   "start pose, degrees q1,...,qn (default: the ground truth's first frame when there is one, else home)");
-  cmd->add_option("--truth", args->o.truth_path, "ground truth CSV (frame,camera,t,q_true_1..n in degrees; default: a dir: source's truth.csv)");
+  cmd->add_option("--truth", args->o.truth_path, "ground truth CSV (frame,camera,t,q_true_1..n in degrees; default: a dir: source's truth.csv)")
+      ->check(InputFile());
   cmd->add_option("--speed", args->speed,
                   "recordings and simulated devices: playback speed (1 = real time), or 'max' = every frame, as fast as "
                   "the tracker takes them")
@@ -81,7 +84,7 @@ void AddTrack(CLI::App& app) {
       try {
         size_t used = 0;
         o.source.speed = std::stod(args->speed, &used);
-        if (used != args->speed.size() || !(o.source.speed > 0)) throw std::invalid_argument("");
+        if (used != args->speed.size() || !(o.source.speed > 0) || !std::isfinite(o.source.speed)) throw std::invalid_argument("");
       } catch (const std::exception&) {
         throw std::invalid_argument("--speed: expected a number > 0 or 'max', got '" + args->speed + "'");
       }
@@ -90,7 +93,7 @@ void AddTrack(CLI::App& app) {
       int w = 0, h = 0;
       double fps = 0;
       char x = 0, at = 0;
-      if (std::sscanf(args->mode.c_str(), "%d%c%d%c%lf", &w, &x, &h, &at, &fps) != 5 || x != 'x' || at != '@' || w <= 0 || h <= 0 || !(fps > 0)) {
+      if (std::sscanf(args->mode.c_str(), "%d%c%d%c%lf", &w, &x, &h, &at, &fps) != 5 || x != 'x' || at != '@' || w <= 0 || h <= 0 || w > 16384 || h > 16384 || !(fps > 0) || fps > 10000) {
         throw std::invalid_argument("--depth-mode: expected WIDTHxHEIGHT@FPS (e.g. 640x480@30), got '" + args->mode + "'");
       }
       o.source.width = w, o.source.height = h, o.source.fps = fps;

@@ -40,6 +40,10 @@ Eigen::VectorXd ParseJointValues(const std::string& text, const RobotModel& mode
       throw std::invalid_argument(flag + ": value " + std::to_string(i + 1) + " ('" + items[i] +
                                   "') is not a number");
     }
+    if (std::abs(v) > 1e6) {  // degrees or mm: anything larger is a typo (and overflows when converted)
+      throw std::invalid_argument(flag + ": value " + std::to_string(i + 1) + " ('" + items[i] +
+                                  "') is out of range (at most 1000000 in magnitude)");
+    }
     q[i] = IsPrismatic(model, i) ? v * 1e-3 : v * M_PI / 180.0;
   }
   return q;

@@ -4,6 +4,7 @@
 #include "sim/scene_builder.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace armsight::harness {
@@ -39,7 +40,14 @@ SimFrameSource::SimFrameSource(const Scenario& s, std::vector<int> cameras) : s_
 SimFrameSource::~SimFrameSource() = default;
 
 long SimFrameSource::FrameCount(const Scenario& s) {
-  return static_cast<long>(std::floor(s.duration_s * s.cameras.front().rate_hz + 1e-9)) + 1;
+  const double frames = std::floor(s.duration_s * s.cameras.front().rate_hz + 1e-9) + 1;
+  if (!(frames <= kMaxFrames)) {  // also NaN; a run keeps a record per frame
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "scenario '%s': duration_s = %g s at %g Hz is %.3g frames; at most %.0f", s.name.c_str(),
+                  s.duration_s, s.cameras.front().rate_hz, frames, static_cast<double>(kMaxFrames));
+    throw std::invalid_argument(buf);
+  }
+  return static_cast<long>(frames);
 }
 
 std::string SimFrameSource::Describe() const { return "sim:" + s_.file; }

@@ -37,7 +37,10 @@ class SimFrameSource : public tracker::FrameSource {
 
   /// Number of frame sets the scenario has.
   long frames() const { return frames_; }
+  /// At most this many frame sets (12 days at 10 Hz; a run keeps a record of each).
+  static constexpr long kMaxFrames = 10000000;
   /// The same, before a source is made: floor(duration * rate of the first camera) + 1.
+  /// Throws std::invalid_argument for more than kMaxFrames.
   static long FrameCount(const Scenario& scenario);
   /// The ground truth (world joint state) at the last set produced or skipped.
   const sim::JointState& truth() const { return state_; }
