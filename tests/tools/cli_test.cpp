@@ -234,7 +234,7 @@ TEST(CliBadInput, ACameraThatNeverSeesTheRobotIsADegradedRunNotASuccess) {
   EXPECT_EQ(j.at("warnings").size(), 2u);
   EXPECT_NE(test::ReadText(dir / "o/report.md").find("**Degraded: this result cannot be trusted as a whole.**"), std::string::npos);
   // The robot out of view but the table seen: no robot pixel, said per camera.
-  const std::string t = OneCameraScenario(dir, "table", "{name: down, preset: realsense_r200, xyz: [0.45, 0, 1.2], look_at: [0.45, 0.35, 0.75]}");
+  const std::string t = OneCameraScenario(dir, "table", "{name: down, preset: realsense_r200, position: [0.45, 0, 1.2], look_at: [0.45, 0.35, 0.75]}");
   const auto r2 = RunCommand(Armsight() + " run " + t + " --quiet --overlays 0 --out " + dir / "t");
   EXPECT_EQ(r2.exit_code, 4) << r2.err;
   EXPECT_EQ(r2.err.substr(0, r2.err.find('\n')), "armsight run: warning: camera 'down': no robot pixel in any of its 4 frame(s) (it never sees the robot)");

@@ -51,6 +51,13 @@ TEST(Soak, MemoryAndWorkPerFrameDoNotGrowWithRunLength) {
   EXPECT_LE(Mean(iterations, 3 * kN, 4 * kN), Mean(iterations, kN, 2 * kN) + 0.5);
 }
 
+TEST(Soak, TheSoakScenarioIsHalfAnHourOfRealtimeOnALoopingTrajectory) {
+  const harness::Scenario s = harness::LoadScenario(test::SourceDir() + "/scenarios/soak_30min.yaml");
+  EXPECT_EQ(s.duration_s, 1800.0);
+  EXPECT_TRUE(s.timing.realtime);
+  EXPECT_EQ(harness::SimFrameSource::FrameCount(s), 54001);
+}
+
 TEST(Soak, ResourcesCsvSamplesEverySecondAndTheSummaryKeysAreMeasuredOnlyInRealtime) {
   test::TempDir dir;
   const harness::Scenario s = harness::LoadScenario(test::SourceDir() + "/scenarios/paper_2xr200_static.yaml",
