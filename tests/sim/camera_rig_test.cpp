@@ -118,6 +118,9 @@ TEST(CameraRig, ErrorsNameLineKeyAndSuggest) {
   EXPECT_EQ(ErrorOf("cameras: []\n"), ":1: cameras: expected a non-empty list of cameras");
   EXPECT_EQ(ErrorOf("cameras:\n  - {name: a, preset: kinect_v2, xyz: [0, 0, 1], rpy_deg: [0, 0, 0]}\n  - {name: a, preset: kinect_v2, xyz: [0, 0, 1], rpy_deg: [0, 0, 0]}\n"),
             ":3: cameras[1].name: duplicate camera name 'a'");
+  // A camera name becomes a folder and file names (render, overlays): one safe path component.
+  EXPECT_EQ(ErrorOf("cameras:\n  - {name: ../x, preset: kinect_v2, xyz: [0, 0, 1], rpy_deg: [0, 0, 0]}\n"),
+            ":2: cameras[0].name: expected a name of letters, digits, '_', '-', '.' (at most 100, not '.' or '..'), got '../x'");
 }
 
 }  // namespace

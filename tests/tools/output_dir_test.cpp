@@ -59,7 +59,14 @@ TEST(OutputDir, AFailedRunIsKeptAsFailedAndTheEarlierResultIsUntouched) {
   EXPECT_EQ(test::ReadText(out + ".failed/FAILED"), "camera 'front': stopped delivering frames\n");
   EXPECT_EQ(test::ReadText(out + ".failed/frames.csv"), "t\n0\n");
   {
+    harness::OutputDir d(out, true);  // failed before writing anything: leaves nothing
+    d.Fail("no such device");
+  }
+  EXPECT_EQ(test::ReadText(out + ".failed/FAILED"), "camera 'front': stopped delivering frames\n");
+  EXPECT_EQ(harness::CountFiles(dir.path()), 3);  // run/summary.json, run.failed/{FAILED, frames.csv}
+  {
     harness::OutputDir d(out, true);  // neither committed nor failed: an exception went past it
+    test::WriteText((d.path() / "timing.csv").string(), "t\n");
   }
   EXPECT_EQ(test::ReadText(out + ".failed/FAILED"), "the run did not finish\n");
   EXPECT_FALSE(fs::exists(out + ".failed/frames.csv"));  // the newer failure replaced the older

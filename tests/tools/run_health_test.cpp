@@ -59,7 +59,11 @@ TEST(RunHealth, CountsPerCameraAndDegradesOnlyWhenACameraNeverSees) {
 TEST(RunHealth, ATrackerLostOnEveryFrameIsDegraded) {
   harness::CoverageCounter c;
   for (int k = 0; k < 5; ++k) c.Add(Set({{"front", 1.0f}}), {40L});
-  EXPECT_EQ(harness::AssessRun(c.cameras(), Summary(5, 5, 4, 0)).status, "ok");  // lost on 4 of 5: the events say it
+  EXPECT_EQ(harness::AssessRun(c.cameras(), Summary(100, 100, 9, 0)).warnings.size(), 0u);  // < 10 %: the lost events say it
+  const harness::RunHealth tenth = harness::AssessRun(c.cameras(), Summary(100, 100, 10, 0));
+  EXPECT_EQ(tenth.status, "ok");
+  EXPECT_EQ(tenth.warnings, (std::vector<std::string>{"the track was lost in 10 of the 100 frames (0 lost event(s))"}));
+  EXPECT_EQ(harness::AssessRun(c.cameras(), Summary(100, 100, 50, 0)).status, "degraded");  // half or more
   const harness::RunHealth lost = harness::AssessRun(c.cameras(), Summary(5, 5, 5, 0));
   EXPECT_EQ(lost.status, "degraded");
   EXPECT_EQ(lost.warnings, (std::vector<std::string>{"the track was lost in every one of the 5 frame(s)"}));

@@ -109,6 +109,10 @@ void OutputDir::Fail(const std::string& error) noexcept {
   done_ = true;
   try {
     std::error_code ec;
+    if (fs::is_empty(partial_, ec)) {  // failed before writing anything: nothing to keep
+      fs::remove(partial_, ec);
+      return;
+    }
     std::ofstream(partial_ / "FAILED") << error << "\n";
     fs::remove_all(failed_path(), ec);
     fs::rename(partial_, failed_path(), ec);

@@ -5,7 +5,8 @@
 ///  - A non-empty `<out>` is refused unless `force`; with `force` it is replaced only when the
 ///    new run completes (the old one renamed away, the new one renamed in, the old one deleted).
 ///  - A run that fails keeps what it wrote in `<out>.failed/` (an earlier one replaced), with a
-///    file `FAILED` holding the error; `<out>` is left as it was.
+///    file `FAILED` holding the error; `<out>` is left as it was. One that fails before writing
+///    anything (a source that cannot be opened) leaves nothing.
 ///  - A run killed outright (SIGKILL, power) leaves `<out>.partial-<pid>/`, removed by the next
 ///    run into the same `<out>` once that process is gone.
 /// And `SafeJoin`: every writer that makes a file or folder from a name (a camera, a link, a
@@ -38,7 +39,8 @@ class OutputDir {
   /// Renames the partial folder onto `<out>` (replacing an earlier one, and removing an earlier
   /// `<out>.failed`). Throws std::runtime_error when a rename fails.
   void Commit();
-  /// Keeps the partial folder as `<out>.failed` with FAILED = `error`. Never throws.
+  /// Keeps the partial folder as `<out>.failed` with FAILED = `error` (an empty one is just
+  /// removed). Never throws.
   void Fail(const std::string& error) noexcept;
 
  private:

@@ -47,6 +47,10 @@ RunHealth AssessRun(const std::vector<CameraCoverage>& cameras, const RunSummary
   } else if (s.frames > 0 && s.frames_lost == s.frames) {
     h.warnings.push_back("the track was lost in every one of the " + std::to_string(s.frames) + " frame(s)");
     h.status = "degraded";
+  } else if (s.frames > 0 && s.frames_lost * 10 >= s.frames) {
+    h.warnings.push_back("the track was lost in " + std::to_string(s.frames_lost) + " of the " + std::to_string(s.frames) +
+                         " frames (" + std::to_string(s.lost_events) + " lost event(s))");
+    if (s.frames_lost * 2 >= s.frames) h.status = "degraded";
   }
   return h;
 }

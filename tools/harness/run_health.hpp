@@ -2,9 +2,10 @@
 /// @file Whether a finished run's result can be trusted as a whole (README "Honest failure"):
 /// what every camera saw, and whether the tracker ever held the robot. A run is `degraded`
 /// when a camera never saw the robot (the simulator's labels: no pixel of a robot link with a
-/// valid depth in any of its frames), a camera never delivered a valid depth pixel, or the
-/// tracker was lost, or had no observation, on every frame. Partial gaps (a camera without the
-/// robot in some frames) are warnings only. summary.json gets `status` and `warnings`; the CLI
+/// valid depth in any of its frames), a camera never delivered a valid depth pixel, the
+/// tracker had no observation on every frame, or the track was lost in half of the frames or
+/// more. Partial gaps (a camera without the robot in some frames, the track lost in 10 % of the
+/// frames or more) are warnings only. summary.json gets `status` and `warnings`; the CLI
 /// prints the warnings and exits with 4 when degraded.
 
 #include "harness/scoring.hpp"
