@@ -55,7 +55,7 @@ TEST(Soak, TheSoakScenarioIsHalfAnHourOfRealtimeOnALoopingTrajectory) {
   const harness::Scenario s = harness::LoadScenario(test::SourceDir() + "/scenarios/soak_30min.yaml");
   EXPECT_EQ(s.duration_s, 1800.0);
   EXPECT_TRUE(s.timing.realtime);
-  EXPECT_EQ(harness::SimFrameSource::FrameCount(s), 27001);  // 15 Hz
+  EXPECT_EQ(harness::SimFrameSource::FrameCount(s), 54001);  // 30 Hz
 }
 
 TEST(Soak, ResourcesCsvSamplesEverySecondAndTheSummaryKeysAreMeasuredOnlyInRealtime) {
