@@ -3,6 +3,7 @@
 #include "config/yaml_fields.hpp"
 #include "robots/camera_fields.hpp"
 #include "sim/camera_preset.hpp"
+#include "sim/safe_name.hpp"
 #include "sim/sensor_model_yaml.hpp"
 
 #include <cmath>
@@ -12,6 +13,7 @@
 namespace armsight::sim {
 
 void CameraConfig::ValidateOrThrow() const {
+  if (!IsSafeName(name)) throw std::invalid_argument("camera name: " + UnsafeNameMessage(name));
   intrinsics.ValidateOrThrow();
   try {
     sensor.ValidateOrThrow();
@@ -49,6 +51,7 @@ std::vector<CameraConfig> RigFromYaml(const YAML::Node& cameras, const config::Y
                           "time_offset_s", "intrinsics", "sensor", "T_world_camera"});
     CameraConfig cam;
     cam.name = r.Text(c, "name", path, "camera_" + std::to_string(i));
+    if (!IsSafeName(cam.name)) r.Fail(c["name"], path + ".name", UnsafeNameMessage(cam.name));
     if (!names.insert(cam.name).second) r.Fail(c["name"], path + ".name", "duplicate camera name '" + cam.name + "'");
     cam.preset = r.Text(c, "preset", path);
     CameraPreset preset;

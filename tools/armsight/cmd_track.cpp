@@ -1,4 +1,5 @@
 #include "armsight/commands.hpp"
+#include "armsight/cli_checks.hpp"
 
 #include "harness/track_job.hpp"
 
@@ -7,7 +8,9 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 
 namespace armsight::cli {
@@ -26,6 +29,7 @@ void AddTrack(CLI::App& app) {
     std::vector<std::string> camera_info;
     std::string out;
     bool quiet = false;
+    bool force = false;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -43,7 +47,8 @@ void AddTrack(CLI::App& app) {
   cmd->add_option("--tool", args->o.tool_path, "tool mounted on tool0: a folder/URDF, or 'gripper' (the bundled one)");
   cmd->add_option("--rig", args->o.rig_path,
                   "rig file with every camera's extrinsics, matched by name (the format `armsight calibrate` writes, "
-                  "or a render's cameras.yaml); default for dir: sources: their cameras.yaml");
+                  "or a render's cameras.yaml); default for dir: sources: their cameras.yaml")
+      ->check(InputFile());
   cmd->add_option("--out", args->out, "output folder")->required();
   cmd->add_option("--tracker", args->o.tracker_method, "articulated or paper")->capture_default_str();
   cmd->add_option("--set", args->o.set,
@@ -52,23 +57,25 @@ void AddTrack(CLI::App& app) {
       ->take_all();
   cmd->add_option("--start-q", args->o.start_q,
                   "start pose, degrees q1,...,qn (default: the ground truth's first frame when there is one, else home)");
-  cmd->add_option("--truth", args->o.truth_path, "ground truth CSV (frame,camera,t,q_true_1..n in degrees; default: a dir: source's truth.csv)");
+  cmd->add_option("--truth", args->o.truth_path, "ground truth CSV (frame,camera,t,q_true_1..n in degrees; default: a dir: source's truth.csv)")
+      ->check(InputFile());
   cmd->add_option("--speed", args->speed,
                   "recordings and simulated devices: playback speed (1 = real time), or 'max' = every frame, as fast as "
                   "the tracker takes them")
       ->capture_default_str();
-  cmd->add_option("--start-frame", args->o.source.start_frame, "recordings: start at this frame")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--start-frame", args->o.source.start_frame, "recordings: start at this frame")->check(IntegerBetween(0, 1000000000));
   cmd->add_option("--depth-mode", args->mode, "OpenNI2 devices: WIDTHxHEIGHT@FPS, e.g. 640x480@30 (default: the device's)");
   cmd->add_option("--camera-info", args->camera_info,
                   "CAMERA=FILE: intrinsics of that camera from a camera_info YAML instead of the device's field of view; repeatable")
       ->take_all();
   cmd->add_option("--timeout", args->o.source.timeout_s, "a source that delivers no frame for this many seconds has failed")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(Between(0.001, 86400));
   cmd->add_option("--overlays", args->o.overlays, "overlay pictures: 1 = the first tracked frame, 2 = also the last")
       ->capture_default_str()
-      ->check(CLI::Range(0, 2));
+      ->check(IntegerBetween(0, 2));
   cmd->add_flag("--quiet", args->quiet, "no progress lines and no summary on stdout");
+  AddForce(cmd, args->force);
   cmd->callback([args] {
     harness::TrackOptions& o = args->o;
     if (args->speed == "max") {
@@ -77,7 +84,7 @@ void AddTrack(CLI::App& app) {
       try {
         size_t used = 0;
         o.source.speed = std::stod(args->speed, &used);
-        if (used != args->speed.size() || !(o.source.speed > 0)) throw std::invalid_argument("");
+        if (used != args->speed.size() || !(o.source.speed > 0) || !std::isfinite(o.source.speed)) throw std::invalid_argument("");
       } catch (const std::exception&) {
         throw std::invalid_argument("--speed: expected a number > 0 or 'max', got '" + args->speed + "'");
       }
@@ -86,7 +93,7 @@ void AddTrack(CLI::App& app) {
       int w = 0, h = 0;
       double fps = 0;
       char x = 0, at = 0;
-      if (std::sscanf(args->mode.c_str(), "%d%c%d%c%lf", &w, &x, &h, &at, &fps) != 5 || x != 'x' || at != '@' || w <= 0 || h <= 0 || !(fps > 0)) {
+      if (std::sscanf(args->mode.c_str(), "%d%c%d%c%lf", &w, &x, &h, &at, &fps) != 5 || x != 'x' || at != '@' || w <= 0 || h <= 0 || w > 16384 || h > 16384 || !(fps > 0) || fps > 10000) {
         throw std::invalid_argument("--depth-mode: expected WIDTHxHEIGHT@FPS (e.g. 640x480@30), got '" + args->mode + "'");
       }
       o.source.width = w, o.source.height = h, o.source.fps = fps;
@@ -115,9 +122,20 @@ void AddTrack(CLI::App& app) {
     std::signal(SIGINT, OnInterrupt);
     std::signal(SIGTERM, OnInterrupt);
     o.stop = [] { return g_stop.load(); };
-    const harness::TrackSummary t = harness::TrackSources(o, args->out);
+    harness::OutputDir dir(args->out, args->force);
+    // A source that fails part-way is a failed run (kept as <out>.failed); Ctrl-C is a complete
+    // but interrupted one (committed, summary.json "status": "interrupted").
+    const harness::TrackSummary t = InOutputDir(dir, [&](const std::string& folder) {
+      harness::TrackSummary r = harness::TrackSources(o, folder);
+      if (!r.error.empty()) {
+        throw std::runtime_error(r.error + " (the " + std::to_string(r.scores.frames) + " frame(s) before are written to " +
+                                 dir.failed_path() + ")");
+      }
+      return r;
+    });
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
+    for (const auto& w : t.health.warnings) std::fprintf(stderr, "armsight track: warning: %s\n", w.c_str());
     if (!args->quiet) {
       const harness::RunSummary& s = t.scores;
       std::printf("%d frames, %d tracked, %d without observation, %d lost event(s); tracker median %.2f ms\n", s.frames,
@@ -127,10 +145,14 @@ void AddTrack(CLI::App& app) {
         for (double v : s.joint_rms_deg) std::printf(" %.3f", v);
         std::printf("  (mean of scored joints %.3f)\nTCP RMS %.2f mm, max %.2f mm\n", s.joint_rms_deg_mean, s.tcp_rms_mm, s.tcp_max_mm);
       }
-      std::printf("report: %s\n", t.report_path.c_str());
+      std::printf("report: %s\n", (std::filesystem::path(args->out) / "report.md").c_str());
     }
-    if (!t.error.empty()) throw std::runtime_error(t.error + " (the " + std::to_string(t.scores.frames) + " frame(s) before are written to " + args->out + ")");
     if (t.stopped) throw CLI::RuntimeError("stopped (Ctrl-C); everything up to then is written to " + args->out, 130);
+    if (t.health.degraded()) {
+      throw CLI::RuntimeError("degraded: " + std::to_string(t.health.warnings.size()) +
+                                  " warning(s) above; summary.json has \"status\": \"degraded\"",
+                              harness::kDegradedExitCode);
+    }
   });
 }
 

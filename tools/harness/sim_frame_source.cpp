@@ -4,6 +4,7 @@
 #include "sim/scene_builder.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace armsight::harness {
@@ -39,7 +40,14 @@ SimFrameSource::SimFrameSource(const Scenario& s, std::vector<int> cameras) : s_
 SimFrameSource::~SimFrameSource() = default;
 
 long SimFrameSource::FrameCount(const Scenario& s) {
-  return static_cast<long>(std::floor(s.duration_s * s.cameras.front().rate_hz + 1e-9)) + 1;
+  const double frames = std::floor(s.duration_s * s.cameras.front().rate_hz + 1e-9) + 1;
+  if (!(frames <= kMaxFrames)) {  // also NaN; a run keeps a record per frame
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "scenario '%s': duration_s = %g s at %g Hz is %.3g frames; at most %.0f", s.name.c_str(),
+                  s.duration_s, s.cameras.front().rate_hz, frames, static_cast<double>(kMaxFrames));
+    throw std::invalid_argument(buf);
+  }
+  return static_cast<long>(frames);
 }
 
 std::string SimFrameSource::Describe() const { return "sim:" + s_.file; }
@@ -73,9 +81,16 @@ std::optional<tracker::FrameSet> SimFrameSource::Next() {
   tracker::FrameSet set;
   set.time = k / rate_;
   set.index = k;
+  robot_pixels_.clear();
   for (int ci : served_) {
     const sim::CameraConfig& c = s_.cameras[ci];
-    set.frames.push_back(ToDepthFrame(c, sim::CaptureFrame(*renderer_, scene_, pose_, c, set.time, sim::FrameSeed(s_.seed, ci, k), all_)));
+    const sim::CapturedFrame f = sim::CaptureFrame(*renderer_, scene_, pose_, c, set.time, sim::FrameSeed(s_.seed, ci, k), all_);
+    long robot = 0;
+    for (size_t i = 0; i < f.depth.size() && i < f.truth.label.size(); ++i) {
+      robot += f.depth[i] > 0 && f.truth.label[i] >= sim::kFirstLinkLabel && f.truth.label[i] < sim::kFirstObstacleLabel;
+    }
+    robot_pixels_.push_back(robot);
+    set.frames.push_back(ToDepthFrame(c, f));
   }
   return set;
 }
