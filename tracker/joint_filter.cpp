@@ -38,14 +38,26 @@ void JointFilter::Update(const Eigen::VectorXd& z, const Eigen::VectorXd& z_std,
     // Update with H = [1 0]: gain K = P Hᵀ / (pqq + r).
     const double r = z_std[j] * z_std[j];
     if (std::isfinite(r) && std::isfinite(z[j])) {
-      const double s = pqq + r;
-      const double kq = pqq / s, kv = pqv / s;
-      const double innovation = z[j] - q;
-      q += kq * innovation;
-      v += kv * innovation;
-      pvv -= kv * pqv;
-      pqv -= kq * pqv;  // uses the prior pqv: (1 - kq) pqv
-      pqq -= kq * pqq;
+      if (!(std::isfinite(pqq) && std::isfinite(pqv) && std::isfinite(pvv))) {
+        // A step so long that the prediction's covariance overflows: the prediction knows
+        // nothing; restart at the measurement (at rest, as Reset does).
+        q = z[j];
+        v = 0;
+        pqq = r;
+        pqv = 0;
+        pvv = v0_std_ * v0_std_;
+      } else {
+        const double s = pqq + r;
+        const double kq = pqq / s, kv = pqv / s;
+        const double innovation = z[j] - q;
+        q += kq * innovation;
+        v += kv * innovation;
+        // P - K H P, written so that a long prediction (pqq >> r, kq -> 1) keeps the
+        // measurement's variance instead of cancelling to 0: (1 - kq) = r / s.
+        pvv = std::max(0.0, pvv - kv * pqv);
+        pqv = pqv * (r / s);
+        pqq = pqq * (r / s);
+      }
     }
     q_[j] = q;
     v_[j] = v;

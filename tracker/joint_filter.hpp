@@ -20,7 +20,9 @@ class JointFilter {
   /// Predicted angles and their std at time t (t before the last update: no motion).
   Eigen::VectorXd PredictedQ(double t) const;
   Eigen::VectorXd PredictedStd(double t) const;
-  /// Fuses a measurement z (std per joint; +inf: no information) at time t.
+  /// Fuses a measurement z (std per joint; +inf or a NaN z: no information, prediction only) at
+  /// time t. A t before the last update (or NaN) fuses as at the last time, without motion; a
+  /// step so long that the prediction's covariance overflows restarts the joint at z, at rest.
   void Update(const Eigen::VectorXd& z, const Eigen::VectorXd& z_std, double t);
   const Eigen::VectorXd& q() const { return q_; }
   const Eigen::VectorXd& velocity() const { return v_; }

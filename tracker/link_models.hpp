@@ -34,8 +34,11 @@ class LinkModels {
 
   const std::vector<LinkModel>& models() const { return models_; }
   /// Index (into models()[m].points) of the model point nearest `p_link` (link frame), or -1 when
-  /// none is within the margin (max_correspondence_m). The distance field answers the nearest
-  /// point to the centre of p's voxel (exact up to a voxel's half-diagonal).
+  /// none is within the margin (max_correspondence_m); -1 for any p outside the model's bounds.
+  /// The distance field answers the nearest point to the centre of p's voxel: at most a voxel
+  /// diagonal (twice the half-diagonal from p to that centre) further than the nearest point,
+  /// never -1 where a point is within the margin, and possibly an answer up to a voxel diagonal
+  /// beyond it (tests/tracker/link_models_test.cpp checks both against brute force).
   int Nearest(int m, const Eigen::Vector3f& p_link) const;
   CorrespondenceSearch search() const { return search_; }
   size_t total_points() const;

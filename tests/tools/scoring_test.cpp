@@ -6,7 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include "robots/kinematics.hpp"
+
+#include <algorithm>
 #include <cmath>
+#include <random>
+#include <stdexcept>
+#include <string>
 
 namespace armsight::harness {
 namespace {
@@ -84,6 +90,101 @@ TEST(Scoring, Percentile) {
   EXPECT_EQ(Percentile({3}, 0.95), 3);
   EXPECT_NEAR(Percentile({4, 1, 3, 2}, 0.5), 2.5, 1e-15);
   EXPECT_EQ(Percentile({4, 1, 3, 2}, 1.0), 4);
+  EXPECT_EQ(Percentile({4, 1, 3, 2}, 0.0), 1);
+  for (double bad : {-0.1, 1.5, std::nan("")}) {
+    try {
+      Percentile({1, 2}, bad);
+      FAIL() << bad;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("Percentile: expected p in [0, 1], got ", 0), 0u) << e.what();
+    }
+  }
+}
+
+TEST(Scoring, PercentileMatchesASortedArrayOracle) {
+  // The oracle: sort, then interpolate between the ranks floor(p (n-1)) and ceil(p (n-1)).
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> u(-50, 50);
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<double> v(1 + rng() % 40);
+    for (double& x : v) x = trial % 4 == 0 ? std::round(u(rng) / 10) : u(rng);  // ties too
+    std::vector<double> sorted = v;
+    std::sort(sorted.begin(), sorted.end());
+    for (double p : {0.0, 0.05, 0.25, 0.5, 0.9, 0.95, 0.999, 1.0, std::uniform_real_distribution<double>(0, 1)(rng)}) {
+      const double rank = p * (sorted.size() - 1);
+      const size_t lo = static_cast<size_t>(std::floor(rank)), hi = static_cast<size_t>(std::ceil(rank));
+      const double want = sorted[lo] + (rank - lo) * (sorted[hi] - sorted[lo]);
+      EXPECT_NEAR(Percentile(v, p), want, 1e-12) << "n " << v.size() << " p " << p;
+      EXPECT_GE(Percentile(v, p), sorted.front());
+      EXPECT_LE(Percentile(v, p), sorted.back());
+    }
+  }
+}
+
+TEST(Scoring, AnErrorOfAWholeTurnIsNoError) {
+  const RobotModel robot = LoadRobotWithTool(BundledRobotPath(), "", false);
+  std::vector<FrameRecord> r = {Record(0, 0, 0), Record(1, 0, 0), Record(2, 0, 0)};
+  // Joint 6 (the IRB 120's turns +-400 deg): 359 deg estimated for 1 deg true is 2 deg off; 361
+  // for 1 is 0; -179 for 179 is 2 deg (the shorter way round).
+  const double est[3] = {359, 361, -179}, truth[3] = {1, 1, 179};
+  for (int k = 0; k < 3; ++k) {
+    r[k].q_est[5] = est[k] * kRad;
+    (*r[k].q_true)[5] = truth[k] * kRad;
+  }
+  const RunSummary s = ScoreRecords(r, robot, {5});
+  EXPECT_NEAR(s.joint_max_deg[5], 2.0, 1e-9);
+  EXPECT_NEAR(s.joint_rms_deg[5], std::sqrt((4.0 + 0.0 + 4.0) / 3), 1e-9);
+  // The TCP error agrees: a whole turn of joint 6 leaves the flange where it was.
+  EXPECT_NEAR(s.tcp_err_mm[1], 0.0, 1e-9);
+}
+
+TEST(Scoring, TcpErrorIsTheChordOfARotationAboutTheBaseAxis) {
+  // Joint 1 turns the TCP about the base's z axis at radius r: the error of an angle a is the
+  // chord 2 r sin(a / 2), for small and large a (the radius from FK at home).
+  const RobotModel robot = LoadRobotWithTool(BundledRobotPath(), "", false);
+  const Eigen::Vector3d tcp_home = ForwardKinematics(robot, Eigen::VectorXd::Zero(6))[TcpLink(robot)].translation();
+  const double radius_mm = tcp_home.head(2).norm() * 1e3;
+  ASSERT_NEAR(radius_mm, 374.0, 1.0);
+  std::vector<FrameRecord> r;
+  const double angles_deg[] = {0.01, 1, 30, 90, 179, -120};
+  for (double a : angles_deg) r.push_back(Record(0, a, 0));
+  const RunSummary s = ScoreRecords(r, robot, {0});
+  double max_mm = 0;
+  for (size_t k = 0; k < r.size(); ++k) {
+    const double chord = 2 * radius_mm * std::sin(std::abs(angles_deg[k]) * kRad / 2);
+    EXPECT_NEAR(s.tcp_err_mm[k], chord, 1e-9 * radius_mm) << angles_deg[k] << " deg";
+    max_mm = std::max(max_mm, chord);
+  }
+  EXPECT_NEAR(s.tcp_max_mm, max_mm, 1e-9 * radius_mm);
+}
+
+TEST(Scoring, LostAndDroppedFramesAreScoredWithTheEstimateInForce) {
+  // Documented in scoring.hpp: every frame with truth is scored, lost or dropped included.
+  const RobotModel robot = LoadRobotWithTool(BundledRobotPath(), "", false);
+  std::vector<FrameRecord> r = {Record(0, 1, 0), Record(1, 3, 0), Record(2, 5, 0)};
+  r[1].lost = r[1].update_lost = true;
+  r[2].dropped = true;
+  r[2].tracker_ms.reset();
+  const RunSummary s = ScoreRecords(r, robot, {0});
+  EXPECT_EQ(s.frames_scored, 3);
+  EXPECT_NEAR(s.joint_max_deg[0], 5.0, 1e-12);
+  EXPECT_NEAR(s.joint_rms_deg[0], std::sqrt((1.0 + 9.0 + 25.0) / 3), 1e-12);
+  EXPECT_NEAR(s.tracker_ms_median, 15, 1e-12);  // 10, 20: the dropped frame has no time
+}
+
+TEST(Scoring, NoRecordsGiveZeroCountsAndNaNTimes) {
+  const RobotModel robot = LoadRobotWithTool(BundledRobotPath(), "", false);
+  const RunSummary s = ScoreRecords({}, robot, {0, 1, 2});
+  EXPECT_EQ(s.frames, 0);
+  EXPECT_EQ(s.frames_tracked, 0);
+  EXPECT_EQ(s.frames_scored, 0);
+  EXPECT_EQ(s.lost_events, 0);
+  ASSERT_EQ(s.joint_rms_deg.size(), 6u);
+  EXPECT_EQ(s.joint_rms_deg_mean, 0.0);
+  EXPECT_EQ(s.tcp_rms_mm, 0.0);
+  EXPECT_TRUE(s.tcp_err_mm.empty());
+  EXPECT_TRUE(std::isnan(s.tracker_ms_median));
+  EXPECT_TRUE(std::isnan(s.tracker_ms_p95));
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace armsight::harness {
 
@@ -16,6 +18,7 @@ int TcpLink(const RobotModel& robot) {
 }
 
 double Percentile(std::vector<double> v, double p) {
+  if (!(p >= 0 && p <= 1)) throw std::invalid_argument("Percentile: expected p in [0, 1], got " + std::to_string(p));
   if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
   std::sort(v.begin(), v.end());
   const double x = p * (v.size() - 1);
@@ -27,6 +30,8 @@ RunSummary ScoreRecords(const std::vector<FrameRecord>& records, const RobotMode
   constexpr double kDeg = 180.0 / M_PI;
   const int dof = robot.dof();
   const int tcp = TcpLink(robot);
+  std::vector<bool> angular(dof);
+  for (int j = 0; j < dof; ++j) angular[j] = robot.joints[robot.q_joints[j]].type != JointType::kPrismatic;
   RunSummary s;
   s.frames = static_cast<int>(records.size());
   s.joint_rms_deg.assign(dof, 0);
@@ -49,7 +54,9 @@ RunSummary ScoreRecords(const std::vector<FrameRecord>& records, const RobotMode
     }
     ++s.frames_scored;
     for (int j = 0; j < dof; ++j) {
-      const double e = std::abs(r.q_est[j] - (*r.q_true)[j]) * kDeg;
+      // A turn of 360 deg is the same pose: the error is the shorter way round (359 vs 1: 2).
+      const double d = r.q_est[j] - (*r.q_true)[j];
+      const double e = std::abs(angular[j] ? std::remainder(d, 2 * M_PI) : d) * kDeg;
       s.joint_rms_deg[j] += e * e;
       s.joint_max_deg[j] = std::max(s.joint_max_deg[j], e);
     }

@@ -18,8 +18,11 @@ struct RunSummary {
   int frames_no_observation = 0;
   int frames_lost = 0;
   int lost_events = 0;  ///< updates that raised `lost` after one that did not
-  /// Frames with ground truth; the error figures below are over these (0: no truth, all zero).
+  /// Frames with ground truth; the error figures below are over these (0: no truth, all zero),
+  /// frames flagged `lost` and dropped frames (scored with the estimate in force) included.
   int frames_scored = 0;
+  /// Per joint, over the scored frames; a revolute joint's error is the shorter way round
+  /// (359 deg against 1 deg: 2 deg), a prismatic joint's in the same number (m x 180/pi).
   std::vector<double> joint_rms_deg, joint_max_deg;
   double joint_rms_deg_mean = 0;  ///< over the scored joints
   double tcp_rms_mm = 0, tcp_max_mm = 0;
@@ -35,7 +38,7 @@ int TcpLink(const RobotModel& robot);
 RunSummary ScoreRecords(const std::vector<FrameRecord>& records, const RobotModel& robot,
                         const std::vector<int>& scored_joints);
 
-/// Linear-interpolated percentile (p in [0, 1]); NaN for an empty list.
+/// Linear-interpolated percentile (p in [0, 1], else std::invalid_argument); NaN for an empty list.
 double Percentile(std::vector<double> values, double p);
 
 }  // namespace armsight::harness

@@ -1,0 +1,226 @@
+// The per-joint constant-velocity Kalman filter (tracker/joint_filter.hpp) on its own: against a
+// hand-computed update, against a textbook matrix Kalman filter (x' = F x, P' = F P Fᵀ + Q,
+// K = P Hᵀ (H P Hᵀ + R)⁻¹) on seeded random sequences, the closed form of constant-velocity
+// prediction, measurements without information, Reset, and time steps of 0, backwards, NaN and
+// huge.
+#include "tracker/joint_filter.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+namespace armsight::tracker {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+Eigen::VectorXd V(std::initializer_list<double> x) {
+  Eigen::VectorXd v(static_cast<Eigen::Index>(x.size()));
+  Eigen::Index i = 0;
+  for (double e : x) v[i++] = e;
+  return v;
+}
+
+/// The oracle: one joint's filter written with 2x2 matrices, as in the textbooks.
+struct MatrixKalman {
+  double accel_std;
+  Eigen::Vector2d x;
+  Eigen::Matrix2d P;
+  double t;
+  static Eigen::Matrix2d F(double dt) { return (Eigen::Matrix2d() << 1, dt, 0, 1).finished(); }
+  Eigen::Matrix2d Q(double dt) const {
+    // White-noise acceleration: Q = σa² G Gᵀ, G = [dt²/2, dt]ᵀ.
+    const Eigen::Vector2d G(dt * dt / 2, dt);
+    return accel_std * accel_std * G * G.transpose();
+  }
+  Eigen::Matrix2d PredictedP(double t_new) const {
+    const double dt = std::max(0.0, t_new - t);
+    return F(dt) * P * F(dt).transpose() + Q(dt);
+  }
+  void Update(double z, double z_std, double t_new) {
+    const double dt = std::max(0.0, t_new - t);
+    x = F(dt) * x;
+    P = PredictedP(t_new);
+    const Eigen::RowVector2d H(1, 0);
+    const double S = H * P * H.transpose() + z_std * z_std;
+    const Eigen::Vector2d K = P * H.transpose() / S;
+    x += K * (z - H * x);
+    P = (Eigen::Matrix2d::Identity() - K * H) * P;
+    t = std::max(t, t_new);
+  }
+};
+
+TEST(JointFilter, ResetStartsAtRestWithTheGivenStd) {
+  JointFilter f(2.0, 0.7);
+  EXPECT_FALSE(f.initialised());
+  f.Reset(V({0.1, -0.2}), V({0.01, -0.03}), 4.0);  // a negative std counts by its size
+  EXPECT_TRUE(f.initialised());
+  EXPECT_EQ(f.q(), V({0.1, -0.2}));
+  EXPECT_EQ(f.velocity(), V({0, 0}));
+  EXPECT_NEAR(f.q_std()[0], 0.01, 1e-17);
+  EXPECT_NEAR(f.q_std()[1], 0.03, 1e-17);
+  EXPECT_EQ(f.time(), 4.0);
+  // At rest: the prediction does not move; its std grows with the velocity std 0.7 rad/s and
+  // the acceleration noise: sqrt(σq² + dt² σv² + σa² dt⁴ / 4).
+  EXPECT_EQ(f.PredictedQ(4.5), f.q());
+  EXPECT_NEAR(f.PredictedStd(4.5)[0], std::sqrt(1e-4 + 0.25 * 0.49 + 4.0 * std::pow(0.5, 4) / 4), 1e-15);
+  // A second Reset forgets everything of the first (velocity included).
+  f.Update(V({0.2, -0.1}), V({0.01, 0.01}), 4.1);
+  ASSERT_NE(f.velocity()[0], 0.0);
+  f.Reset(V({1.0, 2.0}), V({0.5, 0.5}), kNaN);  // a NaN time starts the clock at 0
+  EXPECT_EQ(f.q(), V({1.0, 2.0}));
+  EXPECT_EQ(f.velocity(), V({0, 0}));
+  EXPECT_EQ(f.q_std(), V({0.5, 0.5}));
+  EXPECT_EQ(f.time(), 0.0);
+}
+
+TEST(JointFilter, OneUpdateMatchesTheHandComputedKalmanStep) {
+  // σa = 2 rad/s², v0 std 3 rad/s; q = 1 ± 2 at t = 0.
+  JointFilter f(2.0, 3.0);
+  f.Reset(V({1.0}), V({2.0}), 0.0);
+  // dt = 0, z = 3 ± 1: S = 4 + 1, K = [4/5, 0]: q = 1 + 0.8 * 2 = 2.6, Pqq = 4 (1 - 0.8) = 0.8;
+  // the velocity (uncorrelated with q) neither moves nor gets more certain.
+  f.Update(V({3.0}), V({1.0}), 0.0);
+  EXPECT_NEAR(f.q()[0], 2.6, 1e-15);
+  EXPECT_EQ(f.velocity()[0], 0.0);
+  EXPECT_NEAR(f.q_std()[0], std::sqrt(0.8), 1e-15);
+  // dt = 0.5: F P Fᵀ = [0.8 + 0.25 * 9, 0.5 * 9; 4.5, 9] = [3.05 4.5; 4.5 9];
+  // Q = 4 [dt⁴/4 dt³/2; dt³/2 dt²] = [0.0625 0.25; 0.25 1]: P⁻ = [3.1125 4.75; 4.75 10].
+  EXPECT_NEAR(f.PredictedStd(0.5)[0], std::sqrt(3.1125), 1e-15);
+  EXPECT_NEAR(f.PredictedQ(0.5)[0], 2.6, 1e-15);
+  // z = 5 ± 0.5: S = 3.3625, innovation 2.4.
+  f.Update(V({5.0}), V({0.5}), 0.5);
+  const double S = 3.1125 + 0.25, kq = 3.1125 / S, kv = 4.75 / S;
+  EXPECT_NEAR(f.q()[0], 2.6 + kq * 2.4, 1e-14);
+  EXPECT_NEAR(f.velocity()[0], kv * 2.4, 1e-14);
+  EXPECT_NEAR(f.q_std()[0], std::sqrt((1 - kq) * 3.1125), 1e-15);
+  EXPECT_EQ(f.time(), 0.5);
+  // The posterior Pqv and Pvv show in the next prediction: Pqv = (1 - kq) 4.75,
+  // Pvv = 10 - kv 4.75; after dt = 1: Pqq + 2 Pqv + Pvv + σa²/4.
+  const double pqq = (1 - kq) * 3.1125, pqv = (1 - kq) * 4.75, pvv = 10 - kv * 4.75;
+  EXPECT_NEAR(f.PredictedStd(1.5)[0], std::sqrt(pqq + 2 * pqv + pvv + 1.0), 1e-14);
+  EXPECT_NEAR(f.PredictedQ(1.5)[0], f.q()[0] + f.velocity()[0], 1e-14);
+}
+
+TEST(JointFilter, MatchesAMatrixKalmanFilterOnRandomSequences) {
+  std::mt19937 rng(2024);
+  std::uniform_real_distribution<double> u(-1, 1), dt_of(0.0, 0.1), std_of(1e-3, 0.1);
+  double worst = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const double accel = 0.5 + 4 * std::abs(u(rng)), v0 = 0.2 + 3 * std::abs(u(rng));
+    JointFilter f(accel, v0);
+    const int n = 3;
+    std::vector<MatrixKalman> oracle;
+    Eigen::VectorXd q0(n), s0(n);
+    for (int j = 0; j < n; ++j) {
+      q0[j] = u(rng);
+      s0[j] = std_of(rng);
+      oracle.push_back({accel, Eigen::Vector2d(q0[j], 0), Eigen::Vector2d(s0[j] * s0[j], v0 * v0).asDiagonal(), 1.0});
+    }
+    f.Reset(q0, s0, 1.0);
+    double t = 1.0;
+    for (int k = 0; k < 30; ++k) {
+      t += dt_of(rng);
+      Eigen::VectorXd z(n), zs(n);
+      for (int j = 0; j < n; ++j) {
+        z[j] = std::sin(t + j) + 0.01 * u(rng);
+        zs[j] = std_of(rng);
+      }
+      const double t_ahead = t + 0.05;
+      for (int j = 0; j < n; ++j) {  // the prediction before the update
+        const Eigen::Matrix2d P = oracle[j].PredictedP(t_ahead);
+        const Eigen::Vector2d x = MatrixKalman::F(t_ahead - oracle[j].t) * oracle[j].x;
+        EXPECT_NEAR(f.PredictedQ(t_ahead)[j], x[0], 1e-12);
+        EXPECT_NEAR(f.PredictedStd(t_ahead)[j], std::sqrt(P(0, 0)), 1e-12);
+      }
+      f.Update(z, zs, t);
+      for (int j = 0; j < n; ++j) {
+        oracle[j].Update(z[j], zs[j], t);
+        // Relative to the size of each quantity (velocities reach ~10 rad/s here).
+        const auto rel = [](double a, double b) { return std::abs(a - b) / std::max(1.0, std::abs(b)); };
+        worst = std::max({worst, rel(f.q()[j], oracle[j].x[0]), rel(f.velocity()[j], oracle[j].x[1]),
+                          rel(f.q_std()[j], std::sqrt(oracle[j].P(0, 0)))});
+      }
+    }
+  }
+  // Measured: 3.5e-14 (rounding; mostly the oracle's own (I - K H) P, which cancels when the
+  // measurement is much surer than the prediction); the bound is about 10x that.
+  EXPECT_LT(worst, 3e-13);
+}
+
+TEST(JointFilter, ConstantVelocityIsPredictedExactly) {
+  // Exact measurements of q = 0.3 + 1.5 t: the filter learns the velocity and then predicts
+  // along the line (the closed form q(t) = q + v (t - t_last)).
+  JointFilter f(3.0, 3.0);
+  f.Reset(V({0.3}), V({1e-3}), 0.0);
+  for (int k = 1; k <= 60; ++k) f.Update(V({0.3 + 1.5 * k / 30.0}), V({1e-5}), k / 30.0);
+  EXPECT_NEAR(f.velocity()[0], 1.5, 2.5e-5);  // measured 2.4e-6 rad/s off (the start at rest decays)
+  EXPECT_NEAR(f.q()[0], 0.3 + 1.5 * 2.0, 3e-11);  // measured 2.9e-12 rad
+  for (double dt : {0.01, 0.1, 1.0}) {
+    EXPECT_NEAR(f.PredictedQ(2.0 + dt)[0], f.q()[0] + f.velocity()[0] * dt, 1e-15) << dt;
+    EXPECT_NEAR(f.PredictedQ(2.0 + dt)[0], 0.3 + 1.5 * (2.0 + dt), 2.5e-5 * (1 + dt)) << dt;
+  }
+  // A filter that ignored the velocity would be 0.15 rad off at dt = 0.1.
+}
+
+TEST(JointFilter, AMeasurementWithoutInformationOnlyPredicts) {
+  JointFilter f(3.0, 1.0);
+  f.Reset(V({0.0, 0.0, 0.0}), V({0.1, 0.1, 0.1}), 0.0);
+  f.Update(V({0.1, 0.1, 0.1}), V({0.01, 0.01, 0.01}), 0.1);
+  const Eigen::VectorXd q_pred = f.PredictedQ(0.2), std_pred = f.PredictedStd(0.2);
+  // Joint 1: infinite std; joint 2: NaN angle; joint 3: a real measurement.
+  f.Update(V({5.0, kNaN, 0.3}), V({kInf, 0.01, 0.01}), 0.2);
+  EXPECT_EQ(f.q()[0], q_pred[0]);
+  EXPECT_EQ(f.q_std()[0], std_pred[0]);
+  EXPECT_EQ(f.q()[1], q_pred[1]);
+  EXPECT_EQ(f.q_std()[1], std_pred[1]);
+  EXPECT_GT(f.q()[2], q_pred[2] + 0.1);  // pulled well towards 0.3
+  EXPECT_LT(f.q_std()[2], std_pred[2]);
+  EXPECT_TRUE(f.q().allFinite());
+}
+
+TEST(JointFilter, TimeStepsOfZeroBackwardsNaNAndHuge) {
+  JointFilter f(3.0, 1.0);
+  f.Reset(V({0.0}), V({0.1}), 1.0);
+  f.Update(V({0.05}), V({0.01}), 1.1);
+  const double v = f.velocity()[0];
+  ASSERT_GT(v, 0.0);
+  const double q = f.q()[0], s = f.q_std()[0];
+  // Zero, backwards and NaN: no motion and no process noise (documented: t before the last
+  // update predicts no motion); the clock does not go back.
+  for (double t : {1.1, 0.5, -1e9, kNaN}) {
+    EXPECT_EQ(f.PredictedQ(t)[0], q) << t;
+    EXPECT_EQ(f.PredictedStd(t)[0], s) << t;
+  }
+  JointFilter g = f;
+  g.Update(V({0.05}), V({0.01}), 0.5);  // a late measurement fuses as one at the last time
+  JointFilter h = f;
+  h.Update(V({0.05}), V({0.01}), 1.1);
+  EXPECT_EQ(g.q(), h.q());
+  EXPECT_EQ(g.q_std(), h.q_std());
+  EXPECT_EQ(g.time(), 1.1);
+  JointFilter n = f;
+  n.Update(V({0.05}), V({0.01}), kNaN);
+  EXPECT_EQ(n.q(), h.q());
+  EXPECT_EQ(n.time(), 1.1);
+  // Huge steps: the prediction carries on and is uncertain accordingly; a measurement then
+  // decides alone. 1e300 s overflows the covariance: documented as a restart at the measurement.
+  EXPECT_NEAR(f.PredictedQ(1.1 + 1e6)[0], q + v * 1e6, 1e-9 * std::abs(v * 1e6));
+  EXPECT_GT(f.PredictedStd(1.1 + 1e6)[0], 1e11);
+  for (double dt : {1e6, 1e300}) {
+    JointFilter b = f;
+    b.Update(V({0.7}), V({0.01}), 1.1 + dt);
+    EXPECT_NEAR(b.q()[0], 0.7, 1e-9) << dt;
+    EXPECT_NEAR(b.q_std()[0], 0.01, 1e-9) << dt;
+    EXPECT_TRUE(std::isfinite(b.velocity()[0])) << dt;
+    EXPECT_TRUE(std::isfinite(b.PredictedStd(1.2 + dt)[0])) << dt;
+  }
+}
+
+}  // namespace
+}  // namespace armsight::tracker
