@@ -20,7 +20,8 @@ TEST_F(BulletWorldContacts, NoContactsAtHomeAndTheBaseIsNotInContactWithItsTable
     BulletWorld w(Robot(), Environment{}, c);
     for (int i = 0; i < 500; ++i) w.Step(Zero(), Zero());
     EXPECT_TRUE(w.TakeContacts().empty()) << "kinematic " << kinematic;
-    EXPECT_LT((w.JointPositions() - Zero()).cwiseAbs().maxCoeff(), 1e-5);
+    // Measured: 0 kinematic, 5.7e-12 rad dynamic (the motors hold home against gravity).
+    EXPECT_LT((w.JointPositions() - Zero()).cwiseAbs().maxCoeff(), 6e-11);
   }
   // A box through the base is reported (the base only ignores the table it stands on).
   Environment env;
@@ -99,7 +100,9 @@ TEST_F(BulletWorldContacts, EventsNameTheMergedLinkThatWasHit) {
   EXPECT_EQ(across[0].link_a, r.LinkIndex("gripper_base"));
   EXPECT_TRUE(across[0].onset);
   EXPECT_EQ(across[0].time, 0);
-  EXPECT_NEAR(across[0].depth_m, 0.008, 0.001);  // 0.03 - 0.022 into each finger
+  // 0.03 - 0.022 into each finger; loose: Bullet's collision margin (about 1 mm on convex hulls)
+  // shifts the reported depth.
+  EXPECT_NEAR(across[0].depth_m, 0.008, 0.001);
   // Between the fingers nothing touches: each shell is its own hull (no hull of the whole
   // gripper closing the gap).
   EXPECT_TRUE(events_with({0.03, 0.04, 0.04}).empty());
@@ -169,8 +172,9 @@ TEST_F(BulletWorldContacts, BoxInThePathStopsTheArmAndIsReported) {
   // The contact lasts: the motor keeps pushing, the box holds the arm back.
   EXPECT_GT(events.size(), 1000u);
   const double onset_angle = 0.5 * first.time;  // the commanded joint-1 angle at onset
-  EXPECT_NEAR(w.JointPositions()[0], onset_angle, 0.01);
-  EXPECT_LE(w.JointTorques().cwiseAbs().cwiseQuotient(Effort(r)).maxCoeff(), 1 + 1e-6);
+  EXPECT_NEAR(w.JointPositions()[0], onset_angle, 0.01);  // loose: the contact solver's penetration
+  // Saturated against the box, exactly at the effort limit (measured: 1).
+  EXPECT_LE(w.JointTorques().cwiseAbs().cwiseQuotient(Effort(r)).maxCoeff(), 1 + 1e-14);
   std::printf("[ measured ] box contact: onset t = %.3f s, max depth %.2e m, joint 1 held at %.3f rad\n",
               first.time, max_depth, w.JointPositions()[0]);
 }

@@ -101,11 +101,11 @@ TEST_F(BulletWorldTest, KinematicModePlaysCommandsBackExactly) {
     const LinkPoses fk = ForwardKinematics(r, q);
     ASSERT_LE(MaxPoseError(w.LinkPosesWorld(), fk), 1e-9);
     // Bullet's own link frames, through the principal-frame offsets and merged fixed frames,
-    // are the URDF frames to single precision: the multibody is built right.
+    // are the URDF frames to double precision (bullet-float64): the multibody is built right.
     bullet_error = std::max(bullet_error, MaxPoseError(w.BulletLinkPosesWorld(), fk));
   }
   std::printf("[ measured ] Bullet link frames vs FK, 300 random q: max |dT| %.2e\n", bullet_error);
-  EXPECT_LT(bullet_error, 2e-6);
+  EXPECT_LT(bullet_error, 2e-14);  // measured 1.7e-15
 }
 
 // ---- dynamics ----
@@ -130,12 +130,15 @@ TEST_F(BulletWorldTest, PositionControlTracksUnderGravity) {
   const double steady_error = (w.JointPositions() - target).cwiseAbs().maxCoeff();
   std::printf("[ measured ] tracking: sine max |e| %.2e rad, step steady state %.2e rad, "
               "holding torque joint 2 %.1f N m\n", ramp_error, steady_error, w.JointTorques()[1]);
-  EXPECT_LT(ramp_error, 1e-4);     // measured 2.3e-6 rad
-  EXPECT_LT(steady_error, 1e-5);   // measured ~2e-7 rad (float resolution)
+  // Physics, not rounding: the motors' tracking lag and what is left of the step after 1.5 s.
+  EXPECT_LT(ramp_error, 2.5e-5);   // measured 2.25e-6 rad
+  EXPECT_LT(steady_error, 6e-9);   // measured 5.6e-10 rad
   EXPECT_GT(std::abs(w.JointTorques()[1]), 10);  // gravity is really being held
-  EXPECT_LT(w.JointVelocities().cwiseAbs().maxCoeff(), 1e-4);
-  EXPECT_LE(MaxPoseError(w.LinkPosesWorld(), ForwardKinematics(r, w.JointPositions())), 1e-6);
-  EXPECT_LE(MaxPoseError(w.BulletLinkPosesWorld(), w.LinkPosesWorld()), 1e-5);
+  EXPECT_LT(w.JointVelocities().cwiseAbs().maxCoeff(), 6e-13);  // measured 5.5e-14 rad/s
+  // The reported link poses are FK of the reported joint positions (measured: exactly), and
+  // Bullet's own link frames agree to rounding (measured 7.8e-16).
+  EXPECT_LE(MaxPoseError(w.LinkPosesWorld(), ForwardKinematics(r, w.JointPositions())), 1e-14);
+  EXPECT_LE(MaxPoseError(w.BulletLinkPosesWorld(), w.LinkPosesWorld()), 1e-14);
   EXPECT_TRUE(w.TakeContacts().empty());
 }
 
@@ -159,7 +162,8 @@ TEST_F(BulletWorldTest, HoldingTorquesEqualGravityTorquesFromTheUrdf) {
   const Eigen::VectorXd tau = w.JointTorques();
   std::printf("[ measured ] holding torque error %.2e N m (expected joint 2: %.3f N m)\n",
               (tau - expected).cwiseAbs().maxCoeff(), expected[1]);
-  for (int k = 0; k < 6; ++k) EXPECT_NEAR(tau[k], expected[k], 1e-3 + 1e-3 * std::abs(expected[k])) << k;
+  // Measured 5.1e-9 N m after 300 steps of settling (the motor solver's residual, not rounding).
+  for (int k = 0; k < 6; ++k) EXPECT_NEAR(tau[k], expected[k], 5e-8) << k;
 }
 
 TEST_F(BulletWorldTest, SpeedAndTorqueStayWithinTheLimits) {
@@ -181,11 +185,12 @@ TEST_F(BulletWorldTest, SpeedAndTorqueStayWithinTheLimits) {
     torque_ratio = std::max(torque_ratio, w.JointTorques().cwiseAbs().cwiseQuotient(effort).maxCoeff());
   }
   std::printf("[ measured ] max |qd|/limit %.6f, max |tau|/effort %.9f\n", speed_ratio, torque_ratio);
-  EXPECT_LE(speed_ratio, 1.01);
+  // The clamps hold to rounding (measured: speed 1 + 1.5e-12, torque exactly 1).
+  EXPECT_LE(speed_ratio, 1 + 1.5e-11);
   EXPECT_GE(speed_ratio, 0.999);  // the clamp was reached
-  EXPECT_LE(torque_ratio, 1 + 1e-6);
+  EXPECT_LE(torque_ratio, 1 + 1e-14);
   EXPECT_GE(torque_ratio, 0.999);  // and the torque saturated
-  EXPECT_LT((w.JointPositions() - to).cwiseAbs().maxCoeff(), 1e-4);
+  EXPECT_LT((w.JointPositions() - to).cwiseAbs().maxCoeff(), 5e-12);  // measured 5.3e-13 rad
 }
 
 TEST_F(BulletWorldTest, VelocityControlStopsAtTheJointLimits) {
@@ -205,8 +210,9 @@ TEST_F(BulletWorldTest, VelocityControlStopsAtTheJointLimits) {
   // The motor stops at the limit when its torque can brake in one step; joint 1 (whole arm,
   // 100 N m) cannot at 4.4 rad/s and the limit constraint catches it: measured 0.66 mrad.
   EXPECT_LT(overshoot, 2e-3);
-  EXPECT_LE(speed_ratio, 1.01);
-  for (int k : {0, 3, 4, 5}) EXPECT_NEAR(w.JointPositions()[k], r.UpperLimits()[k], 1e-5) << k;
+  EXPECT_LE(speed_ratio, 1.01);  // measured 1 + 9e-4: the limit constraint's impulse, physics
+  // Then held at the limit to rounding (measured 1.8e-15 rad).
+  for (int k : {0, 3, 4, 5}) EXPECT_NEAR(w.JointPositions()[k], r.UpperLimits()[k], 2e-14) << k;
   // Kinematic mode integrates and stops at the limits too.
   BulletWorld k(r, env, Kinematic());
   for (int i = 0; i < 2000; ++i) k.StepVelocity(qd);

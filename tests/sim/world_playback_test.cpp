@@ -40,7 +40,8 @@ TEST(WorldPlayback, DynamicFollowsTheTrajectoryClosely) {
     const JointState s = playback.AdvanceTo(t);
     worst = std::max(worst, (s.q - traj->Position(t)).cwiseAbs().maxCoeff());
   }
-  EXPECT_LT(worst, 1e-3);  // rad: the motors track a 0.6 rad/s swing to well under 0.1 deg
+  // rad, physics (the motors' tracking lag on a 0.6 rad/s swing): measured 2.6e-5.
+  EXPECT_LT(worst, 3e-4);
   EXPECT_GT(worst, 0.0);   // but it is physics, not playback
 }
 
