@@ -25,6 +25,16 @@ constexpr double kDeg = M_PI / 180.0;
 
 Eigen::VectorXd PaperPose() { return (Eigen::VectorXd(6) << 0.3, 0.4, -0.3, 0.5, 0.8, 0.2).finished(); }
 
+/// A start away from the truth: every joint off by 3 to 8 deg, signs and sizes seeded. A
+/// tracker that returned its start would fail every bound below (all well under 3 deg).
+Eigen::VectorXd StartOffset(std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> size(3.0, 8.0);
+  Eigen::VectorXd d(6);
+  for (int j = 0; j < 6; ++j) d[j] = (rng() % 2 ? 1 : -1) * size(rng) * kDeg;
+  return d;
+}
+
 /// One world and one set of link models per (sensor, tool), shared by the tests (rendering and
 /// model building are the slow parts).
 struct Fixture {
@@ -145,18 +155,21 @@ TEST(ArticulatedTracker, NoiseFreeRecoversKnownAnglesFromPerturbations) {
   std::printf("noise-free: worst joint error %.5f deg (default tracker alone: %.4f deg)\n", worst, worst_coarse);
 }
 
-/// Per-joint and TCP RMS over a sequence (after `skip` frames).
+/// Per-joint and TCP RMS over a sequence (after `skip` frames), and the first frame's error.
 struct SequenceStats {
   Eigen::VectorXd joint_rms_deg;
+  Eigen::VectorXd first_error_deg;  ///< |error| per joint after the first update
   double tcp_rms_mm = 0;
   double median_ms = 0;
   int lost = 0;
 };
 
+/// Tracks `frames` frames from a Reset at q_of_t(0) + `start_offset`.
 template <typename QofT>
-SequenceStats Track(Fixture& f, ArticulatedTracker& tracker, QofT q_of_t, int frames, double fps, bool moving, std::uint64_t seed) {
+SequenceStats Track(Fixture& f, ArticulatedTracker& tracker, QofT q_of_t, int frames, double fps, bool moving, std::uint64_t seed,
+                    const Eigen::VectorXd& start_offset = Eigen::VectorXd::Zero(6), int skip = 0) {
   const RobotModel& robot = f.world->robot();
-  tracker.Reset(q_of_t(0.0));
+  tracker.Reset(q_of_t(0.0) + start_offset);
   Eigen::VectorXd se = Eigen::VectorXd::Zero(robot.dof());
   double tcp_se = 0;
   std::vector<double> ms;
@@ -167,12 +180,14 @@ SequenceStats Track(Fixture& f, ArticulatedTracker& tracker, QofT q_of_t, int fr
     const TrackResult r = tracker.Update(set);
     s.lost += r.lost || r.no_observation;
     const Eigen::VectorXd e = r.q - q_of_t(t);
+    if (k == 0) s.first_error_deg = e.cwiseAbs() / kDeg;
+    ms.push_back(r.time_ms);
+    if (k < skip) continue;
     se += e.cwiseAbs2();
     tcp_se += (Tcp(robot, r.q) - Tcp(robot, q_of_t(t))).squaredNorm();
-    ms.push_back(r.time_ms);
   }
-  s.joint_rms_deg = (se / frames).cwiseSqrt() / kDeg;
-  s.tcp_rms_mm = std::sqrt(tcp_se / frames) * 1e3;
+  s.joint_rms_deg = (se / (frames - skip)).cwiseSqrt() / kDeg;
+  s.tcp_rms_mm = std::sqrt(tcp_se / (frames - skip)) * 1e3;
   std::sort(ms.begin(), ms.end());
   s.median_ms = ms[ms.size() / 2];
   return s;
@@ -189,8 +204,14 @@ TEST(ArticulatedTracker, R200StaticAndMovingWithinTargets) {
   Fixture& f = Shared("", "");  // the rig's own R200 noise
   ArticulatedTracker tracker(f.world->robot(), f.models);
   const Eigen::VectorXd q0 = PaperPose();
-  const SequenceStats st = Track(f, tracker, [&](double) { return q0; }, 10, 30.0, false, 100);
-  std::printf("R200 static: joint RMS deg %s| TCP %.2f mm | median %.2f ms\n", Row(st.joint_rms_deg).c_str(), st.tcp_rms_mm, st.median_ms);
+  // Static: from a start 3-8 deg off in every joint; RMS over frames 3-10 (the wrist takes two
+  // frames to settle), the first frame's error on its own. Measured RMS 0.047 0.018 0.084
+  // 0.253 0.243 deg (joints 1-5; joint 6 of the bare flange is held where it started), TCP
+  // 0.70 mm.
+  const Eigen::VectorXd offset = StartOffset(9);
+  const SequenceStats st = Track(f, tracker, [&](double) { return q0; }, 10, 30.0, false, 100, offset, 2);
+  std::printf("R200 static from %s deg off: joint RMS deg %s| first frame %s| TCP %.2f mm | median %.2f ms\n",
+              Row(offset / kDeg).c_str(), Row(st.joint_rms_deg).c_str(), Row(st.first_error_deg).c_str(), st.tcp_rms_mm, st.median_ms);
   // Every joint at 90 deg/s (alternating directions), rendered with motion; from a Reset at rest.
   const Eigen::VectorXd dir = (Eigen::VectorXd(6) << 1, -1, 1, -1, 1, -1).finished();
   auto q_of_t = [&](double t) -> Eigen::VectorXd { return q0 + dir * (90 * kDeg * t); };
@@ -212,6 +233,11 @@ TEST(ArticulatedTracker, R200StaticAndMovingWithinTargets) {
   EXPECT_LT(st.tcp_rms_mm, 3.0);
   EXPECT_LT(mv.tcp_rms_mm, 5.0);
   EXPECT_EQ(st.lost + mv.lost, 0);
+  // Converged in the first update: joints 1-3 measured 0.035 / 0.070 / 0.072 deg off after it.
+  for (int j = 0; j < 3; ++j) EXPECT_LT(st.first_error_deg[j], 0.3) << "first frame, joint " << j + 1;
+  // The start fails every static bound: a tracker that returned it would not pass.
+  EXPECT_GT(offset.head(5).cwiseAbs().minCoeff() / kDeg, 1.0);
+  EXPECT_GT((Tcp(f.world->robot(), q0 + offset) - Tcp(f.world->robot(), q0)).norm() * 1e3, 3.0);
 }
 
 TEST(ArticulatedTracker, Joint6IsUnobservableWithoutToolAndObservableWithGripper) {
@@ -223,12 +249,16 @@ TEST(ArticulatedTracker, Joint6IsUnobservableWithoutToolAndObservableWithGripper
   ASSERT_FALSE(ra.lost);
   Fixture& tool = Shared("", "gripper");
   ArticulatedTracker b(tool.world->robot(), tool.models);
-  b.Reset(q);
+  // With the gripper, joint 6 is found from a start 3-8 deg off (every joint; joint 6 7.1 deg):
+  // RMS over frames 3-6, after two to converge.
+  const Eigen::VectorXd offset = StartOffset(21);
+  b.Reset(q + offset);
   TrackResult rb;
   double rms6 = 0;
-  for (int k = 0; k < 4; ++k) {
+  constexpr int kFrames = 6, kSkip = 2;
+  for (int k = 0; k < kFrames; ++k) {
     rb = b.Update(tool.world->Render(q, k / 30.0, 5 + k));
-    rms6 += std::pow((rb.q[5] - q[5]) / kDeg, 2) / 4;
+    if (k >= kSkip) rms6 += std::pow((rb.q[5] - q[5]) / kDeg, 2) / (kFrames - kSkip);
   }
   ASSERT_FALSE(rb.lost);
   std::printf("joint 6 std: %.3g deg bare flange, %.3f deg with gripper (RMS %.3f deg); joints 1-5 with gripper %s\n",
@@ -236,7 +266,10 @@ TEST(ArticulatedTracker, Joint6IsUnobservableWithoutToolAndObservableWithGripper
   EXPECT_GT(ra.q_std[5], 10 * kDeg);  // the flange is a symmetric disc
   EXPECT_LT(ra.q_std.head(5).maxCoeff(), 2 * kDeg);
   EXPECT_LT(rb.q_std[5], 2.0 * kDeg);
-  EXPECT_LT(std::sqrt(rms6), 0.5);
+  // Measured 0.78 deg RMS (errors 0.2-1.1 deg, consistent with its own std of 0.8 deg); a
+  // tracker that kept its start would be 7.1 deg off.
+  EXPECT_LT(std::sqrt(rms6), 2.0);
+  EXPECT_GT(std::abs(offset[5]) / kDeg, 2.0);
 }
 
 FrameSet Blank(FrameSet f, float value) {
@@ -296,7 +329,11 @@ TEST(ArticulatedTracker, KeepsTrackingPastAForearmInFrontOfOneCamera) {
   Fixture& f = Shared("", "");  // same robot: share its link models
   ArticulatedTracker tracker(world.robot(), f.models);
   const Eigen::VectorXd q = PaperPose();
-  tracker.Reset(q);
+  // From a start 3-8 deg off in every joint (a tracker that kept it would fail the bound):
+  // joints 1-3 measured at most 0.077 deg off, from the first frame on.
+  const Eigen::VectorXd offset = StartOffset(33);
+  ASSERT_GT(offset.head(3).cwiseAbs().minCoeff(), 0.3 * kDeg);
+  tracker.Reset(q + offset);
   for (int i = 0; i < 4; ++i) {
     const TrackResult r = tracker.Update(world.Render(q, i / 60.0, 600 + i));
     EXPECT_FALSE(r.lost) << "frame " << i;
@@ -358,9 +395,11 @@ TEST(ArticulatedTracker, BadFramesAreNoObservationNeverAnException) {
   FrameSet wrong_size = good;
   for (DepthFrame& d : wrong_size.frames) d.depth.resize(10);
   expect_none(wrong_size, "depth of the wrong size");
-  // Two cameras, one dead: the other still tracks.
+  // Two cameras, one dead: the other still tracks, from a start 3-8 deg off (joints 1-3
+  // measured 0.019 / 0.041 / 0.142 deg off after one update).
   FrameSet half = good;
   std::fill(half.frames[1].depth.begin(), half.frames[1].depth.end(), 0.0f);
+  tracker.Reset(q + StartOffset(44));
   const TrackResult r = tracker.Update(half);
   EXPECT_FALSE(r.no_observation);
   EXPECT_FALSE(r.lost);

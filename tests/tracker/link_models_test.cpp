@@ -123,10 +123,10 @@ TEST_F(LinkModelsSearch, DistanceFieldIsWithinAVoxelDiagonalOfTheNearestPoint) {
   EXPECT_GT(found, 1000);
   EXPECT_GT(none, 500);
   EXPECT_GT(outside, 1000);
-  // Measured (900 queries per link: 3431 answered within the margin, 608 without an answer,
-  // 2142 outside the bounds, in all): at
-  // most 2.3 mm beyond the nearest point, under the proven bound of 5.2 mm (which is what is
-  // asserted: the field is correct by construction, not by luck of the queries).
+  // Measured (900 queries per link; in all 3431 answered within the margin, 608 without an
+  // answer, 2142 outside the bounds): at most 2.3 mm beyond the nearest point, under the proven
+  // bound of 5.2 mm asserted above (the field is right by construction, not by luck of the
+  // queries).
   EXPECT_GT(worst_excess, 0.0f);  // the field is approximate: the oracle does tell them apart
 }
 

@@ -148,12 +148,19 @@ TEST(PaperIcpTracker, NoiseFreeRecoveryFromPerturbations) {
 }
 
 TEST(PaperIcpTracker, R200StaticStartPose) {
-  // The paper's figure: +-0.5 deg at the start pose (home, q = 0), structured-light noise.
+  // The paper's figure: +-0.5 deg at the start pose (home, q = 0), structured-light noise;
+  // tracked from a start 1-2 deg off in every joint (seeded). From 3-8 deg off the 3 mm gate
+  // holds it: joints 1-3 keep 2-3 deg, and the wrist drifts away (joint 4 at 43 deg after 20
+  // frames), never flagged lost.
   test::RenderedWorld& world = Scenes::Get().r200;
   PaperIcpTracker tracker(world.robot());
   const Eigen::VectorXd q = Eigen::VectorXd::Zero(6);
-  tracker.Reset(q);
-  Eigen::VectorXd max_err = Eigen::VectorXd::Zero(6), sum_err = max_err;
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> size(1.0, 2.0);
+  Eigen::VectorXd offset(6);
+  for (int j = 0; j < 6; ++j) offset[j] = (rng() % 2 ? 1 : -1) * size(rng) * kDeg;
+  tracker.Reset(q + offset);
+  Eigen::VectorXd err;
   constexpr int kFrames = 10;
   double ms = 0;
   for (int k = 0; k < kFrames; ++k) {
@@ -164,16 +171,23 @@ TEST(PaperIcpTracker, R200StaticStartPose) {
     EXPECT_GT(r.inliers, 1000);
     EXPECT_LE(r.residual_m, tracker.config().max_correspondence_distance_m);
     EXPECT_TRUE(r.q_std.hasNaN());  // no covariance: not estimated
-    max_err = max_err.cwiseMax((r.q - q).cwiseAbs() / kDeg);
-    sum_err += (r.q - q).cwiseAbs() / kDeg;
+    err = (r.q - q).cwiseAbs() / kDeg;
     ms += r.time_ms;
   }
-  std::printf("R200 static, start pose, %d frames: |error| mean / max per joint (deg):", kFrames);
-  for (int j = 0; j < 6; ++j) std::printf(" %.2f/%.2f", sum_err[j] / kFrames, max_err[j]);
+  std::printf("R200 static, start pose, from");
+  for (int j = 0; j < 6; ++j) std::printf(" %.2f", offset[j] / kDeg);
+  std::printf(" deg off: |error| after %d frames (deg):", kFrames);
+  for (int j = 0; j < 6; ++j) std::printf(" %.2f", err[j]);
   std::printf("  (%.0f ms per update)\n", ms / kFrames);
-  // Measured maxima 0.35 0.23 0.33 0.57 1.02 6.98 deg; bounds about 10x (joint 6: ~8x).
-  const double bound[6] = {3.5, 2.5, 3.5, 6, 10, 60};
-  for (int j = 0; j < 6; ++j) EXPECT_LE(max_err[j], bound[j]) << "joint " << j + 1;
+  // Measured after 10 frames (joints 1-3): 0.19 0.22 0.37 deg, from 1.50 1.01 1.14: the
+  // paper's 0.5 deg, and at most 0.6x the start (a tracker that kept its start fails both).
+  // The wrist is reported only: joint 5 passes through 9 deg on the way (frames 2-4) and
+  // joint 6 turns a symmetric flange.
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_LE(err[j], 0.5) << "joint " << j + 1;
+    EXPECT_LE(err[j], 0.6 * std::abs(offset[j]) / kDeg) << "joint " << j + 1;
+    ASSERT_GT(std::abs(offset[j]) / kDeg, 0.5 / 0.6) << "the start must fail the bounds";
+  }
 }
 
 // A depth image of the plane z = 0 (the table) as camera `c` sees it; 0 where it does not.
@@ -216,13 +230,19 @@ TEST(PaperIcpTracker, BadFramesGiveNoObservationAndHoldTheEstimate) {
     EXPECT_TRUE(r.q.isApprox(Pose())) << "case " << i;
     EXPECT_GE(r.time_ms, 0.0);
   }
-  // One blank camera of two: the other still observes the robot.
+  // One blank camera of two: the other still observes the robot, and the tracker finds it
+  // from 1 deg off in joints 1 and 3.
   FrameSet half = good;
   std::fill(half.frames[1].depth.begin(), half.frames[1].depth.end(), 0.0f);
+  Eigen::VectorXd q0 = Pose();
+  q0[0] += 1 * kDeg;
+  q0[2] -= 1 * kDeg;
+  tracker.Reset(q0);
   const TrackResult r = tracker.Update(half);
   EXPECT_FALSE(r.no_observation);
   EXPECT_GT(r.inliers, 0);
-  EXPECT_LT((r.q - Pose()).head(3).cwiseAbs().maxCoeff(), 0.5 * kDeg);
+  // Measured after one update: 0.059 0.037 0.026 deg (joints 1-3).
+  EXPECT_LT((r.q - Pose()).head(3).cwiseAbs().maxCoeff(), 0.3 * kDeg);
 }
 
 TEST(PaperIcpTracker, AFarOffStartIsLostAndHeld) {
