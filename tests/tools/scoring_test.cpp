@@ -136,6 +136,11 @@ TEST(Scoring, AnErrorOfAWholeTurnIsNoError) {
   EXPECT_NEAR(s.joint_rms_deg[5], std::sqrt((4.0 + 0.0 + 4.0) / 3), 1e-9);
   // The TCP error agrees: a whole turn of joint 6 leaves the flange where it was.
   EXPECT_NEAR(s.tcp_err_mm[1], 0.0, 1e-9);
+  // Signed, per joint: 359 for 1 is -2 deg; 1 for 359 is +2; a half turn stays a half turn.
+  EXPECT_NEAR(JointError(robot, 5, 359 * kRad, 1 * kRad) / kRad, -2.0, 1e-9);
+  EXPECT_NEAR(JointError(robot, 0, 1 * kRad, 359 * kRad) / kRad, 2.0, 1e-9);
+  EXPECT_NEAR(std::abs(JointError(robot, 0, 180 * kRad, 0)) / kRad, 180.0, 1e-9);
+  EXPECT_NEAR(JointError(robot, 0, 0.3, 0.1), 0.2, 1e-15);
 }
 
 TEST(Scoring, TcpErrorIsTheChordOfARotationAboutTheBaseAxis) {

@@ -26,12 +26,16 @@ double Percentile(std::vector<double> v, double p) {
   return i + 1 < v.size() ? v[i] + (x - i) * (v[i + 1] - v[i]) : v[i];
 }
 
+double JointError(const RobotModel& robot, int j, double q_est, double q_true) {
+  // A turn of 360 deg is the same pose: the error is the shorter way round (359 vs 1: -2).
+  const double d = q_est - q_true;
+  return robot.joints[robot.q_joints[j]].type == JointType::kPrismatic ? d : std::remainder(d, 2 * M_PI);
+}
+
 RunSummary ScoreRecords(const std::vector<FrameRecord>& records, const RobotModel& robot, const std::vector<int>& scored) {
   constexpr double kDeg = 180.0 / M_PI;
   const int dof = robot.dof();
   const int tcp = TcpLink(robot);
-  std::vector<bool> angular(dof);
-  for (int j = 0; j < dof; ++j) angular[j] = robot.joints[robot.q_joints[j]].type != JointType::kPrismatic;
   RunSummary s;
   s.frames = static_cast<int>(records.size());
   s.joint_rms_deg.assign(dof, 0);
@@ -54,9 +58,7 @@ RunSummary ScoreRecords(const std::vector<FrameRecord>& records, const RobotMode
     }
     ++s.frames_scored;
     for (int j = 0; j < dof; ++j) {
-      // A turn of 360 deg is the same pose: the error is the shorter way round (359 vs 1: 2).
-      const double d = r.q_est[j] - (*r.q_true)[j];
-      const double e = std::abs(angular[j] ? std::remainder(d, 2 * M_PI) : d) * kDeg;
+      const double e = std::abs(JointError(robot, j, r.q_est[j], (*r.q_true)[j])) * kDeg;
       s.joint_rms_deg[j] += e * e;
       s.joint_max_deg[j] = std::max(s.joint_max_deg[j], e);
     }

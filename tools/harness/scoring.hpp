@@ -34,6 +34,10 @@ struct RunSummary {
 /// The link whose origin is the TCP: gripper_tcp, else tool0, else the last link.
 int TcpLink(const RobotModel& robot);
 
+/// Signed error of joint j (0-based), rad: a revolute joint's the shorter way round, in
+/// [-pi, pi] (359 deg estimated for 1 deg true: -2 deg); a prismatic joint's as it is.
+double JointError(const RobotModel& robot, int j, double q_est, double q_true);
+
 /// `scored_joints`: 0-based joints in joint_rms_deg_mean.
 RunSummary ScoreRecords(const std::vector<FrameRecord>& records, const RobotModel& robot,
                         const std::vector<int>& scored_joints);
