@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace armsight::harness {
 
@@ -16,11 +18,18 @@ int TcpLink(const RobotModel& robot) {
 }
 
 double Percentile(std::vector<double> v, double p) {
+  if (!(p >= 0 && p <= 1)) throw std::invalid_argument("Percentile: expected p in [0, 1], got " + std::to_string(p));
   if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
   std::sort(v.begin(), v.end());
   const double x = p * (v.size() - 1);
   const size_t i = static_cast<size_t>(x);
   return i + 1 < v.size() ? v[i] + (x - i) * (v[i + 1] - v[i]) : v[i];
+}
+
+double JointError(const RobotModel& robot, int j, double q_est, double q_true) {
+  // A turn of 360 deg is the same pose: the error is the shorter way round (359 vs 1: -2).
+  const double d = q_est - q_true;
+  return robot.joints[robot.q_joints[j]].type == JointType::kPrismatic ? d : std::remainder(d, 2 * M_PI);
 }
 
 RunSummary ScoreRecords(const std::vector<FrameRecord>& records, const RobotModel& robot, const std::vector<int>& scored) {
@@ -50,7 +59,7 @@ RunSummary ScoreRecords(const std::vector<FrameRecord>& records, const RobotMode
     }
     ++s.frames_scored;
     for (int j = 0; j < dof; ++j) {
-      const double e = std::abs(r.q_est[j] - (*r.q_true)[j]) * kDeg;
+      const double e = std::abs(JointError(robot, j, r.q_est[j], (*r.q_true)[j])) * kDeg;
       s.joint_rms_deg[j] += e * e;
       s.joint_max_deg[j] = std::max(s.joint_max_deg[j], e);
     }

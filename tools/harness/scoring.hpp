@@ -23,8 +23,11 @@ struct RunSummary {
   /// std is below kWrongDeg / 2: confidently wrong.
   int frames_wrong_unflagged = 0;
   int lost_events = 0;  ///< updates that raised `lost` after one that did not
-  /// Frames with ground truth; the error figures below are over these (0: no truth, all zero).
+  /// Frames with ground truth; the error figures below are over these (0: no truth, all zero),
+  /// frames flagged `lost` and dropped frames (scored with the estimate in force) included.
   int frames_scored = 0;
+  /// Per joint, over the scored frames; a revolute joint's error is the shorter way round
+  /// (359 deg against 1 deg: 2 deg), a prismatic joint's in the same number (m x 180/pi).
   std::vector<double> joint_rms_deg, joint_max_deg;
   double joint_rms_deg_mean = 0;  ///< over the scored joints
   double tcp_rms_mm = 0, tcp_max_mm = 0;
@@ -39,11 +42,15 @@ constexpr double kWrongDeg = 5.0;
 /// The link whose origin is the TCP: gripper_tcp, else tool0, else the last link.
 int TcpLink(const RobotModel& robot);
 
+/// Signed error of joint j (0-based), rad: a revolute joint's the shorter way round, in
+/// [-pi, pi] (359 deg estimated for 1 deg true: -2 deg); a prismatic joint's as it is.
+double JointError(const RobotModel& robot, int j, double q_est, double q_true);
+
 /// `scored_joints`: 0-based joints in joint_rms_deg_mean.
 RunSummary ScoreRecords(const std::vector<FrameRecord>& records, const RobotModel& robot,
                         const std::vector<int>& scored_joints);
 
-/// Linear-interpolated percentile (p in [0, 1]); NaN for an empty list.
+/// Linear-interpolated percentile (p in [0, 1], else std::invalid_argument); NaN for an empty list.
 double Percentile(std::vector<double> values, double p);
 
 }  // namespace armsight::harness
