@@ -141,7 +141,7 @@ TEST(CliBadInput, HugeSizesAndValuesAreClearErrorsNotBadAlloc) {
                                                           "rpy_deg: [0, 30, 180], intrinsics: {width: 100000, height: 100000}}");
   r = RunCommand(Armsight() + " run " + wide + " --out " + dir / "o");
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.err, "armsight run: error: " + wide + ":5: cameras[0]: camera 'front': intrinsics.width: expected 1..16384, got 100000.000000\n");
+  EXPECT_EQ(r.err, "armsight run: error: " + wide + ":5: cameras[0].intrinsics.width: expected an integer in [1, 16384], got 100000\n");
   const std::string ok = OneCameraScenario(dir, "ok", kFrontCamera);
   r = RunCommand(Armsight() + " run " + ok + " --out " + dir / "o --set duration_s=1e300");  // was a segfault
   EXPECT_EQ(r.exit_code, 1);

@@ -61,7 +61,8 @@ TEST(Run, LockstepIsScoredAndByteIdenticalForTheSameSeed) {
   const std::string csv = ReadText(dir / "a/frames.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "t,q_true_1,q_true_2,q_true_3,q_true_4,q_true_5,q_true_6,q_est_1,q_est_2,q_est_3,q_est_4,q_est_5,q_est_6,"
-            "err_1,err_2,err_3,err_4,err_5,err_6,tcp_err_mm,tracker_ms,iterations,converged,dropped,lost,no_observation");
+            "err_1,err_2,err_3,err_4,err_5,err_6,tcp_err_mm,tracker_ms,iterations,converged,dropped,lost,no_observation,"
+            "unconfirmed");
   for (const char* f : {"timing.csv", "report.md", "plots/joint_error.png", "plots/tcp_error.png",
                         "overlays/overlay_000000_r200_front.png", "overlays/overlay_000000_r200_left.png"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / (std::string("a/") + f))) << f;

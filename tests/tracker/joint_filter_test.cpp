@@ -113,7 +113,8 @@ TEST(JointFilter, MatchesAMatrixKalmanFilterOnRandomSequences) {
   double worst = 0;
   for (int trial = 0; trial < 20; ++trial) {
     const double accel = 0.5 + 4 * std::abs(u(rng)), v0 = 0.2 + 3 * std::abs(u(rng));
-    JointFilter f(accel, v0);
+    // No manoeuvre gate: the textbook filter has none (the gate has its own test).
+    JointFilter f(accel, v0, std::numeric_limits<double>::infinity());
     const int n = 3;
     std::vector<MatrixKalman> oracle;
     Eigen::VectorXd q0(n), s0(n);
@@ -224,3 +225,25 @@ TEST(JointFilter, TimeStepsOfZeroBackwardsNaNAndHuge) {
 
 }  // namespace
 }  // namespace armsight::tracker
+
+// A fit far outside the gate (a manoeuvre the process noise cannot explain) restarts the joint
+// at the fit, with the finite-difference velocity clamped to the speed limit; one inside the
+// gate is fused as a plain Kalman update.
+TEST(JointFilter, AManoeuvreRestartsTheJointWithinItsSpeedLimit) {
+  armsight::tracker::JointFilter f(/*acceleration_std=*/3.0, /*initial_velocity_std=*/3.0, /*gate_sigma=*/4.0);
+  f.set_max_velocity(Eigen::VectorXd::Constant(2, 2.0));
+  const Eigen::VectorXd sd = Eigen::VectorXd::Constant(2, 1e-3);
+  f.Reset(Eigen::VectorXd::Zero(2), sd, 0.0);
+  f.Update(Eigen::VectorXd::Zero(2), sd, 0.01);
+  // Joint 0 jumps 0.1 rad (far beyond 4 sigma); joint 1 moves 1e-4 rad (well inside).
+  Eigen::VectorXd z(2);
+  z << 0.1, 1e-4;
+  const double s1 = f.PredictedStd(0.02)[1];
+  const double pred1 = f.PredictedQ(0.02)[1];
+  f.Update(z, sd, 0.02);
+  EXPECT_DOUBLE_EQ(f.q()[0], 0.1);                 // restarted at the fit
+  EXPECT_DOUBLE_EQ(f.velocity()[0], 2.0);          // 0.1 / 0.01 = 10 rad/s, clamped to 2
+  EXPECT_NEAR(f.q_std()[0], 1e-3, 1e-15);          // the fit's own std
+  const double k = s1 * s1 / (s1 * s1 + 1e-6);     // Kalman gain of the fused joint
+  EXPECT_NEAR(f.q()[1], pred1 + k * (1e-4 - pred1), 1e-15);
+}

@@ -93,7 +93,7 @@ EstimatesCsv::EstimatesCsv(const std::string& path, int dof) : path_(path), f_(p
   for (const char* c : {"q_est_", "q_std_"}) {
     for (int j = 0; j < dof; ++j) f_ << "," << c << j + 1;
   }
-  f_ << ",iterations,residual_mm,inliers,points,converged,dropped,lost,no_observation,tracker_ms,unconfirmed\n";
+  f_ << ",iterations,residual_mm,inliers,points,converged,dropped,lost,no_observation,unconfirmed,tracker_ms\n";
   f_.flush();
 }
 
@@ -103,9 +103,9 @@ void EstimatesCsv::Write(const FrameRecord& r) {
   // A joint the data cannot fix reports a huge or infinite std: written as given ("inf").
   for (int j = 0; j < dof_; ++j) f_ << "," << (std::isinf(r.q_std[j]) ? "inf" : FixedOrNan(r.q_std[j] * kDeg));
   f_ << "," << r.iterations << "," << FixedOrNan(r.residual_m * 1e3, 4) << "," << r.inliers << "," << r.points << ","
-     << r.converged << "," << r.dropped << "," << r.lost << "," << r.no_observation << ",";
+     << r.converged << "," << r.dropped << "," << r.lost << "," << r.no_observation << "," << r.unconfirmed << ",";
   if (r.tracker_ms) f_ << FixedOrNan(*r.tracker_ms, 3);
-  f_ << "," << r.unconfirmed << "\n";
+  f_ << "\n";
   f_.flush();
   if (!f_) throw std::runtime_error("cannot write " + path_);
 }
