@@ -11,7 +11,12 @@ cd "$(dirname "$0")/.."
 root=$(pwd)
 jobs=${ARMSIGHT_SANITIZE_JOBS:-$(nproc)}
 dir=${ARMSIGHT_SANITIZE_DIR:-build-asan}
-flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
+# EIGEN_MALLOC_ALREADY_ALIGNED=1: Eigen stops trusting glibc's 16-byte malloc alignment under
+# ASan (__SANITIZE_ADDRESS__) and switches to its own offset allocator, while Debian's PCL,
+# built without ASan, frees the same Eigen objects with plain free(): a "bad-free" in
+# pcl::RandomSampleConsensus. With it, both sides allocate alike (glibc on x86-64 aligns to 16,
+# Eigen's default alignment without AVX).
+flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -DEIGEN_MALLOC_ALREADY_ALIGNED=1"
 
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=0:check_initialization_order=1"
 export LSAN_OPTIONS="suppressions=$root/tools/sanitizer-suppressions/lsan.supp:print_suppressions=0"

@@ -103,14 +103,16 @@ struct ArticulatedConfig {
       prediction restarts the joint's filter from the fit (a manoeuvre; see joint_filter.hpp).
       @pre > 0 */
   double manoeuvre_gate_sigma = 4.0;
-  /** Confirmation of an unconverged fit (ArticulatedTracker::Confirm): the step of the probes
-      along each joint, rad (0: no probes), and the std below which a joint is not probed. */
+  /** Confirmation of a fit and its profile std (ArticulatedTracker::Confirm): the step of the
+      probes (at ±1, 2, 3 steps) along each joint, rad (0: no probes and no profile std), and
+      the std below which a joint is not probed. */
   double confirm_step_rad = 5.0 * 3.14159265358979323846 / 180;
   double confirm_min_std_rad = 0.3 * 3.14159265358979323846 / 180;
   /** Uncertainty of Reset's q0, rad. @pre > 0 */
   double reset_std_rad = 0.02;
-  /** Multiplies each fit's std before fusion (> 1 when the sensor noise is spatially
-      correlated, so that the information matrix is optimistic). @pre > 0 */
+  /** Multiplies each fit's std (information matrix and profile) before fusion and in the
+      reported std: > 1 because the sensor noise is spatially correlated, so that summing the
+      points as independent is optimistic. @pre > 0 */
   double measurement_std_scale = 1.5;
   /** No prediction across gaps (no usable frame) longer than this: the filter restarts, s; a
       robot unseen for longer than this also raises `lost`. @pre >= 0 */

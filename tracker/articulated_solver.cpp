@@ -193,10 +193,6 @@ SolveResult ArticulatedSolver::Solve(const Observation& obs, const SolveInput& i
     set_poses(poses);
     associate();
     const double F = evaluate(&sums) + prior_cost(q);
-    if (in.max_iterations == 0) {  // evaluation only: the statistics at q_start
-      out.cost = F;
-      break;
-    }
     // Joint-space normal equations: H = Σ_links J_lᵀ A_l J_l (J_l: FrameJacobian), g = Σ J_lᵀ b_l.
     H_data.setZero();
     Eigen::VectorXd grad = Eigen::VectorXd::Zero(dof);
@@ -205,6 +201,10 @@ SolveResult ArticulatedSolver::Solve(const Observation& obs, const SolveInput& i
       const Eigen::Matrix<double, 6, Eigen::Dynamic> J = FrameJacobian(robot_, poses, lm[m].link);
       H_data.noalias() += J.transpose() * sums.A[m] * J;
       grad.noalias() += J.transpose() * sums.b[m];
+    }
+    if (in.max_iterations == 0) {  // evaluation only: the statistics at q_start
+      out.cost = F;
+      break;
     }
     // Gauss–Newton with IRLS weights: r(q+δ) ≈ r + gᵀJ δ, so
     //   (H/σ² + P + R) δ = -(Jᵀb/σ² + P (q - q̂) + R (q - q̃)),   plus the LM damping below.
@@ -256,13 +256,18 @@ SolveResult ArticulatedSolver::Solve(const Observation& obs, const SolveInput& i
   // Covariance (H_data / σ̂² + P)⁻¹ with σ̂² = Σ w r² / (Σ w - dof) (weighted residual variance);
   // a direction the data does not constrain has a ~0 eigenvalue and so a huge std.
   const double var = sums.wsum > dof ? sums.wr2 / (sums.wsum - dof) : std::numeric_limits<double>::infinity();
+  out.residual_variance_m2 = var;
   Eigen::MatrixXd info = Eigen::MatrixXd(P.asDiagonal());
   if (std::isfinite(var) && var > 0) info += H_data / var;
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(info);
   const Eigen::VectorXd ev = eig.eigenvalues().cwiseMax(std::max(1e-14 * eig.eigenvalues().maxCoeff(), 1e-300));
   const Eigen::MatrixXd cov = eig.eigenvectors() * ev.cwiseInverse().asDiagonal() * eig.eigenvectors().transpose();
   out.q_std = cov.diagonal().cwiseMax(0).cwiseSqrt();
-  if (!(info.diagonal().maxCoeff() > 0)) out.q_std.setConstant(std::numeric_limits<double>::infinity());
+  out.q_std_conditional = info.diagonal().cwiseMax(1e-300).cwiseInverse().cwiseSqrt().cwiseMin(out.q_std);
+  if (!(info.diagonal().maxCoeff() > 0)) {
+    out.q_std.setConstant(std::numeric_limits<double>::infinity());
+    out.q_std_conditional.setConstant(std::numeric_limits<double>::infinity());
+  }
   return out;
 }
 

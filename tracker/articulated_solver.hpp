@@ -31,10 +31,17 @@ struct SolveInput {
 struct SolveResult {
   Eigen::VectorXd q;      ///< rad
   Eigen::VectorXd q_std;  ///< rad, from the information matrix scaled by the residual variance
+  /// rad, each joint's std with every other joint held (1 / sqrt(information_jj)): at most
+  /// q_std; the ratio q_std / q_std_conditional is how much the coupling with the other joints
+  /// widens a one-joint profile.
+  Eigen::VectorXd q_std_conditional;
   int iterations = 0;
   bool converged = false;
   double cost = 0;              ///< F at the last association
   double residual_m = 0;        ///< RMS of the paired residuals, m
+  /// σ̂², m²: the weighted residual variance the std is scaled by (Σ w r² / (Σ w - dof));
+  /// infinite with too few pairs. cost · σ²/σ̂² is the fit's χ² (σ: residual_sigma_m).
+  double residual_variance_m2 = 0;
   int inliers = 0;              ///< pairs in both directions
   double inlier_fraction = 0;   ///< observed points with a model point within reach
   /// Of the model points some camera can judge (facing it, in view, not hidden by something

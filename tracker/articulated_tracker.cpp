@@ -72,49 +72,82 @@ double ArticulatedTracker::Score(const SolveResult& s) const {
   return s.inlier_fraction * s.residual_m * s.residual_m + (1 - s.inlier_fraction) * d * d;
 }
 
-Eigen::Array<bool, Eigen::Dynamic, 1> ArticulatedTracker::Confirm(const Observation& obs, const SolveInput& in,
-                                                                 SolveResult& best, int& iterations) const {
+ArticulatedTracker::Confirmation ArticulatedTracker::Confirm(const Observation& obs, const SolveInput& in, SolveResult& best,
+                                                            int& iterations) const {
   // The fit must be the data's minimum at the scale that matters, not a point where the solver
   // stopped (a fast joint, the flat valley of a small wrist): for each joint the data moves
-  // (std above confirm_min_std) the cost is probed at q ± confirm_step and q ± 2 confirm_step
-  // along that joint alone. From the lowest probe below the fit's cost the fit continues; when
+  // (std above confirm_min_std) the cost is probed at q ± k·confirm_step, k = 1, 2, 3, along
+  // that joint alone. From the lowest probe (k ≤ 2) below the fit's cost the fit continues; when
   // that reaches a better fit more than half a step away in some joint, the first fit was
   // wrong by that much and the new one rests on a jump the motion did not predict: those joints
   // are reported unconfirmed (std at least the step), never as a confident value.
-  Eigen::Array<bool, Eigen::Dynamic, 1> unconfirmed = Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(robot_.dof(), false);
-  if (!(config_.confirm_step_rad > 0)) return unconfirmed;
+  //
+  // The same probes measure how much the data really prefers the fit (the cost's profile): the
+  // information-matrix std assumes the quadratic model of the last association, which a nearly
+  // symmetric or mostly hidden link (a wrist seen past the robot's body) satisfies only in
+  // name: its facets give gradients, but re-associated the cost hardly rises, and what it does
+  // is jitter (a few points changing partners). At offset d the evidence against q ± d is the
+  // smaller χ² rise of the two sides, Δχ²(d) = (min(F(q+d), F(q-d)) - F(q)) σ²/σ̂² (F is scaled
+  // by 1/σ², the std by σ̂²): for a true quadratic minimum both sides agree, and jitter of
+  // either sign shows as a low side. A Gaussian of std s rises by d²/s², so the profile
+  // supports s(d) = d / sqrt(Δχ²(d)), with Δχ² floored at 1 (a rise below one unit is no
+  // evidence): s ≤ 3·confirm_step when flat. The largest s(k step) is kept, and
+  // widened as the information matrix widens a joint's std from held (1/sqrt(I_jj)) to free
+  // (sqrt((I⁻¹)_jj)) neighbours: a probe along one joint holds the others.
+  Confirmation c;
+  c.unconfirmed = Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(robot_.dof(), false);
+  c.profile_std = Eigen::VectorXd::Zero(robot_.dof());
+  if (!(config_.confirm_step_rad > 0)) return c;
   SolveInput probe = in;
   probe.max_iterations = 0;
   probe.q_start = best.q;
   const double F0 = solver_->Solve(obs, probe).cost;
+  const double sigma = config_.residual_sigma_m;
+  const double to_chi2 = std::isfinite(best.residual_variance_m2) && best.residual_variance_m2 > 0
+                             ? sigma * sigma / best.residual_variance_m2 : 0;
   double F_best = F0;
   Eigen::VectorXd q_lower;
-  Eigen::Array<bool, Eigen::Dynamic, 1> probed = unconfirmed;
+  Eigen::Array<bool, Eigen::Dynamic, 1> probed = c.unconfirmed;
   for (int j = 0; j < robot_.dof(); ++j) {
     // Joints the data cannot fix at all are held by the solver and report their huge std already.
     if (!(best.q_std[j] > config_.confirm_min_std_rad && best.q_std[j] < config_.unobservable_std_rad)) continue;
     probed[j] = true;
-    for (const double step : {-1.0, 1.0, -2.0, 2.0}) {
-      probe.q_start = best.q;
-      probe.q_start[j] += step * config_.confirm_step_rad;
-      const double F = solver_->Solve(obs, probe).cost;
-      if (F < F_best) {
-        F_best = F;
-        q_lower = probe.q_start;
+    double F_at[3][2];  // [scale 1, 2, 3][side -, +]
+    for (int k = 1; k <= 3; ++k) {
+      for (int side = 0; side < 2; ++side) {
+        probe.q_start = best.q;
+        probe.q_start[j] += (side ? k : -k) * config_.confirm_step_rad;
+        const double F = solver_->Solve(obs, probe).cost;
+        F_at[k - 1][side] = F;
+        if (k <= 2 && F < F_best) {  // the farthest probes only measure the profile
+          F_best = F;
+          q_lower = probe.q_start;
+        }
       }
     }
+    if (to_chi2 > 0) {
+      for (int k = 1; k <= 3; ++k) {
+        const double rise = (std::min(F_at[k - 1][0], F_at[k - 1][1]) - F0) * to_chi2;
+        c.profile_std[j] = std::max(c.profile_std[j], k * config_.confirm_step_rad / std::sqrt(std::max(rise, 1.0)));
+      }
+      // The probe held the other joints: widen by the coupling the information matrix shows.
+      const double widen = best.q_std[j] / best.q_std_conditional[j];
+      if (std::isfinite(widen) && widen > 1) c.profile_std[j] *= widen;
+    } else {
+      c.profile_std[j] = 2 * config_.confirm_step_rad;  // no residual variance: no evidence
+    }
   }
-  if (q_lower.size() == 0) return unconfirmed;
+  if (q_lower.size() == 0) return c;
   SolveInput again = in;
   again.q_start = q_lower;
   SolveResult s = solver_->Solve(obs, again);
   iterations += s.iterations;
   // The continued fit's cost at its own final q (Solve's `cost` is at its last association).
   probe.q_start = s.q;
-  if (!Passes(s) || !(solver_->Solve(obs, probe).cost < F0)) return unconfirmed;
-  unconfirmed = probed && (s.q - best.q).array().abs() > 0.5 * config_.confirm_step_rad;
+  if (!Passes(s) || !(solver_->Solve(obs, probe).cost < F0)) return c;
+  c.unconfirmed = probed && (s.q - best.q).array().abs() > 0.5 * config_.confirm_step_rad;
   best = std::move(s);
-  return unconfirmed;
+  return c;
 }
 
 TrackResult ArticulatedTracker::Update(const FrameSet& frames, const Prior* prior) {
@@ -172,7 +205,8 @@ TrackResult ArticulatedTracker::Update(const FrameSet& frames, const Prior* prio
         if (better) best = std::move(s);
       }
     }
-    const Eigen::Array<bool, Eigen::Dynamic, 1> unconfirmed = Confirm(obs, in, best, iterations);
+    const Confirmation confirmation = Confirm(obs, in, best, iterations);
+    const Eigen::Array<bool, Eigen::Dynamic, 1>& unconfirmed = confirmation.unconfirmed;
     result.iterations = iterations;
     result.residual_m = best.residual_m;
     result.inliers = best.inliers;
@@ -192,7 +226,13 @@ TrackResult ArticulatedTracker::Update(const FrameSet& frames, const Prior* prio
       lost_ = false;
       last_good_ = working_ = filter_.q().cwiseMax(robot_.LowerLimits()).cwiseMin(robot_.UpperLimits());
       result.q = last_good_;
-      result.q_std = best.q_std;
+      // The fit's std as fused (corrected for correlated noise), never below what the cost's
+      // profile supports (Confirm), corrected alike: the profile sums the same correlated points.
+      // The estimate reported is the filter's, which may sit away from the fit (smoothing, a lag
+      // behind a fast joint): its distance from the data's minimum adds in quadrature.
+      result.q_std = z_std.cwiseMax(confirmation.profile_std * config_.measurement_std_scale);
+      result.q_std = result.q_std.cwiseProduct(result.q_std) + (last_good_ - best.q).cwiseAbs2();
+      result.q_std = result.q_std.cwiseSqrt();
       for (int j = 0; j < robot_.dof(); ++j) {
         if (unconfirmed[j]) result.q_std[j] = std::max(result.q_std[j], config_.confirm_step_rad);
       }

@@ -43,9 +43,15 @@ class ArticulatedTracker : public Tracker {
   std::vector<Eigen::VectorXd> Hypotheses(const Prior* prior) const;
   bool Passes(const SolveResult& s) const;
   double Score(const SolveResult& s) const;
+  /// What the probes of the fit's neighbours found (see Confirm's definition).
+  struct Confirmation {
+    Eigen::Array<bool, Eigen::Dynamic, 1> unconfirmed;  ///< per joint: the fit moved on a probe
+    /// Per joint, rad: the std the cost's rise over the probes supports (the profile), 0 where
+    /// the joint was not probed.
+    Eigen::VectorXd profile_std;
+  };
   /// Probes the fit's neighbours (see the definition); may replace `best` with a better fit.
-  Eigen::Array<bool, Eigen::Dynamic, 1> Confirm(const Observation& obs, const SolveInput& in, SolveResult& best,
-                                                int& iterations) const;
+  Confirmation Confirm(const Observation& obs, const SolveInput& in, SolveResult& best, int& iterations) const;
 
   RobotModel robot_;
   ArticulatedConfig config_;

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -136,6 +137,11 @@ TEST(Scoring, AnErrorOfAWholeTurnIsNoError) {
   EXPECT_NEAR(s.joint_rms_deg[5], std::sqrt((4.0 + 0.0 + 4.0) / 3), 1e-9);
   // The TCP error agrees: a whole turn of joint 6 leaves the flange where it was.
   EXPECT_NEAR(s.tcp_err_mm[1], 0.0, 1e-9);
+  // The per-frame signed errors (frames.csv's err_*, the error plot) too: -2, 0, +2 deg.
+  ASSERT_EQ(s.joint_err.size(), 3u);
+  EXPECT_NEAR(s.joint_err[0][5] / kRad, -2.0, 1e-9);
+  EXPECT_NEAR(s.joint_err[1][5] / kRad, 0.0, 1e-9);
+  EXPECT_NEAR(s.joint_err[2][5] / kRad, 2.0, 1e-9);
   // Signed, per joint: 359 for 1 is -2 deg; 1 for 359 is +2; a half turn stays a half turn.
   EXPECT_NEAR(JointError(robot, 5, 359 * kRad, 1 * kRad) / kRad, -2.0, 1e-9);
   EXPECT_NEAR(JointError(robot, 0, 1 * kRad, 359 * kRad) / kRad, 2.0, 1e-9);
@@ -175,6 +181,26 @@ TEST(Scoring, LostAndDroppedFramesAreScoredWithTheEstimateInForce) {
   EXPECT_NEAR(s.joint_max_deg[0], 5.0, 1e-12);
   EXPECT_NEAR(s.joint_rms_deg[0], std::sqrt((1.0 + 9.0 + 25.0) / 3), 1e-12);
   EXPECT_NEAR(s.tracker_ms_median, 15, 1e-12);  // 10, 20: the dropped frame has no time
+}
+
+TEST(Scoring, ConfidentlyWrongAndTheStdCalibration) {
+  // Joint 1 off by 6, 6, 6, 1 deg with std 1, 4, 1, 0.5 deg; the third frame is unconfirmed.
+  // Confidently wrong: only the first (6 deg > 5 with 2 std = 2 deg < 5; the second's std
+  // admits it, the third is flagged, the fourth is within 5 deg).
+  const RobotModel robot = LoadRobotWithTool(BundledRobotPath(), "", false);
+  std::vector<FrameRecord> r = {Record(0, 6, 0), Record(1, 6, 0), Record(2, 6, 0), Record(3, 1, 0)};
+  const double std_deg[] = {1, 4, 1, 0.5};
+  for (int k = 0; k < 4; ++k) r[k].q_std[0] = std_deg[k] * kRad;
+  r[2].unconfirmed = true;
+  r[3].q_est[0] = (1 + 360) * kRad;  // a whole turn more: still 1 deg off
+  const RunSummary s = ScoreRecords(r, robot, {0, 1});
+  EXPECT_EQ(s.frames_wrong_unflagged, 1);
+  // error / std over the unflagged frames (the third is left out): 6, 1.5, 2.
+  EXPECT_NEAR(s.joint_std_z_rms[0], std::sqrt((36 + 2.25 + 4) / 3), 1e-9);
+  EXPECT_NEAR(s.joint_std_z_rms[1], 0.0, 1e-12);  // no error
+  // No std (a tracker that gives none): not judged.
+  for (auto& f : r) f.q_std = Eigen::VectorXd::Constant(6, std::numeric_limits<double>::quiet_NaN());
+  EXPECT_TRUE(std::isnan(ScoreRecords(r, robot, {0, 1}).joint_std_z_rms[0]));
 }
 
 TEST(Scoring, NoRecordsGiveZeroCountsAndNaNTimes) {

@@ -240,6 +240,92 @@ TEST(ArticulatedTracker, R200StaticAndMovingWithinTargets) {
   EXPECT_GT((Tcp(f.world->robot(), q0 + offset) - Tcp(f.world->robot(), q0)).norm() * 1e3, 3.0);
 }
 
+/// Frames of a sequence where some joint 1-5 is more than 5 deg off while the result carries no
+/// flag (lost, unconfirmed, no observation) and that joint's std is below 2.5 deg: confidently
+/// wrong (the definition of harness::ScoreRecords' frames_wrong_unflagged).
+struct Honesty {
+  int wrong = 0;       ///< frames with a joint 1-5 more than 5 deg off
+  int unflagged = 0;   ///< of them confidently wrong
+  double worst_deg = 0;
+};
+template <typename QofT>
+Honesty CountConfidentlyWrong(test::RenderedWorld& world, ArticulatedTracker& tracker, QofT q_of_t, int frames, double fps,
+                              std::uint64_t seed) {
+  tracker.Reset(q_of_t(0.0));
+  Honesty h;
+  for (int k = 0; k < frames; ++k) {
+    const double t = k / fps;
+    const TrackResult r = tracker.Update(world.RenderMoving(q_of_t, t, seed));
+    const Eigen::VectorXd e = (r.q - q_of_t(t)).cwiseAbs() / kDeg;
+    const bool flagged = r.lost || r.unconfirmed || r.no_observation;
+    bool wrong = false, confident = false;
+    for (int j = 0; j < 5; ++j) {
+      if (!(e[j] > 5)) continue;
+      wrong = true;
+      confident = confident || r.q_std[j] / kDeg < 2.5;
+    }
+    h.wrong += wrong;
+    h.unflagged += wrong && confident && !flagged;
+    h.worst_deg = std::max(h.worst_deg, e.head(5).maxCoeff());
+  }
+  return h;
+}
+
+TEST(ArticulatedTracker, NeverConfidentlyWrongOnAFastWristOrAHiddenOne) {
+  // Two inputs where a tracker goes wrong, each tracked with the default tracker and with its
+  // honesty measures off (no confirmation probes and no profile std, no manoeuvre gate): the
+  // default is never confidently wrong; without the measures the fast wrist is far more often
+  // wrong and the hidden wrist confidently wrong (so this test can fail).
+  ArticulatedConfig off;
+  off.confirm_step_rad = 0;
+  off.manoeuvre_gate_sigma = 1e6;
+  Fixture& f = Shared("", "");
+  {
+    // fast_motion-like: the wrist swinging at up to 250 deg/s (joint 4) and 300 deg/s (joint 5),
+    // joints 1-3 at up to 60 deg/s, 60 Hz, 0.6 s.
+    const Eigen::VectorXd q0 = PaperPose();
+    const Eigen::VectorXd amp = (Eigen::VectorXd(6) << 10, 10, 10, 40, 45, 0).finished() * kDeg;
+    const Eigen::VectorXd peak = (Eigen::VectorXd(6) << 60, 60, 60, 250, 300, 0).finished() * kDeg;
+    auto q_of_t = [&](double t) -> Eigen::VectorXd {
+      Eigen::VectorXd q = q0;
+      for (int j = 0; j < 5; ++j) q[j] += amp[j] * std::sin(peak[j] / amp[j] * t);
+      return q;
+    };
+    ArticulatedTracker honest(f.world->robot(), f.models), plain(f.world->robot(), f.models, off);
+    const Honesty a = CountConfidentlyWrong(*f.world, honest, q_of_t, 36, 60.0, 700);
+    const Honesty b = CountConfidentlyWrong(*f.world, plain, q_of_t, 36, 60.0, 700);
+    std::printf("fast wrist, 36 frames: default %d wrong, %d confidently (worst %.1f deg); measures off %d wrong, %d confidently (worst %.1f deg)\n",
+                a.wrong, a.unflagged, a.worst_deg, b.wrong, b.unflagged, b.worst_deg);
+    // Measured: default 0 of 36 frames more than 5 deg off (worst 4.3 deg); without the probes
+    // and the gate 18 (worst 12.6 deg), every one of them carrying a large std (the filter's
+    // lag behind the fit is part of the reported std): wrong but not confidently.
+    EXPECT_EQ(a.unflagged, 0);
+    EXPECT_EQ(b.unflagged, 0);
+    EXPECT_LE(a.wrong, 2);
+    EXPECT_GE(b.wrong, 10);
+  }
+  {
+    // occlusion_tcp_negative_y-like: the TCP behind the robot (joint 1 at -120 deg), where the
+    // paper's cameras see the wrist only past the robot's own body; the wrist moving slowly.
+    const Eigen::VectorXd q0 = (Eigen::VectorXd(6) << -120, 40, 20, 0, 40, 0).finished() * kDeg;
+    auto q_of_t = [&](double t) -> Eigen::VectorXd {
+      Eigen::VectorXd q = q0;
+      q[3] += 20 * kDeg * std::sin(2.5 * t);
+      q[4] += 20 * kDeg * std::sin(2.5 * t);
+      return q;
+    };
+    ArticulatedTracker honest(f.world->robot(), f.models), plain(f.world->robot(), f.models, off);
+    const Honesty a = CountConfidentlyWrong(*f.world, honest, q_of_t, 60, 60.0, 800);
+    const Honesty b = CountConfidentlyWrong(*f.world, plain, q_of_t, 60, 60.0, 800);
+    std::printf("hidden wrist, 60 frames: default %d wrong, %d confidently (worst %.1f deg); measures off %d wrong, %d confidently (worst %.1f deg)\n",
+                a.wrong, a.unflagged, a.worst_deg, b.wrong, b.unflagged, b.worst_deg);
+    // Measured: 2 of 60 frames more than 5 deg off either way (worst 7.1 / 7.4 deg); flagged
+    // or with a std that admits it by default, 1 confidently wrong without the measures.
+    EXPECT_EQ(a.unflagged, 0);
+    EXPECT_GT(b.unflagged, 0);
+  }
+}
+
 TEST(ArticulatedTracker, Joint6IsUnobservableWithoutToolAndObservableWithGripper) {
   const Eigen::VectorXd q = PaperPose();
   Fixture& bare = Shared("", "");
@@ -265,9 +351,12 @@ TEST(ArticulatedTracker, Joint6IsUnobservableWithoutToolAndObservableWithGripper
               ra.q_std[5] / kDeg, rb.q_std[5] / kDeg, std::sqrt(rms6), Row(rb.q_std.head(5) / kDeg).c_str());
   EXPECT_GT(ra.q_std[5], 10 * kDeg);  // the flange is a symmetric disc
   EXPECT_LT(ra.q_std.head(5).maxCoeff(), 2 * kDeg);
-  EXPECT_LT(rb.q_std[5], 2.0 * kDeg);
-  // Measured 0.78 deg RMS (errors 0.2-1.1 deg, consistent with its own std of 0.8 deg); a
-  // tracker that kept its start would be 7.1 deg off.
+  // Measured 2.15 deg: the information matrix alone says 0.8 deg, but the cost rises over the
+  // ±5-15 deg probes only as a 2.1 deg Gaussian would (the fingers are small): the profile std
+  // (ArticulatedTracker::Confirm), conservative here, is what the data supports.
+  EXPECT_LT(rb.q_std[5], 3.0 * kDeg);
+  // Measured 0.78 deg RMS (errors 0.2-1.1 deg); a tracker that kept its start would be 7.1 deg
+  // off.
   EXPECT_LT(std::sqrt(rms6), 2.0);
   EXPECT_GT(std::abs(offset[5]) / kDeg, 2.0);
 }

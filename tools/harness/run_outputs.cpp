@@ -41,7 +41,7 @@ void WriteFramesCsv(const std::string& path, const std::vector<FrameRecord>& rec
     f << FixedOrNan(r.t, 6);
     for (int j = 0; j < dof; ++j) f << "," << FixedOrNan((*r.q_true)[j] * kDeg);
     for (int j = 0; j < dof; ++j) f << "," << FixedOrNan(r.q_est[j] * kDeg);
-    for (int j = 0; j < dof; ++j) f << "," << FixedOrNan((r.q_est[j] - (*r.q_true)[j]) * kDeg);
+    for (int j = 0; j < dof; ++j) f << "," << FixedOrNan(scores.joint_err[i][j] * kDeg);  // the shorter way round
     f << "," << FixedOrNan(scores.tcp_err_mm[i], 4) << ",";
     if (r.tracker_ms && with_times) f << FixedOrNan(*r.tracker_ms, 3);
     f << "," << r.iterations << "," << r.converged << "," << r.dropped << "," << r.lost << "," << r.no_observation << ","
@@ -70,6 +70,12 @@ void AppendScores(nlohmann::ordered_json& j, const RunSummary& s, const std::vec
     j["tcp_rms_mm"] = Round(s.tcp_rms_mm, 4);
     j["tcp_max_mm"] = Round(s.tcp_max_mm, 4);
     j["frames_wrong_unflagged"] = s.frames_wrong_unflagged;
+    nlohmann::ordered_json z = nlohmann::ordered_json::array();
+    for (double v : s.joint_std_z_rms) {
+      if (std::isfinite(v)) z.push_back(Round(v, 3));
+      else z.push_back(nullptr);  // no std to judge (the paper tracker, a joint never tracked)
+    }
+    j["joint_std_z_rms"] = z;
   }
   if (with_times && s.frames_tracked > 0) {
     j["tracker_ms_median"] = Round(s.tracker_ms_median, 3);
@@ -121,7 +127,7 @@ void WriteErrorPlots(const std::string& dir, const std::vector<FrameRecord>& rec
     if (!r.q_true) continue;
     for (int j = 0; j < dof; ++j) {
       joints[j].x.push_back(r.t);
-      joints[j].y.push_back((r.q_est[j] - (*r.q_true)[j]) * kDeg);
+      joints[j].y.push_back(scores.joint_err[i][j] * kDeg);
     }
     tcp.x.push_back(r.t);
     tcp.y.push_back(scores.tcp_err_mm[i]);

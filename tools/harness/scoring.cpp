@@ -41,6 +41,8 @@ RunSummary ScoreRecords(const std::vector<FrameRecord>& records, const RobotMode
   s.joint_rms_deg.assign(dof, 0);
   s.joint_max_deg.assign(dof, 0);
   std::vector<double> times_ms;
+  std::vector<double> z2(dof, 0.0);
+  std::vector<int> z_n(dof, 0);
   double tcp_se = 0;
   bool was_lost = false;
   for (const FrameRecord& r : records) {
@@ -55,11 +57,15 @@ RunSummary ScoreRecords(const std::vector<FrameRecord>& records, const RobotMode
     s.frames_unconfirmed += r.unconfirmed;
     if (!r.q_true) {
       s.tcp_err_mm.push_back(std::numeric_limits<double>::quiet_NaN());
+      s.joint_err.emplace_back();
       continue;
     }
     ++s.frames_scored;
+    Eigen::VectorXd err(dof);
+    for (int j = 0; j < dof; ++j) err[j] = JointError(robot, j, r.q_est[j], (*r.q_true)[j]);
+    s.joint_err.push_back(err);
     for (int j = 0; j < dof; ++j) {
-      const double e = std::abs(JointError(robot, j, r.q_est[j], (*r.q_true)[j])) * kDeg;
+      const double e = std::abs(err[j]) * kDeg;
       s.joint_rms_deg[j] += e * e;
       s.joint_max_deg[j] = std::max(s.joint_max_deg[j], e);
     }
@@ -68,7 +74,13 @@ RunSummary ScoreRecords(const std::vector<FrameRecord>& records, const RobotMode
     for (int j : scored) {
       // A joint whose own std admits the error (kWrongDeg within 2σ) is not confidently wrong.
       const bool admits = r.q_std.size() > j && !(r.q_std[j] * kDeg < kWrongDeg / 2);
-      wrong = wrong || (std::abs(r.q_est[j] - (*r.q_true)[j]) * kDeg > kWrongDeg && !admits);
+      wrong = wrong || (std::abs(JointError(robot, j, r.q_est[j], (*r.q_true)[j])) * kDeg > kWrongDeg && !admits);
+    }
+    for (int j = 0; j < dof && !flagged && !r.dropped && r.q_std.size() == dof; ++j) {
+      if (!(r.q_std[j] > 0) || !std::isfinite(r.q_std[j])) continue;
+      const double z = JointError(robot, j, r.q_est[j], (*r.q_true)[j]) / r.q_std[j];
+      z2[j] += z * z;
+      ++z_n[j];
     }
     s.frames_wrong_unflagged += wrong && !flagged;
     const LinkPoses Tt = ForwardKinematics(robot, *r.q_true), Te = ForwardKinematics(robot, r.q_est);
@@ -78,6 +90,10 @@ RunSummary ScoreRecords(const std::vector<FrameRecord>& records, const RobotMode
     s.tcp_max_mm = std::max(s.tcp_max_mm, e);
   }
   s.frames_dropped = s.frames - s.frames_tracked;
+  s.joint_std_z_rms.assign(dof, std::numeric_limits<double>::quiet_NaN());
+  for (int j = 0; j < dof; ++j) {
+    if (z_n[j] > 0) s.joint_std_z_rms[j] = std::sqrt(z2[j] / z_n[j]);
+  }
   if (s.frames_scored > 0) {
     for (double& v : s.joint_rms_deg) v = std::sqrt(v / s.frames_scored);
     for (int j : scored) s.joint_rms_deg_mean += s.joint_rms_deg[j] / scored.size();

@@ -30,8 +30,15 @@ struct RunSummary {
   /// (359 deg against 1 deg: 2 deg), a prismatic joint's in the same number (m x 180/pi).
   std::vector<double> joint_rms_deg, joint_max_deg;
   double joint_rms_deg_mean = 0;  ///< over the scored joints
+  /// Per joint, the calibration of the tracker's own std: RMS of error / std over the scored,
+  /// tracked, unflagged frames with a finite std (about 1 when the std is honest, above 1 when
+  /// it is optimistic); NaN when no frame qualifies (a tracker without a std).
+  std::vector<double> joint_std_z_rms;
   double tcp_rms_mm = 0, tcp_max_mm = 0;
   std::vector<double> tcp_err_mm;  ///< per record, NaN without truth
+  /// Per record, each joint's signed error (JointError: the shorter way round), rad; empty
+  /// without truth. frames.csv's err_* columns and the error plot.
+  std::vector<Eigen::VectorXd> joint_err;
   double tracker_ms_median = 0, tracker_ms_p95 = 0;  ///< NaN when nothing was tracked
   std::string report_path;
 };
