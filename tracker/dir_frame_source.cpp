@@ -2,6 +2,9 @@
 
 #include "tracker/camera_info.hpp"
 
+#include "config/range.hpp"
+#include "config/yaml_reader.hpp"
+
 #include <opencv2/imgcodecs.hpp>
 #include <yaml-cpp/yaml.h>
 
@@ -119,18 +122,18 @@ class DirFrameSource : public FrameSource {
   }
 
   void ReadRig(const fs::path& file) {
-    YAML::Node root;
-    try {
-      root = YAML::LoadFile(file.string());
-    } catch (const YAML::Exception& e) {
-      throw std::runtime_error(file.string() + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
-    }
+    // The config layer's reader: malformed YAML and duplicate keys with their line; values as
+    // every armsight config reports them ("cameras[0].rate_hz: expected > 0, got -5").
+    const YAML::Node root = config::YamlReader::LoadFile(file.string());
+    const config::YamlReader reader(file.string());
     const YAML::Node cams = root.IsMap() ? root["cameras"] : YAML::Node();
     if (!cams || !cams.IsSequence()) throw std::runtime_error(file.string() + ": expected a 'cameras' list");
-    for (const auto& c : cams) {
+    for (size_t i = 0; i < cams.size(); ++i) {
+      const YAML::Node c = cams[i];
+      const std::string key = "cameras[" + std::to_string(i) + "]";
       const std::string at = file.string() + ":" + std::to_string(c.Mark().line + 1) + ": ";
       if (!c.IsMap()) throw std::runtime_error(at + "expected a camera (name, rate_hz, T_world_camera)");
-      const std::string name = c["name"] ? c["name"].as<std::string>("") : "";
+      const std::string name = c["name"] && c["name"].IsScalar() ? c["name"].Scalar() : "";
       if (name.empty()) throw std::runtime_error(at + "camera without a name");
       // The name is a sub-folder of the render: never a path that leaves it.
       if (name == "." || name == ".." || name.find('/') != std::string::npos) {
@@ -138,28 +141,17 @@ class DirFrameSource : public FrameSource {
       }
       AddCamera(root_ / name, name);
       SourceCamera& sc = cameras_.back();
-      try {
-        if (c["rate_hz"]) {
-          sc.rate_hz = c["rate_hz"].as<double>();
-          if (!(std::isfinite(sc.rate_hz) && sc.rate_hz > 0)) {
-            throw YAML::Exception(c["rate_hz"].Mark(), "rate_hz: expected a finite rate > 0 Hz");
-          }
-        }
-        if (const YAML::Node T = c["T_world_camera"]) {
-          const auto p = T["xyz"].as<std::vector<double>>();
-          const auto q = T["quaternion_wxyz"].as<std::vector<double>>();
-          if (p.size() != 3 || q.size() != 4) throw YAML::Exception(T.Mark(), "expected xyz (3) and quaternion_wxyz (4)");
-          const Eigen::Vector4d qv(q[0], q[1], q[2], q[3]);
-          if (!Eigen::Vector3d(p[0], p[1], p[2]).allFinite() || !qv.allFinite() || !(qv.norm() > 1e-9)) {
-            throw YAML::Exception(T.Mark(), "expected finite xyz and a finite, non-zero quaternion_wxyz");
-          }
-          sc.T_world_camera = Eigen::Isometry3d::Identity();
-          sc.T_world_camera.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
-          sc.T_world_camera.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
-          sc.has_extrinsics = true;
-        }
-      } catch (const YAML::Exception& e) {
-        throw std::runtime_error(file.string() + ":" + std::to_string(e.mark.line + 1) + ": camera '" + name + "': " + e.msg);
+      if (c["rate_hz"]) sc.rate_hz = reader.NumberAt(c["rate_hz"], key + ".rate_hz", config::Range::Above(0));
+      if (const YAML::Node T = c["T_world_camera"]) {
+        const std::string tk = key + ".T_world_camera";
+        if (!T.IsMap()) reader.Fail(T, tk, "expected a map (xyz, quaternion_wxyz)");
+        const Eigen::VectorXd p = reader.VectorAt(reader.Required(T, "xyz", tk), tk + ".xyz", 3);
+        const Eigen::VectorXd q = reader.VectorAt(reader.Required(T, "quaternion_wxyz", tk), tk + ".quaternion_wxyz", 4);
+        if (!(q.norm() > 1e-9)) reader.Fail(T["quaternion_wxyz"], tk + ".quaternion_wxyz", "expected a non-zero quaternion, got 0");
+        sc.T_world_camera = Eigen::Isometry3d::Identity();
+        sc.T_world_camera.translation() = p;
+        sc.T_world_camera.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+        sc.has_extrinsics = true;
       }
     }
   }

@@ -81,12 +81,18 @@ TEST(CameraInfo, ReadsTheRosFormat) {
 
 TEST(CameraInfo, BadFilesAreNamed) {
   TempDir dir;
-  EXPECT_EQ(ExpectThrow([&] { ReadCameraInfo(dir / "none.yaml"); }), dir / "none.yaml" + ": cannot read camera_info file");
+  EXPECT_EQ(ExpectThrow([&] { ReadCameraInfo(dir / "none.yaml"); }), "file not found: " + dir / "none.yaml");
   WriteText(dir / "short.yaml", "image_width: 640\nimage_height: 480\ncamera_matrix:\n  data: [1, 0, 2]\n");
   EXPECT_EQ(ExpectThrow([&] { ReadCameraInfo(dir / "short.yaml"); }),
             dir / "short.yaml" + ":4: camera_matrix.data: expected 9 numbers, got 3");
   WriteText(dir / "neg.yaml", "image_width: -640\nimage_height: 480\n");
-  EXPECT_EQ(ExpectThrow([&] { ReadCameraInfo(dir / "neg.yaml"); }), dir / "neg.yaml" + ":1: image_width: expected > 0, got -640");
+  EXPECT_EQ(ExpectThrow([&] { ReadCameraInfo(dir / "neg.yaml"); }),
+            dir / "neg.yaml" + ":1: image_width: expected an integer in (0, 2147483647], got -640");
+  // Through the config layer: duplicate keys and values as every armsight config reports them.
+  WriteText(dir / "dup.yaml", "image_width: 640\nimage_height: 480\nimage_width: 320\n");
+  EXPECT_EQ(ExpectThrow([&] { ReadCameraInfo(dir / "dup.yaml"); }), dir / "dup.yaml" + ":3: image_width: duplicate key (first at line 1)");
+  WriteText(dir / "nan.yaml", "image_width: 640\nimage_height: 480\ncamera_matrix:\n  data: [1, 0, .nan, 0, 1, 0, 0, 0, 1]\n");
+  EXPECT_EQ(ExpectThrow([&] { ReadCameraInfo(dir / "nan.yaml"); }), dir / "nan.yaml" + ":4: camera_matrix.data: expected a finite number, got '.nan'");
 }
 
 TEST(DirSource, ReadsFramesBackExactlyInTheRigsOrder) {
@@ -144,6 +150,14 @@ TEST(DirSource, BadInputIsNamed) {
             "dir:" + dir.path().string() + ": no camera (expected cameras.yaml or sub-folders holding camera_info.yaml)");
   EXPECT_EQ(ExpectThrow([&] { OpenFrameSource("kinect:0"); }),
             "source 'kinect:0': unknown kind; expected openni2:[URI|any], oni:FILE or dir:PATH");
+  WriteRecording(dir.path(), 3);
+  // cameras.yaml through the config layer: a duplicate key and a bad value name key and line.
+  const std::string rig = dir / "cameras.yaml";
+  WriteText(rig, "cameras:\n  - name: b\n    rate_hz: 60\n    rate_hz: 30\n");
+  EXPECT_EQ(ExpectThrow([&] { OpenDirSource(dir.path().string()); }), rig + ":4: cameras[0].rate_hz: duplicate key (first at line 3)");
+  WriteText(rig, "cameras:\n  - name: b\n    T_world_camera: {xyz: [1, 2], quaternion_wxyz: [1, 0, 0, 0]}\n");
+  EXPECT_EQ(ExpectThrow([&] { OpenDirSource(dir.path().string()); }),
+            rig + ":3: cameras[0].T_world_camera.xyz: expected 3 values, got 2");
   WriteRecording(dir.path(), 3);
   SourceOptions o;
   o.start_frame = 3;
