@@ -107,10 +107,7 @@ struct Renderer::Impl {
     if (ctx == nullptr) throw std::runtime_error("OSMesa: cannot create an off-screen context");
   }
   ~Impl() {
-    if (!ctx) return;
-    // Release the binding first: Mesa frees a current context's framebuffer only on unbinding.
-    if (OSMesaGetCurrentContext() == ctx) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
-    OSMesaDestroyContext(ctx);
+    if (ctx) OSMesaDestroyContext(ctx);
   }
 
   void MakeCurrent(int w, int h) {
