@@ -103,6 +103,23 @@ void BM_TrackerByName(benchmark::State& state, const char* method) {
 BENCHMARK_CAPTURE(BM_TrackerByName, paper, "paper")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK_CAPTURE(BM_TrackerByName, articulated, "articulated")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
+// The articulated tracker on the same frames without its confirmation probes and profile std
+// (confirm_step_deg = 0): against BM_TrackerByName/articulated, what they cost.
+void BM_ArticulatedWithoutProbes(benchmark::State& state) {
+  const std::vector<FrameSet>& frames = Frames(false);
+  TrackerConfig config;
+  config.articulated.confirm_step_rad = 0;
+  const std::unique_ptr<Tracker> tracker = MakeTracker(World().robot(), config);
+  tracker->Reset(Pose());
+  size_t k = 0;
+  for (auto _ : state) {
+    const TrackResult r = tracker->Update(frames[k++ % frames.size()]);
+    benchmark::DoNotOptimize(r.q.data());
+  }
+  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ArticulatedWithoutProbes)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
 // One observation→model association pass (every observed point against every link's search
 // structure, posed at the true q), per search structure: the choice the tracker makes.
 void BM_ArticulatedCorrespondences(benchmark::State& state, CorrespondenceSearch search) {
