@@ -83,13 +83,9 @@ BENCHMARK_CAPTURE(BM_ArticulatedTracker, moving_90dps, kDefault, true)->Unit(ben
 BENCHMARK_CAPTURE(BM_ArticulatedTracker, still_kdtree, kKdTree, false)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK_CAPTURE(BM_ArticulatedTracker, still_obs_to_model_only, kObservationToModelOnly, false)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
-// Both trackers through the one interface (MakeTracker by name) on the same ten still R200 frame
-// pairs, from the true pose: the ratio of the two frames_per_s is the speed-up of the
-// articulated tracker over the paper's, measured in one run.
-void BM_TrackerByName(benchmark::State& state, const char* method) {
+/// Updates of the tracker `config` makes, over the ten frame pairs in turn, from the true pose.
+void TrackFrames(benchmark::State& state, const TrackerConfig& config) {
   const std::vector<FrameSet>& frames = Frames(false);
-  TrackerConfig config;
-  config.method = method;
   const std::unique_ptr<Tracker> tracker = MakeTracker(World().robot(), config);
   tracker->Reset(Pose());
   size_t k = 0;
@@ -100,23 +96,24 @@ void BM_TrackerByName(benchmark::State& state, const char* method) {
   state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+// Both trackers through the one interface (MakeTracker by name) on the same ten still R200 frame
+// pairs, from the true pose: the ratio of the two frames_per_s is the speed-up of the
+// articulated tracker over the paper's, measured in one run.
+void BM_TrackerByName(benchmark::State& state, const char* method) {
+  TrackerConfig config;
+  config.method = method;
+  TrackFrames(state, config);
+}
+
 BENCHMARK_CAPTURE(BM_TrackerByName, paper, "paper")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK_CAPTURE(BM_TrackerByName, articulated, "articulated")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
 // The articulated tracker on the same frames without its confirmation probes and profile std
 // (confirm_step_deg = 0): against BM_TrackerByName/articulated, what they cost.
 void BM_ArticulatedWithoutProbes(benchmark::State& state) {
-  const std::vector<FrameSet>& frames = Frames(false);
   TrackerConfig config;
   config.articulated.confirm_step_rad = 0;
-  const std::unique_ptr<Tracker> tracker = MakeTracker(World().robot(), config);
-  tracker->Reset(Pose());
-  size_t k = 0;
-  for (auto _ : state) {
-    const TrackResult r = tracker->Update(frames[k++ % frames.size()]);
-    benchmark::DoNotOptimize(r.q.data());
-  }
-  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  TrackFrames(state, config);
 }
 BENCHMARK(BM_ArticulatedWithoutProbes)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 

@@ -1,0 +1,113 @@
+// Never confidently wrong (tracker/articulated_tracker.hpp): on a fast wrist and on a wrist
+// hidden behind the robot's body, rendered on the paper's rig with its R200 noise, the default
+// tracker's estimates more than 5 deg off always carry a flag or a std that admits them; with
+// the confirmation probes, the profile std and the manoeuvre gate off they do not.
+#include "tracker/articulated_tracker.hpp"
+
+#include "rendered_frames.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <utility>
+
+namespace armsight::tracker {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+Eigen::VectorXd PaperPose() { return (Eigen::VectorXd(6) << 0.3, 0.4, -0.3, 0.5, 0.8, 0.2).finished(); }
+
+/// Frames of a sequence where some joint 1-5 is more than 5 deg off while the result carries no
+/// flag (lost, unconfirmed, no observation) and that joint's std is below 2.5 deg: confidently
+/// wrong (the definition of harness::ScoreRecords' frames_wrong_unflagged).
+struct Honesty {
+  int wrong = 0;       ///< frames with a joint 1-5 more than 5 deg off
+  int unflagged = 0;   ///< of them confidently wrong
+  double worst_deg = 0;
+};
+template <typename QofT>
+Honesty CountConfidentlyWrong(test::RenderedWorld& world, ArticulatedTracker& tracker, QofT q_of_t, int frames, double fps,
+                              std::uint64_t seed) {
+  tracker.Reset(q_of_t(0.0));
+  Honesty h;
+  for (int k = 0; k < frames; ++k) {
+    const double t = k / fps;
+    const TrackResult r = tracker.Update(world.RenderMoving(q_of_t, t, seed));
+    const Eigen::VectorXd e = (r.q - q_of_t(t)).cwiseAbs() / kDeg;
+    const bool flagged = r.lost || r.unconfirmed || r.no_observation;
+    bool wrong = false, confident = false;
+    for (int j = 0; j < 5; ++j) {
+      if (!(e[j] > 5)) continue;
+      wrong = true;
+      confident = confident || r.q_std[j] / kDeg < 2.5;
+    }
+    h.wrong += wrong;
+    h.unflagged += wrong && confident && !flagged;
+    h.worst_deg = std::max(h.worst_deg, e.head(5).maxCoeff());
+  }
+  return h;
+}
+
+TEST(ArticulatedTracker, NeverConfidentlyWrongOnAFastWristOrAHiddenOne) {
+  // Two inputs where a tracker goes wrong, each tracked with the default tracker and with its
+  // honesty measures off (no confirmation probes and no profile std, no manoeuvre gate): the
+  // default is never confidently wrong; without the measures the fast wrist is far more often
+  // wrong and the hidden wrist confidently wrong (so this test can fail).
+  test::RenderedWorld world("paper_2xr200.yaml", "");
+  const auto models = std::make_shared<const LinkModels>(world.robot(), ArticulatedConfig{});
+  ArticulatedConfig off;
+  off.confirm_step_rad = 0;
+  off.manoeuvre_gate_sigma = 1e6;
+  // The sequence tracked by the default tracker and by one with the measures off.
+  auto DefaultAndMeasuresOff = [&](const char* what, auto q_of_t, int frames, std::uint64_t seed) {
+    ArticulatedTracker honest(world.robot(), models), plain(world.robot(), models, off);
+    const Honesty a = CountConfidentlyWrong(world, honest, q_of_t, frames, 60.0, seed);
+    const Honesty b = CountConfidentlyWrong(world, plain, q_of_t, frames, 60.0, seed);
+    std::printf("%s, %d frames: default %d wrong, %d confidently (worst %.1f deg); measures off %d wrong, %d confidently (worst %.1f deg)\n",
+                what, frames, a.wrong, a.unflagged, a.worst_deg, b.wrong, b.unflagged, b.worst_deg);
+    return std::pair<Honesty, Honesty>(a, b);
+  };
+  {
+    // fast_motion-like: the wrist swinging at up to 250 deg/s (joint 4) and 300 deg/s (joint 5),
+    // joints 1-3 at up to 60 deg/s, 60 Hz, 0.6 s.
+    const Eigen::VectorXd q0 = PaperPose();
+    const Eigen::VectorXd amp = (Eigen::VectorXd(6) << 10, 10, 10, 40, 45, 0).finished() * kDeg;
+    const Eigen::VectorXd peak = (Eigen::VectorXd(6) << 60, 60, 60, 250, 300, 0).finished() * kDeg;
+    auto q_of_t = [&](double t) -> Eigen::VectorXd {
+      Eigen::VectorXd q = q0;
+      for (int j = 0; j < 5; ++j) q[j] += amp[j] * std::sin(peak[j] / amp[j] * t);
+      return q;
+    };
+    const auto [a, b] = DefaultAndMeasuresOff("fast wrist", q_of_t, 36, 700);
+    // Measured: default 0 of 36 frames more than 5 deg off (worst 4.3 deg); without the probes
+    // and the gate 18 (worst 12.6 deg), every one of them carrying a large std (the filter's
+    // lag behind the fit is part of the reported std): wrong but not confidently.
+    EXPECT_EQ(a.unflagged, 0);
+    EXPECT_EQ(b.unflagged, 0);
+    EXPECT_LE(a.wrong, 2);
+    EXPECT_GE(b.wrong, 10);
+  }
+  {
+    // occlusion_tcp_negative_y-like: the TCP behind the robot (joint 1 at -120 deg), where the
+    // paper's cameras see the wrist only past the robot's own body; the wrist moving slowly.
+    const Eigen::VectorXd q0 = (Eigen::VectorXd(6) << -120, 40, 20, 0, 40, 0).finished() * kDeg;
+    auto q_of_t = [&](double t) -> Eigen::VectorXd {
+      Eigen::VectorXd q = q0;
+      q[3] += 20 * kDeg * std::sin(2.5 * t);
+      q[4] += 20 * kDeg * std::sin(2.5 * t);
+      return q;
+    };
+    const auto [a, b] = DefaultAndMeasuresOff("hidden wrist", q_of_t, 60, 800);
+    // Measured: 2 of 60 frames more than 5 deg off either way (worst 7.1 / 7.4 deg); flagged
+    // or with a std that admits it by default, 1 confidently wrong without the measures.
+    EXPECT_EQ(a.unflagged, 0);
+    EXPECT_GT(b.unflagged, 0);
+  }
+}
+
+}  // namespace
+}  // namespace armsight::tracker
