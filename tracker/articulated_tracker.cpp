@@ -134,7 +134,7 @@ ArticulatedTracker::Confirmation ArticulatedTracker::Confirm(const Observation& 
       const double widen = best.q_std[j] / best.q_std_conditional[j];
       if (std::isfinite(widen) && widen > 1) c.profile_std[j] *= widen;
     } else {
-      c.profile_std[j] = 2 * config_.confirm_step_rad;  // no residual variance: no evidence
+      c.profile_std[j] = 3 * config_.confirm_step_rad;  // no residual variance: no evidence (as flat)
     }
   }
   if (q_lower.size() == 0) return c;
