@@ -14,6 +14,7 @@ add_library(robots STATIC
   surface_cloud.cpp
   tool_mount.cpp
   urdf_loader.cpp
+  urdf_xml_check.cpp
 )
 target_include_directories(robots PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(robots

@@ -11,7 +11,8 @@ function(armsight_test name)
   add_executable(${name} ${T_SOURCES})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE ARMSIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                             ARMSIGHT_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+                                             ARMSIGHT_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
+                                             ARMSIGHT_TEST_TIMEOUT_SCALE=${ARMSIGHT_TEST_TIMEOUT_SCALE})
   target_link_libraries(${name} PRIVATE GTest::gtest_main ${T_LIBS})
   armsight_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
@@ -43,7 +44,7 @@ endif()
 armsight_test(tools_test
   SOURCES tools/cli_test.cpp tools/joint_args_test.cpp tools/meshgen_test.cpp tools/model_report_test.cpp
           tools/render_test.cpp tools/calibrate_test.cpp
-          tools/plot_test.cpp tools/regression_test.cpp tools/sweep_test.cpp
+          tools/plot_test.cpp tools/regression_test.cpp tools/sweep_test.cpp tools/sweep_faults_test.cpp
           tools/scenario_test.cpp tools/run_test.cpp tools/sweep_real_test.cpp
           tools/scoring_test.cpp tools/track_test.cpp tools/output_dir_test.cpp tools/soak_test.cpp
           tools/run_health_test.cpp
@@ -63,12 +64,22 @@ add_executable(openni2_test ${OPENNI2_TESTS})
 target_include_directories(openni2_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tools)
 target_include_directories(openni2_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(openni2_test PRIVATE ARMSIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                                ARMSIGHT_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+                                                ARMSIGHT_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
+                                                ARMSIGHT_TEST_TIMEOUT_SCALE=${ARMSIGHT_TEST_TIMEOUT_SCALE})
 target_link_libraries(openni2_test PRIVATE GTest::gtest_main harness PkgConfig::OPENNI2 ${PCL_LIBRARIES})
 armsight_warnings(openni2_test)
 add_dependencies(openni2_test ArmsightSim armsight)
+# ARMSIGHT_OPENNI2_TEST_PRELOAD (tools/sanitize.sh): libraries preloaded into these tests and the
+# armsight runs they start. It keeps OpenNI2's drivers mapped at exit, so that LeakSanitizer can
+# name their frames and reach what their globals hold (docs/reliability.md).
+set(ARMSIGHT_OPENNI2_TEST_PRELOAD "" CACHE STRING "LD_PRELOAD for the OpenNI2 tests (sanitizer builds)")
+set(openni2_preload)
+if(ARMSIGHT_OPENNI2_TEST_PRELOAD)
+  set(openni2_preload ENVIRONMENT_MODIFICATION "LD_PRELOAD=set:${ARMSIGHT_OPENNI2_TEST_PRELOAD}")
+endif()
 gtest_discover_tests(openni2_test DISCOVERY_TIMEOUT 60 TEST_PREFIX "openni2."
-  PROPERTIES ENVIRONMENT "LD_LIBRARY_PATH=${ARMSIGHT_OPENNI2_DIR}" TIMEOUT ${ARMSIGHT_OPENNI2_TIMEOUT})
+  PROPERTIES ENVIRONMENT "LD_LIBRARY_PATH=${ARMSIGHT_OPENNI2_DIR}" TIMEOUT ${ARMSIGHT_OPENNI2_TIMEOUT}
+             ${openni2_preload})
 
 # Independent reference: PyKDL builds the chain from the URDF XML itself and computes FK; the
 # script compares `armsight fk` with it for random configurations (bundled and third-party URDF).

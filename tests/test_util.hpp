@@ -82,6 +82,20 @@ inline CommandResult RunCommand(const std::string& command) {
 
 inline std::string Armsight() { return BinDir() + "/armsight"; }
 
+#ifndef ARMSIGHT_TEST_TIMEOUT_SCALE
+#define ARMSIGHT_TEST_TIMEOUT_SCALE 1
+#endif
+/// A wall-clock allowance of `seconds` in this build: x ARMSIGHT_TEST_TIMEOUT_SCALE (5 under the
+/// sanitizers, tools/sanitize.sh), for the timeouts a test hands to the code (a device that
+/// stops delivering), never for a bound on speed.
+inline double Allowance(double seconds) { return seconds * ARMSIGHT_TEST_TIMEOUT_SCALE; }
+/// The same as a command-line value ("5").
+inline std::string AllowanceArg(double seconds) {
+  std::ostringstream s;
+  s << Allowance(seconds);
+  return s.str();
+}
+
 /// The message of the exception `f` throws, or "(no error)".
 inline std::string ErrorOf(const std::function<void()>& f) {
   try {

@@ -5,7 +5,8 @@
 # Targets: urdf mesh_stl mesh_obj mesh_dae dh pcd depth_dir rig scenario sweep.
 # Per target: corpus build-fuzz/fuzz/corpus/T (seeded from fuzz/seeds.txt and
 # fuzz/regressions/T, kept between runs), crashes/timeouts/OOMs build-fuzz/fuzz/crashes/T/,
-# log build-fuzz/fuzz/logs/T.log; a summary line per target at the end. A crash is fixed in the
+# log build-fuzz/fuzz/logs/T.log; a summary line per target at the end, and the fuzzing time of
+# every run so far (build-fuzz/fuzz/history.tsv). A crash is fixed in the
 # code and its input committed as fuzz/regressions/T/NAME with NAME.expected (docs/reliability.md).
 # CXX (default clang++-14), ARMSIGHT_FUZZ_JOBS (build parallelism, default nproc).
 set -euo pipefail
@@ -62,5 +63,10 @@ for t in "${targets[@]}"; do
   execs=$(grep -o '#[0-9]*' "$out/logs/$t.log" | tail -1 | tr -d '#')
   found=$(( $(find "$crashes" -type f | wc -l) - before ))
   summary+=("$(printf '%-10s %5d s %10s execs %3d new findings (%s)' "$t" "$took" "${execs:-?}" "$found" "$crashes")")
+  printf '%s\t%s\t%d\t%s\t%d\n' "$(date -u +%FT%TZ)" "$t" "$took" "${execs:-0}" "$found" >>"$out/history.tsv"
 done
 printf '%s\n' "${summary[@]}"
+# Every run of this build folder so far, per target (history.tsv: date, target, s, execs, findings).
+awk -F'\t' '{ s[$2] += $3; e[$2] += $4; f[$2] += $5 }
+  END { for (t in s) printf "total %-10s %6.2f h %12d execs %3d findings\n", t, s[t] / 3600, e[t], f[t] }' \
+  "$out/history.tsv" | sort

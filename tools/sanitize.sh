@@ -28,12 +28,23 @@ if command -v ccache >/dev/null; then
 fi
 
 start=$(date +%s)
+# The OpenNI2 tests run with dlclose() a no-op (tools/sanitizer-suppressions/keep_plugins_loaded.c).
+# GCC's ASan runtime is a shared library that must come first in LD_PRELOAD; clang links it in.
+mkdir -p "$dir"
+cc=${CC:-cc}
+[[ ${CXX:-} == clang* ]] && cc=${CXX/clang++/clang}
+"$cc" -shared -fPIC -O1 -o "$dir/keep_plugins_loaded.so" tools/sanitizer-suppressions/keep_plugins_loaded.c
+preload="$(cd "$dir" && pwd)/keep_plugins_loaded.so"
+if [[ ${CXX:-g++} != clang* ]]; then
+  preload="$(${CXX:-g++} -print-file-name=libasan.so):$preload"
+fi
 # -O1 -g without NDEBUG: asserts stay on, stacks stay readable.
 cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   ${CXX:+-DCMAKE_CXX_COMPILER="$CXX"} \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" -DARMSIGHT_TEST_TIMEOUT_SCALE=5 \
+  -DARMSIGHT_OPENNI2_TEST_PRELOAD="$preload" \
   "${launcher[@]}" >/dev/null
 cmake --build "$dir" -j"$jobs"
 built=$(date +%s)

@@ -56,7 +56,7 @@ TEST(OpenNI2Source, DeviceThatStopsDeliveringFailsNamingTheSource) {
   test::UseSimDevice("3");
   tracker::SourceOptions o;
   o.speed = 0;
-  o.timeout_s = 1;
+  o.timeout_s = test::Allowance(1);
   auto source = tracker::OpenFrameSource("openni2:any", o);
   for (int k = 0; k < 3; ++k) ASSERT_TRUE(source->Next().has_value());
   const std::string e = ErrorOf([&] { source->Next(); });

@@ -41,7 +41,7 @@ TEST(PclOpenNI2Grabber, ReceivesTheSimulatedDepth) {
     grabber.registerCallback(on_depth);
     grabber.start();
     std::unique_lock<std::mutex> lock(mu);
-    cv.wait_for(lock, std::chrono::seconds(20), [&] { return got.size() >= 3; });
+    cv.wait_for(lock, std::chrono::duration<double>(test::Allowance(20)), [&] { return got.size() >= 3; });
     lock.unlock();
     grabber.stop();
   }

@@ -28,7 +28,7 @@ TEST(RecordPlayback, EveryFrameOfBothDevicesIsRecordedAndPlaysBackBitIdentical) 
   test::TempDir tmp;
   const std::string out = tmp / "rec.oni";
   const test::CommandResult r = test::RunCommand(test::SimEnvPrefix() + test::Armsight() +
-                                                 " record --source openni2:any --out " + out + " --speed max");
+                                                 " record --source openni2:any --out " + out + " --speed max --timeout " + test::AllowanceArg(5));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("recorded 7 frame set(s) of 2 camera(s)"), std::string::npos) << r.out;
   const harness::Scenario s = test::LoadSimScenario();
@@ -81,7 +81,7 @@ TEST(RecordPlayback, EveryFrameOfBothDevicesIsRecordedAndPlaysBackBitIdentical) 
     const std::string e = ErrorOf([&] {
       tracker::SourceOptions o;
       o.speed = 0;
-      o.timeout_s = 2;
+      o.timeout_s = test::Allowance(2);
       auto source = tracker::OpenFrameSource("oni:" + bad, o);
       while (source->Next()) {
       }

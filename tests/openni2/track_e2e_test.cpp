@@ -46,13 +46,13 @@ TEST(TrackEndToEnd, TheSimulatedDeviceItsRecordingAndTheRenderMatchTheRun) {
                            " --camera-info r200_left=" + (tmp / "render/r200_left/camera_info.yaml");
   auto track = [&](const std::string& sources, const std::string& out) {
     const test::CommandResult r = test::RunCommand(test::SimEnvPrefix() + test::Armsight() + " track " + sources + " --rig " + rig +
-                                                   " --speed max" + info + " --quiet --out " + (tmp / out));
+                                                   " --speed max --timeout " + test::AllowanceArg(10) + info + " --quiet --out " + (tmp / out));
     EXPECT_EQ(r.exit_code, 0) << out << ": " << r.err;
     return test::ReadCsv(tmp / (out + "/estimates.csv"));
   };
   const auto live = track("--source openni2:any", "live");
   const test::CommandResult rec = test::RunCommand(test::SimEnvPrefix() + test::Armsight() + " record --source openni2:any --out " +
-                                                   (tmp / "rec.oni") + " --speed max");
+                                                   (tmp / "rec.oni") + " --speed max --timeout " + test::AllowanceArg(5));
   ASSERT_EQ(rec.exit_code, 0) << rec.err;
   const auto oni = track("--source oni:" + (tmp / "rec/r200_front.oni") + " --source oni:" + (tmp / "rec/r200_left.oni"), "oni");
   const auto dir = track("--source dir:" + (tmp / "render"), "dir");
@@ -100,7 +100,7 @@ TEST(TrackEndToEnd, ADeviceThatStopsPartWayEndsTheRunWithEveryRowBeforeWritten) 
   const std::string rig = test::SourceDir() + "/scenarios/rigs/paper_2xr200.yaml";
   const test::CommandResult r =
       test::RunCommand("ARMSIGHT_SIM_FAIL_AFTER=3 " + test::SimEnvPrefix() + test::Armsight() + " track --source openni2:any --rig " +
-                       rig + " --speed max --timeout 1 --quiet --out " + (tmp / "t"));
+                       rig + " --speed max --timeout " + test::AllowanceArg(1) + " --quiet --out " + (tmp / "t"));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err, "armsight track: error: openni2:any: no frame for 1 s after frame 2 from camera 'r200_front' (the device stopped "
                    "delivering) (the 3 frame(s) before are written to " + (tmp / "t.failed") + ")\n");

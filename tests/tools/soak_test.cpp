@@ -15,8 +15,29 @@
 
 #include <numeric>
 
+#if defined(__SANITIZE_ADDRESS__)
+#define ARMSIGHT_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define ARMSIGHT_ASAN 1
+#endif
+#endif
+#ifdef ARMSIGHT_ASAN
+// AddressSanitizer keeps freed blocks in a quarantine (256 MB by default) before reusing them,
+// so the resident set grows by everything freed; this empties it and returns free memory to the
+// system (tools/sanitize.sh), so that the RSS below is again what the process holds.
+extern "C" void __sanitizer_purge_allocator();
+#endif
+
 namespace armsight {
 namespace {
+
+double ResidentMbNow() {
+#ifdef ARMSIGHT_ASAN
+  __sanitizer_purge_allocator();
+#endif
+  return harness::ResidentMb();
+}
 
 double Mean(const std::vector<int>& v, size_t from, size_t to) {
   return std::accumulate(v.begin() + static_cast<long>(from), v.begin() + static_cast<long>(to), 0.0) / static_cast<double>(to - from);
@@ -35,7 +56,7 @@ TEST(Soak, MemoryAndWorkPerFrameDoNotGrowWithRunLength) {
   std::vector<int> iterations, points;
   harness::LoopOptions loop;
   loop.on_record = [&](const harness::FrameRecord& r, const tracker::FrameSet*, const tracker::TrackResult*) {
-    rss_mb.push_back(harness::ResidentMb());
+    rss_mb.push_back(ResidentMbNow());
     iterations.push_back(r.iterations);
     points.push_back(r.points);
   };

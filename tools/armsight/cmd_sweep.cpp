@@ -3,6 +3,7 @@
 
 #include "harness/regression.hpp"
 #include "harness/sweep_report.hpp"
+#include "harness/sweep_merge.hpp"
 #include "harness/sweep_runner.hpp"
 #include "harness/sweep_spec.hpp"
 

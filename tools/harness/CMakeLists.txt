@@ -22,6 +22,7 @@ add_library(harness STATIC
   scenario_tree.cpp
   sim_frames.cpp
   sweep_report.cpp
+  sweep_merge.cpp
   sweep_runner.cpp
   sweep_spec.cpp
   sweep_table.cpp

@@ -72,16 +72,4 @@ struct SweepOutcome {
 /// that cannot be started.
 SweepOutcome RunSweep(const SweepSpec& spec, const SweepOptions& options);
 
-/// The fixed leading columns of sweep.csv: id, the axis names, seed.
-std::vector<std::string> FixedColumns(const SweepSpec& spec);
-
-/// The table in grid order, one row per id (the first one seen), rows of ids outside the grid
-/// are an error naming them.
-SweepTable SortInGridOrder(const SweepSpec& spec, SweepTable table, const std::string& what);
-
-/// Combines the sweep.csv of shard folders into `out_dir`/sweep.csv (grid order). Returns the
-/// merged table; `missing` gets the grid ids no shard has.
-SweepTable MergeSweeps(const SweepSpec& spec, const std::vector<std::string>& shard_dirs, const std::string& out_dir,
-                       std::vector<std::string>* missing);
-
 }  // namespace armsight::harness
