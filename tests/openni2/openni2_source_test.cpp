@@ -60,7 +60,7 @@ TEST(OpenNI2Source, DeviceThatStopsDeliveringFailsNamingTheSource) {
   auto source = tracker::OpenFrameSource("openni2:any", o);
   for (int k = 0; k < 3; ++k) ASSERT_TRUE(source->Next().has_value());
   const std::string e = ErrorOf([&] { source->Next(); });
-  EXPECT_NE(e.find("openni2:any: no frame for 1 s after frame 2"), std::string::npos) << e;
+  EXPECT_NE(e.find("openni2:any: no frame for " + test::AllowanceArg(1) + " s after frame 2"), std::string::npos) << e;
   EXPECT_NE(e.find("(the device stopped delivering)"), std::string::npos) << e;
 }
 

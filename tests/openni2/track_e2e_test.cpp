@@ -102,7 +102,7 @@ TEST(TrackEndToEnd, ADeviceThatStopsPartWayEndsTheRunWithEveryRowBeforeWritten) 
       test::RunCommand("ARMSIGHT_SIM_FAIL_AFTER=3 " + test::SimEnvPrefix() + test::Armsight() + " track --source openni2:any --rig " +
                        rig + " --speed max --timeout " + test::AllowanceArg(1) + " --quiet --out " + (tmp / "t"));
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.err, "armsight track: error: openni2:any: no frame for 1 s after frame 2 from camera 'r200_front' (the device stopped "
+  EXPECT_EQ(r.err, "armsight track: error: openni2:any: no frame for " + test::AllowanceArg(1) + " s after frame 2 from camera 'r200_front' (the device stopped "
                    "delivering) (the 3 frame(s) before are written to " + (tmp / "t.failed") + ")\n");
   EXPECT_FALSE(std::filesystem::exists(tmp / "t"));  // a failed run is kept aside, never at --out
   const auto rows = test::ReadCsv(tmp / "t.failed/estimates.csv");
