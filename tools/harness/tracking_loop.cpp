@@ -45,7 +45,6 @@ LoopResult RunTrackingLoop(tracker::FrameSource& source, tracker::Tracker& track
           row.q_est = estimate;
           row.q_std = estimate_std;
           row.lost = estimate_lost;
-      row.unconfirmed = estimate_unconfirmed;
           row.unconfirmed = estimate_unconfirmed;
           out.records.push_back(row);
           if (o.on_record) o.on_record(out.records.back(), nullptr, nullptr);
