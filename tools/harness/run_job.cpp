@@ -32,6 +32,20 @@ void WriteRunReport(const fs::path& out, const Scenario& s, const RunSummary& su
     << " dropped, " << sum.frames_lost << " with the track lost (" << sum.lost_events << " lost event(s)), "
     << sum.frames_unconfirmed << " with a joint the data did not confirm; " << sum.frames_wrong_unflagged
     << " confidently wrong (a scored joint more than " << kWrongDeg << "° off without a flag).\n\n";
+  if (!s.belief.IsTruth()) {
+    // The gap between the truth and what the tracker was told (the scenario's belief: section).
+    const auto resolved = ResolveBelief(s.belief, s.cameras, s.seed);
+    f << "The tracker was not told the truth (`belief:`):";
+    for (size_t i = 0; i < resolved.size(); ++i) {
+      const CameraIntrinsics& K = s.cameras[i].intrinsics;
+      f << (i ? ";" : "") << " " << s.cameras[i].name << " pose " << FixedOrNan(resolved[i].pose_error_m * 1e3, 2) << " mm / "
+        << FixedOrNan(resolved[i].pose_error_rad * 180 / M_PI, 3) << "° off, fx " << FixedOrNan((resolved[i].intrinsics.fx / K.fx - 1) * 100, 2)
+        << " %, principal point " << FixedOrNan(std::hypot(resolved[i].intrinsics.cx - K.cx, resolved[i].intrinsics.cy - K.cy), 2)
+        << " px, captures " << FixedOrNan(resolved[i].capture_delay_s * 1e3, 1) << " ms late";
+    }
+    f << "; capture jitter " << FixedOrNan(s.belief.jitter_s * 1e3, 1) << " ms, latency " << FixedOrNan(s.belief.latency_s * 1e3, 1)
+      << " ms, stamp jitter " << FixedOrNan(s.belief.stamp_jitter_s * 1e3, 1) << " ms.\n\n";
+  }
   if (health.degraded()) f << "**Degraded: this result cannot be trusted as a whole.**\n\n";
   for (const auto& w : health.warnings) f << "- warning: " << w << "\n";
   if (!health.warnings.empty()) f << "\n";
@@ -84,7 +98,14 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   LoopOptions loop;
   loop.realtime = s.timing.realtime;
   loop.slowdown = s.timing.slowdown;
-  loop.truth = [&](long, double) { return std::optional<Eigen::VectorXd>(source.truth().q); };
+  // A latency (belief.time.latency_s) delays when an estimate can be used: realtime, the loop
+  // holds it back; lockstep, it is scored against the truth that much after its frame.
+  const double score_delay = s.timing.realtime ? 0.0 : s.belief.latency_s;
+  loop.latency_s = s.timing.realtime ? s.belief.latency_s : 0.0;
+  loop.truth = [&](long index, double) {
+    return std::optional<Eigen::VectorXd>(score_delay > 0 ? source.TruthAt(source.FrameTime(index) + score_delay)
+                                                          : Eigen::VectorXd(source.truth().q));
+  };
   if (s.tracker.prior.enabled) {
     loop.prior = [&](const std::optional<Eigen::VectorXd>& q_true) {
       tracker::Prior prior;
@@ -127,6 +148,7 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   j["timing"] = s.timing.realtime ? "realtime" : "lockstep";
   j["slowdown"] = s.timing.slowdown;
   j["seed"] = s.seed;
+  if (!s.belief.IsTruth()) j["belief"] = BeliefSummary(s.belief, s.cameras, ResolveBelief(s.belief, s.cameras, s.seed));
   AppendScores(j, sum, s.scored_joints, true, s.timing.realtime);
   // Measured, so only in realtime mode (lockstep summaries are byte-identical); resources.csv has them always.
   const auto measured = [&](double v) { return s.timing.realtime ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); };

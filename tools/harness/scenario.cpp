@@ -48,7 +48,7 @@ struct TopLevel {
 
 const std::vector<std::string>& SectionKeys() {
   static const std::vector<std::string> keys = {"robot", "rig", "cameras", "sensor", "environment", "trajectory",
-                                                "joints_deg", "physics", "tracker", "timing", "scoring"};
+                                                "joints_deg", "physics", "tracker", "timing", "scoring", "belief"};
   return keys;
 }
 
@@ -134,6 +134,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   }
   s.scored_joints = ScoredJointsFromYaml(root["scoring"], r, s.robot.dof());
   s.seed = static_cast<std::uint64_t>(top.seed);
+  s.belief = BeliefFromYaml(root["belief"], r, s.cameras);
   return s;
 }
 

@@ -13,11 +13,13 @@
 ///   tracker: {method: articulated, ...}              # harness/tracker_yaml.hpp
 ///   timing: {mode: lockstep, slowdown: 1}            # or realtime (docs/architecture.md)
 ///   scoring: {joints: [1, 2, 3, 4, 5]}               # joints in the mean error (default: all)
+///   belief: {extrinsics: {error_mm: 2}, ...}          # what the tracker is told differs (harness/belief.hpp)
 ///   duration_s: 4                                    # default: the trajectory's duration
 ///   seed: 1
 ///
 /// Any key can be overridden from the command line: `--set tracker.method=paper`.
 
+#include "harness/belief.hpp"
 #include "harness/tracker_yaml.hpp"
 #include "robots/robot_model.hpp"
 #include "sim/camera_rig.hpp"
@@ -50,6 +52,9 @@ struct Scenario {
     double slowdown = 1.0;
   } timing;
   std::vector<int> scored_joints;  ///< 0-based joints in joint_rms_deg_mean (default: all)
+  /// How the world the tracker is told about differs from the true one (default: not at all);
+  /// ResolveBelief(belief, cameras, seed) gives each camera's.
+  Belief belief;
   double duration_s = 0;
   std::uint64_t seed = 1;
 };

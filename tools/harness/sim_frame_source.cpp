@@ -14,6 +14,7 @@ SimFrameSource::SimFrameSource(const Scenario& s, std::vector<int> cameras) : s_
   if (served_.empty()) {
     for (size_t i = 0; i < s.cameras.size(); ++i) served_.push_back(static_cast<int>(i));
   }
+  beliefs_ = ResolveBelief(s.belief, s.cameras, s.seed);
   for (int i : served_) {
     if (i < 0 || i >= static_cast<int>(s.cameras.size())) {
       throw std::invalid_argument("scenario '" + s.name + "': no camera #" + std::to_string(i));
@@ -21,10 +22,10 @@ SimFrameSource::SimFrameSource(const Scenario& s, std::vector<int> cameras) : s_
     const sim::CameraConfig& c = s.cameras[i];
     tracker::SourceCamera sc;
     sc.name = c.name;
-    sc.intrinsics = c.intrinsics;
+    sc.intrinsics = beliefs_[i].intrinsics;
     sc.rate_hz = c.rate_hz;
     sc.has_extrinsics = true;
-    sc.T_world_camera = c.T_world_camera;
+    sc.T_world_camera = beliefs_[i].T_world_camera;
     cameras_.push_back(sc);
   }
   for (const auto& c : s.cameras) all_.push_back(&c);
@@ -38,6 +39,8 @@ SimFrameSource::SimFrameSource(const Scenario& s, std::vector<int> cameras) : s_
 }
 
 SimFrameSource::~SimFrameSource() = default;
+
+Eigen::VectorXd SimFrameSource::TruthAt(double t) const { return harness::TruthAt(s_, state_, t); }
 
 long SimFrameSource::FrameCount(const Scenario& s) {
   const double frames = std::floor(s.duration_s * s.cameras.front().rate_hz + 1e-9) + 1;
@@ -79,18 +82,20 @@ std::optional<tracker::FrameSet> SimFrameSource::Next() {
   if (!renderer_) renderer_ = std::make_unique<sim::Renderer>();  // created on the thread that renders
   const long k = next_++;
   tracker::FrameSet set;
-  set.time = k / rate_;
+  const double t_k = k / rate_;
+  set.time = t_k + StampError(s_.belief, s_.seed, k);
   set.index = k;
   robot_pixels_.clear();
   for (int ci : served_) {
     const sim::CameraConfig& c = s_.cameras[ci];
-    const sim::CapturedFrame f = sim::CaptureFrame(*renderer_, scene_, pose_, c, set.time, sim::FrameSeed(s_.seed, ci, k), all_);
+    const double t_capture = t_k + beliefs_[ci].capture_delay_s + CaptureJitter(s_.belief, s_.seed, ci, k);
+    const sim::CapturedFrame f = sim::CaptureFrame(*renderer_, scene_, pose_, c, t_capture, sim::FrameSeed(s_.seed, ci, k), all_);
     long robot = 0;
     for (size_t i = 0; i < f.depth.size() && i < f.truth.label.size(); ++i) {
       robot += f.depth[i] > 0 && f.truth.label[i] >= sim::kFirstLinkLabel && f.truth.label[i] < sim::kFirstObstacleLabel;
     }
     robot_pixels_.push_back(robot);
-    set.frames.push_back(ToDepthFrame(c, f));
+    set.frames.push_back(ToDepthFrame(c, f, beliefs_[ci], set.time));
   }
   return set;
 }

@@ -8,6 +8,8 @@
 /// t_k = k / rate, k = 0 .. floor(duration * rate).
 /// Frame k of camera i is seeded by sim::FrameSeed(scenario.seed, i, k), i the camera's index in
 /// the scenario, so a device serving one camera gives the very frames `run` tracks.
+/// The scenario's belief (harness/belief.hpp): camera i captures at t_k + its delay + jitter,
+/// and the frames carry the believed pose and intrinsics and the stamp t_k + stamp error.
 
 #include "harness/scenario.hpp"
 #include "sim/camera_capture.hpp"
@@ -44,6 +46,10 @@ class SimFrameSource : public tracker::FrameSource {
   static long FrameCount(const Scenario& scenario);
   /// The ground truth (world joint state) at the last set produced or skipped.
   const sim::JointState& truth() const { return state_; }
+  /// The nominal instant of frame set k (k / rate), before any belief's stamp error.
+  double FrameTime(long k) const { return static_cast<double>(k) / rate_; }
+  /// The true joint positions at sim time t (near the last set: dynamic mode extrapolates).
+  Eigen::VectorXd TruthAt(double t) const;
   /// Per served camera, the pixels of the last set produced that see a robot link with a valid
   /// depth (the renderer's labels): 0 = that camera did not see the robot.
   const std::vector<long>& robot_pixels() const { return robot_pixels_; }
@@ -57,6 +63,7 @@ class SimFrameSource : public tracker::FrameSource {
   std::vector<int> served_;
   std::vector<tracker::SourceCamera> cameras_;
   std::vector<const sim::CameraConfig*> all_;
+  std::vector<CameraBelief> beliefs_;  ///< per scenario camera
   double rate_ = 30;
   long frames_ = 0, next_ = 0, fail_after_ = -1;
   sim::Scene scene_;

@@ -13,8 +13,14 @@ namespace armsight::harness {
 /// mode; in dynamic mode `state` (the world's last joint state, which the caller keeps current)
 /// extrapolated with its joint velocity (sub-exposure instants around a frame).
 sim::ScenePoser TruthPoser(const Scenario& scenario, const sim::JointState& state);
+/// The true joint positions at sim time t, as TruthPoser poses them.
+Eigen::VectorXd TruthAt(const Scenario& scenario, const sim::JointState& state, double t);
 
 /// The frame of camera `c` as the tracker sees it (depth, intrinsics, T_world_camera, time).
 tracker::DepthFrame ToDepthFrame(const sim::CameraConfig& c, const sim::CapturedFrame& f);
+/// The same, with what the tracker is told (`belief`: the camera's believed pose and
+/// intrinsics) and the stamp `time` in place of the capture time.
+tracker::DepthFrame ToDepthFrame(const sim::CameraConfig& c, const sim::CapturedFrame& f, const CameraBelief& belief,
+                                 double time);
 
 }  // namespace armsight::harness

@@ -69,7 +69,7 @@ LoopResult RunTrackingLoop(tracker::FrameSource& source, tracker::Tracker& track
       row.update_lost = r.lost;
       if (o.realtime && peek) {
         busy_until = row.t + r.time_ms * 1e-3 * o.slowdown;
-        pending = Pending{busy_until, r};
+        pending = Pending{busy_until + o.latency_s, r};
       } else {
         estimate = r.q;
         estimate_std = r.q_std;

@@ -24,6 +24,9 @@ namespace armsight::harness {
 struct LoopOptions {
   bool realtime = false;
   double slowdown = 1.0;
+  /// Realtime: an estimate is used this long after its update finished (a frame latency
+  /// between capture and delivery; lockstep scores it against the truth that much later instead).
+  double latency_s = 0;
   /// The ground truth of the set just produced or passed over (nullopt: none).
   std::function<std::optional<Eigen::VectorXd>(long index, double t)> truth;
   /// A prior for the update (simulated encoders), given the set's truth; nullopt: none.
