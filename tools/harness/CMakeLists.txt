@@ -24,6 +24,7 @@ add_library(harness STATIC
   sim_frames.cpp
   sweep_report.cpp
   sweep_merge.cpp
+  sweep_formula.cpp
   sweep_runner.cpp
   sweep_spec.cpp
   sweep_table.cpp

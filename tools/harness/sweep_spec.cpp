@@ -1,6 +1,7 @@
 #include "harness/sweep_spec.hpp"
 
 #include "config/yaml_fields.hpp"
+#include "harness/sweep_formula.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -55,18 +56,97 @@ std::vector<std::string> TextList(const config::YamlReader& r, const YAML::Node&
   return out;
 }
 
+/// `sets:` of an axis: run key -> a formula in x, or a list of formulas (a YAML list, or text
+/// in list form "[x, x/pi, 0]"); the values they give at x, as --set text.
+SetList FormulaSets(const config::YamlReader& r, const YAML::Node& sets, const std::string& path, double x) {
+  SetList out;
+  for (const auto& kv : sets) {
+    const std::string key = kv.first.as<std::string>();
+    const std::string kpath = path + "." + key;
+    YAML::Node t = kv.second;
+    if (t.IsScalar() && !t.Scalar().empty() && t.Scalar().front() == '[') {
+      try {
+        t = YAML::Load(t.Scalar());
+      } catch (const YAML::Exception& e) {
+        r.Fail(kv.second, kpath, std::string("expected a formula or a list of formulas: ") + e.what());
+      }
+    }
+    const auto eval = [&](const YAML::Node& f) {
+      if (!f.IsScalar()) r.Fail(kv.second, kpath, "expected a formula (text such as x/pi)");
+      try {
+        return FormulaNumber(EvalFormula(f.Scalar(), x));
+      } catch (const std::invalid_argument& e) {
+        r.Fail(kv.second, kpath, e.what());
+      }
+    };
+    std::string text;
+    if (t.IsSequence()) {
+      text = "[";
+      for (size_t i = 0; i < t.size(); ++i) text += (i ? ", " : "") + eval(t[i]);
+      text += "]";
+    } else {
+      text = eval(t);
+    }
+    out.emplace_back(key, text);
+  }
+  return out;
+}
+
+/// The numbers of a `range:` map.
+std::vector<double> ReadRange(const config::YamlReader& r, const YAML::Node& range, const std::string& path) {
+  if (!range.IsMap()) r.Fail(range, path, "expected {from, to, steps} or {from, to, step}, optional spacing: linear or log");
+  r.CheckKeys(range, path, {"from", "to", "steps", "step", "spacing"});
+  const double from = r.Number(range, "from", path);
+  const double to = r.Number(range, "to", path);
+  if (range["steps"] && range["step"]) r.Fail(range, path, "give either 'steps' or 'step', not both");
+  if (!range["steps"] && !range["step"]) r.Fail(range, path, "missing key 'steps' (or 'step')");
+  const int steps = range["steps"] ? r.IntegerAt(range["steps"], path + ".steps", config::Range::Closed(1, 100000)) : 0;
+  const double step = range["step"] ? r.NumberAt(range["step"], path + ".step", config::Range::Above(0)) : 0.0;
+  const bool log = range["spacing"] && r.ChoiceAt(range["spacing"], path + ".spacing", {{"linear", 0}, {"log", 1}}) == 1;
+  try {
+    return RangeValues(from, to, steps, step, log);
+  } catch (const std::invalid_argument& e) {
+    r.Fail(range, path, e.what());
+  }
+}
+
 SweepAxis ReadAxis(const config::YamlReader& r, const YAML::Node& a, const std::string& path) {
-  r.CheckKeys(a, path, {"name", "key", "values"});
+  r.CheckKeys(a, path, {"name", "key", "values", "range", "sets"});
   SweepAxis axis;
   axis.name = r.Text(a, "name", path);
   const std::string key = r.Text(a, "key", path, "");
-  const YAML::Node values = a["values"];
-  if (!values) r.Fail(a, path, "missing key 'values'");
-  const std::string vpath = path + ".values";
-  if (values.IsSequence()) {
-    if (key.empty()) r.Fail(a, path, "missing key 'key' (the run key a list of values sets; or give named values as a map)");
-    for (const auto& v : values) axis.values.push_back({YamlText(v), {{key, YamlText(v)}}});
+  const YAML::Node sets = a["sets"];
+  if (sets && !sets.IsMap()) r.Fail(sets, path + ".sets", "expected a map of run keys to formulas in x (e.g. {trajectory.segments.0.amplitude_deg: x/pi})");
+  if (a["values"] && a["range"]) r.Fail(a["range"], path, "give either 'values' or 'range', not both");
+  const YAML::Node values = a["values"] ? a["values"] : a["range"];
+  if (!values) r.Fail(a, path, "missing key 'values' (or 'range')");
+  const std::string vpath = path + (a["values"] ? ".values" : ".range");
+  // A numeric value x: `key` set to x, and each of `sets` to its formula at x.
+  const auto numeric = [&](double x, const std::string& label) {
+    SweepAxisValue v;
+    v.label = label;
+    if (!key.empty()) v.sets.emplace_back(key, label);
+    if (sets) {
+      const SetList derived = FormulaSets(r, sets, path + ".sets", x);
+      v.sets.insert(v.sets.end(), derived.begin(), derived.end());
+    }
+    axis.values.push_back(v);
+  };
+  if (a["range"]) {
+    if (key.empty() && !sets) r.Fail(a, path, "missing key 'key' or 'sets' (what the range's values set)");
+    for (double x : ReadRange(r, values, vpath)) numeric(x, FormulaNumber(x));
+  } else if (values.IsSequence()) {
+    if (key.empty() && !sets) r.Fail(a, path, "missing key 'key' (the run key a list of values sets; or give named values as a map)");
+    for (size_t i = 0; i < values.size(); ++i) {
+      const YAML::Node& v = values[i];
+      if (sets) {
+        numeric(r.NumberAt(v, vpath + "[" + std::to_string(i) + "]"), YamlText(v));
+      } else {
+        axis.values.push_back({YamlText(v), {{key, YamlText(v)}}});
+      }
+    }
   } else if (values.IsMap()) {
+    if (sets) r.Fail(sets, path + ".sets", "formulas need numeric values (a list or a range), not named values");
     // Named values: each sets several keys (a map), or `key` to a value.
     for (const auto& kv : values) {
       const std::string label = kv.first.as<std::string>();
