@@ -52,7 +52,10 @@ TEST(SweepFormula, RangesAndTheirNumbers) {
   EXPECT_EQ(ErrorOf([] { RangeValues(5, 1, 0, 1, false); }), "to (1) is below from (5)");
   EXPECT_EQ(ErrorOf([] { RangeValues(0, 1e9, 0, 1, false); }), "more than a million values");
   EXPECT_EQ(FormulaNumber(0.1), "0.1");
-  EXPECT_EQ(FormulaNumber(180 / M_PI), "57.295779513082323");
+  EXPECT_EQ(FormulaNumber(180 / M_PI), "57.29577951308232");  // the shortest text that reads back
+  EXPECT_EQ(FormulaNumber(10), "10");
+  EXPECT_EQ(FormulaNumber(1e20), "1e+20");
+  EXPECT_EQ(FormulaNumber(-2.5e-7), "-2.5e-07");
   EXPECT_EQ(std::stod(FormulaNumber(1 / 3.0)), 1 / 3.0);
 }
 
@@ -96,7 +99,10 @@ TEST(SweepFormula, AValueListWithFormulasAndTheErrors) {
                                               "    sets: {trajectory.segments.0.amplitude_deg: x/pi}\n"));
   const auto grid = ExpandGrid(spec);
   ASSERT_EQ(grid.size(), 2u);
-  EXPECT_EQ(grid[1].sets.back(), (std::pair<std::string, std::string>{"trajectory.segments.0.amplitude_deg", FormulaNumber(5 / M_PI)}));
+  const SetList& sets = grid[1].sets;  // the axis's key, then seed
+  ASSERT_EQ(sets.size(), 2u);
+  EXPECT_EQ(sets[0], (std::pair<std::string, std::string>{"trajectory.segments.0.amplitude_deg", FormulaNumber(5 / M_PI)}));
+  EXPECT_EQ(sets[1], (std::pair<std::string, std::string>{"seed", "3"}));
   const auto error = [&](const std::string& axes) { return ErrorOf([&] { LoadSweep(WriteSweep(dir, axes)); }); };
   EXPECT_EQ(error("  - name: v\n    range: {from: 0, to: 1, steps: 2}\n    sets: {a.b: x/pj}\n"),
             dir / "sweep.yaml" + ":6: axes[0].sets.a.b: formula 'x/pj': unknown name 'pj' (use x, pi, e, or a function: "

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 
 namespace armsight::harness {
@@ -146,9 +147,16 @@ double EvalFormula(const std::string& formula, double x) {
 
 std::string FormulaNumber(double v) {
   char buf[64];
-  for (int precision = 1; precision <= 17; ++precision) {
+  int precision = 1;
+  for (; precision <= 17; ++precision) {
     std::snprintf(buf, sizeof buf, "%.*g", precision, v);
     if (std::strtod(buf, nullptr) == v) break;
+  }
+  // %g writes 10 as 1e+01 at one digit: more digits (still the same number) until a number of
+  // ordinary size is written without an exponent.
+  const double a = std::abs(v);
+  while (precision < 17 && a >= 1e-4 && a < 1e16 && std::strchr(buf, 'e') != nullptr) {
+    std::snprintf(buf, sizeof buf, "%.*g", ++precision, v);
   }
   return buf;
 }
