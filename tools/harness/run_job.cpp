@@ -21,8 +21,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void WriteRunReport(const fs::path& out, const Scenario& s, const RunSummary& sum, const std::string& tracker, double rate,
-                    const std::vector<std::string>& overlay_files, const RunHealth& health) {
+void WriteRunReport(const fs::path& out, const Scenario& s, const std::vector<CameraBelief>& resolved, const RunSummary& sum,
+                    const std::string& tracker, double rate, const std::vector<std::string>& overlay_files, const RunHealth& health) {
   std::ofstream f(out / "report.md");
   f << "# " << s.name << " — " << tracker << " tracker, " << (s.timing.realtime ? "realtime" : "lockstep") << " (seed "
     << s.seed << ")\n\n";
@@ -34,7 +34,6 @@ void WriteRunReport(const fs::path& out, const Scenario& s, const RunSummary& su
     << " confidently wrong (a scored joint more than " << kWrongDeg << "° off without a flag).\n\n";
   if (!s.belief.IsTruth()) {
     // The gap between the truth and what the tracker was told (the scenario's belief: section).
-    const auto resolved = ResolveBelief(s.belief, s.cameras, s.seed);
     f << "The tracker was not told the truth (`belief:`):";
     for (size_t i = 0; i < resolved.size(); ++i) {
       const CameraIntrinsics& K = s.cameras[i].intrinsics;
@@ -148,7 +147,8 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   j["timing"] = s.timing.realtime ? "realtime" : "lockstep";
   j["slowdown"] = s.timing.slowdown;
   j["seed"] = s.seed;
-  if (!s.belief.IsTruth()) j["belief"] = BeliefSummary(s.belief, s.cameras, ResolveBelief(s.belief, s.cameras, s.seed));
+  const std::vector<CameraBelief> resolved = ResolveBelief(s.belief, s.cameras, s.seed);
+  if (!s.belief.IsTruth()) j["belief"] = BeliefSummary(s.belief, s.cameras, resolved);
   AppendScores(j, sum, s.scored_joints, true, s.timing.realtime);
   // Measured, so only in realtime mode (lockstep summaries are byte-identical); resources.csv has them always.
   const auto measured = [&](double v) { return s.timing.realtime ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); };
@@ -162,7 +162,7 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   const PlotLabels labels{s.name, tracker->name(), s.timing.realtime ? "realtime" : "lockstep"};
   WriteErrorPlots((out / "plots").string(), result.records, sum, s.scored_joints, labels);
   WriteTimingPlot((out / "plots").string(), result.records, labels);
-  WriteRunReport(out, s, sum, tracker->name(), s.cameras.front().rate_hz, overlay_files, health);
+  WriteRunReport(out, s, resolved, sum, tracker->name(), s.cameras.front().rate_hz, overlay_files, health);
   if (options.health) *options.health = health;
   sum.report_path = (out / "report.md").string();
   return sum;
