@@ -164,7 +164,10 @@ std::vector<std::string> SummaryColumns(const nlohmann::json& summary) {
   }
   // The sweep's own columns (id, seed, status) and run metadata are not summary columns.
   static const char* const kSkip[] = {"id", "seed", "status", "scored_joints", "slowdown", "joint_rms_deg_mean"};
-  for (const auto& [key, v] : summary.items()) {  // nlohmann::json objects iterate in key order
+  for (const auto& item : summary.items()) {  // nlohmann::json objects iterate in key order
+    // A named copy, not a structured binding: C++17 lambdas cannot capture those (clang refuses).
+    const std::string key = item.key();
+    const nlohmann::json& v = item.value();
     if (std::find(std::begin(kContractKeys), std::end(kContractKeys), key) != std::end(kContractKeys)) continue;
     if (std::find_if(std::begin(kSkip), std::end(kSkip), [&](const char* s) { return key == s; }) != std::end(kSkip)) continue;
     AddColumns(key, v, out);
