@@ -6,6 +6,7 @@ add_library(robots STATIC
   kinematics.cpp
   link_cloud.cpp
   mesh.cpp
+  collada_check.cpp
   mesh_io.cpp
   primitives.cpp
   resource_path.cpp
@@ -15,6 +16,7 @@ add_library(robots STATIC
   tool_mount.cpp
   urdf_loader.cpp
   urdf_xml_check.cpp
+  xml_text.cpp
 )
 target_include_directories(robots PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(robots

@@ -1,19 +1,18 @@
 #include "robots/mesh_io.hpp"
 
+#include "robots/collada_check.hpp"
+
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
-#include <tinyxml.h>
 
 #include <cctype>
 #include <cmath>
-#include <cstdlib>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
-#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -65,51 +64,6 @@ void CollectNode(const aiScene* scene, const aiNode* node, const Eigen::Matrix4d
   for (unsigned c = 0; c < node->mNumChildren; ++c) CollectNode(scene, node->mChildren[c], T, out);
 }
 
-/// What assimp 5.2's COLLADA reader can loop on for minutes, checked before it reads the file:
-/// every "#id" reference (`source`, `url`, `target` attributes) names an element of the file,
-/// and the number lists (<p>, <vcount>, <v>, <float_array>, <int_array>) hold numbers only.
-void CheckCollada(const std::string& path) {
-  TiXmlDocument doc;
-  if (!doc.LoadFile(path.c_str())) {
-    throw std::runtime_error("cannot read mesh " + path + ": malformed XML (line " + std::to_string(doc.ErrorRow()) +
-                             "): " + doc.ErrorDesc());
-  }
-  std::set<std::string> ids;
-  std::vector<std::pair<const TiXmlElement*, const char*>> refs;
-  std::vector<const TiXmlElement*> pending = {doc.RootElement()};
-  while (!pending.empty()) {
-    const TiXmlElement* e = pending.back();
-    pending.pop_back();
-    if (e == nullptr) continue;
-    if (const char* id = e->Attribute("id")) ids.insert(id);
-    const std::string tag = e->ValueStr();
-    if ((tag == "p" || tag == "vcount" || tag == "v" || tag == "float_array" || tag == "int_array") && e->GetText()) {
-      std::istringstream words(e->GetText());
-      for (std::string w; words >> w;) {
-        char* end = nullptr;
-        std::strtod(w.c_str(), &end);
-        if (end == w.c_str() || *end != '\0') {
-          throw std::runtime_error("cannot read mesh " + path + ":" + std::to_string(e->Row()) + ": <" + tag +
-                                   "> holds something other than numbers");
-        }
-      }
-    }
-    for (const char* attr : {"source", "url", "target"}) {
-      if (const char* ref = e->Attribute(attr); ref != nullptr && ref[0] == '#') refs.emplace_back(e, attr);
-    }
-    for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) pending.push_back(c);
-  }
-  for (const auto& [e, attr] : refs) {
-    const std::string ref = e->Attribute(attr);
-    // `target` may address a part of an element ("#node/transform.X").
-    const std::string id = std::string(attr) == "target" ? ref.substr(1, ref.find_first_of("/.(") - 1) : ref.substr(1);
-    if (!ids.count(id)) {
-      throw std::runtime_error("cannot read mesh " + path + ":" + std::to_string(e->Row()) + ": <" + e->ValueStr() + " " +
-                               attr + "=\"" + ref + "\"> names no element of the file");
-    }
-  }
-}
-
 bool IsCollada(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -122,7 +76,7 @@ Mesh LoadMesh(const std::string& path) {
   if (!std::filesystem::exists(path)) {
     throw std::runtime_error("mesh file not found: " + path);
   }
-  if (IsCollada(path)) CheckCollada(path);
+  if (IsCollada(path)) collada::Check(path);
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   // Drop normals, colours and texture coordinates so that JoinIdenticalVertices merges by

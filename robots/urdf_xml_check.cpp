@@ -1,9 +1,15 @@
 #include "robots/urdf_xml_check.hpp"
 
+#include "robots/xml_text.hpp"
+
 #include <tinyxml.h>
 
 #include <cmath>
 #include <cstdlib>
+#include <map>
+#include <set>
+#include <utility>
+#include <vector>
 #include <sstream>
 #include <stdexcept>
 
@@ -83,9 +89,34 @@ void CheckJointNumbers(const std::string& source, const TiXmlElement* joint, con
   for (const char* a : {"multiplier", "offset"}) CheckNumbers(source, joint->FirstChildElement("mimic"), a, 1, where);
 }
 
+/// The joints must form a tree: following parents from any link ends at a root. urdfdom
+/// does not check this before it links the links to each other, and a loop leaks them.
+void CheckNoLoop(const std::string& source, const std::map<std::string, std::pair<std::string, int>>& parent_of) {
+  std::set<std::string> acyclic;  // links whose chain of parents ends at a root
+  for (const auto& entry : parent_of) {
+    std::vector<std::string> chain;
+    std::set<std::string> seen;
+    std::string link = entry.first;
+    while (!acyclic.count(link)) {
+      if (!seen.insert(link).second) {
+        // `link` closes the loop; the chain runs from child to parent, the message the other way.
+        std::string loop = link;
+        for (auto l = chain.rbegin(); *l != link; ++l) loop += " -> " + *l;
+        Fail(source, parent_of.at(link).second, "the joints form a loop: " + loop + " -> " + link);
+      }
+      chain.push_back(link);
+      const auto up = parent_of.find(link);
+      if (up == parent_of.end()) break;
+      link = up->second.first;
+    }
+    acyclic.insert(chain.begin(), chain.end());
+  }
+}
+
 }  // namespace
 
 SourceMap ValidateXml(const std::string& xml, const std::string& source) {
+  CheckXmlText(xml, source);
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   if (doc.Error()) {
@@ -100,6 +131,8 @@ SourceMap ValidateXml(const std::string& xml, const std::string& source) {
   }
   SourceMap map;
   int order = 0;
+  std::map<std::string, std::string> parent_joint;  // child link -> its joint
+  std::map<std::string, std::pair<std::string, int>> parent_of;  // child link -> parent link, joint line
   for (const TiXmlElement* j = robot->FirstChildElement("joint"); j;
        j = j->NextSiblingElement("joint")) {
     const char* name = j->Attribute("name");
@@ -122,7 +155,21 @@ SourceMap ValidateXml(const std::string& xml, const std::string& source) {
     CheckJointNumbers(source, j, where);
     map.joint_line[name] = j->Row();
     map.joint_order[name] = order++;
+    const TiXmlElement* parent = j->FirstChildElement("parent");
+    const TiXmlElement* child = j->FirstChildElement("child");
+    const char* parent_link = parent ? parent->Attribute("link") : nullptr;
+    const char* child_link = child ? child->Attribute("link") : nullptr;
+    if (parent_link == nullptr) Fail(source, j->Row(), where + " has no <parent link=\"...\"/>");
+    if (child_link == nullptr) Fail(source, j->Row(), where + " has no <child link=\"...\"/>");
+    if (std::string(parent_link) == child_link) {
+      Fail(source, j->Row(), where + " has link '" + parent_link + "' as both parent and child");
+    }
+    if (const auto [it, fresh] = parent_joint.emplace(child_link, name); !fresh) {
+      Fail(source, j->Row(), where + ": link '" + child_link + "' is already the child of joint '" + it->second + "'");
+    }
+    parent_of[child_link] = {parent_link, j->Row()};
   }
+  CheckNoLoop(source, parent_of);
   for (const TiXmlElement* l = robot->FirstChildElement("link"); l;
        l = l->NextSiblingElement("link")) {
     const char* name = l->Attribute("name");

@@ -18,6 +18,9 @@ std::vector<std::string> SplitInput(const std::uint8_t* data, std::size_t size, 
       parts[part].push_back(static_cast<char>(data[i]));
     }
   }
+  // Exact-size buffers, so that AddressSanitizer sees a read past a part's end (push_back's
+  // spare capacity hid tinyxml's over-read in all but a few runs).
+  for (std::string& p : parts) p.shrink_to_fit();
   return parts;
 }
 

@@ -182,6 +182,40 @@ TEST(UrdfLoader, UrdfdomErrorsEndUpInTheMessage) {
   EXPECT_NE(e.find("ghost"), std::string::npos) << e;
 }
 
+TEST(UrdfLoader, JointsThatDoNotFormATreeAreNamed) {
+  // urdfdom links the links of a loop to each other by shared pointers and leaks them
+  // (found by fuzz/ urdf), so these are refused before it reads the file.
+  const auto error = [](const std::string& joints) {
+    return ErrorOf([&] {
+      ParseUrdf("<robot name=\"x\"><link name=\"a\"/><link name=\"b\"/><link name=\"c\"/>\n" + joints + "</robot>",
+                "x.urdf");
+    });
+  };
+  const auto joint = [](const std::string& name, const std::string& parent, const std::string& child) {
+    return "<joint name=\"" + name + "\" type=\"fixed\"><parent link=\"" + parent + "\"/><child link=\"" + child +
+           "\"/></joint>\n";
+  };
+  EXPECT_EQ(error(joint("j", "b", "b")), "x.urdf:2: joint 'j' has link 'b' as both parent and child");
+  EXPECT_EQ(error(joint("j1", "a", "b") + joint("j2", "b", "c") + joint("j3", "c", "b")),
+            "x.urdf:4: joint 'j3': link 'b' is already the child of joint 'j1'");
+  EXPECT_EQ(error(joint("j1", "a", "b") + joint("j2", "b", "c") + joint("j3", "c", "a")),
+            "x.urdf:4: the joints form a loop: a -> b -> c -> a");
+  EXPECT_EQ(error("<joint name=\"j\" type=\"fixed\"><child link=\"b\"/></joint>"),
+            "x.urdf:2: joint 'j' has no <parent link=\"...\"/>");
+  EXPECT_EQ(error(joint("j1", "a", "b") + joint("j2", "b", "c")).rfind("x.urdf: urdfdom", 0), std::string::npos);
+}
+
+TEST(UrdfLoader, TextThatIsNotUtf8OrHoldsControlCharactersIsNamed) {
+  // tinyxml 2.6 trusts a UTF-8 lead byte's length and reads past the end of the text (fuzz/ urdf).
+  EXPECT_EQ(ErrorOf([] { ParseUrdf("<robot name=\"x\">\n<link name=\"\xea\"/></robot>", "x.urdf"); }),
+            "x.urdf:2: byte 0xea is not UTF-8 (armsight reads XML as UTF-8)");
+  EXPECT_EQ(ErrorOf([] { ParseUrdf("<robot name=\"x\">\x11<link name=\"a\"/></robot>", "x.urdf"); }),
+            "x.urdf:1: control character 0x11 (XML does not allow it)");
+  // Well-formed UTF-8 (a name in Greek, a comment with a CJK character) is read.
+  EXPECT_EQ(ParseUrdf("<robot name=\"\xce\xb1\"><!-- \xe6\xa9\x9f --><link name=\"a\"/></robot>", "x.urdf").name,
+            "\xce\xb1");
+}
+
 // A two-link robot with one revolute joint; `visual` is base_link's <visual> content and
 // `inertial` l1's <inertial> content (line 2 and 3 of the text).
 const char* const kInertia = "<inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/>";
