@@ -6,7 +6,6 @@
 #include <stdexcept>
 
 namespace armsight::sim {
-namespace {
 
 Eigen::Quaterniond FromRpyDeg(const Eigen::Vector3d& rpy_deg) {
   const Eigen::Vector3d r = rpy_deg * M_PI / 180.0;
@@ -14,7 +13,7 @@ Eigen::Quaterniond FromRpyDeg(const Eigen::Vector3d& rpy_deg) {
          Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX());
 }
 
-Shape ShapeFrom(const YAML::Node& n, const config::YamlReader& r, const std::string& path) {
+Shape ShapeFromYaml(const YAML::Node& n, const config::YamlReader& r, const std::string& path) {
   const std::string type = r.Text(n, "shape", path);
   Shape s;
   if (type == "box") {
@@ -30,8 +29,6 @@ Shape ShapeFrom(const YAML::Node& n, const config::YamlReader& r, const std::str
   }
   return s;  // validated with the environment
 }
-
-}  // namespace
 
 Environment EnvironmentFromYaml(const YAML::Node& node, const config::YamlReader& r, const std::string& key_path) {
   Environment env;
@@ -52,7 +49,7 @@ Environment EnvironmentFromYaml(const YAML::Node& node, const config::YamlReader
       r.CheckKeys(o, path, {"name", "shape", "size", "radius", "length", "xyz", "rpy_deg"});
       Obstacle ob;
       ob.name = r.Text(o, "name", path, "obstacle_" + std::to_string(i));
-      ob.shape = ShapeFrom(o, r, path);
+      ob.shape = ShapeFromYaml(o, r, path);
       ob.T_world_object = Eigen::Isometry3d::Identity();
       ob.T_world_object.translation() = r.Vector3(o, "xyz", path);
       if (o["rpy_deg"]) ob.T_world_object.linear() = FromRpyDeg(r.Vector3(o, "rpy_deg", path)).toRotationMatrix();
@@ -67,7 +64,7 @@ Environment EnvironmentFromYaml(const YAML::Node& node, const config::YamlReader
       r.CheckKeys(o, path, {"name", "shape", "size", "radius", "length", "path"});
       MovingOccluder oc;
       oc.name = r.Text(o, "name", path, "occluder_" + std::to_string(i));
-      oc.shape = ShapeFrom(o, r, path);
+      oc.shape = ShapeFromYaml(o, r, path);
       const YAML::Node keys = o["path"];
       if (!keys || !keys.IsSequence() || keys.size() == 0) r.Fail(keys ? keys : o, path + ".path", "expected a non-empty list of keyframes");
       for (size_t k = 0; k < keys.size(); ++k) {

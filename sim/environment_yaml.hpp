@@ -20,6 +20,13 @@
 
 namespace armsight::sim {
 
+/// Rotation from roll, pitch, yaw in degrees (URDF order: R = Rz(yaw) Ry(pitch) Rx(roll)).
+Eigen::Quaterniond FromRpyDeg(const Eigen::Vector3d& rpy_deg);
+
+/// The `shape` of an object map at `path` (box: size; cylinder, capsule: radius, length;
+/// sphere: radius), not yet validated (Shape's own checks do that).
+Shape ShapeFromYaml(const YAML::Node& node, const config::YamlReader& reader, const std::string& path);
+
 /// Throws std::runtime_error "FILE:LINE: environment.KEY: ..." for unknown keys, wrong types and
 /// invalid shapes or paths.
 Environment EnvironmentFromYaml(const YAML::Node& node, const config::YamlReader& reader,

@@ -1,6 +1,8 @@
 # harness: where sim and tracker meet (runner, scoring, reports); the CLI and tests use it.
 add_library(harness STATIC
   belief.cpp
+  belief_calibration.cpp
+  robot_belief.cpp
   calibrate_job.cpp
   cloud_preview.cpp
   frame_writer.cpp

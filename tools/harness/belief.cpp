@@ -14,6 +14,8 @@ constexpr std::uint64_t kBeliefSalt = 0xBE11EF5EEDull;  // the belief's draws di
 
 struct Extrinsics {
   double error_m = 0, error_rad = 0;
+  int calibrate = 0;  // 0 none, 1 plane, 2 robot
+  int poses = 3;
 };
 struct Intrinsics {
   double focal_error = 0, pp_error_px = 0, k1_error = 0;
@@ -26,6 +28,9 @@ const std::vector<config::Field<Extrinsics>>& ExtrinsicsFields() {
   static const std::vector<config::Field<Extrinsics>> f = {
       config::Number("error_mm", &Extrinsics::error_m, config::Range::AtLeast(0), 1e-3),
       config::Angle("error_deg", &Extrinsics::error_rad, config::Range::Closed(0, 180)),
+      config::Choice("calibrate", &Extrinsics::calibrate,
+                     std::vector<std::pair<std::string, int>>{{"none", 0}, {"plane", 1}, {"robot", 2}}),
+      config::Integer("poses", &Extrinsics::poses, config::Range::Closed(1, 20)),
   };
   return f;
 }
@@ -79,7 +84,7 @@ double Gaussian(std::uint64_t seed, double std) {
 
 bool Belief::IsTruth() const {
   if (extrinsic_error_m != 0 || extrinsic_error_rad != 0 || focal_error != 0 || principal_point_error_px != 0 ||
-      k1_error != 0 || stagger_s != 0 || jitter_s != 0 || latency_s != 0 || stamp_jitter_s != 0) {
+      k1_error != 0 || !calibrate.empty() || stagger_s != 0 || jitter_s != 0 || latency_s != 0 || stamp_jitter_s != 0 || !robot.IsTruth()) {
     return false;
   }
   for (const auto& [name, o] : cameras) {
@@ -91,16 +96,20 @@ bool Belief::IsTruth() const {
   return true;
 }
 
-Belief BeliefFromYaml(const YAML::Node& node, const config::YamlReader& r, const std::vector<sim::CameraConfig>& cameras) {
+Belief BeliefFromYaml(const YAML::Node& node, const config::YamlReader& r, const std::vector<sim::CameraConfig>& cameras,
+                      const std::string& dir, const RobotModel& robot) {
   Belief b;
   if (!node || node.IsNull()) return b;
-  if (!node.IsMap()) r.Fail(node, "belief", "expected a map with extrinsics, intrinsics, time or cameras");
-  r.CheckKeys(node, "belief", {"extrinsics", "intrinsics", "time", "cameras"});
+  if (!node.IsMap()) r.Fail(node, "belief", "expected a map with extrinsics, intrinsics, time, cameras or robot");
+  r.CheckKeys(node, "belief", {"extrinsics", "intrinsics", "time", "cameras", "robot"});
+  b.robot = RobotBeliefFromYaml(node["robot"], r, dir, robot);
   if (const YAML::Node e = node["extrinsics"]) {
     Extrinsics x;
     config::ReadFields(e, r, "belief.extrinsics", ExtrinsicsFields(), x);
     b.extrinsic_error_m = x.error_m;
     b.extrinsic_error_rad = x.error_rad;
+    b.calibrate = x.calibrate == 1 ? "plane" : x.calibrate == 2 ? "robot" : "";
+    b.calibration_poses = x.poses;
   }
   if (const YAML::Node i = node["intrinsics"]) {
     Intrinsics x;
@@ -129,6 +138,11 @@ Belief BeliefFromYaml(const YAML::Node& node, const config::YamlReader& r, const
       if (!c.IsMap()) r.Fail(c, path, "expected a map of xyz_mm, rpy_deg, fx_scale, fy_scale, cx_px, cy_px, k1, time_offset_s");
       CameraOffset o;
       config::ReadFields(c, r, path, OffsetFields(), o, {"xyz_mm", "rpy_deg"});
+      for (const char* k : {"xyz_mm", "rpy_deg"}) {
+        if (c[k] && !b.calibrate.empty()) {
+          r.Fail(c[k], path + "." + k, "not with belief.extrinsics.calibrate: the calibration decides the believed pose");
+        }
+      }
       if (c["xyz_mm"]) o.xyz_m = r.Vector3(c, "xyz_mm", path) * 1e-3;
       if (c["rpy_deg"]) o.rpy_rad = r.Vector3(c, "rpy_deg", path) * (M_PI / 180.0);
       b.cameras[name] = o;
@@ -181,6 +195,7 @@ std::vector<CameraBelief> ResolveBelief(const Belief& b, const std::vector<sim::
     }
     CameraBelief cb;
     cb.T_world_camera = c.T_world_camera * T_true_believed;
+    if (!b.calibrate.empty()) cb.calibration = "start guess (not calibrated yet)";
     cb.intrinsics = K;
     cb.capture_delay_s = delay;
     cb.pose_error_m = T_true_believed.translation().norm();
@@ -212,6 +227,7 @@ nlohmann::ordered_json BeliefSummary(const Belief& b, const std::vector<sim::Cam
     c["fx_error_pct"] = (r.intrinsics.fx / K.fx - 1) * 100;
     c["principal_point_error_px"] = std::hypot(r.intrinsics.cx - K.cx, r.intrinsics.cy - K.cy);
     c["capture_delay_ms"] = r.capture_delay_s * 1e3;
+    if (!b.calibrate.empty()) c["calibration"] = r.calibration;
     cams.push_back(c);
   }
   j["cameras"] = cams;

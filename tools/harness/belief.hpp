@@ -5,6 +5,8 @@
 ///
 ///   belief:
 ///     extrinsics: {error_mm: 2, error_deg: 0.3}   # seeded per camera, exactly this large
+///     # or: the poses `armsight calibrate` finds, from a guess that far off:
+///     # extrinsics: {calibrate: robot, error_mm: 30, error_deg: 3, poses: 3}
 ///     intrinsics: {focal_error_pct: 1, principal_point_error_px: 2}
 ///     time: {stagger_s: 0.004, jitter_s: 0.001, latency_s: 0.03, stamp_jitter_s: 0.0005}
 ///     cameras:                                     # explicit, on top of the seeded errors
@@ -17,6 +19,7 @@
 /// the camera's index, so it is the same in every run of the scenario.
 
 #include "config/yaml_reader.hpp"
+#include "harness/robot_belief.hpp"
 #include <nlohmann/json.hpp>
 #include "sim/camera_rig.hpp"
 
@@ -42,6 +45,11 @@ struct CameraOffset {
 struct Belief {
   double extrinsic_error_m = 0;     ///< YAML extrinsics.error_mm: |translation error| per camera
   double extrinsic_error_rad = 0;   ///< YAML extrinsics.error_deg: rotation angle per camera
+  /// YAML extrinsics.calibrate: "" (none), "plane" or "robot": the believed poses are what
+  /// `armsight calibrate`'s method finds on the scenario's own frames, starting from the
+  /// truth off by error_mm / error_deg (harness/belief_calibration.hpp).
+  std::string calibrate;
+  int calibration_poses = 3;        ///< YAML extrinsics.poses: robot configurations it sees
   double focal_error = 0;           ///< YAML intrinsics.focal_error_pct / 100: fx, fy x (1 +- this)
   double principal_point_error_px = 0;  ///< |(cx, cy) error| per camera
   double k1_error = 0;              ///< YAML intrinsics.k1_error: k1 +- this
@@ -50,15 +58,17 @@ struct Belief {
   double latency_s = 0;     ///< from capture to the tracker's estimate being usable
   double stamp_jitter_s = 0;  ///< std of the error of the frame-set stamp the tracker is told
   std::map<std::string, CameraOffset> cameras;
+  RobotBelief robot;  ///< belief.robot (harness/robot_belief.hpp)
 
   /// Whether the tracker is told the truth (no section, or every error zero).
   bool IsTruth() const;
 };
 
 /// Reads `belief:` (absent node: the truth). `cameras` are the scenario's, for the names of
-/// belief.cameras; errors name the key, file and line.
+/// belief.cameras; `dir` (the scenario's folder) and `robot` are for belief.robot. Errors name
+/// the key, file and line.
 Belief BeliefFromYaml(const YAML::Node& node, const config::YamlReader& reader,
-                      const std::vector<sim::CameraConfig>& cameras);
+                      const std::vector<sim::CameraConfig>& cameras, const std::string& dir, const RobotModel& robot);
 
 /// One camera's resolved belief: the pose and intrinsics the tracker is told, and its capture
 /// delay after each frame instant (without the per-frame jitter).
@@ -68,6 +78,8 @@ struct CameraBelief {
   double capture_delay_s = 0;
   /// The believed pose's error: translation (m) and rotation angle (rad) from the true one.
   double pose_error_m = 0, pose_error_rad = 0;
+  /// With belief.extrinsics.calibrate: which method gave the pose, or why it fell back.
+  std::string calibration;
 };
 
 /// The belief of each camera of `cameras` (same order), drawn from `seed`: the seeded error of

@@ -40,7 +40,7 @@ std::vector<CameraCalibration> CalibrateScenario(const Scenario& s, const Calibr
   std::vector<SurfaceCloud> link_clouds;
   LinkCloudOptions cloud_options;
   cloud_options.resolution = 0.003;
-  for (const auto& l : s.robot.links) link_clouds.push_back(SampleLinkCloud(l.visual, cloud_options));
+  for (const auto& l : s.tracker_robot.links) link_clouds.push_back(SampleLinkCloud(l.visual, cloud_options));
 
   std::mt19937_64 rng(s.seed);
   std::vector<CameraCalibration> out;
@@ -48,7 +48,15 @@ std::vector<CameraCalibration> CalibrateScenario(const Scenario& s, const Calibr
     const sim::CameraConfig& cam = s.cameras[ci];
     CameraCalibration r;
     r.camera = cam.name;
-    const Eigen::Isometry3d nominal = Perturb(cam.T_world_camera, o.perturb_mm, o.perturb_deg, rng);
+    if (!o.start_poses.empty() && o.start_poses.size() != s.cameras.size()) {
+      throw std::invalid_argument("CalibrateScenario: one start pose per camera expected");
+    }
+    if (!o.intrinsics.empty() && o.intrinsics.size() != s.cameras.size()) {
+      throw std::invalid_argument("CalibrateScenario: one set of intrinsics per camera expected");
+    }
+    const Eigen::Isometry3d nominal =
+        o.start_poses.empty() ? Perturb(cam.T_world_camera, o.perturb_mm, o.perturb_deg, rng) : o.start_poses[ci];
+    r.T_world_camera_start = nominal;
     r.nominal_error = tracker::ComparePoses(nominal, cam.T_world_camera);
     std::vector<tracker::RobotTargetView> views;
     for (size_t k = 0; k < poses.size(); ++k) {
@@ -56,19 +64,22 @@ std::vector<CameraCalibration> CalibrateScenario(const Scenario& s, const Calibr
       const sim::ScenePoser pose = [&](sim::Scene& sc, double t) {
         sim::PoseScene(sc, s.robot, ForwardKinematics(s.robot, q), s.environment, t);
       };
-      const sim::CapturedFrame f = sim::CaptureFrame(renderer, scene, pose, cam, 0.0, sim::FrameSeed(s.seed, static_cast<int>(ci), static_cast<std::int64_t>(k)));
+      const sim::CapturedFrame f = sim::CaptureFrame(renderer, scene, pose, cam, 0.0,
+                                                     sim::FrameSeed(s.seed ^ o.seed_salt, static_cast<int>(ci), static_cast<std::int64_t>(k)));
       tracker::DepthFrame frame = ToDepthFrame(cam, f);
       frame.T_world_camera = nominal;  // the calibration does not know the truth
+      if (!o.intrinsics.empty()) frame.intrinsics = o.intrinsics[ci];
       views.emplace_back(frame, q);
     }
     const tracker::PlaneCalibrationResult plane = tracker::CalibrateFromTablePlane(views.front().first, nominal);
     r.plane_converged = plane.converged;
     r.plane_dofs = plane.determined.ToString();
     r.plane_error = tracker::ComparePoses(plane.T_world_camera, cam.T_world_camera);
+    r.T_world_camera_plane = plane.T_world_camera;
     // The robot method starts from the plane result when there is one: it has roll, pitch and
     // height right, which keeps the solver out of the mirrored local minimum.
     const tracker::RobotTargetResult robot =
-        tracker::CalibrateFromRobot(s.robot, link_clouds, views, plane.converged ? plane.T_world_camera : nominal);
+        tracker::CalibrateFromRobot(s.tracker_robot, link_clouds, views, plane.converged ? plane.T_world_camera : nominal);
     r.robot_converged = robot.converged;
     r.robot_error = tracker::ComparePoses(robot.T_world_camera, cam.T_world_camera);
     r.T_world_camera_robot = robot.T_world_camera;

@@ -5,6 +5,7 @@
 #include "harness/scenario.hpp"
 #include "tracker/calibration_pose.hpp"
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,12 @@ struct CalibrateOptions {
   int robot_poses = 3;         ///< robot-as-target views per camera (trajectory samples), 1..3+
   double perturb_mm = 30;      ///< the nominal/initial guess: the true pose moved this far...
   double perturb_deg = 3;      ///< ...and turned this much, in a seeded random direction
+  /// Per camera, the guess to start from instead (belief.extrinsics.calibrate); empty: the
+  /// perturbed truth above.
+  std::vector<Eigen::Isometry3d> start_poses;
+  /// Per camera, the intrinsics the calibration is told (a belief's); empty: the true ones.
+  std::vector<CameraIntrinsics> intrinsics;
+  std::uint64_t seed_salt = 0;  ///< XORed into the frames' noise seeds (calibration frames in a run)
 };
 
 struct CameraCalibration {
@@ -26,6 +33,8 @@ struct CameraCalibration {
   bool robot_converged = false;
   std::string reason;                ///< why a method did not converge
   Eigen::Isometry3d T_world_camera_robot = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d T_world_camera_plane = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d T_world_camera_start = Eigen::Isometry3d::Identity();  ///< the guess
 };
 
 /// Renders each camera's frames (the scenario's sensor noise) at `robot_poses` configurations of

@@ -41,9 +41,19 @@ void WriteRunReport(const fs::path& out, const Scenario& s, const std::vector<Ca
         << FixedOrNan(resolved[i].pose_error_rad * 180 / M_PI, 3) << "° off, fx " << FixedOrNan((resolved[i].intrinsics.fx / K.fx - 1) * 100, 2)
         << " %, principal point " << FixedOrNan(std::hypot(resolved[i].intrinsics.cx - K.cx, resolved[i].intrinsics.cy - K.cy), 2)
         << " px, captures " << FixedOrNan(resolved[i].capture_delay_s * 1e3, 1) << " ms late";
+      if (!resolved[i].calibration.empty()) f << " (pose from " << resolved[i].calibration << ")";
     }
     f << "; capture jitter " << FixedOrNan(s.belief.jitter_s * 1e3, 1) << " ms, latency " << FixedOrNan(s.belief.latency_s * 1e3, 1)
       << " ms, stamp jitter " << FixedOrNan(s.belief.stamp_jitter_s * 1e3, 1) << " ms.\n\n";
+    if (const RobotBelief& rb = s.belief.robot; !rb.IsTruth()) {
+      f << "The tracker's robot model: `" << (rb.model_path.empty() ? s.robot.source : rb.model_path) << "`, every joint origin "
+        << FixedOrNan(rb.link_error_m * 1e3, 2) << " mm and every revolute joint's zero " << FixedOrNan(rb.joint_zero_error_rad * 180 / M_PI, 3)
+        << "° off the true robot's";
+      for (size_t i = 0; i < rb.unmodelled.size(); ++i) {
+        f << (i ? ", " : "; not in it: ") << rb.unmodelled[i].name << " (on " << rb.unmodelled[i].link << ")";
+      }
+      f << ".\n\n";
+    }
   }
   if (health.degraded()) f << "**Degraded: this result cannot be trusted as a whole.**\n\n";
   for (const auto& w : health.warnings) f << "- warning: " << w << "\n";
@@ -71,7 +81,7 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   const fs::path out(out_dir);
   fs::create_directories(out / "plots");
   fs::create_directories(out / "overlays");
-  const RobotModel& robot = s.robot;
+  const RobotModel& robot = s.tracker_robot;  // what the tracker believes (the truth is s.robot)
   const int dof = robot.dof();
 
   std::unique_ptr<tracker::Tracker> tracker = tracker::MakeTracker(robot, s.tracker.config);
@@ -139,7 +149,7 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   if (!timing) throw std::runtime_error("cannot write " + (out / "timing.csv").string());
   resources.Finish();
 
-  RunSummary sum = ScoreRecords(result.records, robot, s.scored_joints);
+  RunSummary sum = ScoreRecords(result.records, s.robot, robot, s.scored_joints);
   WriteFramesCsv((out / "frames.csv").string(), result.records, sum, s.timing.realtime);
   nlohmann::ordered_json j;
   j["scenario"] = s.name;
@@ -147,8 +157,11 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   j["timing"] = s.timing.realtime ? "realtime" : "lockstep";
   j["slowdown"] = s.timing.slowdown;
   j["seed"] = s.seed;
-  const std::vector<CameraBelief> resolved = ResolveBelief(s.belief, s.cameras, s.seed);
-  if (!s.belief.IsTruth()) j["belief"] = BeliefSummary(s.belief, s.cameras, resolved);
+  const std::vector<CameraBelief>& resolved = source.beliefs();
+  if (!s.belief.IsTruth()) {
+    j["belief"] = BeliefSummary(s.belief, s.cameras, resolved);
+    if (!s.belief.robot.IsTruth()) j["belief"]["robot"] = RobotBeliefSummary(s.belief.robot, s.robot, robot);
+  }
   AppendScores(j, sum, s.scored_joints, true, s.timing.realtime);
   // Measured, so only in realtime mode (lockstep summaries are byte-identical); resources.csv has them always.
   const auto measured = [&](double v) { return s.timing.realtime ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); };

@@ -134,7 +134,23 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   }
   s.scored_joints = ScoredJointsFromYaml(root["scoring"], r, s.robot.dof());
   s.seed = static_cast<std::uint64_t>(top.seed);
-  s.belief = BeliefFromYaml(root["belief"], r, s.cameras);
+  s.belief = BeliefFromYaml(root["belief"], r, s.cameras, dir, s.robot);
+  const RobotBelief& rb = s.belief.robot;
+  const YAML::Node rb_node = root["belief"] ? root["belief"]["robot"] : YAML::Node();
+  RobotModel model = s.robot;
+  if (!rb.model_path.empty()) {
+    try {
+      model = LoadRobotWithTool(rb.model_path, s.tool_path, true);
+    } catch (const std::exception& e) {
+      r.Fail(rb_node["model"], "belief.robot.model", e.what());
+    }
+  }
+  try {
+    s.tracker_robot = BelievedRobot(rb, s.robot, std::move(model), s.seed);
+  } catch (const std::invalid_argument& e) {
+    r.Fail(rb_node["model"] ? rb_node["model"] : rb_node, "belief.robot.model", e.what());
+  }
+  AttachUnmodelled(rb.unmodelled, s.robot);
   return s;
 }
 

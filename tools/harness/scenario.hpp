@@ -39,7 +39,10 @@ struct Scenario {
   std::string name;
   std::string robot_path;
   std::string tool_path;  ///< "" = no tool
-  RobotModel robot;       ///< loaded, with geometry (and the tool mounted)
+  RobotModel robot;       ///< the true robot, rendered: loaded with geometry (and the tool mounted)
+  /// The tracker's model of it: `robot` as loaded, or belief.robot.model, with belief.robot's
+  /// kinematic errors (harness/robot_belief.hpp); `robot` itself gains belief.robot.unmodelled.
+  RobotModel tracker_robot;
   std::vector<sim::CameraConfig> cameras;
   sim::Environment environment;
   std::shared_ptr<const sim::Trajectory> trajectory;  ///< commanded joint motion

@@ -32,10 +32,12 @@ double JointError(const RobotModel& robot, int j, double q_est, double q_true) {
   return robot.joints[robot.q_joints[j]].type == JointType::kPrismatic ? d : std::remainder(d, 2 * M_PI);
 }
 
-RunSummary ScoreRecords(const std::vector<FrameRecord>& records, const RobotModel& robot, const std::vector<int>& scored) {
+RunSummary ScoreRecords(const std::vector<FrameRecord>& records, const RobotModel& robot, const RobotModel& believed,
+                        const std::vector<int>& scored) {
   constexpr double kDeg = 180.0 / M_PI;
   const int dof = robot.dof();
   const int tcp = TcpLink(robot);
+  const int tcp_believed = believed.LinkIndex(robot.links[tcp].name);
   RunSummary s;
   s.frames = static_cast<int>(records.size());
   s.joint_rms_deg.assign(dof, 0);
@@ -83,8 +85,8 @@ RunSummary ScoreRecords(const std::vector<FrameRecord>& records, const RobotMode
       ++z_n[j];
     }
     s.frames_wrong_unflagged += wrong && !flagged;
-    const LinkPoses Tt = ForwardKinematics(robot, *r.q_true), Te = ForwardKinematics(robot, r.q_est);
-    const double e = (Tt[tcp].translation() - Te[tcp].translation()).norm() * 1e3;
+    const LinkPoses Tt = ForwardKinematics(robot, *r.q_true), Te = ForwardKinematics(believed, r.q_est);
+    const double e = (Tt[tcp].translation() - Te[tcp_believed].translation()).norm() * 1e3;
     s.tcp_err_mm.push_back(e);
     tcp_se += e * e;
     s.tcp_max_mm = std::max(s.tcp_max_mm, e);

@@ -53,9 +53,15 @@ int TcpLink(const RobotModel& robot);
 /// [-pi, pi] (359 deg estimated for 1 deg true: -2 deg); a prismatic joint's as it is.
 double JointError(const RobotModel& robot, int j, double q_est, double q_true);
 
-/// `scored_joints`: 0-based joints in joint_rms_deg_mean.
-RunSummary ScoreRecords(const std::vector<FrameRecord>& records, const RobotModel& robot,
+/// `scored_joints`: 0-based joints in joint_rms_deg_mean. The TCP error is between the true
+/// robot's TCP at the true q and the tracker's model's (`believed`) at the estimate: where the
+/// tool is and where the tracker says it is (the same model for both, without belief.robot).
+RunSummary ScoreRecords(const std::vector<FrameRecord>& records, const RobotModel& truth, const RobotModel& believed,
                         const std::vector<int>& scored_joints);
+inline RunSummary ScoreRecords(const std::vector<FrameRecord>& records, const RobotModel& robot,
+                               const std::vector<int>& scored_joints) {
+  return ScoreRecords(records, robot, robot, scored_joints);
+}
 
 /// Linear-interpolated percentile (p in [0, 1], else std::invalid_argument); NaN for an empty list.
 double Percentile(std::vector<double> values, double p);

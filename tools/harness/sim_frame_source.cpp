@@ -1,5 +1,6 @@
 #include "harness/sim_frame_source.hpp"
 
+#include "harness/belief_calibration.hpp"
 #include "harness/sim_frames.hpp"
 #include "sim/scene_builder.hpp"
 
@@ -14,7 +15,7 @@ SimFrameSource::SimFrameSource(const Scenario& s, std::vector<int> cameras) : s_
   if (served_.empty()) {
     for (size_t i = 0; i < s.cameras.size(); ++i) served_.push_back(static_cast<int>(i));
   }
-  beliefs_ = ResolveBelief(s.belief, s.cameras, s.seed);
+  beliefs_ = ResolveCameraBeliefs(s);
   for (int i : served_) {
     if (i < 0 || i >= static_cast<int>(s.cameras.size())) {
       throw std::invalid_argument("scenario '" + s.name + "': no camera #" + std::to_string(i));

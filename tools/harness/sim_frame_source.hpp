@@ -53,6 +53,8 @@ class SimFrameSource : public tracker::FrameSource {
   /// Per served camera, the pixels of the last set produced that see a robot link with a valid
   /// depth (the renderer's labels): 0 = that camera did not see the robot.
   const std::vector<long>& robot_pixels() const { return robot_pixels_; }
+  /// Every camera's belief (the scenario's cameras' order; ResolveCameraBeliefs).
+  const std::vector<CameraBelief>& beliefs() const { return beliefs_; }
   /// Makes Next()/Skip() throw after `n` sets, as a camera that stops delivering (tests; the
   /// simulated device's fail_after). -1 = never.
   void FailAfter(long n) { fail_after_ = n; }
