@@ -60,6 +60,11 @@ bool IsArray(const std::string& tag) {
          tag == "bool_array";
 }
 
+bool IsPrimitive(const std::string& tag) {
+  return tag == "triangles" || tag == "polylist" || tag == "polygons" || tag == "lines" || tag == "linestrips" ||
+         tag == "trifans" || tag == "tristrips";
+}
+
 bool IsNumberList(const std::string& tag) {
   return tag == "p" || tag == "vcount" || tag == "v" || tag == "float_array" || tag == "int_array";
 }
@@ -112,6 +117,16 @@ void Check(const std::string& path) {
         Fail(path, e->Row(), Describe(e, "count") + " holds " + std::to_string(held) + " values");
       }
       if (id != nullptr) array_size[id] = count;
+    }
+    if (IsPrimitive(tag) && e->Attribute("count")) {
+      // assimp 5.2 aborts on primitives with a count and no index list.
+      std::uint64_t count = 0;
+      if (!ParseCount(e->Attribute("count"), count)) {
+        Fail(path, e->Row(), Describe(e, "count") + ": expected a non-negative integer");
+      }
+      if (count > 0 && e->FirstChildElement("p") == nullptr) {
+        Fail(path, e->Row(), "<" + tag + " count=\"" + e->Attribute("count") + "\"> has no <p> index list");
+      }
     }
     if (tag == "accessor") accessors.push_back(e);
     for (const char* attr : {"source", "url", "target"}) {

@@ -14,6 +14,7 @@ namespace armsight::collada {
 ///   - a number list (<p>, <vcount>, <v>, <float_array>, <int_array>) holding anything else;
 ///   - a <float_array>/<int_array> whose `count` attribute is missing or is not the number of
 ///     values it holds;
+///   - a primitive element (<triangles>, <polylist>, ...) with a count but no <p>;
 ///   - an <accessor> whose count, stride and offset reach past its array, or whose stride is
 ///     smaller than its number of <param>s.
 void Check(const std::string& path);

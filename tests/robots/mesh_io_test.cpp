@@ -127,6 +127,7 @@ TEST(MeshIo, ColladaWithDanglingReferencesOrGarbageIndicesIsRefusedBeforeAssimp)
             at + ":10: <accessor> has 3 <param>s but a stride of 2");
   EXPECT_EQ(error("count=\"4\" stride=\"3\"", "count=\"4\" stride=\"0\""),
             at + ":10: <accessor stride=\"0\">: expected a positive integer");
+  EXPECT_EQ(error("<p>0 2 1 0 1 3 0 3 2 1 2 3</p>", ""), at + ":16: <triangles count=\"4\"> has no <p> index list");
   EXPECT_EQ(error("<library_geometries>", "\x11<library_geometries>"), at + ":4: control character 0x11 (XML does not allow it)");
   EXPECT_EQ(error("name=\"tri\"", "name=\"\xff\""), at + ":5: byte 0xff is not UTF-8 (armsight reads XML as UTF-8)");
   EXPECT_EQ(error("<COLLADA ", "<x/><COLLADA "), at + ":2: expected root element <COLLADA>, got <x>");
