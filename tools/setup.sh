@@ -15,6 +15,8 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # independent reference for the kinematics cross-check (tests/robots/fk_reference.py)
   python3 python3-numpy python3-pykdl
+  # GNU parallel: the cluster route of sweeps (`sweep --list | parallel`) is tested with it
+  parallel
 )
 
 missing=()

@@ -1,7 +1,9 @@
 #include "armsight/commands.hpp"
 #include "armsight/cli_checks.hpp"
 
+#include "harness/host_info.hpp"
 #include "harness/regression.hpp"
+#include "harness/sweep_collect.hpp"
 #include "harness/sweep_report.hpp"
 #include "harness/sweep_merge.hpp"
 #include "harness/sweep_runner.hpp"
@@ -54,6 +56,8 @@ void AddSweep(CLI::App& app) {
     std::string baseline;
     bool update_baseline = false;
     std::string runner;
+    bool list = false;
+    bool collect = false;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -72,6 +76,11 @@ void AddSweep(CLI::App& app) {
                   "compare with this baseline CSV (default: the sweep file's regression.baseline); exit code 3 when worse");
   cmd->add_flag("--update-baseline", args->update_baseline, "write the baseline CSV from this sweep (on purpose)");
   cmd->add_option("--runner", args->runner, "executable for the runs (default: this armsight)")->group("");
+  cmd->add_flag("--list", args->list,
+                "print one self-contained `armsight run` command per run (of --shard) and run nothing: for GNU parallel, "
+                "a Slurm array or Snakemake; --jobs sets their LP_NUM_THREADS (cores / jobs)");
+  cmd->add_flag("--collect", args->collect,
+                "build --out/sweep.csv and the report from the run folders the --list commands filled (runs nothing)");
   cmd->callback([args] {
     const harness::SweepSpec spec = harness::LoadSweep(args->sweep);
     harness::Shard shard;
@@ -79,7 +88,27 @@ void AddSweep(CLI::App& app) {
     const bool sharded = shard.count > 1;
     harness::SweepTable table;
     const std::string csv = (std::filesystem::path(args->out) / "sweep.csv").string();
-    if (!args->merge.empty()) {
+    if (args->list && args->collect) throw std::runtime_error("--list and --collect: give one of them");
+    if ((args->list || args->collect) && (args->resume || !args->merge.empty())) {
+      throw std::runtime_error(std::string(args->list ? "--list" : "--collect") + " runs nothing: it takes no --resume or --merge");
+    }
+    if (args->list) {
+      const std::string runner = args->runner.empty() ? SelfExe() : args->runner;
+      for (const auto& line : harness::SweepCommands(spec, runner, args->out, shard, harness::RenderThreadsPerRun(args->jobs))) {
+        std::printf("%s\n", line.c_str());
+      }
+      return;
+    }
+    if (args->collect) {
+      const harness::CollectResult r = harness::CollectSweep(spec, args->out);
+      std::printf("collected %zu of %zu runs (%d failed) into %s\n", r.table.rows.size(), r.table.rows.size() + r.missing.size(),
+                  r.failed, csv.c_str());
+      if (!r.missing.empty()) {
+        std::fprintf(stderr, "armsight sweep: warning: %zu run(s) have no folder in %s/runs, e.g. %s\n", r.missing.size(),
+                     args->out.c_str(), r.missing.front().c_str());
+      }
+      table = r.table;
+    } else if (!args->merge.empty()) {
       if (sharded || args->resume) throw std::runtime_error("--merge runs nothing: it takes no --shard or --resume");
       if (!args->force && !harness::IsMissingOrEmpty(args->out)) {
         const long files = harness::CountFiles(args->out);

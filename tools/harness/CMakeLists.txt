@@ -2,6 +2,7 @@
 add_library(harness STATIC
   belief.cpp
   belief_calibration.cpp
+  host_info.cpp
   robot_belief.cpp
   calibrate_job.cpp
   cloud_preview.cpp
@@ -26,6 +27,7 @@ add_library(harness STATIC
   sim_frames.cpp
   sweep_report.cpp
   sweep_merge.cpp
+  sweep_collect.cpp
   sweep_formula.cpp
   sweep_runner.cpp
   sweep_spec.cpp

@@ -1,4 +1,5 @@
 #include "harness/run_job.hpp"
+#include "harness/host_info.hpp"
 
 #include "harness/output_dir.hpp"
 #include "harness/overlay.hpp"
@@ -170,6 +171,10 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   const RunHealth health = AssessRun(coverage.cameras(), sum);
   j["status"] = health.status;
   j["warnings"] = health.warnings;
+  // Where it ran: a sweep's rows come from many machines (harness/host_info.hpp).
+  j["host"] = HostName();
+  j["cpu"] = CpuModel();
+  j["render_threads"] = RenderThreads();
   WriteJson((out / "summary.json").string(), j);
 
   const PlotLabels labels{s.name, tracker->name(), s.timing.realtime ? "realtime" : "lockstep"};

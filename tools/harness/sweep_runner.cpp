@@ -1,5 +1,8 @@
 #include "harness/sweep_runner.hpp"
 
+#include "harness/host_info.hpp"
+#include "harness/sweep_collect.hpp"
+
 #include "harness/output_dir.hpp"
 #include "harness/run_health.hpp"
 #include "harness/sweep_merge.hpp"
@@ -14,6 +17,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -182,7 +186,12 @@ SweepOutcome RunSweep(const SweepSpec& spec, const SweepOptions& o) {
     fs::rename(out, replaced);
   }
   fs::create_directories(fs::path(o.out_dir) / "runs");
-  fs::remove(fs::path(o.out_dir) / "report.md");  // written when the sweep completes, never stale
+  fs::remove(fs::path(o.out_dir) / "report.md");
+  // Bounded renderer threads per run, so that N parallel runs do not fight over the cores
+  // (llvmpipe starts a thread per core otherwise); the user's own setting wins.
+  if (const char* lp = std::getenv("LP_NUM_THREADS"); lp == nullptr || *lp == '\0') {
+    ::setenv("LP_NUM_THREADS", std::to_string(RenderThreadsPerRun(o.jobs)).c_str(), 1);
+  }  // written when the sweep completes, never stale
   SweepTable table;  // header (and, on resume, the rows found)
   std::set<std::string> done;
   if (fs::exists(csv)) {
@@ -220,12 +229,7 @@ SweepOutcome RunSweep(const SweepSpec& spec, const SweepOptions& o) {
     } else {
       summary_cols.assign(table.header.begin() + static_cast<long>(fixed.size()), table.header.end() - 1);
     }
-    std::vector<std::string> row = {run.id};
-    row.insert(row.end(), run.axis_values.begin(), run.axis_values.end());
-    row.push_back(std::to_string(run.seed));
-    const auto cells = SummaryCells(summary, summary_cols);
-    row.insert(row.end(), cells.begin(), cells.end());
-    row.push_back(status);
+    const std::vector<std::string> row = SweepRow(run, summary, summary_cols, status);
     if (table.header.empty() || (!HasSummaryColumns(table, fixed.size()) && !summary_cols.empty())) {
       // First row, or the first with summary columns: (re)write the whole file at once.
       SweepTable t = table.header.empty() ? SweepTable{} : ReadCsv(csv, true);
@@ -293,10 +297,7 @@ SweepOutcome RunSweep(const SweepSpec& spec, const SweepOptions& o) {
         const SweepRun& run = *todo[next++];
         const fs::path runs = fs::path(o.out_dir) / "runs";
         ClearRun(runs, run.id);
-        std::vector<std::string> args = {o.runner, "run", spec.base_scenario, "--out", (runs / run.id).string()};
-        for (const auto& [k, v] : run.sets) args.insert(args.end(), {"--set", k + "=" + v});
-        args.push_back("--quiet");
-        running[Spawn(args, (runs / (run.id + ".log")).string())] = {&run, std::chrono::steady_clock::now()};
+        running[Spawn(RunArguments(spec, run, o.runner, o.out_dir), (runs / (run.id + ".log")).string())] = {&run, std::chrono::steady_clock::now()};
         report(true);
       }
       if (running.empty() || g_stop) break;

@@ -25,8 +25,17 @@ bool IsNumericArray(const nlohmann::json& v) {
   return std::all_of(v.begin(), v.end(), [](const nlohmann::json& e) { return e.is_number() || e.is_null(); });
 }
 
+// Text columns: where the run ran (harness/host_info.hpp).
+const char* const kTextKeys[] = {"host", "cpu", "render_threads"};
+
+bool IsTextKey(const std::string& key) {
+  return std::find_if(std::begin(kTextKeys), std::end(kTextKeys), [&](const char* k) { return key == k; }) != std::end(kTextKeys);
+}
+
 void AddColumns(const std::string& key, const nlohmann::json& v, std::vector<std::string>& out) {
-  if (v.is_number() || v.is_boolean()) {
+  if (v.is_string() && IsTextKey(key)) {
+    out.push_back(key);
+  } else if (v.is_number() || v.is_boolean()) {
     out.push_back(key);
   } else if (IsNumericArray(v)) {
     for (size_t i = 1; i <= v.size(); ++i) out.push_back(key + "_" + std::to_string(i));
@@ -38,6 +47,7 @@ std::string JsonCell(const nlohmann::json& v) {
   if (v.is_boolean()) return v.get<bool>() ? "1" : "0";
   if (v.is_number_integer()) return std::to_string(v.get<long long>());
   if (v.is_number()) return FormatNumber(v.get<double>());
+  if (v.is_string()) return v.get<std::string>();
   return "";
 }
 

@@ -1,4 +1,5 @@
 #include "harness/track_job.hpp"
+#include "harness/host_info.hpp"
 
 #include "harness/joint_args.hpp"
 #include "harness/output_dir.hpp"
@@ -210,6 +211,10 @@ TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
   AppendScores(j, summary.scores, scored, summary.has_truth, true);
   j["status"] = !summary.error.empty() ? "failed" : summary.stopped ? "interrupted" : summary.health.status;
   j["warnings"] = summary.health.warnings;
+  // Where it ran: a sweep's rows come from many machines (harness/host_info.hpp).
+  j["host"] = HostName();
+  j["cpu"] = CpuModel();
+  j["render_threads"] = RenderThreads();
   WriteJson((out / "summary.json").string(), j);
   const PlotLabels labels{source->Describe(), tracker->name(), "live"};
   if (!result.records.empty()) {

@@ -1,0 +1,43 @@
+#include "harness/host_info.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <thread>
+
+namespace armsight::harness {
+
+std::string HostName() {
+  char name[256] = {};
+  if (::gethostname(name, sizeof(name) - 1) != 0 || name[0] == '\0') return "unknown";
+  return name;
+}
+
+std::string CpuModel() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string model;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("model name", 0) == 0) {
+      const size_t colon = line.find(':');
+      if (colon != std::string::npos) model = line.substr(line.find_first_not_of(" \t", colon + 1));
+      break;
+    }
+  }
+  if (model.empty()) return "unknown";
+  const unsigned cores = std::thread::hardware_concurrency();
+  return cores > 0 ? model + " (" + std::to_string(cores) + (cores == 1 ? " core)" : " cores)") : model;
+}
+
+std::string RenderThreads() {
+  const char* v = std::getenv("LP_NUM_THREADS");
+  return v && *v ? v : "auto";
+}
+
+int RenderThreadsPerRun(int jobs) {
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return std::max(1, cores / std::max(1, jobs));
+}
+
+}  // namespace armsight::harness

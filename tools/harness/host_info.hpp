@@ -1,0 +1,19 @@
+#pragma once
+/// @file Where a run ran (summary.json "host", "cpu", "render_threads"; a sweep's rows): the
+/// machine's name, its CPU model, and the renderer threads llvmpipe may use.
+
+#include <string>
+
+namespace armsight::harness {
+
+/// gethostname(), or "unknown".
+std::string HostName();
+/// The first "model name" of /proc/cpuinfo, with its core count ("AMD EPYC 7B13 (2 cores)"),
+/// or "unknown".
+std::string CpuModel();
+/// The LP_NUM_THREADS the renderer runs with: the variable's value, or "auto" when unset.
+std::string RenderThreads();
+/// The llvmpipe threads one of `jobs` parallel runs should get: the cores / jobs, at least 1.
+int RenderThreadsPerRun(int jobs);
+
+}  // namespace armsight::harness
