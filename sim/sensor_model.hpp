@@ -45,6 +45,9 @@ struct StructuredLightParams {
   // ---- axial noise (applied to the disparity, then quantised) ----
   /** Add axial noise at all. */
   bool noise{true};
+  /** Multiplies the axial (and lateral) noise's sigma, for sweeps of noise: 0 = none, 1 = the
+      published model, 2 = twice it. YAML also `sensor.noise_scale` (either kind). @pre >= 0 */
+  double noise_scale{1.0};
   StructuredLightNoise noise_model{StructuredLightNoise::kDisparity};
   /** Total disparity noise for kDisparity, px (1 sigma of the reported, quantised output).
       R200/D4xx: ~0.08 px subpixel RMS (Intel, librealsense issue #3904). @pre >= 0 */
@@ -173,6 +176,9 @@ struct TofParams {
 
   // ---- axial noise: sigma = sigma_z(z, theta) * (a_ref / a)^gamma, at most max_sigma_m ----
   bool noise{true};
+  /** Multiplies the axial sigma (after the max_sigma_m cap), for sweeps of noise: 0 = none,
+      1 = the published model. YAML also `sensor.noise_scale`. @pre >= 0 */
+  double noise_scale{1.0};
   /** Fankhauser et al. 2015, Kinect v2: sigma_z[mm] = 1.5 - 0.5 z + 0.3 z^2 + 0.1 z^1.5 theta^2 /
       (pi/2 - theta)^2, z in m. Here in m: c0 + c1 z + c2 z^2 + c3 z^1.5 theta^2/(pi/2-theta)^2. */
   double axial_c0_m{1.5e-3};

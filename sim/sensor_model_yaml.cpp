@@ -3,6 +3,7 @@
 #include "config/yaml_fields.hpp"
 #include "sim/sensor_fields.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace armsight::sim {
@@ -10,7 +11,7 @@ namespace armsight::sim {
 SensorModel SensorModelFromYaml(const YAML::Node& node, const config::YamlReader& r, const std::string& key_path,
                                 const SensorModel& fallback) {
   if (!node.IsMap()) r.Fail(node, key_path, "expected a map with 'preset' and parameter blocks");
-  r.CheckKeys(node, key_path, {"preset", "structured_light", "tof", "noise_model"});
+  r.CheckKeys(node, key_path, {"preset", "structured_light", "tof", "noise_model", "noise_scale"});
   SensorModel m = fallback;
   if (node["preset"]) {
     try {
@@ -31,6 +32,15 @@ SensorModel SensorModelFromYaml(const YAML::Node& node, const config::YamlReader
   if (const YAML::Node tof = node["tof"]) {
     if (m.type != SensorType::kTof) r.Fail(tof, key_path + ".tof", "the sensor '" + m.preset + "' is not time of flight");
     config::ReadFields(tof, r, key_path + ".tof", TofFields(), m.tof);
+  }
+  if (node["noise_scale"]) {
+    // Either kind's noise: whatever this camera's sensor is (a scenario's `sensor:` applies to all).
+    const double scale = r.Number(node, "noise_scale", key_path);
+    if (!(scale >= 0) || !std::isfinite(scale)) {
+      r.Fail(node["noise_scale"], key_path + ".noise_scale", "expected >= 0, got " + r.Text(node, "noise_scale", key_path));
+    }
+    m.structured_light.noise_scale = scale;
+    m.tof.noise_scale = scale;
   }
   config::ValidateAt(r, node, key_path, [&] { m.ValidateOrThrow(); });
   return m;

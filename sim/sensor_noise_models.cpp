@@ -48,7 +48,7 @@ double TofSigma(const TofParams& p, double z, double range, double theta, double
     s *= std::pow(ratio, p.amplitude_noise_exponent);
   }
   if (p.max_sigma_m > 0) s = std::min(s, p.max_sigma_m);
-  return s;
+  return s * p.noise_scale;
 }
 
 double ObliqueDropProbability(const StructuredLightParams& p, double theta) {

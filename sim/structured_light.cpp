@@ -40,7 +40,7 @@ std::vector<size_t> SourceSubpixels(const StructuredLightParams& p, const Camera
         const double gu = lateral.Normal(), gv = lateral.Normal();
         const size_t c = mid.Index(U, V);
         const double theta = mid.depth[c] > 0 ? std::acos(IncidenceCos(mid.normal[c], rays.Ray(U, V))) : 0.0;
-        const double sigma_px = NguyenLateralSigmaPx(p, theta);  // output pixels
+        const double sigma_px = NguyenLateralSigmaPx(p, theta) * p.noise_scale;  // output pixels
         U = std::clamp(U + static_cast<int>(std::lround(gu * sigma_px * s)), 0, Ws - 1);
         V = std::clamp(V + static_cast<int>(std::lround(gv * sigma_px * s)), 0, Hs - 1);
       }
@@ -140,9 +140,10 @@ std::vector<float> SimulateStructuredLight(const StructuredLightParams& p, const
     double d = disparity[i];
     if (p.noise) {
       const double z = fB / d;
-      const double sigma_d = p.noise_model == StructuredLightNoise::kDisparity
+      double sigma_d = p.noise_model == StructuredLightNoise::kDisparity
                                  ? p.disparity_sigma_px
                                  : NguyenAxialSigma(p, z, theta) * fB / (z * z);  // sigma_d = sigma_z fB / z^2
+      sigma_d *= p.noise_scale;
       // The published sigma is that of the quantised output: add sigma^2 - q^2/12 before
       // quantising (Sheppard's correction), so the reported depth has the published sigma.
       const double var = sigma_d * sigma_d - q2_12;

@@ -79,6 +79,26 @@ TEST(StructuredLight, R200AxialSigmaMatchesKeselmanAt1mAnd2m) {
   }
 }
 
+// noise_scale (sweeps of noise): the measured sigma follows the model times the scale; 0 = only
+// the quantisation left.
+TEST(StructuredLight, NoiseScaleMultipliesTheAxialSigma) {
+  const CameraIntrinsics K = R200Small();
+  const synth::Capture c = Render(SensorPreset("realsense_r200"), K, synth::FrontoPlane(1.5));
+  const double model = StereoDepthSigma(1.5, K.fx, SensorPreset("realsense_r200").structured_light.baseline_m, 0.08);
+  for (double scale : {0.0, 2.0, 4.0}) {
+    SensorModel m = SensorPreset("realsense_r200");
+    m.structured_light.noise_scale = scale;
+    const Residuals r = Measure(SimulateDepth(m, K, c.Inputs(), 43), c.exposure[1]);
+    std::printf("[ measured ] R200 z=1.5 m noise_scale %.0f: sigma_z %.3f mm (model x scale %.3f mm)\n", scale, r.sd * 1e3,
+                scale * model * 1e3);
+    if (scale == 0) {
+      EXPECT_LT(r.sd, 0.5 * model);  // quantisation only (1/32 px steps)
+    } else {
+      EXPECT_NEAR(r.sd, scale * model, 0.10 * scale * model) << "scale " << scale;
+    }
+  }
+}
+
 TEST(StructuredLight, KinectV1AxialSigmaMatchesNguyenAt1mAnd2m) {
   const SensorModel m = SensorPreset("kinect_v1");
   const CameraIntrinsics K = KinectSmall();

@@ -97,6 +97,18 @@ TEST(Tof, KinectV2AxialSigmaMatchesFankhauserAt1mAnd2m) {
   }
 }
 
+TEST(Tof, NoiseScaleMultipliesTheAxialSigma) {
+  const CameraIntrinsics K = K2Small();
+  SensorModel m = SensorPreset("kinect_v2");
+  const synth::Capture c = Render(m, K, synth::FrontoPlane(1.5));
+  const NoiseCheck one = MeasureNoise(m, K, c, SimulateDepth(m, K, c.Inputs(), 22));
+  m.tof.noise_scale = 3;
+  const NoiseCheck three = MeasureNoise(m, K, c, SimulateDepth(m, K, c.Inputs(), 22));
+  std::printf("[ measured ] Kinect v2 z=1.5 m: sigma_z %.3f mm, x3: %.3f mm\n", one.measured * 1e3, three.measured * 1e3);
+  EXPECT_NEAR(three.model, 3 * one.model, 1e-12);
+  EXPECT_NEAR(three.measured, three.model, 0.10 * three.model);
+}
+
 TEST(Tof, NoiseGrowsAsAmplitudeDropsAndAzureCapsItAt17mm) {
   const CameraIntrinsics K = K2Small();
   {  // Kinect v2, a quarter of the reference albedo: sigma x (0.6 / 0.15)^0.5 = x 2.

@@ -73,6 +73,26 @@ TEST(Scenario, ExtendsMergesMapsAndResolvesPathsPerFile) {
   EXPECT_NEAR(t.trajectory->Position(1.0)[1], 20 * M_PI / 180, 1e-12);
 }
 
+// camera_distance_scale (the noise sweep's distance axis): each camera moves along its own
+// optical axis, its distance to where that axis passes the robot base scaled exactly; its
+// orientation, and so the robot's place in its image, stays.
+TEST(Scenario, CameraDistanceScaleMovesEachCameraAlongItsAxis) {
+  const std::string path = test::SourceDir() + "/scenarios/paper_2xr200_static.yaml";
+  const Scenario a = LoadScenario(path), b = LoadScenario(path, {"camera_distance_scale=1.5"});
+  ASSERT_EQ(a.cameras.size(), b.cameras.size());
+  for (size_t i = 0; i < a.cameras.size(); ++i) {
+    const Eigen::Isometry3d& Ta = a.cameras[i].T_world_camera;
+    const Eigen::Isometry3d& Tb = b.cameras[i].T_world_camera;
+    EXPECT_TRUE(Ta.linear().isApprox(Tb.linear(), 0));
+    const Eigen::Vector3d d = Ta.linear().col(2);
+    const Eigen::Vector3d p = Ta.translation() - Ta.translation().dot(d) * d;  // axis point nearest the base
+    EXPECT_NEAR((Tb.translation() - p).norm(), 1.5 * (Ta.translation() - p).norm(), 1e-12);
+    EXPECT_NEAR((Tb.translation() - p).normalized().dot(-d), 1.0, 1e-12);  // still behind p on the axis
+  }
+  EXPECT_NE(test::ErrorOf([&] { LoadScenario(path, {"camera_distance_scale=0"}); }).find("camera_distance_scale: expected in [0.1, 10], got 0"),
+            std::string::npos);
+}
+
 TEST(Scenario, ErrorsNameFileLineAndKey) {
   TempDir dir;
   const std::string base = dir / "base.yaml";
@@ -81,7 +101,7 @@ TEST(Scenario, ErrorsNameFileLineAndKey) {
                       "timing: {mode: lockstep}\n");
   WriteText(dir / "typo.yaml", "extends: base.yaml\n\ntrackr: {method: paper}\n");
   EXPECT_EQ(ErrorOf(dir / "typo.yaml"),
-            dir / "typo.yaml" + ":3: trackr: unknown key (did you mean 'tracker'?); valid keys: name, duration_s, seed, robot, rig, cameras, sensor, environment, trajectory, joints_deg, physics, tracker, timing, scoring");
+            dir / "typo.yaml" + ":3: trackr: unknown key (did you mean 'tracker'?); valid keys: name, duration_s, seed, camera_distance_scale, robot, rig, cameras, sensor, environment, trajectory, joints_deg, physics, tracker, timing, scoring, belief");
   WriteText(dir / "method.yaml", "extends: base.yaml\ntracker:\n  method: icp\n");
   EXPECT_EQ(ErrorOf(dir / "method.yaml"), dir / "method.yaml" + ":3: tracker.method: expected articulated or paper, got 'icp'");
   WriteText(dir / "range.yaml", "extends: base.yaml\ntracker:\n  articulated:\n    max_iterations: 0\n");

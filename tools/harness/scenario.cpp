@@ -44,7 +44,18 @@ struct TopLevel {
   std::string name;
   double duration_s = -1;  ///< absent: the trajectory's duration
   int seed = 1;
+  double camera_distance_scale = 1;
 };
+
+/// Moves the camera along its optical axis so that its distance to the point where that axis
+/// passes closest to the world origin (the robot's base) is `scale` times what it was; the
+/// orientation stays, so the robot stays where it was in the image, smaller or larger.
+void ScaleCameraDistance(sim::CameraConfig& c, double scale) {
+  const Eigen::Vector3d o = c.T_world_camera.translation();
+  const Eigen::Vector3d d = c.T_world_camera.linear().col(2);  // optical axis (z forward)
+  const double t = std::max(0.0, -o.dot(d));                   // closest approach at o + t d
+  c.T_world_camera.translation() = o + (1 - scale) * t * d;
+}
 
 const std::vector<std::string>& SectionKeys() {
   static const std::vector<std::string> keys = {"robot", "rig", "cameras", "sensor", "environment", "trajectory",
@@ -62,6 +73,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
       config::Text("name", &TopLevel::name),
       config::Number("duration_s", &TopLevel::duration_s, config::Range::Above(0)),
       config::Integer("seed", &TopLevel::seed, config::Range::Closed(0, 2147483647)),
+      config::Number("camera_distance_scale", &TopLevel::camera_distance_scale, config::Range::Closed(0.1, 10)),
   };
   TopLevel top;
   top.name = fs::path(path).stem().string();
@@ -99,6 +111,9 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   if (s.cameras.empty()) r.Fail(root["rig"] ? root["rig"] : root["cameras"], "cameras", "no camera in the rig");
   if (const YAML::Node sensor = root["sensor"]) {
     for (auto& c : s.cameras) c.sensor = sim::SensorModelFromYaml(sensor, r, "sensor", c.sensor);
+  }
+  if (top.camera_distance_scale != 1) {
+    for (auto& c : s.cameras) ScaleCameraDistance(c, top.camera_distance_scale);
   }
 
   s.environment = sim::EnvironmentFromYaml(root["environment"], r, "environment");
