@@ -8,15 +8,10 @@ base: speed_base.yaml                 # relative to this file
 set: {timing.mode: realtime}          # for every run
 axes:
   - name: joint_speed_deg_s           # peak speed of joints 1-5 (one 2 s sine period)
-    values:
-      "0": {trajectory.segments.0.amplitude_deg: "[0.0, 0.0, 0.0, 0.0, 0.0, 0]", trajectory.segments.0.peak_speed_deg_s: "[0, 0, 0, 0, 0, 0]"}
-      "1": {trajectory.segments.0.amplitude_deg: "[0.3183, 0.3183, 0.3183, 0.3183, 0.3183, 0]", trajectory.segments.0.peak_speed_deg_s: "[1, 1, 1, 1, 1, 0]"}
-      "2": {trajectory.segments.0.amplitude_deg: "[0.6366, 0.6366, 0.6366, 0.6366, 0.6366, 0]", trajectory.segments.0.peak_speed_deg_s: "[2, 2, 2, 2, 2, 0]"}
-      "5": {trajectory.segments.0.amplitude_deg: "[1.5915, 1.5915, 1.5915, 1.5915, 1.5915, 0]", trajectory.segments.0.peak_speed_deg_s: "[5, 5, 5, 5, 5, 0]"}
-      "10": {trajectory.segments.0.amplitude_deg: "[3.183, 3.183, 3.183, 3.183, 3.183, 0]", trajectory.segments.0.peak_speed_deg_s: "[10, 10, 10, 10, 10, 0]"}
-      "30": {trajectory.segments.0.amplitude_deg: "[9.5492, 9.5492, 9.5492, 9.5492, 9.5492, 0]", trajectory.segments.0.peak_speed_deg_s: "[30, 30, 30, 30, 30, 0]"}
-      "90": {trajectory.segments.0.amplitude_deg: "[28.6478, 28.6478, 28.6478, 28.6478, 28.6478, 0]", trajectory.segments.0.peak_speed_deg_s: "[90, 90, 90, 90, 90, 0]"}
-      "180": {trajectory.segments.0.amplitude_deg: "[57.2957, 57.2957, 57.2957, 57.2957, 57.2957, 0]", trajectory.segments.0.peak_speed_deg_s: "[180, 180, 180, 180, 180, 0]"}
+    values: [0, 1, 2, 5, 10, 30, 90, 180]
+    sets:                             # amplitude = peak speed / (2 pi / 2 s)
+      trajectory.segments.0.peak_speed_deg_s: "[x, x, x, x, x, 0]"
+      trajectory.segments.0.amplitude_deg: "[x/pi, x/pi, x/pi, x/pi, x/pi, 0]"
   - name: tracker
     key: tracker.method
     values: [paper, articulated]

@@ -73,6 +73,36 @@ TEST(Plot, SameDataGivesIdenticalBytesAndScalesDiffer) {
   EXPECT_FALSE(cv::imread(dir / "d.png").empty());
 }
 
+// Twenty long category names (a sweep of named gaps): written vertically so that they do not
+// overlap, and no line joins categories (they are not a continuum): points only.
+TEST(Plot, ManyCategoriesGetVerticalLabelsAndNoLines) {
+  test::TempDir dir;
+  PlotOptions cat;
+  cat.x_scale = harness::XScale::kCategorical;
+  PlotSeries s{"s", {}, {}, {}};
+  for (int i = 0; i < 20; ++i) {
+    cat.x_categories.push_back("realistic_cell_" + std::to_string(i));
+    s.x.push_back(i);
+    s.y.push_back(1 + i % 3);
+  }
+  harness::WriteLinePlot(dir / "cat.png", {s}, cat);
+  const cv::Mat img = cv::imread(dir / "cat.png");
+  ASSERT_FALSE(img.empty());
+  const int markers = CountColor(img, harness::SeriesColor(0));
+  EXPECT_GT(markers, 20 * 30);
+  EXPECT_LT(markers, 20 * 70);  // a 4 px disc each; a 2 px line through 20 points would add thousands
+  int text_rows = 0;            // rows with dark (text) pixels in the lower third: the vertical labels
+  for (int y = img.rows * 2 / 3; y < img.rows; ++y) {
+    bool dark = false;
+    for (int x = 0; x < img.cols && !dark; ++x) {
+      const cv::Vec3b p = img.at<cv::Vec3b>(y, x);
+      dark = p[0] < 100 && p[1] < 100 && p[2] < 100;
+    }
+    text_rows += dark;
+  }
+  EXPECT_GT(text_rows, 80);
+}
+
 TEST(Plot, LogYAxisPlacesDecadesEvenly) {
   test::TempDir dir;
   PlotOptions o;

@@ -1,7 +1,9 @@
 // Sweep axes with ranges and formulas (tools/harness/sweep_formula.hpp): the arithmetic against
 // hand-computed values, range spacing, the --set text each run gets, and exact messages.
 #include "harness/sweep_formula.hpp"
+#include "harness/sweep_report.hpp"
 #include "harness/sweep_spec.hpp"
+#include "harness/sweep_table.hpp"
 
 #include "test_util.hpp"
 
@@ -115,6 +117,40 @@ TEST(SweepFormula, AValueListWithFormulasAndTheErrors) {
             dir / "sweep.yaml" + ":5: axes[0].range: spacing: log needs from and to > 0, got from 0, to 1");
   EXPECT_EQ(error("  - name: v\n    values: [a, b]\n    sets: {k: x}\n"),
             dir / "sweep.yaml" + ":5: axes[0].values[0]: expected a number, got 'a'");
+}
+
+}  // namespace
+}  // namespace armsight::harness
+
+namespace armsight::harness {
+namespace {
+
+// A curve's `where` keeps only the runs with those axis values (two routes to one point: the
+// filtered curve's mean equals the mean of the matching rows by hand); bad names are named.
+TEST(SweepCurveWhere, KeepsOnlyTheMatchingRuns) {
+  test::TempDir dir;
+  const std::string head = "name: w\nbase: " + test::SourceDir() + "/scenarios/paper_2xr200_static.yaml\n"
+                           "axes:\n  - {name: t, key: tracker.method, values: [paper, articulated]}\n"
+                           "  - {name: n, key: sensor.noise_scale, values: [0, 1]}\ncurves:\n";
+  test::WriteText(dir / "w.yaml", head + "  - {x: n, y: tcp_rms_mm, where: {t: articulated}}\n");
+  const SweepSpec spec = LoadSweep(dir / "w.yaml");
+  ASSERT_EQ(spec.curves.size(), 1u);
+  SweepTable table;
+  table.header = {"id", "t", "n", "seed", "tcp_rms_mm", "status"};
+  table.rows = {{"000-paper-0-s1", "paper", "0", "1", "10", "ok"},
+                {"001-paper-1-s1", "paper", "1", "1", "20", "ok"},
+                {"002-articulated-0-s1", "articulated", "0", "1", "1", "ok"},
+                {"003-articulated-1-s1", "articulated", "1", "1", "2", "ok"}};
+  const auto series = CurveSeries(spec, spec.curves[0], table, nullptr);
+  ASSERT_EQ(series.size(), 1u);
+  EXPECT_EQ(series[0].y, (std::vector<double>{1, 2}));
+
+  test::WriteText(dir / "v.yaml", head + "  - {x: n, y: tcp_rms_mm, where: {t: articulatd}}\n");
+  const std::string e = ErrorOf([&] { LoadSweep(dir / "v.yaml"); });
+  EXPECT_NE(e.find("curves[0].where.t: unknown value 'articulatd' (did you mean 'articulated'?)"), std::string::npos) << e;
+  test::WriteText(dir / "u.yaml", head + "  - {x: n, y: tcp_rms_mm}\n  - {x: n, y: tcp_rms_mm, where: {t: paper}}\n");
+  EXPECT_NE(ErrorOf([&] { LoadSweep(dir / "u.yaml"); }).find("two curves are named 'tcp_rms_mm_vs_n' (their PNG): give one a `name`"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -28,6 +28,24 @@ TEST(SweepList, ShellQuoting) {
   EXPECT_EQ(harness::ShellQuote(""), "''");
 }
 
+// A list or map value (belief.robot.unmodelled, environment.obstacles) stays on its run's line:
+// YAML flow style at every depth.
+TEST(SweepList, NestedValuesStayOnOneLine) {
+  test::TempDir dir;
+  test::WriteText(dir / "s.yaml", "name: s\nbase: " + test::SourceDir() + "/scenarios/paper_2xr200_static.yaml\n"
+                                  "axes:\n  - name: clutter\n    values:\n      none: {}\n      two:\n"
+                                  "        environment.obstacles:\n"
+                                  "          - {name: a, shape: box, size: [0.1, 0.1, 0.1], xyz: [0.5, 0, 0.05]}\n"
+                                  "          - {name: b, shape: sphere, radius: 0.05, xyz: [0.4, 0.2, 0.05]}\n");
+  const auto lines = harness::SweepCommands(harness::LoadSweep(dir / "s.yaml"), "/bin/armsight", dir / "out", {}, 1);
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[1].find('\n'), std::string::npos);
+  EXPECT_NE(lines[1].find("'environment.obstacles=[{name: a, shape: box, size: [0.1, 0.1, 0.1], xyz: [0.5, 0, 0.05]}, "
+                          "{name: b, shape: sphere, radius: 0.05, xyz: [0.4, 0.2, 0.05]}]'"),
+            std::string::npos)
+      << lines[1];
+}
+
 TEST(SweepList, ParallelThenCollectGivesTheSweepsOwnTable) {
   ASSERT_EQ(test::RunCommand("parallel --version").exit_code, 0)
       << "GNU parallel is missing: bash tools/setup.sh installs it (Debian package 'parallel')";

@@ -206,7 +206,13 @@ void WriteLinePlot(const std::string& png_path, const std::vector<PlotSeries>& s
   cv::Mat img(o.height, o.width, CV_8UC3, cv::Scalar(255, 255, 255));
   int y_label_w = 0;
   for (const auto& label : y_tick_labels) y_label_w = std::max(y_label_w, TextSize(label, kTickFont).width);
-  const int left = 22 + y_label_w + 10, right = 20, top = o.title.empty() ? 20 : 44, bottom = 56;
+  // Categories whose labels would overlap are written vertically, below the axis.
+  int x_label_w = 0;
+  for (const auto& t : x_ticks) x_label_w = std::max(x_label_w, TextSize(t.second, kTickFont).width);
+  const int left = 22 + y_label_w + 10, right = 20, top = o.title.empty() ? 20 : 44;
+  const double spacing = x_ticks.size() > 1 ? static_cast<double>(o.width - left - right) / static_cast<double>(x_ticks.size()) : 1e9;
+  const bool vertical_x = o.x_scale == XScale::kCategorical && x_label_w + 6 > spacing;
+  const int bottom = vertical_x ? std::min(o.height / 2, 40 + x_label_w) : 56;
   const cv::Rect area(left, top, o.width - left - right, o.height - top - bottom);
   const auto px = [&](double u) { return area.x + static_cast<int>(std::lround((u - u_lo) / (u_hi - u_lo) * area.width)); };
   const auto py = [&](double y) {
@@ -225,14 +231,26 @@ void WriteLinePlot(const std::string& png_path, const std::vector<PlotSeries>& s
     const int x = px(u);
     cv::line(img, {x, area.y}, {x, area.y + area.height}, kGrid, 1, cv::LINE_8);
     const cv::Size sz = TextSize(label, kTickFont);
-    PutText(img, label, {x - sz.width / 2, area.y + area.height + 8 + sz.height}, kTickFont);
+    if (vertical_x) {
+      // Written horizontally into its own image and turned: reads bottom to top, ends at the axis.
+      cv::Mat text(sz.height + 6, sz.width + 4, CV_8UC3, cv::Scalar(255, 255, 255));
+      PutText(text, label, {2, sz.height + 1}, kTickFont);
+      cv::Mat turned;
+      cv::rotate(text, turned, cv::ROTATE_90_COUNTERCLOCKWISE);
+      const int x0 = std::clamp(x - turned.cols / 2, 0, o.width - turned.cols);
+      const int y0 = area.y + area.height + 6;
+      const int rows = std::min(turned.rows, o.height - y0);
+      if (rows > 0) turned(cv::Rect(0, 0, turned.cols, rows)).copyTo(img(cv::Rect(x0, y0, turned.cols, rows)));
+    } else {
+      PutText(img, label, {x - sz.width / 2, area.y + area.height + 8 + sz.height}, kTickFont);
+    }
   }
   cv::rectangle(img, area, kBlack, 1, cv::LINE_8);
   if (!o.title.empty()) {
     const cv::Size sz = TextSize(o.title, 0.6, 1);
     PutText(img, o.title, {(o.width - sz.width) / 2, 28}, 0.6, 1);
   }
-  if (!o.x_label.empty()) {
+  if (!o.x_label.empty() && !vertical_x) {  // vertical category labels speak for themselves
     const cv::Size sz = TextSize(o.x_label, 0.5);
     PutText(img, o.x_label, {area.x + (area.width - sz.width) / 2, o.height - 10}, 0.5);
   }
@@ -255,7 +273,8 @@ void WriteLinePlot(const std::string& png_path, const std::vector<PlotSeries>& s
     const cv::Scalar c = Bgr(SeriesColor(static_cast<int>(k)));
     std::vector<cv::Point> run;
     const auto flush = [&] {
-      if (run.size() > 1) cv::polylines(plot, run, false, c, 2, cv::LINE_AA);
+      // Categories are not a continuum: points and error bars only.
+      if (run.size() > 1 && o.x_scale != XScale::kCategorical) cv::polylines(plot, run, false, c, 2, cv::LINE_AA);
       run.clear();
     };
     for (size_t i = 0; i < s.x.size(); ++i) {

@@ -2,6 +2,7 @@
 
 #include "harness/output_dir.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -74,6 +75,11 @@ std::vector<PlotSeries> CurveSeries(const SweepSpec& spec, const SweepCurve& cur
   std::vector<std::string> series_keys;
   std::map<std::string, std::vector<std::string>> series_labels;
   for (const auto& run : ExpandGrid(spec)) {
+    if (std::any_of(curve.where.begin(), curve.where.end(), [&](const auto& w) {
+          return run.axis_values[static_cast<size_t>(AxisIndex(spec, w.first))] != w.second;
+        })) {
+      continue;
+    }
     std::vector<std::string> labels;
     for (int g : group_axes) labels.push_back(run.axis_values[static_cast<size_t>(g)]);
     const std::string key = Join(labels, "\x1f");
@@ -86,6 +92,10 @@ std::vector<PlotSeries> CurveSeries(const SweepSpec& spec, const SweepCurve& cur
   for (const auto& k : series_keys) samples[k].resize(x_axis.values.size());
   for (size_t r = 0; r < table.rows.size(); ++r) {
     if (!IsOk(table, r)) continue;
+    if (std::any_of(curve.where.begin(), curve.where.end(),
+                    [&](const auto& w) { return table.Cell(r, w.first) != w.second; })) {
+      continue;
+    }
     std::vector<std::string> labels;
     for (const auto& g : curve.group) labels.push_back(table.Cell(r, g));
     const auto it = samples.find(Join(labels, "\x1f"));
@@ -133,19 +143,21 @@ std::vector<std::string> WriteSweepReport(const SweepSpec& spec, const SweepTabl
   }
 
   std::string md = "# Sweep " + spec.name + "\n\n";
-  int ok = 0;
+  int ok = 0, degraded = 0;
   std::vector<std::string> failed;
   for (size_t r = 0; r < table.rows.size(); ++r) {
     if (IsOk(table, r)) {
       ++ok;
     } else {
+      degraded += table.Cell(r, "status") == "degraded";
       failed.push_back(table.Cell(r, "id") + ": " + table.Cell(r, "status"));
     }
   }
   const size_t grid = ExpandGrid(spec).size();
   md += "Sweep file `" + spec.file + "`, base scenario `" + spec.base_scenario + "`; " + std::to_string(grid) +
         " runs in the grid, " + std::to_string(table.rows.size()) + " in sweep.csv (" + std::to_string(ok) + " ok, " +
-        std::to_string(failed.size()) + " failed).\n\n";
+        (degraded > 0 ? std::to_string(degraded) + " degraded, " : std::string()) +
+        std::to_string(failed.size() - static_cast<size_t>(degraded)) + " failed).\n\n";
 
   // One table row per axis combination: mean ± std over the seeds' successful runs.
   std::vector<std::string> metrics;
@@ -167,13 +179,14 @@ std::vector<std::string> WriteSweepReport(const SweepSpec& spec, const SweepTabl
   }
   for (const auto& key : combos) {
     std::vector<size_t> rows;
-    int n_all = 0;
+    int n_all = 0, n_degraded = 0;
     for (size_t r = 0; r < table.rows.size(); ++r) {
       std::vector<std::string> labels;
       for (const auto& a : spec.axes) labels.push_back(table.Cell(r, a.name));
       if (Join(labels, "\x1f") != key) continue;
       ++n_all;
       if (IsOk(table, r)) rows.push_back(r);
+      n_degraded += table.Cell(r, "status") == "degraded";
     }
     std::vector<std::string> cells = combo_labels[key];
     cells.push_back(std::to_string(rows.size()) + "/" + std::to_string(n_all));
@@ -183,7 +196,9 @@ std::vector<std::string> WriteSweepReport(const SweepSpec& spec, const SweepTabl
       const Stats st = MeanStd(v);
       char buf[64];
       if (st.n == 0) {
-        std::snprintf(buf, sizeof(buf), "-");
+        // Degraded: the run finished but cannot be trusted (the track lost throughout, a
+        // camera that never saw the robot); its figures are in sweep.csv.
+        std::snprintf(buf, sizeof(buf), "%s", n_degraded > 0 ? "degraded" : "-");
       } else {
         std::snprintf(buf, sizeof(buf), "%.3g ± %.2g", st.mean, st.std);
       }
@@ -191,13 +206,16 @@ std::vector<std::string> WriteSweepReport(const SweepSpec& spec, const SweepTabl
     }
     md += "| " + Join(cells, " | ") + " |\n";
   }
-  md += "\nMean ± sample standard deviation over the successful runs (seeds) of each combination.\n";
+  md += "\nMean ± sample standard deviation over the successful runs (seeds) of each combination; the "
+        "curves average the same runs. `degraded`: no run of the combination could be trusted (the track "
+        "lost throughout, or a camera never saw the robot); sweep.csv has their figures.\n";
   if (!spec.curves.empty()) {
     md += "\n## Curves\n\n";
     for (const auto& c : spec.curves) md += "![" + c.title + "](" + c.name + ".png)\n\n";
   }
   if (!failed.empty()) {
-    md += "\n## Failed runs\n\nLogs: `runs/<id>/log.txt`.\n\n";
+    md += degraded > 0 ? "\n## Degraded and failed runs\n\nLogs: `runs/<id>/log.txt`; warnings: `runs/<id>/summary.json`.\n\n"
+                       : "\n## Failed runs\n\nLogs: `runs/<id>/log.txt`.\n\n";
     for (const auto& f : failed) md += "- " + f + "\n";
   }
   const std::string path = (fs::path(out_dir) / "report.md").string();

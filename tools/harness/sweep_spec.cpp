@@ -19,7 +19,9 @@ std::string YamlText(const YAML::Node& n) {
   if (n.IsScalar()) return n.Scalar();
   if (n.IsNull()) return "null";
   YAML::Emitter e;
-  e << YAML::Flow << n;
+  e.SetSeqFormat(YAML::Flow);  // flow style at every depth: one line, for --set and --list
+  e.SetMapFormat(YAML::Flow);
+  e << n;
   return e.c_str();
 }
 
@@ -228,7 +230,7 @@ SweepSpec LoadSweep(const std::string& path) {
     for (size_t i = 0; i < curves.size(); ++i) {
       const std::string cpath = "curves[" + std::to_string(i) + "]";
       const YAML::Node c = curves[i];
-      r.CheckKeys(c, cpath, {"name", "x", "y", "group", "x_scale", "y_scale", "title"});
+      r.CheckKeys(c, cpath, {"name", "x", "y", "group", "x_scale", "y_scale", "title", "where"});
       SweepCurve curve;
       curve.x = r.Text(c, "x", cpath);
       curve.y = r.Text(c, "y", cpath);
@@ -247,8 +249,29 @@ SweepSpec LoadSweep(const std::string& path) {
       for (const auto& g : curve.group) {
         if (!is_axis(g)) unknown_axis(c["group"], cpath + ".group", g);
       }
+      if (const YAML::Node w = c["where"]) {
+        if (!w.IsMap()) r.Fail(w, cpath + ".where", "expected a map of axis names to values, e.g. {tracker: articulated}");
+        for (const auto& kv : w) {
+          const std::string axis = kv.first.as<std::string>();
+          const std::string wpath = cpath + ".where." + axis;
+          if (!is_axis(axis)) unknown_axis(kv.first, wpath, axis);
+          const std::string value = kv.second.IsScalar() ? kv.second.Scalar() : "";
+          const SweepAxis& a = *std::find_if(s.axes.begin(), s.axes.end(), [&](const SweepAxis& x) { return x.name == axis; });
+          std::vector<std::string> labels;
+          for (const auto& v : a.values) labels.push_back(v.label);
+          if (std::find(labels.begin(), labels.end(), value) == labels.end()) {
+            r.Fail(kv.second, wpath, config::UnknownName("value '" + value + "'", value, labels, "values of axis '" + axis + "'"));
+          }
+          curve.where.emplace_back(axis, value);
+        }
+      }
       for (char& ch : curve.name) {
         if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_' && ch != '-' && ch != '.') ch = '_';
+      }
+      for (const auto& other : s.curves) {
+        if (other.name == curve.name) {
+          r.Fail(c, cpath, "two curves are named '" + curve.name + "' (their PNG): give one a `name`");
+        }
       }
       s.curves.push_back(curve);
     }

@@ -34,6 +34,8 @@ struct SweepCurve {
   bool y_log = false;               ///< y_scale: log (else linear)
   std::string x_scale = "auto";    ///< auto (linear when every x is a number, else categorical), linear, symlog, categorical
   std::string title;
+  /// Only the runs with these axis values (axis name -> value label), e.g. {tracker: articulated}.
+  std::vector<std::pair<std::string, std::string>> where;
 };
 
 struct SweepSpec {
