@@ -3,6 +3,7 @@ add_library(robots STATIC
   camera.cpp
   dh.cpp
   dh_check.cpp
+  gravity.cpp
   kinematics.cpp
   link_cloud.cpp
   mesh.cpp

@@ -19,7 +19,7 @@ function(armsight_test name)
 endfunction()
 
 armsight_test(robots_test
-  SOURCES robots/dh_test.cpp robots/kinematics_test.cpp robots/link_cloud_test.cpp
+  SOURCES robots/dh_test.cpp robots/gravity_test.cpp robots/kinematics_test.cpp robots/link_cloud_test.cpp
           robots/mesh_io_test.cpp robots/mesh_test.cpp robots/primitives_test.cpp
           robots/resource_path_test.cpp robots/surface_cloud_test.cpp robots/tool_mount_test.cpp
           robots/urdf_loader_test.cpp

@@ -1,5 +1,6 @@
 # The reality gap: joint and TCP error when the tracker's belief differs from the truth, one
-# error class at a time (extrinsics, intrinsics, time, kinematics, model, clutter), and two
+# error class at a time (extrinsics, intrinsics, time, kinematics, model, clutter, compliant
+# joints sagging under gravity while the encoders read the motors), and two
 # "realistic cell" rows that combine what a careful integrator would still have: with the camera
 # poses measured by hand, and with them calibrated in the loop (`armsight calibrate`'s robot-as-
 # target method on the scenario's own frames). docs/reality_gap.md explains each key; the
@@ -49,6 +50,9 @@ axes:
         belief.intrinsics: {focal_error_pct: 0.5, principal_point_error_px: 2}
         belief.time: {stagger_s: 0.002, jitter_s: 0.001, latency_s: 0.03}
         belief.robot: {link_error_mm: 0.5, joint_zero_error_deg: 0.1}
+      encoders: {tracker.prior.std_deg: 0.05}                      # joint encoders fused (0.05 deg), rigid arm
+      gravity_sag_encoders: {tracker.prior.std_deg: 0.05, belief.robot.joint_stiffness_nm_per_rad: 3000}
+      gravity_sag_dynamic: {physics.mode: dynamic, tracker.prior.std_deg: 0.05, belief.robot.joint_stiffness_nm_per_rad: 3000}
 repetitions: 2
 curves:
   - {x: gap, y: joint_rms_deg_mean, y_scale: log,

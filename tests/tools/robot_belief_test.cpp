@@ -6,6 +6,8 @@
 #include "harness/belief_calibration.hpp"
 #include "harness/run_job.hpp"
 #include "harness/scenario.hpp"
+#include "harness/sim_frames.hpp"
+#include "robots/gravity.hpp"
 #include "robots/kinematics.hpp"
 #include "test_util.hpp"
 
@@ -113,6 +115,23 @@ TEST(RobotBelief, CalibrationInTheLoopGivesTheCalibratedPoses) {
     EXPECT_GT(plane[i].pose_error_m, robot[i].pose_error_m);
     EXPECT_NEAR(guess[i].pose_error_m, 0.030, 1e-12);
   }
+}
+
+// Compliant joints: the links sag past the motors by the gravity torque / stiffness; WithoutSag
+// (what encoders read) inverts WithSag; the truth the robot is rendered and scored at is sagged.
+TEST(RobotBelief, CompliantJointsSagUnderGravity) {
+  const Scenario s = LoadScenario(Moving(), {"belief.robot.joint_stiffness_nm_per_rad=3000"});
+  Eigen::VectorXd q_motor(6);
+  q_motor << 0.2, 0.5, -0.3, 0.4, 0.7, 0;
+  const Eigen::VectorXd q_link = WithSag(s, q_motor);
+  EXPECT_TRUE((q_link - q_motor).isApprox(GravitySag(s.robot, q_motor, s.physics.gravity, 3000), 1e-9));
+  EXPECT_GT(q_link[1] - q_motor[1], 0.001);  // the shoulder, leaning forward, sags forward
+  EXPECT_LT((WithoutSag(s, q_link) - q_motor).cwiseAbs().maxCoeff(), 1e-9);
+  sim::JointState unused;
+  EXPECT_TRUE(TruthAt(s, unused, 0.5).isApprox(WithSag(s, s.trajectory->Position(0.5)), 1e-15));
+  const Scenario rigid = LoadScenario(Moving());
+  EXPECT_TRUE(WithSag(rigid, q_motor).isApprox(q_motor, 0));
+  EXPECT_FALSE(s.belief.IsTruth());
 }
 
 // The tracker fits its own model to what it sees: with every joint zero 1 deg off, its joint

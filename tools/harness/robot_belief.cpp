@@ -16,13 +16,14 @@ namespace {
 constexpr std::uint64_t kRobotBeliefSalt = 0x12B0BE11EFull;  // differs from the cameras' draws
 
 struct Sizes {
-  double link_error_m = 0, joint_zero_error_rad = 0;
+  double link_error_m = 0, joint_zero_error_rad = 0, joint_stiffness = 0;
 };
 
 const std::vector<config::Field<Sizes>>& SizeFields() {
   static const std::vector<config::Field<Sizes>> f = {
       config::Number("link_error_mm", &Sizes::link_error_m, config::Range::Closed(0, 1000), 1e-3),
       config::Angle("joint_zero_error_deg", &Sizes::joint_zero_error_rad, config::Range::Closed(0, 180)),
+      config::Number("joint_stiffness_nm_per_rad", &Sizes::joint_stiffness, config::Range::AtLeast(0)),
   };
   return f;
 }
@@ -45,6 +46,7 @@ RobotBelief RobotBeliefFromYaml(const YAML::Node& node, const config::YamlReader
   config::ReadFields(node, r, key, SizeFields(), sizes, {"model", "unmodelled"});
   b.link_error_m = sizes.link_error_m;
   b.joint_zero_error_rad = sizes.joint_zero_error_rad;
+  b.joint_stiffness = sizes.joint_stiffness;
   if (node["model"]) {
     const std::string text = r.Text(node, "model", key);
     b.model_path = std::filesystem::path(text).is_absolute() ? text : (std::filesystem::path(dir) / text).string();
@@ -122,6 +124,7 @@ nlohmann::ordered_json RobotBeliefSummary(const RobotBelief& b, const RobotModel
   j["model"] = b.model_path.empty() ? truth.source : believed.source;
   j["link_error_mm"] = b.link_error_m * 1e3;
   j["joint_zero_error_deg"] = b.joint_zero_error_rad * 180 / M_PI;
+  if (b.joint_stiffness > 0) j["joint_stiffness_nm_per_rad"] = b.joint_stiffness;
   nlohmann::ordered_json unmodelled = nlohmann::ordered_json::array();
   for (const Attachment& a : b.unmodelled) unmodelled.push_back(a.name + " on " + a.link);
   j["unmodelled"] = unmodelled;

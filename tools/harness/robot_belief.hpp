@@ -7,6 +7,7 @@
 ///       model: ../robots/irb120            # another URDF (folder or file) as the tracker's model
 ///       link_error_mm: 1                   # every joint origin moved by exactly this (seeded)
 ///       joint_zero_error_deg: 0.3          # every revolute joint's zero off by exactly this
+///       joint_stiffness_nm_per_rad: 20000  # compliant joints: the arm sags under gravity
 ///       unmodelled:                        # on the true robot, not in the tracker's model
 ///         - {name: cable_hose, link: link_2, shape: cylinder, radius: 0.015, length: 0.24,
 ///            xyz: [-0.05, 0.13, 0.13], rpy_deg: [0, 0, 0]}
@@ -41,8 +42,15 @@ struct RobotBelief {
   double link_error_m = 0;           ///< YAML link_error_mm
   double joint_zero_error_rad = 0;   ///< YAML joint_zero_error_deg
   std::vector<Attachment> unmodelled;
+  /// YAML joint_stiffness_nm_per_rad: compliant joints (0: rigid). The true links sag under
+  /// gravity by tau / stiffness past their motors' angles (robots/gravity.hpp): the robot is
+  /// rendered and scored at the sagged angles, while the encoders (tracker.prior) read the
+  /// motors' (harness/sim_frames.hpp, WithSag).
+  double joint_stiffness = 0;
 
-  bool IsTruth() const { return model_path.empty() && link_error_m == 0 && joint_zero_error_rad == 0 && unmodelled.empty(); }
+  bool IsTruth() const {
+    return model_path.empty() && link_error_m == 0 && joint_zero_error_rad == 0 && unmodelled.empty() && joint_stiffness == 0;
+  }
 };
 
 /// Reads `belief.robot` (absent node: the truth); `dir` resolves a relative model path; link

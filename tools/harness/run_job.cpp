@@ -6,6 +6,7 @@
 #include "harness/resource_log.hpp"
 #include "harness/run_outputs.hpp"
 #include "harness/sim_frame_source.hpp"
+#include "harness/sim_frames.hpp"
 #include "harness/tracking_loop.hpp"
 #include "tracker/tracker_factory.hpp"
 
@@ -50,6 +51,7 @@ void WriteRunReport(const fs::path& out, const Scenario& s, const std::vector<Ca
       f << "The tracker's robot model: `" << (rb.model_path.empty() ? s.robot.source : rb.model_path) << "`, every joint origin "
         << FixedOrNan(rb.link_error_m * 1e3, 2) << " mm and every revolute joint's zero " << FixedOrNan(rb.joint_zero_error_rad * 180 / M_PI, 3)
         << "° off the true robot's";
+      if (rb.joint_stiffness > 0) f << "; its joints compliant (" << FixedOrNan(rb.joint_stiffness, 0) << " N m/rad): the links sag under gravity";
       for (size_t i = 0; i < rb.unmodelled.size(); ++i) {
         f << (i ? ", " : "; not in it: ") << rb.unmodelled[i].name << " (on " << rb.unmodelled[i].link << ")";
       }
@@ -114,12 +116,12 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   loop.latency_s = s.timing.realtime ? s.belief.latency_s : 0.0;
   loop.truth = [&](long index, double) {
     return std::optional<Eigen::VectorXd>(score_delay > 0 ? source.TruthAt(source.FrameTime(index) + score_delay)
-                                                          : Eigen::VectorXd(source.truth().q));
+                                                          : WithSag(s, source.truth().q));
   };
   if (s.tracker.prior.enabled) {
     loop.prior = [&](const std::optional<Eigen::VectorXd>& q_true) {
       tracker::Prior prior;
-      prior.q = *q_true;
+      prior.q = WithoutSag(s, *q_true);  // encoders read the motors, not the sagged links
       for (int j = 0; j < dof; ++j) prior.q[j] += s.tracker.prior.bias_rad + s.tracker.prior.std_rad * encoder_noise(encoder_rng);
       prior.std = Eigen::VectorXd::Constant(dof, s.tracker.prior.std_rad);
       return std::optional<tracker::Prior>(prior);
@@ -161,7 +163,19 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   const std::vector<CameraBelief>& resolved = source.beliefs();
   if (!s.belief.IsTruth()) {
     j["belief"] = BeliefSummary(s.belief, s.cameras, resolved);
-    if (!s.belief.robot.IsTruth()) j["belief"]["robot"] = RobotBeliefSummary(s.belief.robot, s.robot, robot);
+    if (!s.belief.robot.IsTruth()) {
+      j["belief"]["robot"] = RobotBeliefSummary(s.belief.robot, s.robot, robot);
+      if (s.belief.robot.joint_stiffness > 0) {
+        // The largest sag of each joint over the scored frames: what encoders miss.
+        std::vector<double> sag_max(static_cast<size_t>(dof), 0.0);
+        for (const FrameRecord& r : result.records) {
+          if (!r.q_true) continue;
+          const Eigen::VectorXd sag = *r.q_true - WithoutSag(s, *r.q_true);
+          for (int k = 0; k < dof; ++k) sag_max[static_cast<size_t>(k)] = std::max(sag_max[static_cast<size_t>(k)], std::abs(sag[k]) * 180 / M_PI);
+        }
+        j["belief"]["robot"]["sag_max_deg"] = sag_max;
+      }
+    }
   }
   AppendScores(j, sum, s.scored_joints, true, s.timing.realtime);
   // Measured, so only in realtime mode (lockstep summaries are byte-identical); resources.csv has them always.

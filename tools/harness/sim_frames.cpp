@@ -1,5 +1,6 @@
 #include "harness/sim_frames.hpp"
 
+#include "robots/gravity.hpp"
 #include "robots/kinematics.hpp"
 #include "sim/scene_builder.hpp"
 
@@ -12,7 +13,21 @@ sim::ScenePoser TruthPoser(const Scenario& s, const sim::JointState& state) {
 }
 
 Eigen::VectorXd TruthAt(const Scenario& s, const sim::JointState& state, double t) {
-  return s.physics.kinematic ? s.trajectory->Position(t) : Eigen::VectorXd(state.q + state.qd * (t - state.time));
+  return WithSag(s, s.physics.kinematic ? s.trajectory->Position(t) : Eigen::VectorXd(state.q + state.qd * (t - state.time)));
+}
+
+Eigen::VectorXd WithSag(const Scenario& s, const Eigen::VectorXd& q_motor) {
+  const double k = s.belief.robot.joint_stiffness;
+  if (!(k > 0)) return q_motor;
+  return q_motor + GravitySag(s.robot, q_motor, s.physics.gravity, k);
+}
+
+Eigen::VectorXd WithoutSag(const Scenario& s, const Eigen::VectorXd& q_link) {
+  const double k = s.belief.robot.joint_stiffness;
+  if (!(k > 0)) return q_link;
+  Eigen::VectorXd q = q_link;
+  for (int i = 0; i < 5; ++i) q = q_link - GravitySag(s.robot, q, s.physics.gravity, k);
+  return q;
 }
 
 tracker::DepthFrame ToDepthFrame(const sim::CameraConfig& c, const sim::CapturedFrame& f) {

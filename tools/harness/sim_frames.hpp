@@ -13,8 +13,16 @@ namespace armsight::harness {
 /// mode; in dynamic mode `state` (the world's last joint state, which the caller keeps current)
 /// extrapolated with its joint velocity (sub-exposure instants around a frame).
 sim::ScenePoser TruthPoser(const Scenario& scenario, const sim::JointState& state);
-/// The true joint positions at sim time t, as TruthPoser poses them.
+/// The true joint positions at sim time t, as TruthPoser poses them (the links' angles: with
+/// compliant joints, belief.robot.joint_stiffness_nm_per_rad, sagged past the motors').
 Eigen::VectorXd TruthAt(const Scenario& scenario, const sim::JointState& state, double t);
+
+/// The links' angles for the motors' angles `q_motor`: q_motor + the gravity sag
+/// (robots/gravity.hpp) with compliant joints, else q_motor.
+Eigen::VectorXd WithSag(const Scenario& scenario, const Eigen::VectorXd& q_motor);
+/// The motors' angles (what encoders read) for the links' angles: the inverse of WithSag, by
+/// fixed-point iteration (the sag changes little over a sag's distance).
+Eigen::VectorXd WithoutSag(const Scenario& scenario, const Eigen::VectorXd& q_link);
 
 /// The frame of camera `c` as the tracker sees it (depth, intrinsics, T_world_camera, time).
 tracker::DepthFrame ToDepthFrame(const sim::CameraConfig& c, const sim::CapturedFrame& f);
