@@ -44,15 +44,17 @@ TEST(TrackEndToEnd, TheSimulatedDeviceItsRecordingAndTheRenderMatchTheRun) {
   // Intrinsics from the render's camera_info (the device's float field of view would round fx).
   const std::string info = " --camera-info r200_front=" + (tmp / "render/r200_front/camera_info.yaml") +
                            " --camera-info r200_left=" + (tmp / "render/r200_left/camera_info.yaml");
+  // Generous device timeouts: they bound a stall, not the speed, and the suite's heaviest tests
+  // may share the cores (this test failed once in a full -j2 run, after 21 s, and not again).
   auto track = [&](const std::string& sources, const std::string& out) {
     const test::CommandResult r = test::RunCommand(test::SimEnvPrefix() + test::Armsight() + " track " + sources + " --rig " + rig +
-                                                   " --speed max --timeout " + test::AllowanceArg(10) + info + " --quiet --out " + (tmp / out));
+                                                   " --speed max --timeout " + test::AllowanceArg(30) + info + " --quiet --out " + (tmp / out));
     EXPECT_EQ(r.exit_code, 0) << out << ": " << r.err;
     return test::ReadCsv(tmp / (out + "/estimates.csv"));
   };
   const auto live = track("--source openni2:any", "live");
   const test::CommandResult rec = test::RunCommand(test::SimEnvPrefix() + test::Armsight() + " record --source openni2:any --out " +
-                                                   (tmp / "rec.oni") + " --speed max --timeout " + test::AllowanceArg(5));
+                                                   (tmp / "rec.oni") + " --speed max --timeout " + test::AllowanceArg(30));
   ASSERT_EQ(rec.exit_code, 0) << rec.err;
   const auto oni = track("--source oni:" + (tmp / "rec/r200_front.oni") + " --source oni:" + (tmp / "rec/r200_left.oni"), "oni");
   const auto dir = track("--source dir:" + (tmp / "render"), "dir");
