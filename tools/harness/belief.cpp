@@ -64,7 +64,14 @@ const std::vector<config::Field<CameraOffset>>& OffsetFields() {
   return f;
 }
 
-/// A unit vector in a direction drawn from `rng` (isotropic: a normalised Gaussian 3-vector).
+double Gaussian(std::uint64_t seed, double std) {
+  if (std <= 0) return 0;
+  std::mt19937_64 rng(seed);
+  return std::normal_distribution<double>(0.0, std)(rng);
+}
+
+}  // namespace
+
 Eigen::Vector3d RandomDirection(std::mt19937_64& rng) {
   std::normal_distribution<double> n(0.0, 1.0);
   Eigen::Vector3d v;
@@ -73,14 +80,6 @@ Eigen::Vector3d RandomDirection(std::mt19937_64& rng) {
   } while (v.norm() < 1e-9);
   return v.normalized();
 }
-
-double Gaussian(std::uint64_t seed, double std) {
-  if (std <= 0) return 0;
-  std::mt19937_64 rng(seed);
-  return std::normal_distribution<double>(0.0, std)(rng);
-}
-
-}  // namespace
 
 bool Belief::IsTruth() const {
   if (extrinsic_error_m != 0 || extrinsic_error_rad != 0 || focal_error != 0 || principal_point_error_px != 0 ||

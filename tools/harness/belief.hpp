@@ -26,6 +26,7 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <map>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -87,6 +88,10 @@ struct CameraBelief {
 /// (seed, i); the explicit offsets of belief.cameras are applied after it.
 std::vector<CameraBelief> ResolveBelief(const Belief& belief, const std::vector<sim::CameraConfig>& cameras,
                                         std::uint64_t seed);
+
+/// A unit vector in a direction drawn from `rng` (isotropic: a normalised Gaussian 3-vector);
+/// the seeded errors' directions.
+Eigen::Vector3d RandomDirection(std::mt19937_64& rng);
 
 /// The extra capture delay of camera `camera_index` in frame `frame_index` (N(0, jitter_s^2),
 /// seeded), and the error of the stamp of frame set `frame_index` (N(0, stamp_jitter_s^2)).

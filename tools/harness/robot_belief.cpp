@@ -1,6 +1,7 @@
 #include "harness/robot_belief.hpp"
 
 #include "config/yaml_fields.hpp"
+#include "harness/belief.hpp"
 #include "harness/scoring.hpp"
 #include "sim/camera_capture.hpp"
 #include "sim/environment_yaml.hpp"
@@ -90,13 +91,9 @@ RobotModel BelievedRobot(const RobotBelief& b, const RobotModel& truth, RobotMod
     Joint& j = model.joints[model.q_joints[i]];
     std::mt19937_64 rng(sim::FrameSeed(seed ^ kRobotBeliefSalt, i, -1));
     // Always draw both, so that one error's direction does not depend on the other's size.
-    std::normal_distribution<double> n(0.0, 1.0);
-    Eigen::Vector3d dir;
-    do {
-      dir = Eigen::Vector3d(n(rng), n(rng), n(rng));
-    } while (dir.norm() < 1e-9);
+    const Eigen::Vector3d dir = RandomDirection(rng);
     const double sign = std::uniform_int_distribution<int>(0, 1)(rng) ? 1.0 : -1.0;
-    j.T_parent_joint.translation() += b.link_error_m * dir.normalized();
+    j.T_parent_joint.translation() += b.link_error_m * dir;
     if (j.type == JointType::kRevolute || j.type == JointType::kContinuous) {
       // The believed joint frame at q is the true one at q + sign * error: a zero offset.
       j.T_parent_joint.linear() = j.T_parent_joint.linear() *
