@@ -19,6 +19,9 @@ namespace armsight::test {
 inline std::string SourceDir() { return ARMSIGHT_SOURCE_DIR; }
 inline std::string BinDir() { return ARMSIGHT_BIN_DIR; }
 inline std::string BundledRobot() { return SourceDir() + "/robots/irb120"; }
+/// The bundled paper scenarios, the usual bases of scenario-level tests.
+inline std::string PaperScenario() { return SourceDir() + "/scenarios/paper_2xr200.yaml"; }
+inline std::string PaperStaticScenario() { return SourceDir() + "/scenarios/paper_2xr200_static.yaml"; }
 inline std::string ThirdPartyUrdf() {
   return SourceDir() + "/tests/data/abb_irb120_support/urdf/irb120_3_58.urdf";
 }

@@ -18,8 +18,8 @@ namespace {
 using test::ErrorOf;
 using test::TempDir;
 
-std::string Static() { return test::SourceDir() + "/scenarios/paper_2xr200_static.yaml"; }
-std::string Moving() { return test::SourceDir() + "/scenarios/paper_2xr200.yaml"; }
+std::string Static() { return test::PaperStaticScenario(); }
+std::string Moving() { return test::PaperScenario(); }
 
 double AngleBetween(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
   return Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();

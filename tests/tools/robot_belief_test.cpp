@@ -20,8 +20,8 @@ namespace {
 using test::ErrorOf;
 using test::TempDir;
 
-std::string Static() { return test::SourceDir() + "/scenarios/paper_2xr200_static.yaml"; }
-std::string Moving() { return test::SourceDir() + "/scenarios/paper_2xr200.yaml"; }
+std::string Static() { return test::PaperStaticScenario(); }
+std::string Moving() { return test::PaperScenario(); }
 constexpr double kDeg = M_PI / 180;
 
 TEST(RobotBelief, AJointZeroErrorIsExactlyAnOffsetOfThatJoint) {
