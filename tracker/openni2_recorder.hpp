@@ -3,9 +3,17 @@
 /// openni::Recorder (lossless), as `armsight record` does.
 ///
 /// One device: `out`. Several (`any`): one file per device, `<out stem>/<camera>.oni` beside
-/// `out` (so that `oni:` names each camera as the rig does: by the file's stem), because OpenNI2's OniFile player opens only the first depth stream of a file (its
-/// PlayerDevice::createStream takes the first source of the sensor type), so a second depth
-/// stream in one file could not be played back.
+/// `out` (so that `oni:` names each camera as the rig does: by the file's stem), because OpenNI2's
+/// OniFile player opens only the first depth stream of a file (its PlayerDevice::createStream
+/// takes the first source of the sensor type), so a second depth stream in one file could not be
+/// played back.
+///
+/// One device per process: OpenNI2 2.2's lossless depth compressor
+/// (XnStreamCompressDepth16ZWithEmbTable, run on each Recorder's own thread) keeps its value
+/// table in a function-static array, so two Recorders of one process that compress at the same
+/// moment corrupt each other's frames (and a corrupt file can crash the player that reads it).
+/// RecordOni therefore records one device; PlanRecording says what a recording of several writes,
+/// and `armsight record` runs one RecordOni process per device (docs/openni2.md).
 ///
 /// Every frame the reader takes is recorded; with speed 0 (`--speed max`) the devices that
 /// support a playback speed (the simulated device) run in OpenNI2's manual mode, one frame per
@@ -34,8 +42,23 @@ struct RecordSummary {
   double seconds = 0;               ///< wall time
 };
 
-/// Throws std::runtime_error naming the source or file. `progress(sets)` after each set.
-/// With frames > 0, a device that stops before is an error ("... no frame for N s ...").
+/// One device of a recording: its URI, its camera name, and the file it is recorded into.
+struct RecordTarget {
+  std::string uri;
+  std::string camera;
+  std::string file;
+};
+
+/// The devices `options.device` selects, each opened once for its camera name, with its file
+/// (one device: options.out; several: <out stem>/<camera>.oni). Throws std::runtime_error naming
+/// the source (no device, an unknown URI, a device without a depth stream or in a mode that is
+/// not depth) and std::invalid_argument for no output file or two devices of one camera name.
+std::vector<RecordTarget> PlanRecording(const RecordOptions& options);
+
+/// Records the one device `options.device` selects into options.out. Throws
+/// std::invalid_argument when it selects several (see the file comment), std::runtime_error
+/// naming the source or file otherwise. `progress(frames)` after each frame. With frames > 0, a
+/// device that stops before is an error ("... no frame for N s ...").
 RecordSummary RecordOni(const RecordOptions& options, const std::function<void(long)>& progress = {});
 
 }  // namespace armsight::tracker

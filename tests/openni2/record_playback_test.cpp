@@ -3,6 +3,7 @@
 #include "sim_env.hpp"
 
 #include "harness/sim_frame_source.hpp"
+#include "tracker/openni2_recorder.hpp"
 #include "tracker/source_uri.hpp"
 
 #include <gtest/gtest.h>
@@ -31,11 +32,17 @@ TEST(RecordPlayback, EveryFrameOfBothDevicesIsRecordedAndPlaysBackBitIdentical) 
                                                  " record --source openni2:any --out " + out + " --speed max --timeout " + test::AllowanceArg(5));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("recorded 7 frame set(s) of 2 camera(s)"), std::string::npos) << r.out;
+  // Recorded again: byte for byte the same files. (Two OpenNI2 Recorders in one process corrupt
+  // each other's frames: the depth compressor's table is static. One process per device.)
+  const test::CommandResult again = test::RunCommand(test::SimEnvPrefix() + test::Armsight() + " record --source openni2:any --out " +
+                                                     tmp / "again.oni" + " --speed max --timeout " + test::AllowanceArg(5));
+  ASSERT_EQ(again.exit_code, 0) << again.err;
   const harness::Scenario s = test::LoadSimScenario();
   for (int camera = 0; camera < 2; ++camera) {
     const std::string name = s.cameras[static_cast<size_t>(camera)].name;
     const std::string file = tmp / ("rec/" + name + ".oni");
     ASSERT_TRUE(std::filesystem::exists(file)) << r.out;
+    EXPECT_TRUE(test::ReadText(file) == test::ReadText(tmp / ("again/" + name + ".oni"))) << name << ": two recordings differ";
     const std::vector<tracker::DepthFrame> want = SimFrames(s, camera);
     ASSERT_EQ(static_cast<long>(want.size()), test::kSimFrames);
     tracker::SourceOptions o;
@@ -93,6 +100,29 @@ TEST(RecordPlayback, EveryFrameOfBothDevicesIsRecordedAndPlaysBackBitIdentical) 
   EXPECT_EQ(tracker::OpenFrameSource("oni:" + (tmp / "rec/r200_left.oni") + "#left")->Cameras()[0].name, "left");
   const std::string missing = ErrorOf([&] { tracker::OpenFrameSource("oni:" + tmp / "none.oni"); });
   EXPECT_NE(missing.find("recording not found: " + tmp / "none.oni"), std::string::npos) << missing;
+}
+
+TEST(RecordPlayback, SeveralDevicesArePlannedAsOneFileEachAndOneProcessRecordsOne) {
+  test::UseSimDevice();
+  test::TempDir tmp;
+  tracker::RecordOptions o;
+  o.device = "any";
+  o.out = tmp / "take.oni";
+  const std::vector<tracker::RecordTarget> plan = tracker::PlanRecording(o);
+  ASSERT_EQ(plan.size(), 2u);
+  EXPECT_EQ(plan[0].camera, "r200_front");
+  EXPECT_EQ(plan[0].file, tmp / "take/r200_front.oni");
+  EXPECT_EQ(plan[1].camera, "r200_left");
+  EXPECT_EQ(plan[1].file, tmp / "take/r200_left.oni");
+  EXPECT_EQ(plan[1].uri, test::SimUri("r200_left"));
+  EXPECT_EQ(ErrorOf([&] { tracker::RecordOni(o); }),
+            "openni2:any: 2 devices; one process records one (OpenNI2's depth compressor is not thread-safe): name one "
+            "with openni2:URI, or let `armsight record` start one process per device");
+  EXPECT_FALSE(std::filesystem::exists(tmp / "take")) << "nothing written";
+  o.device = test::SimUri("r200_left");
+  const std::vector<tracker::RecordTarget> one = tracker::PlanRecording(o);
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0].file, o.out);
 }
 
 }  // namespace
