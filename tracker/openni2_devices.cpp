@@ -2,16 +2,24 @@
 
 #include "tracker/openni2_session.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 namespace armsight::tracker::openni2 {
 
 DepthDevice::~DepthDevice() {
   if (depth) {
     depth->stop();
+    // Debian's OniFile (2.2.0.33) player thread walks its stream list without the list's lock
+    // (PlayerDevice::MainLoop), and in a tight loop while a stream is started at the end of the
+    // recording; PlayerDevice::destroyStream unlinks and deletes the stream meanwhile: a
+    // use-after-free, a crash in about one of a hundred closes. Once the thread has seen the stream
+    // stopped it checks the list only every 10 ms, so the close waits for that first.
+    if (device && device->isFile()) std::this_thread::sleep_for(std::chrono::milliseconds(30));
     depth->destroy();
   }
   if (device) device->close();

@@ -74,6 +74,18 @@ TEST(RecordPlayback, EveryFrameOfBothDevicesIsRecordedAndPlaysBackBitIdentical) 
     EXPECT_FALSE(from4->Next().has_value());
   }
 
+  // Opened, read to its end and closed again and again: OniFile's player thread must not see a
+  // closed stream (it crashed in about one of a hundred closes; tracker/openni2_devices.cpp).
+  for (int i = 0; i < 20; ++i) {
+    tracker::SourceOptions o;
+    o.speed = 0;
+    o.timeout_s = test::Allowance(2);
+    auto source = tracker::OpenFrameSource("oni:" + tmp / "rec/r200_left.oni", o);
+    long n = 0;
+    while (source->Next()) ++n;
+    ASSERT_EQ(n, test::kSimFrames) << "open " << i;
+  }
+
   // A truncated recording (its first 2 kB) and a garbage file: errors naming the file.
   const std::string truncated = tmp / "truncated.oni", garbage = tmp / "garbage.oni";
   {

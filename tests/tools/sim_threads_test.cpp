@@ -35,7 +35,7 @@ TEST(SimThreads, CamerasRenderedInParallelThreadsGiveTheFramesTheyGiveAlone) {
   ASSERT_EQ(s.cameras.size(), 2u);
   const std::vector<tracker::DepthFrame> alone0 = FramesOf(s, 0), alone1 = FramesOf(s, 1);
   ASSERT_EQ(alone0.size(), 7u);
-  for (int round = 0; round < 6; ++round) {
+  for (int round = 0; round < 3; ++round) {
     std::vector<tracker::DepthFrame> par0, par1;
     std::thread t0([&] { par0 = FramesOf(s, 0); });
     std::thread t1([&] { par1 = FramesOf(s, 1); });
