@@ -43,13 +43,14 @@ struct Hit {
 // how far outside the triangle (in pixels, focal length `f`) the ray may pass and still count as
 // inside: the rasteriser decides coverage with 1/256-px fixed-point edges, so a pixel centre it
 // gives to a triangle can lie ~1e-4 px beyond that triangle's exact edge.
-Hit IntersectSeen(const SceneObject& o, const Eigen::Isometry3d& T, std::uint32_t t, const Eigen::Vector3d& ray,
+// `V`: the object's vertices in the camera frame.
+Hit IntersectSeen(const SceneObject& o, const std::vector<Eigen::Vector3d>& V, std::uint32_t t, const Eigen::Vector3d& ray,
                   double f, double tol_px) {
   Hit h;
   const Eigen::Vector3i& tri = o.mesh->triangles[t];
-  const Eigen::Vector3d a = T * o.mesh->vertices[tri[0]];
-  const Eigen::Vector3d b = T * o.mesh->vertices[tri[1]];
-  const Eigen::Vector3d c = T * o.mesh->vertices[tri[2]];
+  const Eigen::Vector3d& a = V[static_cast<size_t>(tri[0])];
+  const Eigen::Vector3d& b = V[static_cast<size_t>(tri[1])];
+  const Eigen::Vector3d& c = V[static_cast<size_t>(tri[2])];
   const Eigen::Vector3d n = (b - a).cross(c - a);
   const double denom = n.dot(ray);
   if (std::abs(denom) < 1e-15 * n.norm()) return h;  // edge-on
@@ -78,6 +79,7 @@ struct Renderer::Impl {
     GLuint list = 0;
   };
   std::vector<Cached> lists;
+  std::vector<std::vector<Eigen::Vector3d>> vertices;  // per object, camera frame (reused)
   // Undistorted normalised coordinates of every output pixel, for the last distorted intrinsics.
   CameraIntrinsics map_K;
   std::vector<Eigen::Vector2d> undistorted;
@@ -212,8 +214,17 @@ DepthView Renderer::Render(const Scene& scene, const CameraIntrinsics& K,
   glFinish();
 
   // Exact depth per output pixel: the seen triangle's plane, intersected with the pixel's ray.
-  std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>> T_camera_object(scene.objects.size());
-  for (size_t i = 0; i < scene.objects.size(); ++i) T_camera_object[i] = T_camera_world * scene.objects[i].T_world_object;
+  // Every vertex in the camera frame once per render (not three per pixel).
+  std::vector<std::vector<Eigen::Vector3d>>& V_camera = impl_->vertices;
+  V_camera.resize(scene.objects.size());
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    const SceneObject& o = scene.objects[i];
+    V_camera[i].clear();
+    if (!o.mesh) continue;
+    const Eigen::Isometry3d T_camera_object = T_camera_world * o.T_world_object;
+    V_camera[i].reserve(o.mesh->vertices.size());
+    for (const Eigen::Vector3d& v : o.mesh->vertices) V_camera[i].push_back(T_camera_object * v);
+  }
   DepthView view;
   view.Resize(K);
   view.T_world_camera = T_world_camera;
@@ -252,7 +263,7 @@ DepthView Renderer::Render(const Scene& scene, const CameraIntrinsics& K,
           const std::uint32_t code = impl_->buffer[static_cast<size_t>(y) * R.width + x];
           const std::uint32_t object = code >> 24;
           if (object == 0) continue;
-          const Hit h = IntersectSeen(scene.objects[object - 1], T_camera_object[object - 1], code & 0xffffff, ray,
+          const Hit h = IntersectSeen(scene.objects[object - 1], V_camera[object - 1], code & 0xffffff, ray,
                                       std::min(R.fx, R.fy), 0.01);
           if (!h.inside || !(h.z > 0)) continue;
           if (ou == 0 && ov == 0 && uniform) {  // the rasteriser's own answer
@@ -276,7 +287,7 @@ DepthView Renderer::Render(const Scene& scene, const CameraIntrinsics& K,
             tried[n_tried++] = object;
             const SceneObject& so = scene.objects[object - 1];
             for (std::uint32_t t = 0; t < so.mesh->triangles.size(); ++t) {
-              const Hit h = IntersectSeen(so, T_camera_object[object - 1], t, ray, std::min(R.fx, R.fy), 0.0);
+              const Hit h = IntersectSeen(so, V_camera[object - 1], t, ray, std::min(R.fx, R.fy), 0.0);
               if (h.inside && h.z > 0 && (!best.inside || h.z < best.z)) best = h;
             }
           }

@@ -5,6 +5,8 @@
 #include "robots/urdf_loader.hpp"
 #include "sim/renderer.hpp"
 
+#include "sim/frame_memory.hpp"
+
 #include <benchmark/benchmark.h>
 
 namespace armsight::sim {
@@ -52,4 +54,12 @@ BENCHMARK_CAPTURE(Render640x480, brown_conrady, true)->Unit(benchmark::kMillisec
 }  // namespace
 }  // namespace armsight::sim
 
-BENCHMARK_MAIN();
+// As armsight's main(): the allocator setting every frame-simulating program makes.
+int main(int argc, char** argv) {
+  armsight::sim::KeepFrameMemory();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

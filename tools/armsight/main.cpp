@@ -1,11 +1,13 @@
 // armsight: simulation-and-test harness for depth-based robot joint tracking.
 #include "armsight/commands.hpp"
+#include "sim/frame_memory.hpp"
 
 #include <csignal>
 #include <iostream>
 #include <new>
 
 int main(int argc, char** argv) {
+  armsight::sim::KeepFrameMemory();  // every frame's views reused, not page-faulted in again
   CLI::App app{"armsight: simulate depth cameras watching a robot, track its joints, score it.",
                "armsight"};
   app.require_subcommand(1);
