@@ -53,6 +53,18 @@ TEST(Run, LockstepIsScoredAndByteIdenticalForTheSameSeed) {
   }
   EXPECT_TRUE(j["tracker_ms_median"].is_null());  // lockstep: no measured time in summary.json
   EXPECT_EQ(j["joint_rms_deg"].size(), 6u);
+  // The Cramér–Rao bound, sampled on every frame set of so short a run: joints 1-5 seen (a
+  // finite bound below a degree), the measured RMS above it; the bare flange's roll (joint 6,
+  // not scored) has no ratio.
+  const nlohmann::json& crb = j["cramer_rao"];
+  EXPECT_EQ(crb["frame_sets_sampled"], 16);
+  ASSERT_EQ(crb["per_frame_set_deg"].size(), 6u);
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_GT(crb["per_frame_set_deg"][k].get<double>(), 1e-4) << k;
+    EXPECT_LT(crb["per_frame_set_deg"][k].get<double>(), 1.0) << k;
+  }
+  EXPECT_TRUE(crb["rms_over_bound"][5].is_null());
+  EXPECT_NE(ReadText(dir / "a/report.md").find("| Cramér–Rao bound, one frame set [deg] | RMS / bound |"), std::string::npos);
   // The articulated tracker on R200 frames from the known start: joints 1-3 well inside 0.2 deg.
   for (int k = 0; k < 3; ++k) EXPECT_LT(a.joint_rms_deg[k], 0.2) << "joint " << k + 1;
   EXPECT_LT(a.tcp_rms_mm, 3.0);

@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -24,7 +25,8 @@ namespace fs = std::filesystem;
 namespace {
 
 void WriteRunReport(const fs::path& out, const Scenario& s, const std::vector<CameraBelief>& resolved, const RunSummary& sum,
-                    const std::string& tracker, double rate, const std::vector<std::string>& overlay_files, const RunHealth& health) {
+                    const std::string& tracker, double rate, const std::vector<std::string>& overlay_files, const RunHealth& health,
+                    const nlohmann::ordered_json& bound) {
   std::ofstream f(out / "report.md");
   f << "# " << s.name << " — " << tracker << " tracker, " << (s.timing.realtime ? "realtime" : "lockstep") << " (seed "
     << s.seed << ")\n\n";
@@ -61,12 +63,20 @@ void WriteRunReport(const fs::path& out, const Scenario& s, const std::vector<Ca
   if (health.degraded()) f << "**Degraded: this result cannot be trusted as a whole.**\n\n";
   for (const auto& w : health.warnings) f << "- warning: " << w << "\n";
   if (!health.warnings.empty()) f << "\n";
-  f << "| joint | RMS error [deg] | max error [deg] | scored |\n|---|---|---|---|\n";
+  f << "| joint | RMS error [deg] | max error [deg] | Cramér–Rao bound, one frame set [deg] | RMS / bound | scored |\n"
+       "|---|---|---|---|---|---|\n";
+  const auto cell = [](const nlohmann::ordered_json& v, int digits) {
+    return v.is_null() ? std::string("unobservable") : FixedOrNan(v.get<double>(), digits);
+  };
   for (size_t j = 0; j < sum.joint_rms_deg.size(); ++j) {
     const bool sc = std::find(s.scored_joints.begin(), s.scored_joints.end(), static_cast<int>(j)) != s.scored_joints.end();
-    f << "| " << j + 1 << " | " << FixedOrNan(sum.joint_rms_deg[j], 3) << " | " << FixedOrNan(sum.joint_max_deg[j], 3)
+    f << "| " << j + 1 << " | " << FixedOrNan(sum.joint_rms_deg[j], 3) << " | " << FixedOrNan(sum.joint_max_deg[j], 3) << " | "
+      << cell(bound["per_frame_set_deg"][j], 4) << " | " << (bound["rms_over_bound"][j].is_null() ? std::string("-") : cell(bound["rms_over_bound"][j], 2))
       << " | " << (sc ? "yes" : "no (not observable in this scenario)") << " |\n";
   }
+  f << "\nThe bound (`sim/cramer_rao.hpp`, median over " << bound["frame_sets_sampled"].get<size_t>()
+    << " sampled frame sets): the smallest standard deviation any unbiased estimate from one frame set can have, from the "
+       "visible geometry and the sensor's per-pixel depth noise. A still scene averaged over N frames can reach bound / sqrt(N).\n\n";
   f << "\nMean joint RMS over scored joints: **" << FixedOrNan(sum.joint_rms_deg_mean, 3) << " deg**; TCP RMS **"
     << FixedOrNan(sum.tcp_rms_mm, 2) << " mm** (max " << FixedOrNan(sum.tcp_max_mm, 2) << " mm); tracker median "
     << FixedOrNan(sum.tracker_ms_median, 2) << " ms, p95 " << FixedOrNan(sum.tracker_ms_p95, 2)
@@ -76,6 +86,34 @@ void WriteRunReport(const fs::path& out, const Scenario& s, const std::vector<Ca
   f << "## Overlays (model at the estimate over the captured depth, as the paper's Fig. 1)\n\n";
   for (const auto& o : overlay_files) f << "![" << o << "](" << o << ")\n";
   if (!f) throw std::runtime_error("cannot write " + (out / "report.md").string());
+}
+
+// summary.json's "cramer_rao": per joint, the median over the sampled frame sets of the
+// one-frame-set bound (degrees; null for a joint unobservable in at least half of them), and the
+// run's RMS error over it for the scored joints (1: as good as any unbiased estimate from one frame set; below 1 takes
+// more than one frame, as the filter does on a still scene).
+nlohmann::ordered_json BoundSummary(const std::vector<Eigen::VectorXd>& bounds, const RunSummary& sum,
+                                    const std::vector<int>& scored_joints) {
+  nlohmann::ordered_json b;
+  b["frame_sets_sampled"] = bounds.size();
+  std::vector<nlohmann::ordered_json> per_joint, ratio;
+  const size_t dof = sum.joint_rms_deg.size();
+  for (size_t k = 0; k < dof; ++k) {
+    std::vector<double> v;
+    for (const Eigen::VectorXd& x : bounds) {
+      if (static_cast<size_t>(x.size()) == dof) v.push_back(x[static_cast<Eigen::Index>(k)] * 180 / M_PI);
+    }
+    std::sort(v.begin(), v.end());
+    const double median = v.empty() ? std::numeric_limits<double>::infinity() : v[(v.size() - 1) / 2];
+    const bool finite = std::isfinite(median);
+    per_joint.push_back(finite ? nlohmann::ordered_json(std::round(median * 1e6) / 1e6) : nlohmann::ordered_json(nullptr));
+    const bool scored = std::find(scored_joints.begin(), scored_joints.end(), static_cast<int>(k)) != scored_joints.end();
+    ratio.push_back(finite && median > 0 && scored ? nlohmann::ordered_json(std::round(sum.joint_rms_deg[k] / median * 1e3) / 1e3)
+                                         : nlohmann::ordered_json(nullptr));
+  }
+  b["per_frame_set_deg"] = per_joint;
+  b["rms_over_bound"] = ratio;
+  return b;
 }
 
 }  // namespace
@@ -89,6 +127,8 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
 
   std::unique_ptr<tracker::Tracker> tracker = tracker::MakeTracker(robot, s.tracker.config);
   SimFrameSource source(s);
+  // The joints' Cramér–Rao bound on about 20 frame sets of the run (sim/cramer_rao.hpp).
+  source.SampleBoundEvery(std::max(1L, source.frames() / 20));
   const std::vector<SurfaceCloud> overlay_models = options.overlays > 0 ? OverlayModels(robot) : std::vector<SurfaceCloud>{};
   const long n = source.frames();
   std::vector<long> overlay_at;  // frame indices wanted (the first tracked frame at or after each)
@@ -182,6 +222,7 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   const auto measured = [&](double v) { return s.timing.realtime ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); };
   j["rss_growth_mb"] = measured(resources.RssGrowthMb());
   j["frame_ms_slope_per_min"] = measured(resources.FrameMsSlopePerMin());
+  j["cramer_rao"] = BoundSummary(source.bounds(), sum, s.scored_joints);
   const RunHealth health = AssessRun(coverage.cameras(), sum);
   j["status"] = health.status;
   j["warnings"] = health.warnings;
@@ -194,7 +235,7 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   const PlotLabels labels{s.name, tracker->name(), s.timing.realtime ? "realtime" : "lockstep"};
   WriteErrorPlots((out / "plots").string(), result.records, sum, s.scored_joints, labels);
   WriteTimingPlot((out / "plots").string(), result.records, labels);
-  WriteRunReport(out, s, resolved, sum, tracker->name(), s.cameras.front().rate_hz, overlay_files, health);
+  WriteRunReport(out, s, resolved, sum, tracker->name(), s.cameras.front().rate_hz, overlay_files, health, j["cramer_rao"]);
   if (options.health) *options.health = health;
   sum.report_path = (out / "report.md").string();
   return sum;

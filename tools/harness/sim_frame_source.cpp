@@ -2,6 +2,7 @@
 
 #include "harness/belief_calibration.hpp"
 #include "harness/sim_frames.hpp"
+#include "sim/cramer_rao.hpp"
 #include "sim/scene_builder.hpp"
 
 #include <cmath>
@@ -87,6 +88,8 @@ std::optional<tracker::FrameSet> SimFrameSource::Next() {
   set.time = t_k + StampError(s_.belief, s_.seed, k);
   set.index = k;
   robot_pixels_.clear();
+  const bool bound = bound_stride_ > 0 && k % bound_stride_ == 0;
+  std::vector<sim::DepthView> truths;
   for (int ci : served_) {
     const sim::CameraConfig& c = s_.cameras[ci];
     const double t_capture = t_k + beliefs_[ci].capture_delay_s + CaptureJitter(s_.belief, s_.seed, ci, k);
@@ -97,6 +100,12 @@ std::optional<tracker::FrameSet> SimFrameSource::Next() {
     }
     robot_pixels_.push_back(robot);
     set.frames.push_back(ToDepthFrame(c, f, beliefs_[ci], set.time));
+    if (bound) truths.push_back(f.truth);
+  }
+  if (bound) {
+    std::vector<sim::BoundView> views;
+    for (size_t i = 0; i < truths.size(); ++i) views.push_back({&truths[i], &s_.cameras[served_[i]].sensor});
+    bounds_.push_back(sim::JointCramerRao(s_.robot, state_.q, Eigen::Isometry3d::Identity(), views).sigma);
   }
   return set;
 }

@@ -55,12 +55,19 @@ class SimFrameSource : public tracker::FrameSource {
   const std::vector<long>& robot_pixels() const { return robot_pixels_; }
   /// Every camera's belief (the scenario's cameras' order; ResolveCameraBeliefs).
   const std::vector<CameraBelief>& beliefs() const { return beliefs_; }
+  /// Computes the joints' Cramér–Rao bound (sim/cramer_rao.hpp) from the served cameras' truth
+  /// views on every `stride`-th frame set Next() makes (frame 0 included); 0 = never.
+  void SampleBoundEvery(long stride) { bound_stride_ = stride; }
+  /// The bound per sampled frame set (rad or m per joint; +inf: unobservable), in frame order.
+  const std::vector<Eigen::VectorXd>& bounds() const { return bounds_; }
   /// Makes Next()/Skip() throw after `n` sets, as a camera that stops delivering (tests; the
   /// simulated device's fail_after). -1 = never.
   void FailAfter(long n) { fail_after_ = n; }
 
  private:
   bool Advance();  // steps the world to the next frame instant; false at the end
+  long bound_stride_ = 0;
+  std::vector<Eigen::VectorXd> bounds_;
   const Scenario& s_;
   std::vector<int> served_;
   std::vector<tracker::SourceCamera> cameras_;
