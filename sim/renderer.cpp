@@ -39,31 +39,67 @@ struct Hit {
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // camera frame
 };
 
-// Intersection of the ray (x, y, 1)·t with triangle `t` of `o` (camera frame via T). `tol_px`:
-// how far outside the triangle (in pixels, focal length `f`) the ray may pass and still count as
-// inside: the rasteriser decides coverage with 1/256-px fixed-point edges, so a pixel centre it
-// gives to a triangle can lie ~1e-4 px beyond that triangle's exact edge.
-// `V`: the object's vertices in the camera frame.
-Hit IntersectSeen(const SceneObject& o, const std::vector<Eigen::Vector3d>& V, std::uint32_t t, const Eigen::Vector3d& ray,
-                  double f, double tol_px) {
+// One triangle in the camera frame with what every ray test needs, computed once per render
+// (the first time a pixel asks for it). Edges e_0 = b - a, e_1 = c - b, e_2 = a - c start at
+// v_0 = a, v_1 = b, v_2 = c; m_k = n × e_k, so that n·(e_k × (p - v_k)) = m_k·p - m_k·v_k
+// (the scalar triple product is cyclic).
+struct Tri {
+  Eigen::Vector3d n;       // (b - a) × (c - a)
+  Eigen::Vector3d unit_n;
+  double n_dot_a = 0, n_norm = 0;
+  Eigen::Vector3d m[3];
+  double m_dot_v[3] = {0, 0, 0};
+  double e_norm[3] = {0, 0, 0};
+};
+
+// The triangles of one object, each filled in on first use in a render.
+struct TriCache {
+  std::vector<Tri> tris;
+  std::vector<std::uint32_t> stamp;  // the render that filled tris[t]
+  const Tri& Get(const Mesh& mesh, const std::vector<Eigen::Vector3d>& V, std::uint32_t t, std::uint32_t render) {
+    if (tris.size() != mesh.triangles.size()) {
+      tris.assign(mesh.triangles.size(), Tri{});
+      stamp.assign(mesh.triangles.size(), 0);
+    }
+    Tri& T = tris[t];
+    if (stamp[t] == render) return T;
+    stamp[t] = render;
+    const Eigen::Vector3i& tri = mesh.triangles[t];
+    const Eigen::Vector3d& a = V[static_cast<size_t>(tri[0])];
+    const Eigen::Vector3d& b = V[static_cast<size_t>(tri[1])];
+    const Eigen::Vector3d& c = V[static_cast<size_t>(tri[2])];
+    T.n = (b - a).cross(c - a);
+    T.n_norm = T.n.norm();
+    T.unit_n = T.n.normalized();
+    T.n_dot_a = T.n.dot(a);
+    const Eigen::Vector3d e[3] = {b - a, c - b, a - c};
+    const Eigen::Vector3d* v[3] = {&a, &b, &c};
+    for (int k = 0; k < 3; ++k) {
+      T.m[k] = T.n.cross(e[k]);
+      T.m_dot_v[k] = T.m[k].dot(*v[k]);
+      T.e_norm[k] = e[k].norm();
+    }
+    return T;
+  }
+};
+
+// Intersection of the ray (x, y, 1)·t with triangle T of `o`. `tol_px`: how far outside the
+// triangle (in pixels, focal length `f`) the ray may pass and still count as inside: the
+// rasteriser decides coverage with 1/256-px fixed-point edges, so a pixel centre it gives to a
+// triangle can lie ~1e-4 px beyond that triangle's exact edge.
+Hit IntersectSeen(const SceneObject& o, const Tri& T, const Eigen::Vector3d& ray, double f, double tol_px) {
   Hit h;
-  const Eigen::Vector3i& tri = o.mesh->triangles[t];
-  const Eigen::Vector3d& a = V[static_cast<size_t>(tri[0])];
-  const Eigen::Vector3d& b = V[static_cast<size_t>(tri[1])];
-  const Eigen::Vector3d& c = V[static_cast<size_t>(tri[2])];
-  const Eigen::Vector3d n = (b - a).cross(c - a);
-  const double denom = n.dot(ray);
-  if (std::abs(denom) < 1e-15 * n.norm()) return h;  // edge-on
-  h.z = n.dot(a) / denom;
+  const double denom = T.n.dot(ray);
+  if (std::abs(denom) < 1e-15 * T.n_norm) return h;  // edge-on
+  h.z = T.n_dot_a / denom;
   const Eigen::Vector3d p = h.z * ray;
-  // Inside when p is on the inner side of all three edges: n·(e × (p − a)) = |n| |e| · (signed
+  // Inside when p is on the inner side of all three edges: n·(e × (p − v)) = |n| |e| · (signed
   // distance of p from edge e), allowed down to −tol (metres at depth z: tol_px · z / f).
-  const double tol = tol_px * std::abs(h.z) / f * n.norm();
-  h.inside = n.dot((b - a).cross(p - a)) >= -tol * (b - a).norm() &&
-             n.dot((c - b).cross(p - b)) >= -tol * (c - b).norm() &&
-             n.dot((a - c).cross(p - c)) >= -tol * (a - c).norm();
+  const double tol = tol_px * std::abs(h.z) / f * T.n_norm;
+  h.inside = T.m[0].dot(p) - T.m_dot_v[0] >= -tol * T.e_norm[0] && T.m[1].dot(p) - T.m_dot_v[1] >= -tol * T.e_norm[1] &&
+             T.m[2].dot(p) - T.m_dot_v[2] >= -tol * T.e_norm[2];
   h.object = &o;
-  h.normal = n.normalized();
+  h.normal = T.unit_n;
   return h;
 }
 
@@ -80,6 +116,8 @@ struct Renderer::Impl {
   };
   std::vector<Cached> lists;
   std::vector<std::vector<Eigen::Vector3d>> vertices;  // per object, camera frame (reused)
+  std::vector<TriCache> triangles;                      // per object, camera frame (reused)
+  std::uint32_t render = 0;                             // stamps the triangles filled this render
   // Undistorted normalised coordinates of every output pixel, for the last distorted intrinsics.
   CameraIntrinsics map_K;
   std::vector<Eigen::Vector2d> undistorted;
@@ -217,6 +255,13 @@ DepthView Renderer::Render(const Scene& scene, const CameraIntrinsics& K,
   // Every vertex in the camera frame once per render (not three per pixel).
   std::vector<std::vector<Eigen::Vector3d>>& V_camera = impl_->vertices;
   V_camera.resize(scene.objects.size());
+  std::vector<TriCache>& tris = impl_->triangles;
+  tris.resize(scene.objects.size());
+  if (++impl_->render == 0) {  // the stamp wrapped: forget every triangle
+    for (TriCache& c : tris) std::fill(c.stamp.begin(), c.stamp.end(), 0u);
+    impl_->render = 1;
+  }
+  const std::uint32_t render = impl_->render;
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const SceneObject& o = scene.objects[i];
     V_camera[i].clear();
@@ -241,6 +286,15 @@ DepthView Renderer::Render(const Scene& scene, const CameraIntrinsics& K,
         rv = static_cast<int>(std::lround(R.fy * xy.y() + R.cy));
         if (ru < 0 || rv < 0 || ru >= R.width || rv >= R.height) continue;
       }
+      // Nothing drawn in the 3x3 lookup neighbourhood: nothing to hit (most of the image).
+      {
+        bool any = false;
+        for (int y = std::max(rv - 1, 0); y <= std::min(rv + 1, R.height - 1) && !any; ++y) {
+          const std::uint32_t* row = impl_->buffer.data() + static_cast<size_t>(y) * R.width;
+          for (int x = std::max(ru - 1, 0); x <= std::min(ru + 1, R.width - 1); ++x) any |= row[x] != 0;
+        }
+        if (!any) continue;
+      }
       // Pinhole: the triangle the rasteriser saw at this very pixel centre (checked against the
       // exact ray). Distorted: the lookup pixel's ray differs slightly from this pixel's, so take
       // the nearest of the triangles seen in the 3x3 lookup neighbourhood that the ray hits.
@@ -263,8 +317,9 @@ DepthView Renderer::Render(const Scene& scene, const CameraIntrinsics& K,
           const std::uint32_t code = impl_->buffer[static_cast<size_t>(y) * R.width + x];
           const std::uint32_t object = code >> 24;
           if (object == 0) continue;
-          const Hit h = IntersectSeen(scene.objects[object - 1], V_camera[object - 1], code & 0xffffff, ray,
-                                      std::min(R.fx, R.fy), 0.01);
+          const SceneObject& so = scene.objects[object - 1];
+          const Tri& T = tris[object - 1].Get(*so.mesh, V_camera[object - 1], code & 0xffffff, render);
+          const Hit h = IntersectSeen(so, T, ray, std::min(R.fx, R.fy), 0.01);
           if (!h.inside || !(h.z > 0)) continue;
           if (ou == 0 && ov == 0 && uniform) {  // the rasteriser's own answer
             best = h;
@@ -287,7 +342,8 @@ DepthView Renderer::Render(const Scene& scene, const CameraIntrinsics& K,
             tried[n_tried++] = object;
             const SceneObject& so = scene.objects[object - 1];
             for (std::uint32_t t = 0; t < so.mesh->triangles.size(); ++t) {
-              const Hit h = IntersectSeen(so, V_camera[object - 1], t, ray, std::min(R.fx, R.fy), 0.0);
+              const Hit h = IntersectSeen(so, tris[object - 1].Get(*so.mesh, V_camera[object - 1], t, render), ray,
+                                          std::min(R.fx, R.fy), 0.0);
               if (h.inside && h.z > 0 && (!best.inside || h.z < best.z)) best = h;
             }
           }
