@@ -1,5 +1,6 @@
 #include "armsight/commands.hpp"
 #include "armsight/cli_checks.hpp"
+#include "armsight/progress_line.hpp"
 
 #include "tracker/openni2_recorder.hpp"
 
@@ -10,6 +11,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -25,31 +28,15 @@ struct Args {
   std::string progress_name;  // set by the parent for a child process (one device of several)
 };
 
-// Progress on stderr: a line that rewrites itself on a terminal, else a plain line every 5 s
-// (CI and cluster logs); a child of a several-device recording prints its camera's name.
-class Progress {
- public:
-  Progress(std::string name, long total) : name_(std::move(name)), total_(total), tty_(isatty(STDERR_FILENO) && name_.empty()) {}
-  void operator()(long n) {
-    const auto now = std::chrono::steady_clock::now();
-    if (!tty_ && now - last_ < std::chrono::seconds(5) && n != total_) return;
-    last_ = now;
-    const std::string who = name_.empty() ? "record" : "record " + name_;
-    std::fprintf(stderr, tty_ ? "\r%s: %ld" : "%s: %ld", who.c_str(), n);
-    if (total_ > 0) std::fprintf(stderr, "/%ld", total_);
-    std::fprintf(stderr, tty_ ? " frames" : " frames\n");
-    shown_ = true;
-  }
-  ~Progress() {
-    if (tty_ && shown_) std::fprintf(stderr, "\n");
-  }
-
- private:
-  std::string name_;
-  long total_;
-  bool tty_, shown_ = false;
-  std::chrono::steady_clock::time_point last_{};
-};
+// "record[ CAMERA]: N[/TOTAL] frames" as a ProgressLine. A child of a several-device recording
+// (named) prints plain lines: several children share the terminal.
+std::function<void(long)> RecordProgress(const std::string& name, long total) {
+  auto line = std::make_shared<ProgressLine>(name.empty() && isatty(STDERR_FILENO));
+  const std::string who = name.empty() ? "record" : "record " + name;
+  return [line, who, total](long n) {
+    line->Show(who + ": " + std::to_string(n) + (total > 0 ? "/" + std::to_string(total) : "") + " frames", n == total);
+  };
+}
 
 // One child process: `armsight record` of one device, its stdout read through a pipe.
 struct Child {
@@ -166,12 +153,10 @@ void AddRecord(CLI::App& app) {
         s = RecordInProcesses(targets, *args);
       } else {
         o.device = targets.front().uri;
-        Progress progress("", o.frames);
-        s = tracker::RecordOni(o, [&](long n) { progress(n); });
+        s = tracker::RecordOni(o, RecordProgress("", o.frames));
       }
     } else {
-      Progress progress(args->progress_name, o.frames);
-      s = tracker::RecordOni(o, [&](long n) { progress(n); });
+      s = tracker::RecordOni(o, RecordProgress(args->progress_name, o.frames));
     }
     std::printf("recorded %ld frame set(s) of %zu camera(s) in %.1f s (%.1f sets/s)\n", s.frames, s.cameras.size(), s.seconds,
                 s.seconds > 0 ? s.frames / s.seconds : 0.0);

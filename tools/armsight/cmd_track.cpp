@@ -1,5 +1,6 @@
 #include "armsight/commands.hpp"
 #include "armsight/cli_checks.hpp"
+#include "armsight/progress_line.hpp"
 
 #include "harness/track_job.hpp"
 
@@ -105,18 +106,8 @@ void AddTrack(CLI::App& app) {
       }
       o.source.camera_info[ci.substr(0, eq)] = ci.substr(eq + 1);
     }
-    const bool tty = isatty(STDERR_FILENO);
     if (!args->quiet) {
-      o.progress = [tty](const std::string& line, bool final) {
-        if (tty) {
-          std::fprintf(stderr, "\r%s   %s", line.c_str(), final ? "\n" : "");
-        } else {
-          static double last = -1e9;
-          static const auto t0 = std::chrono::steady_clock::now();
-          const double now = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-          if (final || now - last >= 5.0) std::fprintf(stderr, "%s\n", line.c_str()), last = now;
-        }
-      };
+      o.progress = [line = std::make_shared<ProgressLine>()](const std::string& text, bool final) { line->Show(text, final); };
     }
     g_stop = false;
     std::signal(SIGINT, OnInterrupt);

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <utility>
 
 namespace armsight::harness {
 
@@ -93,14 +94,14 @@ std::optional<tracker::FrameSet> SimFrameSource::Next() {
   for (int ci : served_) {
     const sim::CameraConfig& c = s_.cameras[ci];
     const double t_capture = t_k + beliefs_[ci].capture_delay_s + CaptureJitter(s_.belief, s_.seed, ci, k);
-    const sim::CapturedFrame f = sim::CaptureFrame(*renderer_, scene_, pose_, c, t_capture, sim::FrameSeed(s_.seed, ci, k), all_);
+    sim::CapturedFrame f = sim::CaptureFrame(*renderer_, scene_, pose_, c, t_capture, sim::FrameSeed(s_.seed, ci, k), all_);
     long robot = 0;
     for (size_t i = 0; i < f.depth.size() && i < f.truth.label.size(); ++i) {
       robot += f.depth[i] > 0 && f.truth.label[i] >= sim::kFirstLinkLabel && f.truth.label[i] < sim::kFirstObstacleLabel;
     }
     robot_pixels_.push_back(robot);
     set.frames.push_back(ToDepthFrame(c, f, beliefs_[ci], set.time));
-    if (bound) truths.push_back(f.truth);
+    if (bound) truths.push_back(std::move(f.truth));  // f is done with
   }
   if (bound) {
     std::vector<sim::BoundView> views;
