@@ -30,6 +30,11 @@ struct ArticulatedConfig {
   /** At most this many observed points enter the solve (uniformly thinned beyond), bounding the
       time per update. @pre >= 1 */
   int max_observed_points = 8000;
+  /** Thin per link instead of uniformly (Observation::ThinBalanced): each point is grouped by
+      the smallest link box, posed at the motion prediction, that holds it, and every link gets
+      an equal share of max_observed_points. The wrist's few points are then all kept: joint 5
+      of the IRB 120 is seen mostly through the flange's rim and face. */
+  bool link_balanced_thinning = true;
   /** Fewer observed points than this: `no_observation`, the estimate is held. @pre >= 1 */
   int min_observed_points = 50;
 
@@ -97,6 +102,10 @@ struct ArticulatedConfig {
   /** Temporal fusion (joint_filter.hpp): white-noise acceleration of the constant-velocity model,
       rad/s². Smaller smooths more and lags more under acceleration. @pre > 0 */
   double process_acceleration_std = 3.0;
+  /** A joint the data cannot fix (held by the fit) gets no measurement: the filter predicts
+      it, its std grows, and its velocity decays with this time constant, s (0: never; see
+      JointFilter::set_unobserved_velocity_decay). @pre >= 0 */
+  double unobserved_velocity_decay_s = 0.2;
   /** Velocity uncertainty after a Reset or a recovery, rad/s. @pre > 0 */
   double initial_velocity_std = 3.0;
   /** The filter's innovation gate, in standard deviations: a fit further than this from the
@@ -108,6 +117,19 @@ struct ArticulatedConfig {
       the std below which a joint is not probed. */
   double confirm_step_rad = 5.0 * 3.14159265358979323846 / 180;
   double confirm_min_std_rad = 0.3 * 3.14159265358979323846 / 180;
+  /** Re-acquisition of a joint the data has lost hold of (ArticulatedTracker::Search): a joint
+      that was once well seen (std below half search_min_std_rad) and whose fit's std is now above
+      search_min_std_rad is scanned over its whole range at this step, rad (0: never), the
+      others held; the best scan point, when its cost is clearly lower (a χ² drop of
+      search_min_chi2_drop), starts a new fit, which replaces the old one when it passes and
+      is better by as much. A joint is scanned on every search_every-th frame only (the scan costs
+      range/step cost evaluations). A wrist hidden behind its own housing for a while and then
+      seen again (a fast joint 5) is so found again instead of being left where it was lost.
+      @pre >= 0, > 0, > 0, >= 1 */
+  double search_step_rad = 10.0 * 3.14159265358979323846 / 180;
+  double search_min_std_rad = 3.0 * 3.14159265358979323846 / 180;
+  double search_min_chi2_drop = 25.0;
+  int search_every = 3;
   /** Uncertainty of Reset's q0, rad. @pre > 0 */
   double reset_std_rad = 0.02;
   /** Multiplies each fit's std (information matrix and profile) before fusion and in the

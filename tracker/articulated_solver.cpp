@@ -213,8 +213,10 @@ SolveResult ArticulatedSolver::Solve(const Observation& obs, const SolveInput& i
     Eigen::VectorXd rhs = -grad * inv_s2 - (P.array() * (q - q_prior).array()).matrix() - R * (q - in.q_prediction);
     // Joints the data (and prior) cannot fix on their own stay where they are.
     const double min_info = 1.0 / (config_.unobservable_std_rad * config_.unobservable_std_rad);
+    out.held = Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(dof, false);
     for (int j = 0; j < dof; ++j) {
       if (H_data(j, j) * inv_s2 + P[j] >= min_info) continue;
+      out.held[j] = true;
       H.row(j).setZero();
       H.col(j).setZero();
       H(j, j) = 1;

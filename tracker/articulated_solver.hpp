@@ -35,6 +35,9 @@ struct SolveResult {
   /// q_std; the ratio q_std / q_std_conditional is how much the coupling with the other joints
   /// widens a one-joint profile.
   Eigen::VectorXd q_std_conditional;
+  /// Per joint: the data (and prior) could not fix it, so the fit held it where it started
+  /// (config unobservable_std_rad; empty when no step was taken). Its q is no measurement.
+  Eigen::Array<bool, Eigen::Dynamic, 1> held;
   int iterations = 0;
   bool converged = false;
   double cost = 0;              ///< F at the last association

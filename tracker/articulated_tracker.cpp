@@ -23,6 +23,7 @@ ArticulatedTracker::ArticulatedTracker(const RobotModel& robot, std::shared_ptr<
   max_velocity_ = Eigen::VectorXd::Zero(robot_.dof());
   for (int j = 0; j < robot_.dof(); ++j) max_velocity_[j] = robot_.joints[robot_.q_joints[j]].max_velocity;
   filter_.set_max_velocity(max_velocity_);
+  filter_.set_unobserved_velocity_decay(config_.unobserved_velocity_decay_s);
   Eigen::VectorXd q0 = Eigen::VectorXd::Zero(robot_.dof());
   const Eigen::VectorXd lo = robot_.LowerLimits(), hi = robot_.UpperLimits();
   for (int j = 0; j < robot_.dof(); ++j) q0[j] = std::clamp(0.0, lo[j], hi[j]);
@@ -35,6 +36,8 @@ void ArticulatedTracker::Reset(const Eigen::VectorXd& q0) {
   CheckJointVector(robot_, q0);
   last_good_ = working_ = q0;
   started_ = lost_ = unseen_ = false;
+  seen_well_ = Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(robot_.dof(), false);
+  updates_ = 0;
 }
 
 bool ArticulatedTracker::Passes(const SolveResult& s) const {
@@ -150,8 +153,91 @@ ArticulatedTracker::Confirmation ArticulatedTracker::Confirm(const Observation& 
   return c;
 }
 
+Eigen::Array<bool, Eigen::Dynamic, 1> ArticulatedTracker::Search(const Observation& obs, const SolveInput& in, SolveResult& best,
+                                                                  int& iterations) {
+  // A joint whose fit is no longer pinned by the data (std above search_min_std), though it
+  // was once, may have left the basin of its true value (a wrist that turned while hidden
+  // behind its own housing: joint 5 of the IRB 120 seen only through the round housing, then
+  // the flange in view again some 30 deg away). Its cost along the joint is then flat where the
+  // estimate is and low only near the truth: a scan over the joint's range finds it.
+  Eigen::Array<bool, Eigen::Dynamic, 1> found = Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(robot_.dof(), false);
+  if (!(config_.search_step_rad > 0)) return found;
+  const double sigma = config_.residual_sigma_m;
+  if (!(std::isfinite(best.residual_variance_m2) && best.residual_variance_m2 > 0)) return found;
+  const double to_chi2 = sigma * sigma / best.residual_variance_m2;
+  const Eigen::VectorXd lo = robot_.LowerLimits(), hi = robot_.UpperLimits();
+  SolveInput probe = in;
+  probe.max_iterations = 0;
+  for (int j = 0; j < robot_.dof(); ++j) {
+    if (!seen_well_[j] || !(best.q_std[j] > config_.search_min_std_rad)) continue;
+    if ((updates_ + j) % config_.search_every != 0) continue;
+    probe.q_start = best.q;
+    const double F0 = solver_->Solve(obs, probe).cost;
+    const double a = std::isfinite(lo[j]) ? lo[j] : best.q[j] - M_PI, b = std::isfinite(hi[j]) ? hi[j] : best.q[j] + M_PI;
+    std::vector<std::pair<double, double>> scan;  // (x, F)
+    for (double x = a; x <= b + 1e-9; x += config_.search_step_rad) {
+      if (std::abs(x - best.q[j]) < 0.5 * config_.search_step_rad) continue;
+      probe.q_start = best.q;
+      probe.q_start[j] = x;
+      scan.emplace_back(x, solver_->Solve(obs, probe).cost);
+    }
+    if (scan.empty()) continue;
+    const auto lowest = std::min_element(scan.begin(), scan.end(), [](const auto& u, const auto& v) { return u.second < v.second; });
+    // The scan's minimum must stand out: clearly below the fit, and clearly below every scan
+    // point outside its own basin (more than 1.5 steps away) and the fit's (an ambiguous
+    // profile, e.g. a hidden flange whose points another link explains as well, is left alone).
+    double F_other = F0;
+    for (const auto& [x, F] : scan) {
+      if (std::abs(x - lowest->first) > 1.5 * config_.search_step_rad) F_other = std::min(F_other, F);
+    }
+    if ((F_other - lowest->second) * to_chi2 < config_.search_min_chi2_drop) continue;
+    Eigen::VectorXd q_min = best.q;
+    q_min[j] = lowest->first;
+    SolveInput again = in;
+    again.q_start = q_min;
+    SolveResult s = solver_->Solve(obs, again);
+    iterations += s.iterations;
+    probe.q_start = s.q;  // the new fit's cost at its own q (Solve's cost is at its last association)
+    // Accepted only as a clear measurement: not held, pinned by the data, and clearly better.
+    const bool pinned = s.held.size() == robot_.dof() && !s.held[j] && s.q_std[j] < config_.search_min_std_rad;
+    if (pinned && Passes(s) && (F0 - solver_->Solve(obs, probe).cost) * to_chi2 >= config_.search_min_chi2_drop) {
+      best = std::move(s);
+      found[j] = true;
+    }
+  }
+  return found;
+}
+
+std::vector<int> ArticulatedTracker::LinkGroups(const Observation& obs, const Eigen::VectorXd& q) const {
+  // Each point to the smallest (by volume) link box, posed at q, that holds it; none: the last
+  // group (the table's edge, an occluder, a link far from where it is predicted).
+  const auto& lm = models_->models();
+  const LinkPoses poses = ForwardKinematics(robot_, q);
+  std::vector<int> order(lm.size());
+  for (size_t m = 0; m < lm.size(); ++m) order[m] = static_cast<int>(m);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return lm[a].bounds.volume() < lm[b].bounds.volume(); });
+  std::vector<Eigen::Matrix3f> R(lm.size());
+  std::vector<Eigen::Vector3f> tr(lm.size());
+  for (size_t m = 0; m < lm.size(); ++m) {
+    R[m] = poses[lm[m].link].linear().cast<float>().transpose();
+    tr[m] = poses[lm[m].link].translation().cast<float>();
+  }
+  std::vector<int> group(obs.size(), static_cast<int>(lm.size()));
+  for (size_t k = 0; k < obs.size(); ++k) {
+    const Eigen::Vector3f& p = obs.points()[k];
+    for (int m : order) {
+      if (lm[m].bounds.contains(R[m] * (p - tr[m]))) {
+        group[k] = m;
+        break;
+      }
+    }
+  }
+  return group;
+}
+
 TrackResult ArticulatedTracker::Update(const FrameSet& frames, const Prior* prior) {
   const auto t0 = std::chrono::steady_clock::now();
+  ++updates_;
   TrackResult result;
   result.q = last_good_;
   result.q_std = Eigen::VectorXd::Constant(robot_.dof(), std::numeric_limits<double>::infinity());
@@ -164,7 +250,15 @@ TrackResult ArticulatedTracker::Update(const FrameSet& frames, const Prior* prio
   // No catch-all here: frames the back-projection cannot use (bad intrinsics, wrong sizes, NaN)
   // give no points and so `no_observation`; an exception is a bug or out of memory, not data.
   {
-    const Observation obs(frames, config_);
+    Observation obs(frames, config_);
+    const double t = std::isfinite(frames.time) ? frames.time : 0;
+    const bool fresh = !started_ || lost_ || unseen_ || !(std::abs(t - filter_.time()) <= config_.max_extrapolation_s);
+    Eigen::VectorXd q_pred = fresh ? last_good_ : filter_.PredictedQ(t);
+    q_pred = q_pred.cwiseMax(robot_.LowerLimits()).cwiseMin(robot_.UpperLimits());
+    if (config_.link_balanced_thinning) {
+      // The points no link box holds keep their share: the checks count them (Passes).
+      obs.ThinBalanced(static_cast<size_t>(config_.max_observed_points), LinkGroups(obs, q_pred), static_cast<int>(models_->models().size()));
+    }
     result.points = static_cast<int>(obs.size());
     if (obs.size() < static_cast<size_t>(config_.min_observed_points)) {
       // Nothing to fit: the estimate is held. Unseen for longer than the filter may
@@ -177,13 +271,9 @@ TrackResult ArticulatedTracker::Update(const FrameSet& frames, const Prior* prio
       result.lost = lost_;
       return finish();
     }
-    // The filter's constant-velocity prediction; none after a Reset, a loss or frames without
-    // observation (then the fit gets recovery_iterations).
-    const double t = std::isfinite(frames.time) ? frames.time : 0;
-    const bool fresh = !started_ || lost_ || unseen_ || !(std::abs(t - filter_.time()) <= config_.max_extrapolation_s);
+    // The filter's constant-velocity prediction (q_pred, above); none after a Reset, a loss or
+    // frames without observation (then the fit gets recovery_iterations).
     unseen_ = false;
-    Eigen::VectorXd q_pred = fresh ? last_good_ : filter_.PredictedQ(t);
-    q_pred = q_pred.cwiseMax(robot_.LowerLimits()).cwiseMin(robot_.UpperLimits());
     SolveInput in;
     in.q_start = lost_ ? working_ : q_pred;
     in.q_prediction = in.q_start;
@@ -205,6 +295,7 @@ TrackResult ArticulatedTracker::Update(const FrameSet& frames, const Prior* prio
         if (better) best = std::move(s);
       }
     }
+    const Eigen::Array<bool, Eigen::Dynamic, 1> found = Search(obs, in, best, iterations);
     const Confirmation confirmation = Confirm(obs, in, best, iterations);
     const Eigen::Array<bool, Eigen::Dynamic, 1>& unconfirmed = confirmation.unconfirmed;
     result.iterations = iterations;
@@ -213,30 +304,45 @@ TrackResult ArticulatedTracker::Update(const FrameSet& frames, const Prior* prio
     result.converged = best.converged;
     working_ = best.q;
     if (Passes(best)) {
+      // The fit's std as fused (corrected for correlated noise). A joint the fit held is no
+      // measurement: the filter predicts it.
       const Eigen::VectorXd z_std = best.q_std * config_.measurement_std_scale;
+      Eigen::VectorXd z_filter = z_std;
+      for (int j = 0; j < robot_.dof() && best.held.size() == robot_.dof(); ++j) {
+        if (best.held[j]) z_filter[j] = std::numeric_limits<double>::infinity();
+      }
       if (!fresh) {
-        filter_.Update(best.q, z_std, t);
+        filter_.Update(best.q, z_filter, t);
       } else if (!started_ && !lost_) {
         filter_.Reset(last_good_, Eigen::VectorXd::Constant(robot_.dof(), config_.reset_std_rad), t);  // q0
-        filter_.Update(best.q, z_std, t);
+        filter_.Update(best.q, z_filter, t);
       } else {
         filter_.Reset(best.q, z_std.cwiseMin(1.0), t);  // after a gap or a loss: this fit alone
       }
+      for (int j = 0; j < robot_.dof(); ++j) {
+        if (found[j]) filter_.RestartJoint(j, best.q[j], z_std[j]);
+      }
       started_ = true;
       lost_ = false;
+      seen_well_ = seen_well_ || (best.q_std.array() < 0.5 * config_.search_min_std_rad);
       last_good_ = working_ = filter_.q().cwiseMax(robot_.LowerLimits()).cwiseMin(robot_.UpperLimits());
       result.q = last_good_;
-      // The fit's std as fused (corrected for correlated noise), never below what the cost's
-      // profile supports (Confirm), corrected alike: the profile sums the same correlated points.
       // The estimate reported is the filter's, which may sit away from the fit (smoothing, a lag
-      // behind a fast joint): its distance from the data's minimum adds in quadrature.
+      // behind a fast joint): its distance from the data's minimum adds in quadrature. A held
+      // joint reports the filter's own (growing) std, at least the fit's.
+      // The fit's std as fused, never below what the cost's profile supports (Confirm),
+      // corrected alike: the profile sums the same correlated points.
+      const Eigen::VectorXd filter_std = filter_.q_std();
       result.q_std = z_std.cwiseMax(confirmation.profile_std * config_.measurement_std_scale);
-      result.q_std = result.q_std.cwiseProduct(result.q_std) + (last_good_ - best.q).cwiseAbs2();
-      result.q_std = result.q_std.cwiseSqrt();
+      result.q_std = (result.q_std.cwiseProduct(result.q_std) + (last_good_ - best.q).cwiseAbs2()).cwiseSqrt();
       for (int j = 0; j < robot_.dof(); ++j) {
         if (unconfirmed[j]) result.q_std[j] = std::max(result.q_std[j], config_.confirm_step_rad);
+        if (!std::isfinite(z_filter[j])) result.q_std[j] = std::max(result.q_std[j], filter_std[j]);
       }
       result.unconfirmed = unconfirmed.any();
+      result.q_velocity = filter_.velocity();
+      result.q_velocity_std = filter_.velocity_std();
+      result.acceleration_std = filter_.acceleration_std();
     } else {
       lost_ = true;
     }

@@ -41,6 +41,9 @@ class ArticulatedTracker : public Tracker {
 
  private:
   std::vector<Eigen::VectorXd> Hypotheses(const Prior* prior) const;
+  /// Per observed point, the link model whose box (posed at q) holds it, the smallest first;
+  /// models().models().size() for none. Observation::ThinBalanced's strata.
+  std::vector<int> LinkGroups(const Observation& obs, const Eigen::VectorXd& q) const;
   bool Passes(const SolveResult& s) const;
   double Score(const SolveResult& s) const;
   /// What the probes of the fit's neighbours found (see Confirm's definition).
@@ -53,6 +56,10 @@ class ArticulatedTracker : public Tracker {
   /// Probes the fit's neighbours (see the definition); may replace `best` with a better fit.
   Confirmation Confirm(const Observation& obs, const SolveInput& in, SolveResult& best, int& iterations) const;
 
+  /// Scans the joints the data has lost hold of (config search_*); may replace `best`. Returns
+  /// per joint whether the scan moved it (found again: not motion, for the filter).
+  Eigen::Array<bool, Eigen::Dynamic, 1> Search(const Observation& obs, const SolveInput& in, SolveResult& best, int& iterations);
+
   RobotModel robot_;
   ArticulatedConfig config_;
   std::shared_ptr<const LinkModels> models_;
@@ -62,6 +69,10 @@ class ArticulatedTracker : public Tracker {
   Eigen::VectorXd last_good_;  ///< the last estimate that passed the checks (held when lost)
   Eigen::VectorXd working_;    ///< where the next failed-track search continues from
   bool started_ = false;       ///< the filter has a time base (a frame passed since Reset)
+  /// Per joint: some fit since Reset had a std below search_min_std_rad / 2 (the joint can be
+  /// seen on this rig); only such joints are searched.
+  Eigen::Array<bool, Eigen::Dynamic, 1> seen_well_;
+  long updates_ = 0;           ///< Update calls since Reset (search_every's clock)
   bool lost_ = false;
   bool unseen_ = false;        ///< the last frame(s) had no observation
   double unseen_since_ = 0;    ///< time of the first of them

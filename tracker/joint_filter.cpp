@@ -14,6 +14,15 @@ void JointFilter::Reset(const Eigen::VectorXd& q, const Eigen::VectorXd& q_std, 
   t_ = std::isfinite(t) ? t : 0;
 }
 
+void JointFilter::RestartJoint(int j, double q, double q_std) {
+  if (j < 0 || j >= q_.size()) return;
+  q_[j] = q;
+  v_[j] = 0;
+  Pqq_[j] = q_std * q_std;
+  Pqv_[j] = 0;
+  Pvv_[j] = v0_std_ * v0_std_;
+}
+
 Eigen::VectorXd JointFilter::PredictedQ(double t) const {
   const double dt = std::isfinite(t) ? std::max(0.0, t - t_) : 0;
   return q_ + v_ * dt;
@@ -30,14 +39,21 @@ void JointFilter::Update(const Eigen::VectorXd& z, const Eigen::VectorXd& z_std,
   const double dt = std::isfinite(t) ? std::max(0.0, t - t_) : 0;
   const double a2 = accel_std_ * accel_std_;
   for (int j = 0; j < q_.size(); ++j) {
-    // Predict.
-    double q = q_[j] + v_[j] * dt, v = v_[j];
-    double pqq = Pqq_[j] + 2 * dt * Pqv_[j] + dt * dt * Pvv_[j] + a2 * std::pow(dt, 4) / 4;
-    double pqv = Pqv_[j] + dt * Pvv_[j] + a2 * std::pow(dt, 3) / 2;
-    double pvv = Pvv_[j] + a2 * dt * dt;
-    // Update with H = [1 0]: gain K = P Hᵀ / (pqq + r).
     const double r = z_std[j] * z_std[j];
-    if (std::isfinite(r) && std::isfinite(z[j])) {
+    const bool informed = std::isfinite(r) && std::isfinite(z[j]);
+    // Predict: constant velocity, F = [1 dt; 0 1]; without information and with a decay time
+    // tau, the velocity decays: F = [1 b; 0 e] with e = exp(-dt/tau), b = tau (1 - e).
+    double e = 1, b = dt;
+    if (!informed && tau_ > 0 && std::isfinite(tau_)) {
+      e = std::exp(-dt / tau_);
+      b = tau_ * (1 - e);
+    }
+    double q = q_[j] + v_[j] * b, v = v_[j] * e;
+    double pqq = Pqq_[j] + 2 * b * Pqv_[j] + b * b * Pvv_[j] + a2 * std::pow(dt, 4) / 4;
+    double pqv = e * (Pqv_[j] + b * Pvv_[j]) + a2 * std::pow(dt, 3) / 2;
+    double pvv = e * e * Pvv_[j] + a2 * dt * dt;
+    // Update with H = [1 0]: gain K = P Hᵀ / (pqq + r).
+    if (informed) {
       if (!(std::isfinite(pqq) && std::isfinite(pqv) && std::isfinite(pvv))) {
         // A step so long that the prediction's covariance overflows: the prediction knows
         // nothing; restart at the measurement (at rest, as Reset does).

@@ -20,6 +20,11 @@ class JointFilter {
   JointFilter(double acceleration_std = 3.0, double initial_velocity_std = 3.0, double gate_sigma = 4.0)
       : accel_std_(acceleration_std), v0_std_(initial_velocity_std), gate_(gate_sigma) {}
 
+  /// A joint that gets no information (an infinite std or a NaN measurement: a joint the data
+  /// cannot see) does not keep its velocity for ever: it decays as exp(-dt / tau) (the joint
+  /// comes to rest where the motion model last saw it going; a velocity held across a long blind
+  /// spell runs the estimate into the joint limit). tau <= 0 or +inf: no decay.
+  void set_unobserved_velocity_decay(double tau_s) { tau_ = tau_s; }
   /// Joint speed limits, rad/s (≤ 0 or +inf: none): a restart's velocity is clamped to them.
   void set_max_velocity(const Eigen::VectorXd& max_velocity) { vmax_ = max_velocity; }
   /// Starts at q (std `q_std` per joint), velocity 0 ± initial_velocity_std.
@@ -29,12 +34,19 @@ class JointFilter {
   Eigen::VectorXd PredictedQ(double t) const;
   Eigen::VectorXd PredictedStd(double t) const;
   /// Fuses a measurement z (std per joint; +inf or a NaN z: no information, prediction only) at
-  /// time t. A t before the last update (or NaN) fuses as at the last time, without motion; a
+  /// time t (a joint without information is predicted, its velocity decaying: see
+  /// set_unobserved_velocity_decay). A t before the last update (or NaN) fuses as at the last time, without motion; a
   /// step so long that the prediction's covariance overflows restarts the joint at z, at rest.
   /// A joint whose innovation fails the gate is restarted from z (a manoeuvre).
   void Update(const Eigen::VectorXd& z, const Eigen::VectorXd& z_std, double t);
+  /// Restarts joint j alone at q (std q_std), velocity 0 ± initial_velocity_std: a jump that
+  /// is not motion (the joint found again by a scan) must not leave a velocity behind.
+  void RestartJoint(int j, double q, double q_std);
   const Eigen::VectorXd& q() const { return q_; }
   const Eigen::VectorXd& velocity() const { return v_; }
+  /// Posterior std of the velocities.
+  Eigen::VectorXd velocity_std() const { return Pvv_.cwiseSqrt(); }
+  double acceleration_std() const { return accel_std_; }
   /// Posterior std of the angles.
   Eigen::VectorXd q_std() const { return Pqq_.cwiseSqrt(); }
   double time() const { return t_; }
@@ -43,6 +55,7 @@ class JointFilter {
   double accel_std_, v0_std_, gate_;
   Eigen::VectorXd q_, v_, Pqq_, Pqv_, Pvv_;  // per joint, the 2x2 covariance's entries
   Eigen::VectorXd vmax_;
+  double tau_ = 0;
   double t_ = 0;
 };
 

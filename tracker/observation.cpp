@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace armsight::tracker {
 
@@ -11,7 +13,7 @@ Observation::Observation(const FrameSet& frames, const ArticulatedConfig& config
   WorldCloud cloud = BackProject(frames, config.back_projection);
   // Uniform thinning to the point budget (keeps the pixel pattern's coverage of every camera).
   const size_t n = cloud.points.size();
-  const size_t max_points = static_cast<size_t>(config.max_observed_points);
+  const size_t max_points = static_cast<size_t>(config.max_observed_points) * (config.link_balanced_thinning ? kCandidateFactor : 1);
   const size_t keep = std::min(n, max_points);
   points_.reserve(keep);
   viewpoints_.reserve(keep);
@@ -28,6 +30,52 @@ Observation::Observation(const FrameSet& frames, const ArticulatedConfig& config
                         f.T_world_camera.linear().cast<float>(), f.T_world_camera.translation().cast<float>(),
                         !K.distortion.IsZero()});
   }
+}
+
+void Observation::ThinBalanced(size_t budget, const std::vector<int>& group, int proportional) {
+  if (group.size() != points_.size()) {
+    throw std::invalid_argument("Observation::ThinBalanced: " + std::to_string(group.size()) + " groups for " +
+                                std::to_string(points_.size()) + " points");
+  }
+  if (points_.size() <= budget) return;
+  const int ng = group.empty() ? 0 : *std::max_element(group.begin(), group.end()) + 1;
+  std::vector<std::vector<size_t>> members(static_cast<size_t>(std::max(ng, 0)));
+  for (size_t k = 0; k < group.size(); ++k) {
+    if (group[k] < 0) throw std::invalid_argument("Observation::ThinBalanced: negative group");
+    members[static_cast<size_t>(group[k])].push_back(k);
+  }
+  // Water-filling: the smallest strata first, each taking min(size, what is left / strata left).
+  std::vector<size_t> order(members.size());
+  for (size_t g = 0; g < order.size(); ++g) order[g] = g;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return members[a].size() < members[b].size(); });
+  std::vector<size_t> quota(members.size(), 0);
+  size_t left = budget, strata = 0;
+  for (const auto& m : members) strata += !m.empty();
+  if (proportional >= 0 && static_cast<size_t>(proportional) < members.size() && !members[proportional].empty()) {
+    quota[proportional] = members[proportional].size() * budget / points_.size();
+    left -= quota[proportional];
+    --strata;
+  }
+  for (size_t g : order) {
+    if (members[g].empty() || static_cast<int>(g) == proportional) continue;
+    quota[g] = std::min(members[g].size(), left / strata);
+    left -= quota[g];
+    --strata;
+  }
+  std::vector<char> keep(points_.size(), 0);
+  for (size_t g = 0; g < members.size(); ++g) {
+    const size_t n = members[g].size();
+    for (size_t k = 0; k < quota[g]; ++k) keep[members[g][k * n / quota[g]]] = 1;  // quota <= n
+  }
+  size_t out = 0;
+  for (size_t k = 0; k < points_.size(); ++k) {
+    if (!keep[k]) continue;
+    points_[out] = points_[k];
+    viewpoints_[out] = viewpoints_[k];
+    ++out;
+  }
+  points_.resize(out);
+  viewpoints_.resize(out);
 }
 
 Observation::Match Observation::ProjectiveMatch(const Eigen::Vector3f& p, const Eigen::Vector3f& n, float occlusion_margin,

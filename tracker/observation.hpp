@@ -15,9 +15,21 @@ namespace armsight::tracker {
 
 class Observation {
  public:
-  /// Back-projects `frames` (config.back_projection) and thins to config.max_observed_points.
-  /// Keeps a reference to `frames`, which must outlive this object. Never throws for bad frames.
+  /// Back-projects `frames` (config.back_projection) and thins uniformly to
+  /// config.max_observed_points, or with config.link_balanced_thinning to kCandidateFactor times
+  /// that, for ThinBalanced. Keeps a reference to `frames`, which must outlive this object.
+  /// Never throws for bad frames.
   Observation(const FrameSet& frames, const ArticulatedConfig& config);
+  static constexpr size_t kCandidateFactor = 4;
+  /// Stratified thinning to at most `budget` points: `group[k]` (>= 0) is point k's stratum (the
+  /// link whose box holds it); each stratum keeps an equal share, a stratum smaller than its
+  /// share keeps all its points and leaves the rest to the others (water-filling); uniform within
+  /// a stratum, in point order (deterministic). A small link (the wrist) so keeps every point
+  /// while a large one is thinned. Stratum `proportional` (>= 0; the points no link explains)
+  /// instead keeps its proportional share, budget x its size / size(), so that the fraction of
+  /// such points (what the lost and occlusion checks measure) is that of the whole cloud.
+  /// Throws std::invalid_argument when group.size() != size() or a group is negative.
+  void ThinBalanced(size_t budget, const std::vector<int>& group, int proportional = -1);
   Observation(const Observation&) = delete;
   Observation& operator=(const Observation&) = delete;
 

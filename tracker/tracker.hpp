@@ -34,6 +34,11 @@ struct TrackResult {
   /// to better than that std.
   bool unconfirmed = false;
   double time_ms = 0;           ///< compute time of this update (wall clock, this thread)
+  /// rad/s per joint: the estimate's velocity by the tracker's motion model, and its std; empty
+  /// when it has none (the paper tracker; a lost or unseen estimate). PredictEstimate
+  /// (estimate_prediction.hpp) carries q to the time it is used.
+  Eigen::VectorXd q_velocity, q_velocity_std;
+  double acceleration_std = 0;  ///< rad/s², the motion model's white-noise acceleration
 };
 
 class Tracker {

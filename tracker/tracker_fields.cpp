@@ -38,6 +38,7 @@ const std::vector<config::Field<ArticulatedConfig>>& ArticulatedFields() {
   static const std::vector<config::Field<A>> f = config::Concat<A>(
       {
           config::Integer("max_observed_points", &A::max_observed_points, Range::Closed(1, kMaxPoints)),
+          config::Flag("link_balanced_thinning", &A::link_balanced_thinning),
           config::Integer("min_observed_points", &A::min_observed_points, Range::Closed(1, kMaxPoints)),
           config::Number("model_resolution_m", &A::model_resolution_m, kPositive),
           config::Integer("model_view_subdivisions", &A::model_view_subdivisions, Range::Closed(0, 4)),
@@ -62,6 +63,11 @@ const std::vector<config::Field<ArticulatedConfig>>& ArticulatedFields() {
           config::Number("prediction_weight", &A::prediction_weight, kNonNegative),
           config::Angle("process_acceleration_std_deg_s2", &A::process_acceleration_std, kPositive),
           config::Angle("initial_velocity_std_deg_s", &A::initial_velocity_std, kPositive),
+          config::Angle("search_step_deg", &A::search_step_rad, kNonNegative),
+          config::Angle("search_min_std_deg", &A::search_min_std_rad, kPositive),
+          config::Number("search_min_chi2_drop", &A::search_min_chi2_drop, kPositive),
+          config::Integer("search_every", &A::search_every, Range::Closed(1, 1000)),
+          config::Number("unobserved_velocity_decay_s", &A::unobserved_velocity_decay_s, kNonNegative),
           config::Angle("reset_std_deg", &A::reset_std_rad, kPositive),
           config::Number("manoeuvre_gate_sigma", &A::manoeuvre_gate_sigma, kPositive),
           config::Angle("confirm_step_deg", &A::confirm_step_rad, Range::Closed(0, 90)),

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -74,7 +75,11 @@ TEST(Run, LockstepIsScoredAndByteIdenticalForTheSameSeed) {
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "t,q_true_1,q_true_2,q_true_3,q_true_4,q_true_5,q_true_6,q_est_1,q_est_2,q_est_3,q_est_4,q_est_5,q_est_6,"
             "err_1,err_2,err_3,err_4,err_5,err_6,tcp_err_mm,tracker_ms,iterations,converged,dropped,lost,no_observation,"
-            "unconfirmed");
+            "unconfirmed,age_ms,err_stale_1,err_stale_2,err_stale_3,err_stale_4,err_stale_5,err_stale_6");
+  // Lockstep without a latency: every estimate is used at its own frame's time, so the stale one
+  // is the scored one.
+  EXPECT_EQ(j["stale_estimate"]["age_ms_mean"], 0.0);
+  EXPECT_EQ(j["stale_estimate"]["joint_rms_deg"], j["joint_rms_deg"]);
   for (const char* f : {"timing.csv", "report.md", "plots/joint_error.png", "plots/tcp_error.png",
                         "overlays/overlay_000000_r200_front.png", "overlays/overlay_000000_r200_left.png"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / (std::string("a/") + f))) << f;
@@ -96,6 +101,32 @@ TEST(Run, RealtimeWithASlowdownDropsFramesAndScoresTheStaleEstimate) {
   EXPECT_EQ(j["timing"], "realtime");
   // A dropped frame keeps the estimate of an earlier one while the robot moves on.
   EXPECT_GT(r.joint_rms_deg_mean, 0.0);
+}
+
+TEST(Run, RealtimeScoresTheEstimatePredictedToTheTimeItIsUsed) {
+  TempDir dir;
+  // 4x slower updates (some 100 ms here): each estimate is used several frames after its own,
+  // scored predicted to that time; the stale one, as it finished, is further off while the
+  // robot leaves home at 30 deg/s.
+  const Scenario s = LoadScenario(Paper(), {"duration_s=1", "timing.mode=realtime", "timing.slowdown=4"});
+  RunOptions o;
+  o.overlays = 0;
+  const RunSummary r = RunScenario(s, dir / "rt", o);
+  const nlohmann::json j = Summary(dir / "rt");
+  const nlohmann::json& stale = j["stale_estimate"];
+  EXPECT_TRUE(stale["predicted"].get<bool>());
+  EXPECT_GT(stale["age_ms_mean"].get<double>(), 1000.0 / 60);
+  EXPECT_LT(r.joint_rms_deg_mean, stale["joint_rms_deg_mean"].get<double>());
+  EXPECT_LT(r.tcp_rms_mm, stale["tcp_rms_mm"].get<double>());
+  std::printf("realtime, 4x slowdown: predicted %.3f deg / %.2f mm, stale %.3f deg / %.2f mm, mean age %.1f ms\n",
+              r.joint_rms_deg_mean, r.tcp_rms_mm, stale["joint_rms_deg_mean"].get<double>(), stale["tcp_rms_mm"].get<double>(),
+              stale["age_ms_mean"].get<double>());
+  // timing.predict: false scores the estimate as it finished: the stale figures are the scores.
+  const Scenario off = LoadScenario(Paper(), {"duration_s=1", "timing.mode=realtime", "timing.slowdown=4", "timing.predict=false"});
+  RunScenario(off, dir / "rt_off", o);
+  const nlohmann::json k = Summary(dir / "rt_off");
+  EXPECT_FALSE(k["stale_estimate"]["predicted"].get<bool>());
+  EXPECT_EQ(k["stale_estimate"]["joint_rms_deg"], k["joint_rms_deg"]);
 }
 
 TEST(Run, ThePaperTrackerBySetOnTheCommandLine) {

@@ -185,6 +185,36 @@ TEST(JointFilter, AMeasurementWithoutInformationOnlyPredicts) {
   EXPECT_TRUE(f.q().allFinite());
 }
 
+TEST(JointFilter, AJointWithoutInformationComesToRestWithTheDecayTime) {
+  // Velocity decay without information (set_unobserved_velocity_decay): over dt the velocity
+  // falls by e = exp(-dt/tau) and the angle moves by v tau (1 - e), the integral of v e^(-t/tau);
+  // the covariance goes through the same F = [1 tau(1-e); 0 e] plus the white-noise term.
+  const double tau = 0.2, dt = 0.15;
+  JointFilter f(3.0, 1.0);
+  f.set_unobserved_velocity_decay(tau);
+  f.Reset(V({0.0, 0.0}), V({0.01, 0.01}), 0.0);
+  for (int k = 1; k <= 20; ++k) f.Update(V({0.05 * k, 0.05 * k}), V({0.001, 0.001}), 0.05 * k);  // 1 rad/s
+  const double q0 = f.q()[0], v0 = f.velocity()[0];
+  ASSERT_NEAR(v0, 1.0, 0.01);
+  const Eigen::VectorXd std_cv = f.PredictedStd(1.0 + dt);
+  f.Update(V({kNaN, 1.0 + dt}), V({0.001, 0.001}), 1.0 + dt);  // joint 1: no information
+  const double e = std::exp(-dt / tau);
+  EXPECT_NEAR(f.q()[0], q0 + v0 * tau * (1 - e), 1e-12);
+  EXPECT_NEAR(f.velocity()[0], v0 * e, 1e-12);
+  EXPECT_LT(f.q_std()[0], std_cv[0]);  // a decaying velocity carries less of its uncertainty
+  EXPECT_GT(f.q_std()[0], 0.0);
+  EXPECT_NEAR(f.velocity()[1], 1.0, 0.01);  // joint 2 had a measurement: no decay
+  // Many steps without information: at rest, q - q0 -> v0 tau.
+  for (int k = 1; k <= 40; ++k) f.Update(V({kNaN, kNaN}), V({kInf, kInf}), 1.0 + dt + 0.05 * k);
+  EXPECT_NEAR(f.q()[0], q0 + v0 * tau, 1e-4);
+  EXPECT_NEAR(f.velocity()[0], 0.0, 1e-4);
+  // RestartJoint: a jump that is not motion leaves no velocity.
+  f.RestartJoint(1, 2.0, 0.02);
+  EXPECT_EQ(f.q()[1], 2.0);
+  EXPECT_EQ(f.velocity()[1], 0.0);
+  EXPECT_NEAR(f.q_std()[1], 0.02, 1e-15);
+}
+
 TEST(JointFilter, TimeStepsOfZeroBackwardsNaNAndHuge) {
   JointFilter f(3.0, 1.0);
   f.Reset(V({0.0}), V({0.1}), 1.0);

@@ -8,6 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <stdexcept>
+
 #include <cmath>
 #include <limits>
 #include <random>
@@ -155,6 +158,48 @@ TEST(ProjectiveMatch, AgreesWithABruteForceReprojectionOracle) {
   // of p's pixel: measured within 2.5e-7 m (float depth and arithmetic); the neighbouring
   // pixel's is about 19 mm away.
   EXPECT_LT(worst_partner, 2.5e-6);
+}
+
+TEST(Observation, ThinBalancedGivesEveryGroupAnEqualShareByWaterFilling) {
+  FrameSet set;
+  set.frames.push_back(PlaneCamera("a", Eigen::Vector3d(0.3, -0.9, 0.9), Distortion{}));
+  Observation obs(set, ArticulatedConfig{});
+  const std::vector<Eigen::Vector3f> before = obs.points();
+  const size_t n = before.size();
+  ASSERT_GT(n, 500u);
+  // Groups by index: 10 points, 100 points, the rest; a budget of 160 gives 10 (all), then
+  // min(100, 150/2 = 75) = 75, then the 75 left.
+  std::vector<int> group(n, 2);
+  for (size_t k = 0; k < 110; ++k) group[k] = k < 10 ? 0 : 1;
+  obs.ThinBalanced(160, group);
+  ASSERT_EQ(obs.size(), 160u);
+  ASSERT_EQ(obs.viewpoints().size(), 160u);
+  int count[3] = {0, 0, 0};
+  size_t last = 0;
+  for (size_t i = 0; i < obs.size(); ++i) {
+    const auto it = std::find(before.begin() + static_cast<long>(last), before.end(), obs.points()[i]);
+    ASSERT_NE(it, before.end()) << "point " << i << " is not an original point, or out of order";
+    last = static_cast<size_t>(it - before.begin());
+    ++count[group[last]];
+  }
+  EXPECT_EQ(count[0], 10);
+  EXPECT_EQ(count[1], 75);
+  EXPECT_EQ(count[2], 75);
+  // A proportional group keeps its share of the cloud: with group 2 proportional (n - 110 of
+  // n points), it keeps (n - 110) x 160 / n and the other two share the rest.
+  Observation again(set, ArticulatedConfig{});
+  again.ThinBalanced(160, group, 2);
+  const size_t share = (n - 110) * 160 / n, rest = 160 - share;
+  EXPECT_EQ(again.size(), share + std::min<size_t>(10, rest / 2) + std::min<size_t>(100, rest - std::min<size_t>(10, rest / 2)));
+  // A budget at or above the size keeps everything; a wrong group list is refused.
+  obs.ThinBalanced(1000, std::vector<int>(obs.size(), 0));
+  EXPECT_EQ(obs.size(), 160u);
+  try {
+    obs.ThinBalanced(10, std::vector<int>(3, 0));
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "Observation::ThinBalanced: 3 groups for 160 points");
+  }
 }
 
 TEST(ProjectiveMatch, CamerasOfTheWrongSizeAreIgnored) {

@@ -15,6 +15,11 @@ struct FrameRecord {
   /// rad: the estimate in force at t (in realtime mode the last update finished by then).
   Eigen::VectorXd q_est;
   Eigen::VectorXd q_std;        ///< rad, its per-joint std (the tracker's own)
+  /// rad: the estimate in force as its update finished, not predicted (equal to q_est unless
+  /// LoopOptions::predict carried it forward); `age_s`: how long after its frame set's time it
+  /// is used (realtime: the tracker's time, the latency and frames passed over).
+  Eigen::VectorXd q_stale;
+  double age_s = 0;
   bool lost = false;            ///< the estimate in force is flagged lost
   bool unconfirmed = false;     ///< the estimate in force has a joint the data did not confirm
   bool dropped = false;         ///< the tracker was busy: this frame was not tracked

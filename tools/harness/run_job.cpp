@@ -26,7 +26,7 @@ namespace {
 
 void WriteRunReport(const fs::path& out, const Scenario& s, const std::vector<CameraBelief>& resolved, const RunSummary& sum,
                     const std::string& tracker, double rate, const std::vector<std::string>& overlay_files, const RunHealth& health,
-                    const nlohmann::ordered_json& bound) {
+                    const nlohmann::ordered_json& bound, const nlohmann::ordered_json& stale) {
   std::ofstream f(out / "report.md");
   f << "# " << s.name << " — " << tracker << " tracker, " << (s.timing.realtime ? "realtime" : "lockstep") << " (seed "
     << s.seed << ")\n\n";
@@ -81,6 +81,17 @@ void WriteRunReport(const fs::path& out, const Scenario& s, const std::vector<Ca
     << FixedOrNan(sum.tcp_rms_mm, 2) << " mm** (max " << FixedOrNan(sum.tcp_max_mm, 2) << " mm); tracker median "
     << FixedOrNan(sum.tracker_ms_median, 2) << " ms, p95 " << FixedOrNan(sum.tracker_ms_p95, 2)
     << " ms per update on this machine.\n\n";
+  if (stale["age_ms_mean"].get<double>() > 0) {
+    // Realtime (or a latency): the estimate is used later than its frame was captured.
+    f << "Estimates are used on average " << FixedOrNan(stale["age_ms_mean"].get<double>(), 1) << " ms after their frames; ";
+    if (stale["predicted"].get<bool>()) {
+      f << "scored predicted to that time by the tracker's motion model. As they finished (`stale_estimate`): mean joint RMS "
+        << FixedOrNan(stale["joint_rms_deg_mean"].get<double>(), 3) << " deg, TCP RMS " << FixedOrNan(stale["tcp_rms_mm"].get<double>(), 2)
+        << " mm.\n\n";
+    } else {
+      f << "scored as they finished (`timing.predict: false`).\n\n";
+    }
+  }
   f << "![joint error](plots/joint_error.png)\n\n![TCP error](plots/tcp_error.png)\n\n";
   if (fs::exists(out / "plots" / "tracker_ms.png")) f << "![tracker time](plots/tracker_ms.png)\n\n";
   f << "## Overlays (model at the estimate over the captured depth, as the paper's Fig. 1)\n\n";
@@ -154,6 +165,8 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   // holds it back; lockstep, it is scored against the truth that much after its frame.
   const double score_delay = s.timing.realtime ? 0.0 : s.belief.latency_s;
   loop.latency_s = s.timing.realtime ? s.belief.latency_s : 0.0;
+  loop.predict = s.timing.predict;
+  loop.use_delay_s = score_delay;
   loop.truth = [&](long index, double) {
     return std::optional<Eigen::VectorXd>(score_delay > 0 ? source.TruthAt(source.FrameTime(index) + score_delay)
                                                           : WithSag(s, source.truth().q));
@@ -193,7 +206,8 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   resources.Finish();
 
   RunSummary sum = ScoreRecords(result.records, s.robot, robot, s.scored_joints);
-  WriteFramesCsv((out / "frames.csv").string(), result.records, sum, s.timing.realtime);
+  const RunSummary stale = ScoreRecords(StaleRecords(result.records), s.robot, robot, s.scored_joints);
+  WriteFramesCsv((out / "frames.csv").string(), result.records, sum, s.timing.realtime, &stale);
   nlohmann::ordered_json j;
   j["scenario"] = s.name;
   j["tracker"] = tracker->name();
@@ -218,6 +232,7 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
     }
   }
   AppendScores(j, sum, s.scored_joints, true, s.timing.realtime);
+  j["stale_estimate"] = StaleSummary(result.records, stale, s.timing.predict);
   // Measured, so only in realtime mode (lockstep summaries are byte-identical); resources.csv has them always.
   const auto measured = [&](double v) { return s.timing.realtime ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); };
   j["rss_growth_mb"] = measured(resources.RssGrowthMb());
@@ -235,7 +250,7 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   const PlotLabels labels{s.name, tracker->name(), s.timing.realtime ? "realtime" : "lockstep"};
   WriteErrorPlots((out / "plots").string(), result.records, sum, s.scored_joints, labels);
   WriteTimingPlot((out / "plots").string(), result.records, labels);
-  WriteRunReport(out, s, resolved, sum, tracker->name(), s.cameras.front().rate_hz, overlay_files, health, j["cramer_rao"]);
+  WriteRunReport(out, s, resolved, sum, tracker->name(), s.cameras.front().rate_hz, overlay_files, health, j["cramer_rao"], j["stale_estimate"]);
   if (options.health) *options.health = health;
   sum.report_path = (out / "report.md").string();
   return sum;

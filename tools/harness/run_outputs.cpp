@@ -26,15 +26,46 @@ std::string FixedOrNan(double v, int digits) {
   return s.str();
 }
 
+std::vector<FrameRecord> StaleRecords(std::vector<FrameRecord> records) {
+  for (FrameRecord& r : records) {
+    if (r.q_stale.size() == r.q_est.size()) r.q_est = r.q_stale;
+  }
+  return records;
+}
+
+nlohmann::ordered_json StaleSummary(const std::vector<FrameRecord>& records, const RunSummary& stale, bool predicted) {
+  double age = 0;
+  int n = 0;
+  for (const FrameRecord& r : records) {
+    if (!r.q_true) continue;
+    age += r.age_s;
+    ++n;
+  }
+  nlohmann::ordered_json j;
+  j["predicted"] = predicted;
+  j["age_ms_mean"] = Round(n ? age / n * 1e3 : 0.0, 3);
+  std::vector<double> rms;
+  for (double v : stale.joint_rms_deg) rms.push_back(Round(v, 6));
+  j["joint_rms_deg"] = rms;
+  j["joint_rms_deg_mean"] = Round(stale.joint_rms_deg_mean, 6);
+  j["tcp_rms_mm"] = Round(stale.tcp_rms_mm, 4);
+  return j;
+}
+
 void WriteFramesCsv(const std::string& path, const std::vector<FrameRecord>& records, const RunSummary& scores,
-                    bool with_times) {
+                    bool with_times, const RunSummary* stale) {
   std::ofstream f(path);
   const int dof = records.empty() ? 0 : static_cast<int>(records.front().q_est.size());
   f << "t";
   for (const char* c : {"q_true_", "q_est_", "err_"}) {
     for (int j = 0; j < dof; ++j) f << "," << c << j + 1;
   }
-  f << ",tcp_err_mm,tracker_ms,iterations,converged,dropped,lost,no_observation,unconfirmed\n";
+  f << ",tcp_err_mm,tracker_ms,iterations,converged,dropped,lost,no_observation,unconfirmed";
+  if (stale) {
+    f << ",age_ms";
+    for (int j = 0; j < dof; ++j) f << ",err_stale_" << j + 1;
+  }
+  f << "\n";
   for (size_t i = 0; i < records.size(); ++i) {
     const FrameRecord& r = records[i];
     if (!r.q_true) continue;
@@ -45,7 +76,12 @@ void WriteFramesCsv(const std::string& path, const std::vector<FrameRecord>& rec
     f << "," << FixedOrNan(scores.tcp_err_mm[i], 4) << ",";
     if (r.tracker_ms && with_times) f << FixedOrNan(*r.tracker_ms, 3);
     f << "," << r.iterations << "," << r.converged << "," << r.dropped << "," << r.lost << "," << r.no_observation << ","
-      << r.unconfirmed << "\n";
+      << r.unconfirmed;
+    if (stale) {
+      f << "," << FixedOrNan(r.age_s * 1e3, 3);
+      for (int j = 0; j < dof; ++j) f << "," << FixedOrNan(stale->joint_err[i][j] * kDeg);
+    }
+    f << "\n";
   }
   if (!f) throw std::runtime_error("cannot write " + path);
 }

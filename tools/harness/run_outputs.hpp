@@ -20,8 +20,18 @@ std::string FixedOrNan(double v, int digits = 6);
 /// frames.csv: t, q_true_*, q_est_*, err_* (deg), tcp_err_mm, tracker_ms (only when
 /// `with_times`: lockstep runs leave it empty so that they are byte-identical), iterations,
 /// converged, dropped, lost, no_observation. Records without truth are skipped.
+/// With `stale` (ScoreRecords of StaleRecords), also age_ms and err_stale_* (deg): the estimate
+/// as it finished, not predicted to the time it was used.
 void WriteFramesCsv(const std::string& path, const std::vector<FrameRecord>& records, const RunSummary& scores,
-                    bool with_times);
+                    bool with_times, const RunSummary* stale = nullptr);
+
+/// The records with q_est replaced by q_stale (the estimate as its update finished).
+std::vector<FrameRecord> StaleRecords(std::vector<FrameRecord> records);
+
+/// summary.json's stale_estimate: whether the scored estimate was predicted to its time of use
+/// (`predicted`), the mean age of the estimates when used (age_ms_mean, over records with
+/// truth), and the stale estimate's joint_rms_deg, joint_rms_deg_mean and tcp_rms_mm.
+nlohmann::ordered_json StaleSummary(const std::vector<FrameRecord>& records, const RunSummary& stale, bool predicted);
 
 /// The score keys of summary.json, appended to `j` in the contract's order: frames,
 /// frames_tracked, frames_dropped, frames_no_observation, frames_lost, and, when

@@ -144,6 +144,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
     static const std::vector<config::Field<T>> timing_fields = {
         config::Choice("mode", &T::realtime, std::vector<std::pair<std::string, bool>>{{"lockstep", false}, {"realtime", true}}),
         config::Number("slowdown", &T::slowdown, config::Range::Above(0)),
+        config::Flag("predict", &T::predict),
     };
     config::ReadFields(t, r, "timing", timing_fields, s.timing);
   }

@@ -11,7 +11,7 @@
 ///   joints_deg: [0, 0, 0, 0, 0, 0]                   # a still pose
 ///   physics: {mode: kinematic, dt_s: 0.001}         # or dynamic (Bullet motors, gravity)
 ///   tracker: {method: articulated, ...}              # harness/tracker_yaml.hpp
-///   timing: {mode: lockstep, slowdown: 1}            # or realtime (docs/architecture.md)
+///   timing: {mode: lockstep, slowdown: 1, predict: true}   # or realtime (docs/architecture.md)
 ///   scoring: {joints: [1, 2, 3, 4, 5]}               # joints in the mean error (default: all)
 ///   belief: {extrinsics: {error_mm: 2}, ...}          # what the tracker is told differs (harness/belief.hpp)
 ///   duration_s: 4                                    # default: the trajectory's duration
@@ -53,6 +53,9 @@ struct Scenario {
   struct Timing {
     bool realtime = false;
     double slowdown = 1.0;
+    /// Score (and write) each estimate predicted to the time it is used (LoopOptions::predict);
+    /// false: as it finished, however old. summary.json's stale_estimate has the other.
+    bool predict = true;
   } timing;
   std::vector<int> scored_joints;  ///< 0-based joints in joint_rms_deg_mean (default: all)
   /// How the world the tracker is told about differs from the true one (default: not at all);

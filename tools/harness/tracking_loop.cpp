@@ -1,5 +1,7 @@
 #include "harness/tracking_loop.hpp"
 
+#include "tracker/estimate_prediction.hpp"
+
 #include <limits>
 #include <stdexcept>
 
@@ -8,18 +10,31 @@ namespace armsight::harness {
 LoopResult RunTrackingLoop(tracker::FrameSource& source, tracker::Tracker& tracker, const Eigen::VectorXd& q0,
                            const LoopOptions& o) {
   LoopResult out;
-  Eigen::VectorXd estimate = q0;
-  Eigen::VectorXd estimate_std = Eigen::VectorXd::Zero(q0.size());
-  bool estimate_lost = false;
-  bool estimate_unconfirmed = false;
+  // The estimate in force and the time of the frame set it was made from.
+  tracker::TrackResult in_force;
+  in_force.q = q0;
+  in_force.q_std = Eigen::VectorXd::Zero(q0.size());
+  double in_force_time = std::numeric_limits<double>::quiet_NaN();
   struct Pending {
     double finish;
+    double time;  // the set's time stamp
     tracker::TrackResult result;
   };
   std::optional<Pending> pending;
   double busy_until = -std::numeric_limits<double>::infinity();
   long count = 0;
   auto truth = [&](long index, double t) { return o.truth ? o.truth(index, t) : std::nullopt; };
+  // The estimate in force as used at `t` (+ use_delay_s in lockstep): predicted, and as it was.
+  auto fill = [&](FrameRecord& row, double t_use) {
+    const double age = t_use - in_force_time;
+    const tracker::PredictedEstimate p = o.predict ? tracker::PredictEstimate(in_force, age) : tracker::PredictedEstimate{in_force.q, in_force.q_std};
+    row.q_est = p.q;
+    row.q_std = p.q_std;
+    row.q_stale = in_force.q;
+    row.age_s = std::isfinite(age) ? age : 0;
+    row.lost = in_force.lost;
+    row.unconfirmed = in_force.unconfirmed;
+  };
   try {
     while (true) {
       if (o.stop && o.stop()) {
@@ -31,10 +46,8 @@ LoopResult RunTrackingLoop(tracker::FrameSource& source, tracker::Tracker& track
       if (peek) {
         row.t = *peek;
         if (pending && pending->finish <= row.t + 1e-12) {
-          estimate = pending->result.q;
-          estimate_std = pending->result.q_std;
-          estimate_lost = pending->result.lost;
-          estimate_unconfirmed = pending->result.unconfirmed;
+          in_force = std::move(pending->result);
+          in_force_time = pending->time;
           pending.reset();
         }
         if (row.t + 1e-12 < busy_until) {  // the tracker is busy: pass over this set
@@ -42,10 +55,7 @@ LoopResult RunTrackingLoop(tracker::FrameSource& source, tracker::Tracker& track
           row.index = count++;
           row.dropped = true;
           row.q_true = truth(row.index, row.t);
-          row.q_est = estimate;
-          row.q_std = estimate_std;
-          row.lost = estimate_lost;
-          row.unconfirmed = estimate_unconfirmed;
+          fill(row, row.t);
           out.records.push_back(row);
           if (o.on_record) o.on_record(out.records.back(), nullptr, nullptr);
           continue;
@@ -69,17 +79,13 @@ LoopResult RunTrackingLoop(tracker::FrameSource& source, tracker::Tracker& track
       row.update_lost = r.lost;
       if (o.realtime && peek) {
         busy_until = row.t + r.time_ms * 1e-3 * o.slowdown;
-        pending = Pending{busy_until + o.latency_s, r};
+        pending = Pending{busy_until + o.latency_s, set->time, r};
+        fill(row, row.t);
       } else {
-        estimate = r.q;
-        estimate_std = r.q_std;
-        estimate_lost = r.lost;
-        estimate_unconfirmed = r.unconfirmed;
+        in_force = r;
+        in_force_time = set->time;
+        fill(row, row.t + o.use_delay_s);
       }
-      row.q_est = estimate;
-      row.q_std = estimate_std;
-      row.lost = estimate_lost;
-      row.unconfirmed = estimate_unconfirmed;
       out.records.push_back(row);
       if (o.on_record) o.on_record(out.records.back(), &*set, &r);
     }

@@ -7,8 +7,9 @@
 ///  - realtime: the tracker's measured compute time x slowdown decides when it is free again;
 ///    sets that arrive while it is busy are passed over (FrameSource::Skip, not even rendered or
 ///    decoded) and recorded as dropped; at each set the estimate is the last one finished by
-///    then. Only sources that know their next time stamp (PeekTime) can be emulated so; a live
-///    camera is tracked as it delivers (its own frame drops are real).
+///    then, predicted to the set's time (LoopOptions::predict). Only sources that know their
+///    next time stamp (PeekTime) can be emulated so; a live camera is tracked as it delivers
+///    (its own frame drops are real).
 
 #include "harness/frame_record.hpp"
 #include "tracker/frame_source.hpp"
@@ -27,6 +28,12 @@ struct LoopOptions {
   /// Realtime: an estimate is used this long after its update finished (a frame latency
   /// between capture and delivery; lockstep scores it against the truth that much later instead).
   double latency_s = 0;
+  /// Publish (and score) each estimate predicted to the time it is used, by the tracker's
+  /// motion model (tracker/estimate_prediction.hpp), its std grown accordingly; FrameRecord
+  /// keeps the estimate as it finished (q_stale). Realtime: used at the set's time stamp;
+  /// lockstep: `use_delay_s` after it.
+  bool predict = true;
+  double use_delay_s = 0;
   /// The ground truth of the set just produced or passed over (nullopt: none).
   std::function<std::optional<Eigen::VectorXd>(long index, double t)> truth;
   /// A prior for the update (simulated encoders), given the set's truth; nullopt: none.
