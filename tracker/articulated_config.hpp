@@ -32,9 +32,12 @@ struct ArticulatedConfig {
   int max_observed_points = 8000;
   /** Thin per link instead of uniformly (Observation::ThinBalanced): each point is grouped by
       the smallest link box, posed at the motion prediction, that holds it, and every link gets
-      an equal share of max_observed_points. The wrist's few points are then all kept: joint 5
-      of the IRB 120 is seen mostly through the flange's rim and face. */
-  bool link_balanced_thinning = true;
+      an equal share of max_observed_points; the points no box holds keep their proportional
+      share. The wrist's few points are then all kept. Off by default: it lowers the wrist's
+      std more than its error where the wrist is seen only past the robot's body (2 of 60
+      frames confidently wrong in tests/tracker/honesty_test.cpp's hidden wrist, 0 without),
+      and it made fast_motion's joint 5 less even over seeds (docs/performance.md). */
+  bool link_balanced_thinning = false;
   /** Fewer observed points than this: `no_observation`, the estimate is held. @pre >= 1 */
   int min_observed_points = 50;
 

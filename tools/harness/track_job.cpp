@@ -219,7 +219,8 @@ TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
   const PlotLabels labels{source->Describe(), tracker->name(), "live"};
   if (!result.records.empty()) {
     if (summary.has_truth) {
-      WriteFramesCsv((out / "frames.csv").string(), result.records, summary.scores, true);
+      const RunSummary stale = ScoreRecords(StaleRecords(result.records), robot, scored);
+      WriteFramesCsv((out / "frames.csv").string(), result.records, summary.scores, true, &stale);
       WriteErrorPlots((out / "plots").string(), result.records, summary.scores, scored, labels);
     }
     WriteEstimatePlots((out / "plots").string(), result.records, labels);
