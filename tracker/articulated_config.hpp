@@ -123,7 +123,8 @@ struct ArticulatedConfig {
   /** Re-acquisition of a joint the data has lost hold of (ArticulatedTracker::Search): a joint
       that was once well seen (std below half search_min_std_rad) and whose fit's std is now above
       search_min_std_rad is scanned over its whole range at this step, rad (0: never), the
-      others held; the best scan point, when its cost is clearly lower (a χ² drop of
+      others held (at most as far from where it was last seen well as its speed limit allows
+      since); the best scan point, when its cost is clearly lower (a χ² drop of
       search_min_chi2_drop), starts a new fit, which replaces the old one when it passes and
       is better by as much. A joint is scanned on every search_every-th frame only (the scan costs
       range/step cost evaluations). A wrist hidden behind its own housing for a while and then

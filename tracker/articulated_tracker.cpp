@@ -37,6 +37,8 @@ void ArticulatedTracker::Reset(const Eigen::VectorXd& q0) {
   last_good_ = working_ = q0;
   started_ = lost_ = unseen_ = false;
   seen_well_ = Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(robot_.dof(), false);
+  well_q_ = q0;
+  well_t_ = Eigen::VectorXd::Constant(robot_.dof(), std::numeric_limits<double>::quiet_NaN());
   updates_ = 0;
 }
 
@@ -154,7 +156,7 @@ ArticulatedTracker::Confirmation ArticulatedTracker::Confirm(const Observation& 
 }
 
 Eigen::Array<bool, Eigen::Dynamic, 1> ArticulatedTracker::Search(const Observation& obs, const SolveInput& in, SolveResult& best,
-                                                                  int& iterations) {
+                                                                  int& iterations, double t) {
   // A joint whose fit is no longer pinned by the data (std above search_min_std), though it
   // was once, may have left the basin of its true value (a wrist that turned while hidden
   // behind its own housing: joint 5 of the IRB 120 seen only through the round housing, then
@@ -173,7 +175,13 @@ Eigen::Array<bool, Eigen::Dynamic, 1> ArticulatedTracker::Search(const Observati
     if ((updates_ + j) % config_.search_every != 0) continue;
     probe.q_start = best.q;
     const double F0 = solver_->Solve(obs, probe).cost;
-    const double a = std::isfinite(lo[j]) ? lo[j] : best.q[j] - M_PI, b = std::isfinite(hi[j]) ? hi[j] : best.q[j] + M_PI;
+    double a = std::isfinite(lo[j]) ? lo[j] : best.q[j] - M_PI, b = std::isfinite(hi[j]) ? hi[j] : best.q[j] + M_PI;
+    // Only as far as the joint's speed limit allows since it was last seen well (a step more).
+    if (max_velocity_[j] > 0 && std::isfinite(t - well_t_[j])) {
+      const double reach = max_velocity_[j] * std::max(0.0, t - well_t_[j]) + config_.search_step_rad;
+      a = std::max(a, well_q_[j] - reach);
+      b = std::min(b, well_q_[j] + reach);
+    }
     std::vector<std::pair<double, double>> scan;  // (x, F)
     for (double x = a; x <= b + 1e-9; x += config_.search_step_rad) {
       if (std::abs(x - best.q[j]) < 0.5 * config_.search_step_rad) continue;
@@ -295,7 +303,7 @@ TrackResult ArticulatedTracker::Update(const FrameSet& frames, const Prior* prio
         if (better) best = std::move(s);
       }
     }
-    const Eigen::Array<bool, Eigen::Dynamic, 1> found = Search(obs, in, best, iterations);
+    const Eigen::Array<bool, Eigen::Dynamic, 1> found = Search(obs, in, best, iterations, t);
     const Confirmation confirmation = Confirm(obs, in, best, iterations);
     const Eigen::Array<bool, Eigen::Dynamic, 1>& unconfirmed = confirmation.unconfirmed;
     result.iterations = iterations;
@@ -324,7 +332,12 @@ TrackResult ArticulatedTracker::Update(const FrameSet& frames, const Prior* prio
       }
       started_ = true;
       lost_ = false;
-      seen_well_ = seen_well_ || (best.q_std.array() < 0.5 * config_.search_min_std_rad);
+      for (int j = 0; j < robot_.dof(); ++j) {
+        if (!(best.q_std[j] < 0.5 * config_.search_min_std_rad)) continue;
+        seen_well_[j] = true;
+        well_q_[j] = best.q[j];
+        well_t_[j] = t;
+      }
       last_good_ = working_ = filter_.q().cwiseMax(robot_.LowerLimits()).cwiseMin(robot_.UpperLimits());
       result.q = last_good_;
       // The estimate reported is the filter's, which may sit away from the fit (smoothing, a lag

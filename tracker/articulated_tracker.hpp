@@ -58,7 +58,8 @@ class ArticulatedTracker : public Tracker {
 
   /// Scans the joints the data has lost hold of (config search_*); may replace `best`. Returns
   /// per joint whether the scan moved it (found again: not motion, for the filter).
-  Eigen::Array<bool, Eigen::Dynamic, 1> Search(const Observation& obs, const SolveInput& in, SolveResult& best, int& iterations);
+  Eigen::Array<bool, Eigen::Dynamic, 1> Search(const Observation& obs, const SolveInput& in, SolveResult& best, int& iterations,
+                                               double t);
 
   RobotModel robot_;
   ArticulatedConfig config_;
@@ -72,6 +73,9 @@ class ArticulatedTracker : public Tracker {
   /// Per joint: some fit since Reset had a std below search_min_std_rad / 2 (the joint can be
   /// seen on this rig); only such joints are searched.
   Eigen::Array<bool, Eigen::Dynamic, 1> seen_well_;
+  /// Per joint, where and when (frame time) it was last seen well: a scan covers only what the
+  /// joint's speed limit allows since then.
+  Eigen::VectorXd well_q_, well_t_;
   long updates_ = 0;           ///< Update calls since Reset (search_every's clock)
   bool lost_ = false;
   bool unseen_ = false;        ///< the last frame(s) had no observation
