@@ -21,8 +21,10 @@ struct PredictedEstimate {
   Eigen::VectorXd q_std;  ///< rad
 };
 
-/// `r` predicted `dt` seconds past its frame set's time. Without a velocity (a tracker without
-/// a motion model, a lost or unseen estimate), or for dt <= 0 or non-finite, `r` as it is.
-PredictedEstimate PredictEstimate(const TrackResult& r, double dt);
+/// `r` predicted `dt` seconds past its frame set's time, within the joint limits `lower` and
+/// `upper` when given (rad; empty: none). Without a velocity (a tracker without a motion model,
+/// a lost or unseen estimate), or for dt <= 0 or non-finite, `r` as it is.
+PredictedEstimate PredictEstimate(const TrackResult& r, double dt, const Eigen::VectorXd& lower = {},
+                                  const Eigen::VectorXd& upper = {});
 
 }  // namespace armsight::tracker

@@ -35,6 +35,16 @@ TEST(PredictEstimate, CarriesTheAnglesAlongTheVelocityAndGrowsTheStd) {
   EXPECT_GE(p.q_std[0], worst - 1e-15);
 }
 
+TEST(PredictEstimate, StaysWithinTheJointLimits) {
+  const TrackResult r = Moving();
+  const Eigen::VectorXd lower = Eigen::Vector3d(-1, -0.25, -1), upper = Eigen::Vector3d(0.12, 1, 1);
+  const PredictedEstimate p = PredictEstimate(r, 0.05, lower, upper);
+  EXPECT_DOUBLE_EQ(p.q[0], 0.12);   // 0.1 + 0.05 past the upper limit
+  EXPECT_DOUBLE_EQ(p.q[1], -0.25);  // -0.2 - 0.1 past the lower one
+  EXPECT_DOUBLE_EQ(p.q[2], 0.3);
+  EXPECT_GT(p.q_std[0], r.q_std[0]);  // the std still grows
+}
+
 TEST(PredictEstimate, WithoutAVelocityOrATimeStepTheEstimateIsAsItIs) {
   TrackResult r = Moving();
   for (const double dt : {0.0, -0.1, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {

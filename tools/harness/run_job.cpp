@@ -167,6 +167,8 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   loop.latency_s = s.timing.realtime ? s.belief.latency_s : 0.0;
   loop.predict = s.timing.predict;
   loop.use_delay_s = score_delay;
+  loop.lower = robot.LowerLimits();
+  loop.upper = robot.UpperLimits();
   loop.truth = [&](long index, double) {
     return std::optional<Eigen::VectorXd>(score_delay > 0 ? source.TruthAt(source.FrameTime(index) + score_delay)
                                                           : WithSag(s, source.truth().q));

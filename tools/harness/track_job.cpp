@@ -171,6 +171,8 @@ TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
   LoopOptions loop;
   if (truth) loop.truth = [&](long index, double) { return truth->At(index); };
   loop.stop = o.stop;
+  loop.lower = robot.LowerLimits();
+  loop.upper = robot.UpperLimits();
   loop.on_record = [&](const FrameRecord& r, const tracker::FrameSet* set, const tracker::TrackResult* result) {
     estimates.Write(r);
     if (set) coverage.Add(*set);

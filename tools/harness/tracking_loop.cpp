@@ -27,7 +27,7 @@ LoopResult RunTrackingLoop(tracker::FrameSource& source, tracker::Tracker& track
   // The estimate in force as used at `t` (+ use_delay_s in lockstep): predicted, and as it was.
   auto fill = [&](FrameRecord& row, double t_use) {
     const double age = t_use - in_force_time;
-    const tracker::PredictedEstimate p = o.predict ? tracker::PredictEstimate(in_force, age) : tracker::PredictedEstimate{in_force.q, in_force.q_std};
+    const tracker::PredictedEstimate p = o.predict ? tracker::PredictEstimate(in_force, age, o.lower, o.upper) : tracker::PredictedEstimate{in_force.q, in_force.q_std};
     row.q_est = p.q;
     row.q_std = p.q_std;
     row.q_stale = in_force.q;

@@ -34,6 +34,7 @@ struct LoopOptions {
   /// lockstep: `use_delay_s` after it.
   bool predict = true;
   double use_delay_s = 0;
+  Eigen::VectorXd lower, upper;  ///< rad, the joint limits a prediction stays within (empty: none)
   /// The ground truth of the set just produced or passed over (nullopt: none).
   std::function<std::optional<Eigen::VectorXd>(long index, double t)> truth;
   /// A prior for the update (simulated encoders), given the set's truth; nullopt: none.
