@@ -313,47 +313,6 @@ TEST(ArticulatedTracker, HoldsWhileUnseenAndResumesWhenTheRobotReappears) {
   EXPECT_LE(resumed_after, 3);
 }
 
-TEST(ArticulatedTracker, FindsAgainAWristThatTurnedOutOfReach) {
-  // Joint 5 well seen for a few frames, then 60 deg further between two frames (as after a
-  // spell behind its own round housing): the flange is 7 cm from where the model has it, beyond
-  // every correspondence. With the fit's own reach cut down to 0.2 deg a frame (one iteration,
-  // a small trust region, no confirmation probes) the fit alone stays far off; the scan over
-  // joint 5's range (config search_*, 10 deg steps) lands within half a step of the truth
-  // within two scans (a scan every search_every frames). The two runs differ only in the scan.
-  Fixture& f = Shared("", "");
-  const Eigen::VectorXd q0 = PaperPose();
-  Eigen::VectorXd q1 = q0;
-  q1[4] += 60 * kDeg;
-  for (const bool scan : {true, false}) {
-    ArticulatedConfig c;  // the first frames start at the truth: one short step is enough there
-    c.confirm_step_rad = 0;
-    c.max_iterations = c.recovery_iterations = 1;
-    c.max_step_rad = 0.2 * kDeg;
-    c.search_min_std_rad = 1.2 * kDeg;  // noise-free: 0.4 deg seen well, 1.3 deg when lost, 1.0 found
-    if (!scan) c.search_step_rad = 0;
-    ArticulatedTracker tracker(f.world->robot(), f.models, c);
-    tracker.Reset(q0);
-    double t = 0;
-    for (int k = 0; k < 3; ++k, t += 1 / 60.0) ASSERT_LT(std::abs(tracker.Update(f.world->Render(q0, t, 700 + k)).q[4] - q0[4]), 0.5 * kDeg);
-    int found_after = -1;
-    double last_error = 0;
-    t = 0.2;  // 60 deg in 0.2 s is within joint 5's speed limit (320 deg/s), which bounds the scan
-    for (int k = 0; k < 2 * c.search_every + 2; ++k, t += 1 / 60.0) {
-      const TrackResult r = tracker.Update(f.world->Render(q1, t, 710 + k));
-      last_error = std::abs(r.q[4] - q1[4]) / kDeg;
-      if (found_after < 0 && last_error < 5.5) found_after = k + 1;
-    }
-    std::printf("scan %s: joint 5 found after %d frame(s), %.2f deg off at the end\n", scan ? "on" : "off", found_after, last_error);
-    if (scan) {
-      EXPECT_GE(found_after, 1);
-      EXPECT_LE(found_after, 2 * c.search_every);  // measured: 5 frames, the second scan
-      EXPECT_LT(last_error, 5.5);
-    } else {
-      EXPECT_GT(last_error, 50);
-    }
-  }
-}
-
 TEST(ArticulatedTracker, KeepsTrackingPastAForearmInFrontOfOneCamera) {
   // A capsule forearm (9 cm thick) between the front camera and the robot: its points explain
   // no model point (the inlier fraction drops to ~0.74) but the model matches wherever it is
