@@ -118,6 +118,9 @@ struct Renderer::Impl {
   std::vector<std::vector<Eigen::Vector3d>> vertices;  // per object, camera frame (reused)
   std::vector<TriCache> triangles;                      // per object, camera frame (reused)
   std::uint32_t render = 0;                             // stamps the triangles filled this render
+  std::vector<int> span_lo, span_hi;                    // per buffer row: the drawn columns (reused)
+  std::vector<Eigen::Vector2i> lookup_rows;             // distorted: per output row, its lookup rows
+  std::uint64_t map_version = 0, lookup_map = 0;        // undistort maps built; the one lookup_rows is for
   // Undistorted normalised coordinates of every output pixel, for the last distorted intrinsics.
   CameraIntrinsics map_K;
   std::vector<Eigen::Vector2d> undistorted;
@@ -129,6 +132,7 @@ struct Renderer::Impl {
     };
     if (undistorted.empty() || !same(K, map_K)) {
       map_K = K;
+      ++map_version;
       undistorted.resize(static_cast<size_t>(K.width) * K.height);
       for (int v = 0; v < K.height; ++v) {
         for (int u = 0; u < K.width; ++u) {
@@ -276,17 +280,75 @@ DepthView Renderer::Render(const Scene& scene, const CameraIntrinsics& K,
   view.time = time;
   const bool distorted = !K.distortion.IsZero();
   const std::vector<Eigen::Vector2d>* undistorted = distorted ? &impl_->UndistortMap(K) : nullptr;
+  if (distorted && impl_->lookup_map != impl_->map_version) {
+    // Per output row, the lookup rows its pixels fall on (as in the loop below); R follows from K.
+    impl_->lookup_map = impl_->map_version;
+    impl_->lookup_rows.resize(static_cast<size_t>(K.height));
+    for (int v = 0; v < K.height; ++v) {
+      Eigen::Vector2i rows(R.height, -1);
+      for (int u = 0; u < K.width; ++u) {
+        const int rv = static_cast<int>(std::lround(R.fy * (*undistorted)[static_cast<size_t>(v) * K.width + u].y() + R.cy));
+        rows[0] = std::min(rows[0], rv);
+        rows[1] = std::max(rows[1], rv);
+      }
+      impl_->lookup_rows[static_cast<size_t>(v)] = rows;
+    }
+  }
+  // The drawn span of every buffer row (first and last column with a triangle; lo > hi when the
+  // row is empty): a pixel whose 3x3 lookup neighbourhood lies outside the spans of its three
+  // rows sees nothing, and most of the image is such pixels.
+  std::vector<int>& span_lo = impl_->span_lo;
+  std::vector<int>& span_hi = impl_->span_hi;
+  span_lo.assign(static_cast<size_t>(R.height), R.width);
+  span_hi.assign(static_cast<size_t>(R.height), -1);
+  for (int y = 0; y < R.height; ++y) {
+    const std::uint32_t* row = impl_->buffer.data() + static_cast<size_t>(y) * R.width;
+    int lo = 0, hi = R.width - 1;
+    while (lo < R.width && row[lo] == 0) ++lo;
+    if (lo == R.width) continue;
+    while (row[hi] == 0) --hi;
+    span_lo[static_cast<size_t>(y)] = lo;
+    span_hi[static_cast<size_t>(y)] = hi;
+  }
+  // Columns [lo - 1, hi + 1] of the union of rows y - 1 .. y + 1: where a pixel may see something.
+  auto reach = [&](int y, int& lo, int& hi) {
+    lo = R.width;
+    hi = -1;
+    for (int r = std::max(y - 1, 0); r <= std::min(y + 1, R.height - 1); ++r) {
+      lo = std::min(lo, span_lo[static_cast<size_t>(r)]);
+      hi = std::max(hi, span_hi[static_cast<size_t>(r)]);
+    }
+    --lo;
+    ++hi;
+  };
   for (int v = 0; v < K.height; ++v) {
-    for (int u = 0; u < K.width; ++u) {
-      Eigen::Vector2d xy((u - K.cx) / K.fx, (v - K.cy) / K.fy);
+    int u_begin = 0, u_end = K.width;
+    if (!distorted) {  // the output pixel is the lookup pixel: walk only the reachable columns
+      int lo, hi;
+      reach(v, lo, hi);
+      u_begin = std::max(lo, 0);
+      u_end = std::min(hi + 1, K.width);
+    } else {  // skip the row when no lookup row it reaches has anything drawn
+      const Eigen::Vector2i& rows = impl_->lookup_rows[static_cast<size_t>(v)];
+      bool any = false;
+      for (int r = std::max(rows[0] - 1, 0); r <= std::min(rows[1] + 1, R.height - 1) && !any; ++r) {
+        any = span_lo[static_cast<size_t>(r)] <= span_hi[static_cast<size_t>(r)];
+      }
+      if (!any) continue;
+    }
+    for (int u = u_begin; u < u_end; ++u) {
       int ru = u, rv = v;
+      Eigen::Vector2d xy;
       if (distorted) {
         xy = (*undistorted)[static_cast<size_t>(v) * K.width + u];
         ru = static_cast<int>(std::lround(R.fx * xy.x() + R.cx));
         rv = static_cast<int>(std::lround(R.fy * xy.y() + R.cy));
         if (ru < 0 || rv < 0 || ru >= R.width || rv >= R.height) continue;
+        int lo, hi;
+        reach(rv, lo, hi);
+        if (ru < lo || ru > hi) continue;
       }
-      // Nothing drawn in the 3x3 lookup neighbourhood: nothing to hit (most of the image).
+      // Nothing drawn in the 3x3 lookup neighbourhood: nothing to hit.
       {
         bool any = false;
         for (int y = std::max(rv - 1, 0); y <= std::min(rv + 1, R.height - 1) && !any; ++y) {
@@ -295,6 +357,7 @@ DepthView Renderer::Render(const Scene& scene, const CameraIntrinsics& K,
         }
         if (!any) continue;
       }
+      if (!distorted) xy = Eigen::Vector2d((u - K.cx) / K.fx, (v - K.cy) / K.fy);
       // Pinhole: the triangle the rasteriser saw at this very pixel centre (checked against the
       // exact ray). Distorted: the lookup pixel's ray differs slightly from this pixel's, so take
       // the nearest of the triangles seen in the 3x3 lookup neighbourhood that the ray hits.

@@ -96,7 +96,7 @@ file(GLOB BENCHMARK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/benchm
 add_executable(armsight_benchmarks ${BENCHMARK_SOURCES})
 target_compile_definitions(armsight_benchmarks PRIVATE ARMSIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(armsight_benchmarks PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(armsight_benchmarks PRIVATE sim tracker benchmark::benchmark)
+target_link_libraries(armsight_benchmarks PRIVATE harness sim tracker benchmark::benchmark)
 armsight_warnings(armsight_benchmarks)
 
 # The CI regression (scenarios/sweeps/ci_regression.yaml): a small lockstep sweep, both trackers

@@ -21,6 +21,7 @@ add_library(harness STATIC
   run_job.cpp
   run_outputs.cpp
   scoring.cpp
+  parallel_capture.cpp
   sim_frame_source.cpp
   scenario.cpp
   scenario_tree.cpp

@@ -1,10 +1,12 @@
 #include "harness/sim_frame_source.hpp"
 
 #include "harness/belief_calibration.hpp"
+#include "harness/parallel_capture.hpp"
 #include "harness/sim_frames.hpp"
 #include "sim/cramer_rao.hpp"
 #include "sim/scene_builder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -82,19 +84,33 @@ bool SimFrameSource::Skip() {
 
 std::optional<tracker::FrameSet> SimFrameSource::Next() {
   if (!Advance()) return std::nullopt;
-  if (!renderer_) renderer_ = std::make_unique<sim::Renderer>();  // created on the thread that renders
+  // Created on the thread that renders (its renderers' OSMesa contexts live there).
+  if (!capture_) {
+    const int threads = capture_threads_ > 0 ? capture_threads_ : CaptureThreads(static_cast<int>(served_.size()));
+    capture_ = std::make_unique<ParallelCapture>(scene_, std::min(threads, static_cast<int>(served_.size())));
+  }
   const long k = next_++;
   tracker::FrameSet set;
   const double t_k = k / rate_;
   set.time = t_k + StampError(s_.belief, s_.seed, k);
   set.index = k;
+  std::vector<sim::CapturedFrame> captured(served_.size());
+  std::vector<ParallelCapture::Job> jobs;
+  for (size_t j = 0; j < served_.size(); ++j) {
+    jobs.push_back([this, j, k, t_k, &captured](sim::Renderer& renderer, sim::Scene& scene) {
+      const int ci = served_[j];
+      const double t_capture = t_k + beliefs_[ci].capture_delay_s + CaptureJitter(s_.belief, s_.seed, ci, k);
+      captured[j] = sim::CaptureFrame(renderer, scene, pose_, s_.cameras[ci], t_capture, sim::FrameSeed(s_.seed, ci, k), all_);
+    });
+  }
+  capture_->Run(jobs);
   robot_pixels_.clear();
   const bool bound = bound_stride_ > 0 && k % bound_stride_ == 0;
   std::vector<sim::DepthView> truths;
-  for (int ci : served_) {
+  for (size_t j = 0; j < served_.size(); ++j) {
+    const int ci = served_[j];
     const sim::CameraConfig& c = s_.cameras[ci];
-    const double t_capture = t_k + beliefs_[ci].capture_delay_s + CaptureJitter(s_.belief, s_.seed, ci, k);
-    sim::CapturedFrame f = sim::CaptureFrame(*renderer_, scene_, pose_, c, t_capture, sim::FrameSeed(s_.seed, ci, k), all_);
+    sim::CapturedFrame& f = captured[j];
     long robot = 0;
     for (size_t i = 0; i < f.depth.size() && i < f.truth.label.size(); ++i) {
       robot += f.depth[i] > 0 && f.truth.label[i] >= sim::kFirstLinkLabel && f.truth.label[i] < sim::kFirstObstacleLabel;

@@ -11,6 +11,7 @@
 /// The scenario's belief (harness/belief.hpp): camera i captures at t_k + its delay + jitter,
 /// and the frames carry the believed pose and intrinsics and the stamp t_k + stamp error.
 
+#include "harness/parallel_capture.hpp"
 #include "harness/scenario.hpp"
 #include "sim/camera_capture.hpp"
 #include "sim/scene.hpp"
@@ -55,6 +56,9 @@ class SimFrameSource : public tracker::FrameSource {
   const std::vector<long>& robot_pixels() const { return robot_pixels_; }
   /// Every camera's belief (the scenario's cameras' order; ResolveCameraBeliefs).
   const std::vector<CameraBelief>& beliefs() const { return beliefs_; }
+  /// Captures the served cameras of a frame set on this many threads (the calling one included;
+  /// 0, the default: CaptureThreads). Set before the first Next(); the frames do not change.
+  void SetCaptureThreads(int threads) { capture_threads_ = threads; }
   /// Computes the joints' Cramér–Rao bound (sim/cramer_rao.hpp) from the served cameras' truth
   /// views on every `stride`-th frame set Next() makes (frame 0 included); 0 = never.
   void SampleBoundEvery(long stride) { bound_stride_ = stride; }
@@ -79,7 +83,8 @@ class SimFrameSource : public tracker::FrameSource {
   std::unique_ptr<sim::WorldPlayback> playback_;
   sim::JointState state_;
   sim::ScenePoser pose_;
-  std::unique_ptr<sim::Renderer> renderer_;
+  int capture_threads_ = 0;
+  std::unique_ptr<ParallelCapture> capture_;  ///< a renderer and a scene per capture thread
   std::vector<long> robot_pixels_;
 };
 
