@@ -16,6 +16,8 @@
 
 #include <Eigen/Core>
 
+#include <vector>
+
 namespace armsight::tracker {
 
 struct SolveInput {
@@ -53,17 +55,43 @@ struct SolveResult {
   double model_match_fraction = 0;
 };
 
+/// One q's association and pair costs, kept so that the cost at q with one joint moved
+/// (ArticulatedSolver::CostAlong) recomputes only the link models that joint moves.
+struct ProbeBase {
+  Eigen::VectorXd q;  ///< rad, clamped to the input's box
+  double cost = 0;    ///< F at q (= ArticulatedSolver::Cost)
+  /// [joint][point]: of the link models the joint does not move, the one whose nearest point
+  /// the association would pair the observed point with (-1: none within reach), that point,
+  /// its squared distance, and the pair's w·2ρ (0: the association makes no pair).
+  std::vector<std::vector<int>> still_model, still_point;
+  std::vector<std::vector<float>> still_d2;
+  std::vector<std::vector<double>> still_cost;
+  std::vector<std::vector<double>> m2o;  ///< per link model: its model→observation pairs' w·2ρ
+};
+
 class ArticulatedSolver {
  public:
   /// Keeps references: `robot`, `models` and `config` must outlive the solver.
   ArticulatedSolver(const RobotModel& robot, const LinkModels& models, const ArticulatedConfig& config);
   SolveResult Solve(const Observation& observation, const SolveInput& input) const;
+  /// F at input.q_start (clamped to the box), associated there: the `cost` of a Solve with
+  /// max_iterations = 0, without its normal equations and statistics (a probe's price).
+  double Cost(const Observation& observation, const SolveInput& input) const;
+  /// Cost at input.q_start, with what CostAlong needs to probe from there.
+  ProbeBase Probe(const Observation& observation, const SolveInput& input) const;
+  /// Cost at base.q with joint `joint` at `value`: the same number as Cost there, but only the
+  /// link models the joint moves are associated again (the input must be the base's).
+  double CostAlong(const Observation& observation, const SolveInput& input, const ProbeBase& base, int joint,
+                   double value) const;
 
  private:
+  SolveResult Run(const Observation& observation, const SolveInput& input, bool cost_only) const;
+
   const RobotModel& robot_;
   const LinkModels& models_;
   const ArticulatedConfig& config_;
   Eigen::VectorXd lower_, upper_;
+  std::vector<std::vector<bool>> moves_;  ///< [joint][link model]: the joint moves that model
 };
 
 }  // namespace armsight::tracker

@@ -106,7 +106,8 @@ ArticulatedTracker::Confirmation ArticulatedTracker::Confirm(const Observation& 
   SolveInput probe = in;
   probe.max_iterations = 0;
   probe.q_start = best.q;
-  const double F0 = solver_->Solve(obs, probe).cost;
+  const ProbeBase base = solver_->Probe(obs, probe);  // F0, and what probes along one joint reuse
+  const double F0 = base.cost;
   const double sigma = config_.residual_sigma_m;
   const double to_chi2 = std::isfinite(best.residual_variance_m2) && best.residual_variance_m2 > 0
                              ? sigma * sigma / best.residual_variance_m2 : 0;
@@ -120,13 +121,13 @@ ArticulatedTracker::Confirmation ArticulatedTracker::Confirm(const Observation& 
     double F_at[3][2];  // [scale 1, 2, 3][side -, +]
     for (int k = 1; k <= 3; ++k) {
       for (int side = 0; side < 2; ++side) {
-        probe.q_start = best.q;
-        probe.q_start[j] += (side ? k : -k) * config_.confirm_step_rad;
-        const double F = solver_->Solve(obs, probe).cost;
+        const double x = best.q[j] + (side ? k : -k) * config_.confirm_step_rad;
+        const double F = solver_->CostAlong(obs, probe, base, j, x);
         F_at[k - 1][side] = F;
         if (k <= 2 && F < F_best) {  // the farthest probes only measure the profile
           F_best = F;
-          q_lower = probe.q_start;
+          q_lower = best.q;
+          q_lower[j] = x;
         }
       }
     }
@@ -149,7 +150,7 @@ ArticulatedTracker::Confirmation ArticulatedTracker::Confirm(const Observation& 
   iterations += s.iterations;
   // The continued fit's cost at its own final q (Solve's `cost` is at its last association).
   probe.q_start = s.q;
-  if (!Passes(s) || !(solver_->Solve(obs, probe).cost < F0)) return c;
+  if (!Passes(s) || !(solver_->Cost(obs, probe) < F0)) return c;
   c.unconfirmed = probed && (s.q - best.q).array().abs() > 0.5 * config_.confirm_step_rad;
   best = std::move(s);
   return c;
@@ -174,7 +175,8 @@ Eigen::Array<bool, Eigen::Dynamic, 1> ArticulatedTracker::Search(const Observati
     if (!seen_well_[j] || !(best.q_std[j] > config_.search_min_std_rad)) continue;
     if ((updates_ + j) % config_.search_every != 0) continue;
     probe.q_start = best.q;
-    const double F0 = solver_->Solve(obs, probe).cost;
+    const ProbeBase base = solver_->Probe(obs, probe);
+    const double F0 = base.cost;
     double a = std::isfinite(lo[j]) ? lo[j] : best.q[j] - M_PI, b = std::isfinite(hi[j]) ? hi[j] : best.q[j] + M_PI;
     // Only as far as the joint's speed limit allows since it was last seen well (a step more).
     if (max_velocity_[j] > 0 && std::isfinite(t - well_t_[j])) {
@@ -185,9 +187,7 @@ Eigen::Array<bool, Eigen::Dynamic, 1> ArticulatedTracker::Search(const Observati
     std::vector<std::pair<double, double>> scan;  // (x, F)
     for (double x = a; x <= b + 1e-9; x += config_.search_step_rad) {
       if (std::abs(x - best.q[j]) < 0.5 * config_.search_step_rad) continue;
-      probe.q_start = best.q;
-      probe.q_start[j] = x;
-      scan.emplace_back(x, solver_->Solve(obs, probe).cost);
+      scan.emplace_back(x, solver_->CostAlong(obs, probe, base, j, x));
     }
     if (scan.empty()) continue;
     const auto lowest = std::min_element(scan.begin(), scan.end(), [](const auto& u, const auto& v) { return u.second < v.second; });
@@ -208,7 +208,7 @@ Eigen::Array<bool, Eigen::Dynamic, 1> ArticulatedTracker::Search(const Observati
     probe.q_start = s.q;  // the new fit's cost at its own q (Solve's cost is at its last association)
     // Accepted only as a clear measurement: not held, pinned by the data, and clearly better.
     const bool pinned = s.held.size() == robot_.dof() && !s.held[j] && s.q_std[j] < config_.search_min_std_rad;
-    if (pinned && Passes(s) && (F0 - solver_->Solve(obs, probe).cost) * to_chi2 >= config_.search_min_chi2_drop) {
+    if (pinned && Passes(s) && (F0 - solver_->Cost(obs, probe)) * to_chi2 >= config_.search_min_chi2_drop) {
       best = std::move(s);
       found[j] = true;
     }
