@@ -106,9 +106,20 @@ Hit IntersectSeen(const SceneObject& o, const Tri& T, const Eigen::Vector3d& ray
 }  // namespace
 
 struct Renderer::Impl {
-  OSMesaContext ctx = nullptr;
-  std::vector<std::uint32_t> buffer;  // RGBA8, what OSMesa draws into
-  int width = 0, height = 0;
+  // One context per image size, all sharing the first's display lists: a camera's views
+  // alternate between sizes (super-sampled exposure, output truth), and a context resized is a
+  // context whose colour and depth buffers are allocated (and page-faulted) again.
+  struct Surface {
+    OSMesaContext ctx = nullptr;
+    std::vector<std::uint32_t> buffer;  // RGBA8, what OSMesa draws into
+    int width = 0, height = 0;
+    std::uint64_t used = 0;
+  };
+  static constexpr size_t kMaxSurfaces = 4;
+  std::vector<Surface> surfaces;
+  Surface* current = nullptr;
+  std::uint64_t uses = 0;
+  std::vector<std::uint32_t>& buffer() { return current->buffer; }
   // Display list per object slot, rebuilt when the mesh at that slot changes.
   struct Cached {
     const Mesh* mesh = nullptr;
@@ -145,22 +156,47 @@ struct Renderer::Impl {
   }
 
   Impl() {
-    const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
-                           OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0};
-    ctx = OSMesaCreateContextAttribs(attribs, nullptr);
-    if (ctx == nullptr) throw std::runtime_error("OSMesa: cannot create an off-screen context");
+    surfaces.reserve(kMaxSurfaces);
+    surfaces.emplace_back();
+    surfaces.front().ctx = Create(nullptr);  // sized at the first render
   }
   ~Impl() {
-    if (ctx) OSMesaDestroyContext(ctx);
+    for (size_t i = surfaces.size(); i-- > 0;) {  // the list owner last
+      if (surfaces[i].ctx) OSMesaDestroyContext(surfaces[i].ctx);
+    }
+  }
+  static OSMesaContext Create(OSMesaContext share) {
+    const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0};
+    OSMesaContext ctx = OSMesaCreateContextAttribs(attribs, share);
+    if (ctx == nullptr) throw std::runtime_error("OSMesa: cannot create an off-screen context");
+    return ctx;
   }
 
   void MakeCurrent(int w, int h) {
-    if (w != width || h != height || buffer.empty()) {
-      buffer.assign(static_cast<size_t>(w) * h, 0);
-      width = w;
-      height = h;
+    Surface* s = nullptr;
+    for (Surface& c : surfaces) {
+      if (c.width == w && c.height == h) s = &c;
     }
-    if (!OSMesaMakeCurrent(ctx, buffer.data(), GL_UNSIGNED_BYTE, w, h)) {
+    if (s == nullptr && surfaces.front().width == 0) s = &surfaces.front();  // the first render
+    if (s == nullptr) {
+      if (surfaces.size() == kMaxSurfaces) {  // the least recently used, never the first (it owns the lists)
+        s = &*std::min_element(surfaces.begin() + 1, surfaces.end(), [](const Surface& a, const Surface& b) { return a.used < b.used; });
+        OSMesaDestroyContext(s->ctx);
+        *s = Surface{};
+      } else {
+        surfaces.emplace_back();
+        s = &surfaces.back();
+      }
+      s->ctx = Create(surfaces.front().ctx);
+    }
+    if (s->width != w || s->height != h) {
+      s->buffer.assign(static_cast<size_t>(w) * h, 0);
+      s->width = w;
+      s->height = h;
+    }
+    s->used = ++uses;
+    current = s;
+    if (!OSMesaMakeCurrent(s->ctx, s->buffer.data(), GL_UNSIGNED_BYTE, w, h)) {
       throw std::runtime_error("OSMesa: cannot make the context current");
     }
     OSMesaPixelStore(OSMESA_Y_UP, 0);  // buffer row 0 = image row 0 (top)
@@ -302,7 +338,7 @@ DepthView Renderer::Render(const Scene& scene, const CameraIntrinsics& K,
   span_lo.assign(static_cast<size_t>(R.height), R.width);
   span_hi.assign(static_cast<size_t>(R.height), -1);
   for (int y = 0; y < R.height; ++y) {
-    const std::uint32_t* row = impl_->buffer.data() + static_cast<size_t>(y) * R.width;
+    const std::uint32_t* row = impl_->buffer().data() + static_cast<size_t>(y) * R.width;
     int lo = 0, hi = R.width - 1;
     while (lo < R.width && row[lo] == 0) ++lo;
     if (lo == R.width) continue;
@@ -352,7 +388,7 @@ DepthView Renderer::Render(const Scene& scene, const CameraIntrinsics& K,
       {
         bool any = false;
         for (int y = std::max(rv - 1, 0); y <= std::min(rv + 1, R.height - 1) && !any; ++y) {
-          const std::uint32_t* row = impl_->buffer.data() + static_cast<size_t>(y) * R.width;
+          const std::uint32_t* row = impl_->buffer().data() + static_cast<size_t>(y) * R.width;
           for (int x = std::max(ru - 1, 0); x <= std::min(ru + 1, R.width - 1); ++x) any |= row[x] != 0;
         }
         if (!any) continue;
@@ -366,7 +402,7 @@ DepthView Renderer::Render(const Scene& scene, const CameraIntrinsics& K,
       bool uniform = !distorted;  // pinhole: only the centre matters
       if (distorted && ru > 0 && rv > 0 && ru + 1 < R.width && rv + 1 < R.height) {
         // Inside one triangle's footprint (the common case) the nearest hit is that triangle.
-        const std::uint32_t* row = impl_->buffer.data() + static_cast<size_t>(rv) * R.width + ru;
+        const std::uint32_t* row = impl_->buffer().data() + static_cast<size_t>(rv) * R.width + ru;
         const std::uint32_t c = row[0];
         uniform = c != 0 && row[-1] == c && row[1] == c && row[-R.width] == c && row[R.width] == c &&
                   row[-R.width - 1] == c && row[-R.width + 1] == c && row[R.width - 1] == c && row[R.width + 1] == c;
@@ -377,7 +413,7 @@ DepthView Renderer::Render(const Scene& scene, const CameraIntrinsics& K,
           const int ou = (du == 0 ? 0 : du == 1 ? -1 : 1), ov = (dv == 0 ? 0 : dv == 1 ? -1 : 1);
           const int x = ru + ou, y = rv + ov;
           if (x < 0 || y < 0 || x >= R.width || y >= R.height) continue;
-          const std::uint32_t code = impl_->buffer[static_cast<size_t>(y) * R.width + x];
+          const std::uint32_t code = impl_->buffer()[static_cast<size_t>(y) * R.width + x];
           const std::uint32_t object = code >> 24;
           if (object == 0) continue;
           const SceneObject& so = scene.objects[object - 1];
@@ -400,7 +436,7 @@ DepthView Renderer::Render(const Scene& scene, const CameraIntrinsics& K,
         for (int y = rv - 1; y <= rv + 1; ++y) {
           for (int x = ru - 1; x <= ru + 1; ++x) {
             if (x < 0 || y < 0 || x >= R.width || y >= R.height) continue;
-            const std::uint32_t object = impl_->buffer[static_cast<size_t>(y) * R.width + x] >> 24;
+            const std::uint32_t object = impl_->buffer()[static_cast<size_t>(y) * R.width + x] >> 24;
             if (object == 0 || std::find(tried, tried + n_tried, object) != tried + n_tried) continue;
             tried[n_tried++] = object;
             const SceneObject& so = scene.objects[object - 1];
