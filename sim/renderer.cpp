@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -83,6 +84,81 @@ struct TriCache {
   }
 };
 
+// The triangles of one object by where they project (normalised image coordinates, cells of
+// kCellPx render pixels), built once per render the first time a ray needs it: the rays no
+// triangle around them holds (facets smaller than a pixel slip between the pixel centres) are
+// tested against the triangles whose projected bounds hold them, not against every triangle.
+// A ray (x, y, 1) meets a triangle wholly in front of the camera only where the triangle's
+// projection holds (x, y), so the candidates include every triangle the ray can hit.
+struct TriGrid {
+  static constexpr double kCellPx = 8;
+  std::uint32_t render = 0;  // the render it was built for
+  double x0 = 0, y0 = 0, inv_w = 0, inv_h = 0;
+  int nx = 0, ny = 0;
+  std::vector<std::uint32_t> start, items;  // cell c holds items[start[c] .. start[c + 1]), ascending
+  std::vector<std::uint32_t> always;        // triangles not wholly in front of the camera
+  std::vector<std::uint32_t> merged;        // a query's answer (reused)
+
+  void Build(const Mesh& mesh, const std::vector<Eigen::Vector3d>& V, const CameraIntrinsics& R, std::uint32_t stamp) {
+    render = stamp;
+    x0 = (-1.0 - R.cx) / R.fx;
+    y0 = (-1.0 - R.cy) / R.fy;
+    inv_w = R.fx / kCellPx;
+    inv_h = R.fy / kCellPx;
+    nx = static_cast<int>(std::ceil((R.width + 1.0) / kCellPx)) + 1;
+    ny = static_cast<int>(std::ceil((R.height + 1.0) / kCellPx)) + 1;
+    always.clear();
+    std::vector<Eigen::Vector4i> box(mesh.triangles.size(), Eigen::Vector4i(1, 0, 1, 0));  // ix0, ix1, iy0, iy1
+    start.assign(static_cast<size_t>(nx) * ny + 1, 0);
+    for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+      double lx = 1e300, hx = -1e300, ly = 1e300, hy = -1e300;
+      bool front = true;
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector3d& v = V[static_cast<size_t>(mesh.triangles[t][k])];
+        if (!(v.z() > 1e-9)) front = false;
+        const double x = v.x() / v.z(), y = v.y() / v.z();
+        lx = std::min(lx, x); hx = std::max(hx, x);
+        ly = std::min(ly, y); hy = std::max(hy, y);
+      }
+      if (!front) {
+        always.push_back(static_cast<std::uint32_t>(t));
+        continue;
+      }
+      const double m = 1e-9;  // rounding of the projection, far below a pixel
+      const auto cell = [](double c, int n) { return static_cast<int>(std::clamp(std::floor(c), -1.0, static_cast<double>(n))); };
+      Eigen::Vector4i b(cell((lx - m - x0) * inv_w, nx), cell((hx + m - x0) * inv_w, nx), cell((ly - m - y0) * inv_h, ny),
+                        cell((hy + m - y0) * inv_h, ny));
+      b[0] = std::max(b[0], 0); b[1] = std::min(b[1], nx - 1);
+      b[2] = std::max(b[2], 0); b[3] = std::min(b[3], ny - 1);
+      box[t] = b;
+      for (int iy = b[2]; iy <= b[3]; ++iy)
+        for (int ix = b[0]; ix <= b[1]; ++ix) ++start[static_cast<size_t>(iy) * nx + ix + 1];
+    }
+    for (size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
+    items.resize(start.back());
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (size_t t = 0; t < box.size(); ++t) {
+      const Eigen::Vector4i& b = box[t];
+      for (int iy = b[2]; iy <= b[3]; ++iy)
+        for (int ix = b[0]; ix <= b[1]; ++ix) items[fill[static_cast<size_t>(iy) * nx + ix]++] = static_cast<std::uint32_t>(t);
+    }
+  }
+  /// Every triangle the ray (x, y, 1) may hit, in ascending order.
+  const std::vector<std::uint32_t>& Candidates(double x, double y) {
+    merged.clear();
+    const int ix = static_cast<int>(std::floor((x - x0) * inv_w)), iy = static_cast<int>(std::floor((y - y0) * inv_h));
+    const std::uint32_t* a = nullptr;
+    const std::uint32_t* a_end = nullptr;
+    if (ix >= 0 && iy >= 0 && ix < nx && iy < ny) {
+      const size_t c = static_cast<size_t>(iy) * nx + ix;
+      a = items.data() + start[c];
+      a_end = items.data() + start[c + 1];
+    }
+    std::merge(a, a_end, always.begin(), always.end(), std::back_inserter(merged));
+    return merged;
+  }
+};
+
 // Intersection of the ray (x, y, 1)·t with triangle T of `o`. `tol_px`: how far outside the
 // triangle (in pixels, focal length `f`) the ray may pass and still count as inside: the
 // rasteriser decides coverage with 1/256-px fixed-point edges, so a pixel centre it gives to a
@@ -128,6 +204,7 @@ struct Renderer::Impl {
   std::vector<Cached> lists;
   std::vector<std::vector<Eigen::Vector3d>> vertices;  // per object, camera frame (reused)
   std::vector<TriCache> triangles;                      // per object, camera frame (reused)
+  std::vector<TriGrid> grids;                           // per object, built when a ray needs it
   std::uint32_t render = 0;                             // stamps the triangles filled this render
   std::vector<int> span_lo, span_hi;                    // per buffer row: the drawn columns (reused)
   std::vector<Eigen::Vector2i> lookup_rows;             // distorted: per output row, its lookup rows
@@ -297,8 +374,10 @@ DepthView Renderer::Render(const Scene& scene, const CameraIntrinsics& K,
   V_camera.resize(scene.objects.size());
   std::vector<TriCache>& tris = impl_->triangles;
   tris.resize(scene.objects.size());
+  impl_->grids.resize(scene.objects.size());
   if (++impl_->render == 0) {  // the stamp wrapped: forget every triangle
     for (TriCache& c : tris) std::fill(c.stamp.begin(), c.stamp.end(), 0u);
+    for (TriGrid& g : impl_->grids) g.render = 0;
     impl_->render = 1;
   }
   const std::uint32_t render = impl_->render;
@@ -440,7 +519,9 @@ DepthView Renderer::Render(const Scene& scene, const CameraIntrinsics& K,
             if (object == 0 || std::find(tried, tried + n_tried, object) != tried + n_tried) continue;
             tried[n_tried++] = object;
             const SceneObject& so = scene.objects[object - 1];
-            for (std::uint32_t t = 0; t < so.mesh->triangles.size(); ++t) {
+            TriGrid& grid = impl_->grids[object - 1];
+            if (grid.render != render) grid.Build(*so.mesh, V_camera[object - 1], R, render);
+            for (std::uint32_t t : grid.Candidates(xy.x(), xy.y())) {
               const Hit h = IntersectSeen(so, tris[object - 1].Get(*so.mesh, V_camera[object - 1], t, render), ray,
                                           std::min(R.fx, R.fy), 0.0);
               if (h.inside && h.z > 0 && (!best.inside || h.z < best.z)) best = h;
