@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+
 namespace armsight::sim {
 namespace {
 
@@ -104,6 +106,59 @@ TEST_P(RendererVsRayCast, RobotAndTableAgree) {
 
 INSTANTIATE_TEST_SUITE_P(Pinhole, RendererVsRayCast, ::testing::Values(false));
 INSTANTIATE_TEST_SUITE_P(BrownConrady, RendererVsRayCast, ::testing::Values(true));
+
+// Every triangle split into 4^levels (midpoint subdivision): the same surface in facets smaller
+// than a pixel, as a CAD export gives them. Rays then often pass between the facets the
+// rasteriser drew at pixel centres, and the renderer must find the one they hit (its grid).
+Mesh Subdivided(const Mesh& mesh, int levels) {
+  Mesh out = mesh;
+  for (int l = 0; l < levels; ++l) {
+    Mesh next;
+    for (const Eigen::Vector3i& t : out.triangles) {
+      const Eigen::Vector3d a = out.vertices[t[0]], b = out.vertices[t[1]], c = out.vertices[t[2]];
+      const Eigen::Vector3d ab = (a + b) / 2, bc = (b + c) / 2, ca = (c + a) / 2;
+      for (const auto& f : {std::array<Eigen::Vector3d, 3>{a, ab, ca}, std::array<Eigen::Vector3d, 3>{ab, b, bc},
+                            std::array<Eigen::Vector3d, 3>{ca, bc, c}, std::array<Eigen::Vector3d, 3>{ab, bc, ca}}) {
+        const int i = static_cast<int>(next.vertices.size());
+        for (const Eigen::Vector3d& v : f) next.vertices.push_back(v);
+        next.triangles.emplace_back(i, i + 1, i + 2);
+      }
+    }
+    out = std::move(next);
+  }
+  return out;
+}
+
+TEST(RendererVsRayCast, FacetsSmallerThanAPixelAgreeToo) {
+  const RobotModel robot = LoadRobot(armsight::test::BundledRobot());
+  Eigen::VectorXd q(6);
+  q << 0.3, 0.4, -0.3, 0.5, 0.8, 0.2;
+  Scene scene = RobotOnTable(robot, q);
+  size_t triangles = 0;
+  for (SceneObject& o : scene.objects) {
+    if (o.label == kTableLabel) continue;
+    o.mesh = std::make_shared<const Mesh>(Subdivided(*o.mesh, 2));
+    triangles += o.mesh->triangles.size();
+  }
+  ASSERT_GT(triangles, 30000u);
+  CameraIntrinsics K;
+  K.width = 160;
+  K.height = 120;
+  K.fx = K.fy = 140;
+  K.cx = 79.5;
+  K.cy = 59.5;
+  K.distortion = Distortion{-0.12, 0.03, 0.001, -0.0005, 0};  // lookup rays off the pixel centres
+  const Eigen::Isometry3d T_world_camera = LookAt({1.3, -0.9, 0.9}, {0.1, 0, 0.35});
+  Renderer renderer;
+  const DepthView rendered = renderer.Render(scene, K, T_world_camera);
+  const Comparison c = Compare(rendered, test::RayCast(scene, K, T_world_camera));
+  EXPECT_GT(c.both, K.width * K.height / 5);
+  // As RobotAndTableAgree with distortion: looked up in a 2x pinhole render.
+  EXPECT_LT(c.mean_abs_diff_m, 1e-4);
+  EXPECT_LT(c.over_1um, c.both / 50) << c.over_1um << " of " << c.both << ", max " << c.max_abs_diff_m;
+  EXPECT_EQ(c.mismatch_off_silhouette, 0) << c.validity_mismatch << " mismatches in all";
+  EXPECT_EQ(c.label_mismatch_off_silhouette, 0);
+}
 
 TEST(Renderer, PixelConventionMatchesProject) {
   // A thin square plate facing the camera, off the optical axis: exactly the pixels whose centres
