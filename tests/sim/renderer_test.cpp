@@ -71,6 +71,17 @@ Comparison Compare(const DepthView& a, const DepthView& ref) {
   return c;
 }
 
+// 160x120 pinhole, the robot and table filling a fair part of it from LookAt({1.3, -0.9, 0.9}, ...).
+CameraIntrinsics SmallCamera() {
+  CameraIntrinsics K;
+  K.width = 160;
+  K.height = 120;
+  K.fx = K.fy = 140;
+  K.cx = 79.5;
+  K.cy = 59.5;
+  return K;
+}
+
 class RendererVsRayCast : public ::testing::TestWithParam<bool> {};
 
 TEST_P(RendererVsRayCast, RobotAndTableAgree) {
@@ -78,12 +89,7 @@ TEST_P(RendererVsRayCast, RobotAndTableAgree) {
   Eigen::VectorXd q(6);
   q << 0.3, 0.4, -0.3, 0.5, 0.8, 0.2;
   const Scene scene = RobotOnTable(robot, q);
-  CameraIntrinsics K;
-  K.width = 160;
-  K.height = 120;
-  K.fx = K.fy = 140;
-  K.cx = 79.5;
-  K.cy = 59.5;
+  CameraIntrinsics K = SmallCamera();
   if (GetParam()) K.distortion = Distortion{-0.12, 0.03, 0.001, -0.0005, 0};
   const Eigen::Isometry3d T_world_camera = LookAt({1.3, -0.9, 0.9}, {0.1, 0, 0.35});
   Renderer renderer;
@@ -141,12 +147,7 @@ TEST(RendererVsRayCast, FacetsSmallerThanAPixelAgreeToo) {
     triangles += o.mesh->triangles.size();
   }
   ASSERT_GT(triangles, 30000u);
-  CameraIntrinsics K;
-  K.width = 160;
-  K.height = 120;
-  K.fx = K.fy = 140;
-  K.cx = 79.5;
-  K.cy = 59.5;
+  CameraIntrinsics K = SmallCamera();
   K.distortion = Distortion{-0.12, 0.03, 0.001, -0.0005, 0};  // lookup rays off the pixel centres
   const Eigen::Isometry3d T_world_camera = LookAt({1.3, -0.9, 0.9}, {0.1, 0, 0.35});
   Renderer renderer;
