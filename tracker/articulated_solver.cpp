@@ -1,6 +1,7 @@
 #include "tracker/articulated_solver.hpp"
 
 #include "robots/kinematics.hpp"
+#include "tracker/articulated_terms.hpp"
 #include "tracker/point_to_plane.hpp"
 
 #include <Eigen/Cholesky>
@@ -15,6 +16,12 @@ namespace armsight::tracker {
 
 namespace {
 
+using detail::Loss;
+using detail::NearestOn;
+using detail::PosedLinks;
+using detail::PoseF;
+using detail::Residual;
+using detail::Terms;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 
@@ -26,25 +33,6 @@ struct Pair {
   float weight;  // direction weight
 };
 
-struct PoseF {
-  Eigen::Matrix3f R;
-  Eigen::Vector3f t;
-};
-
-/// 2ρ(r) (so that it is r² near 0) and the IRLS weight ρ'(r)/r.
-inline void Loss(RobustLoss loss, double s, double r, double& rho2, double& w) {
-  const double a = std::abs(r);
-  if (loss == RobustLoss::kHuber) {
-    if (a <= s) { rho2 = r * r; w = 1; } else { rho2 = 2 * s * a - s * s; w = s / a; }
-  } else {
-    if (a < s) {
-      const double u = 1 - (r / s) * (r / s);
-      rho2 = s * s / 3 * (1 - u * u * u);
-      w = u * u;
-    } else { rho2 = s * s / 3; w = 0; }
-  }
-}
-
 /// Normal equations of the data term: per link model A = Σ w g gᵀ, b = Σ w r g over its pairs.
 struct LinkSums {
   std::vector<Mat6> A;
@@ -54,121 +42,6 @@ struct LinkSums {
   double r2 = 0;     // Σ r²
   double wsum = 0;
 };
-
-/// The prior and prediction terms of one input, Σ_j P_j (q_j - q̂_j)² + R Σ_j (q_j - q̃_j)²
-/// (P diagonal), and the box the fit stays in.
-struct Terms {
-  Eigen::VectorXd P, q_prior, lo, hi;
-  double R = 0;
-  const Eigen::VectorXd& q_prediction;
-  Terms(const SolveInput& in, const ArticulatedConfig& config, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper)
-      : P(Eigen::VectorXd::Zero(lower.size())), q_prior(Eigen::VectorXd::Zero(lower.size())), lo(lower), hi(upper),
-        R(config.prediction_weight), q_prediction(in.q_prediction) {
-    const Eigen::Index dof = lower.size();
-    if (in.prior && in.prior->q.size() == dof && in.prior->std.size() == dof) {
-      for (Eigen::Index j = 0; j < dof; ++j) {
-        const double sd = in.prior->std[j];
-        if (std::isfinite(sd) && sd > 0 && std::isfinite(in.prior->q[j])) {
-          P[j] = config.prior_weight_scale / (sd * sd);
-          q_prior[j] = in.prior->q[j];
-        }
-      }
-    }
-    if (in.lower.size() == dof && in.upper.size() == dof) {
-      lo = lo.cwiseMax(in.lower);
-      hi = hi.cwiseMin(in.upper).cwiseMax(lo);
-    }
-  }
-  double Cost(const Eigen::VectorXd& q) const {
-    return (P.array() * (q - q_prior).array().square()).sum() + R * (q - q_prediction).squaredNorm();
-  }
-  Eigen::VectorXd Clamp(Eigen::VectorXd q) const {
-    for (Eigen::Index j = 0; j < q.size(); ++j) q[j] = std::clamp(q[j], lo[j], hi[j]);
-    return q;
-  }
-};
-
-/// The link models posed at some q: each one's pose (float, as the residuals use it) and the
-/// bounding sphere of its grown box, for culling.
-struct PosedLinks {
-  std::vector<PoseF> T;
-  std::vector<Eigen::Vector3f> centre;
-  std::vector<float> r2;
-  void Set(const std::vector<LinkModel>& lm, const LinkPoses& poses) {
-    T.resize(lm.size());
-    centre.resize(lm.size());
-    r2.resize(lm.size());
-    for (size_t m = 0; m < lm.size(); ++m) {
-      T[m].R = poses[lm[m].link].linear().cast<float>();
-      T[m].t = poses[lm[m].link].translation().cast<float>();
-      centre[m] = T[m].R * lm[m].bounds.center() + T[m].t;
-      r2[m] = 0.25f * lm[m].bounds.sizes().squaredNorm();
-    }
-  }
-};
-
-/// The model point of link model m nearest the world point p (its squared distance in d2), or
-/// -1: p is outside the link's sphere or reach.
-inline int NearestOn(const LinkModels& models, const PosedLinks& P, size_t m, const Eigen::Vector3f& p, float& d2) {
-  if ((p - P.centre[m]).squaredNorm() > P.r2[m]) return -1;  // cheap cull
-  const Eigen::Vector3f pl = P.T[m].R.transpose() * (p - P.T[m].t);
-  const int i = models.Nearest(static_cast<int>(m), pl);
-  if (i >= 0) d2 = (pl - models.models()[m].points[i]).squaredNorm();
-  return i;
-}
-
-/// The point-to-plane residual of model point `i` of link model L, posed T, with world point p.
-inline float Residual(const LinkModel& L, const PoseF& T, int i, const Eigen::Vector3f& p, Eigen::Vector3f& n) {
-  n = T.R * L.normals[i];
-  const Eigen::Vector3f mw = T.R * L.points[i] + T.t;
-  return n.dot(p - mw);
-}
-
-/// The observation→model pair cost of observed point k with model point i of link model m
-/// (posed): w·2ρ, or 0 when Run makes no pair of them (the partner faces away from the camera,
-/// or belongs to a fixed link).
-double O2MCost(const LinkModels& models, const ArticulatedConfig& config, const Observation& obs, const PosedLinks& posed,
-               size_t k, int m, int i) {
-  const LinkModel& L = models.models()[m];
-  const Eigen::Vector3f& p = obs.points()[k];
-  const float w_o2m = static_cast<float>(config.observation_to_model_weight);
-  if ((posed.T[m].R * L.normals[i]).dot(obs.viewpoints()[k] - p) < 0 || !L.moving || !(w_o2m > 0)) return 0;
-  double rho2 = 0, w = 0;
-  Eigen::Vector3f n;
-  Loss(config.loss, config.loss_scale_m, Residual(L, posed.T[m], i, p, n), rho2, w);
-  return w_o2m * rho2;
-}
-
-/// `cost` plus the model→observation pair costs, added in Run's order: of the link models
-/// `moved` flags (all when it is null) computed and appended to `record` (when given), of the
-/// others taken from `kept`.
-double M2OCost(const LinkModels& models, const ArticulatedConfig& config, const Observation& obs, const PosedLinks& posed,
-               const std::vector<bool>* moved, const std::vector<std::vector<double>>* kept,
-               std::vector<std::vector<double>>* record, double cost) {
-  const auto& lm = models.models();
-  const float margin = static_cast<float>(config.occlusion_margin_m);
-  const float max_d = static_cast<float>(config.max_correspondence_m);
-  const float w_m2o = static_cast<float>(config.model_to_observation_weight);
-  double rho2 = 0, w = 0;
-  Eigen::Vector3f partner, n;
-  for (size_t m = 0; m < lm.size(); ++m) {
-    if (!lm[m].moving) continue;
-    if (moved && !(*moved)[m]) {
-      for (double c : (*kept)[m]) cost += c;
-      continue;
-    }
-    for (int i : lm[m].sparse) {
-      const Eigen::Vector3f mw = posed.T[m].R * lm[m].points[i] + posed.T[m].t;
-      const Eigen::Vector3f nw = posed.T[m].R * lm[m].normals[i];
-      if (obs.ProjectiveMatch(mw, nw, margin, max_d, partner) != Observation::Match::kMatched || !(w_m2o > 0)) continue;
-      Loss(config.loss, config.loss_scale_m, Residual(lm[m], posed.T[m], i, partner, n), rho2, w);
-      const double c = w_m2o * rho2;
-      cost += c;
-      if (record) (*record)[m].push_back(c);
-    }
-  }
-  return cost;
-}
 
 }  // namespace
 
@@ -382,95 +255,6 @@ SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in,
     out.q_std_conditional.setConstant(std::numeric_limits<double>::infinity());
   }
   return out;
-}
-
-ProbeBase ArticulatedSolver::Probe(const Observation& obs, const SolveInput& in) const {
-  // Run's association and cost at q, term for term and in the same order (so the same number),
-  // and per joint the part of the association the links it does not move fix.
-  const Terms terms(in, config_, lower_, upper_);
-  ProbeBase base;
-  base.q = terms.Clamp(in.q_start);
-  const auto& lm = models_.models();
-  const size_t nm = lm.size(), np = obs.size();
-  const float max_d2 = static_cast<float>(config_.max_correspondence_m * config_.max_correspondence_m);
-  PosedLinks posed;
-  posed.Set(lm, ForwardKinematics(robot_, base.q));
-  std::vector<int> nearest(np * nm);
-  std::vector<float> d2(np * nm, 0.0f);
-  double cost = 0;
-  for (size_t k = 0; k < np; ++k) {
-    float best = max_d2;
-    int bm = -1, bi = -1;
-    for (size_t m = 0; m < nm; ++m) {
-      const int i = nearest[k * nm + m] = NearestOn(models_, posed, m, obs.points()[k], d2[k * nm + m]);
-      if (i >= 0 && d2[k * nm + m] <= best) { best = d2[k * nm + m]; bm = static_cast<int>(m); bi = i; }
-    }
-    if (bm >= 0) cost += O2MCost(models_, config_, obs, posed, k, bm, bi);
-  }
-  base.m2o.assign(nm, {});
-  cost = M2OCost(models_, config_, obs, posed, nullptr, nullptr, &base.m2o, cost);
-  const double inv_s2 = 1.0 / (config_.residual_sigma_m * config_.residual_sigma_m);
-  base.cost = cost * inv_s2 + terms.Cost(base.q);
-
-  const size_t dof = moves_.size();
-  base.still_model.assign(dof, std::vector<int>(np, -1));
-  base.still_point.assign(dof, std::vector<int>(np, -1));
-  base.still_d2.assign(dof, std::vector<float>(np, max_d2));
-  base.still_cost.assign(dof, std::vector<double>(np, 0.0));
-  for (size_t j = 0; j < dof; ++j) {
-    for (size_t k = 0; k < np; ++k) {
-      float best = max_d2;
-      int bm = -1, bi = -1;
-      for (size_t m = 0; m < nm; ++m) {  // the association's order: ties go to the later model
-        const int i = nearest[k * nm + m];
-        if (!moves_[j][m] && i >= 0 && d2[k * nm + m] <= best) { best = d2[k * nm + m]; bm = static_cast<int>(m); bi = i; }
-      }
-      if (bm < 0) continue;
-      base.still_model[j][k] = bm;
-      base.still_point[j][k] = bi;
-      base.still_d2[j][k] = best;
-      base.still_cost[j][k] = O2MCost(models_, config_, obs, posed, k, bm, bi);
-    }
-  }
-  return base;
-}
-
-double ArticulatedSolver::CostAlong(const Observation& obs, const SolveInput& in, const ProbeBase& base, int joint,
-                                    double value) const {
-  const Terms terms(in, config_, lower_, upper_);
-  Eigen::VectorXd q = base.q;
-  q[joint] = value;
-  q = terms.Clamp(q);
-  const auto& lm = models_.models();
-  PosedLinks posed;
-  posed.Set(lm, ForwardKinematics(robot_, q));
-  const size_t j = static_cast<size_t>(joint);
-  const std::vector<bool>& moved = moves_[j];
-  double cost = 0;
-  for (size_t k = 0; k < obs.size(); ++k) {
-    // The nearest of the still models (their pose, so their partner and pair cost, as at base.q),
-    // against the moved ones; as in the association, a tie goes to the later model.
-    float best = base.still_d2[j][k];
-    int bm = base.still_model[j][k], bi = base.still_point[j][k];
-    bool again = false;
-    for (size_t m = 0; m < lm.size(); ++m) {
-      if (!moved[m]) continue;
-      float d2 = 0;
-      const int i = NearestOn(models_, posed, m, obs.points()[k], d2);
-      if (i < 0) continue;
-      if (d2 < best || (d2 == best && (bm < 0 || static_cast<int>(m) > bm))) {
-        best = d2;
-        bm = static_cast<int>(m);
-        bi = i;
-        again = true;
-      }
-    }
-    if (bm < 0) continue;
-    cost += again ? O2MCost(models_, config_, obs, posed, k, bm, bi) : base.still_cost[j][k];
-  }
-  cost = M2OCost(models_, config_, obs, posed, &moved, &base.m2o, nullptr, cost);
-  const double inv_s2 = 1.0 / (config_.residual_sigma_m * config_.residual_sigma_m);
-  return cost * inv_s2 + terms.Cost(q);
 }
 
 }  // namespace armsight::tracker

@@ -1,0 +1,108 @@
+#pragma once
+/// @file Pieces the articulated solver's fit (articulated_solver.cpp) and its probes
+/// (articulated_probe.cpp) share, so that both compute each term the same way (the probes'
+/// costs are the fit's, bit for bit): the robust loss, the prior and box of an input, the link
+/// models posed at q, the nearest model point, the point-to-plane residual. Internal.
+
+#include "tracker/articulated_config.hpp"
+#include "tracker/articulated_solver.hpp"
+#include "tracker/link_models.hpp"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace armsight::tracker::detail {
+
+struct PoseF {
+  Eigen::Matrix3f R;
+  Eigen::Vector3f t;
+};
+
+/// 2ρ(r) (so that it is r² near 0) and the IRLS weight ρ'(r)/r.
+inline void Loss(RobustLoss loss, double s, double r, double& rho2, double& w) {
+  const double a = std::abs(r);
+  if (loss == RobustLoss::kHuber) {
+    if (a <= s) { rho2 = r * r; w = 1; } else { rho2 = 2 * s * a - s * s; w = s / a; }
+  } else {
+    if (a < s) {
+      const double u = 1 - (r / s) * (r / s);
+      rho2 = s * s / 3 * (1 - u * u * u);
+      w = u * u;
+    } else { rho2 = s * s / 3; w = 0; }
+  }
+}
+
+/// The prior and prediction terms of one input, Σ_j P_j (q_j - q̂_j)² + R Σ_j (q_j - q̃_j)²
+/// (P diagonal), and the box the fit stays in.
+struct Terms {
+  Eigen::VectorXd P, q_prior, lo, hi;
+  double R = 0;
+  const Eigen::VectorXd& q_prediction;
+  Terms(const SolveInput& in, const ArticulatedConfig& config, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper)
+      : P(Eigen::VectorXd::Zero(lower.size())), q_prior(Eigen::VectorXd::Zero(lower.size())), lo(lower), hi(upper),
+        R(config.prediction_weight), q_prediction(in.q_prediction) {
+    const Eigen::Index dof = lower.size();
+    if (in.prior && in.prior->q.size() == dof && in.prior->std.size() == dof) {
+      for (Eigen::Index j = 0; j < dof; ++j) {
+        const double sd = in.prior->std[j];
+        if (std::isfinite(sd) && sd > 0 && std::isfinite(in.prior->q[j])) {
+          P[j] = config.prior_weight_scale / (sd * sd);
+          q_prior[j] = in.prior->q[j];
+        }
+      }
+    }
+    if (in.lower.size() == dof && in.upper.size() == dof) {
+      lo = lo.cwiseMax(in.lower);
+      hi = hi.cwiseMin(in.upper).cwiseMax(lo);
+    }
+  }
+  double Cost(const Eigen::VectorXd& q) const {
+    return (P.array() * (q - q_prior).array().square()).sum() + R * (q - q_prediction).squaredNorm();
+  }
+  Eigen::VectorXd Clamp(Eigen::VectorXd q) const {
+    for (Eigen::Index j = 0; j < q.size(); ++j) q[j] = std::clamp(q[j], lo[j], hi[j]);
+    return q;
+  }
+};
+
+/// The link models posed at some q: each one's pose (float, as the residuals use it) and the
+/// bounding sphere of its grown box, for culling.
+struct PosedLinks {
+  std::vector<PoseF> T;
+  std::vector<Eigen::Vector3f> centre;
+  std::vector<float> r2;
+  void Set(const std::vector<LinkModel>& lm, const LinkPoses& poses) {
+    T.resize(lm.size());
+    centre.resize(lm.size());
+    r2.resize(lm.size());
+    for (size_t m = 0; m < lm.size(); ++m) {
+      T[m].R = poses[lm[m].link].linear().cast<float>();
+      T[m].t = poses[lm[m].link].translation().cast<float>();
+      centre[m] = T[m].R * lm[m].bounds.center() + T[m].t;
+      r2[m] = 0.25f * lm[m].bounds.sizes().squaredNorm();
+    }
+  }
+};
+
+/// The model point of link model m nearest the world point p (its squared distance in d2), or
+/// -1: p is outside the link's sphere or reach.
+inline int NearestOn(const LinkModels& models, const PosedLinks& P, size_t m, const Eigen::Vector3f& p, float& d2) {
+  if ((p - P.centre[m]).squaredNorm() > P.r2[m]) return -1;  // cheap cull
+  const Eigen::Vector3f pl = P.T[m].R.transpose() * (p - P.T[m].t);
+  const int i = models.Nearest(static_cast<int>(m), pl);
+  if (i >= 0) d2 = (pl - models.models()[m].points[i]).squaredNorm();
+  return i;
+}
+
+/// The point-to-plane residual of model point `i` of link model L, posed T, with world point p.
+inline float Residual(const LinkModel& L, const PoseF& T, int i, const Eigen::Vector3f& p, Eigen::Vector3f& n) {
+  n = T.R * L.normals[i];
+  const Eigen::Vector3f mw = T.R * L.points[i] + T.t;
+  return n.dot(p - mw);
+}
+
+}  // namespace armsight::tracker::detail
