@@ -11,6 +11,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 namespace armsight::harness {
 namespace {
@@ -86,13 +88,21 @@ TEST(Run, LockstepIsScoredAndByteIdenticalForTheSameSeed) {
   }
 }
 
+/// The paper scenario for `duration_s`, in realtime mode with the tracker `slowdown` times
+/// slower, and `more` overrides, into `out` (no overlays).
+RunSummary RunRealtime(const std::filesystem::path& out, const std::string& duration_s, const std::string& slowdown,
+                       std::vector<std::string> more = {}) {
+  more.insert(more.begin(), {"duration_s=" + duration_s, "timing.mode=realtime", "timing.slowdown=" + slowdown});
+  const Scenario s = LoadScenario(Paper(), more);
+  RunOptions o;
+  o.overlays = 0;
+  return RunScenario(s, out, o);
+}
+
 TEST(Run, RealtimeWithASlowdownDropsFramesAndScoresTheStaleEstimate) {
   TempDir dir;
   // Slowed down 40x, each update (a few ms here) takes longer than a 60 Hz frame period.
-  const Scenario s = LoadScenario(Paper(), {"duration_s=0.5", "timing.mode=realtime", "timing.slowdown=40"});
-  RunOptions o;
-  o.overlays = 0;
-  const RunSummary r = RunScenario(s, dir / "rt", o);
+  const RunSummary r = RunRealtime(dir / "rt", "0.5", "40");
   EXPECT_EQ(r.frames, 31);
   EXPECT_GT(r.frames_dropped, 0);
   EXPECT_EQ(r.frames_tracked + r.frames_dropped, r.frames);
@@ -108,10 +118,7 @@ TEST(Run, RealtimeScoresTheEstimatePredictedToTheTimeItIsUsed) {
   // 4x slower updates (some 100 ms here): each estimate is used several frames after its own,
   // scored predicted to that time; the stale one, as it finished, is further off while the
   // robot leaves home at 30 deg/s.
-  const Scenario s = LoadScenario(Paper(), {"duration_s=1", "timing.mode=realtime", "timing.slowdown=4"});
-  RunOptions o;
-  o.overlays = 0;
-  const RunSummary r = RunScenario(s, dir / "rt", o);
+  const RunSummary r = RunRealtime(dir / "rt", "1", "4");
   const nlohmann::json j = Summary(dir / "rt");
   const nlohmann::json& stale = j["stale_estimate"];
   EXPECT_TRUE(stale["predicted"].get<bool>());
@@ -122,8 +129,7 @@ TEST(Run, RealtimeScoresTheEstimatePredictedToTheTimeItIsUsed) {
               r.joint_rms_deg_mean, r.tcp_rms_mm, stale["joint_rms_deg_mean"].get<double>(), stale["tcp_rms_mm"].get<double>(),
               stale["age_ms_mean"].get<double>());
   // timing.predict: false scores the estimate as it finished: the stale figures are the scores.
-  const Scenario off = LoadScenario(Paper(), {"duration_s=1", "timing.mode=realtime", "timing.slowdown=4", "timing.predict=false"});
-  RunScenario(off, dir / "rt_off", o);
+  RunRealtime(dir / "rt_off", "1", "4", {"timing.predict=false"});
   const nlohmann::json k = Summary(dir / "rt_off");
   EXPECT_FALSE(k["stale_estimate"]["predicted"].get<bool>());
   EXPECT_EQ(k["stale_estimate"]["joint_rms_deg"], k["joint_rms_deg"]);
