@@ -81,8 +81,6 @@ SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in,
   const Eigen::VectorXd& P = terms.P;
   const Eigen::VectorXd& q_prior = terms.q_prior;
   const double R = terms.R;
-  auto prior_cost = [&](const Eigen::VectorXd& q) { return terms.Cost(q); };
-  auto clamp = [&](const Eigen::VectorXd& q) { return terms.Clamp(q); };
 
   std::vector<Pair> pairs;
   pairs.reserve(obs.size() + 4096);
@@ -161,12 +159,12 @@ SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in,
   };
 
   SolveResult out;
-  Eigen::VectorXd q = clamp(in.q_start);
+  Eigen::VectorXd q = terms.Clamp(in.q_start);
   if (cost_only) {  // F at q_start: the same association and sums as a solve's first, no statistics
     set_poses(ForwardKinematics(robot_, q));
     associate();
     out.q = q;
-    out.cost = evaluate(nullptr) + prior_cost(q);
+    out.cost = evaluate(nullptr) + terms.Cost(q);
     return out;
   }
   double lambda = config_.initial_damping;
@@ -176,7 +174,7 @@ SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in,
     const LinkPoses poses = ForwardKinematics(robot_, q);
     set_poses(poses);
     associate();
-    const double F = evaluate(&sums) + prior_cost(q);
+    const double F = evaluate(&sums) + terms.Cost(q);
     // Joint-space normal equations: H = Σ_links J_lᵀ A_l J_l (J_l: FrameJacobian), g = Σ J_lᵀ b_l.
     H_data.setZero();
     Eigen::VectorXd grad = Eigen::VectorXd::Zero(dof);
@@ -215,9 +213,9 @@ SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in,
       Eigen::VectorXd delta = A.ldlt().solve(rhs);
       const double largest = delta.cwiseAbs().maxCoeff();
       if (largest > config_.max_step_rad) delta *= config_.max_step_rad / largest;  // trust region
-      const Eigen::VectorXd q_new = clamp(q + delta);
+      const Eigen::VectorXd q_new = terms.Clamp(q + delta);
       set_poses(ForwardKinematics(robot_, q_new));
-      const double F_new = evaluate(nullptr) + prior_cost(q_new);
+      const double F_new = evaluate(nullptr) + terms.Cost(q_new);
       if (std::isfinite(F_new) && F_new <= F) {
         step = q_new - q;
         q = q_new;

@@ -103,8 +103,7 @@ ArticulatedTracker::Confirmation ArticulatedTracker::Confirm(const Observation& 
   c.unconfirmed = Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(robot_.dof(), false);
   c.profile_std = Eigen::VectorXd::Zero(robot_.dof());
   if (!(config_.confirm_step_rad > 0)) return c;
-  SolveInput probe = in;
-  probe.max_iterations = 0;
+  SolveInput probe = in;  // its q_start is where Probe and Cost evaluate
   probe.q_start = best.q;
   const ProbeBase base = solver_->Probe(obs, probe);  // F0, and what probes along one joint reuse
   const double F0 = base.cost;
@@ -169,8 +168,7 @@ Eigen::Array<bool, Eigen::Dynamic, 1> ArticulatedTracker::Search(const Observati
   if (!(std::isfinite(best.residual_variance_m2) && best.residual_variance_m2 > 0)) return found;
   const double to_chi2 = sigma * sigma / best.residual_variance_m2;
   const Eigen::VectorXd lo = robot_.LowerLimits(), hi = robot_.UpperLimits();
-  SolveInput probe = in;
-  probe.max_iterations = 0;
+  SolveInput probe = in;  // its q_start is where Probe and Cost evaluate
   for (int j = 0; j < robot_.dof(); ++j) {
     if (!seen_well_[j] || !(best.q_std[j] > config_.search_min_std_rad)) continue;
     if ((updates_ + j) % config_.search_every != 0) continue;
