@@ -17,15 +17,18 @@ using detail::PosedLinks;
 using detail::Residual;
 using detail::Terms;
 
-/// The observation→model pair cost of observed point k with model point i of link model m
-/// (posed): w·2ρ, or 0 when Run makes no pair of them (the partner faces away from the camera,
-/// or belongs to a fixed link).
+/// The observation→model pair cost of observed point k whose nearest model point is i of link
+/// model m (posed): w·2ρ with its partner as Run finds it (detail::RayPartner), or 0 when Run
+/// makes no pair of them (a fixed link, or the partner faces away from the camera).
 double O2MCost(const LinkModels& models, const ArticulatedConfig& config, const Observation& obs, const PosedLinks& posed,
                size_t k, int m, int i) {
   const LinkModel& L = models.models()[m];
-  const Eigen::Vector3f& p = obs.points()[k];
   const float w_o2m = static_cast<float>(config.observation_to_model_weight);
-  if ((posed.T[m].R * L.normals[i]).dot(obs.viewpoints()[k] - p) < 0 || !L.moving || !(w_o2m > 0)) return 0;
+  if (!L.moving || !(w_o2m > 0)) return 0;
+  const Eigen::Vector3f& p = obs.points()[k];
+  i = detail::RayPartner(models, posed, static_cast<size_t>(m), i, p, obs.viewpoints()[k],
+                         static_cast<float>(config.ray_partner_max_shift_m));
+  if ((posed.T[m].R * L.normals[i]).dot(obs.viewpoints()[k] - p) < 0) return 0;
   double rho2 = 0, w = 0;
   Eigen::Vector3f n;
   Loss(config.loss, config.loss_scale_m, Residual(L, posed.T[m], i, p, n), rho2, w);

@@ -31,6 +31,7 @@ struct Pair {
   int point;
   Eigen::Vector3f p;
   float weight;  // direction weight
+  int observed;   // observation→model: the index of the observed point p; model→observation: -1
 };
 
 /// Normal equations of the data term: per link model A = Σ w g gᵀ, b = Σ w r g over its pairs.
@@ -75,6 +76,7 @@ SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in,
   const auto& lm = models_.models();
   const size_t nm = lm.size();
   const float max_d = static_cast<float>(config_.max_correspondence_m);
+  const float max_shift = static_cast<float>(config_.ray_partner_max_shift_m);
   const double inv_s2 = 1.0 / (config_.residual_sigma_m * config_.residual_sigma_m);
 
   const Terms terms(in, config_, lower_, upper_);
@@ -89,8 +91,9 @@ SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in,
   PosedLinks posed;
   const std::vector<PoseF>& T = posed.T;
   auto set_poses = [&](const LinkPoses& poses) { posed.Set(lm, poses); };
-  // Observation→model: each observed point to the nearest posed model point (any link);
-  // model→observation: each visible model point of a moving link to the nearest observed point.
+  // Observation→model: each observed point to the nearest posed model point (any link), moved
+  // along its camera ray if so configured (detail::RayPartner); model→observation: each visible
+  // model point of a moving link to the observed point on its pixel.
   auto associate = [&]() {
     pairs.clear();
     o2m_inliers = 0;
@@ -108,10 +111,12 @@ SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in,
       }
       if (bm < 0) continue;
       ++o2m_inliers;
+      if (!lm[bm].moving || !(w_o2m > 0)) continue;
+      bi = detail::RayPartner(models_, posed, static_cast<size_t>(bm), bi, p, obs.viewpoints()[k], max_shift);
       // A camera sees only surface facing it: a partner facing away (the far side of a thin
       // part, reached through the noise) would bias the fit.
       if ((T[bm].R * lm[bm].normals[bi]).dot(obs.viewpoints()[k] - p) < 0) continue;
-      if (lm[bm].moving && w_o2m > 0) pairs.push_back({bm, bi, p, w_o2m});
+      pairs.push_back({bm, bi, p, w_o2m, static_cast<int>(k)});
     }
     const float margin = static_cast<float>(config_.occlusion_margin_m);
     Eigen::Vector3f partner;
@@ -122,13 +127,25 @@ SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in,
         const Eigen::Vector3f nw = T[m].R * lm[m].normals[i];
         const Observation::Match match = obs.ProjectiveMatch(mw, nw, margin, max_d, partner);
         if (match == Observation::Match::kMatched) {
-          if (w_m2o > 0) pairs.push_back({static_cast<int>(m), i, partner, w_m2o});
+          if (w_m2o > 0) pairs.push_back({static_cast<int>(m), i, partner, w_m2o, -1});
           ++m2o_matched;
         } else if (match == Observation::Match::kMissed) {
           ++m2o_missed;
         }
       }
     }
+  };
+  // Where a pair's residual gradient takes its lever arm. The exact gradient of n·(p - m) in the
+  // link twist is [-n ; n × (p - o)]: with p noisy along its ray (p = p₀ + e·d), its rotational
+  // part has a term e·(n × d) that correlates with the residual's e·(n·d), and the average
+  // gradient at the true pose gains σ²(n·d)(n × d): a bias that grows as σ² (joint 4 at home:
+  // 0.4° with the R200's noise). A lever point that noise does not move removes the term: the
+  // model point for a model→observation pair, the point where its plane crosses p's ray for an
+  // observation→model pair (the residual and the cost are unchanged; only the step's direction).
+  auto lever = [&](const Pair& pr) -> Eigen::Vector3f {
+    const PoseF& Tm = T[pr.model];
+    if (pr.observed < 0) return Tm.R * lm[pr.model].points[pr.point] + Tm.t;
+    return detail::OnRay(lm[pr.model], Tm, pr.point, pr.p, obs.viewpoints()[pr.observed], max_shift);
   };
   // Robust data cost (and, when `sums` is given, its per-link normal equations) for the pairs.
   auto evaluate = [&](LinkSums* sums) {
@@ -146,7 +163,7 @@ SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in,
       Loss(config_.loss, config_.loss_scale_m, r, rho2, w);
       cost += pr.weight * rho2;
       if (!sums) continue;
-      const Vec6 g = ResidualTwistGradient<float>(n, pr.p, Tm.t).cast<double>();
+      const Vec6 g = ResidualTwistGradient<float>(n, lever(pr), Tm.t).cast<double>();
       const double ww = pr.weight * w;
       sums->A[pr.model].noalias() += ww * g * g.transpose();
       sums->b[pr.model].noalias() += ww * r * g;

@@ -24,6 +24,7 @@ ArticulatedTracker::ArticulatedTracker(const RobotModel& robot, std::shared_ptr<
   for (int j = 0; j < robot_.dof(); ++j) max_velocity_[j] = robot_.joints[robot_.q_joints[j]].max_velocity;
   filter_.set_max_velocity(max_velocity_);
   filter_.set_unobserved_velocity_decay(config_.unobserved_velocity_decay_s);
+  filter_.set_still_model(config_.still_acceleration_std, config_.model_switch_time_s);
   Eigen::VectorXd q0 = Eigen::VectorXd::Zero(robot_.dof());
   const Eigen::VectorXd lo = robot_.LowerLimits(), hi = robot_.UpperLimits();
   for (int j = 0; j < robot_.dof(); ++j) q0[j] = std::clamp(0.0, lo[j], hi[j]);

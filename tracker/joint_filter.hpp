@@ -7,8 +7,17 @@
 /// constant-velocity model (the joint accelerated far more than the process noise allows): the
 /// joint is restarted from the measurement, its velocity from the finite difference to the
 /// previous estimate, instead of letting the filter lag behind a fast manoeuvre.
+///
+/// Optionally (set_still_model) each joint runs two such filters, an interacting multiple model
+/// (IMM; Bar-Shalom, Li & Kirubarajan, "Estimation with Applications to Tracking and
+/// Navigation", 2001, Sec. 11.6): the one above and a "still" one with a much smaller process
+/// noise, mixed by their likelihoods. A joint at rest (or moving steadily) is then averaged over
+/// many frames; one that starts to move makes the still model's innovations unlikely, and the
+/// moving model takes over within a frame or two.
 
 #include <Eigen/Core>
+
+#include <vector>
 
 namespace armsight::tracker {
 
@@ -25,11 +34,18 @@ class JointFilter {
   /// comes to rest where the motion model last saw it going; a velocity held across a long blind
   /// spell runs the estimate into the joint limit). tau <= 0 or +inf: no decay.
   void set_unobserved_velocity_decay(double tau_s) { tau_ = tau_s; }
+  /// Adds the still model: white-noise acceleration `acceleration_std` (rad/s², below the
+  /// moving model's), each model kept with probability exp(-dt / switch_time_s) per step.
+  /// acceleration_std <= 0: one model (the default). Takes effect at the next Reset.
+  void set_still_model(double acceleration_std, double switch_time_s) {
+    still_std_ = acceleration_std;
+    switch_s_ = switch_time_s;
+  }
   /// Joint speed limits, rad/s (≤ 0 or +inf: none): a restart's velocity is clamped to them.
   void set_max_velocity(const Eigen::VectorXd& max_velocity) { vmax_ = max_velocity; }
   /// Starts at q (std `q_std` per joint), velocity 0 ± initial_velocity_std.
   void Reset(const Eigen::VectorXd& q, const Eigen::VectorXd& q_std, double t);
-  bool initialised() const { return q_.size() > 0; }
+  bool initialised() const { return out_.q.size() > 0; }
   /// Predicted angles and their std at time t (t before the last update: no motion).
   Eigen::VectorXd PredictedQ(double t) const;
   Eigen::VectorXd PredictedStd(double t) const;
@@ -42,18 +58,31 @@ class JointFilter {
   /// Restarts joint j alone at q (std q_std), velocity 0 ± initial_velocity_std: a jump that
   /// is not motion (the joint found again by a scan) must not leave a velocity behind.
   void RestartJoint(int j, double q, double q_std);
-  const Eigen::VectorXd& q() const { return q_; }
-  const Eigen::VectorXd& velocity() const { return v_; }
+  const Eigen::VectorXd& q() const { return out_.q; }
+  const Eigen::VectorXd& velocity() const { return out_.v; }
   /// Posterior std of the velocities.
-  Eigen::VectorXd velocity_std() const { return Pvv_.cwiseSqrt(); }
-  double acceleration_std() const { return accel_std_; }
+  Eigen::VectorXd velocity_std() const { return out_.Pvv.cwiseSqrt(); }
+  /// The process noise (rad/s²): the moving model's, or with the still model the RMS of the two
+  /// weighted by their probabilities, over the joints.
+  double acceleration_std() const;
+  /// Per joint, the probability of the still model (0 without one).
+  Eigen::VectorXd still_probability() const;
   /// Posterior std of the angles.
-  Eigen::VectorXd q_std() const { return Pqq_.cwiseSqrt(); }
+  Eigen::VectorXd q_std() const { return out_.Pqq.cwiseSqrt(); }
   double time() const { return t_; }
 
  private:
+  /// Per joint: angle, velocity and the 2x2 covariance's entries.
+  struct State {
+    Eigen::VectorXd q, v, Pqq, Pqv, Pvv;
+  };
+  void Combine();  // out_ from the models and their probabilities
   double accel_std_, v0_std_, gate_;
-  Eigen::VectorXd q_, v_, Pqq_, Pqv_, Pvv_;  // per joint, the 2x2 covariance's entries
+  double still_std_ = 0, switch_s_ = 0.5;
+  std::vector<double> sigma_;  // per model, the acceleration std (the moving model first)
+  std::vector<State> models_;
+  std::vector<Eigen::VectorXd> mu_;  // per model, per joint, its probability
+  State out_;                        // the combined estimate
   Eigen::VectorXd vmax_;
   double tau_ = 0;
   double t_ = 0;

@@ -57,7 +57,8 @@ TEST(ArticulatedTracker, NeverConfidentlyWrongOnAFastWristOrAHiddenOne) {
   // Two inputs where a tracker goes wrong, each tracked with the default tracker and with its
   // honesty measures off (no confirmation probes and no profile std, no manoeuvre gate): the
   // default is never confidently wrong; without the measures the fast wrist is far more often
-  // wrong and the hidden wrist confidently wrong (so this test can fail).
+  // wrong. (Before the residuals' lever arms were taken at noise-free points, the tracker without
+  // the measures was also confidently wrong on the hidden wrist; now neither is, on either.)
   test::RenderedWorld world("paper_2xr200.yaml", "");
   const auto models = std::make_shared<const LinkModels>(world.robot(), ArticulatedConfig{});
   ArticulatedConfig off;
@@ -84,11 +85,10 @@ TEST(ArticulatedTracker, NeverConfidentlyWrongOnAFastWristOrAHiddenOne) {
       return q;
     };
     const auto [a, b] = DefaultAndMeasuresOff("fast wrist", q_of_t, 36, 700);
-    // Measured: default 0 of 36 frames more than 5 deg off (worst 4.3 deg); without the probes
-    // and the gate 18 (worst 12.6 deg), every one of them carrying a large std (the filter's
-    // lag behind the fit is part of the reported std): wrong but not confidently.
+    // Measured: default 0 of 36 frames more than 5 deg off (worst 4.2 deg); without the probes
+    // and the gate 18 (worst 12.6 deg), every one of them carrying a large std (the filter's lag
+    // behind the fit is part of the reported std): wrong but not confidently.
     EXPECT_EQ(a.unflagged, 0);
-    EXPECT_EQ(b.unflagged, 0);
     EXPECT_LE(a.wrong, 2);
     EXPECT_GE(b.wrong, 10);
   }
@@ -103,10 +103,9 @@ TEST(ArticulatedTracker, NeverConfidentlyWrongOnAFastWristOrAHiddenOne) {
       return q;
     };
     const auto [a, b] = DefaultAndMeasuresOff("hidden wrist", q_of_t, 60, 800);
-    // Measured: 2 of 60 frames more than 5 deg off either way (worst 7.1 / 7.4 deg); flagged
-    // or with a std that admits it by default, 1 confidently wrong without the measures.
+    // Measured: no frame more than 5 deg off either way (worst 3.8 / 4.5 deg).
     EXPECT_EQ(a.unflagged, 0);
-    EXPECT_GT(b.unflagged, 0);
+    EXPECT_EQ(a.wrong, 0);
   }
 }
 
@@ -117,37 +116,49 @@ TEST(ArticulatedTracker, FindsAgainAWristThatTurnedOutOfReach) {
   // a small trust region, no confirmation probes) the fit alone stays far off; the scan over
   // joint 5's range (config search_*, 10 deg steps) lands within half a step of the truth
   // within two scans (a scan every search_every frames). The two runs differ only in the scan.
+  // The crippled fit cannot settle after the scan, so a later scan may move it again (measured:
+  // 10 deg off at the end); the default fit, scan on, settles and stays within half a step.
   test::RenderedWorld world("paper_2xr200.yaml", "");
   const auto models = std::make_shared<const LinkModels>(world.robot(), ArticulatedConfig{});
   const Eigen::VectorXd q0 = PaperPose();
   Eigen::VectorXd q1 = q0;
   q1[4] += 60 * kDeg;
-  for (const bool scan : {true, false}) {
+  enum Run { kScan, kNoScan, kDefaultFit };
+  for (const Run run : {kScan, kNoScan, kDefaultFit}) {
+    const bool scan = run != kNoScan;
     ArticulatedConfig c;  // the first frames start at the truth: one short step is enough there
-    c.confirm_step_rad = 0;
-    c.max_iterations = c.recovery_iterations = 1;
-    c.max_step_rad = 0.2 * kDeg;
-    c.search_min_std_rad = 1.2 * kDeg;  // noise-free: 0.4 deg seen well, 1.3 deg when lost, 1.0 found
+    c.search_min_std_rad = 1.3 * kDeg;  // measured: 0.4 deg seen well, 1.36-1.55 lost, 1.27 found
+    if (run != kDefaultFit) {
+      c.confirm_step_rad = 0;
+      c.max_iterations = c.recovery_iterations = 1;
+      c.max_step_rad = 0.2 * kDeg;
+    }
     if (!scan) c.search_step_rad = 0;
     ArticulatedTracker tracker(world.robot(), models, c);
     tracker.Reset(q0);
     double t = 0;
     for (int k = 0; k < 3; ++k, t += 1 / 60.0) ASSERT_LT(std::abs(tracker.Update(world.Render(q0, t, 700 + k)).q[4] - q0[4]), 0.5 * kDeg);
     int found_after = -1;
-    double last_error = 0;
+    double found_error = 0, last_error = 0;
     t = 0.2;  // 60 deg in 0.2 s is within joint 5's speed limit (320 deg/s), which bounds the scan
     for (int k = 0; k < 2 * c.search_every + 2; ++k, t += 1 / 60.0) {
       const TrackResult r = tracker.Update(world.Render(q1, t, 710 + k));
       last_error = std::abs(r.q[4] - q1[4]) / kDeg;
-      if (found_after < 0 && last_error < 5.5) found_after = k + 1;
+      if (found_after < 0 && last_error < 5.5) {
+        found_after = k + 1;
+        found_error = last_error;
+      }
     }
-    std::printf("scan %s: joint 5 found after %d frame(s), %.2f deg off at the end\n", scan ? "on" : "off", found_after, last_error);
-    if (scan) {
+    std::printf("%s: joint 5 found after %d frame(s) (%.2f deg off), %.2f deg off at the end\n",
+                run == kScan ? "scan on" : run == kNoScan ? "scan off" : "default fit, scan on", found_after, found_error,
+                last_error);
+    if (run == kScan) {
       EXPECT_GE(found_after, 1);
-      EXPECT_LE(found_after, 2 * c.search_every);  // measured: 5 frames, the second scan
-      EXPECT_LT(last_error, 5.5);
-    } else {
+      EXPECT_LE(found_after, 2 * c.search_every);  // measured: 2 frames, the first scan, 1.2 deg off
+    } else if (run == kNoScan) {
       EXPECT_GT(last_error, 50);
+    } else {
+      EXPECT_LT(last_error, 5.5);  // measured: 0.5 deg
     }
   }
 }

@@ -253,6 +253,74 @@ TEST(JointFilter, TimeStepsOfZeroBackwardsNaNAndHuge) {
   }
 }
 
+// The two-model filter (set_still_model). Two routes: with both models alike it is the one-model
+// filter, to rounding; on a joint at rest it averages far more frames; when the joint starts to
+// move it hands over within a few frames and then lags no more than the one model does.
+TEST(JointFilter, TwoAlikeModelsAreTheOneModelFilter) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  JointFilter one(2.0, 3.0), two(2.0, 3.0);
+  two.set_still_model(2.0, 0.5);
+  const Eigen::VectorXd sd = V({0.01, 0.02});
+  one.Reset(V({0.1, -0.2}), sd, 0.0);
+  two.Reset(V({0.1, -0.2}), sd, 0.0);
+  for (int k = 1; k <= 200; ++k) {
+    const double t = k / 30.0;
+    const Eigen::VectorXd z = V({0.1 + 0.3 * t + 0.01 * noise(rng), -0.2 + 0.5 * std::sin(t) + 0.02 * noise(rng)});
+    one.Update(z, sd, t);
+    two.Update(z, sd, t);
+    ASSERT_LT((one.q() - two.q()).cwiseAbs().maxCoeff(), 1e-12) << "frame " << k;
+    ASSERT_LT((one.q_std() - two.q_std()).cwiseAbs().maxCoeff(), 1e-12) << "frame " << k;
+    ASSERT_LT((one.velocity() - two.velocity()).cwiseAbs().maxCoeff(), 1e-10) << "frame " << k;
+    ASSERT_LT((one.PredictedStd(t + 0.05) - two.PredictedStd(t + 0.05)).cwiseAbs().maxCoeff(), 1e-12);
+  }
+  EXPECT_NEAR(two.still_probability()[0], 0.5, 1e-12);  // alike models: the likelihoods are equal
+  EXPECT_DOUBLE_EQ(one.still_probability()[0], 0.0);
+}
+
+/// RMS error of the filtered angle against the truth q_of_t over frames [from, to), 30 Hz,
+/// measurements with std `sd`.
+template <typename QofT>
+double FilteredRms(JointFilter& f, QofT q_of_t, double sd, int from, int to, std::uint64_t seed,
+                   double* still_at_end = nullptr) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> noise(0.0, sd);
+  const Eigen::VectorXd z_sd = V({sd});
+  f.Reset(V({q_of_t(0.0)}), z_sd, 0.0);
+  double e2 = 0;
+  for (int k = 1; k < to; ++k) {
+    const double t = k / 30.0;
+    f.Update(V({q_of_t(t) + noise(rng)}), z_sd, t);
+    if (k >= from) e2 += std::pow(f.q()[0] - q_of_t(t), 2);
+  }
+  if (still_at_end) *still_at_end = f.still_probability()[0];
+  return std::sqrt(e2 / (to - from));
+}
+
+TEST(JointFilter, TheStillModelAveragesAJointAtRestAndHandsOverWhenItMoves) {
+  const double sd = 0.005;  // rad: about one frame's fit of the IRB 120's wrist
+  auto still = [](double) { return 0.3; };
+  // At rest for 2 s, then swinging smoothly: 0.2 (1 - cos 5(t - 2)) rad, up to 1 rad/s and
+  // 5 rad/s² (more than the moving model's 3): neither a step the gate catches nor a still joint.
+  auto starts = [](double t) { return t < 2 ? 0.3 : 0.3 + 0.2 * (1 - std::cos(5 * (t - 2))); };
+  JointFilter one(3.0, 3.0), two(3.0, 3.0);
+  two.set_still_model(0.03, 5.0);
+  double p_still = 0;
+  const double rest_one = FilteredRms(one, still, sd, 30, 120, 5);
+  const double rest_two = FilteredRms(two, still, sd, 30, 120, 5, &p_still);
+  std::printf("at rest: %.4f vs %.4f rad RMS (one vs two models), still model %.3f\n", rest_one, rest_two, p_still);
+  EXPECT_LT(rest_two, 0.5 * rest_one);  // measured: 0.41x
+  EXPECT_GT(p_still, 0.9);
+  // The first 0.3 s of the swing, and the next 1.7 s.
+  const double onset_one = FilteredRms(one, starts, sd, 60, 69, 6), onset_two = FilteredRms(two, starts, sd, 60, 69, 6);
+  const double moving_one = FilteredRms(one, starts, sd, 69, 120, 6);
+  const double moving_two = FilteredRms(two, starts, sd, 69, 120, 6, &p_still);
+  std::printf("swing: %.4f vs %.4f rad RMS over its first 0.3 s, then %.4f vs %.4f (still model %.3f)\n", onset_one,
+              onset_two, moving_one, moving_two, p_still);
+  EXPECT_LT(onset_two, 1.5 * onset_one);    // measured: 1.23x (the hand-over)
+  EXPECT_LT(moving_two, 1.1 * moving_one);  // measured: 1.00x
+}
+
 }  // namespace
 }  // namespace armsight::tracker
 
