@@ -60,8 +60,8 @@ struct ArticulatedConfig {
   double max_correspondence_m = 0.03;
   /** Observation→model pairs along the camera ray (detail::RayPartner): a point's partner is
       moved to where its plane crosses the point's ray when that is at most this far, m (0: the
-      nearest model point, the default). Halves the still wrist's noise bias (1 cm: joint 4 at
-      home 0.48° → 0.30°) but flattens the cost away from the truth (docs/performance.md,
+      nearest model point, the default). Removes more of the still wrist's noise bias (1 cm: joint 4
+      at home 0.49° → 0.32°) but flattens the cost away from the truth (docs/performance.md,
       "Joint 4's bias"). @pre >= 0 */
   double ray_partner_max_shift_m = 0.0;
   /** Tukey by default: on 30 R200 frames of the paper's rig it halves the joint-4 bias of Huber
@@ -112,10 +112,11 @@ struct ArticulatedConfig {
       rad/s². Smaller smooths more and lags more under acceleration. @pre > 0 */
   double process_acceleration_std = 3.0;
   /** The filter's second, still model (JointFilter::set_still_model): its white-noise
-      acceleration, rad/s² (0: one model), and the mean time each model lasts, s. A joint at rest
-      is averaged over many frames; one that starts to move hands over to the model above.
-      @pre >= 0, > 0 */
-  double still_acceleration_std = 0.1;
+      acceleration, rad/s² (0: one model, the default), and the mean time each model lasts, s.
+      A joint at rest is averaged over more frames; one that starts to move hands over to the
+      model above. Opt-in: 0.1 rad/s² gained little on the bundled scenarios and made an update
+      35 % slower (docs/performance.md, "Joint 4's bias"). @pre >= 0, > 0 */
+  double still_acceleration_std = 0.0;
   double model_switch_time_s = 0.5;
   /** A joint the data cannot fix (held by the fit) gets no measurement: the filter predicts
       it, its std grows, and its velocity decays with this time constant, s (0: never; see
