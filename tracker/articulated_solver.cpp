@@ -140,8 +140,10 @@ SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in,
   // part has a term e·(n × d) that correlates with the residual's e·(n·d), and the average
   // gradient at the true pose gains σ²(n·d)(n × d): a bias that grows as σ² (joint 4 at home:
   // 0.4° with the R200's noise). A lever point that noise does not move removes the term: the
-  // model point for a model→observation pair, the point where its plane crosses p's ray for an
-  // observation→model pair (the residual and the cost are unchanged; only the step's direction).
+  // model point (an observation→model pair's nearest model point still follows p's noise across
+  // the surface, so there the term only shrinks), or with the ray partner the point where the
+  // partner's plane crosses p's ray. The residual and the cost are unchanged; only the step's
+  // direction is.
   auto lever = [&](const Pair& pr) -> Eigen::Vector3f {
     const PoseF& Tm = T[pr.model];
     if (pr.observed < 0) return Tm.R * lm[pr.model].points[pr.point] + Tm.t;
