@@ -146,7 +146,7 @@ SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in,
   // direction is.
   auto lever = [&](const Pair& pr) -> Eigen::Vector3f {
     const PoseF& Tm = T[pr.model];
-    if (pr.observed < 0) return Tm.R * lm[pr.model].points[pr.point] + Tm.t;
+    if (pr.observed < 0 || !(max_shift > 0)) return Tm.R * lm[pr.model].points[pr.point] + Tm.t;
     return detail::OnRay(lm[pr.model], Tm, pr.point, pr.p, obs.viewpoints()[pr.observed], max_shift);
   };
   // Robust data cost (and, when `sums` is given, its per-link normal equations) for the pairs.
