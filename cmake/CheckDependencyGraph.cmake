@@ -1,6 +1,6 @@
 # Enforces the one-way dependency graph of docs/architecture.md at configure time:
 #   config (yaml-cpp, Eigen) <- robots <- sim (Bullet, OSMesa), robots <- tracker (PCL, nanoflann,
-#   OpenNI2), both <- harness.
+#   OpenNI2), robots <- bags (librosbag_storage) <- tracker, all <- harness.
 function(_armsight_collect_links target out)
   set(seen ${${out}})
   if(NOT TARGET ${target} OR ${target} IN_LIST seen)
@@ -44,4 +44,5 @@ armsight_forbid_links(config "^robots$" "^sim$" "^tracker$" "^harness$" "BULLET"
                       "nanoflann" "urdfdom" "assimp" "opencv")
 armsight_forbid_links(robots "^sim$" "^tracker$" "^harness$" "BULLET" "[Bb]ullet" "OSMESA" "OSMesa" "pcl_" "OPENNI")
 armsight_forbid_links(tracker "^sim$" "^harness$" "BULLET" "[Bb]ullet" "OSMESA" "OSMesa")
-armsight_forbid_links(sim "^tracker$" "^harness$" "pcl_" "OPENNI" "nanoflann")
+armsight_forbid_links(bags "^sim$" "^tracker$" "^harness$" "BULLET" "[Bb]ullet" "OSMESA" "OSMesa" "pcl_" "OPENNI")
+armsight_forbid_links(sim "^bags$" "^tracker$" "^harness$" "pcl_" "OPENNI" "nanoflann")

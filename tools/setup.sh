@@ -13,6 +13,11 @@ PACKAGES=(
   libbullet-dev libosmesa6-dev
   libopencv-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  # ROS 1 bags in and out (bags/): the bag library and the message headers; no ROS install
+  librosbag-storage-dev libsensor-msgs-dev libtf2-msgs-dev
+  # a real third-party client of those bags in the tests (tests/tools/bag_check.py), and the
+  # rosbag Python API that writes the hand-made fixture (tests/tools/make_fixture_bag.py)
+  python3-rosbag python3-sensor-msgs python3-tf2-msgs python3-pil
   # independent reference for the kinematics cross-check (tests/robots/fk_reference.py)
   python3 python3-numpy python3-pykdl
   # GNU parallel: the cluster route of sweeps (`sweep --list | parallel`) is tested with it

@@ -37,6 +37,7 @@ class WithExtrinsics : public FrameSource {
   const std::vector<SourceCamera>& Cameras() const override { return cameras_; }
   std::optional<double> PeekTime() const override { return inner_->PeekTime(); }
   bool Skip() override { return inner_->Skip(); }
+  std::vector<std::string> Notes() const override { return inner_->Notes(); }
   std::optional<FrameSet> Next() override {
     std::optional<FrameSet> set = inner_->Next();
     if (!set) return set;
@@ -74,6 +75,13 @@ class Combined : public FrameSource {
   }
   const std::vector<SourceCamera>& Cameras() const override { return cameras_; }
   std::optional<double> PeekTime() const override { return sources_.front()->PeekTime(); }
+  std::vector<std::string> Notes() const override {
+    std::vector<std::string> notes;
+    for (const auto& s : sources_) {
+      for (auto& n : s->Notes()) notes.push_back(std::move(n));
+    }
+    return notes;
+  }
   bool Skip() override {
     bool all = true;
     for (auto& s : sources_) all = s->Skip() && all;

@@ -52,6 +52,9 @@ class FrameSource {
   /// Passes over the next set without producing it (not rendered, not decoded, where the source
   /// can avoid it); false at the end of the stream.
   virtual bool Skip() { return Next().has_value(); }
+  /// What its user should know of how the source made its sets, one line each (a bag's frames
+  /// passed over for want of a partner within the tolerance); empty: nothing to say.
+  virtual std::vector<std::string> Notes() const { return {}; }
 };
 
 /// Where every camera of a source sits: T_world_camera for each camera name.

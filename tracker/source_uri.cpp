@@ -1,5 +1,6 @@
 #include "tracker/source_uri.hpp"
 
+#include "tracker/bag_frame_source.hpp"
 #include "tracker/dir_frame_source.hpp"
 #include "tracker/openni2_frame_source.hpp"
 
@@ -17,7 +18,11 @@ std::unique_ptr<FrameSource> OpenFrameSource(const std::string& uri, const Sourc
     if (rest.empty()) throw std::runtime_error("source 'dir:': expected dir:PATH");
     return OpenDirSource(rest, options);
   }
-  throw std::runtime_error("source '" + uri + "': unknown kind; expected openni2:[URI|any], oni:FILE or dir:PATH");
+  if (scheme == "bag") {
+    if (rest.empty()) throw std::runtime_error("source 'bag:': expected bag:FILE");
+    return OpenBagSource(rest, options);
+  }
+  throw std::runtime_error("source '" + uri + "': unknown kind; expected openni2:[URI|any], oni:FILE, dir:PATH or bag:FILE");
 }
 
 }  // namespace armsight::tracker

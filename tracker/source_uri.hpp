@@ -7,6 +7,7 @@
 ///   oni:FILE[#NAME]     an OpenNI2 recording, played through OpenNI2's OniFile driver; its
 ///                       camera is named NAME, else by the file's stem
 ///   dir:PATH            a folder as `armsight render` writes it
+///   bag:FILE            the depth topics of a ROS 1 bag (tracker/bag_frame_source.hpp)
 ///
 /// Throws std::runtime_error naming the URI for an unknown scheme or a source that cannot be
 /// opened.
@@ -16,6 +17,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace armsight::tracker {
 
@@ -33,6 +35,13 @@ struct SourceOptions {
   std::map<std::string, std::string> camera_info;
   /// A device or recording that delivers no frame for this long has failed.
   double timeout_s = 10;
+  /// Bags: the depth image topics to use, in this order (empty: every 16UC1 / 32FC1 image topic).
+  std::vector<std::string> depth_topics;
+  /// Bags: the largest difference of time stamps of one set's frames; <= 0: half the first
+  /// camera's median frame interval.
+  double sync_tolerance_s = 0;
+  /// Bags: the frame of /tf_static that is the world (the robot's base frame).
+  std::string world_frame = "base_link";
 };
 
 std::unique_ptr<FrameSource> OpenFrameSource(const std::string& uri, const SourceOptions& options = {});

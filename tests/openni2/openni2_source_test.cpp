@@ -149,7 +149,7 @@ TEST(OpenNI2Source, CameraInfoReplacesTheFieldOfViewIntrinsics) {
 
 TEST(SourceUri, UnknownSchemeListsTheValidOnes) {
   const std::string e = ErrorOf([] { tracker::OpenFrameSource("usb:0"); });
-  EXPECT_NE(e.find("source 'usb:0': unknown kind; expected openni2:[URI|any], oni:FILE or dir:PATH"), std::string::npos) << e;
+  EXPECT_NE(e.find("source 'usb:0': unknown kind; expected openni2:[URI|any], oni:FILE, dir:PATH or bag:FILE"), std::string::npos) << e;
 }
 
 }  // namespace

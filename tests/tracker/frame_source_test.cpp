@@ -149,7 +149,7 @@ TEST(DirSource, BadInputIsNamed) {
   EXPECT_EQ(ExpectThrow([&] { OpenFrameSource("dir:" + dir.path().string()); }),
             "dir:" + dir.path().string() + ": no camera (expected cameras.yaml or sub-folders holding camera_info.yaml)");
   EXPECT_EQ(ExpectThrow([&] { OpenFrameSource("kinect:0"); }),
-            "source 'kinect:0': unknown kind; expected openni2:[URI|any], oni:FILE or dir:PATH");
+            "source 'kinect:0': unknown kind; expected openni2:[URI|any], oni:FILE, dir:PATH or bag:FILE");
   WriteRecording(dir.path(), 3);
   // cameras.yaml through the config layer: a duplicate key and a bad value name key and line.
   const std::string rig = dir / "cameras.yaml";

@@ -28,6 +28,7 @@ void AddTrack(CLI::App& app) {
     std::string speed = "1";
     std::string mode;
     std::vector<std::string> camera_info;
+    double sync_ms = 0;
     std::string out;
     bool quiet = false;
     bool force = false;
@@ -35,13 +36,13 @@ void AddTrack(CLI::App& app) {
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
       "track",
-      "Track a robot in frames from outside the simulator: OpenNI2 cameras, .oni recordings, or folders "
-      "written by `armsight render`. Writes estimates.csv (one row per frame, flushed as it goes), summary.json, "
+      "Track a robot in frames from outside the simulator: OpenNI2 cameras, .oni recordings, ROS 1 bags, or "
+      "folders written by `armsight render`. Writes estimates.csv (one row per frame, flushed as it goes), summary.json, "
       "report.md, plots/ and overlays/ into --out; a source with ground truth (a render's truth.csv) is also "
-      "scored as `armsight run` scores (frames.csv, error plots). Ctrl-C stops and writes everything so far.");
+      "scored as `armsight run` scores (frames.csv, error plots), and so is a bag with /joint_states. Ctrl-C stops and writes everything so far.");
   cmd->add_option("--source", args->o.sources,
                   "frame source, repeatable (one camera set each): openni2: (first device), openni2:any (all), "
-                  "openni2:DEVICE_URI, oni:FILE.oni, dir:FOLDER")
+                  "openni2:DEVICE_URI, oni:FILE.oni, dir:FOLDER, bag:FILE.bag (a ROS 1 bag)")
       ->required()
       ->take_all();
   cmd->add_option("--robot", args->o.robot_path, "robot folder or URDF (default: the bundled IRB 120)");
@@ -69,6 +70,17 @@ void AddTrack(CLI::App& app) {
   cmd->add_option("--camera-info", args->camera_info,
                   "CAMERA=FILE: intrinsics of that camera from a camera_info YAML instead of the device's field of view; repeatable")
       ->take_all();
+  cmd->add_option("--depth-topic", args->o.source.depth_topics,
+                  "bags: a depth image topic to track (16UC1 mm or 32FC1 m), repeatable; default: every depth topic, "
+                  "each camera named by its topic's first name")
+      ->take_all();
+  cmd->add_option("--joint-topic", args->o.joint_topic,
+                  "bags: the sensor_msgs/JointState topic of the true joints to score against ('' = do not score)")
+      ->capture_default_str();
+  cmd->add_option("--sync-tolerance", args->sync_ms,
+                  "bags with several cameras: a frame set takes each other camera's image nearest to the first camera's "
+                  "within this many ms (default: half the first camera's frame interval)")
+      ->check(Between(0.001, 1e6));
   cmd->add_option("--timeout", args->o.source.timeout_s, "a source that delivers no frame for this many seconds has failed")
       ->capture_default_str()
       ->check(Between(0.001, 86400));
@@ -79,6 +91,7 @@ void AddTrack(CLI::App& app) {
   AddForce(cmd, args->force);
   cmd->callback([args] {
     harness::TrackOptions& o = args->o;
+    o.source.sync_tolerance_s = args->sync_ms * 1e-3;
     if (args->speed == "max") {
       o.source.speed = 0;
     } else {

@@ -1,5 +1,7 @@
 # harness: where sim and tracker meet (runner, scoring, reports); the CLI and tests use it.
 add_library(harness STATIC
+  bag_export.cpp
+  bag_truth.cpp
   belief.cpp
   belief_calibration.cpp
   host_info.cpp
@@ -41,6 +43,6 @@ add_library(harness STATIC
 target_include_directories(harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(harness PRIVATE ARMSIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(harness
-  PUBLIC robots sim tracker nlohmann_json::nlohmann_json
+  PUBLIC robots sim tracker bags nlohmann_json::nlohmann_json
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
 armsight_warnings(harness)

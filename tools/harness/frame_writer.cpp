@@ -1,5 +1,7 @@
 #include "harness/frame_writer.hpp"
 
+#include "bags/bag_writer.hpp"
+
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -33,9 +35,8 @@ void WriteDepthPng(const std::string& path, const std::vector<float>& depth_m, i
   cv::Mat img(height, width, CV_16UC1);
   for (int v = 0; v < height; ++v) {
     for (int u = 0; u < width; ++u) {
-      const float d = depth_m[static_cast<size_t>(v) * width + u];
-      const double mm = std::isfinite(d) && d > 0 ? std::round(d * 1000.0) : 0.0;
-      img.at<std::uint16_t>(v, u) = mm > 65535 ? 0 : static_cast<std::uint16_t>(mm);
+      // The one rounding of every 16-bit millimetre image armsight writes (PNGs, bags).
+      img.at<std::uint16_t>(v, u) = bags::DepthToMillimetres(depth_m[static_cast<size_t>(v) * width + u]);
     }
   }
   Write(path, img);

@@ -100,6 +100,12 @@ RenderSummary RenderScenario(const Scenario& s, const RenderOptions& options, co
   std::sort(events.begin(), events.end());
   std::map<int, std::vector<LabelledPoint>> clouds;
   std::map<int, int> cameras_done;
+  std::map<int, double> cloud_time;  // per frame: its first camera frame's time (the cloud's stamp)
+  std::unique_ptr<BagExport> bag;
+  if (!options.bag.path.empty()) {
+    bag = std::make_unique<BagExport>(options.bag, s.robot, s.cameras, 0.0, BagInfo("render", s));
+  }
+  double last_joint_stamp = -1;
   int done = 0;
   for (const auto& [t, ci, f] : events) {
     const sim::CameraConfig& c = s.cameras[ci];
@@ -119,6 +125,12 @@ RenderSummary RenderScenario(const Scenario& s, const RenderOptions& options, co
     WriteDepthPreview(preview, frame.depth, frame.truth.label, w, h, title.str(), 0.5, 2.5);
     if (f == 0) first_previews.push_back(cv::imread(preview));
     stamps[ci] << f << "," << frame.time << "\n";
+    if (bag) {
+      bag->writer().WriteDepth(c.name, frame.time, c.intrinsics, frame.depth, bag->encoding());
+      if (t != last_joint_stamp) bag->writer().WriteJointState(bags::kJointStatesTopic, t, bag->joint_names(), state.q);
+      last_joint_stamp = t;
+      if (!cloud_time.count(f)) cloud_time[f] = frame.time;
+    }
     truth << f << "," << c.name << "," << t;
     for (int i = 0; i < state.q.size(); ++i) truth << "," << state.q[i] * 180.0 / M_PI;
     truth << "\n";
@@ -136,6 +148,17 @@ RenderSummary RenderScenario(const Scenario& s, const RenderOptions& options, co
     }
     if (++cameras_done[f] == summary.cameras) {
       WriteLabelledPcd((out / Frame("cloud", f, "pcd")).string(), cloud);
+      if (bag) {
+        bags::LabelledCloud m;
+        m.stamp = cloud_time[f];
+        m.frame_id = s.robot.links.front().name;
+        for (const LabelledPoint& p : cloud) {
+          m.points.push_back(p.p);
+          m.labels.push_back(p.label);
+          m.cameras.push_back(p.camera);
+        }
+        bag->writer().WriteCloud(bags::kCloudTopic, m);
+      }
       clouds.erase(f);
     }
     if (progress) progress(++done, total);
@@ -160,6 +183,7 @@ RenderSummary RenderScenario(const Scenario& s, const RenderOptions& options, co
     if (!stamps[ci]) throw std::runtime_error("cannot write " + (out / s.cameras[ci].name / "timestamps.csv").string());
   }
   if (!contacts) throw std::runtime_error("cannot write " + (out / "contacts.csv").string());
+  if (bag) bag->Commit();
   return summary;
 }
 

@@ -127,6 +127,19 @@ nlohmann::ordered_json BoundSummary(const std::vector<Eigen::VectorXd>& bounds, 
   return b;
 }
 
+// One record into the bag: the frames as the cameras delivered them (with the true intrinsics:
+// the belief's are what the tracker was told), the truth it is scored against, the estimate.
+void WriteToBag(BagExport& bag, const Scenario& s, const FrameRecord& r, const tracker::FrameSet* set) {
+  if (set) {
+    for (const tracker::DepthFrame& d : set->frames) {
+      const auto c = std::find_if(s.cameras.begin(), s.cameras.end(), [&](const sim::CameraConfig& k) { return k.name == d.camera; });
+      bag.writer().WriteDepth(d.camera, d.time, c != s.cameras.end() ? c->intrinsics : d.intrinsics, d.depth, bag.encoding());
+    }
+  }
+  if (r.q_true) bag.writer().WriteJointState(bags::kJointStatesTopic, r.t, bag.joint_names(), *r.q_true);
+  bag.writer().WriteJointState(bags::kEstimateTopic, r.t, bag.joint_names(), r.q_est);
+}
+
 }  // namespace
 
 RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunOptions& options) {
@@ -147,6 +160,11 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
 
   const Eigen::VectorXd q0 = source.truth().q;
   tracker->Reset(q0);  // the known start pose, as in the paper
+
+  std::unique_ptr<BagExport> bag;
+  if (!options.bag.path.empty()) {
+    bag = std::make_unique<BagExport>(options.bag, s.robot, s.cameras, 0.0, BagInfo("run", s));
+  }
 
   CoverageCounter coverage;
   ResourceLog resources((out / "resources.csv").string(), std::max(1L, std::lround(s.cameras.front().rate_hz)));
@@ -183,6 +201,7 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
     };
   }
   loop.on_record = [&](const FrameRecord& r, const tracker::FrameSet* set, const tracker::TrackResult* result) {
+    if (bag) WriteToBag(*bag, s, r, set);
     if (set) {
       coverage.Add(*set, source.robot_pixels());
       timing << FixedOrNan(r.t, 6) << "," << FixedOrNan(*r.tracker_ms, 3) << "," << r.iterations << "," << r.points << "\n";
@@ -254,6 +273,7 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   WriteTimingPlot((out / "plots").string(), result.records, labels);
   WriteRunReport(out, s, resolved, sum, tracker->name(), s.cameras.front().rate_hz, overlay_files, health, j["cramer_rao"], j["stale_estimate"]);
   if (options.health) *options.health = health;
+  if (bag) bag->Commit();
   sum.report_path = (out / "report.md").string();
   return sum;
 }

@@ -9,6 +9,7 @@
 ///    frames that arrive while it is busy are dropped (and not even rendered); at any frame the
 ///    estimate is the last one finished by then.
 
+#include "harness/bag_export.hpp"
 #include "harness/run_health.hpp"
 #include "harness/scenario.hpp"
 #include "harness/scoring.hpp"
@@ -28,6 +29,9 @@ struct RunOptions {
   /// When given: whether the result can be trusted as a whole (also in summary.json `status`,
   /// `warnings` and report.md).
   RunHealth* health = nullptr;
+  /// `--bag FILE.bag`: every tracked frame set, the truth and the estimate as a ROS 1 bag
+  /// (harness/bag_export.hpp); committed when the run completes.
+  BagExportOptions bag;
 };
 
 

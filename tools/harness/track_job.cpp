@@ -1,5 +1,6 @@
 #include "harness/track_job.hpp"
 #include "harness/host_info.hpp"
+#include "harness/bag_truth.hpp"
 
 #include "harness/joint_args.hpp"
 #include "harness/output_dir.hpp"
@@ -28,10 +29,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::unique_ptr<tracker::FrameSource> OpenSources(const TrackOptions& o) {
+std::unique_ptr<tracker::FrameSource> OpenSources(const TrackOptions& o, const RobotModel& robot) {
   if (o.sources.empty()) throw std::runtime_error("no --source given");
+  tracker::SourceOptions options = o.source;
+  options.world_frame = robot.links.front().name;  // a bag's /tf_static: the robot's base frame is the world
   std::vector<std::unique_ptr<tracker::FrameSource>> sources;
-  for (const auto& uri : o.sources) sources.push_back(tracker::OpenFrameSource(uri, o.source));
+  for (const auto& uri : o.sources) sources.push_back(tracker::OpenFrameSource(uri, options));
   std::unique_ptr<tracker::FrameSource> source = tracker::CombineSources(std::move(sources));
   for (const auto& [name, file] : o.source.camera_info) {
     const auto& cams = source->Cameras();
@@ -56,6 +59,16 @@ std::unique_ptr<tracker::FrameSource> OpenSources(const TrackOptions& o) {
   return source;
 }
 
+/// The joint states of the first `bag:` source that has the topic, if any.
+std::optional<BagJointTruth> BagTruth(const TrackOptions& o, const RobotModel& robot) {
+  if (o.joint_topic.empty()) return std::nullopt;
+  for (const auto& uri : o.sources) {
+    if (uri.rfind("bag:", 0) != 0) continue;
+    if (auto t = BagJointTruth::Load(uri.substr(4), o.joint_topic, robot)) return t;
+  }
+  return std::nullopt;
+}
+
 /// The truth file that comes with the first `dir:` source, if any.
 std::string DefaultTruth(const TrackOptions& o) {
   for (const auto& uri : o.sources) {
@@ -76,6 +89,7 @@ void WriteTrackReport(const fs::path& out, const TrackOptions& o, const tracker:
   f << s.frames << " frames, " << s.frames_tracked << " tracked, " << s.frames_no_observation << " without observation, "
     << s.frames_lost << " with the track lost (" << s.lost_events << " lost event(s)); tracker median "
     << FixedOrNan(s.tracker_ms_median, 2) << " ms, p95 " << FixedOrNan(s.tracker_ms_p95, 2) << " ms per update on this machine.\n\n";
+  for (const auto& n : source.Notes()) f << "Source: " << n << ".\n\n";
   if (!t.error.empty()) f << "**The run failed part-way:** " << t.error << "\n\n";
   if (t.health.degraded()) f << "**Degraded: this result cannot be trusted as a whole.**\n\n";
   for (const auto& w : t.health.warnings) f << "- warning: " << w << "\n";
@@ -118,15 +132,29 @@ TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
   if (section.prior.enabled) throw std::runtime_error("tracker.prior: simulated encoders need the simulator's truth; not available in track");
   const RobotModel robot = LoadRobotWithTool(o.robot_path.empty() ? BundledRobotPath() : o.robot_path, o.tool_path, true);
   const int dof = robot.dof();
-  const std::vector<int> scored = ScoredJointsFromYaml(root["scoring"], reader, dof);
+  std::vector<int> scored = ScoredJointsFromYaml(root["scoring"], reader, dof);
+  // A bag armsight wrote says which joints its run scored: tracking it scores the same ones.
+  if (!(root["scoring"] && root["scoring"]["joints"])) {
+    for (const auto& uri : o.sources) {
+      if (uri.rfind("bag:", 0) != 0) continue;
+      if (auto s = BagScoredJoints(uri.substr(4), dof)) {
+        scored = *s;
+        break;
+      }
+    }
+  }
 
-  std::unique_ptr<tracker::FrameSource> source = OpenSources(o);
+  std::unique_ptr<tracker::FrameSource> source = OpenSources(o, robot);
   for (const auto& c : source->Cameras()) {  // names become file names (overlays)
     if (!sim::IsSafeName(c.name)) throw std::runtime_error(source->Describe() + ": camera name: " + sim::UnsafeNameMessage(c.name));
   }
   std::optional<TruthTable> truth;
   const std::string truth_path = o.truth_path.empty() ? DefaultTruth(o) : o.truth_path;
   if (!truth_path.empty()) truth = TruthTable::Load(truth_path, dof, source->Cameras().front().name);
+  // A bag's joint states are looked up by time: real cameras and encoders have their own clocks.
+  std::optional<BagJointTruth> bag_truth;
+  if (truth_path.empty()) bag_truth = BagTruth(o, robot);
+  const std::string truth_name = bag_truth ? "bag:" + bag_truth->describe() : truth_path;
 
   TrackSummary summary;
   Eigen::VectorXd q0 = Eigen::VectorXd::Zero(dof);
@@ -134,6 +162,11 @@ TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
   if (!o.start_q.empty()) {
     q0 = ParseJointValues(o.start_q, robot, "--start-q");
     summary.start_from = "--start-q";
+  } else if (bag_truth && source->PeekTime()) {
+    if (const auto q = bag_truth->At(*source->PeekTime())) {
+      q0 = *q;
+      summary.start_from = "the truth at t = " + FixedOrNan(*source->PeekTime(), 3) + " s";
+    }
   } else if (truth && truth->size() > 0) {
     const long first = o.source.start_frame;
     if (truth->At(first)) {
@@ -170,6 +203,7 @@ TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
   CoverageCounter coverage;
   LoopOptions loop;
   if (truth) loop.truth = [&](long index, double) { return truth->At(index); };
+  if (bag_truth) loop.truth = [&](long, double t) { return bag_truth->At(t); };
   loop.stop = o.stop;
   loop.lower = robot.LowerLimits();
   loop.upper = robot.UpperLimits();
@@ -198,15 +232,16 @@ TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
   summary.stopped = result.stopped;
   if (last_set && last_index >= 0) overlay(*last_set, last_result, last_index);
 
-  summary.has_truth = truth.has_value() && std::any_of(result.records.begin(), result.records.end(), [](const FrameRecord& r) { return r.q_true.has_value(); });
-  if (summary.has_truth) summary.truth_path = truth_path;
+  summary.has_truth = (truth.has_value() || bag_truth.has_value()) && std::any_of(result.records.begin(), result.records.end(), [](const FrameRecord& r) { return r.q_true.has_value(); });
+  if (summary.has_truth) summary.truth_path = truth_name;
   summary.scores = ScoreRecords(result.records, robot, scored);
   summary.health = AssessRun(coverage.cameras(), summary.scores);
   nlohmann::ordered_json j;
   j["source"] = source->Describe();
   j["tracker"] = tracker->name();
   j["rig"] = o.rig_path.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(o.rig_path);
-  j["truth"] = summary.has_truth ? nlohmann::ordered_json(truth_path) : nlohmann::ordered_json(nullptr);
+  j["truth"] = summary.has_truth ? nlohmann::ordered_json(truth_name) : nlohmann::ordered_json(nullptr);
+  j["source_notes"] = source->Notes();
   j["start"] = summary.start_from;
   j["ended"] = summary.stopped ? "stopped" : summary.error.empty() ? "end of source" : "error";
   j["error"] = summary.error.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(summary.error);

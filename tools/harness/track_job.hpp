@@ -1,8 +1,8 @@
 #pragma once
 /// @file `armsight track`: a tracker on frames from outside the simulator (OpenNI2 cameras,
-/// `.oni` recordings, `dir:` folders), through the same loop, records and writers as
-/// `armsight run`. When the source carries ground truth (a `dir:` folder with `truth.csv`), it
-/// is scored exactly as `run` scores against the simulator.
+/// `.oni` recordings, `dir:` folders, ROS bags), through the same loop, records and writers as
+/// `armsight run`. When the source carries ground truth (a `dir:` folder with `truth.csv`, a bag
+/// with `/joint_states`), it is scored exactly as `run` scores against the simulator.
 
 #include "harness/run_health.hpp"
 #include "harness/scoring.hpp"
@@ -32,7 +32,10 @@ struct TrackOptions {
   std::vector<std::string> set;
   /// The start pose, "q1,...,qn" in degrees (as `--start-q`); "" = the truth's first frame, else home.
   std::string start_q;
-  std::string truth_path;  ///< ground truth CSV; "" = a `dir:` source's truth.csv when there is one
+  std::string truth_path;  ///< ground truth CSV; "" = a `dir:` source's truth.csv, or a `bag:` source's joint_topic, when there is one
+  /// A `bag:` source's sensor_msgs/JointState topic of the true joints (a real robot's
+  /// encoders; harness/bag_truth.hpp), scored against when the bag has it and no truth_path is given.
+  std::string joint_topic = "/joint_states";
   int overlays = 2;        ///< overlay pictures: the first and the last tracked frame (0: none)
   std::function<void(const std::string& line, bool final)> progress;  ///< status lines
   std::function<bool()> stop;                                        ///< Ctrl-C
