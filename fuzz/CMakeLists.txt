@@ -28,7 +28,7 @@ if(ARMSIGHT_FUZZ)
   set(targets
       urdf Urdf fuzz_robots  mesh_stl MeshStl fuzz_robots  mesh_obj MeshObj fuzz_robots
       mesh_dae MeshDae fuzz_robots  dh DhTable fuzz_robots  pcd Pcd fuzz_robots
-      depth_dir DepthDir fuzz_tracker  rig Rig fuzz_sim
+      depth_dir DepthDir fuzz_tracker  bag Bag fuzz_tracker  rig Rig fuzz_sim
       scenario Scenario fuzz_harness  sweep Sweep fuzz_harness)
   while(targets)
     list(POP_FRONT targets name entry lib)

@@ -41,6 +41,8 @@ void Pcd(const std::uint8_t* data, std::size_t size);
 /// (cam/camera_info.yaml, cam/timestamps.csv, cameras.yaml when not empty, cam/depth_000000.png
 /// and depth_000001.png); tracker::OpenDirSource, then every frame.
 void DepthDir(const std::uint8_t* data, std::size_t size);
+/// A ROS 1 bag -> bag/fuzz.bag; tracker::OpenBagSource, then up to three frame sets.
+void Bag(const std::uint8_t* data, std::size_t size);
 
 struct Target {
   const char* name;  ///< fuzz/regressions/<name>, the fuzzer binary fuzz_<name>

@@ -1,8 +1,9 @@
-// Fuzz entry for the tracker's recorded data: `dir:` render folders (depth PNGs,
-// camera_info.yaml, timestamps.csv, cameras.yaml).
+// Fuzz entries for the tracker's recorded data: `dir:` render folders (depth PNGs,
+// camera_info.yaml, timestamps.csv, cameras.yaml) and `bag:` ROS 1 bags.
 #include "fuzz_entries.hpp"
 #include "scratch_dir.hpp"
 
+#include "tracker/bag_frame_source.hpp"
 #include "tracker/dir_frame_source.hpp"
 
 namespace armsight::fuzz {
@@ -18,6 +19,14 @@ void DepthDir(const std::uint8_t* data, std::size_t size) {
     WriteScratch("depth/cam/depth_000001.png", parts[3]);
   }
   const auto source = tracker::OpenDirSource(ScratchDir() + "/depth");
+  for (int k = 0; k < 3 && source->Next(); ++k) {
+  }
+}
+
+void Bag(const std::uint8_t* data, std::size_t size) {
+  RemoveScratch("bag");
+  WriteScratch("bag/fuzz.bag", std::string(reinterpret_cast<const char*>(data), size));
+  const auto source = tracker::OpenBagSource(ScratchDir() + "/bag/fuzz.bag");
   for (int k = 0; k < 3 && source->Next(); ++k) {
   }
 }
