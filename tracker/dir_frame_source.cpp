@@ -1,6 +1,7 @@
 #include "tracker/dir_frame_source.hpp"
 
 #include "tracker/camera_info.hpp"
+#include "tracker/tum_rgbd_source.hpp"
 
 #include "config/range.hpp"
 #include "config/yaml_reader.hpp"
@@ -20,13 +21,13 @@
 namespace armsight::tracker {
 namespace fs = std::filesystem;
 
-std::vector<float> ReadDepthPngMm(const std::string& path, int width, int height) {
+std::vector<float> ReadDepthPng(const std::string& path, double metres_per_unit, const std::string& unit, int width, int height) {
   if (!fs::exists(path)) throw std::runtime_error(path + ": no such file");
   const cv::Mat img = cv::imread(path, cv::IMREAD_UNCHANGED);
   if (img.empty()) throw std::runtime_error(path + ": not a readable image (truncated or corrupt?)");
   if (img.depth() != CV_16U || img.channels() != 1) {
     const int bits = img.depth() == CV_8U || img.depth() == CV_8S ? 8 : img.depth() == CV_16U || img.depth() == CV_16S ? 16 : 32;
-    throw std::runtime_error(path + ": expected a 16-bit single-channel depth PNG (millimetres), got " +
+    throw std::runtime_error(path + ": expected a 16-bit single-channel depth PNG (" + unit + "), got " +
                              std::to_string(bits) + "-bit with " + std::to_string(img.channels()) + " channel(s)");
   }
   if ((width > 0 && img.cols != width) || (height > 0 && img.rows != height)) {
@@ -36,9 +37,13 @@ std::vector<float> ReadDepthPngMm(const std::string& path, int width, int height
   std::vector<float> depth(static_cast<size_t>(img.rows) * img.cols);
   for (int v = 0; v < img.rows; ++v) {
     const auto* row = img.ptr<std::uint16_t>(v);
-    for (int u = 0; u < img.cols; ++u) depth[static_cast<size_t>(v) * img.cols + u] = DepthSampleToMetres(row[u], 1e-3);
+    for (int u = 0; u < img.cols; ++u) depth[static_cast<size_t>(v) * img.cols + u] = DepthSampleToMetres(row[u], metres_per_unit);
   }
   return depth;
+}
+
+std::vector<float> ReadDepthPngMm(const std::string& path, int width, int height) {
+  return ReadDepthPng(path, 1e-3, "millimetres", width, height);
 }
 
 namespace {
@@ -203,6 +208,7 @@ class DirFrameSource : public FrameSource {
 }  // namespace
 
 std::unique_ptr<FrameSource> OpenDirSource(const std::string& path, const SourceOptions& options) {
+  if (IsTumRgbdFolder(path)) return OpenTumRgbdSource(path, options);
   return std::make_unique<DirFrameSource>(path, options);
 }
 

@@ -6,7 +6,7 @@
 ///   openni2:DEVICE_URI  one device by its OpenNI2 URI (as OpenNI2 lists it)
 ///   oni:FILE[#NAME]     an OpenNI2 recording, played through OpenNI2's OniFile driver; its
 ///                       camera is named NAME, else by the file's stem
-///   dir:PATH            a folder as `armsight render` writes it
+///   dir:PATH            a folder as `armsight render` writes it, or a TUM RGB-D sequence (PATH/depth.txt)
 ///
 /// Throws std::runtime_error naming the URI for an unknown scheme or a source that cannot be
 /// opened.
