@@ -195,6 +195,81 @@ TEST_F(TrackDir, AScenarioRigGivesTheSameExtrinsicsAsCamerasYaml) {
   EXPECT_LT(t.scores.joint_rms_deg[0], 0.2);
 }
 
+/// r200_front's frames of the render as a TUM RGB-D sequence in `root`/r200_front (named so that
+/// the render's cameras.yaml is its rig): millimetres x 5 = 5000 per metre (exact), depth.txt
+/// with comment lines and the time stamps `offset` + the render's t (written as `digits`
+/// decimals). Returns the stamps as written.
+std::vector<std::string> WriteTumConversion(const std::filesystem::path& render, const std::filesystem::path& root, double offset,
+                                            int digits) {
+  namespace fs = std::filesystem;
+  const fs::path front = render / "r200_front", tum = root / "r200_front";
+  fs::create_directories(tum / "depth");
+  fs::copy_file(front / "camera_info.yaml", tum / "camera_info.yaml", fs::copy_options::overwrite_existing);
+  const auto times = test::ReadCsv((front / "timestamps.csv").string());
+  std::string list = "# depth maps\n# file: 'converted from armsight render'\n# timestamp filename\n";
+  std::vector<std::string> stamps;
+  for (size_t k = 0; k + 1 < times.size(); ++k) {
+    char name[32], stamp[64];
+    std::snprintf(name, sizeof name, "depth_%06zu.png", k);
+    std::snprintf(stamp, sizeof stamp, "%.*f", digits, offset + std::stod(times[k + 1][1]));
+    const cv::Mat mm = cv::imread((front / name).string(), cv::IMREAD_UNCHANGED);
+    EXPECT_EQ(mm.type(), CV_16UC1);
+    double max_mm = 0;
+    cv::minMaxLoc(mm, nullptr, &max_mm);
+    EXPECT_LE(max_mm * 5, 65535);
+    const cv::Mat tum_depth = mm * 5;
+    EXPECT_TRUE(cv::imwrite((tum / "depth" / ("d" + std::to_string(k) + ".png")).string(), tum_depth));
+    list += std::string(stamp) + " depth/d" + std::to_string(k) + ".png\n";
+    stamps.push_back(stamp);
+  }
+  test::WriteText((tum / "depth.txt").string(), list);
+  return stamps;
+}
+
+TEST_F(TrackDir, ATumRgbdConversionOfOneCameraTracksAsItsRenderFolderDoes) {
+  namespace fs = std::filesystem;
+  const fs::path render = *dir_ / "render";
+  WriteTumConversion(render, *dir_ / "tum_same", 0, 17);  // the render's own times
+  const std::vector<std::string> stamps = WriteTumConversion(render, *dir_ / "tum_abs", 1305031102.0, 6);  // as TUM's
+  ASSERT_EQ(stamps.size(), 16u);
+  const std::string common = " --rig " + (render / "cameras.yaml").string() + " --truth " + (render / "truth.csv").string() +
+                             " --overlays 0 --quiet --force --out ";
+  for (const auto& [source, out] : {std::pair<std::string, std::string>{(render / "r200_front").string(), "front_mm"},
+                                    {(*dir_ / "tum_same/r200_front"), "front_tum_same"},
+                                    {(*dir_ / "tum_abs/r200_front"), "front_tum_abs"}}) {
+    const auto r = test::RunCommand(test::Armsight() + " track --source dir:" + source + common + (*dir_ / out));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const auto mm = test::ReadCsv(*dir_ / "front_mm/estimates.csv");
+  const auto same = test::ReadCsv(*dir_ / "front_tum_same/estimates.csv");
+  const auto abs = test::ReadCsv(*dir_ / "front_tum_abs/estimates.csv");
+  ASSERT_EQ(mm.size(), 17u);
+  ASSERT_EQ(same.size(), mm.size());
+  ASSERT_EQ(abs.size(), mm.size());
+  // The same metres (mm x 1e-3 and 5 mm x 2e-4 are the same floats) at the same times: the same
+  // estimates, to the last digit written (tracker_ms, the last column, is measured).
+  double worst = 0;
+  for (size_t k = 0; k < mm.size(); ++k) {
+    EXPECT_EQ(std::vector<std::string>(same[k].begin(), same[k].end() - 1), std::vector<std::string>(mm[k].begin(), mm[k].end() - 1)) << k;
+    if (k == 0) continue;
+    EXPECT_EQ(abs[k][0], stamps[k - 1]);  // the TUM time stamps, absolute, as depth.txt has them
+    EXPECT_EQ(abs[k][1], mm[k][1]);       // index
+    for (size_t c = 2; c < 8; ++c) worst = std::max(worst, std::abs(std::stod(abs[k][c]) - std::stod(mm[k][c])));  // q_est, deg
+  }
+  // Absolute stamps: the time steps differ from the render's by the stamps' rounding (1 us, a
+  // few 1e-5 of a step). That alone moves these estimates by up to about 0.1 deg (measured: the
+  // render's times rounded to 1 us without the offset, 0.12 deg; with the offset at full double
+  // precision, 0.06 deg): the tracker's discrete decisions are that sensitive to the time step,
+  // not the large t. The track is as good.
+  const auto summary = [&](const std::string& out) { return nlohmann::json::parse(ReadText(*dir_ / (out + "/summary.json"))); };
+  const double rms_mm = summary("front_mm")["joint_rms_deg_mean"].get<double>(), rms_abs = summary("front_tum_abs")["joint_rms_deg_mean"].get<double>();
+  std::printf("TUM conversion, absolute stamps, vs the render folder: largest estimate difference %.3g deg; joint RMS %.3f vs %.3f deg\n",
+              worst, rms_abs, rms_mm);
+  EXPECT_EQ(summary("front_tum_abs")["status"], "ok");
+  EXPECT_LT(worst, 0.3);
+  EXPECT_LT(rms_abs, rms_mm + 0.05);
+}
+
 TEST_F(TrackDir, ARigWithoutOneOfTheCamerasIsAnErrorNamingBothSides) {
   test::WriteText(*dir_ / "one_camera.yaml", "cameras:\n  - name: r200_front\n    preset: realsense_r200\n    xyz: [1.3, 0, 1.28]\n    rpy_deg: [0, 30, 180]\n");
   const auto r = test::RunCommand(test::Armsight() + " track --source dir:" + (*dir_ / "render") + " --rig " + (*dir_ / "one_camera.yaml") +
