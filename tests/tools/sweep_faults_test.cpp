@@ -129,7 +129,7 @@ TEST(SweepFaults, AFullDiskStopsTheSweepWithWholeRowsAndResumeFinishes) {
   const std::string cmd = test::Armsight() + " sweep " + sweep + " --runner " + Stub() + " --jobs 2 --out " + dir / "d";
   auto r = test::RunCommand("prlimit --fsize=1500 " + cmd);
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_EQ(r.err, "armsight sweep: error: cannot append a row to " + dir / "d/sweep.csv" +
+  EXPECT_EQ(WithoutProgress(r.err), "armsight sweep: error: cannot append a row to " + dir / "d/sweep.csv" +
                        ": File too large (the sweep stopped; sweep.csv holds every finished run: free space and --resume)\n");
   ExpectWholeRowsOnce(dir / "d/sweep.csv");
   const int rows = DataRows(dir / "d/sweep.csv");

@@ -342,7 +342,7 @@ TEST(SweepCli, RunsResumesRefusesAndChecksRegression) {
   EXPECT_NE(r.out.find("sweep test_sweep: 12 runs (12 ok, 0 failed, 0 already done) in " + dir / "o/sweep.csv"),
             std::string::npos)
       << r.out;
-  EXPECT_EQ(r.err, "armsight sweep: error: baseline not found: " + dir / "baselines/b.csv" +
+  EXPECT_EQ(WithoutProgress(r.err), "armsight sweep: error: baseline not found: " + dir / "baselines/b.csv" +
                        " (write it on purpose with --update-baseline)\n");
   EXPECT_TRUE(fs::exists(dir / "o/report.md"));
   r = test::RunCommand(cmd + " --out " + dir / "o");

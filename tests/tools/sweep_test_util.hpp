@@ -6,6 +6,7 @@
 #include "test_util.hpp"
 
 #include <algorithm>
+#include <sstream>
 #include <string>
 
 namespace armsight::sweep_test {
@@ -44,6 +45,16 @@ inline harness::SweepOptions Options(const std::string& out, int jobs = 2) {
   o.runner = Stub();
   o.jobs = jobs;
   return o;
+}
+
+/// `err` without the sweep's progress lines ("sweep test_sweep: run 3/12 done, ...").
+inline std::string WithoutProgress(const std::string& err) {
+  std::string out, line;
+  std::istringstream s(err);
+  while (std::getline(s, line)) {
+    if (line.rfind("sweep test_sweep: run ", 0) != 0) out += line + "\n";
+  }
+  return out;
 }
 
 inline int DataRows(const std::string& csv) {

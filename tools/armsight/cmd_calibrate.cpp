@@ -1,5 +1,6 @@
 #include "armsight/commands.hpp"
 #include "armsight/cli_checks.hpp"
+#include "armsight/progress_line.hpp"
 
 #include "harness/calibrate_job.hpp"
 
@@ -36,7 +37,12 @@ void AddCalibrate(CLI::App& app) {
     const harness::Scenario s = harness::LoadScenario(args->scenario);
     std::optional<harness::OutputDir> dir;  // checked before the work, not after
     if (!args->out.empty()) dir.emplace(args->out, args->force);
-    const auto result = harness::CalibrateScenario(s, args->options);
+    ProgressLine line;
+    harness::CalibrateOptions options = args->options;
+    options.progress = [&line, what = "calibrate " + s.name](int done, int total) {
+      line.Show(CountProgress(what, "step", done, total, line.ElapsedSeconds()), done == total);
+    };
+    const auto result = harness::CalibrateScenario(s, options);
     std::printf("%-12s %-14s %9s %9s  %-26s %s\n", "camera", "method", "error mm", "error deg", "dof determined", "");
     for (const auto& r : result) {
       std::printf("%-12s %-14s %9.2f %9.3f  %-26s\n", r.camera.c_str(), "start (guess)", r.nominal_error.translation_mm(),

@@ -1,15 +1,12 @@
 #include "armsight/commands.hpp"
 #include "armsight/cli_checks.hpp"
+#include "armsight/progress_line.hpp"
 
 #include "harness/render_job.hpp"
 #include "harness/scenario.hpp"
 
-#include <unistd.h>
-
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
 
 namespace armsight::cli {
 
@@ -32,17 +29,14 @@ void AddRender(CLI::App& app) {
   AddForce(cmd, args->force);
   cmd->callback([args] {
     const harness::Scenario s = harness::LoadScenario(args->scenario);
-    const bool tty = isatty(STDERR_FILENO);
-    const auto start = std::chrono::steady_clock::now();
     harness::RenderOptions options;
     options.frames = args->frames;
     harness::OutputDir dir(args->out, args->force);
+    ProgressLine line;
+    const std::string what = "render " + s.name;
     const harness::RenderSummary r = InOutputDir(dir, [&](const std::string& folder) {
       return harness::RenderScenario(s, options, folder, [&](int done, int total) {
-        if (!tty) return;
-        const double s_elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        std::fprintf(stderr, "\rrender: %d/%d camera frames, %.1f s", done, total, s_elapsed);
-        if (done == total) std::fprintf(stderr, "\n");
+        line.Show(CountProgress(what, "camera frame", done, total, line.ElapsedSeconds()), done == total);
       });
     });
     std::printf("rendered %d frame(s) x %d camera(s) of %s into %s (%.1f %% of pixels valid)\npreview: %s\n", r.frames,

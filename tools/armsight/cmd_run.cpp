@@ -1,14 +1,13 @@
 #include "armsight/commands.hpp"
 #include "armsight/cli_checks.hpp"
+#include "armsight/progress_line.hpp"
 
 #include "harness/run_job.hpp"
 #include "harness/scenario.hpp"
 
-#include <unistd.h>
-
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
 namespace armsight::cli {
 
@@ -38,17 +37,13 @@ void AddRun(CLI::App& app) {
   AddForce(cmd, args->force);
   cmd->callback([args] {
     const harness::Scenario s = harness::LoadScenario(args->scenario, args->set);
-    const bool tty = !args->quiet && isatty(STDERR_FILENO);
-    const auto start = std::chrono::steady_clock::now();
     harness::RunOptions options;
     options.overlays = args->overlays;
-    options.progress = [&](int done, int total) {
-      if (!tty) return;
-      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      const double eta = done > 0 ? el * (total - done) / done : 0;
-      std::fprintf(stderr, "\rrun %s: frame %d/%d, %.0f s elapsed, eta %.0f s   ", s.name.c_str(), done, total, el, eta);
-      if (done == total) std::fprintf(stderr, "\n");
-    };
+    if (!args->quiet) {
+      options.progress = [line = std::make_shared<ProgressLine>(), name = "run " + s.name](int done, int total) {
+        line->Show(CountProgress(name, "frame", done, total, line->ElapsedSeconds()), done == total);
+      };
+    }
     harness::RunHealth health;
     options.health = &health;
     harness::OutputDir dir(args->out, args->force);

@@ -1,5 +1,6 @@
 #include "armsight/commands.hpp"
 #include "armsight/cli_checks.hpp"
+#include "armsight/progress_line.hpp"
 
 #include "harness/host_info.hpp"
 #include "harness/regression.hpp"
@@ -27,19 +28,21 @@ std::string SelfExe() {
   return std::string(buf, static_cast<size_t>(n));
 }
 
-void PrintProgress(const harness::SweepProgress& p) {
-  std::string eta;
-  if (p.eta_s >= 0) {
-    char buf[32];
+/// "sweep NAME: run 3/12 done, 2 running, 0 failed, 41 s elapsed, eta 2 min".
+std::string SweepProgressText(const std::string& name, const harness::SweepProgress& p, double elapsed_s) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "sweep %s: run %d/%d done, %d running, %d failed, %.0f s elapsed", name.c_str(), p.done, p.total,
+                p.running, p.failed, elapsed_s);
+  std::string s = buf;
+  if (p.eta_s >= 0 && p.done < p.total) {
     if (p.eta_s < 60) {
       std::snprintf(buf, sizeof(buf), ", eta %.0f s", std::ceil(p.eta_s));
     } else {
       std::snprintf(buf, sizeof(buf), ", eta %.0f min", std::ceil(p.eta_s / 60));
     }
-    eta = buf;
+    s += buf;
   }
-  std::fprintf(stderr, "\r[%d/%d] %d running, %d failed%s   ", p.done, p.total, p.running, p.failed, eta.c_str());
-  std::fflush(stderr);
+  return s;
 }
 
 }  // namespace
@@ -130,10 +133,15 @@ void AddSweep(CLI::App& app) {
       options.shard = shard;
       options.resume = args->resume;
       options.force = args->force;
-      const bool tty = ::isatty(STDERR_FILENO);
-      if (tty) options.progress = PrintProgress;
+      ProgressLine line;
+      harness::SweepProgress last;
+      options.progress = [&](const harness::SweepProgress& p) {
+        last = p;
+        line.Show(SweepProgressText(spec.name, p, line.ElapsedSeconds()));
+      };
       const harness::SweepOutcome r = harness::RunSweep(spec, options);
-      if (tty) std::fprintf(stderr, "\n");
+      last.running = 0;
+      line.Show(SweepProgressText(spec.name, last, line.ElapsedSeconds()), true);
       for (const auto& n : r.notes) std::fprintf(stderr, "armsight sweep: warning: %s\n", n.c_str());
       if (r.interrupted) {
         std::fprintf(stderr,

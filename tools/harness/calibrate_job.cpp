@@ -44,6 +44,11 @@ std::vector<CameraCalibration> CalibrateScenario(const Scenario& s, const Calibr
 
   std::mt19937_64 rng(s.seed);
   std::vector<CameraCalibration> out;
+  const int steps = static_cast<int>(s.cameras.size()) * (o.robot_poses + 1);
+  int done = 0;
+  const auto step = [&] {
+    if (o.progress) o.progress(++done, steps);
+  };
   for (size_t ci = 0; ci < s.cameras.size(); ++ci) {
     const sim::CameraConfig& cam = s.cameras[ci];
     CameraCalibration r;
@@ -70,6 +75,7 @@ std::vector<CameraCalibration> CalibrateScenario(const Scenario& s, const Calibr
       frame.T_world_camera = nominal;  // the calibration does not know the truth
       if (!o.intrinsics.empty()) frame.intrinsics = o.intrinsics[ci];
       views.emplace_back(frame, q);
+      step();
     }
     const tracker::PlaneCalibrationResult plane = tracker::CalibrateFromTablePlane(views.front().first, nominal);
     r.plane_converged = plane.converged;
@@ -86,6 +92,7 @@ std::vector<CameraCalibration> CalibrateScenario(const Scenario& s, const Calibr
     if (!plane.converged) r.reason += "plane: " + plane.reason + " ";
     if (!robot.converged) r.reason += "robot: " + robot.reason;
     out.push_back(r);
+    step();
   }
   return out;
 }

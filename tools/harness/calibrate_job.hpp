@@ -6,6 +6,7 @@
 #include "tracker/calibration_pose.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,9 @@ struct CalibrateOptions {
   /// Per camera, the intrinsics the calibration is told (a belief's); empty: the true ones.
   std::vector<CameraIntrinsics> intrinsics;
   std::uint64_t seed_salt = 0;  ///< XORed into the frames' noise seeds (calibration frames in a run)
+  /// Called after each step, `progress(done, total)`: a step is one rendered view or one
+  /// camera's solve (both methods), cameras x (robot_poses + 1) in all.
+  std::function<void(int, int)> progress;
 };
 
 struct CameraCalibration {

@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -165,6 +166,7 @@ TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
   };
 
   const auto start = std::chrono::steady_clock::now();
+  const long total = source->Cameras().empty() ? -1 : source->Cameras().front().frames;  // -1: unknown (live)
   double last_line = -1;
   long n = 0, lost = 0;
   CoverageCounter coverage;
@@ -189,6 +191,7 @@ TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
         std::ostringstream line;
         line << "track: frame " << r.index << ", t = " << FixedOrNan(r.t, 2) << " s, " << n << " frames in "
              << FixedOrNan(el, 0) << " s (" << FixedOrNan(n / std::max(el, 1e-9), 1) << "/s), " << lost << " lost";
+        if (total > n) line << ", " << total - n << " to go, eta " << FixedOrNan(std::ceil(el * (total - n) / n), 0) << " s";
         o.progress(line.str(), false);
       }
     }
