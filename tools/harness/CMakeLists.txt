@@ -13,6 +13,7 @@ add_library(harness STATIC
   output_dir.cpp
   overlay.cpp
   plot.cpp
+  plot_legend.cpp
   regression.cpp
   render_job.cpp
   robot_args.cpp

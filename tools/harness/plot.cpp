@@ -1,4 +1,5 @@
 #include "harness/plot.hpp"
+#include "harness/plot_legend.hpp"
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -25,15 +26,21 @@ double Symlog(double x) { return std::copysign(std::log10(1.0 + std::abs(x)), x)
 
 double TransformX(double x, XScale scale) { return scale == XScale::kSymlog ? Symlog(x) : x; }
 
-std::string FormatTick(double v, double step) {
-  char buf[64];
-  if (std::abs(v) < step * 1e-9) v = 0;
-  int decimals = 0;  // enough for the step: 0.025 needs 3
+/// Decimals enough for the step: 0.025 needs 3.
+int StepDecimals(double step) {
+  int decimals = 0;
   while (step > 0 && decimals < 6) {
     const double scaled = step * std::pow(10.0, decimals);
     if (std::abs(scaled - std::round(scaled)) < 1e-6 * scaled) break;
     ++decimals;
   }
+  return decimals;
+}
+
+std::string FormatTick(double v, double step) {
+  char buf[64];
+  if (std::abs(v) < step * 1e-9) v = 0;
+  const int decimals = StepDecimals(step);
   if (std::abs(v) >= 1e6 || (std::abs(v) > 0 && std::abs(v) < 1e-4)) {
     std::snprintf(buf, sizeof(buf), "%.3g", v);
   } else {
@@ -100,7 +107,7 @@ std::vector<double> NiceTicks(double lo, double hi, int target) {
   return ticks;
 }
 
-void WriteLinePlot(const std::string& png_path, const std::vector<PlotSeries>& series, const PlotOptions& o) {
+LegendPlacement WriteLinePlot(const std::string& png_path, const std::vector<PlotSeries>& series, const PlotOptions& o) {
   if (o.width < 200 || o.height < 150) {
     throw std::invalid_argument("plot " + png_path + ": expected a size of at least 200x150, got " +
                                 std::to_string(o.width) + "x" + std::to_string(o.height));
@@ -179,6 +186,8 @@ void WriteLinePlot(const std::string& png_path, const std::vector<PlotSeries>& s
     u_lo -= pad, u_hi += pad;
   }
   std::vector<std::pair<double, std::string>> x_ticks;  // (u, label)
+  double x_base = 0;  // the linear ticks' labels are v - x_base
+  std::string x_label = o.x_label;
   if (o.x_scale == XScale::kCategorical) {
     for (size_t i = 0; i < o.x_categories.size(); ++i) x_ticks.emplace_back(static_cast<double>(i), o.x_categories[i]);
   } else if (o.x_scale == XScale::kSymlog) {
@@ -200,7 +209,17 @@ void WriteLinePlot(const std::string& png_path, const std::vector<PlotSeries>& s
   } else {
     const auto t = NiceTicks(x_lo, x_hi, 8);
     const double step = t.size() > 1 ? t[1] - t[0] : 1.0;
-    for (double v : t) x_ticks.emplace_back(v, FormatTick(v, step));
+    // Large values in small steps (absolute time stamps: 1.3e9 s in 2 s steps) are labelled
+    // from a round base that the axis label names, as "x [s] (+1305031100)".
+    if (!t.empty() && std::max(std::abs(t.front()), std::abs(t.back())) >= 1e5 * step) {
+      x_base = std::floor(t.front() / (10 * step)) * 10 * step;
+    }
+    for (double v : t) x_ticks.emplace_back(v, FormatTick(v - x_base, step));
+    if (x_base != 0) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, " (+%.*f)", StepDecimals(10 * step), x_base);
+      x_label += buf;
+    }
   }
 
   cv::Mat img(o.height, o.width, CV_8UC3, cv::Scalar(255, 255, 255));
@@ -250,9 +269,9 @@ void WriteLinePlot(const std::string& png_path, const std::vector<PlotSeries>& s
     const cv::Size sz = TextSize(o.title, 0.6, 1);
     PutText(img, o.title, {(o.width - sz.width) / 2, 28}, 0.6, 1);
   }
-  if (!o.x_label.empty() && !vertical_x) {  // vertical category labels speak for themselves
-    const cv::Size sz = TextSize(o.x_label, 0.5);
-    PutText(img, o.x_label, {area.x + (area.width - sz.width) / 2, o.height - 10}, 0.5);
+  if (!x_label.empty() && !vertical_x) {  // vertical category labels speak for themselves
+    const cv::Size sz = TextSize(x_label, 0.5);
+    PutText(img, x_label, {area.x + (area.width - sz.width) / 2, o.height - 10}, 0.5);
   }
   if (!o.y_label.empty()) {
     const cv::Size sz = TextSize(o.y_label, 0.5);
@@ -265,16 +284,24 @@ void WriteLinePlot(const std::string& png_path, const std::vector<PlotSeries>& s
     rotated(cv::Rect(0, 0, dst.width, dst.height)).copyTo(img(dst));
   }
 
-  // Series, clipped to the plot area.
+  // Series, clipped to the plot area; what they draw is kept (image pixels) for the legend.
   cv::Mat plot = img(area);
   const cv::Point origin(area.x, area.y);
+  std::vector<PixelSegment> drawn;
+  const auto keep = [&](cv::Point a, cv::Point b, double radius) {
+    drawn.push_back({double(a.x + origin.x), double(a.y + origin.y), double(b.x + origin.x), double(b.y + origin.y), radius});
+  };
+  constexpr int kMarker = 4;
   for (size_t k = 0; k < series.size(); ++k) {
     const auto& s = series[k];
     const cv::Scalar c = Bgr(SeriesColor(static_cast<int>(k)));
     std::vector<cv::Point> run;
     const auto flush = [&] {
       // Categories are not a continuum: points and error bars only.
-      if (run.size() > 1 && o.x_scale != XScale::kCategorical) cv::polylines(plot, run, false, c, 2, cv::LINE_AA);
+      if (run.size() > 1 && o.x_scale != XScale::kCategorical) {
+        cv::polylines(plot, run, false, c, 2, cv::LINE_AA);
+        for (size_t i = 1; i < run.size(); ++i) keep(run[i - 1], run[i], 1.5);
+      }
       run.clear();
     };
     for (size_t i = 0; i < s.x.size(); ++i) {
@@ -293,17 +320,29 @@ void WriteLinePlot(const std::string& png_path, const std::vector<PlotSeries>& s
         cv::line(plot, {p.x, y0}, {p.x, y1}, c, 1, cv::LINE_8);
         cv::line(plot, {p.x - 4, y0}, {p.x + 4, y0}, c, 1, cv::LINE_8);
         cv::line(plot, {p.x - 4, y1}, {p.x + 4, y1}, c, 1, cv::LINE_8);
+        keep({p.x, y0}, {p.x, y1}, 0.5);
+        keep({p.x - 4, y0}, {p.x + 4, y0}, 0.5);
+        keep({p.x - 4, y1}, {p.x + 4, y1}, 0.5);
       }
-      cv::circle(plot, p, 4, c, cv::FILLED, cv::LINE_8);
+      cv::circle(plot, p, kMarker, c, cv::FILLED, cv::LINE_8);
+      keep(p, p, kMarker);
     }
   }
 
-  // Legend, top right inside the plot area.
-  if (!series.empty()) {
+  // Legend: in a corner of the plot area that hides no data, else right of it (the image
+  // widened for it).
+  LegendPlacement legend;
+  if (!series.empty() && o.legend) {
     int text_w = 0;
     for (const auto& s : series) text_w = std::max(text_w, TextSize(s.name, kTickFont).width);
     const int row_h = 18, w = text_w + 44, h = row_h * static_cast<int>(series.size()) + 8;
-    const cv::Rect box(area.x + area.width - w - 8, area.y + 8, w, h);
+    legend = PlaceLegend(drawn, {area.x, area.y, area.width, area.height}, w, h);
+    if (legend.outside) {
+      cv::Mat wide(std::max(o.height, legend.box.y + h + 8), legend.box.x + w + 8, CV_8UC3, cv::Scalar(255, 255, 255));
+      img.copyTo(wide(cv::Rect(0, 0, img.cols, img.rows)));
+      img = wide;
+    }
+    const cv::Rect box(legend.box.x, legend.box.y, w, h);
     cv::rectangle(img, box, cv::Scalar(255, 255, 255), cv::FILLED);
     cv::rectangle(img, box, cv::Scalar(160, 160, 160), 1, cv::LINE_8);
     for (size_t k = 0; k < series.size(); ++k) {
@@ -320,6 +359,7 @@ void WriteLinePlot(const std::string& png_path, const std::vector<PlotSeries>& s
   std::ofstream out(png_path, std::ios::binary | std::ios::trunc);
   if (out) out.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
   if (!out) throw std::runtime_error("cannot write plot " + png_path);
+  return legend;
 }
 
 }  // namespace armsight::harness

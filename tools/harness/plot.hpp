@@ -1,7 +1,11 @@
 #pragma once
 /// @file A small PNG line-plot writer (OpenCV, no display): several named series with a legend,
 /// optional error bars (e.g. mean ± std over seeds), nice ticks, linear / symlog / categorical x.
+/// The legend never hides data: it goes in a corner of the plot area that no series touches,
+/// else right of the plot area (the image then wider than `width`; harness/plot_legend.hpp).
 /// Same data and options give byte-identical files.
+
+#include "harness/plot_legend.hpp"
 
 #include <cstdint>
 #include <string>
@@ -34,6 +38,7 @@ struct PlotOptions {
   /// readable. Points (and error-bar ends) at y <= 0 are drawn at the axis' floor.
   bool y_log = false;
   std::vector<std::string> x_categories;  ///< tick labels for XScale::kCategorical
+  bool legend = true;  ///< false: no legend (one series the title names)
 };
 
 struct PlotColor {
@@ -44,8 +49,9 @@ struct PlotColor {
 PlotColor SeriesColor(int i);
 
 /// Writes the plot as a PNG; throws std::invalid_argument for inconsistent series lengths or a
-/// too small size, std::runtime_error naming the file when it cannot be written.
-void WriteLinePlot(const std::string& png_path, const std::vector<PlotSeries>& series, const PlotOptions& options);
+/// too small size, std::runtime_error naming the file when it cannot be written. Returns where
+/// the legend went (a zero box without one).
+LegendPlacement WriteLinePlot(const std::string& png_path, const std::vector<PlotSeries>& series, const PlotOptions& options);
 
 /// "Nice" tick values (1-2-5 steps) covering [lo, hi], about `target` of them.
 std::vector<double> NiceTicks(double lo, double hi, int target);
