@@ -35,13 +35,13 @@ void AddTrack(CLI::App& app) {
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
       "track",
-      "Track a robot in frames from outside the simulator: OpenNI2 cameras, .oni recordings, or folders "
-      "written by `armsight render`. Writes estimates.csv (one row per frame, flushed as it goes), summary.json, "
+      "Track a robot in frames from outside the simulator: OpenNI2 cameras, .oni recordings, folders "
+      "written by `armsight render`, or TUM RGB-D sequences. Writes estimates.csv (one row per frame, flushed as it goes), summary.json, "
       "report.md, plots/ and overlays/ into --out; a source with ground truth (a render's truth.csv) is also "
       "scored as `armsight run` scores (frames.csv, error plots). Ctrl-C stops and writes everything so far.");
   cmd->add_option("--source", args->o.sources,
                   "frame source, repeatable (one camera set each): openni2: (first device), openni2:any (all), "
-                  "openni2:DEVICE_URI, oni:FILE.oni, dir:FOLDER")
+                  "openni2:DEVICE_URI, oni:FILE.oni, dir:FOLDER (a render, or a TUM RGB-D sequence: FOLDER/depth.txt)")
       ->required()
       ->take_all();
   cmd->add_option("--robot", args->o.robot_path, "robot folder or URDF (default: the bundled IRB 120)");
@@ -67,7 +67,8 @@ void AddTrack(CLI::App& app) {
   cmd->add_option("--start-frame", args->o.source.start_frame, "recordings: start at this frame")->check(IntegerBetween(0, 1000000000));
   cmd->add_option("--depth-mode", args->mode, "OpenNI2 devices: WIDTHxHEIGHT@FPS, e.g. 640x480@30 (default: the device's)");
   cmd->add_option("--camera-info", args->camera_info,
-                  "CAMERA=FILE: intrinsics of that camera from a camera_info YAML instead of the device's field of view; repeatable")
+                  "CAMERA=FILE: intrinsics of that camera from a camera_info YAML instead of the device's field of view (a TUM "
+                  "RGB-D folder without a camera_info.yaml needs it; CAMERA: the folder's name); repeatable")
       ->take_all();
   cmd->add_option("--timeout", args->o.source.timeout_s, "a source that delivers no frame for this many seconds has failed")
       ->capture_default_str()
