@@ -48,7 +48,7 @@ armsight_test(tools_test
           tools/scenario_test.cpp tools/run_test.cpp tools/sweep_real_test.cpp
           tools/scoring_test.cpp tools/track_test.cpp tools/output_dir_test.cpp tools/soak_test.cpp
           tools/run_health_test.cpp tools/belief_test.cpp tools/robot_belief_test.cpp tools/sweep_formula_test.cpp
-          tools/sweep_list_test.cpp tools/sim_threads_test.cpp
+          tools/sweep_list_test.cpp tools/sim_threads_test.cpp tools/provenance_test.cpp
   LIBS harness)
 add_dependencies(tools_test armsight armsight-make-models)
 # A stand-in for `armsight run` in the sweep engine's tests (tests/tools/stub_run.cpp).

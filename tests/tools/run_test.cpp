@@ -1,16 +1,25 @@
 // `armsight run` (tools/harness/run_job.hpp): a short piece of the paper scenario tracked and
 // scored, byte-identical outputs in lockstep, dropped frames in realtime with a slowdown, both
-// trackers by name, and the CLI's --set and errors.
+// trackers by name, and the CLI's --set and errors; the TCP trajectories (TUM), the joints in
+// radians and summary.json's provenance.
 #include "harness/run_job.hpp"
+
+#include "robots/kinematics.hpp"
 
 #include "test_util.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <Eigen/Geometry>
+
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -23,6 +32,35 @@ using test::TempDir;
 std::string Paper() { return test::SourceDir() + "/scenarios/paper_2xr200.yaml"; }
 
 nlohmann::json Summary(const std::string& dir) { return nlohmann::json::parse(ReadText(dir + "/summary.json")); }
+
+/// summary.json without its `provenance` (where and how it ran), as written: the part the
+/// determinism contract holds byte-identical.
+std::string SummaryWithoutProvenance(const std::string& dir) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(ReadText(dir + "/summary.json"));
+  EXPECT_TRUE(j.contains("provenance")) << dir;
+  j.erase("provenance");
+  return j.dump(2);
+}
+
+/// A TUM trajectory file's lines as numbers (space-separated).
+std::vector<std::vector<double>> ReadTum(const std::string& path) {
+  std::ifstream f(path);
+  EXPECT_TRUE(f.good()) << path;
+  std::vector<std::vector<double>> rows;
+  for (std::string line; std::getline(f, line);) {
+    std::istringstream s(line);
+    rows.emplace_back();
+    for (double v; s >> v;) rows.back().push_back(v);
+  }
+  return rows;
+}
+
+/// A CSV header's column indices by name.
+std::map<std::string, size_t> Columns(const std::vector<std::string>& header) {
+  std::map<std::string, size_t> c;
+  for (size_t i = 0; i < header.size(); ++i) c[header[i]] = i;
+  return c;
+}
 
 int CsvRows(const std::string& path) {
   std::ifstream f(path);
@@ -47,7 +85,10 @@ TEST(Run, LockstepIsScoredAndByteIdenticalForTheSameSeed) {
   EXPECT_EQ(a.frames_dropped, 0);
   EXPECT_EQ(CsvRows(dir / "a/frames.csv"), 16);
   EXPECT_EQ(ReadText(dir / "a/frames.csv"), ReadText(dir / "b/frames.csv"));
-  EXPECT_EQ(ReadText(dir / "a/summary.json"), ReadText(dir / "b/summary.json"));
+  EXPECT_EQ(SummaryWithoutProvenance(dir / "a"), SummaryWithoutProvenance(dir / "b"));
+  for (const char* f : {"joints_rad.csv", "tcp_true.tum", "tcp_est.tum"}) {
+    EXPECT_EQ(ReadText(dir / (std::string("a/") + f)), ReadText(dir / (std::string("b/") + f))) << f;
+  }
   EXPECT_NE(ReadText(dir / "a/frames.csv"), ReadText(dir / "c/frames.csv"));  // other noise
   const nlohmann::json j = Summary(dir / "a");
   for (const char* key : {"frames", "frames_tracked", "frames_dropped", "joint_rms_deg", "joint_max_deg", "tcp_rms_mm",
@@ -77,7 +118,8 @@ TEST(Run, LockstepIsScoredAndByteIdenticalForTheSameSeed) {
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "t,q_true_1,q_true_2,q_true_3,q_true_4,q_true_5,q_true_6,q_est_1,q_est_2,q_est_3,q_est_4,q_est_5,q_est_6,"
             "err_1,err_2,err_3,err_4,err_5,err_6,tcp_err_mm,tracker_ms,iterations,converged,dropped,lost,no_observation,"
-            "unconfirmed,age_ms,err_stale_1,err_stale_2,err_stale_3,err_stale_4,err_stale_5,err_stale_6");
+            "unconfirmed,age_ms,err_stale_1,err_stale_2,err_stale_3,err_stale_4,err_stale_5,err_stale_6,"
+            "std_1,std_2,std_3,std_4,std_5,std_6,residual_mm,inliers");
   // Lockstep without a latency: every estimate is used at its own frame's time, so the stale one
   // is the scored one.
   EXPECT_EQ(j["stale_estimate"]["age_ms_mean"], 0.0);
@@ -86,6 +128,118 @@ TEST(Run, LockstepIsScoredAndByteIdenticalForTheSameSeed) {
                         "overlays/overlay_000000_r200_front.png", "overlays/overlay_000000_r200_left.png"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / (std::string("a/") + f))) << f;
   }
+}
+
+TEST(Run, TheTcpTrajectoriesAreForwardKinematicsOfTruthAndEstimateAndTheRadiansAreFramesCsvsDegrees) {
+  TempDir dir;
+  const Scenario s = LoadScenario(Paper(), {"duration_s=0.25"});
+  RunOptions o;
+  o.overlays = 0;
+  RunScenario(s, dir / "r", o);
+  const auto frames = test::ReadCsv(dir / "r/frames.csv");
+  const auto rad = test::ReadCsv(dir / "r/joints_rad.csv");
+  const auto truth = ReadTum(dir / "r/tcp_true.tum"), est = ReadTum(dir / "r/tcp_est.tum");
+  ASSERT_EQ(frames.size(), 17u);
+  ASSERT_EQ(rad.size(), 17u);
+  ASSERT_EQ(truth.size(), 16u);  // one line per frame, no header
+  ASSERT_EQ(est.size(), 16u);
+  const auto fc = Columns(frames[0]);
+
+  // joints_rad.csv: the URDF's joint names (ROS-Industrial joint_1..joint_6).
+  std::vector<std::string> header{"t", "index"};
+  for (const char* p : {"q_true_", "q_est_", "q_std_"}) {
+    for (int j = 1; j <= 6; ++j) header.push_back(p + std::string("joint_") + std::to_string(j));
+  }
+  EXPECT_EQ(rad[0], header);
+  for (size_t k = 1; k < rad.size(); ++k) {
+    ASSERT_EQ(rad[k].size(), header.size());
+    EXPECT_EQ(rad[k][0], frames[k][0]);
+    EXPECT_EQ(std::stol(rad[k][1]), static_cast<long>(k - 1));
+    for (int j = 0; j < 6; ++j) {
+      const std::string n = std::to_string(j + 1);
+      // frames.csv: degrees to 6 decimals (half a unit: 8.7e-9 rad); joints_rad.csv: radians to 9.
+      EXPECT_NEAR(std::stod(rad[k][2 + j]), std::stod(frames[k][fc.at("q_true_" + n)]) * M_PI / 180, 1e-8) << k << " " << n;
+      EXPECT_NEAR(std::stod(rad[k][8 + j]), std::stod(frames[k][fc.at("q_est_" + n)]) * M_PI / 180, 1e-8) << k << " " << n;
+      const double std_deg = std::stod(frames[k][fc.at("std_" + n)]), std_rad = std::stod(rad[k][14 + j]);
+      EXPECT_GT(std_deg, 0) << "frame " << k - 1 << " joint " << n;
+      if (std::isinf(std_deg)) EXPECT_TRUE(std::isinf(std_rad));
+      else EXPECT_NEAR(std_rad, std_deg * M_PI / 180, 1e-8) << k << " " << n;
+    }
+    // Every frame tracked: the update's residual and inliers are there.
+    EXPECT_GT(std::stod(frames[k][fc.at("residual_mm")]), 0) << k;
+    EXPECT_GT(std::stoi(frames[k][fc.at("inliers")]), 100) << k;
+  }
+
+  for (size_t k = 0; k < 16; ++k) {
+    ASSERT_EQ(truth[k].size(), 8u) << k;
+    ASSERT_EQ(est[k].size(), 8u) << k;
+    EXPECT_EQ(truth[k][0], std::stod(frames[k + 1][0]));
+    EXPECT_EQ(est[k][0], std::stod(frames[k + 1][0]));
+    EXPECT_NEAR(Eigen::Vector4d(truth[k][4], truth[k][5], truth[k][6], truth[k][7]).norm(), 1.0, 1e-8) << k;
+    EXPECT_NEAR(Eigen::Vector4d(est[k][4], est[k][5], est[k][6], est[k][7]).norm(), 1.0, 1e-8) << k;
+    // The distance between the two positions is frames.csv's TCP error (4 decimals of a mm).
+    const Eigen::Vector3d d(truth[k][1] - est[k][1], truth[k][2] - est[k][2], truth[k][3] - est[k][3]);
+    EXPECT_NEAR(d.norm() * 1e3, std::stod(frames[k + 1][fc.at("tcp_err_mm")]), 1e-4) << k;
+  }
+  // Frame 0 by the robot model itself: the bare flange's TCP is tool0, the truth at t = 0 the
+  // trajectory's start, the estimate the first q_est of joints_rad.csv.
+  const auto pose_is = [](const std::vector<double>& line, const Eigen::Isometry3d& T, const std::string& what) {
+    EXPECT_NEAR((Eigen::Vector3d(line[1], line[2], line[3]) - T.translation()).norm(), 0, 2e-9) << what;
+    const Eigen::Quaterniond q(line[7], line[4], line[5], line[6]);  // TUM: qx qy qz qw
+    EXPECT_NEAR((q.toRotationMatrix() - T.rotation()).norm(), 0, 1e-8) << what;
+  };
+  const int tool0 = s.robot.LinkIndex("tool0");
+  pose_is(truth[0], ForwardKinematics(s.robot, s.trajectory->Position(0))[tool0], "truth");
+  Eigen::VectorXd q_est(6);
+  for (int j = 0; j < 6; ++j) q_est[j] = std::stod(rad[1][8 + j]);
+  pose_is(est[0], ForwardKinematics(s.robot, q_est)[tool0], "estimate");
+  EXPECT_GT(std::abs(truth[15][1] - truth[0][1]) + std::abs(truth[15][2] - truth[0][2]), 1e-3);  // the TCP moved
+}
+
+TEST(Run, ProvenanceSaysHowItRanAndIsAllThatDiffersBetweenTwoRunsIntoOtherFolders) {
+  TempDir dir;
+  const std::string scenario = test::PaperStaticScenario();  // extends: paper_2xr200.yaml
+  const std::string args = " --set duration_s=0.1 --set seed=7 --set timing.predict=false --overlays 0 --quiet";
+  const auto a = test::RunCommand(test::Armsight() + " run " + scenario + " --out " + dir / "a" + args);
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const auto b = test::RunCommand(test::Armsight() + " run " + scenario + " --out '" + dir / "b c" + "'" + args);
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const nlohmann::ordered_json j = nlohmann::ordered_json::parse(ReadText(dir / "a/summary.json"));
+  ASSERT_TRUE(j.contains("provenance"));
+  const nlohmann::ordered_json& p = j["provenance"];
+  std::vector<std::string> keys;
+  for (const auto& kv : p.items()) keys.push_back(kv.key());
+  EXPECT_EQ(keys, (std::vector<std::string>{"command_line", "armsight_version", "git_commit", "host", "cpu", "threads",
+                                            "scenario_resolved"}));
+  for (const char* moved : {"host", "cpu", "render_threads"}) EXPECT_FALSE(j.contains(moved)) << moved;
+  EXPECT_EQ(p["command_line"], test::Armsight() + " run " + scenario + " --out " + dir / "a" + args);
+  // A path with a space is quoted as a shell reads it back.
+  const nlohmann::ordered_json pb = nlohmann::ordered_json::parse(ReadText(dir / "b c/summary.json"))["provenance"];
+  EXPECT_NE(pb["command_line"].get<std::string>().find(" --out '" + dir / "b c" + "' "), std::string::npos) << pb["command_line"];
+  EXPECT_TRUE(std::regex_match(p["git_commit"].get<std::string>(), std::regex("[0-9a-f]{40}(-dirty)?|unknown"))) << p["git_commit"];
+  EXPECT_EQ("armsight " + p["armsight_version"].get<std::string>() + "\n", test::RunCommand(test::Armsight() + " --version").out);
+  EXPECT_FALSE(p["host"].get<std::string>().empty());
+  EXPECT_FALSE(p["cpu"].get<std::string>().empty());
+  EXPECT_FALSE(p["threads"].get<std::string>().empty());
+  // The scenario as run: the file over its base, then --set.
+  const nlohmann::ordered_json& sc = p["scenario_resolved"];
+  EXPECT_EQ(sc["name"], "paper_2xr200_static");
+  EXPECT_TRUE(sc["seed"].is_number_integer());
+  EXPECT_EQ(sc["seed"], 7);  // --set
+  EXPECT_EQ(j["seed"], 7);
+  EXPECT_EQ(sc["duration_s"], 0.1);
+  EXPECT_TRUE(sc["timing"]["predict"].is_boolean());
+  EXPECT_EQ(sc["timing"]["predict"], false);
+  EXPECT_EQ(sc["timing"]["mode"], "lockstep");                                  // the base's, beside the --set key
+  EXPECT_EQ(sc["robot"]["path"], test::SourceDir() + "/robots/irb120");          // the base's, made absolute
+  EXPECT_EQ(sc["scoring"]["joints"], nlohmann::ordered_json({1, 2, 3, 4, 5}));  // the base's
+  EXPECT_EQ(sc["joints_deg"], nlohmann::ordered_json({0, 0, 0, 0, 0, 0}));      // the file's own
+  EXPECT_FALSE(sc.contains("extends"));
+  EXPECT_FALSE(sc.contains("trajectory"));  // `trajectory: ~` removed the base's
+  // The determinism contract: byte-identical but for provenance (the --out path differs).
+  EXPECT_NE(p["command_line"], pb["command_line"]);
+  EXPECT_EQ(SummaryWithoutProvenance(dir / "a"), SummaryWithoutProvenance(dir / "b c"));
+  EXPECT_EQ(ReadText(dir / "a/frames.csv"), ReadText(dir / "b c/frames.csv"));
 }
 
 /// The paper scenario for `duration_s`, in realtime mode with the tracker `slowdown` times

@@ -10,6 +10,7 @@
 #include "harness/tracking_loop.hpp"
 #include "tracker/source_uri.hpp"
 #include "tracker/tracker_factory.hpp"
+#include "robots/kinematics.hpp"
 #include "sim/camera_rig.hpp"
 
 #include "test_util.hpp"
@@ -22,9 +23,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <Eigen/Geometry>
+
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <sstream>
 #include <thread>
 
 namespace armsight::harness {
@@ -126,6 +131,21 @@ TEST_F(TrackDir, MatchesTheRunOfTheSameScenarioToTheDepthQuantisation) {
   EXPECT_EQ(est[0][2], "q_est_1");
   EXPECT_EQ(est[0][8], "q_std_1");
   EXPECT_LT(std::stod(est[5][8]), 0.2);  // joint 1 std, deg
+  // ... and each update's residual and inliers (by name, as frames.csv has them too).
+  const auto column = [&](const std::vector<std::string>& header, const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    EXPECT_NE(it, header.end()) << name;
+    return static_cast<size_t>(it - header.begin());
+  };
+  const auto frames = test::ReadCsv(*dir_ / "track/frames.csv");
+  for (size_t k = 1; k < est.size(); ++k) {
+    EXPECT_GT(std::stod(est[k][column(est[0], "residual_mm")]), 0) << k;
+    EXPECT_GT(std::stoi(est[k][column(est[0], "inliers")]), 100) << k;
+    // frames.csv's std_1 / residual_mm / inliers are estimates.csv's q_std_1 / residual_mm / inliers.
+    EXPECT_EQ(frames[k][column(frames[0], "std_1")], est[k][column(est[0], "q_std_1")]) << k;
+    EXPECT_EQ(frames[k][column(frames[0], "residual_mm")], est[k][column(est[0], "residual_mm")]) << k;
+    EXPECT_EQ(frames[k][column(frames[0], "inliers")], est[k][column(est[0], "inliers")]) << k;
+  }
   for (const char* f : {"summary.json", "report.md", "plots/joint_estimates.png", "plots/joint_std.png", "plots/tracker_ms.png",
                         "plots/joint_error.png", "plots/tcp_error.png", "overlays/overlay_000000_r200_front.png"}) {
     EXPECT_TRUE(std::filesystem::exists(*dir_ / ("track/" + std::string(f)))) << f;
@@ -134,6 +154,76 @@ TEST_F(TrackDir, MatchesTheRunOfTheSameScenarioToTheDepthQuantisation) {
   EXPECT_EQ(j["ended"], "end of source");
   EXPECT_EQ(j["frames"], 16);
   EXPECT_EQ(j["joint_rms_deg"].size(), 6u);
+}
+
+/// A whitespace-separated file (a TUM trajectory) as numbers, one row a line.
+std::vector<std::vector<double>> ReadTum(const std::string& path) {
+  std::ifstream f(path);
+  std::vector<std::vector<double>> rows;
+  for (std::string line; std::getline(f, line);) {
+    std::istringstream s(line);
+    rows.emplace_back();
+    for (double v; s >> v;) rows.back().push_back(v);
+  }
+  return rows;
+}
+
+TEST_F(TrackDir, WritesTheTcpTrajectoriesJointsInRadiansAndItsSettingsAsProvenanceWithAndWithoutTruth) {
+  // Without truth: a copy of the render without its truth.csv.
+  std::filesystem::copy(*dir_ / "render", *dir_ / "no_truth", std::filesystem::copy_options::recursive);
+  std::filesystem::remove(*dir_ / "no_truth/truth.csv");
+  for (const bool with_truth : {true, false}) {
+    SCOPED_TRACE(with_truth ? "with truth" : "without truth");
+    const std::string source = "dir:" + (*dir_ / (with_truth ? "render" : "no_truth"));
+    const std::string out = *dir_ / (with_truth ? "tum_truth" : "tum_none");
+    TrackOptions o;
+    o.sources = {source};
+    o.overlays = 0;
+    o.set = {"scoring.joints=[1,2,3]"};
+    const TrackSummary t = TrackSources(o, out);
+    ASSERT_TRUE(t.error.empty()) << t.error;
+    ASSERT_EQ(t.has_truth, with_truth);
+    const auto est = ReadTum(out + "/tcp_est.tum");
+    const auto rad = test::ReadCsv(out + "/joints_rad.csv");
+    ASSERT_EQ(est.size(), 16u);
+    ASSERT_EQ(rad.size(), 17u);
+    EXPECT_EQ(std::filesystem::exists(out + "/tcp_true.tum"), with_truth);
+    EXPECT_EQ(rad[0][2], with_truth ? "q_true_joint_1" : "q_est_joint_1");
+    EXPECT_EQ(rad[0].size(), with_truth ? 20u : 14u);
+    const size_t q_est = with_truth ? 8 : 2;
+    for (size_t k = 0; k < est.size(); ++k) {
+      ASSERT_EQ(est[k].size(), 8u);
+      EXPECT_EQ(est[k][0], std::stod(rad[k + 1][0]));
+      EXPECT_NEAR(Eigen::Vector4d(est[k][4], est[k][5], est[k][6], est[k][7]).norm(), 1.0, 1e-8);
+    }
+    // The last estimate's TCP by the robot model from joints_rad.csv's radians (tool0: no tool).
+    Eigen::VectorXd q(6);
+    for (int j = 0; j < 6; ++j) q[j] = std::stod(rad[16][q_est + j]);
+    const Eigen::Isometry3d T = ForwardKinematics(scenario_->robot, q)[scenario_->robot.LinkIndex("tool0")];
+    EXPECT_NEAR((Eigen::Vector3d(est[15][1], est[15][2], est[15][3]) - T.translation()).norm(), 0, 2e-9);
+    const Eigen::Quaterniond qt(est[15][7], est[15][4], est[15][5], est[15][6]);
+    EXPECT_NEAR((qt.toRotationMatrix() - T.rotation()).norm(), 0, 1e-8);
+    if (with_truth) {
+      // The truth's TCP from the render's truth.csv is the run's from the simulator.
+      Run();
+      const auto a = ReadTum(out + "/tcp_true.tum"), b = ReadTum(*dir_ / "run/tcp_true.tum");
+      ASSERT_EQ(a.size(), 16u);
+      ASSERT_EQ(b.size(), 16u);
+      for (size_t k = 0; k < a.size(); ++k) {
+        for (size_t c = 0; c < 8; ++c) EXPECT_NEAR(a[k][c], b[k][c], 1e-7) << "line " << k << " column " << c;
+      }
+    }
+    const nlohmann::ordered_json j = nlohmann::ordered_json::parse(ReadText(out + "/summary.json"));
+    for (const char* moved : {"host", "cpu", "render_threads"}) EXPECT_FALSE(j.contains(moved)) << moved;
+    const nlohmann::ordered_json& p = j.at("provenance");
+    std::vector<std::string> keys;
+    for (const auto& kv : p.items()) keys.push_back(kv.key());
+    EXPECT_EQ(keys, (std::vector<std::string>{"command_line", "armsight_version", "git_commit", "host", "cpu", "threads",
+                                              "settings_resolved", "sources"}));
+    EXPECT_EQ(p["settings_resolved"]["tracker"]["method"], "articulated");
+    EXPECT_EQ(p["settings_resolved"]["scoring"]["joints"], nlohmann::ordered_json({1, 2, 3}));  // --set
+    EXPECT_EQ(p["sources"], nlohmann::ordered_json({source}));
+  }
 }
 
 /// The simulator's frames with the depth rounded to whole millimetres, as a 16-bit PNG holds it.

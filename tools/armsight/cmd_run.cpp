@@ -24,7 +24,7 @@ void AddRun(CLI::App& app) {
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
       "run", "Run a scenario: simulated cameras feed the tracker frame by frame, every estimate is scored "
-             "against the simulator's truth. Writes frames.csv, summary.json, timing.csv, report.md, "
+             "against the simulator's truth. Writes frames.csv, joints_rad.csv, tcp_true.tum, tcp_est.tum, summary.json, timing.csv, report.md, "
              "plots/ and overlays/ into --out.");
   cmd->add_option("scenario", args->scenario, "scenario YAML (e.g. scenarios/paper_2xr200.yaml)")->required()->check(InputFile());
   cmd->add_option("--out", args->out, "output folder")->required();

@@ -36,9 +36,9 @@ void AddTrack(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "track",
       "Track a robot in frames from outside the simulator: OpenNI2 cameras, .oni recordings, or folders "
-      "written by `armsight render`. Writes estimates.csv (one row per frame, flushed as it goes), summary.json, "
+      "written by `armsight render`. Writes estimates.csv (one row per frame, flushed as it goes), joints_rad.csv, tcp_est.tum, summary.json, "
       "report.md, plots/ and overlays/ into --out; a source with ground truth (a render's truth.csv) is also "
-      "scored as `armsight run` scores (frames.csv, error plots). Ctrl-C stops and writes everything so far.");
+      "scored as `armsight run` scores (frames.csv, tcp_true.tum, error plots). Ctrl-C stops and writes everything so far.");
   cmd->add_option("--source", args->o.sources,
                   "frame source, repeatable (one camera set each): openni2: (first device), openni2:any (all), "
                   "openni2:DEVICE_URI, oni:FILE.oni, dir:FOLDER")

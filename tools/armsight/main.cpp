@@ -1,5 +1,6 @@
 // armsight: simulation-and-test harness for depth-based robot joint tracking.
 #include "armsight/commands.hpp"
+#include "harness/provenance.hpp"
 #include "sim/frame_memory.hpp"
 
 #include <csignal>
@@ -7,11 +8,12 @@
 #include <new>
 
 int main(int argc, char** argv) {
+  armsight::harness::SetCommandLine(argc, argv);  // summary.json's provenance.command_line
   armsight::sim::KeepFrameMemory();  // every frame's views reused, not page-faulted in again
   CLI::App app{"armsight: simulate depth cameras watching a robot, track its joints, score it.",
                "armsight"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "armsight 0.1.0");
+  app.set_version_flag("--version", "armsight " + armsight::harness::ArmsightVersion());
   armsight::cli::AddFk(app);
   armsight::cli::AddDh(app);
   armsight::cli::AddModel(app);

@@ -1,5 +1,16 @@
+# The commit and version the binary is built from (summary.json provenance): cmake/GitCommit.cmake
+# writes build_info.cpp when CMake configures and again before every build, rewriting it only when
+# the commit (or its -dirty) changed: a commit recompiles that one file, nothing else.
+set(ARMSIGHT_BUILD_INFO ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.cpp)
+set(ARMSIGHT_BUILD_INFO_COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+    -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/build_info.cpp.in -DOUTPUT=${ARMSIGHT_BUILD_INFO}
+    -P ${PROJECT_SOURCE_DIR}/cmake/GitCommit.cmake)
+execute_process(COMMAND ${ARMSIGHT_BUILD_INFO_COMMAND} COMMAND_ERROR_IS_FATAL ANY)
+add_custom_target(armsight_build_info COMMAND ${ARMSIGHT_BUILD_INFO_COMMAND} BYPRODUCTS ${ARMSIGHT_BUILD_INFO} VERBATIM)
+
 # harness: where sim and tracker meet (runner, scoring, reports); the CLI and tests use it.
 add_library(harness STATIC
+  ${ARMSIGHT_BUILD_INFO}
   belief.cpp
   belief_calibration.cpp
   host_info.cpp
@@ -13,6 +24,7 @@ add_library(harness STATIC
   output_dir.cpp
   overlay.cpp
   plot.cpp
+  provenance.cpp
   regression.cpp
   render_job.cpp
   robot_args.cpp
@@ -43,4 +55,5 @@ target_compile_definitions(harness PRIVATE ARMSIGHT_SOURCE_DIR="${PROJECT_SOURCE
 target_link_libraries(harness
   PUBLIC robots sim tracker nlohmann_json::nlohmann_json
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+add_dependencies(harness armsight_build_info)
 armsight_warnings(harness)

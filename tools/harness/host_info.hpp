@@ -1,6 +1,7 @@
 #pragma once
-/// @file Where a run ran (summary.json "host", "cpu", "render_threads"; a sweep's rows): the
-/// machine's name, its CPU model, and the renderer threads llvmpipe may use.
+/// @file Where a run ran (summary.json's provenance "host", "cpu", "threads"; a sweep's rows'
+/// host, cpu, render_threads): the machine's name, its CPU model, and the renderer threads
+/// llvmpipe may use.
 
 #include <string>
 

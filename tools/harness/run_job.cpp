@@ -1,8 +1,8 @@
 #include "harness/run_job.hpp"
-#include "harness/host_info.hpp"
 
 #include "harness/output_dir.hpp"
 #include "harness/overlay.hpp"
+#include "harness/provenance.hpp"
 #include "harness/resource_log.hpp"
 #include "harness/run_outputs.hpp"
 #include "harness/sim_frame_source.hpp"
@@ -210,6 +210,11 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   RunSummary sum = ScoreRecords(result.records, s.robot, robot, s.scored_joints);
   const RunSummary stale = ScoreRecords(StaleRecords(result.records), s.robot, robot, s.scored_joints);
   WriteFramesCsv((out / "frames.csv").string(), result.records, sum, s.timing.realtime, &stale);
+  WriteJointsRadCsv((out / "joints_rad.csv").string(), result.records, robot, true);
+  // The TCP as scoring takes it: the true robot's at the truth, the tracker's model's at the estimate.
+  const std::string tcp = s.robot.links[TcpLink(s.robot)].name;
+  WriteTcpTum((out / "tcp_true.tum").string(), result.records, s.robot, tcp, TcpPoses::kTruth);
+  WriteTcpTum((out / "tcp_est.tum").string(), result.records, robot, tcp, TcpPoses::kEstimate);
   nlohmann::ordered_json j;
   j["scenario"] = s.name;
   j["tracker"] = tracker->name();
@@ -243,10 +248,10 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   const RunHealth health = AssessRun(coverage.cameras(), sum);
   j["status"] = health.status;
   j["warnings"] = health.warnings;
-  // Where it ran: a sweep's rows come from many machines (harness/host_info.hpp).
-  j["host"] = HostName();
-  j["cpu"] = CpuModel();
-  j["render_threads"] = RenderThreads();
+  // Where and how it ran (a sweep's rows come from many machines): the one part of a lockstep
+  // summary.json that differs between two runs of the same scenario and seed.
+  j["provenance"] = BaseProvenance();
+  j["provenance"]["scenario_resolved"] = s.resolved;
   WriteJson((out / "summary.json").string(), j);
 
   const PlotLabels labels{s.name, tracker->name(), s.timing.realtime ? "realtime" : "lockstep"};

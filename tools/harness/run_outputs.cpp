@@ -1,6 +1,9 @@
 #include "harness/run_outputs.hpp"
 
 #include "harness/plot.hpp"
+#include "robots/kinematics.hpp"
+
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <iomanip>
@@ -15,6 +18,11 @@ constexpr double kDeg = 180.0 / M_PI;
 double Round(double v, int digits) {
   const double p = std::pow(10.0, digits);
   return std::isfinite(v) ? std::round(v * p) / p : v;
+}
+
+/// A std as written: "inf" when unbounded (a joint the data cannot fix), else `scale` x it.
+std::string StdCell(double v, double scale) {
+  return std::isinf(v) ? "inf" : FixedOrNan(v * scale);
 }
 
 }  // namespace
@@ -65,7 +73,8 @@ void WriteFramesCsv(const std::string& path, const std::vector<FrameRecord>& rec
     f << ",age_ms";
     for (int j = 0; j < dof; ++j) f << ",err_stale_" << j + 1;
   }
-  f << "\n";
+  for (int j = 0; j < dof; ++j) f << ",std_" << j + 1;
+  f << ",residual_mm,inliers\n";
   for (size_t i = 0; i < records.size(); ++i) {
     const FrameRecord& r = records[i];
     if (!r.q_true) continue;
@@ -81,6 +90,54 @@ void WriteFramesCsv(const std::string& path, const std::vector<FrameRecord>& rec
       f << "," << FixedOrNan(r.age_s * 1e3, 3);
       for (int j = 0; j < dof; ++j) f << "," << FixedOrNan(stale->joint_err[i][j] * kDeg);
     }
+    for (int j = 0; j < dof; ++j) f << "," << StdCell(r.q_std[j], kDeg);
+    f << "," << FixedOrNan(r.residual_m * 1e3, 4) << "," << r.inliers << "\n";
+  }
+  if (!f) throw std::runtime_error("cannot write " + path);
+}
+
+void WriteJointsRadCsv(const std::string& path, const std::vector<FrameRecord>& records, const RobotModel& robot,
+                       bool with_truth) {
+  const int dof = robot.dof();
+  std::ofstream f(path);
+  f << "t,index";
+  std::vector<const char*> prefixes{"q_est_", "q_std_"};
+  if (with_truth) prefixes.insert(prefixes.begin(), "q_true_");
+  for (const char* c : prefixes) {
+    for (int j = 0; j < dof; ++j) {
+      const std::string& name = robot.JointName(j);
+      if (name.empty() || name.find_first_of(",\"\r\n") != std::string::npos) {
+        throw std::runtime_error(path + ": joint " + std::to_string(j + 1) + " name '" + name + "' cannot be a CSV column");
+      }
+      f << "," << c << name;
+    }
+  }
+  f << "\n";
+  for (const FrameRecord& r : records) {
+    f << FixedOrNan(r.t, 6) << "," << r.index;
+    if (with_truth) {
+      for (int j = 0; j < dof; ++j) f << "," << (r.q_true ? FixedOrNan((*r.q_true)[j], 9) : std::string("nan"));
+    }
+    for (int j = 0; j < dof; ++j) f << "," << FixedOrNan(r.q_est[j], 9);
+    for (int j = 0; j < dof; ++j) f << "," << (std::isinf(r.q_std[j]) ? std::string("inf") : FixedOrNan(r.q_std[j], 9));
+    f << "\n";
+  }
+  if (!f) throw std::runtime_error("cannot write " + path);
+}
+
+void WriteTcpTum(const std::string& path, const std::vector<FrameRecord>& records, const RobotModel& robot,
+                 const std::string& tcp_link, TcpPoses which) {
+  const int link = robot.LinkIndex(tcp_link);
+  std::ofstream f(path);
+  for (const FrameRecord& r : records) {
+    if (which == TcpPoses::kTruth && !r.q_true) continue;
+    const Eigen::Isometry3d T = ForwardKinematics(robot, which == TcpPoses::kTruth ? *r.q_true : r.q_est)[link];
+    Eigen::Quaterniond q(T.rotation());
+    q.normalize();
+    if (q.w() < 0) q.coeffs() = -q.coeffs();  // q and -q are one rotation: the one with qw >= 0
+    const Eigen::Vector3d& p = T.translation();
+    f << FixedOrNan(r.t, 6);
+    for (double v : {p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w()}) f << " " << FixedOrNan(v, 9);
     f << "\n";
   }
   if (!f) throw std::runtime_error("cannot write " + path);
@@ -143,7 +200,7 @@ void EstimatesCsv::Write(const FrameRecord& r) {
   f_ << FixedOrNan(r.t, 6) << "," << r.index;
   for (int j = 0; j < dof_; ++j) f_ << "," << FixedOrNan(r.q_est[j] * kDeg);
   // A joint the data cannot fix reports a huge or infinite std: written as given ("inf").
-  for (int j = 0; j < dof_; ++j) f_ << "," << (std::isinf(r.q_std[j]) ? "inf" : FixedOrNan(r.q_std[j] * kDeg));
+  for (int j = 0; j < dof_; ++j) f_ << "," << StdCell(r.q_std[j], kDeg);
   f_ << "," << r.iterations << "," << FixedOrNan(r.residual_m * 1e3, 4) << "," << r.inliers << "," << r.points << ","
      << r.converged << "," << r.dropped << "," << r.lost << "," << r.no_observation << "," << r.unconfirmed << ",";
   if (r.tracker_ms) f_ << FixedOrNan(*r.tracker_ms, 3);

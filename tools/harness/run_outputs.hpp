@@ -19,11 +19,32 @@ std::string FixedOrNan(double v, int digits = 6);
 
 /// frames.csv: t, q_true_*, q_est_*, err_* (deg), tcp_err_mm, tracker_ms (only when
 /// `with_times`: lockstep runs leave it empty so that they are byte-identical), iterations,
-/// converged, dropped, lost, no_observation. Records without truth are skipped.
+/// converged, dropped, lost, no_observation, unconfirmed. Records without truth are skipped.
 /// With `stale` (ScoreRecords of StaleRecords), also age_ms and err_stale_* (deg): the estimate
-/// as it finished, not predicted to the time it was used.
+/// as it finished, not predicted to the time it was used. Last (so that scripts reading by name
+/// keep working): std_* (deg, the tracker's own per-joint std of the estimate in force; "inf"
+/// for a joint the data cannot fix), residual_mm and inliers of the update run on the frame (0
+/// when dropped).
 void WriteFramesCsv(const std::string& path, const std::vector<FrameRecord>& records, const RunSummary& scores,
                     bool with_times, const RunSummary* stale = nullptr);
+
+/// joints_rad.csv: t, index, then per joint by its URDF name q_true_<name> (only `with_truth`;
+/// "nan" for a record without truth), q_est_<name>, q_std_<name> ("inf": unobservable), in rad
+/// (m for a prismatic joint), every record. frames.csv has the same in degrees. Throws
+/// std::runtime_error naming the file for a joint name that cannot be a CSV column.
+void WriteJointsRadCsv(const std::string& path, const std::vector<FrameRecord>& records, const RobotModel& robot,
+                       bool with_truth);
+
+/// Which joint values a TUM trajectory poses: the truth (records without one are skipped) or the estimate.
+enum class TcpPoses { kTruth, kEstimate };
+
+/// A TUM trajectory file (as evo's `evo_ape tum` reads it): per record one line
+/// `t x y z qx qy qz qw` of link `tcp_link`'s pose in the robot's base frame by
+/// ForwardKinematics(robot, q), t in s, position in m, the unit quaternion with qw >= 0.
+/// Throws std::runtime_error naming the file when it cannot write it, std::out_of_range for a
+/// link `robot` does not have.
+void WriteTcpTum(const std::string& path, const std::vector<FrameRecord>& records, const RobotModel& robot,
+                 const std::string& tcp_link, TcpPoses which);
 
 /// The records with q_est replaced by q_stale (the estimate as its update finished).
 std::vector<FrameRecord> StaleRecords(std::vector<FrameRecord> records);

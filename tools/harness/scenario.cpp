@@ -1,5 +1,6 @@
 #include "harness/scenario.hpp"
 
+#include "harness/provenance.hpp"
 #include "harness/robot_args.hpp"
 #include "harness/scenario_tree.hpp"
 #include "sim/sensor_model_yaml.hpp"
@@ -82,6 +83,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   const std::string dir = fs::path(path).parent_path().string();
   Scenario s;
   s.file = path;
+  s.resolved = YamlToJson(root);
   s.name = top.name;
 
   const YAML::Node robot = root["robot"];

@@ -27,6 +27,8 @@
 #include "sim/environment.hpp"
 #include "sim/trajectory.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -36,6 +38,9 @@ namespace armsight::harness {
 
 struct Scenario {
   std::string file;  ///< where it was loaded from
+  /// The document as read: after `extends:` and `--set` (harness/scenario_tree.hpp), as JSON
+  /// (YamlToJson); summary.json's provenance.scenario_resolved.
+  nlohmann::ordered_json resolved;
   std::string name;
   std::string robot_path;
   std::string tool_path;  ///< "" = no tool

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace armsight::harness {
 namespace {
@@ -30,6 +31,19 @@ const char* const kTextKeys[] = {"host", "cpu", "render_threads"};
 
 bool IsTextKey(const std::string& key) {
   return std::find_if(std::begin(kTextKeys), std::end(kTextKeys), [&](const char* k) { return key == k; }) != std::end(kTextKeys);
+}
+
+// Where the run ran is summary.json's provenance (host, cpu, threads): sweep.csv keeps the
+// columns host, cpu, render_threads (as the keys were named before they moved there).
+nlohmann::json WithWhereItRan(const nlohmann::json& summary) {
+  const auto p = summary.is_object() ? summary.find("provenance") : summary.end();
+  if (p == summary.end() || !p->is_object()) return summary;
+  nlohmann::json s = summary;
+  s.erase("provenance");
+  for (const auto& [from, to] : {std::pair<const char*, const char*>{"host", "host"}, {"cpu", "cpu"}, {"threads", "render_threads"}}) {
+    if (p->contains(from)) s[to] = p->at(from);
+  }
+  return s;
 }
 
 void AddColumns(const std::string& key, const nlohmann::json& v, std::vector<std::string>& out) {
@@ -166,7 +180,8 @@ void WriteCsvAtomic(const std::string& path, const SweepTable& table) {
   }
 }
 
-std::vector<std::string> SummaryColumns(const nlohmann::json& summary) {
+std::vector<std::string> SummaryColumns(const nlohmann::json& raw) {
+  const nlohmann::json summary = WithWhereItRan(raw);
   std::vector<std::string> out;
   if (!summary.is_object()) return out;
   for (const char* k : kContractKeys) {
@@ -185,7 +200,8 @@ std::vector<std::string> SummaryColumns(const nlohmann::json& summary) {
   return out;
 }
 
-std::vector<std::string> SummaryCells(const nlohmann::json& summary, const std::vector<std::string>& columns) {
+std::vector<std::string> SummaryCells(const nlohmann::json& raw, const std::vector<std::string>& columns) {
+  const nlohmann::json summary = WithWhereItRan(raw);
   std::vector<std::string> cells;
   for (const auto& c : columns) {
     std::string cell;

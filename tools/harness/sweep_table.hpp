@@ -35,7 +35,8 @@ void WriteCsvAtomic(const std::string& path, const SweepTable& table);
 /// frames_dropped, joint_rms_deg, joint_max_deg, tcp_rms_mm, tcp_max_mm, tracker_ms_median,
 /// tracker_ms_p95, lost_events), then any other numeric or boolean key in name order; arrays of
 /// numbers expand to key_1..key_n; after joint_rms_deg_n comes the derived joint_rms_deg_mean.
-/// Strings and nested objects are skipped.
+/// Strings and nested objects are skipped, but for where the run ran: provenance's host, cpu
+/// and threads, as the text columns host, cpu and render_threads.
 std::vector<std::string> SummaryColumns(const nlohmann::json& summary);
 
 /// The cells of `summary` for `columns` ("" for a column the summary lacks).

@@ -1,9 +1,9 @@
 #include "harness/track_job.hpp"
-#include "harness/host_info.hpp"
 
 #include "harness/joint_args.hpp"
 #include "harness/output_dir.hpp"
 #include "harness/overlay.hpp"
+#include "harness/provenance.hpp"
 #include "harness/run_health.hpp"
 #include "harness/robot_args.hpp"
 #include "harness/run_outputs.hpp"
@@ -213,12 +213,16 @@ TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
   AppendScores(j, summary.scores, scored, summary.has_truth, true);
   j["status"] = !summary.error.empty() ? "failed" : summary.stopped ? "interrupted" : summary.health.status;
   j["warnings"] = summary.health.warnings;
-  // Where it ran: a sweep's rows come from many machines (harness/host_info.hpp).
-  j["host"] = HostName();
-  j["cpu"] = CpuModel();
-  j["render_threads"] = RenderThreads();
+  // Where and how it ran: the settings after --set, and the sources as given.
+  j["provenance"] = BaseProvenance();
+  j["provenance"]["settings_resolved"] = YamlToJson(root);
+  j["provenance"]["sources"] = o.sources;
   WriteJson((out / "summary.json").string(), j);
   const PlotLabels labels{source->Describe(), tracker->name(), "live"};
+  WriteJointsRadCsv((out / "joints_rad.csv").string(), result.records, robot, summary.has_truth);
+  const std::string tcp = robot.links[TcpLink(robot)].name;
+  if (summary.has_truth) WriteTcpTum((out / "tcp_true.tum").string(), result.records, robot, tcp, TcpPoses::kTruth);
+  WriteTcpTum((out / "tcp_est.tum").string(), result.records, robot, tcp, TcpPoses::kEstimate);
   if (!result.records.empty()) {
     if (summary.has_truth) {
       const RunSummary stale = ScoreRecords(StaleRecords(result.records), robot, scored);
