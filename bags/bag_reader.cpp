@@ -1,5 +1,6 @@
 #include "bags/bag_reader.hpp"
 
+#include "bags/bag_structure.hpp"
 #include "bags/ros_time.hpp"
 
 #include <rosbag/bag.h>
@@ -39,11 +40,12 @@ struct BagReader::Impl {
 BagReader::BagReader(const std::string& path) : path_(path), impl_(std::make_unique<Impl>()) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw std::runtime_error("bag " + path + ": no such file");
+  CheckBagStructure(path);  // rosbag trusts the file's offsets: a corrupt one would make it read out of bounds
   try {
     impl_->bag.open(path, rosbag::bagmode::Read);
   } catch (const rosbag::BagUnindexedException&) {
     throw std::runtime_error("bag " + path + ": truncated or not closed (it has no index; `rosbag reindex` repairs it)");
-  } catch (const rosbag::BagException& e) {
+  } catch (const ros::Exception& e) {
     // A recording cut short loses its index at the end (`rosbag reindex` rebuilds it from the
     // chunks that are whole); anything else is not a ROS 1 bag.
     throw std::runtime_error("bag " + path + ": truncated, corrupt or not a ROS 1 bag (" + e.what() +
@@ -59,7 +61,7 @@ BagReader::BagReader(const std::string& path) : path_(path), impl_(std::make_uni
     }
     for (auto& [name, t] : topics) t.messages = static_cast<long>(rosbag::View(impl_->bag, rosbag::TopicQuery(name)).size());
     for (auto& [name, t] : topics) topics_.push_back(t);
-  } catch (const rosbag::BagException& e) {
+  } catch (const ros::Exception& e) {
     throw std::runtime_error("bag " + path + ": cannot read its index: " + e.what());
   }
 }
@@ -88,7 +90,7 @@ void ForEach(rosbag::Bag& bag, const std::string& path, const std::string& topic
       }
       f(*msg);
     }
-  } catch (const rosbag::BagException& e) {
+  } catch (const ros::Exception& e) {  // rosbag's and the messages' deserialisation (a buffer overrun)
     throw std::runtime_error("bag " + path + ": topic " + topic + ": cannot read it (truncated or corrupt?): " + e.what());
   }
 }
@@ -162,7 +164,7 @@ DepthImage BagReader::ReadDepth(const std::string& topic, long index) {
     const boost::shared_ptr<sensor_msgs::Image> im = c.it->instantiate<sensor_msgs::Image>();
     if (!im) throw std::runtime_error(where + ": holds " + c.it->getDataType() + ", expected sensor_msgs/Image");
     return Convert(*im, where);
-  } catch (const rosbag::BagException& e) {
+  } catch (const ros::Exception& e) {
     throw std::runtime_error(where + ": cannot read it (truncated or corrupt?): " + e.what());
   }
 }
@@ -200,7 +202,7 @@ std::optional<CameraIntrinsics> BagReader::FirstCameraInfo(const std::string& to
       out = K;
       break;
     }
-  } catch (const rosbag::BagException& e) {
+  } catch (const ros::Exception& e) {
     throw std::runtime_error("bag " + path_ + ": topic " + topic + ": cannot read it (truncated or corrupt?): " + e.what());
   }
   return out;

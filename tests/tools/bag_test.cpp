@@ -285,9 +285,9 @@ TEST_F(Bags, BadBagsAreClearErrorsNamingTheTopicOrJoint) {
   const std::string cut = *dir_ / "cut.bag";
   fs::copy_file(*dir_ / "render.bag", cut, fs::copy_options::overwrite_existing);
   fs::resize_file(cut, fs::file_size(cut) / 2);
-  EXPECT_EQ(ErrorOf([&] { tracker::OpenFrameSource("bag:" + cut); }),
-            "bag " + cut + ": truncated, corrupt or not a ROS 1 bag (Error reading from file: wanted 4 bytes, read 0 bytes); a "
-            "recording that was cut short may be repaired with `rosbag reindex`");
+  const std::string e = ErrorOf([&] { tracker::OpenFrameSource("bag:" + cut); });
+  EXPECT_EQ(e.rfind("bag " + cut + ": truncated, corrupt or not a ROS 1 bag (a record's data longer than the file at byte ", 0), 0u) << e;
+  EXPECT_NE(e.find("); a recording that was cut short may be repaired with `rosbag reindex`"), std::string::npos) << e;
   test::WriteText(*dir_ / "text.bag", "not a bag\n");
   EXPECT_EQ(ErrorOf([&] { tracker::OpenFrameSource("bag:" + (*dir_ / "text.bag")); }).rfind("bag " + (*dir_ / "text.bag") + ": truncated, corrupt or not a ROS 1 bag (", 0), 0u);
   EXPECT_EQ(ErrorOf([&] { tracker::OpenFrameSource("bag:" + (*dir_ / "none.bag")); }), "bag " + (*dir_ / "none.bag") + ": no such file");
