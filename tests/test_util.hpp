@@ -109,6 +109,26 @@ inline std::string ErrorOf(const std::function<void()>& f) {
   return "(no error)";
 }
 
+/// The message of the exception `f` throws (a test failure when it throws none).
+inline std::string ExpectThrow(const std::function<void()>& f) {
+  const std::string e = ErrorOf(f);
+  EXPECT_NE(e, "(no error)");
+  return e;
+}
+
+/// A whitespace-separated file (a TUM trajectory: t x y z qx qy qz qw) as numbers, one row a line.
+inline std::vector<std::vector<double>> ReadTum(const std::string& path) {
+  std::ifstream f(path);
+  EXPECT_TRUE(f.good()) << path;
+  std::vector<std::vector<double>> rows;
+  for (std::string line; std::getline(f, line);) {
+    std::istringstream s(line);
+    rows.emplace_back();
+    for (double v; s >> v;) rows.back().push_back(v);
+  }
+  return rows;
+}
+
 /// A CSV file as rows of cells (no quoting: armsight's CSVs have none).
 inline std::vector<std::vector<std::string>> ReadCsv(const std::string& path) {
   std::ifstream f(path);

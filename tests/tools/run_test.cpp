@@ -42,18 +42,7 @@ std::string SummaryWithoutProvenance(const std::string& dir) {
   return j.dump(2);
 }
 
-/// A TUM trajectory file's lines as numbers (space-separated).
-std::vector<std::vector<double>> ReadTum(const std::string& path) {
-  std::ifstream f(path);
-  EXPECT_TRUE(f.good()) << path;
-  std::vector<std::vector<double>> rows;
-  for (std::string line; std::getline(f, line);) {
-    std::istringstream s(line);
-    rows.emplace_back();
-    for (double v; s >> v;) rows.back().push_back(v);
-  }
-  return rows;
-}
+using test::ReadTum;
 
 /// A CSV header's column indices by name.
 std::map<std::string, size_t> Columns(const std::vector<std::string>& header) {

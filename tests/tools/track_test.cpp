@@ -156,17 +156,7 @@ TEST_F(TrackDir, MatchesTheRunOfTheSameScenarioToTheDepthQuantisation) {
   EXPECT_EQ(j["joint_rms_deg"].size(), 6u);
 }
 
-/// A whitespace-separated file (a TUM trajectory) as numbers, one row a line.
-std::vector<std::vector<double>> ReadTum(const std::string& path) {
-  std::ifstream f(path);
-  std::vector<std::vector<double>> rows;
-  for (std::string line; std::getline(f, line);) {
-    std::istringstream s(line);
-    rows.emplace_back();
-    for (double v; s >> v;) rows.back().push_back(v);
-  }
-  return rows;
-}
+using test::ReadTum;
 
 TEST_F(TrackDir, WritesTheTcpTrajectoriesJointsInRadiansAndItsSettingsAsProvenanceWithAndWithoutTruth) {
   // Without truth: a copy of the render without its truth.csv.

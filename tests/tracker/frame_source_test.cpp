@@ -19,12 +19,7 @@ namespace {
 using test::TempDir;
 using test::WriteText;
 
-/// The message of the exception `f` throws (a failure when it throws none).
-std::string ExpectThrow(const std::function<void()>& f) {
-  const std::string e = test::ErrorOf(f);
-  EXPECT_NE(e, "(no error)");
-  return e;
-}
+using test::ExpectThrow;
 
 void WriteInfo(const std::string& path, int w, int h, double fx = 300, double cx = 159.5) {
   std::ostringstream s;

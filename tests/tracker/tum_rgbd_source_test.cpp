@@ -16,11 +16,7 @@ namespace fs = std::filesystem;
 using test::TempDir;
 using test::WriteText;
 
-std::string ExpectThrow(const std::function<void()>& f) {
-  const std::string e = test::ErrorOf(f);
-  EXPECT_NE(e, "(no error)");
-  return e;
-}
+using test::ExpectThrow;
 
 constexpr int kW = 32, kH = 24;
 

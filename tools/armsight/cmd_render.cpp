@@ -1,4 +1,5 @@
 #include "armsight/commands.hpp"
+#include "armsight/bag_options.hpp"
 #include "armsight/cli_checks.hpp"
 #include "armsight/progress_line.hpp"
 
@@ -16,8 +17,7 @@ void AddRender(CLI::App& app) {
     std::string out;
     int frames = 1;
     bool force = false;
-    std::string bag;
-    std::string bag_depth = "16UC1";
+    BagArgs bag;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -28,20 +28,13 @@ void AddRender(CLI::App& app) {
   cmd->add_option("--frames", args->frames, "frames per camera, at each camera's rate from t = 0")
       ->capture_default_str()
       ->check(IntegerBetween(1, 100000));
-  cmd->add_option("--bag", args->bag,
-                  "also write a ROS 1 bag: every camera frame, the true joints (/joint_states) and the fused cloud (/armsight/cloud), with CameraInfo and /tf_static; "
-                  "written as FILE.partial-PID, renamed onto FILE when complete (an existing FILE needs --force)");
-  cmd->add_option("--bag-depth", args->bag_depth, "the bag's depth encoding: 16UC1 (mm, as real drivers) or 32FC1 (m, the exact float depth)")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"16UC1", "32FC1"}));
+  AddBagOptions(cmd, args->bag, "every camera frame, the true joints (/joint_states) and the fused cloud (/armsight/cloud)");
   AddForce(cmd, args->force);
   cmd->callback([args] {
     const harness::Scenario s = harness::LoadScenario(args->scenario);
     harness::RenderOptions options;
     options.frames = args->frames;
-    harness::CheckBagPath(args->bag, args->force);
-    options.bag.path = args->bag;
-    options.bag.encoding = args->bag_depth == "32FC1" ? bags::DepthEncoding::kFloat32M : bags::DepthEncoding::kMono16Mm;
+    options.bag = BagOptions(args->bag, args->force);
     harness::OutputDir dir(args->out, args->force);
     ProgressLine line;
     const std::string what = "render " + s.name;
@@ -53,7 +46,7 @@ void AddRender(CLI::App& app) {
     std::printf("rendered %d frame(s) x %d camera(s) of %s into %s (%.1f %% of pixels valid)\npreview: %s\n", r.frames,
                 r.cameras, s.name.c_str(), args->out.c_str(), 100.0 * r.valid_fraction,
                 (std::filesystem::path(args->out) / "preview.png").c_str());
-    if (!args->bag.empty()) std::printf("bag: %s\n", args->bag.c_str());
+    if (!args->bag.path.empty()) std::printf("bag: %s\n", args->bag.path.c_str());
   });
 }
 

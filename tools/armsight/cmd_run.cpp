@@ -1,4 +1,5 @@
 #include "armsight/commands.hpp"
+#include "armsight/bag_options.hpp"
 #include "armsight/cli_checks.hpp"
 #include "armsight/progress_line.hpp"
 
@@ -19,8 +20,7 @@ void AddRun(CLI::App& app) {
     bool quiet = false;
     int overlays = 3;
     bool force = false;
-    std::string bag;
-    std::string bag_depth = "16UC1";
+    BagArgs bag;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -36,12 +36,7 @@ void AddRun(CLI::App& app) {
   cmd->add_option("--overlays", args->overlays, "overlay pictures (first, ..., last tracked frame)")
       ->capture_default_str()->check(IntegerBetween(0, 100));
   cmd->add_flag("--quiet", args->quiet, "no progress line and no summary on stdout");
-  cmd->add_option("--bag", args->bag,
-                  "also write a ROS 1 bag: every tracked frame set, the true joints (/joint_states) and the estimate (/armsight/estimate/joint_states), with CameraInfo and /tf_static; "
-                  "written as FILE.partial-PID, renamed onto FILE when complete (an existing FILE needs --force)");
-  cmd->add_option("--bag-depth", args->bag_depth, "the bag's depth encoding: 16UC1 (mm, as real drivers) or 32FC1 (m, the exact float depth)")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"16UC1", "32FC1"}));
+  AddBagOptions(cmd, args->bag, "every tracked frame set, the true joints (/joint_states) and the estimate (/armsight/estimate/joint_states)");
   AddForce(cmd, args->force);
   cmd->callback([args] {
     const harness::Scenario s = harness::LoadScenario(args->scenario, args->set);
@@ -54,9 +49,7 @@ void AddRun(CLI::App& app) {
     }
     harness::RunHealth health;
     options.health = &health;
-    harness::CheckBagPath(args->bag, args->force);
-    options.bag.path = args->bag;
-    options.bag.encoding = args->bag_depth == "32FC1" ? bags::DepthEncoding::kFloat32M : bags::DepthEncoding::kMono16Mm;
+    options.bag = BagOptions(args->bag, args->force);
     harness::OutputDir dir(args->out, args->force);
     const harness::RunSummary r =
         InOutputDir(dir, [&](const std::string& folder) { return harness::RunScenario(s, folder, options); });
@@ -69,7 +62,7 @@ void AddRun(CLI::App& app) {
                   s.name.c_str(), s.tracker.config.method.c_str(), s.timing.realtime ? "realtime" : "lockstep", r.frames,
                   r.frames_tracked, r.frames_dropped, r.lost_events, r.frames_unconfirmed, r.frames_wrong_unflagged,
                   harness::kWrongDeg);
-      if (!args->bag.empty()) std::printf("bag: %s\n", args->bag.c_str());
+      if (!args->bag.path.empty()) std::printf("bag: %s\n", args->bag.path.c_str());
       std::printf("joint RMS deg:");
       for (double v : r.joint_rms_deg) std::printf(" %.3f", v);
       std::printf("  (mean of scored joints %.3f)\nTCP RMS %.2f mm, max %.2f mm; tracker median %.2f ms, p95 %.2f ms\nreport: %s\n",
