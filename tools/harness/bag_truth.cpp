@@ -11,9 +11,9 @@
 
 namespace armsight::harness {
 
-std::optional<BagJointTruth> BagJointTruth::Load(const std::string& bag, const std::string& topic, const RobotModel& robot) {
-  bags::BagReader reader(bag);
+std::optional<BagJointTruth> BagJointTruth::Load(const bags::BagReader& reader, const std::string& topic, const RobotModel& robot) {
   if (!reader.Find(topic)) return std::nullopt;
+  const std::string& bag = reader.path();
   const std::vector<bags::JointStateSample> samples = reader.JointStates(topic);
   BagJointTruth t;
   t.bag_ = bag;
@@ -62,8 +62,9 @@ std::optional<Eigen::VectorXd> BagJointTruth::At(double t, double max_gap_s) con
   return ((1 - a) * q_[hi - 1] + a * q_[hi]).eval();
 }
 
-std::optional<std::vector<int>> BagScoredJoints(const std::string& bag, int dof) {
-  const std::vector<std::string> info = bags::BagReader(bag).Strings(bags::kInfoTopic);
+std::optional<std::vector<int>> BagScoredJoints(const bags::BagReader& reader, int dof) {
+  const std::string& bag = reader.path();
+  const std::vector<std::string> info = reader.Strings(bags::kInfoTopic);
   if (info.empty()) return std::nullopt;
   try {
     const nlohmann::json j = nlohmann::json::parse(info.front());

@@ -3,6 +3,7 @@
 /// the simulator's truth in a bag `armsight run --bag` wrote), as `armsight track --source bag:`
 /// scores against it.
 
+#include "bags/bag_reader.hpp"
 #include "robots/robot_model.hpp"
 
 #include <Eigen/Core>
@@ -19,7 +20,7 @@ class BagJointTruth {
   /// the bag, a gripper's say, are ignored). Returns nullopt when the bag has no such topic.
   /// Throws std::runtime_error naming the bag and topic for a robot joint missing from the
   /// messages ("bag B: /joint_states has no joint 'joint_5' of the robot (its joints: ...)").
-  static std::optional<BagJointTruth> Load(const std::string& bag, const std::string& topic, const RobotModel& robot);
+  static std::optional<BagJointTruth> Load(const bags::BagReader& bag, const std::string& topic, const RobotModel& robot);
 
   /// rad, the joints at `t`: a message stamped within 1 µs of t as it is, else linear between the
   /// messages before and after t when both are within `max_gap_s` of t; nullopt otherwise.
@@ -36,6 +37,6 @@ class BagJointTruth {
 /// The scored joints (0-based) that the armsight command that wrote `bag` scored (its
 /// /armsight/info), so that tracking the bag scores the same joints; nullopt for a bag without
 /// it. Throws std::runtime_error naming the bag for malformed info or a joint outside 1..dof.
-std::optional<std::vector<int>> BagScoredJoints(const std::string& bag, int dof);
+std::optional<std::vector<int>> BagScoredJoints(const bags::BagReader& bag, int dof);
 
 }  // namespace armsight::harness

@@ -60,14 +60,22 @@ std::unique_ptr<tracker::FrameSource> OpenSources(const TrackOptions& o, const R
   return source;
 }
 
-/// The joint states of the first `bag:` source that has the topic, if any.
-std::optional<BagJointTruth> BagTruth(const TrackOptions& o, const RobotModel& robot) {
-  if (o.joint_topic.empty()) return std::nullopt;
+/// What the `bag:` sources say besides their frames, each bag read once for it: the joints its
+/// armsight run scored (the first bag with /armsight/info) and, when `with_truth`, the true
+/// joints (the first bag with the joint topic).
+struct BagExtras {
+  std::optional<std::vector<int>> scored;
+  std::optional<BagJointTruth> truth;
+};
+BagExtras ReadBagExtras(const TrackOptions& o, const RobotModel& robot, bool with_truth) {
+  BagExtras x;
   for (const auto& uri : o.sources) {
     if (uri.rfind("bag:", 0) != 0) continue;
-    if (auto t = BagJointTruth::Load(uri.substr(4), o.joint_topic, robot)) return t;
+    const bags::BagReader reader(uri.substr(4));
+    if (!x.scored) x.scored = BagScoredJoints(reader, robot.dof());
+    if (with_truth && !o.joint_topic.empty() && !x.truth) x.truth = BagJointTruth::Load(reader, o.joint_topic, robot);
   }
-  return std::nullopt;
+  return x;
 }
 
 /// The truth file that comes with the first `dir:` source, if any.
@@ -134,27 +142,19 @@ TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
   const RobotModel robot = LoadRobotWithTool(o.robot_path.empty() ? BundledRobotPath() : o.robot_path, o.tool_path, true);
   const int dof = robot.dof();
   std::vector<int> scored = ScoredJointsFromYaml(root["scoring"], reader, dof);
+  const std::string truth_path = o.truth_path.empty() ? DefaultTruth(o) : o.truth_path;
+  // A bag's joint states are looked up by time: real cameras and encoders have their own clocks.
+  BagExtras bag = ReadBagExtras(o, robot, truth_path.empty());
   // A bag armsight wrote says which joints its run scored: tracking it scores the same ones.
-  if (!(root["scoring"] && root["scoring"]["joints"])) {
-    for (const auto& uri : o.sources) {
-      if (uri.rfind("bag:", 0) != 0) continue;
-      if (auto s = BagScoredJoints(uri.substr(4), dof)) {
-        scored = *s;
-        break;
-      }
-    }
-  }
+  if (!(root["scoring"] && root["scoring"]["joints"]) && bag.scored) scored = *bag.scored;
 
   std::unique_ptr<tracker::FrameSource> source = OpenSources(o, robot);
   for (const auto& c : source->Cameras()) {  // names become file names (overlays)
     if (!sim::IsSafeName(c.name)) throw std::runtime_error(source->Describe() + ": camera name: " + sim::UnsafeNameMessage(c.name));
   }
   std::optional<TruthTable> truth;
-  const std::string truth_path = o.truth_path.empty() ? DefaultTruth(o) : o.truth_path;
   if (!truth_path.empty()) truth = TruthTable::Load(truth_path, dof, source->Cameras().front().name);
-  // A bag's joint states are looked up by time: real cameras and encoders have their own clocks.
-  std::optional<BagJointTruth> bag_truth;
-  if (truth_path.empty()) bag_truth = BagTruth(o, robot);
+  const std::optional<BagJointTruth>& bag_truth = bag.truth;
   const std::string truth_name = bag_truth ? "bag:" + bag_truth->describe() : truth_path;
 
   TrackSummary summary;
