@@ -115,12 +115,12 @@ class BagFrameSource : public FrameSource {
 
   void ChooseTopics(const SourceOptions& o) {
     std::vector<std::string> topics = o.depth_topics;
+    std::map<std::string, std::vector<bags::ImageHeader>> headers;  // read once per topic
     if (topics.empty()) {
-      std::vector<std::string> images, other;
+      std::vector<std::string> other;
       for (const bags::TopicInfo& t : reader_.Topics()) {
         if (t.datatype != "sensor_msgs/Image" || t.messages == 0) continue;
-        images.push_back(t.topic);
-        const std::vector<bags::ImageHeader> h = reader_.ImageHeaders(t.topic);
+        const std::vector<bags::ImageHeader>& h = headers[t.topic] = reader_.ImageHeaders(t.topic);
         if (IsDepthEncoding(h.front().encoding)) topics.push_back(t.topic);
         else other.push_back(t.topic + " (" + h.front().encoding + ")");
       }
@@ -156,7 +156,8 @@ class BagFrameSource : public FrameSource {
       names[name] = t;
       BagCamera bc;
       bc.topic = t;
-      bc.headers = reader_.ImageHeaders(t);
+      const auto known = headers.find(t);
+      bc.headers = known != headers.end() ? std::move(known->second) : reader_.ImageHeaders(t);
       if (bc.headers.empty()) throw std::runtime_error(describe_ + ": topic " + t + " has no image");
       for (const auto& h : bc.headers) {
         if (!IsDepthEncoding(h.encoding)) {
