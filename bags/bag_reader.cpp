@@ -114,7 +114,7 @@ DepthImage Convert(const sensor_msgs::Image& im, const std::string& where) {
   d.width = static_cast<int>(im.width);
   d.height = static_cast<int>(im.height);
   size_t bytes = 0;
-  if (im.encoding == "16UC1" || im.encoding == "mono16") {
+  if (im.encoding == "16UC1") {
     d.encoding = DepthEncoding::kMono16Mm;
     bytes = 2;
   } else if (im.encoding == "32FC1") {

@@ -15,7 +15,7 @@
 /// camera gives its image nearest in time stamp to it, if within SourceOptions::sync_tolerance_s
 /// (default: half the reference camera's median frame interval) and not used by an earlier set;
 /// a reference image without a partner from every camera is passed over (counted in
-/// sets_passed_over()). The set's time is the reference image's stamp; each frame keeps its own.
+/// Notes(), which track writes to summary.json source_notes). The set's time is the reference image's stamp; each frame keeps its own.
 /// Images are ordered by header stamp, not by bag record time.
 
 #include "tracker/frame_source.hpp"
