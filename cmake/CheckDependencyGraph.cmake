@@ -45,4 +45,5 @@ armsight_forbid_links(config "^robots$" "^sim$" "^tracker$" "^harness$" "BULLET"
 armsight_forbid_links(robots "^sim$" "^tracker$" "^harness$" "BULLET" "[Bb]ullet" "OSMESA" "OSMesa" "pcl_" "OPENNI")
 armsight_forbid_links(tracker "^sim$" "^harness$" "BULLET" "[Bb]ullet" "OSMESA" "OSMesa")
 armsight_forbid_links(bags "^sim$" "^tracker$" "^harness$" "BULLET" "[Bb]ullet" "OSMESA" "OSMesa" "pcl_" "OPENNI")
-armsight_forbid_links(sim "^bags$" "^tracker$" "^harness$" "pcl_" "OPENNI" "nanoflann")
+armsight_forbid_links(control "^sim$" "^harness$" "BULLET" "[Bb]ullet" "OSMESA" "OSMesa")
+armsight_forbid_links(sim "^control$" "^bags$" "^tracker$" "^harness$" "pcl_" "OPENNI" "nanoflann")

@@ -41,6 +41,13 @@ if(TRACKER_TESTS)
   target_include_directories(tracker_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 endif()
 
+# control_test: every tests/control/*_test.cpp (the tests may use the simulator to make frames;
+# the control library itself never links it)
+file(GLOB CONTROL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/control/*_test.cpp)
+if(CONTROL_TESTS)
+  armsight_test(control_test SOURCES ${CONTROL_TESTS} LIBS control sim)
+endif()
+
 armsight_test(tools_test
   SOURCES tools/cli_test.cpp tools/joint_args_test.cpp tools/meshgen_test.cpp tools/model_report_test.cpp
           tools/render_test.cpp tools/calibrate_test.cpp

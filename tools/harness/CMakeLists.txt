@@ -56,7 +56,7 @@ add_library(harness STATIC
 target_include_directories(harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(harness PRIVATE ARMSIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(harness
-  PUBLIC robots sim tracker bags nlohmann_json::nlohmann_json
+  PUBLIC robots sim tracker bags control nlohmann_json::nlohmann_json
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
 add_dependencies(harness armsight_build_info)
 armsight_warnings(harness)

@@ -1,0 +1,80 @@
+#pragma once
+/// @file Candidate obstacles: the points of a frame set that the tracked robot does not explain.
+/// Observed cloud (every camera, back-projected with what the tracker is told) minus the robot
+/// model posed at the estimate (within robot_margin_m of a link's surface) minus the known static
+/// environment (within environment_margin_m of, or inside, a known object), cropped to the
+/// monitored workspace; what is left is voxelised and voxel clusters smaller than
+/// min_cluster_voxels (sensor noise, flying pixels) are dropped. Then the minimum distance of
+/// every link of the posed robot to those points, and how fast the closest robot point moves
+/// towards them.
+
+#include "control/safety_config.hpp"
+#include "robots/robot_model.hpp"
+#include "robots/surface_cloud.hpp"
+#include "tracker/depth_frame.hpp"
+
+#include <Eigen/Geometry>
+
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace armsight::control {
+
+/// A static object the cell knows (table, fixture), base frame. Box: `size` (full edges) about
+/// its centre; cylinder and capsule: `radius` and `length` (the capsule's straight part) along
+/// the object's z axis; sphere: `radius`.
+struct KnownObject {
+  enum class Shape { kBox, kCylinder, kSphere, kCapsule };
+  std::string name;
+  Shape shape = Shape::kBox;
+  Eigen::Isometry3d T_base_object = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();
+  double radius = 0, length = 0;
+  /// m: signed distance of `p_base` to the surface (negative inside).
+  double SignedDistance(const Eigen::Vector3d& p_base) const;
+};
+
+struct ObstacleCloud {
+  std::vector<Eigen::Vector3d> points;  ///< base frame, one per kept voxel (the mean of its points)
+  int clusters = 0;                     ///< voxel clusters kept
+  long unexplained = 0;                 ///< points left before the cluster filter
+  long observed = 0;                    ///< points inside the workspace
+};
+
+struct Separation {
+  /// m: the smallest distance between an obstacle point and the robot's surface; +inf: none.
+  double distance_m = std::numeric_limits<double>::infinity();
+  int link = -1;  ///< RobotModel::links index of the closest link
+  Eigen::Vector3d robot_point = Eigen::Vector3d::Zero();     ///< base frame
+  Eigen::Vector3d obstacle_point = Eigen::Vector3d::Zero();  ///< base frame
+  /// m/s: speed of the closest robot point towards the obstacle point (J(q) qd along the line
+  /// between them; >= 0, 0 when moving away).
+  double robot_speed_m_s = 0;
+  std::vector<double> per_link_m;  ///< per RobotModel::links entry (+inf: no geometry or no obstacle)
+};
+
+class ObstacleDetector {
+ public:
+  /// Samples every link's surface of `model` (its visual meshes; the model must outlive the
+  /// detector) at about 1.5 cm. Throws config::ConfigError for a bad config.
+  ObstacleDetector(const RobotModel& model, std::vector<KnownObject> known, ObstacleConfig config);
+  ~ObstacleDetector();
+
+  /// The unexplained points of `frames` with the robot at `q` (rad). Frames of the wrong size or
+  /// with no valid pixel contribute nothing; never throws for bad depth.
+  ObstacleCloud Detect(const tracker::FrameSet& frames, const Eigen::VectorXd& q) const;
+  /// Distances from `obstacles` to every link at `q`, and the closest point's speed at `qd`.
+  Separation Separate(const ObstacleCloud& obstacles, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const;
+
+  const std::vector<KnownObject>& known() const { return known_; }
+
+ private:
+  const RobotModel& model_;
+  std::vector<KnownObject> known_;
+  ObstacleConfig config_;
+  std::vector<SurfaceCloud> link_surfaces_;  ///< per RobotModel::links entry, link frame
+};
+
+}  // namespace armsight::control
