@@ -69,6 +69,8 @@ class ObstacleDetector {
   Separation Separate(const ObstacleCloud& obstacles, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const;
 
   const std::vector<KnownObject>& known() const { return known_; }
+  /// Every link's sampled surface, link frame (per RobotModel::links entry; empty: no geometry).
+  const std::vector<SurfaceCloud>& link_surfaces() const { return link_surfaces_; }
 
  private:
   const RobotModel& model_;

@@ -7,11 +7,16 @@ namespace armsight::sim {
 
 WorldPlayback::WorldPlayback(const RobotModel& robot, const Environment& env,
                              std::shared_ptr<const Trajectory> trajectory, const WorldConfig& config)
-    : trajectory_(std::move(trajectory)),
+    : WorldPlayback(robot, env,
+                    [trajectory = std::move(trajectory)](double t) { return JointTarget{trajectory->Position(t), trajectory->Velocity(t)}; },
+                    config) {}
+
+WorldPlayback::WorldPlayback(const RobotModel& robot, const Environment& env, ReferenceFn reference, const WorldConfig& config)
+    : reference_(std::move(reference)),
       world_(std::make_unique<BulletWorld>(robot, env, config)),
       kinematic_(config.kinematic),
       dt_(config.physics_dt) {
-  world_->Reset(trajectory_->Position(0));
+  world_->Reset(reference_(0).q);
   curr_ = {0.0, world_->JointPositions(), world_->JointVelocities()};
   prev_ = curr_;
 }
@@ -24,11 +29,15 @@ JointState WorldPlayback::AdvanceTo(double t) {
   last_t_ = t;
   while (curr_.time < t - 1e-12) {
     const double next = world_->time() + dt_;
-    world_->Step(trajectory_->Position(next), trajectory_->Velocity(next));
+    const JointTarget r = reference_(next);
+    world_->Step(r.q, r.qd);
     prev_ = curr_;
     curr_ = {world_->time(), world_->JointPositions(), world_->JointVelocities()};
   }
-  if (kinematic_) return {t, trajectory_->Position(t), trajectory_->Velocity(t)};
+  if (kinematic_) {
+    const JointTarget r = reference_(t);
+    return {t, r.q, r.qd};
+  }
   const double span = curr_.time - prev_.time;
   const double a = span > 0 ? (t - prev_.time) / span : 1.0;
   return {t, prev_.q + a * (curr_.q - prev_.q), prev_.qd + a * (curr_.qd - prev_.qd)};

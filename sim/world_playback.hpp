@@ -5,6 +5,7 @@
 #include "sim/bullet_world.hpp"
 #include "sim/trajectory.hpp"
 
+#include <functional>
 #include <memory>
 
 namespace armsight::sim {
@@ -15,12 +16,22 @@ struct JointState {
   Eigen::VectorXd qd;  ///< rad/s
 };
 
+/// The reference the robot's joint servo follows: position (rad) and velocity (rad/s) at sim time
+/// t. A trajectory is one; a controller streaming references (harness/sim_robot.hpp) another.
+struct JointTarget {
+  Eigen::VectorXd q, qd;
+};
+using ReferenceFn = std::function<JointTarget(double t)>;
+
 class WorldPlayback {
  public:
   /// Resets the world to the trajectory's start.
   WorldPlayback(const RobotModel& robot, const Environment& env, std::shared_ptr<const Trajectory> trajectory,
                 const WorldConfig& config);
-  /// Steps the world (physics_dt at a time, commanding the trajectory's position and velocity)
+  /// Resets the world to reference(0) and follows `reference` (called with every physics step's
+  /// end time, and with t in kinematic mode; it must stay within the joint limits).
+  WorldPlayback(const RobotModel& robot, const Environment& env, ReferenceFn reference, const WorldConfig& config);
+  /// Steps the world (physics_dt at a time, commanding the reference's position and velocity)
   /// up to sim time `t` and returns the joint state there: the commanded one exactly in
   /// kinematic mode; in dynamic mode linearly interpolated between the two physics steps around
   /// t. Throws std::invalid_argument when t is before the previous call's time.
@@ -30,7 +41,7 @@ class WorldPlayback {
   const BulletWorld& world() const { return *world_; }
 
  private:
-  std::shared_ptr<const Trajectory> trajectory_;
+  ReferenceFn reference_;
   std::unique_ptr<BulletWorld> world_;
   bool kinematic_;
   double dt_;

@@ -18,6 +18,10 @@ add_library(harness STATIC
   host_info.cpp
   robot_belief.cpp
   calibrate_job.cpp
+  closed_loop.cpp
+  closed_loop_outputs.cpp
+  closed_loop_yaml.cpp
+  sim_robot.cpp
   cloud_preview.cpp
   frame_writer.cpp
   fk_json.cpp

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include <limits>
 #include <optional>
 
 namespace armsight::harness {
@@ -20,6 +21,9 @@ struct FrameRecord {
   /// is used (realtime: the tracker's time, the latency and frames passed over).
   Eigen::VectorXd q_stale;
   double age_s = 0;
+  /// s: the time stamp of the frame set the estimate in force was made from; NaN before the
+  /// first update finished (the estimate is then the start pose).
+  double estimate_time = std::numeric_limits<double>::quiet_NaN();
   bool lost = false;            ///< the estimate in force is flagged lost
   bool unconfirmed = false;     ///< the estimate in force has a joint the data did not confirm
   bool dropped = false;         ///< the tracker was busy: this frame was not tracked

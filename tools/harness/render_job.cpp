@@ -58,7 +58,7 @@ RenderSummary RenderScenario(const Scenario& s, const RenderOptions& options, co
   sim::Scene scene = sim::BuildScene(s.robot, s.environment);
   // Ground truth: the Bullet world stepped along the trajectory. Sub-exposure instants around
   // a frame use the trajectory itself (kinematic) or the world's joint velocity (dynamic).
-  sim::WorldPlayback playback(s.robot, s.environment, s.trajectory, s.physics);
+  sim::WorldPlayback playback(s.robot, s.environment, TrajectoryReference(s), s.physics);
   sim::JointState state;
   const sim::ScenePoser pose = TruthPoser(s, state);
   WriteRigYaml(out / "cameras.yaml", s.cameras);

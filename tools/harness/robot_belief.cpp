@@ -6,12 +6,20 @@
 #include "sim/camera_capture.hpp"
 #include "sim/environment_yaml.hpp"
 
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <random>
 #include <stdexcept>
 
 namespace armsight::harness {
+namespace {
+std::string FixedText(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+}  // namespace
 namespace {
 
 constexpr std::uint64_t kRobotBeliefSalt = 0x12B0BE11EFull;  // differs from the cameras' draws
@@ -44,10 +52,19 @@ RobotBelief RobotBeliefFromYaml(const YAML::Node& node, const config::YamlReader
   const std::string key = "belief.robot";
   if (!node.IsMap()) r.Fail(node, key, "expected a map with model, link_error_mm, joint_zero_error_deg or unmodelled");
   Sizes sizes;
-  config::ReadFields(node, r, key, SizeFields(), sizes, {"model", "unmodelled"});
+  config::ReadFields(node, r, key, SizeFields(), sizes, {"model", "unmodelled", "encoder_offset_deg"});
   b.link_error_m = sizes.link_error_m;
   b.joint_zero_error_rad = sizes.joint_zero_error_rad;
   b.joint_stiffness = sizes.joint_stiffness;
+  if (const YAML::Node e = node["encoder_offset_deg"]) {
+    b.encoder_offset = r.VectorAt(e, key + ".encoder_offset_deg", truth.dof(), M_PI / 180);
+    for (Eigen::Index j = 0; j < b.encoder_offset.size(); ++j) {
+      if (std::abs(b.encoder_offset[j]) > M_PI / 2) {
+        r.Fail(e, key + ".encoder_offset_deg", "expected offsets within +-90 deg, got " + std::to_string(b.encoder_offset[j] * 180 / M_PI) +
+                                                   " for joint " + std::to_string(j + 1));
+      }
+    }
+  }
   if (node["model"]) {
     const std::string text = r.Text(node, "model", key);
     b.model_path = std::filesystem::path(text).is_absolute() ? text : (std::filesystem::path(dir) / text).string();
@@ -58,7 +75,7 @@ RobotBelief RobotBeliefFromYaml(const YAML::Node& node, const config::YamlReader
       const YAML::Node o = list[i];
       const std::string path = key + ".unmodelled[" + std::to_string(i) + "]";
       if (!o.IsMap()) r.Fail(o, path, "expected a map with name, link, shape, its sizes, xyz and rpy_deg");
-      r.CheckKeys(o, path, {"name", "link", "shape", "size", "radius", "length", "xyz", "rpy_deg"});
+      r.CheckKeys(o, path, {"name", "link", "shape", "size", "radius", "length", "xyz", "rpy_deg", "mass_kg"});
       Attachment a;
       a.name = r.Text(o, "name", path, "unmodelled_" + std::to_string(i));
       a.link = r.Text(o, "link", path);
@@ -72,6 +89,7 @@ RobotBelief RobotBeliefFromYaml(const YAML::Node& node, const config::YamlReader
       const Eigen::Vector3d xyz = o["xyz"] ? r.Vector3(o, "xyz", path) : Eigen::Vector3d::Zero();
       const Eigen::Vector3d rpy = o["rpy_deg"] ? r.Vector3(o, "rpy_deg", path) : Eigen::Vector3d::Zero();
       a.T_link_object = Eigen::Translation3d(xyz) * sim::FromRpyDeg(rpy);
+      if (o["mass_kg"]) a.mass_kg = r.NumberAt(o["mass_kg"], path + ".mass_kg", config::Range::Closed(0, 1000));
       b.unmodelled.push_back(a);
     }
   }
@@ -113,6 +131,20 @@ void AttachUnmodelled(const std::vector<Attachment>& unmodelled, RobotModel& tru
       target->vertices.insert(target->vertices.end(), m.vertices.begin(), m.vertices.end());
       for (const auto& t : m.triangles) target->triangles.emplace_back(t[0] + offset, t[1] + offset, t[2] + offset);
     }
+    if (a.mass_kg > 0) {
+      // A point mass at the object's origin joins the link: new centre of mass, and both inertias
+      // moved to it (parallel-axis theorem, I + m (|d|^2 1 - d d^T)).
+      Inertial& in = link.inertial;
+      const double m = in.mass + a.mass_kg;
+      const Eigen::Vector3d p = a.T_link_object.translation();
+      const Eigen::Vector3d com = (in.mass * in.com + a.mass_kg * p) / m;
+      const auto shift = [](double mass, const Eigen::Vector3d& d) {
+        return Eigen::Matrix3d(mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose()));
+      };
+      in.inertia = in.inertia + shift(in.mass, in.com - com) + shift(a.mass_kg, p - com);
+      in.mass = m;
+      in.com = com;
+    }
   }
 }
 
@@ -123,8 +155,15 @@ nlohmann::ordered_json RobotBeliefSummary(const RobotBelief& b, const RobotModel
   j["joint_zero_error_deg"] = b.joint_zero_error_rad * 180 / M_PI;
   if (b.joint_stiffness > 0) j["joint_stiffness_nm_per_rad"] = b.joint_stiffness;
   nlohmann::ordered_json unmodelled = nlohmann::ordered_json::array();
-  for (const Attachment& a : b.unmodelled) unmodelled.push_back(a.name + " on " + a.link);
+  for (const Attachment& a : b.unmodelled) {
+    unmodelled.push_back(a.name + " on " + a.link + (a.mass_kg > 0 ? " (" + FixedText(a.mass_kg, 2) + " kg)" : std::string()));
+  }
   j["unmodelled"] = unmodelled;
+  if (b.HasEncoderOffset()) {
+    std::vector<double> deg;
+    for (Eigen::Index k = 0; k < b.encoder_offset.size(); ++k) deg.push_back(b.encoder_offset[k] * 180 / M_PI);
+    j["encoder_offset_deg"] = deg;
+  }
   return j;
 }
 

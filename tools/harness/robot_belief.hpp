@@ -8,9 +8,12 @@
 ///       link_error_mm: 1                   # every joint origin moved by exactly this (seeded)
 ///       joint_zero_error_deg: 0.3          # every revolute joint's zero off by exactly this
 ///       joint_stiffness_nm_per_rad: 20000  # compliant joints: the arm sags under gravity
+///       encoder_offset_deg: [1.5, -2, 1, 0, 2, 0]   # what the encoders read minus the true motor angle
 ///       unmodelled:                        # on the true robot, not in the tracker's model
 ///         - {name: cable_hose, link: link_2, shape: cylinder, radius: 0.015, length: 0.24,
 ///            xyz: [-0.05, 0.13, 0.13], rpy_deg: [0, 0, 0]}
+///         - {name: payload, link: link_6, shape: box, size: [0.08, 0.1, 0.06], xyz: [0.04, 0, 0],
+///            mass_kg: 1.5}                 # a payload: its mass joins the link's (the sag grows)
 ///
 /// Kinematic errors are an uncalibrated robot: the real link lengths and joint zeros differ
 /// from the nominal ones the tracker's model has. Unmodelled objects (cable bundles, a payload,
@@ -34,6 +37,7 @@ struct Attachment {
   std::string link;
   sim::Shape shape;
   Eigen::Isometry3d T_link_object = Eigen::Isometry3d::Identity();
+  double mass_kg = 0;  ///< a payload's mass, at the object's origin (0: massless geometry)
 };
 
 /// A scenario's `belief.robot`.
@@ -47,9 +51,16 @@ struct RobotBelief {
   /// rendered and scored at the sagged angles, while the encoders (tracker.prior) read the
   /// motors' (harness/sim_frames.hpp, WithSag).
   double joint_stiffness = 0;
+  /// rad per joint (empty: none): the robot's encoders read the true motor angle plus this, and
+  /// its controller does not know it. Everything commanded (the trajectory, the servo's
+  /// references) is in encoder terms, so the true joints are the command minus the offset: open
+  /// loop the robot misses its target by it (docs/servo.md).
+  Eigen::VectorXd encoder_offset;
 
+  bool HasEncoderOffset() const { return encoder_offset.size() > 0 && !encoder_offset.isZero(0); }
   bool IsTruth() const {
-    return model_path.empty() && link_error_m == 0 && joint_zero_error_rad == 0 && unmodelled.empty() && joint_stiffness == 0;
+    return model_path.empty() && link_error_m == 0 && joint_zero_error_rad == 0 && unmodelled.empty() && joint_stiffness == 0 &&
+           !HasEncoderOffset();
   }
 };
 
@@ -66,7 +77,8 @@ RobotBelief RobotBeliefFromYaml(const YAML::Node& node, const config::YamlReader
 RobotModel BelievedRobot(const RobotBelief& belief, const RobotModel& truth, RobotModel model, std::uint64_t seed);
 
 /// `truth` with each unmodelled object's mesh merged into its link's visual and collision
-/// geometry (so the renderer draws it and labels it as that link).
+/// geometry (so the renderer draws it and labels it as that link), and a payload's mass into the
+/// link's inertial (mass, centre of mass, and its point-mass inertia about the new centre).
 void AttachUnmodelled(const std::vector<Attachment>& unmodelled, RobotModel& truth);
 
 /// summary.json's belief "robot": the model, the sizes, and per joint the believed origin's

@@ -1,5 +1,6 @@
 #include "harness/run_job.hpp"
 
+#include "harness/closed_loop_outputs.hpp"
 #include "harness/output_dir.hpp"
 #include "harness/overlay.hpp"
 #include "harness/provenance.hpp"
@@ -26,7 +27,7 @@ namespace {
 
 void WriteRunReport(const fs::path& out, const Scenario& s, const std::vector<CameraBelief>& resolved, const RunSummary& sum,
                     const std::string& tracker, double rate, const std::vector<std::string>& overlay_files, const RunHealth& health,
-                    const nlohmann::ordered_json& bound, const nlohmann::ordered_json& stale) {
+                    const nlohmann::ordered_json& bound, const nlohmann::ordered_json& stale, const std::string& closed_loop) {
   std::ofstream f(out / "report.md");
   f << "# " << s.name << " — " << tracker << " tracker, " << (s.timing.realtime ? "realtime" : "lockstep") << " (seed "
     << s.seed << ")\n\n";
@@ -94,6 +95,7 @@ void WriteRunReport(const fs::path& out, const Scenario& s, const std::vector<Ca
   }
   f << "![joint error](plots/joint_error.png)\n\n![TCP error](plots/tcp_error.png)\n\n";
   if (fs::exists(out / "plots" / "tracker_ms.png")) f << "![tracker time](plots/tracker_ms.png)\n\n";
+  f << closed_loop;
   f << "## Overlays (model at the estimate over the captured depth, as the paper's Fig. 1)\n\n";
   for (const auto& o : overlay_files) f << "![" << o << "](" << o << ")\n";
   if (!f) throw std::runtime_error("cannot write " + (out / "report.md").string());
@@ -150,7 +152,10 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   const int dof = robot.dof();
 
   std::unique_ptr<tracker::Tracker> tracker = tracker::MakeTracker(robot, s.tracker.config);
-  SimFrameSource source(s);
+  // servo: / safety: close a loop through the tracker: the world follows what it streams.
+  std::unique_ptr<ClosedLoop> closed = s.ClosedLoop() ? std::make_unique<ClosedLoop>(s) : nullptr;
+  SimFrameSource source(s, {}, closed ? closed->Reference() : sim::ReferenceFn{});
+  if (closed) closed->Observe(&source.truth());
   // The joints' Cramér–Rao bound on about 20 frame sets of the run (sim/cramer_rao.hpp).
   source.SampleBoundEvery(std::max(1L, source.frames() / 20));
   const std::vector<SurfaceCloud> overlay_models = options.overlays > 0 ? OverlayModels(robot) : std::vector<SurfaceCloud>{};
@@ -158,8 +163,10 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   std::vector<long> overlay_at;  // frame indices wanted (the first tracked frame at or after each)
   for (int i = 0; i < options.overlays; ++i) overlay_at.push_back(options.overlays == 1 ? 0 : i * (n - 1) / (options.overlays - 1));
 
-  const Eigen::VectorXd q0 = source.truth().q;
-  tracker->Reset(q0);  // the known start pose, as in the paper
+  // The known start pose, as in the paper; a servoed robot starts the tracker where its
+  // encoders say it is (as on a real cell: the offset is what the cameras must find).
+  const Eigen::VectorXd q0 = closed && closed->servo() ? closed->StartEncoders() : Eigen::VectorXd(source.truth().q);
+  tracker->Reset(q0);
 
   std::unique_ptr<BagExport> bag;
   if (!options.bag.path.empty()) {
@@ -195,6 +202,7 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
     loop.prior = [&](const std::optional<Eigen::VectorXd>& q_true) {
       tracker::Prior prior;
       prior.q = WithoutSag(s, *q_true);  // encoders read the motors, not the sagged links
+      if (s.belief.robot.HasEncoderOffset()) prior.q += s.belief.robot.encoder_offset;
       for (int j = 0; j < dof; ++j) prior.q[j] += s.tracker.prior.bias_rad + s.tracker.prior.std_rad * encoder_noise(encoder_rng);
       prior.std = Eigen::VectorXd::Constant(dof, s.tracker.prior.std_rad);
       return std::optional<tracker::Prior>(prior);
@@ -218,6 +226,7 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
         }
       }
     }
+    if (closed) closed->Cycle(r, set, result);
     resources.Add(r);
     if (options.progress) options.progress(static_cast<int>(r.index + 1), static_cast<int>(n));
   };
@@ -264,6 +273,19 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   j["rss_growth_mb"] = measured(resources.RssGrowthMb());
   j["frame_ms_slope_per_min"] = measured(resources.FrameMsSlopePerMin());
   j["cramer_rao"] = BoundSummary(source.bounds(), sum, s.scored_joints);
+  std::vector<ClosedLoopRow> open_loop;
+  nlohmann::ordered_json servo_j, safety_j;
+  if (closed) {
+    if (closed->servo()) {
+      open_loop = OpenLoopBaseline(s);
+      servo_j = ServoSummary(s, *closed, open_loop);
+      j["servo"] = servo_j;
+    }
+    if (closed->safety()) {
+      safety_j = SafetySummary(s, *closed, source.contact_onsets());
+      j["safety"] = safety_j;
+    }
+  }
   const RunHealth health = AssessRun(coverage.cameras(), sum);
   j["status"] = health.status;
   j["warnings"] = health.warnings;
@@ -276,7 +298,9 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   const PlotLabels labels{s.name, tracker->name(), s.timing.realtime ? "realtime" : "lockstep"};
   WriteErrorPlots((out / "plots").string(), result.records, sum, s.scored_joints, labels);
   WriteTimingPlot((out / "plots").string(), result.records, labels);
-  WriteRunReport(out, s, resolved, sum, tracker->name(), s.cameras.front().rate_hz, overlay_files, health, j["cramer_rao"], j["stale_estimate"]);
+  if (closed) WriteClosedLoopFiles(out.string(), s, *closed, open_loop);
+  WriteRunReport(out, s, resolved, sum, tracker->name(), s.cameras.front().rate_hz, overlay_files, health, j["cramer_rao"], j["stale_estimate"],
+                 closed ? ClosedLoopReport(s, servo_j, safety_j) : std::string());
   if (options.health) *options.health = health;
   if (bag) bag->Commit();
   sum.report_path = (out / "report.md").string();

@@ -1,5 +1,6 @@
 #include "harness/scenario.hpp"
 
+#include "harness/closed_loop_yaml.hpp"
 #include "harness/provenance.hpp"
 #include "harness/robot_args.hpp"
 #include "harness/scenario_tree.hpp"
@@ -60,7 +61,8 @@ void ScaleCameraDistance(sim::CameraConfig& c, double scale) {
 
 const std::vector<std::string>& SectionKeys() {
   static const std::vector<std::string> keys = {"robot", "rig", "cameras", "sensor", "environment", "trajectory",
-                                                "joints_deg", "physics", "tracker", "timing", "scoring", "belief"};
+                                                "joints_deg", "physics", "tracker", "timing", "scoring", "belief",
+                                                "servo", "safety"};
   return keys;
 }
 
@@ -169,6 +171,12 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
     r.Fail(rb_node["model"] ? rb_node["model"] : rb_node, "belief.robot.model", e.what());
   }
   AttachUnmodelled(rb.unmodelled, s.robot);
+  s.servo = ServoFromYaml(root["servo"], r, s.tracker_robot);
+  s.safety = SafetyFromYaml(root["safety"], r);
+  s.safety_monitored = root["safety"] && !root["safety"].IsNull();
+  if (const YAML::Node b = root["servo"] ? root["servo"]["settle_band_mm"] : YAML::Node()) {
+    s.settle_band_m = r.NumberAt(b, "servo.settle_band_mm", config::Range::Above(0)) * 1e-3;
+  }
   return s;
 }
 

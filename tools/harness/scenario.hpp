@@ -14,11 +14,15 @@
 ///   timing: {mode: lockstep, slowdown: 1, predict: true}   # or realtime (docs/architecture.md)
 ///   scoring: {joints: [1, 2, 3, 4, 5]}               # joints in the mean error (default: all)
 ///   belief: {extrinsics: {error_mm: 2}, ...}          # what the tracker is told differs (harness/belief.hpp)
+///   servo: {target_deg: [...], gain: 2, ...}         # closed loop to a target (docs/servo.md)
+///   safety: {human_speed_m_s: 1.6, ...}              # speed and separation monitoring (docs/safety.md)
 ///   duration_s: 4                                    # default: the trajectory's duration
 ///   seed: 1
 ///
 /// Any key can be overridden from the command line: `--set tracker.method=paper`.
 
+#include "control/safety_config.hpp"
+#include "control/servo_config.hpp"
 #include "harness/belief.hpp"
 #include "harness/tracker_yaml.hpp"
 #include "robots/robot_model.hpp"
@@ -31,6 +35,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -66,6 +71,19 @@ struct Scenario {
   /// How the world the tracker is told about differs from the true one (default: not at all);
   /// ResolveBelief(belief, cameras, seed) gives each camera's.
   Belief belief;
+  /// `servo:`: the robot is driven to a target by the visual-servoing controller from the
+  /// tracker's estimates (harness/closed_loop.hpp) instead of playing the trajectory; nullopt:
+  /// the trajectory, open loop.
+  std::optional<control::ServoConfig> servo;
+  /// The TCP error band (m) a servoed run's settling time is measured against (servo.settle_band_mm).
+  double settle_band_m = 0.002;
+  /// `safety:`: obstacles the tracked robot does not explain slow and stop it. Without the
+  /// section: off. With `enabled: false`: monitored and reported, never acted on.
+  control::SafetyConfig safety;
+  bool safety_monitored = false;  ///< the scenario has a `safety:` section
+  /// The run closes a loop (servo or safety): the world follows references streamed during the
+  /// run rather than the trajectory alone.
+  bool ClosedLoop() const { return servo.has_value() || safety_monitored; }
   double duration_s = 0;
   std::uint64_t seed = 1;
 };

@@ -14,7 +14,8 @@
 
 namespace armsight::harness {
 
-SimFrameSource::SimFrameSource(const Scenario& s, std::vector<int> cameras) : s_(s), served_(std::move(cameras)) {
+SimFrameSource::SimFrameSource(const Scenario& s, std::vector<int> cameras, sim::ReferenceFn reference)
+    : s_(s), served_(std::move(cameras)), reference_(reference ? std::move(reference) : TrajectoryReference(s)) {
   if (s.cameras.empty()) throw std::invalid_argument("scenario '" + s.name + "' has no camera");
   if (served_.empty()) {
     for (size_t i = 0; i < s.cameras.size(); ++i) served_.push_back(static_cast<int>(i));
@@ -38,14 +39,14 @@ SimFrameSource::SimFrameSource(const Scenario& s, std::vector<int> cameras) : s_
   frames_ = FrameCount(s);
   for (auto& c : cameras_) c.frames = frames_;
   scene_ = sim::BuildScene(s.robot, s.environment);
-  playback_ = std::make_unique<sim::WorldPlayback>(s.robot, s.environment, s.trajectory, s.physics);
-  pose_ = TruthPoser(s, state_);
+  playback_ = std::make_unique<sim::WorldPlayback>(s.robot, s.environment, reference_, s.physics);
+  pose_ = TruthPoser(s, reference_, state_);
   state_ = playback_->AdvanceTo(0.0);
 }
 
 SimFrameSource::~SimFrameSource() = default;
 
-Eigen::VectorXd SimFrameSource::TruthAt(double t) const { return harness::TruthAt(s_, state_, t); }
+Eigen::VectorXd SimFrameSource::TruthAt(double t) const { return harness::TruthAt(s_, reference_, state_, t); }
 
 long SimFrameSource::FrameCount(const Scenario& s) {
   const double frames = std::floor(s.duration_s * s.cameras.front().rate_hz + 1e-9) + 1;
@@ -72,7 +73,10 @@ bool SimFrameSource::Advance() {
                              " (fail_after " + std::to_string(fail_after_) + ")");
   }
   state_ = playback_->AdvanceTo(next_ / rate_);
-  playback_->TakeContacts();
+  for (sim::ContactEvent& e : playback_->TakeContacts()) {
+    ++contact_events_;
+    if (e.onset) contacts_.push_back(std::move(e));
+  }
   return true;
 }
 

@@ -26,8 +26,10 @@ namespace armsight::harness {
 class SimFrameSource : public tracker::FrameSource {
  public:
   /// `cameras`: indices into scenario.cameras to serve (empty: all). `scenario` must outlive the
-  /// source. Throws std::invalid_argument for an index out of range.
-  explicit SimFrameSource(const Scenario& scenario, std::vector<int> cameras = {});
+  /// source. Throws std::invalid_argument for an index out of range. `reference`: what the
+  /// world's motors follow (empty: the trajectory, TrajectoryReference); a closed loop streams
+  /// it while the source runs (harness/sim_robot.hpp).
+  explicit SimFrameSource(const Scenario& scenario, std::vector<int> cameras = {}, sim::ReferenceFn reference = {});
   ~SimFrameSource() override;
   SimFrameSource(const SimFrameSource&) = delete;  // the poser holds the address of state_
   SimFrameSource& operator=(const SimFrameSource&) = delete;
@@ -45,8 +47,13 @@ class SimFrameSource : public tracker::FrameSource {
   /// The same, before a source is made: floor(duration * rate of the first camera) + 1.
   /// Throws std::invalid_argument for more than kMaxFrames.
   static long FrameCount(const Scenario& scenario);
-  /// The ground truth (world joint state) at the last set produced or skipped.
+  /// The ground truth (world joint state: the motors) at the last set produced or skipped.
   const sim::JointState& truth() const { return state_; }
+  /// Every contact Bullet found between the robot and anything (itself, the table, obstacles,
+  /// occluders) up to the last set produced or skipped: the onsets in order (a pair's first
+  /// physics step in contact), and how many physics-step events there were in all.
+  const std::vector<sim::ContactEvent>& contact_onsets() const { return contacts_; }
+  long contact_events() const { return contact_events_; }
   /// The nominal instant of frame set k (k / rate), before any belief's stamp error.
   double FrameTime(long k) const { return static_cast<double>(k) / rate_; }
   /// The true joint positions at sim time t (near the last set: dynamic mode extrapolates).
@@ -80,7 +87,10 @@ class SimFrameSource : public tracker::FrameSource {
   double rate_ = 30;
   long frames_ = 0, next_ = 0, fail_after_ = -1;
   sim::Scene scene_;
+  sim::ReferenceFn reference_;
   std::unique_ptr<sim::WorldPlayback> playback_;
+  std::vector<sim::ContactEvent> contacts_;
+  long contact_events_ = 0;
   sim::JointState state_;
   sim::ScenePoser pose_;
   int capture_threads_ = 0;

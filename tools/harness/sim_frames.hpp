@@ -9,13 +9,20 @@
 
 namespace armsight::harness {
 
-/// Poses the scene at sim time t with the robot at the truth: the trajectory itself in kinematic
-/// mode; in dynamic mode `state` (the world's last joint state, which the caller keeps current)
-/// extrapolated with its joint velocity (sub-exposure instants around a frame).
-sim::ScenePoser TruthPoser(const Scenario& scenario, const sim::JointState& state);
+/// What the world's motors follow when nothing closes a loop: the trajectory, in the encoders'
+/// terms, so the true motors run at it minus belief.robot.encoder_offset_deg (the trajectory itself
+/// without an offset).
+sim::ReferenceFn TrajectoryReference(const Scenario& scenario);
+
+/// Poses the scene at sim time t with the robot at the truth: the motors' reference itself in
+/// kinematic mode; in dynamic mode `state` (the world's last joint state, which the caller keeps
+/// current) extrapolated with its joint velocity (sub-exposure instants around a frame).
+sim::ScenePoser TruthPoser(const Scenario& scenario, sim::ReferenceFn reference, const sim::JointState& state);
+sim::ScenePoser TruthPoser(const Scenario& scenario, const sim::JointState& state);  ///< TrajectoryReference
 /// The true joint positions at sim time t, as TruthPoser poses them (the links' angles: with
 /// compliant joints, belief.robot.joint_stiffness_nm_per_rad, sagged past the motors').
-Eigen::VectorXd TruthAt(const Scenario& scenario, const sim::JointState& state, double t);
+Eigen::VectorXd TruthAt(const Scenario& scenario, const sim::ReferenceFn& reference, const sim::JointState& state, double t);
+Eigen::VectorXd TruthAt(const Scenario& scenario, const sim::JointState& state, double t);  ///< TrajectoryReference
 
 /// The links' angles for the motors' angles `q_motor`: q_motor + the gravity sag
 /// (robots/gravity.hpp) with compliant joints, else q_motor.

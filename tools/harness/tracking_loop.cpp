@@ -32,6 +32,7 @@ LoopResult RunTrackingLoop(tracker::FrameSource& source, tracker::Tracker& track
     row.q_std = p.q_std;
     row.q_stale = in_force.q;
     row.age_s = std::isfinite(age) ? age : 0;
+    row.estimate_time = in_force_time;
     row.lost = in_force.lost;
     row.unconfirmed = in_force.unconfirmed;
   };
