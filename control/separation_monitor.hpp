@@ -41,7 +41,11 @@ class SeparationMonitor {
  public:
   explicit SeparationMonitor(SeparationConfig config);  ///< throws config::ConfigError
   void Reset();
-  /// One cycle; `in.time` must not go back.
+  /// One cycle. Throws std::invalid_argument when `in.time` goes back (the same time again is
+  /// fine) or is not finite, for a NaN distance, and for a negative or non-finite speed,
+  /// uncertainty or extra reaction time. The closing speed is that of the acted distance,
+  /// smoothed exponentially (0.1 s time constant; the first difference after a gap or an
+  /// unconfirmed obstacle starts the filter), and 0 while either of the last two is +inf.
   SafetyDecision Update(const SafetyInput& in);
   /// S_p for these speeds and uncertainty (the formula above).
   double ProtectiveDistance(double robot_speed_m_s, double uncertainty_m, double extra_reaction_time_s = 0) const;
@@ -51,9 +55,10 @@ class SeparationMonitor {
   SeparationConfig config_;
   int seen_in_a_row_ = 0;
   bool stopped_ = false;
-  double clear_since_ = -1;
+  double clear_since_ = std::numeric_limits<double>::quiet_NaN();  ///< s: since when d > S_p + resume margin; NaN: not
   double last_time_ = 0, last_distance_ = std::numeric_limits<double>::infinity();
   double closing_ = 0;
+  bool closing_started_ = false;  ///< closing_ holds a difference (the next one is smoothed into it)
   bool started_ = false;
 };
 
