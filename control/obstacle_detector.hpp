@@ -58,14 +58,21 @@ struct Separation {
 class ObstacleDetector {
  public:
   /// Samples every link's surface of `model` (its visual meshes; the model must outlive the
-  /// detector) at about 1.5 cm. Throws config::ConfigError for a bad config.
+  /// detector) at about 1.5 cm. Throws config::ConfigError for a bad config or a bad known
+  /// object ("known_objects[0] (ball).radius: expected > 0, got -1").
   ObstacleDetector(const RobotModel& model, std::vector<KnownObject> known, ObstacleConfig config);
   ~ObstacleDetector();
 
   /// The unexplained points of `frames` with the robot at `q` (rad). Frames of the wrong size or
-  /// with no valid pixel contribute nothing; never throws for bad depth.
+  /// with no valid pixel contribute nothing; never throws for bad depth (std::invalid_argument
+  /// only for a bad q). Deterministic: points in voxel order (x, then y, then z index).
   ObstacleCloud Detect(const tracker::FrameSet& frames, const Eigen::VectorXd& q) const;
   /// Distances from `obstacles` to every link at `q`, and the closest point's speed at `qd`.
+  /// The distance is to the nearest link surface sample: longer than the distance to the mesh
+  /// by about h^2 / (4 d) for samples h apart (about 1 mm at 5 cm), by up to ~h/2 at contact.
+  /// Only the cameras' side of an obstacle is in the cloud, so a hidden near side makes it longer
+  /// too (the uncertainty Z of the monitor is to cover both). Throws std::invalid_argument for a
+  /// bad q or qd, or a non-finite obstacle point.
   Separation Separate(const ObstacleCloud& obstacles, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const;
 
   const std::vector<KnownObject>& known() const { return known_; }
@@ -75,6 +82,8 @@ class ObstacleDetector {
   std::vector<KnownObject> known_;
   ObstacleConfig config_;
   std::vector<SurfaceCloud> link_surfaces_;  ///< per RobotModel::links entry, link frame
+  struct LinkIndex;                          ///< a link's k-d tree and bounding sphere
+  std::vector<std::unique_ptr<LinkIndex>> link_index_;  ///< links with samples, in link order
 };
 
 }  // namespace armsight::control
