@@ -280,10 +280,19 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
       open_loop = OpenLoopBaseline(s);
       servo_j = ServoSummary(s, *closed, open_loop);
       j["servo"] = servo_j;
+      // Flat copies for sweep.csv (which takes top-level numbers only).
+      j["servo_final_tcp_error_mm"] = servo_j["servoed"]["final_tcp_error_mm"];
+      j["servo_rms_tcp_error_mm"] = servo_j["servoed"]["rms_tcp_error_mm"];
+      j["servo_settling_time_s"] = servo_j["servoed"]["settling_time_s"];
+      j["open_loop_final_tcp_error_mm"] = servo_j["open_loop"]["final_tcp_error_mm"];
     }
     if (closed->safety()) {
       safety_j = SafetySummary(s, *closed, source.contact_onsets());
       j["safety"] = safety_j;
+      j["safety_protective_stops"] = safety_j["protective_stops"];
+      j["safety_false_stops"] = safety_j["false_stops"];
+      j["safety_min_separation_true_m"] = safety_j["min_separation_m"]["true"];
+      j["safety_contacts_with_people"] = safety_j["contacts_with_people"];
     }
   }
   const RunHealth health = AssessRun(coverage.cameras(), sum);
