@@ -37,6 +37,7 @@ struct ServoConfig {
   bool enabled = true;
   double gain = 2.0;  ///< 1/s: commanded joint speed per unit of remaining error (Eq. in docs/servo.md)
   /// rad/s and rad/s² per joint; one value applies to every joint. Default: 30°/s, 120°/s².
+  /// The velocity is never above a joint's URDF velocity limit (where the URDF gives one).
   Eigen::VectorXd max_velocity, max_acceleration;
   double dead_band = 0.05 * config::kDegree;  ///< rad: a joint closer than this to its goal is not moved
   /// rad: a joint the controller moves (or `required_joints`) whose estimate std is above this

@@ -1,0 +1,531 @@
+// The servo controller against a simulated plant: a robot whose encoders are off its true joints
+// by a fixed offset and whose joint servo follows the reference, and a "tracker" that reports the
+// true joints (plus seeded noise) some frames late. Every test asserts on the true joints, the
+// streamed reference or the exact error text.
+
+#include "config/config_error.hpp"
+#include "control/servo_controller.hpp"
+#include "robots/kinematics.hpp"
+#include "robots/urdf_loader.hpp"
+#include "test_util.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <deque>
+#include <functional>
+#include <random>
+#include <vector>
+
+namespace armsight::control {
+namespace {
+
+constexpr double kDeg = M_PI / 180;
+constexpr double kDt = 0.004;  // 250 Hz, as EGM streams
+
+Eigen::VectorXd Deg(std::initializer_list<double> d) {
+  Eigen::VectorXd v(static_cast<Eigen::Index>(d.size()));
+  Eigen::Index i = 0;
+  for (double x : d) v[i++] = x * kDeg;
+  return v;
+}
+
+/// The robot: encoders = true joints + offset; the encoders follow the reference one cycle late
+/// (tau = 0) or as a first-order servo with time constant tau.
+struct Plant {
+  Eigen::VectorXd encoder, offset;
+  double tau = 0;
+  void Step(const JointReference& ref) {
+    if (tau <= 0) {
+      encoder = ref.q;
+    } else {
+      encoder += (ref.q - encoder) * (1 - std::exp(-kDt / tau));
+    }
+  }
+  Eigen::VectorXd True() const { return encoder - offset; }
+};
+
+/// The tracker: a frame of the true joints every `frame_every` cycles, out `latency` s later,
+/// with Gaussian noise of `noise` rad (seeded).
+struct FakeTracker {
+  int frame_every = 8;  // 32 ms
+  double latency = 0.1;
+  double noise = 0;
+  std::mt19937 rng{7};
+  std::deque<std::pair<double, Eigen::VectorXd>> pending;
+  bool has = false;
+  double time = 0;
+  Eigen::VectorXd q;
+
+  void Capture(double t, const Eigen::VectorXd& q_true) {
+    std::normal_distribution<double> n(0, noise);
+    Eigen::VectorXd z = q_true;
+    if (noise > 0)
+      for (Eigen::Index j = 0; j < z.size(); ++j) z[j] += n(rng);
+    pending.emplace_back(t, z);
+  }
+  void Advance(double t) {
+    while (!pending.empty() && pending.front().first + latency <= t + 1e-9) {
+      has = true;
+      time = pending.front().first;
+      q = pending.front().second;
+      pending.pop_front();
+    }
+  }
+};
+
+struct Cycle {
+  double t = 0;
+  ServoInput in;
+  ServoCommand cmd;
+  Eigen::VectorXd q_true;  // after the cycle's reference was followed
+};
+
+class ServoControllerTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    UrdfLoadOptions o;
+    o.load_geometry = false;
+    robot_ = new RobotModel(LoadRobot(test::BundledRobot(), o));
+  }
+  static void TearDownTestSuite() { delete robot_; }
+
+  static Eigen::VectorXd Start() { return Deg({0, 10, -10, 0, 30, 0}); }
+  static Eigen::VectorXd Offset() { return Deg({2, -2, 1.5, -1, 2, -2}); }
+
+  ServoConfig Config(const Eigen::VectorXd& target) const {
+    ServoConfig c;
+    c.target_q = target;
+    return c;
+  }
+
+  /// Runs `cycles` control cycles from rest at Start(); `hook` may edit each input.
+  std::vector<Cycle> Run(ServoController& ctrl, Plant& plant, FakeTracker& tracker, int cycles,
+                         const std::function<void(int, ServoInput&)>& hook = {}) const {
+    plant.encoder = Start();
+    if (plant.offset.size() == 0) plant.offset = Offset();
+    JointFeedback start{0, plant.encoder, Eigen::VectorXd::Zero(6)};
+    ctrl.Reset(start);
+    std::vector<Cycle> log;
+    for (int k = 1; k <= cycles; ++k) {
+      Cycle c;
+      c.t = k * kDt;
+      if (k % tracker.frame_every == 0) tracker.Capture(c.t, plant.True());
+      tracker.Advance(c.t);
+      c.in.time = c.t;
+      c.in.feedback = {c.t, plant.encoder, Eigen::VectorXd::Zero(6)};
+      c.in.has_estimate = tracker.has;
+      if (tracker.has) {
+        c.in.q_estimate = tracker.q;
+        c.in.q_std = Eigen::VectorXd::Constant(6, 0.1 * kDeg);
+        c.in.estimate_time = tracker.time;
+      }
+      if (hook) hook(k, c.in);
+      c.cmd = ctrl.Update(c.in);
+      plant.Step(c.cmd.reference);
+      c.q_true = plant.True();
+      log.push_back(std::move(c));
+    }
+    return log;
+  }
+
+  static RobotModel* robot_;
+};
+RobotModel* ServoControllerTest::robot_ = nullptr;
+
+TEST_F(ServoControllerTest, StateNames) {
+  EXPECT_STREQ(ServoStateName(ServoState::kMoving), "moving");
+  EXPECT_STREQ(ServoStateName(ServoState::kSettled), "settled");
+  EXPECT_STREQ(ServoStateName(ServoState::kSlowed), "slowed");
+  EXPECT_STREQ(ServoStateName(ServoState::kStoppingLost), "stopping_lost");
+  EXPECT_STREQ(ServoStateName(ServoState::kStoppingUnobservable), "stopping_unobservable");
+  EXPECT_STREQ(ServoStateName(ServoState::kProtectiveStop), "protective_stop");
+}
+
+TEST_F(ServoControllerTest, ClosedLoopRemovesEncoderOffset) {
+  const Eigen::VectorXd target = Deg({10, 20, -18, 5, 37, -8});
+  ServoController ctrl(*robot_, Config(target));
+  Plant plant;
+  plant.tau = 0.02;
+  FakeTracker tracker;
+  tracker.noise = 0.1 * kDeg;
+  const auto log = Run(ctrl, plant, tracker, 1500);  // 6 s
+  // Over the last second: the true joints on target within 0.05°, on average and at the end.
+  Eigen::VectorXd mean_abs = Eigen::VectorXd::Zero(6);
+  int n = 0;
+  for (size_t k = log.size() - 250; k < log.size(); ++k, ++n) mean_abs += (log[k].q_true - target).cwiseAbs();
+  mean_abs /= n;
+  for (int j = 0; j < 6; ++j) {
+    EXPECT_LT(mean_abs[j], 0.05 * kDeg) << "joint " << j;
+    EXPECT_LT(std::fabs(log.back().q_true[j] - target[j]), 0.05 * kDeg) << "joint " << j;
+  }
+  // The encoders carry the offset: they end at target + offset, not at the target.
+  EXPECT_LT((log.back().in.feedback.q - (target + Offset())).cwiseAbs().maxCoeff(), 0.05 * kDeg);
+  // q̂ (the estimate carried to now) is the true joints within the noise.
+  EXPECT_LT((log.back().cmd.q_compensated - log.back().q_true).cwiseAbs().maxCoeff(), 0.5 * kDeg);
+}
+
+TEST_F(ServoControllerTest, OpenLoopKeepsTheOffset) {
+  const Eigen::VectorXd target = Deg({10, 20, -18, 5, 37, -8});
+  ServoConfig c = Config(target);
+  c.enabled = false;
+  ServoController ctrl(*robot_, c);
+  Plant plant;
+  FakeTracker tracker;
+  // The estimates (even lost ones, with unobservable joints) do not move an open loop.
+  const auto log = Run(ctrl, plant, tracker, 1500, [](int k, ServoInput& in) {
+    in.lost = k % 3 == 0;
+    if (in.has_estimate) in.q_std[1] = INFINITY;
+  });
+  EXPECT_EQ(log.back().cmd.state, ServoState::kSettled);
+  for (int j = 0; j < 6; ++j) {
+    EXPECT_NEAR(log.back().in.feedback.q[j], target[j], 0.05 * kDeg) << "joint " << j;
+    EXPECT_NEAR(log.back().q_true[j] - target[j], -Offset()[j], 0.05 * kDeg) << "joint " << j;
+  }
+  // It moved from the first cycle: no waiting for estimates.
+  EXPECT_EQ(log[0].cmd.state, ServoState::kMoving);
+  EXPECT_GT(log[1].cmd.reference.qd.cwiseAbs().maxCoeff(), 0);
+}
+
+TEST_F(ServoControllerTest, VelocityAndAccelerationLimitsHoldEveryCycleWithoutOvershoot) {
+  // Gain 2 slows down by itself (gain x v_max < a_max); gain 20 would not: it brakes on the
+  // braking-distance bound, at a_max.
+  for (const double gain : {2.0, 20.0}) {
+    SCOPED_TRACE("gain " + std::to_string(gain));
+    const Eigen::VectorXd target = Deg({40, -30, 35, -45, 30, 60});
+    ServoConfig c = Config(Start() + target);
+    c.gain = gain;
+    c.max_velocity = Deg({20, 25, 30, 35, 40, 45});
+    c.max_acceleration = Deg({100, 80, 120, 150, 200, 250});
+    ServoController ctrl(*robot_, c);
+    Plant plant;
+    FakeTracker tracker;
+    const auto log = Run(ctrl, plant, tracker, 1500);
+    Eigen::VectorXd v_prev = Eigen::VectorXd::Zero(6), r_prev = Start(), v_peak = Eigen::VectorXd::Zero(6);
+    Eigen::VectorXd brake_peak = Eigen::VectorXd::Zero(6);  // the largest deceleration, rad/s²
+    for (const Cycle& k : log) {
+      const Eigen::VectorXd& v = k.cmd.reference.qd;
+      for (int j = 0; j < 6; ++j) {
+        ASSERT_LE(std::fabs(v[j]), c.max_velocity[j] * (1 + 1e-12)) << "t " << k.t << " joint " << j;
+        ASSERT_LE(std::fabs(v[j] - v_prev[j]), c.max_acceleration[j] * kDt * (1 + 1e-9)) << "t " << k.t << " joint " << j;
+        ASSERT_NEAR(k.cmd.reference.q[j] - r_prev[j], v[j] * kDt, 1e-15) << "t " << k.t << " joint " << j;
+        // No overshoot: the reference never passes its goal, the true joints never the target.
+        const double dir = target[j] > 0 ? 1 : -1;
+        ASSERT_LE(dir * (k.cmd.reference.q[j] - k.cmd.goal[j]), 1e-12) << "t " << k.t << " joint " << j;
+        ASSERT_LE(dir * (k.q_true[j] - c.target_q[j]), c.dead_band) << "t " << k.t << " joint " << j;
+        v_peak[j] = std::max(v_peak[j], std::fabs(v[j]));
+        brake_peak[j] = std::max(brake_peak[j], dir * (v_prev[j] - v[j]) / kDt);
+      }
+      v_prev = v;
+      r_prev = k.cmd.reference.q;
+    }
+    for (int j = 0; j < 6; ++j) {
+      EXPECT_GT(v_peak[j], 0.999 * c.max_velocity[j]) << "joint " << j;  // it did saturate
+      if (gain > 10) {
+        EXPECT_NEAR(brake_peak[j], c.max_acceleration[j], 1e-9) << "joint " << j;
+      }
+    }
+    EXPECT_EQ(log.back().cmd.state, ServoState::kSettled);
+    EXPECT_LT((log.back().q_true - c.target_q).cwiseAbs().maxCoeff(), c.dead_band);
+  }
+}
+
+TEST_F(ServoControllerTest, DefaultLimitsAndTheUrdfVelocityCap) {
+  RobotModel slow = *robot_;
+  slow.joints[slow.q_joints[0]].max_velocity = 10 * kDeg;  // below the 30°/s default
+  ServoController ctrl(slow, Config(Start() + Deg({40, 40, 20, 40, 40, 40})));
+  Plant plant;
+  FakeTracker tracker;
+  const auto log = Run(ctrl, plant, tracker, 1000);
+  Eigen::VectorXd v_prev = Eigen::VectorXd::Zero(6), v_peak = Eigen::VectorXd::Zero(6);
+  double a_peak = 0;
+  for (const Cycle& k : log) {
+    v_peak = v_peak.cwiseMax(k.cmd.reference.qd.cwiseAbs());
+    a_peak = std::max(a_peak, (k.cmd.reference.qd - v_prev).cwiseAbs().maxCoeff() / kDt);
+    v_prev = k.cmd.reference.qd;
+  }
+  EXPECT_NEAR(v_peak[0], 10 * kDeg, 1e-12);
+  for (int j = 1; j < 6; ++j) EXPECT_NEAR(v_peak[j], 30 * kDeg, 1e-12) << "joint " << j;
+  EXPECT_NEAR(a_peak, 120 * kDeg, 1e-9);
+}
+
+/// The largest excursion of the true joints past the target, against the direction of the step.
+double Overshoot(const std::vector<Cycle>& log, const Eigen::VectorXd& target, const Eigen::VectorXd& step) {
+  double worst = 0;
+  for (const Cycle& k : log)
+    for (int j = 0; j < 6; ++j) worst = std::max(worst, (step[j] > 0 ? 1 : -1) * (k.q_true[j] - target[j]));
+  return worst;
+}
+
+TEST_F(ServoControllerTest, LatencyCompensationPreventsOvershoot) {
+  const Eigen::VectorXd step = Deg({10, -10, 8, -6, 12, -10});
+  double overshoot[2];
+  ServoState end[2];
+  for (int comp = 0; comp < 2; ++comp) {
+    ServoConfig c = Config(Start() + step);
+    c.gain = 4;
+    c.latency_compensation = comp == 1;
+    ServoController ctrl(*robot_, c);
+    Plant plant;
+    FakeTracker tracker;
+    tracker.latency = 0.15;
+    const auto log = Run(ctrl, plant, tracker, 1500);
+    overshoot[comp] = Overshoot(log, c.target_q, step);
+    end[comp] = log.back().cmd.state;
+  }
+  // Compensated: c = q_v - e(t_v) is the offset exactly, the goal never moves, nothing passes it.
+  EXPECT_LE(overshoot[1], 1e-9);
+  EXPECT_EQ(end[1], ServoState::kSettled);
+  // Uncompensated, the 150 ms old estimate reads as now: gain x latency = 0.6 overshoots.
+  EXPECT_GT(overshoot[0], 0.5 * kDeg);
+}
+
+TEST_F(ServoControllerTest, LostStopsWithinBrakingDistanceHoldsAndResumes) {
+  ServoConfig c = Config(Start() + Deg({60, 0, 0, 0, 0, 0}));
+  ServoController ctrl(*robot_, c);
+  Plant plant;
+  FakeTracker tracker;
+  const int lost_from = 250, lost_to = 500;  // 1 s to 2 s: moving at 30°/s on joint 0
+  int new_after_loss = 0, resumed_at = -1;
+  double last_time = -1;
+  const auto log = Run(ctrl, plant, tracker, 1250, [&](int k, ServoInput& in) {
+    in.lost = k >= lost_from && k < lost_to;
+    if (k >= lost_to && in.estimate_time != last_time && ++new_after_loss == c.resume_frames) resumed_at = k;
+    last_time = in.estimate_time;
+  });
+  const double v0 = log[lost_from - 2].cmd.reference.qd[0];
+  ASSERT_NEAR(v0, 30 * kDeg, 1e-12);
+  const double a = 120 * kDeg;
+  const int stop_cycles = static_cast<int>(std::ceil(v0 / (a * kDt) - 1e-9)) + 1;
+  const double r_lost = log[lost_from - 2].cmd.reference.q[0];
+  for (int k = lost_from; k < lost_to; ++k) {
+    const Cycle& cy = log[k - 1];
+    ASSERT_EQ(cy.cmd.state, ServoState::kStoppingLost) << "cycle " << k;
+    if (k - lost_from + 1 >= stop_cycles) {
+      ASSERT_EQ(cy.cmd.reference.qd[0], 0) << "cycle " << k;
+    }
+    ASSERT_LE(cy.cmd.reference.q[0] - r_lost, v0 * v0 / (2 * a) + v0 * kDt) << "cycle " << k;
+  }
+  const double r_held = log[lost_to - 2].cmd.reference.q[0];
+  // Held: not moving while lost, nor after until resume_frames new good estimates have come.
+  ASSERT_GT(resumed_at, lost_to);
+  for (int k = lost_from + stop_cycles; k < resumed_at; ++k) ASSERT_EQ(log[k - 1].cmd.reference.q[0], r_held);
+  EXPECT_EQ(log[resumed_at - 2].cmd.state, ServoState::kStoppingLost);
+  EXPECT_EQ(log[resumed_at - 1].cmd.state, ServoState::kMoving);
+  EXPECT_GT(log[resumed_at - 1].cmd.reference.qd[0], 0);
+}
+
+TEST_F(ServoControllerTest, NeededJointUnobservableStops) {
+  ServoController ctrl(*robot_, Config(Start() + Deg({30, 30, 0, 0, 0, 0})));
+  Plant plant;
+  FakeTracker tracker;
+  const auto log = Run(ctrl, plant, tracker, 750, [](int k, ServoInput& in) {
+    if (k >= 400 && in.has_estimate) in.q_std[1] = INFINITY;
+  });
+  EXPECT_GT(log[398].cmd.reference.qd.cwiseAbs().maxCoeff(), 0);
+  for (int k = 400; k <= 750; ++k) ASSERT_EQ(log[k - 1].cmd.state, ServoState::kStoppingUnobservable) << k;
+  EXPECT_EQ(log.back().cmd.reference.qd.cwiseAbs().maxCoeff(), 0);
+  EXPECT_GT((log.back().q_true - ctrl.target()).cwiseAbs().maxCoeff(), 1 * kDeg);  // stopped short
+}
+
+TEST_F(ServoControllerTest, UnneededJointUnobservableDoesNotStop) {
+  // Joint 5's target is its start: not needed (required_joints empty). Its estimate is useless
+  // (+inf std, NaN), so its correction stays 0: its reference never moves.
+  ServoController ctrl(*robot_, Config(Start() + Deg({10, -10, 5, 0, 5, 0})));
+  Plant plant;
+  plant.offset = Deg({2, -2, 1.5, 0, 2, -2});
+  FakeTracker tracker;
+  const auto log = Run(ctrl, plant, tracker, 1000, [](int, ServoInput& in) {
+    if (!in.has_estimate) return;
+    in.q_std[5] = INFINITY;
+    in.q_estimate[5] = NAN;
+  });
+  bool started = false;
+  for (const Cycle& k : log) {
+    started = started || k.cmd.state != ServoState::kStoppingUnobservable;
+    if (started) {
+      ASSERT_NE(k.cmd.state, ServoState::kStoppingUnobservable) << "t " << k.t;
+    }
+    ASSERT_EQ(k.cmd.reference.q[5], Start()[5]);
+  }
+  EXPECT_TRUE(started);
+  EXPECT_EQ(log.back().cmd.state, ServoState::kSettled);
+  for (int j = 0; j < 5; ++j) EXPECT_NEAR(log.back().q_true[j], ctrl.target()[j], 0.05 * kDeg) << "joint " << j;
+  // With required_joints naming joint 5, the same input stops it.
+  ServoConfig c = Config(Start() + Deg({10, -10, 5, 0, 5, 0}));
+  c.required_joints = {0, 5};
+  ServoController strict(*robot_, c);
+  Plant p2;
+  FakeTracker t2;
+  const auto log2 = Run(strict, p2, t2, 500, [](int, ServoInput& in) {
+    if (in.has_estimate) in.q_std[5] = INFINITY;
+  });
+  for (const Cycle& k : log2) ASSERT_EQ(k.cmd.state, ServoState::kStoppingUnobservable);
+  EXPECT_EQ(log2.back().cmd.reference.q, Start());
+}
+
+TEST_F(ServoControllerTest, HoldsUntilTheFirstEstimates) {
+  ServoConfig c = Config(Start() + Deg({10, 0, 0, 0, 0, 0}));
+  ServoController ctrl(*robot_, c);
+  Plant plant;
+  FakeTracker tracker;
+  tracker.latency = 0.5;  // the first estimate is out at 0.532 s, frames every 32 ms
+  const auto log = Run(ctrl, plant, tracker, 300);
+  int first_move = -1;
+  for (const Cycle& k : log) {
+    if (k.cmd.state != ServoState::kStoppingUnobservable) {
+      first_move = static_cast<int>(std::lround(k.t / kDt));
+      break;
+    }
+    ASSERT_EQ(k.cmd.reference.q, Start());
+    ASSERT_EQ(k.cmd.reference.qd.cwiseAbs().maxCoeff(), 0);
+  }
+  // The third new estimate (resume_frames) comes out at frame time 0.096 s + 0.5 s.
+  EXPECT_EQ(first_move, 149);
+}
+
+TEST_F(ServoControllerTest, SpeedScaleZeroIsAProtectiveStopAndHalfIsHalfSpeed) {
+  ServoConfig c = Config(Start() + Deg({60, 0, 0, 0, 0, 0}));
+  {
+    ServoController ctrl(*robot_, c);
+    Plant plant;
+    FakeTracker tracker;
+    const auto log = Run(ctrl, plant, tracker, 1000, [](int k, ServoInput& in) {
+      if (k >= 250 && k < 350) in.speed_scale = 0;
+    });
+    const double v0 = log[248].cmd.reference.qd[0];
+    ASSERT_NEAR(v0, 30 * kDeg, 1e-12);
+    for (int k = 250; k < 350; ++k) {
+      ASSERT_EQ(log[k - 1].cmd.state, ServoState::kProtectiveStop);
+      if (k >= 250 + 63) {
+        ASSERT_EQ(log[k - 1].cmd.reference.qd[0], 0);  // 0.25 s at 120°/s²
+      }
+    }
+    // The safety monitor lets go: it moves on at once (the estimates were good throughout).
+    EXPECT_EQ(log[349].cmd.state, ServoState::kMoving);
+    EXPECT_GT(log[349].cmd.reference.qd[0], 0);
+  }
+  {
+    ServoController ctrl(*robot_, c);
+    Plant plant;
+    FakeTracker tracker;
+    const auto log = Run(ctrl, plant, tracker, 2000, [](int, ServoInput& in) { in.speed_scale = 0.5; });
+    double v_peak = 0;
+    for (const Cycle& k : log) {
+      v_peak = std::max(v_peak, k.cmd.reference.qd.cwiseAbs().maxCoeff());
+      ASSERT_EQ(k.cmd.speed_scale, 0.5);
+    }
+    EXPECT_NEAR(v_peak, 15 * kDeg, 1e-12);
+    EXPECT_EQ(log[500].cmd.state, ServoState::kSlowed);
+    EXPECT_EQ(log.back().cmd.state, ServoState::kSettled);
+  }
+}
+
+TEST_F(ServoControllerTest, ReferenceStaysWithinJointLimits) {
+  const double upper = robot_->UpperLimits()[2];
+  Eigen::VectorXd target = Start();
+  target[2] = upper + 5 * kDeg;  // beyond the limit: the reference stops at it
+  ServoConfig c = Config(target);
+  c.enabled = false;
+  ServoController ctrl(*robot_, c);
+  Plant plant;
+  FakeTracker tracker;
+  const auto log = Run(ctrl, plant, tracker, 1500);
+  for (const Cycle& k : log) ASSERT_LE(k.cmd.reference.q[2], upper);
+  EXPECT_NEAR(log.back().cmd.reference.q[2], upper, c.dead_band);
+  EXPECT_EQ(log.back().cmd.state, ServoState::kSettled);
+}
+
+TEST_F(ServoControllerTest, TcpTargetIsSolvedAtReset) {
+  const Eigen::VectorXd q_goal = Start() + Deg({15, 10, -10, 20, -15, 30});
+  const int tool0 = robot_->LinkIndex("tool0");
+  ServoConfig c;
+  c.target_kind = ServoConfig::TargetKind::kTcp;
+  c.T_base_tcp_target = ForwardKinematics(*robot_, q_goal)[tool0];
+  ServoController ctrl(*robot_, c);
+  ctrl.Reset({0, Start(), Eigen::VectorXd::Zero(6)});
+  const Eigen::Isometry3d T = ForwardKinematics(*robot_, ctrl.target())[tool0];
+  EXPECT_LT((T.translation() - c.T_base_tcp_target.translation()).norm(), 1e-4);
+  EXPECT_LT(Eigen::AngleAxisd(T.linear().transpose() * c.T_base_tcp_target.linear()).angle(), 0.01 * kDeg);
+
+  c.T_base_tcp_target.translation() += Eigen::Vector3d(2, 0, 0);  // 2 m further: out of reach
+  ServoController far(*robot_, c);
+  try {
+    far.Reset({0, Start(), Eigen::VectorXd::Zero(6)});
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.rfind("servo.target_tcp: cannot be reached from the start configuration: the closest pose of tool0 "
+                      "found is ", 0), 0u) << m;
+    EXPECT_NE(m.find(" mm and "), std::string::npos) << m;
+  }
+
+  c.tcp_link = "no_such_link";
+  try {
+    ServoController bad(*robot_, c);
+    FAIL() << "expected config::ConfigError";
+  } catch (const config::ConfigError& e) {
+    EXPECT_STREQ(e.what(), "servo.tcp_link: expected a link of abb_irb120_3_58, got no_such_link");
+  }
+}
+
+template <typename E, typename F>
+std::string ErrorOf(F&& f) {
+  try {
+    f();
+  } catch (const E& e) {
+    return e.what();
+  }
+  return "(no exception)";
+}
+
+TEST_F(ServoControllerTest, BadConfigAndInputThrowWithTheirMessages) {
+  ServoConfig c = Config(Start());
+  c.gain = 0;
+  EXPECT_EQ(ErrorOf<config::ConfigError>([&] { ServoController x(*robot_, c); }),
+            "servo.gain: expected in [0.01, 100], got 0");
+  c = Config(Deg({1, 2, 3, 4, 5}));
+  EXPECT_EQ(ErrorOf<config::ConfigError>([&] { ServoController x(*robot_, c); }),
+            "servo.target_deg: expected 6 values, got 5");
+
+  ServoController ctrl(*robot_, Config(Start()));
+  ServoInput in;
+  in.time = 1;
+  in.feedback = {1, Start(), {}};
+  EXPECT_EQ(ErrorOf<std::logic_error>([&] { ctrl.Update(in); }), "ServoController::Update: called before Reset()");
+  ctrl.Reset({0, Start(), {}});
+  ctrl.Update(in);
+
+  ServoInput back = in;
+  back.time = back.feedback.time = 0.5;
+  EXPECT_EQ(ErrorOf<std::invalid_argument>([&] { ctrl.Update(back); }),
+            "ServoController::Update: time: expected >= 1 s (the last cycle's), got 0.5 s");
+  ServoInput old_feedback = in;
+  old_feedback.time = 1.1;
+  old_feedback.feedback.time = 0.9;
+  EXPECT_EQ(ErrorOf<std::invalid_argument>([&] { ctrl.Update(old_feedback); }),
+            "ServoController::Update: feedback.time: expected >= 1 s (the last feedback's), got 0.9 s");
+  ServoInput short_q = in;
+  short_q.feedback.q = Deg({1, 2, 3, 4, 5});
+  EXPECT_EQ(ErrorOf<std::invalid_argument>([&] { ctrl.Update(short_q); }),
+            "ServoController::Update: feedback.q: expected 6 values, got 5");
+  ServoInput nan_q = in;
+  nan_q.feedback.q[2] = NAN;
+  EXPECT_EQ(ErrorOf<std::invalid_argument>([&] { ctrl.Update(nan_q); }),
+            "ServoController::Update: feedback.q: expected finite values, got nan for joint_3");
+  ServoInput short_std = in;
+  short_std.has_estimate = true;
+  short_std.q_estimate = Start();
+  short_std.q_std = Eigen::VectorXd::Zero(3);
+  EXPECT_EQ(ErrorOf<std::invalid_argument>([&] { ctrl.Update(short_std); }),
+            "ServoController::Update: q_std: expected 6 values, got 3");
+  ServoInput nan_scale = in;
+  nan_scale.speed_scale = NAN;
+  EXPECT_EQ(ErrorOf<std::invalid_argument>([&] { ctrl.Update(nan_scale); }),
+            "ServoController::Update: speed_scale: expected a number in [0, 1], got nan");
+  EXPECT_EQ(ErrorOf<std::invalid_argument>([&] { ctrl.Reset({0, Deg({1, 2}), {}}); }),
+            "ServoController::Reset: start.q: expected 6 values, got 2");
+}
+
+}  // namespace
+}  // namespace armsight::control
