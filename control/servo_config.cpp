@@ -16,6 +16,7 @@ const std::vector<config::Field<ServoConfig>>& ServoFields() {
       config::Number("gain", &S::gain, Range::Closed(0.01, 100)),
       config::Angle("dead_band_deg", &S::dead_band, Range::Closed(0, 10)),
       config::Angle("max_std_deg", &S::max_std, Range::Above(0)),
+      config::Integer("unobservable_frames", &S::unobservable_frames, Range::Closed(1, 1000)),
       config::Integer("resume_frames", &S::resume_frames, Range::Closed(1, 1000)),
       config::Flag("latency_compensation", &S::latency_compensation),
   };

@@ -9,7 +9,8 @@
 ///     max_velocity_deg_s: 30                  # one value, or one per joint
 ///     max_acceleration_deg_s2: 120            # one value, or one per joint
 ///     dead_band_deg: 0.05
-///     max_std_deg: 1.0                        # a needed joint less certain than this: stop
+///     max_std_deg: 3.0                        # a needed joint less certain than this: stop
+///     unobservable_frames: 3                  # ... for this many new estimates in a row
 ///     resume_frames: 3
 ///     latency_compensation: true
 ///     enabled: true                           # false: open loop (encoders only)
@@ -42,10 +43,13 @@ struct ServoConfig {
   double dead_band = 0.05 * config::kDegree;  ///< rad: a joint closer than this to its goal is not moved
   /// rad: a joint the controller moves (or `required_joints`) whose estimate std is above this
   /// (or +inf: unobservable) stops the robot.
-  double max_std = 1.0 * config::kDegree;
+  double max_std = 3.0 * config::kDegree;
   /// 0-based joints the controller needs to see; empty: every joint whose target differs from
   /// the start by more than the dead band... and all joints that the scenario scores.
   std::vector<int> required_joints;
+  /// New estimates in a row a needed joint must be above max_std before it stops the robot (a
+  /// tracker's std spikes for a frame while it probes a joint; a lost track stops at once).
+  int unobservable_frames = 3;
   /// Good estimates in a row after a stop (lost, unobservable) before the controller moves again.
   int resume_frames = 3;
   /// Carry the estimate from its frames' time to the command time by the encoders' motion since

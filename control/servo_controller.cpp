@@ -140,6 +140,7 @@ void ServoController::Reset(const JointFeedback& start) {
   stop_reason_ = config_.enabled ? ServoState::kStoppingUnobservable : ServoState::kMoving;
   good_in_a_row_ = 0;
   had_estimate_ = false;
+  bad_in_a_row_.assign(static_cast<size_t>(model_.dof()), 0);
   last_estimate_time_ = 0;
   started_ = true;
 }
@@ -219,7 +220,13 @@ ServoCommand ServoController::Update(const ServoInput& in) {
     const Eigen::VectorXd e_v = config_.latency_compensation ? EncoderAt(in.estimate_time) : in.feedback.q;
     for (int j = 0; j < n; ++j) {
       const bool ok = joint_ok(j);
-      if (!ok && needed_[j]) needed_ok = false;
+      int& bad = bad_in_a_row_[static_cast<size_t>(j)];
+      if (ok) {
+        bad = 0;
+      } else if (new_estimate) {
+        ++bad;
+      }
+      if (bad >= config_.unobservable_frames && needed_[j]) needed_ok = false;
       if (ok && !in.lost) correction_[j] = in.q_estimate[j] - e_v[j];
     }
   }

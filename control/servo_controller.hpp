@@ -111,6 +111,7 @@ class ServoController {
   int good_in_a_row_ = 0;  ///< new good estimates since the stop's cause went away
   ServoState stop_reason_ = ServoState::kMoving;
   bool had_estimate_ = false;
+  std::vector<int> bad_in_a_row_;  ///< per joint: new estimates in a row above max_std
   double last_estimate_time_ = 0;
   std::deque<JointFeedback> history_;  ///< feedback of the last seconds, oldest first
 };

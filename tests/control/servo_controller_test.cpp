@@ -323,9 +323,27 @@ TEST_F(ServoControllerTest, NeededJointUnobservableStops) {
     if (k >= 400 && in.has_estimate) in.q_std[1] = INFINITY;
   });
   EXPECT_GT(log[398].cmd.reference.qd.cwiseAbs().maxCoeff(), 0);
-  for (int k = 400; k <= 750; ++k) ASSERT_EQ(log[k - 1].cmd.state, ServoState::kStoppingUnobservable) << k;
+  // unobservable_frames (3) new estimates (one every 8 cycles) above max_std stop it: by cycle
+  // 400 + 3 x 8, and not before the second of them.
+  EXPECT_EQ(ctrl.config().unobservable_frames, 3);
+  for (int k = 400; k < 400 + 8; ++k) ASSERT_NE(log[k - 1].cmd.state, ServoState::kStoppingUnobservable) << k;
+  for (int k = 400 + 3 * 8; k <= 750; ++k) ASSERT_EQ(log[k - 1].cmd.state, ServoState::kStoppingUnobservable) << k;
   EXPECT_EQ(log.back().cmd.reference.qd.cwiseAbs().maxCoeff(), 0);
   EXPECT_GT((log.back().q_true - ctrl.target()).cwiseAbs().maxCoeff(), 1 * kDeg);  // stopped short
+}
+
+TEST_F(ServoControllerTest, AOneFrameStdSpikeOnANeededJointDoesNotStop) {
+  // A tracker's std jumps for one frame while it probes a joint: not a reason to stop.
+  ServoController ctrl(*robot_, Config(Start() + Deg({30, 30, 0, 0, 0, 0})));
+  Plant plant;
+  FakeTracker tracker;
+  const auto log = Run(ctrl, plant, tracker, 2000, [](int, ServoInput& in) {
+    if (in.has_estimate && std::fmod(in.estimate_time, 0.32) < 0.016) in.q_std[1] = 10 * kDeg;  // every 10th frame
+  });
+  int moving = 0;
+  for (int k = 300; k <= 400; ++k) moving += log[k - 1].cmd.state == ServoState::kMoving;
+  EXPECT_EQ(moving, 101);
+  EXPECT_LT((log.back().q_true - ctrl.target()).cwiseAbs().maxCoeff(), 0.05 * kDeg);
 }
 
 TEST_F(ServoControllerTest, UnneededJointUnobservableDoesNotStop) {
