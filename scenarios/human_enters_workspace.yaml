@@ -18,8 +18,8 @@ environment:
       length: 0.35
       path:                              # the capsule along y (its z axis turned onto -y), tip first
         - {t: 0.0, xyz: [0.38, -1.6, 0.5], rpy_deg: [90, 0, 0]}
-        - {t: 1.2, xyz: [0.38, -0.55, 0.5], rpy_deg: [90, 0, 0]}
-        - {t: 3.5, xyz: [0.38, -0.55, 0.5], rpy_deg: [90, 0, 0]}
+        - {t: 1.2, xyz: [0.38, -0.45, 0.5], rpy_deg: [90, 0, 0]}
+        - {t: 3.5, xyz: [0.38, -0.45, 0.5], rpy_deg: [90, 0, 0]}
         - {t: 4.5, xyz: [0.38, -1.6, 0.5], rpy_deg: [90, 0, 0]}
 trajectory:
   start_deg: [20, 25, -15, 0, 40, 0]

@@ -56,6 +56,8 @@ double PointUncertainty(const RobotModel& model, const Eigen::VectorXd& q, const
 
 }  // namespace
 
+control::KnownObject KnownObjectOf(const sim::PlacedObject& o) { return ToKnown(o.name, o.shape, o.T_world_object); }
+
 std::vector<control::KnownObject> KnownEnvironment(const sim::Environment& env) {
   std::vector<control::KnownObject> known;
   if (env.table.enabled) known.push_back(ToKnown(sim::Environment::kTableName, env.table.shape(), env.table.T_world_table()));

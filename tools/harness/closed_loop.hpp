@@ -105,6 +105,9 @@ std::vector<ClosedLoopRow> OpenLoopBaseline(const Scenario& s);
 /// it never does.
 double SettlingTime(const std::vector<ClosedLoopRow>& rows, double band_m);
 
+/// An environment object (an occluder at some instant) as a KnownObject (its shape and pose).
+control::KnownObject KnownObjectOf(const sim::PlacedObject& object);
+
 /// Known static objects the cell has (the table, environment.obstacles) as the detector takes them.
 std::vector<control::KnownObject> KnownEnvironment(const sim::Environment& environment);
 

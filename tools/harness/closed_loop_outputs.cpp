@@ -89,11 +89,14 @@ nlohmann::ordered_json SafetySummary(const Scenario& s, const ClosedLoop& loop, 
     if (std::isnan(zone) && r.true_distance_m < r.protective_distance_m + s.safety.separation.slow_margin_m) zone = r.t;
     if (!std::isnan(stop_cmd) && std::isnan(stopped) && r.max_joint_speed < kAtRest) stopped = r.t;
   }
-  // The person (a moving occluder) inside the monitored workspace: its centre in the box, at a frame instant.
+  // The person (a moving occluder) reaching into the monitored workspace: the point of the box
+  // nearest its centre inside it, at a frame instant.
   const int first_occluder = static_cast<int>(s.environment.obstacles.size());
   for (const ClosedLoopRow& r : rows) {
     for (int k = first_occluder; k < s.environment.ObjectCount() && std::isnan(entry); ++k) {
-      if (box.contains(s.environment.ObjectAt(k, r.t).T_world_object.translation())) entry = r.t;
+      const sim::PlacedObject o = s.environment.ObjectAt(k, r.t);
+      const Eigen::Vector3d c = o.T_world_object.translation();
+      if (KnownObjectOf(o).SignedDistance(c.cwiseMax(box.min()).cwiseMin(box.max())) <= 0) entry = r.t;
     }
     if (!std::isnan(entry)) break;
   }
@@ -108,6 +111,8 @@ nlohmann::ordered_json SafetySummary(const Scenario& s, const ClosedLoop& loop, 
   j["person_enters_protective_zone_s"] = Num(zone, 3);
   j["first_detection_s"] = Num(detected, 3);
   j["stop_command_s"] = Num(stop_cmd, 3);
+  // Only a stop that was acted on brings the robot to rest.
+  if (!s.safety.enabled) stopped = NAN;
   j["robot_at_rest_s"] = Num(stopped, 3);
   j["reaction_time_s"] = Num(stopped - zone, 3);
   // Contacts with people: Bullet's onsets between a robot link and a moving occluder.
@@ -215,17 +220,22 @@ std::string ClosedLoopReport(const Scenario& s, const nlohmann::ordered_json& se
   }
   if (!safety.is_null()) {
     f << "## Collision awareness (speed and separation monitoring)\n\n";
-    f << (safety["enabled"].get<bool>() ? "Safety on" : "Safety monitored only (`safety.enabled: false`): the robot is never slowed")
-      << ". Protective stops: " << safety["protective_stops"].get<int>() << " (" << safety["stop_cycles"].get<int>() << " cycles stopped, "
-      << safety["slow_cycles"].get<int>() << " slowed)";
+    const bool on = safety["enabled"].get<bool>();
+    f << (on ? "Safety on" : "Safety monitored only (`safety.enabled: false`): the robot is never slowed, the decisions are what the monitor would have done")
+      << ". Protective stops: " << safety["protective_stops"].get<int>() << " (" << safety["stop_cycles"].get<int>() << " cycles "
+      << (on ? "stopped, " : "it would have stopped, ") << safety["slow_cycles"].get<int>() << " slowed)";
     if (!safety["people"].get<bool>()) f << "; no person in this scenario, so every stop is a false one";
     f << ". Minimum separation: measured " << text(safety["min_separation_m"]["measured"], 3, "none") << " m, true "
       << text(safety["min_separation_m"]["true"], 3, "none") << " m.\n\n";
     if (safety["people"].get<bool>()) {
       f << "The person enters the workspace at " << text(safety["person_enters_workspace_s"], 2) << " s and the protective zone at "
         << text(safety["person_enters_protective_zone_s"], 2) << " s; first detected at " << text(safety["first_detection_s"], 2)
-        << " s; stop commanded at " << text(safety["stop_command_s"], 2) << " s; robot at rest at " << text(safety["robot_at_rest_s"], 2)
-        << " s (reaction time from entering the zone to rest: " << text(safety["reaction_time_s"], 2, "-") << " s).\n\n";
+        << " s; stop " << (on ? "commanded" : "due (not acted on)") << " at " << text(safety["stop_command_s"], 2) << " s";
+      if (on) {
+        f << "; robot at rest at " << text(safety["robot_at_rest_s"], 2) << " s (reaction time from entering the zone to rest: "
+          << text(safety["reaction_time_s"], 2, "-") << " s)";
+      }
+      f << ".\n\n";
       f << "Contacts Bullet registered between the robot and a person: **" << safety["contacts_with_people"].get<size_t>() << "**";
       if (!safety["contacts"].empty()) {
         f << " (first at " << text(safety["contacts"][0]["t"], 3) << " s, " << safety["contacts"][0]["link"].get<std::string>() << " with "

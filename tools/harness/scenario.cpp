@@ -174,8 +174,8 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   s.servo = ServoFromYaml(root["servo"], r, s.tracker_robot);
   s.safety = SafetyFromYaml(root["safety"], r);
   s.safety_monitored = root["safety"] && !root["safety"].IsNull();
-  if (const YAML::Node b = root["servo"] ? root["servo"]["settle_band_mm"] : YAML::Node()) {
-    s.settle_band_m = r.NumberAt(b, "servo.settle_band_mm", config::Range::Above(0)) * 1e-3;
+  if (s.servo && root["servo"]["settle_band_mm"]) {
+    s.settle_band_m = r.NumberAt(root["servo"]["settle_band_mm"], "servo.settle_band_mm", config::Range::Above(0)) * 1e-3;
   }
   return s;
 }
