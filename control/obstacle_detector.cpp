@@ -128,6 +128,107 @@ ObstacleDetector::ObstacleDetector(const RobotModel& model, std::vector<KnownObj
 
 ObstacleDetector::~ObstacleDetector() = default;
 
+/// One camera's coarse z-buffer of the posed robot (see Detect).
+struct ObstacleDetector::ShadowMap {
+  Eigen::Isometry3d T_camera_base = Eigen::Isometry3d::Identity();
+  double fx = 0, fy = 0, cx = 0, cy = 0, cell = 1;
+  int cols = 0, rows = 0;
+  std::vector<float> depth;  ///< per cell: the nearest robot surface depth; +inf: no robot
+
+  /// Whether the camera sees `p_base` in a robot cell at or behind the robot's surface, less `margin`.
+  bool Shadowed(const Eigen::Vector3d& p_base, double margin) const {
+    if (depth.empty()) return false;
+    const Eigen::Vector3d x = T_camera_base * p_base;
+    if (!(x.z() > 0)) return false;
+    const double u = (fx * x.x() / x.z() + cx) / cell, v = (fy * x.y() / x.z() + cy) / cell;
+    if (!(u >= 0 && v >= 0 && u < cols && v < rows)) return false;
+    return x.z() >= depth[static_cast<size_t>(v) * static_cast<size_t>(cols) + static_cast<size_t>(u)] - margin;
+  }
+};
+
+std::vector<ObstacleDetector::ShadowMap> ObstacleDetector::Shadows(const tracker::FrameSet& frames, const LinkPoses& T_base_link) const {
+  std::vector<ShadowMap> maps(frames.frames.size());
+  for (size_t c = 0; c < frames.frames.size(); ++c) {
+    const tracker::DepthFrame& f = frames.frames[c];
+    const CameraIntrinsics& K = f.intrinsics;
+    if (K.width <= 0 || K.height <= 0 || !(K.fx > 0) || !(K.fy > 0)) continue;
+    ShadowMap& m = maps[c];
+    m.T_camera_base = f.T_world_camera.inverse(Eigen::Isometry);
+    m.fx = K.fx;
+    m.fy = K.fy;
+    m.cx = K.cx;
+    m.cy = K.cy;
+    // Posed samples in the camera frame, and the nearest depth for the cell size: the samples'
+    // spacing in pixels there, so that neighbouring samples fall in neighbouring cells.
+    std::vector<Eigen::Vector3d> xs;
+    double z_min = INFINITY;
+    for (size_t l = 0; l < link_surfaces_.size(); ++l) {
+      const Eigen::Isometry3d T = m.T_camera_base * T_base_link[l];
+      for (const Eigen::Vector3d& p : link_surfaces_[l].points) {
+        xs.push_back(T * p);
+        if (xs.back().z() > 0) z_min = std::min(z_min, xs.back().z());
+      }
+    }
+    if (!std::isfinite(z_min)) continue;
+    m.cell = std::max(2.0, std::ceil(std::max(K.fx, K.fy) * kLinkResolution / z_min));
+    m.cols = static_cast<int>(std::ceil(K.width / m.cell));
+    m.rows = static_cast<int>(std::ceil(K.height / m.cell));
+    std::vector<float> raw(static_cast<size_t>(m.cols) * static_cast<size_t>(m.rows), INFINITY);
+    for (const Eigen::Vector3d& x : xs) {
+      if (!(x.z() > 0)) continue;
+      const double u = (m.fx * x.x() / x.z() + m.cx) / m.cell, v = (m.fy * x.y() / x.z() + m.cy) / m.cell;
+      if (!(u >= 0 && v >= 0 && u < m.cols && v < m.rows)) continue;
+      float& d = raw[static_cast<size_t>(v) * static_cast<size_t>(m.cols) + static_cast<size_t>(u)];
+      d = std::min(d, static_cast<float>(x.z()));
+    }
+    // Grown by one cell (the nearest depth of the 3 x 3 neighbourhood): no holes between samples.
+    m.depth.assign(raw.size(), INFINITY);
+    for (int v = 0; v < m.rows; ++v) {
+      for (int u = 0; u < m.cols; ++u) {
+        float d = INFINITY;
+        for (int dv = -1; dv <= 1; ++dv) {
+          for (int du = -1; du <= 1; ++du) {
+            const int uu = u + du, vv = v + dv;
+            if (uu >= 0 && vv >= 0 && uu < m.cols && vv < m.rows) d = std::min(d, raw[static_cast<size_t>(vv) * m.cols + uu]);
+          }
+        }
+        m.depth[static_cast<size_t>(v) * m.cols + u] = d;
+      }
+    }
+  }
+  return maps;
+}
+
+bool ObstacleDetector::SeenThrough(const tracker::FrameSet& frames, size_t from, const Eigen::Vector3d& p_base) const {
+  // Space carving: another camera whose ray to p measures clearly past it (every valid pixel of
+  // the 3 x 3 around p's projection farther than p by see_through_margin_m) looks through the
+  // place where p would be, so nothing opaque is there: p is the first camera's artefact (a ToF
+  // pixel mixing two depths, a flying pixel). A camera that sees something in front of p, or
+  // nothing, cannot tell.
+  for (size_t c = 0; c < frames.frames.size(); ++c) {
+    if (c == from) continue;
+    const tracker::DepthFrame& f = frames.frames[c];
+    const CameraIntrinsics& K = f.intrinsics;
+    if (K.width <= 0 || K.height <= 0 || f.depth.size() != static_cast<size_t>(K.width) * static_cast<size_t>(K.height)) continue;
+    const Eigen::Vector3d x = f.T_world_camera.inverse(Eigen::Isometry) * p_base;
+    if (!(x.z() > 0)) continue;
+    const long u = std::lround(K.fx * x.x() / x.z() + K.cx), v = std::lround(K.fy * x.y() / x.z() + K.cy);
+    if (u < 1 || v < 1 || u >= K.width - 1 || v >= K.height - 1) continue;
+    bool past = true;
+    int valid = 0;
+    for (long dv = -1; dv <= 1 && past; ++dv) {
+      for (long du = -1; du <= 1 && past; ++du) {
+        const float d = f.depth[static_cast<size_t>(v + dv) * static_cast<size_t>(K.width) + static_cast<size_t>(u + du)];
+        if (!(d > 0) || !std::isfinite(d)) continue;
+        ++valid;
+        past = d > x.z() + config_.see_through_margin_m;
+      }
+    }
+    if (past && valid > 0) return true;
+  }
+  return false;
+}
+
 ObstacleCloud ObstacleDetector::Detect(const tracker::FrameSet& frames, const Eigen::VectorXd& q) const {
   const LinkPoses T_base_link = ForwardKinematics(model_, q);  // throws for a bad q
   tracker::BackProjectionConfig bp;
@@ -153,10 +254,17 @@ ObstacleCloud ObstacleDetector::Detect(const tracker::FrameSet& frames, const Ei
     links.push_back({li.get(), T.inverse(Eigen::Isometry), T * li->centre, std::pow(li->radius + margin, 2)});
   }
 
+  // The robot's shadow in each camera: a coarse z-buffer of the posed model's surface samples
+  // (cells of about the samples' spacing in pixels, grown by one cell). A point that a camera
+  // sees at or behind the robot's surface in a cell the robot covers cannot be an object the
+  // robot hides: it is the robot's own measurement pushed back (ToF multipath, flying pixels).
+  const std::vector<ShadowMap> shadows = Shadows(frames, T_base_link);
+
   std::vector<Eigen::Vector3d> unexplained;
-  for (const Eigen::Vector3f& pf : cloud.points) {
-    const Eigen::Vector3d p = pf.cast<double>();
-    bool explained = false;
+  for (size_t i = 0; i < cloud.points.size(); ++i) {
+    const Eigen::Vector3d p = cloud.points[i].cast<double>();
+    const size_t cam = static_cast<size_t>(cloud.camera[i]);
+    bool explained = (cam < shadows.size() && shadows[cam].Shadowed(p, margin)) || SeenThrough(frames, cam, p);
     for (const KnownObject& o : known_) {
       if (o.SignedDistance(p) < config_.environment_margin_m) {
         explained = true;

@@ -9,6 +9,7 @@
 /// towards them.
 
 #include "control/safety_config.hpp"
+#include "robots/kinematics.hpp"
 #include "robots/robot_model.hpp"
 #include "robots/surface_cloud.hpp"
 #include "tracker/depth_frame.hpp"
@@ -80,6 +81,10 @@ class ObstacleDetector {
   const std::vector<SurfaceCloud>& link_surfaces() const { return link_surfaces_; }
 
  private:
+  struct ShadowMap;  ///< one camera's coarse z-buffer of the posed robot
+  bool SeenThrough(const tracker::FrameSet& frames, size_t from, const Eigen::Vector3d& p_base) const;
+  std::vector<ShadowMap> Shadows(const tracker::FrameSet& frames, const LinkPoses& T_base_link) const;
+
   const RobotModel& model_;
   std::vector<KnownObject> known_;
   ObstacleConfig config_;

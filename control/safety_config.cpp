@@ -32,6 +32,7 @@ const std::vector<config::Field<ObstacleConfig>>& ObstacleFields() {
   static const std::vector<config::Field<O>> f = {
       config::Number("robot_margin_m", &O::robot_margin_m, Range::Closed(0, 1)),
       config::Number("environment_margin_m", &O::environment_margin_m, Range::Closed(0, 1)),
+      config::Number("see_through_margin_m", &O::see_through_margin_m, Range::Closed(0, 1)),
       config::Number("voxel_m", &O::voxel_m, Range::Closed(0.001, 1)),
       config::Integer("min_cluster_voxels", &O::min_cluster_voxels, Range::Closed(1, 100000)),
       config::Integer("pixel_stride", &O::pixel_stride, Range::Closed(1, 64)),

@@ -15,8 +15,9 @@
 ///     confirm_frames: 2             # an obstacle acts once seen in this many frames in a row
 ///     robot_margin_m: 0.05          # points this close to the posed robot model are the robot
 ///     environment_margin_m: 0.03    # ... to a known object (table, fixtures) are that object
+///     see_through_margin_m: 0.05    # a point another camera sees this far past is not there
 ///     voxel_m: 0.03
-///     min_cluster_voxels: 4
+///     min_cluster_voxels: 10
 ///     workspace_min: [-1.2, -1.2, -0.02]   # monitored volume, base frame, m
 ///     workspace_max: [1.2, 1.2, 1.6]
 
@@ -33,8 +34,10 @@ struct ObstacleConfig {
   Eigen::AlignedBox3d workspace{Eigen::Vector3d(-1.2, -1.2, -0.02), Eigen::Vector3d(1.2, 1.2, 1.6)};
   double robot_margin_m = 0.05;
   double environment_margin_m = 0.03;
+  /// m: a point another camera sees clearly past (its depth there farther by this) is not there.
+  double see_through_margin_m = 0.05;
   double voxel_m = 0.03;
-  int min_cluster_voxels = 4;
+  int min_cluster_voxels = 10;
   int pixel_stride = 2;  ///< every n-th pixel of each frame
   void ValidateOrThrow() const;
 };
