@@ -134,6 +134,31 @@ TEST(RobotBelief, CompliantJointsSagUnderGravity) {
   EXPECT_FALSE(s.belief.IsTruth());
 }
 
+// A payload's mass joins its link: the gravity torques grow by exactly J(p)^T m g at the
+// payload's point (virtual work, computed here from the Jacobian: a second route), and the
+// tracker's model has neither its mass nor its shape.
+TEST(RobotBelief, APayloadsMassJoinsItsLink) {
+  const std::string payload =
+      "belief.robot.unmodelled=[{name: payload, link: link_6, shape: box, size: [0.06, 0.06, 0.04], xyz: [0.03, 0, 0.02], mass_kg: 1.5}]";
+  const Scenario with = LoadScenario(Moving(), {payload});
+  const Scenario without = LoadScenario(Moving());
+  Eigen::VectorXd q(6);
+  q << 0.2, 0.5, -0.3, 0.4, 0.7, 0.1;
+  const int link = with.robot.LinkIndex("link_6");
+  const Eigen::Vector3d p = ForwardKinematics(with.robot, q)[static_cast<size_t>(link)] * Eigen::Vector3d(0.03, 0, 0.02);
+  const Eigen::Matrix3Xd J = PointJacobian(with.robot, ForwardKinematics(with.robot, q), link, p);
+  const Eigen::VectorXd extra = J.transpose() * (1.5 * with.physics.gravity);
+  const Eigen::VectorXd tau_with = GravityTorques(with.robot, q, with.physics.gravity);
+  const Eigen::VectorXd tau_without = GravityTorques(without.robot, q, without.physics.gravity);
+  EXPECT_LT((tau_with - tau_without - extra).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_GT(std::abs(extra[1]), 1.0);  // the shoulder carries it: N m
+  EXPECT_NEAR(with.robot.TotalMass(), without.robot.TotalMass() + 1.5, 1e-12);
+  EXPECT_NEAR(with.tracker_robot.TotalMass(), without.robot.TotalMass(), 1e-12);
+  EXPECT_EQ(ErrorOf([&] { LoadScenario(Moving(), {"belief.robot.unmodelled=[{name: p, link: link_6, shape: sphere, radius: 0.02, mass_kg: -1}]"}); }),
+            "--set belief.robot.unmodelled=[{name: p, link: link_6, shape: sphere, radius: 0.02, mass_kg: -1}]: "
+            "belief.robot.unmodelled[0].mass_kg: expected in [0, 1000], got -1");
+}
+
 // The tracker fits its own model to what it sees: with every joint zero 1 deg off, its joint
 // readings are off by about that, while where it puts the tool stays about right.
 TEST(RobotBelief, AWrongRobotCostsJointAccuracyNotTheTool) {
