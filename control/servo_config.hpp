@@ -41,11 +41,13 @@ struct ServoConfig {
   /// The velocity is never above a joint's URDF velocity limit (where the URDF gives one).
   Eigen::VectorXd max_velocity, max_acceleration;
   double dead_band = 0.05 * config::kDegree;  ///< rad: a joint closer than this to its goal is not moved
-  /// rad: a joint the controller moves (or `required_joints`) whose estimate std is above this
-  /// (or +inf: unobservable) stops the robot.
+  /// rad: a needed joint whose estimate std is above this (or +inf: unobservable) for
+  /// unobservable_frames new estimates stops the robot.
   double max_std = 3.0 * config::kDegree;
-  /// 0-based joints the controller needs to see; empty: every joint whose target differs from
-  /// the start by more than the dead band... and all joints that the scenario scores.
+  /// 0-based joints the controller needs to see. Empty: every joint whose target differs from
+  /// the start by more than the dead band, once the cameras have seen it (within max_std); a
+  /// joint they never saw (a bare flange's roll) is then driven by its encoder alone. Given:
+  /// these joints, seen or not (the robot does not move until they are).
   std::vector<int> required_joints;
   /// New estimates in a row a needed joint must be above max_std before it stops the robot (a
   /// tracker's std spikes for a frame while it probes a joint; a lost track stops at once).

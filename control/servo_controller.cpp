@@ -141,6 +141,7 @@ void ServoController::Reset(const JointFeedback& start) {
   good_in_a_row_ = 0;
   had_estimate_ = false;
   bad_in_a_row_.assign(static_cast<size_t>(model_.dof()), 0);
+  seen_.assign(static_cast<size_t>(model_.dof()), false);
   last_estimate_time_ = 0;
   started_ = true;
 }
@@ -223,10 +224,15 @@ ServoCommand ServoController::Update(const ServoInput& in) {
       int& bad = bad_in_a_row_[static_cast<size_t>(j)];
       if (ok) {
         bad = 0;
+        seen_[static_cast<size_t>(j)] = true;
       } else if (new_estimate) {
         ++bad;
       }
-      if (bad >= config_.unobservable_frames && needed_[j]) needed_ok = false;
+      // A needed joint that the cameras have seen and then lose stops the robot; one they never
+      // saw (a bare flange's roll) is driven by its encoder alone (c stays 0) unless
+      // required_joints names it.
+      const bool relied_on = seen_[static_cast<size_t>(j)] || !config_.required_joints.empty();
+      if (bad >= config_.unobservable_frames && needed_[j] && relied_on) needed_ok = false;
       if (ok && !in.lost) correction_[j] = in.q_estimate[j] - e_v[j];
     }
   }

@@ -17,7 +17,8 @@
 /// held to the braking distance (it can stop at a_max within |r* - r|: no overshoot, see
 /// BrakingSpeed in servo_controller.cpp); the reference's qd is v. A joint whose estimate is
 /// not usable (std above max_std, or not finite) keeps its last correction c. Open
-/// loop (enabled: false) is c = 0. A lost track, or a needed joint whose std exceeds max_std,
+/// loop (enabled: false) is c = 0. A lost track, or a needed joint whose std exceeds max_std
+/// for unobservable_frames new estimates after the cameras had seen it (servo_config.hpp),
 /// stops the robot at a_max (a controlled stop, ISO 10218 category 2) with r* frozen; it moves
 /// again after resume_frames good estimates (new ones: a repeated estimate_time does not count).
 /// Speed scale 0 is a protective stop the same way, but it moves again as soon as the scale is
@@ -112,6 +113,7 @@ class ServoController {
   ServoState stop_reason_ = ServoState::kMoving;
   bool had_estimate_ = false;
   std::vector<int> bad_in_a_row_;  ///< per joint: new estimates in a row above max_std
+  std::vector<bool> seen_;         ///< per joint: some estimate had it within max_std
   double last_estimate_time_ = 0;
   std::deque<JointFeedback> history_;  ///< feedback of the last seconds, oldest first
 };

@@ -28,8 +28,11 @@ std::optional<control::ServoConfig> ServoFromYaml(const YAML::Node& node, const 
   config::ReadFields(node, r, key, control::ServoFields(), c,
                      {"target_deg", "target_tcp", "max_velocity_deg_s", "max_acceleration_deg_s2", "required_joints", "settle_band_mm"});
   const int dof = robot.dof();
-  if (node["target_deg"] && node["target_tcp"]) r.Fail(node["target_tcp"], key + ".target_tcp", "give either target_deg or target_tcp, not both");
-  if (const YAML::Node t = node["target_deg"]) {
+  // `key: ~` (an `extends:` or `--set` removing an inherited target) is no target.
+  const auto given = [&](const char* k) { return node[k] && !node[k].IsNull(); };
+  if (given("target_deg") && given("target_tcp")) r.Fail(node["target_tcp"], key + ".target_tcp", "give either target_deg or target_tcp, not both");
+  if (given("target_deg")) {
+    const YAML::Node t = node["target_deg"];
     c.target_kind = control::ServoConfig::TargetKind::kJoints;
     c.target_q = r.VectorAt(t, key + ".target_deg", dof, M_PI / 180);
     for (int j = 0; j < dof; ++j) {
@@ -40,7 +43,8 @@ std::optional<control::ServoConfig> ServoFromYaml(const YAML::Node& node, const 
                                            std::to_string(joint.lower * 180 / M_PI) + ", " + std::to_string(joint.upper * 180 / M_PI) + "]");
       }
     }
-  } else if (const YAML::Node t = node["target_tcp"]) {
+  } else if (given("target_tcp")) {
+    const YAML::Node t = node["target_tcp"];
     const std::string path = key + ".target_tcp";
     if (!t.IsMap()) r.Fail(t, path, "expected a map with xyz (m) and rpy_deg, and optionally link");
     r.CheckKeys(t, path, {"xyz", "rpy_deg", "link"});
