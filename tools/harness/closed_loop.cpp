@@ -151,7 +151,7 @@ void ClosedLoop::Cycle(const FrameRecord& r, const tracker::FrameSet* set, const
     in.feedback = fb;
     in.has_estimate = std::isfinite(r.estimate_time);
     in.q_estimate = r.q_stale;
-    in.q_std = r.q_std;
+    in.q_std = r.q_std_stale;  // the estimate's own (its age is compensated by the encoders)
     in.estimate_time = std::isfinite(r.estimate_time) ? r.estimate_time : r.t;
     in.lost = r.lost;
     in.speed_scale = applied;

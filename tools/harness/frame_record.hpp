@@ -20,6 +20,7 @@ struct FrameRecord {
   /// LoopOptions::predict carried it forward); `age_s`: how long after its frame set's time it
   /// is used (realtime: the tracker's time, the latency and frames passed over).
   Eigen::VectorXd q_stale;
+  Eigen::VectorXd q_std_stale;  ///< rad, its std as the update finished (q_std grows with the age)
   double age_s = 0;
   /// s: the time stamp of the frame set the estimate in force was made from; NaN before the
   /// first update finished (the estimate is then the start pose).

@@ -31,6 +31,7 @@ LoopResult RunTrackingLoop(tracker::FrameSource& source, tracker::Tracker& track
     row.q_est = p.q;
     row.q_std = p.q_std;
     row.q_stale = in_force.q;
+    row.q_std_stale = in_force.q_std;
     row.age_s = std::isfinite(age) ? age : 0;
     row.estimate_time = in_force_time;
     row.lost = in_force.lost;
