@@ -6,7 +6,7 @@
 #include "config/config_error.hpp"
 #include "control/servo_controller.hpp"
 #include "robots/kinematics.hpp"
-#include "robots/urdf_loader.hpp"
+#include "bundled_kinematics.hpp"
 #include "test_util.hpp"
 
 #include <gtest/gtest.h>
@@ -83,12 +83,7 @@ struct Cycle {
 
 class ServoControllerTest : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    UrdfLoadOptions o;
-    o.load_geometry = false;
-    robot_ = new RobotModel(LoadRobot(test::BundledRobot(), o));
-  }
-  static void TearDownTestSuite() { delete robot_; }
+  static void SetUpTestSuite() { robot_ = &test::BundledKinematics(); }
 
   static Eigen::VectorXd Start() { return Deg({0, 10, -10, 0, 30, 0}); }
   static Eigen::VectorXd Offset() { return Deg({2, -2, 1.5, -1, 2, -2}); }
@@ -129,9 +124,9 @@ class ServoControllerTest : public ::testing::Test {
     return log;
   }
 
-  static RobotModel* robot_;
+  static const RobotModel* robot_;
 };
-RobotModel* ServoControllerTest::robot_ = nullptr;
+const RobotModel* ServoControllerTest::robot_ = nullptr;
 
 TEST_F(ServoControllerTest, StateNames) {
   EXPECT_STREQ(ServoStateName(ServoState::kMoving), "moving");

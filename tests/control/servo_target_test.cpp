@@ -3,7 +3,7 @@
 
 #include "control/servo_target.hpp"
 #include "robots/kinematics.hpp"
-#include "robots/urdf_loader.hpp"
+#include "bundled_kinematics.hpp"
 #include "test_util.hpp"
 
 #include <gtest/gtest.h>
@@ -18,15 +18,10 @@ constexpr double kDeg = M_PI / 180;
 
 class ServoTargetTest : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    UrdfLoadOptions o;
-    o.load_geometry = false;
-    robot_ = new RobotModel(LoadRobot(test::BundledRobot(), o));
-  }
-  static void TearDownTestSuite() { delete robot_; }
-  static RobotModel* robot_;
+  static void SetUpTestSuite() { robot_ = &test::BundledKinematics(); }
+  static const RobotModel* robot_;
 };
-RobotModel* ServoTargetTest::robot_ = nullptr;
+const RobotModel* ServoTargetTest::robot_ = nullptr;
 
 TEST_F(ServoTargetTest, RecoversPosesOfRandomConfigurationsFromNearbyStarts) {
   const RobotModel& r = *robot_;

@@ -1,5 +1,5 @@
 #include "robots/kinematics.hpp"
-#include "robots/urdf_loader.hpp"
+#include "bundled_kinematics.hpp"
 #include "test_util.hpp"
 
 #include <gtest/gtest.h>
@@ -11,15 +11,10 @@ namespace {
 
 class Irb120Kinematics : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    UrdfLoadOptions o;
-    o.load_geometry = false;
-    robot_ = new RobotModel(LoadRobot(test::BundledRobot(), o));
-  }
-  static void TearDownTestSuite() { delete robot_; }
-  static RobotModel* robot_;
+  static void SetUpTestSuite() { robot_ = &test::BundledKinematics(); }
+  static const RobotModel* robot_;
 };
-RobotModel* Irb120Kinematics::robot_ = nullptr;
+const RobotModel* Irb120Kinematics::robot_ = nullptr;
 
 TEST_F(Irb120Kinematics, HomePoseToolFrameIsRosIndustrial) {
   const RobotModel& r = *robot_;
