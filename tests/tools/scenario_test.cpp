@@ -101,7 +101,7 @@ TEST(Scenario, ErrorsNameFileLineAndKey) {
                       "timing: {mode: lockstep}\n");
   WriteText(dir / "typo.yaml", "extends: base.yaml\n\ntrackr: {method: paper}\n");
   EXPECT_EQ(ErrorOf(dir / "typo.yaml"),
-            dir / "typo.yaml" + ":3: trackr: unknown key (did you mean 'tracker'?); valid keys: name, duration_s, seed, camera_distance_scale, robot, rig, cameras, sensor, environment, trajectory, joints_deg, physics, tracker, timing, scoring, belief");
+            dir / "typo.yaml" + ":3: trackr: unknown key (did you mean 'tracker'?); valid keys: name, duration_s, seed, camera_distance_scale, robot, rig, cameras, sensor, environment, trajectory, joints_deg, physics, tracker, timing, scoring, belief, servo, safety");
   WriteText(dir / "method.yaml", "extends: base.yaml\ntracker:\n  method: icp\n");
   EXPECT_EQ(ErrorOf(dir / "method.yaml"), dir / "method.yaml" + ":3: tracker.method: expected articulated or paper, got 'icp'");
   WriteText(dir / "range.yaml", "extends: base.yaml\ntracker:\n  articulated:\n    max_iterations: 0\n");

@@ -76,7 +76,13 @@ void SimDepthStream::Trigger() {
   {
     std::lock_guard<std::mutex> lock(mu_);
     if (speed_ >= 0) return;
-    triggered_ = true;  // a trigger before the delivery joins the pending request
+    // A trigger before the delivery joins the pending request. One while the requested frame is
+    // being made ready (its buffer filled, before raiseNewFrame) is for that frame too: the
+    // reader asked before it could see it (taking it as a request for the next frame made the
+    // stream deliver two frames for one wait, and the reader, which sees only the latest, lost
+    // one: two cameras under load did).
+    if (delivering_) return;
+    triggered_ = true;
   }
   cv_.notify_all();
 }
@@ -96,6 +102,7 @@ bool SimDepthStream::WaitForDeliveryTime() {
         // Consumed before the delivery: a trigger that comes after the reader got this frame
         // asks for the next one (clearing it after the delivery could lose that request).
         triggered_ = false;
+        delivering_ = true;
         return true;
       }
       cv_.wait(lock);
@@ -159,6 +166,11 @@ void SimDepthStream::Deliver(const tracker::DepthFrame& f) {
     for (size_t i = 0; i < f.depth.size(); ++i) px[i] = DepthTo100Um(f.depth[i]);
   } else {
     for (size_t i = 0; i < f.depth.size(); ++i) px[i] = DepthToMm(f.depth[i]);
+  }
+  {
+    // From here on the reader can see the frame: a trigger now asks for the next one.
+    std::lock_guard<std::mutex> lock(mu_);
+    delivering_ = false;
   }
   raiseNewFrame(frame);
   getServices().releaseFrame(frame);

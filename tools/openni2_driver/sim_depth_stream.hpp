@@ -69,6 +69,7 @@ class SimDepthStream : public oni::driver::StreamBase {
   std::mutex mu_;
   std::condition_variable cv_;
   bool stopping_ = false, triggered_ = false;
+  bool delivering_ = false;  ///< manual mode: the requested frame is being filled, not yet raised
   double speed_ = 1;
   long next_ = 0;  ///< the next frame's index
   /// Pacing: frame k is due at origin_ + (k - origin_frame_) / rate / speed.
