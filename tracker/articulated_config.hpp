@@ -38,6 +38,13 @@ struct ArticulatedConfig {
       frames confidently wrong in tests/tracker/honesty_test.cpp's hidden wrist, 0 without),
       and it made fast_motion's joint 5 less even over seeds (docs/performance.md). */
   bool link_balanced_thinning = false;
+  /** The confirmation probes (ArticulatedTracker::Confirm) use every s-th observed and
+      model→observation point, each pair weighted by s, s = max(1, floor(N / probe_observed_points))
+      for N observed points (0: every point). Half the points halve the probes' price; a quarter
+      made the cost's profile so jittery that a ±5° probe came out below the fit on half the
+      frames, and each such probe costs a second fit (docs/performance.md). The scan of a lost
+      joint (Search) is rare and uses every point. @pre >= 0 */
+  int probe_observed_points = 4000;
   /** Fewer observed points than this: `no_observation`, the estimate is held. @pre >= 1 */
   int min_observed_points = 50;
 
@@ -93,6 +100,13 @@ struct ArticulatedConfig {
   int max_step_retries = 3;
   /** Stop when every |δq| is below this, rad. @pre > 0 */
   double step_tolerance_rad = 2e-4;
+  /** Or when every |δq_j| is below this fraction of joint j's std (sqrt of (H⁻¹)_jj, the normal
+      equations' with the assumed residual_sigma_m). Re-associated, the fit closes about half its
+      remaining distance per iteration and then jitters by a few tenths of a std as points change
+      partners; what a stop at 0.2 std leaves is well inside the frame's noise, and the iterations
+      after it were a third of an update's time (docs/performance.md, "The tracker's update").
+      0: the absolute tolerance alone. @pre >= 0 */
+  double step_tolerance_std = 0.2;
   /** Or when the cost decreased by less than this fraction. @pre >= 0 */
   double cost_tolerance = 1e-9;
   /** Expected std of one residual, m: sets the data term 1/σ² against prior information 1/std²

@@ -67,11 +67,18 @@ ArticulatedSolver::ArticulatedSolver(const RobotModel& robot, const LinkModels& 
   }
 }
 
-SolveResult ArticulatedSolver::Solve(const Observation& obs, const SolveInput& in) const { return Run(obs, in, false); }
+int PointStride(size_t points, int target) {
+  if (target <= 0) return 1;
+  return std::max<int>(1, static_cast<int>(points / static_cast<size_t>(target)));
+}
 
-double ArticulatedSolver::Cost(const Observation& obs, const SolveInput& in) const { return Run(obs, in, true).cost; }
+SolveResult ArticulatedSolver::Solve(const Observation& obs, const SolveInput& in) const { return Run(obs, in, false, 1); }
 
-SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in, bool cost_only) const {
+double ArticulatedSolver::Cost(const Observation& obs, const SolveInput& in, int stride) const {
+  return Run(obs, in, true, std::max(1, stride)).cost;
+}
+
+SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in, bool cost_only, int stride) const {
   const int dof = robot_.dof();
   const auto& lm = models_.models();
   const size_t nm = lm.size();
@@ -94,13 +101,18 @@ SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in,
   // Observation→model: each observed point to the nearest posed model point (any link), moved
   // along its camera ray if so configured (detail::RayPartner); model→observation: each visible
   // model point of a moving link to the observed point on its pixel.
+  // Every stride-th point, weighted by the stride, so that the data term keeps its weight
+  // against the prior and the prediction.
+  size_t visited = 0;
   auto associate = [&]() {
     pairs.clear();
     o2m_inliers = 0;
     m2o_matched = m2o_missed = 0;
-    const float w_o2m = static_cast<float>(config_.observation_to_model_weight);
-    const float w_m2o = static_cast<float>(config_.model_to_observation_weight);
-    for (size_t k = 0; k < obs.size(); ++k) {
+    visited = 0;
+    const float w_o2m = static_cast<float>(config_.observation_to_model_weight) * static_cast<float>(stride);
+    const float w_m2o = static_cast<float>(config_.model_to_observation_weight) * static_cast<float>(stride);
+    for (size_t k = 0; k < obs.size(); k += static_cast<size_t>(stride)) {
+      ++visited;
       const Eigen::Vector3f& p = obs.points()[k];
       float best = max_d * max_d;
       int bm = -1, bi = -1;
@@ -122,7 +134,8 @@ SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in,
     Eigen::Vector3f partner;
     for (size_t m = 0; m < nm; ++m) {
       if (!lm[m].moving) continue;
-      for (int i : lm[m].sparse) {
+      for (size_t s = 0; s < lm[m].sparse.size(); s += static_cast<size_t>(stride)) {
+        const int i = lm[m].sparse[s];
         const Eigen::Vector3f mw = T[m].R * lm[m].points[i] + T[m].t;
         const Eigen::Vector3f nw = T[m].R * lm[m].normals[i];
         const Observation::Match match = obs.ProjectiveMatch(mw, nw, margin, max_d, partner);
@@ -224,6 +237,15 @@ SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in,
       rhs[j] = 0;
     }
     out.iterations = it + 1;
+    // Each joint's std as the normal equations give it: the scale of a step worth taking.
+    const double tol_std = config_.step_tolerance_std;
+    Eigen::VectorXd tolerance = Eigen::VectorXd::Constant(dof, config_.step_tolerance_rad);
+    if (tol_std > 0) {
+      const Eigen::VectorXd sd = H.inverse().diagonal().cwiseMax(0).cwiseSqrt();
+      for (int j = 0; j < dof; ++j) {
+        if (std::isfinite(sd[j])) tolerance[j] = std::max(tolerance[j], tol_std * sd[j]);
+      }
+    }
     bool accepted = false;
     Eigen::VectorXd step = Eigen::VectorXd::Zero(dof);
     for (int tr = 0; tr <= config_.max_step_retries; ++tr) {
@@ -246,14 +268,14 @@ SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in,
       lambda *= config_.damping_factor;
     }
     out.cost = F;
-    if (!accepted || step.cwiseAbs().maxCoeff() < config_.step_tolerance_rad) out.converged = true;
+    if (!accepted || (step.cwiseAbs().array() < tolerance.array()).all()) out.converged = true;
     if (out.converged) break;
   }
 
   // Statistics from the last association (at most one small step away from q).
   out.q = q;
   out.inliers = static_cast<int>(pairs.size());
-  out.inlier_fraction = obs.size() ? static_cast<double>(o2m_inliers) / obs.size() : 0;
+  out.inlier_fraction = visited ? static_cast<double>(o2m_inliers) / visited : 0;
   out.model_match_fraction = m2o_matched + m2o_missed > 0 ? static_cast<double>(m2o_matched) / (m2o_matched + m2o_missed) : 0;
   out.residual_m = pairs.empty() ? 0 : std::sqrt(sums.r2 / pairs.size());
   // Covariance (H_data / σ̂² + P)⁻¹ with σ̂² = Σ w r² / (Σ w - dof) (weighted residual variance);

@@ -59,8 +59,9 @@ struct SolveResult {
 /// (ArticulatedSolver::CostAlong) recomputes only the link models that joint moves.
 struct ProbeBase {
   Eigen::VectorXd q;  ///< rad, clamped to the input's box
+  int stride = 1;     ///< every stride-th observed and model→observation point, weighted by it
   double cost = 0;    ///< F at q (= ArticulatedSolver::Cost)
-  /// [joint][point]: of the link models the joint does not move, the one whose nearest point
+  /// [joint][k / stride], for the joints asked for (empty for the others): of the link models the joint does not move, the one whose nearest point
   /// the association would pair the observed point with (-1: none within reach), that point,
   /// its squared distance, and the pair's w·2ρ (0: the association makes no pair).
   std::vector<std::vector<int>> still_model, still_point;
@@ -69,23 +70,31 @@ struct ProbeBase {
   std::vector<std::vector<double>> m2o;  ///< per link model: its model→observation pairs' w·2ρ
 };
 
+/// Every how many observed points a pass that wants about `target` of `points` uses (1: all;
+/// target 0: all).
+int PointStride(size_t points, int target);
+
 class ArticulatedSolver {
  public:
   /// Keeps references: `robot`, `models` and `config` must outlive the solver.
   ArticulatedSolver(const RobotModel& robot, const LinkModels& models, const ArticulatedConfig& config);
   SolveResult Solve(const Observation& observation, const SolveInput& input) const;
   /// F at input.q_start (clamped to the box), associated there: the `cost` of a Solve with
-  /// max_iterations = 0, without its normal equations and statistics (a probe's price).
-  double Cost(const Observation& observation, const SolveInput& input) const;
-  /// Cost at input.q_start, with what CostAlong needs to probe from there.
-  ProbeBase Probe(const Observation& observation, const SolveInput& input) const;
+  /// max_iterations = 0, without its normal equations and statistics (a probe's price). With
+  /// stride s > 1, of every s-th observed and model→observation point, each weighted by s.
+  double Cost(const Observation& observation, const SolveInput& input, int stride = 1) const;
+  /// Cost at input.q_start (stride as there), with what CostAlong needs to probe from there
+  /// along the joints `joints` flags (empty: all).
+  ProbeBase Probe(const Observation& observation, const SolveInput& input, int stride = 1,
+                  const std::vector<bool>& joints = {}) const;
   /// Cost at base.q with joint `joint` at `value`: the same number as Cost there, but only the
   /// link models the joint moves are associated again (the input must be the base's).
   double CostAlong(const Observation& observation, const SolveInput& input, const ProbeBase& base, int joint,
                    double value) const;
 
  private:
-  SolveResult Run(const Observation& observation, const SolveInput& input, bool cost_only) const;
+  /// On every stride-th observed and model→observation point, each pair weighted by the stride.
+  SolveResult Run(const Observation& observation, const SolveInput& input, bool cost_only, int stride) const;
 
   const RobotModel& robot_;
   const LinkModels& models_;

@@ -104,20 +104,27 @@ ArticulatedTracker::Confirmation ArticulatedTracker::Confirm(const Observation& 
   c.unconfirmed = Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(robot_.dof(), false);
   c.profile_std = Eigen::VectorXd::Zero(robot_.dof());
   if (!(config_.confirm_step_rad > 0)) return c;
+  // Joints the data cannot fix at all are held by the solver and report their huge std already.
+  Eigen::Array<bool, Eigen::Dynamic, 1> probed = c.unconfirmed;
+  std::vector<bool> probe_joints(static_cast<size_t>(robot_.dof()), false);
+  for (int j = 0; j < robot_.dof(); ++j) {
+    probed[j] = best.q_std[j] > config_.confirm_min_std_rad && best.q_std[j] < config_.unobservable_std_rad;
+    probe_joints[static_cast<size_t>(j)] = probed[j];
+  }
+  if (!probed.any()) return c;
   SolveInput probe = in;  // its q_start is where Probe and Cost evaluate
   probe.q_start = best.q;
-  const ProbeBase base = solver_->Probe(obs, probe);  // F0, and what probes along one joint reuse
+  // F0, and what probes along one joint reuse; on every stride-th point (probe_observed_points)
+  const int stride = PointStride(obs.size(), config_.probe_observed_points);
+  const ProbeBase base = solver_->Probe(obs, probe, stride, probe_joints);
   const double F0 = base.cost;
   const double sigma = config_.residual_sigma_m;
   const double to_chi2 = std::isfinite(best.residual_variance_m2) && best.residual_variance_m2 > 0
                              ? sigma * sigma / best.residual_variance_m2 : 0;
   double F_best = F0;
   Eigen::VectorXd q_lower;
-  Eigen::Array<bool, Eigen::Dynamic, 1> probed = c.unconfirmed;
   for (int j = 0; j < robot_.dof(); ++j) {
-    // Joints the data cannot fix at all are held by the solver and report their huge std already.
-    if (!(best.q_std[j] > config_.confirm_min_std_rad && best.q_std[j] < config_.unobservable_std_rad)) continue;
-    probed[j] = true;
+    if (!probed[j]) continue;
     double F_at[3][2];  // [scale 1, 2, 3][side -, +]
     for (int k = 1; k <= 3; ++k) {
       for (int side = 0; side < 2; ++side) {
@@ -150,7 +157,7 @@ ArticulatedTracker::Confirmation ArticulatedTracker::Confirm(const Observation& 
   iterations += s.iterations;
   // The continued fit's cost at its own final q (Solve's `cost` is at its last association).
   probe.q_start = s.q;
-  if (!Passes(s) || !(solver_->Cost(obs, probe) < F0)) return c;
+  if (!Passes(s) || !(solver_->Cost(obs, probe, stride) < F0)) return c;
   c.unconfirmed = probed && (s.q - best.q).array().abs() > 0.5 * config_.confirm_step_rad;
   best = std::move(s);
   return c;
@@ -174,7 +181,9 @@ Eigen::Array<bool, Eigen::Dynamic, 1> ArticulatedTracker::Search(const Observati
     if (!seen_well_[j] || !(best.q_std[j] > config_.search_min_std_rad)) continue;
     if ((updates_ + j) % config_.search_every != 0) continue;
     probe.q_start = best.q;
-    const ProbeBase base = solver_->Probe(obs, probe);
+    std::vector<bool> joint(static_cast<size_t>(robot_.dof()), false);
+    joint[static_cast<size_t>(j)] = true;
+    const ProbeBase base = solver_->Probe(obs, probe, 1, joint);  // every point: a rare, decisive scan
     const double F0 = base.cost;
     double a = std::isfinite(lo[j]) ? lo[j] : best.q[j] - M_PI, b = std::isfinite(hi[j]) ? hi[j] : best.q[j] + M_PI;
     // Only as far as the joint's speed limit allows since it was last seen well (a step more).

@@ -39,6 +39,7 @@ const std::vector<config::Field<ArticulatedConfig>>& ArticulatedFields() {
       {
           config::Integer("max_observed_points", &A::max_observed_points, Range::Closed(1, kMaxPoints)),
           config::Flag("link_balanced_thinning", &A::link_balanced_thinning),
+          config::Integer("probe_observed_points", &A::probe_observed_points, Range::Closed(0, kMaxPoints)),
           config::Integer("min_observed_points", &A::min_observed_points, Range::Closed(1, kMaxPoints)),
           config::Number("model_resolution_m", &A::model_resolution_m, kPositive),
           config::Integer("model_view_subdivisions", &A::model_view_subdivisions, Range::Closed(0, 4)),
@@ -59,6 +60,7 @@ const std::vector<config::Field<ArticulatedConfig>>& ArticulatedFields() {
           config::Angle("max_step_deg", &A::max_step_rad, kPositive),
           config::Integer("max_step_retries", &A::max_step_retries, Range::Closed(0, 100)),
           config::Angle("step_tolerance_deg", &A::step_tolerance_rad, kPositive),
+          config::Number("step_tolerance_std", &A::step_tolerance_std, kNonNegative),
           config::Number("cost_tolerance", &A::cost_tolerance, kNonNegative),
           config::Number("residual_sigma_m", &A::residual_sigma_m, kPositive),
           config::Number("prediction_weight", &A::prediction_weight, kNonNegative),

@@ -117,6 +117,18 @@ void BM_ArticulatedWithoutProbes(benchmark::State& state) {
 }
 BENCHMARK(BM_ArticulatedWithoutProbes)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
+// The articulated tracker on the same frames as it stopped and probed until 2026-12-17:
+// the fit iterating down to the absolute step tolerance alone (step_tolerance_std = 0), the
+// probes on every point (probe_observed_points = 0). Against BM_TrackerByName/articulated, what
+// the two changes save.
+void BM_ArticulatedAbsoluteStopsAllPointProbes(benchmark::State& state) {
+  TrackerConfig config;
+  config.articulated.step_tolerance_std = 0;
+  config.articulated.probe_observed_points = 0;
+  TrackFrames(state, config);
+}
+BENCHMARK(BM_ArticulatedAbsoluteStopsAllPointProbes)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
 // One observation→model association pass (every observed point against every link's search
 // structure, posed at the true q), per search structure: the choice the tracker makes.
 void BM_ArticulatedCorrespondences(benchmark::State& state, CorrespondenceSearch search) {
