@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace armsight::tracker {
 
@@ -25,15 +26,20 @@ WorldCloud BackProject(const FrameSet& frames, const BackProjectionConfig& c) {
     const Eigen::Matrix3f R = f.T_world_camera.linear().cast<float>();
     const Eigen::Vector3f t = f.T_world_camera.translation().cast<float>();
     const bool distorted = !K.distortion.IsZero();
+    // The pinhole ray's x/z and y/z per column and row (the same numbers as per pixel).
+    std::vector<float> x_of_u(static_cast<size_t>(K.width)), y_of_v(static_cast<size_t>(K.height));
+    for (int u = 0; u < K.width; ++u) x_of_u[static_cast<size_t>(u)] = static_cast<float>((u - K.cx) / K.fx);
+    for (int v = 0; v < K.height; ++v) y_of_v[static_cast<size_t>(v)] = static_cast<float>((v - K.cy) / K.fy);
     for (int v = 0; v < K.height; v += c.pixel_stride) {
+      const float* row = f.depth.data() + static_cast<size_t>(v) * K.width;
       for (int u = 0; u < K.width; u += c.pixel_stride) {
-        const float z = f.depth[static_cast<size_t>(v) * K.width + u];
+        const float z = row[u];
         if (!(z > c.min_depth_m && z < c.max_depth_m)) continue;  // also rejects NaN
         Eigen::Vector3f p_cam;
         if (distorted) {
           p_cam = Unproject(K, u, v, z).cast<float>();
         } else {
-          p_cam = {static_cast<float>((u - K.cx) / K.fx) * z, static_cast<float>((v - K.cy) / K.fy) * z, z};
+          p_cam = {x_of_u[static_cast<size_t>(u)] * z, y_of_v[static_cast<size_t>(v)] * z, z};
         }
         const Eigen::Vector3f p = R * p_cam + t;
         if (!c.workspace.contains(p.cast<double>())) continue;

@@ -62,16 +62,25 @@ struct LinkModels::KdTree {
 };
 
 /// Nearest model point per voxel centre over the link's grown bounds (-1: none within reach).
+/// Stored brick by brick (4x4x4 voxels, 256 bytes each): the lookups are the association's
+/// cache misses, and an observed point's neighbours in the image are its neighbours in space, so
+/// they mostly fall into the bricks the points before them fetched (a plain z-y-x array puts
+/// voxels one step apart in z a plane apart in memory).
 struct LinkModels::Field {
   Eigen::Vector3f origin;  // corner of voxel (0,0,0)
   float inv_voxel = 1;
-  Eigen::Vector3i dims;
+  Eigen::Vector3i dims;    // voxels
+  Eigen::Vector3i bricks;  // dims / 4, rounded up
   std::vector<std::int32_t> nearest;
+  size_t Index(int x, int y, int z) const {
+    const size_t brick = (static_cast<size_t>(z >> 2) * bricks.y() + (y >> 2)) * bricks.x() + (x >> 2);
+    return brick * 64 + static_cast<size_t>((z & 3) << 4 | (y & 3) << 2 | (x & 3));
+  }
   int Lookup(const Eigen::Vector3f& p) const {
     const Eigen::Vector3f g = (p - origin) * inv_voxel;
     const int x = static_cast<int>(g.x()), y = static_cast<int>(g.y()), z = static_cast<int>(g.z());
     if (g.x() < 0 || g.y() < 0 || g.z() < 0 || x >= dims.x() || y >= dims.y() || z >= dims.z()) return -1;
-    return nearest[(static_cast<size_t>(z) * dims.y() + y) * dims.x() + x];
+    return nearest[Index(x, y, z)];
   }
 };
 
@@ -105,7 +114,8 @@ LinkModels::LinkModels(const RobotModel& robot, const ArticulatedConfig& config)
     f->origin = m.bounds.min();
     f->inv_voxel = 1.0f / voxel;
     f->dims = (m.bounds.sizes() / voxel).array().ceil().cast<int>().max(1);
-    f->nearest.assign(static_cast<size_t>(f->dims.prod()), -1);
+    f->bricks = (f->dims.array() + 3) / 4;
+    f->nearest.assign(static_cast<size_t>(f->bricks.prod()) * 64, -1);
     // Keep a voxel's answer when its nearest point may be within the margin of some query in it.
     const float reach = margin_ + 0.5f * std::sqrt(3.0f) * voxel;
     for (int z = 0; z < f->dims.z(); ++z) {
@@ -114,7 +124,7 @@ LinkModels::LinkModels(const RobotModel& robot, const ArticulatedConfig& config)
           const Eigen::Vector3f c = f->origin + voxel * Eigen::Vector3f(x + 0.5f, y + 0.5f, z + 0.5f);
           const int i = trees_.back()->Nearest(c);
           if (i >= 0 && (m.points[i] - c).norm() <= reach) {
-            f->nearest[(static_cast<size_t>(z) * f->dims.y() + y) * f->dims.x() + x] = i;
+            f->nearest[f->Index(x, y, z)] = i;
           }
         }
       }
