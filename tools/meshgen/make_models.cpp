@@ -13,6 +13,7 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <string>
 
 namespace fs = std::filesystem;
 using namespace armsight;
@@ -166,6 +167,15 @@ void MakeGripper(const fs::path& dir) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  const std::string usage =
+      "usage: armsight-make-models [REPO_ROOT]\n"
+      "Writes the bundled robots' meshes and URDFs (robots/irb120, robots/irb120_as_built,\n"
+      "robots/end_effectors/two_finger_gripper) under REPO_ROOT (default: the current folder).\n";
+  if (argc > 2 || (argc == 2 && argv[1][0] == '-')) {
+    const bool help = argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h");
+    (help ? std::cout : std::cerr) << usage;
+    return help ? 0 : 2;
+  }
   try {
     const fs::path root = argc > 1 ? fs::path(argv[1]) : fs::current_path();
     MakeArm(root / "robots" / "irb120", "irb120", "irb120.urdf", "abb_irb120_3_58", "ABB IRB 120-3/0.58",
