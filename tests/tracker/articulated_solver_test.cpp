@@ -17,13 +17,21 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-TEST(ArticulatedSolver, ACostAlongOneJointIsExactlyTheCostOfAFullAssociation) {
-  test::RenderedWorld world("paper_2xr200.yaml", "realsense_r200");
+/// The solver on one R200 frame pair of the paper's rig at a pose away from home.
+struct PaperRigSolver {
+  test::RenderedWorld world{"paper_2xr200.yaml", "realsense_r200"};
   const ArticulatedConfig config;
-  const LinkModels models(world.robot(), config);
-  const ArticulatedSolver solver(world.robot(), models, config);
+  const LinkModels models{world.robot(), config};
+  const ArticulatedSolver solver{world.robot(), models, config};
   const Eigen::VectorXd q_true = (Eigen::VectorXd(6) << 0.3, 0.4, -0.3, 0.5, 0.8, 0.2).finished();
-  const Observation obs(world.Render(q_true, 0.0, 7), config);
+  const Observation obs{world.Render(q_true, 0.0, 7), config};
+};
+
+TEST(ArticulatedSolver, ACostAlongOneJointIsExactlyTheCostOfAFullAssociation) {
+  const PaperRigSolver rig;
+  const ArticulatedSolver& solver = rig.solver;
+  const Observation& obs = rig.obs;
+  const Eigen::VectorXd& q_true = rig.q_true;
   ASSERT_GT(obs.size(), 1000u);
 
   Prior prior;
@@ -70,12 +78,10 @@ TEST(ArticulatedSolver, ACostAlongOneJointIsExactlyTheCostOfAFullAssociation) {
 }
 
 TEST(ArticulatedSolver, AProbeAlongAJointItsBaseWasNotMadeForIsAnError) {
-  test::RenderedWorld world("paper_2xr200.yaml", "realsense_r200");
-  const ArticulatedConfig config;
-  const LinkModels models(world.robot(), config);
-  const ArticulatedSolver solver(world.robot(), models, config);
-  const Eigen::VectorXd q = (Eigen::VectorXd(6) << 0.3, 0.4, -0.3, 0.5, 0.8, 0.2).finished();
-  const Observation obs(world.Render(q, 0.0, 7), config);
+  const PaperRigSolver rig;
+  const ArticulatedSolver& solver = rig.solver;
+  const Observation& obs = rig.obs;
+  const Eigen::VectorXd& q = rig.q_true;
   SolveInput in;
   in.q_start = in.q_prediction = q;
   const ProbeBase base = solver.Probe(obs, in, 2, {false, false, false, true, false, false});
