@@ -103,8 +103,8 @@ struct ArticulatedConfig {
   /** Or when every |δq_j| is below this fraction of joint j's std (sqrt of (H⁻¹)_jj, the normal
       equations' with the assumed residual_sigma_m). Re-associated, the fit closes about half its
       remaining distance per iteration and then jitters by a few tenths of a std as points change
-      partners; what a stop at 0.2 std leaves is well inside the frame's noise, and the iterations
-      after it were a third of an update's time (docs/performance.md, "The tracker's update").
+      partners; what a stop at 0.2 std leaves is the size of that jitter, and the iterations after
+      it were about two of 5.5 per update (docs/performance.md, "Where the fit stops").
       0: the absolute tolerance alone. @pre >= 0 */
   double step_tolerance_std = 0.2;
   /** Or when the cost decreased by less than this fraction. @pre >= 0 */

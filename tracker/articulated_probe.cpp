@@ -38,9 +38,9 @@ double O2MCost(const LinkModels& models, const ArticulatedConfig& config, const 
   return w_o2m * rho2;
 }
 
-/// `cost` plus the model→observation pair costs (every stride-th, weighted by it), added in Run's order: of the link models
-/// `moved` flags (all when it is null) computed and appended to `record` (when given), of the
-/// others taken from `kept`.
+/// `cost` plus the model→observation pair costs (every stride-th, weighted by it), added in
+/// Run's order: of the link models `moved` flags (all when it is null) computed and appended to
+/// `record` (when given), of the others taken from `kept`.
 double M2OCost(const LinkModels& models, const ArticulatedConfig& config, const Observation& obs, const PosedLinks& posed,
                const std::vector<bool>* moved, const std::vector<std::vector<double>>* kept,
                std::vector<std::vector<double>>* record, double cost, int stride) {

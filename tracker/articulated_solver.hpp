@@ -61,9 +61,10 @@ struct ProbeBase {
   Eigen::VectorXd q;  ///< rad, clamped to the input's box
   int stride = 1;     ///< every stride-th observed and model→observation point, weighted by it
   double cost = 0;    ///< F at q (= ArticulatedSolver::Cost)
-  /// [joint][k / stride], for the joints asked for (empty for the others): of the link models the joint does not move, the one whose nearest point
-  /// the association would pair the observed point with (-1: none within reach), that point,
-  /// its squared distance, and the pair's w·2ρ (0: the association makes no pair).
+  /// [joint][k / stride], for the joints asked for (empty for the others): of the link models
+  /// the joint does not move, the one whose nearest point the association would pair observed
+  /// point k with (-1: none within reach), that point, its squared distance, and the pair's
+  /// w·2ρ (0: the association makes no pair).
   std::vector<std::vector<int>> still_model, still_point;
   std::vector<std::vector<float>> still_d2;
   std::vector<std::vector<double>> still_cost;
