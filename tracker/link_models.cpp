@@ -63,9 +63,9 @@ struct LinkModels::KdTree {
 
 /// Nearest model point per voxel centre over the link's grown bounds (-1: none within reach).
 /// Stored brick by brick (4x4x4 voxels, 256 bytes each): the lookups are the association's
-/// cache misses, and an observed point's neighbours in the image are its neighbours in space, so
-/// they mostly fall into the bricks the points before them fetched (a plain z-y-x array puts
-/// voxels one step apart in z a plane apart in memory).
+/// cache misses, and consecutive observed points (neighbours in the image, so in space) can
+/// share a brick where a plain z-y-x array puts voxels one step apart in z a plane apart in
+/// memory. Measured: a few per cent of an update (docs/performance.md, "Where the fit stops").
 struct LinkModels::Field {
   Eigen::Vector3f origin;  // corner of voxel (0,0,0)
   float inv_voxel = 1;
