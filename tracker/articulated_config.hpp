@@ -65,12 +65,21 @@ struct ArticulatedConfig {
   /** Pairs further apart than this (Euclidean, m) are outliers; also the distance field's margin
       around each link. @pre > 0 */
   double max_correspondence_m = 0.03;
-  /** Observation→model pairs along the camera ray (detail::RayPartner): a point's partner is
-      moved to where its plane crosses the point's ray when that is at most this far, m (0: the
-      nearest model point, the default). Removes more of the still wrist's noise bias (1 cm: joint 4
-      at home 0.49° → 0.32°) but flattens the cost away from the truth (docs/performance.md,
-      "Joint 4's bias"). @pre >= 0 */
-  double ray_partner_max_shift_m = 0.0;
+  /** The partner along the camera ray (detail::RayPartner) of an observation→model pair: the
+      model point nearest where the plane of the point's nearest model point crosses the point's
+      ray, when that is at most this far along the ray, m (0: the nearest model point only).
+      Depth noise moves an observed point along its ray and its nearest model point across the
+      surface with it; the ray partner stays put, to first order (docs/performance.md, "Joint
+      4's bias"). @pre >= 0 */
+  double ray_partner_max_shift_m = 0.01;
+  /** true (the default): the ray partner gives only the residual's gradient (its normal and
+      lever arm), so the step's direction does not correlate with the noise; the residual, the
+      cost and the probes stay the nearest model point's. Joint 4 at the still home pose:
+      0.48° → 0.31°, and every bundled scenario's mean error falls or stays. false: the ray
+      partner is the pair's model point in the cost too, which flattens the cost away from the
+      truth (a partner moved further than the noise reaches is the pose's error, and it pulls
+      less than the nearest point). */
+  bool ray_partner_gradient_only = true;
   /** Tukey by default: on 30 R200 frames of the paper's rig it halves the joint-4 bias of Huber
       at 8 mm (0.24 vs 0.34 deg RMS; points of a neighbouring link or of the table's edge stop
       pulling once they are 2 cm off). */

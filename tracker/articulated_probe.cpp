@@ -29,8 +29,10 @@ double O2MCost(const LinkModels& models, const ArticulatedConfig& config, const 
   const float w_o2m = static_cast<float>(config.observation_to_model_weight) * static_cast<float>(stride);
   if (!L.moving || !(w_o2m > 0)) return 0;
   const Eigen::Vector3f& p = obs.points()[k];
-  i = detail::RayPartner(models, posed, static_cast<size_t>(m), i, p, obs.viewpoints()[k],
-                         static_cast<float>(config.ray_partner_max_shift_m));
+  if (!config.ray_partner_gradient_only) {
+    i = detail::RayPartner(models, posed, static_cast<size_t>(m), i, p, obs.viewpoints()[k],
+                           static_cast<float>(config.ray_partner_max_shift_m));
+  }
   if ((posed.T[m].R * L.normals[i]).dot(obs.viewpoints()[k] - p) < 0) return 0;
   double rho2 = 0, w = 0;
   Eigen::Vector3f n;

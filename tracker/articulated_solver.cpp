@@ -32,6 +32,8 @@ struct Pair {
   Eigen::Vector3f p;
   float weight;  // direction weight
   int observed;   // observation→model: the index of the observed point p; model→observation: -1
+  int grad_point;  // the model point whose normal and plane the residual's gradient takes: `point`,
+                   // or with ray_partner_gradient_only its ray partner
 };
 
 /// Normal equations of the data term: per link model A = Σ w g gᵀ, b = Σ w r g over its pairs.
@@ -84,6 +86,7 @@ SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in,
   const size_t nm = lm.size();
   const float max_d = static_cast<float>(config_.max_correspondence_m);
   const float max_shift = static_cast<float>(config_.ray_partner_max_shift_m);
+  const bool gradient_only = config_.ray_partner_gradient_only;
   const double inv_s2 = 1.0 / (config_.residual_sigma_m * config_.residual_sigma_m);
 
   const Terms terms(in, config_, lower_, upper_);
@@ -124,11 +127,22 @@ SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in,
       if (bm < 0) continue;
       ++o2m_inliers;
       if (!lm[bm].moving || !(w_o2m > 0)) continue;
-      bi = detail::RayPartner(models_, posed, static_cast<size_t>(bm), bi, p, obs.viewpoints()[k], max_shift);
+      // The ray partner: the pair's model point, or with gradient_only its gradient's (a cost
+      // alone needs no gradient).
+      const int ri = gradient_only && cost_only
+                         ? bi
+                         : detail::RayPartner(models_, posed, static_cast<size_t>(bm), bi, p, obs.viewpoints()[k], max_shift);
       // A camera sees only surface facing it: a partner facing away (the far side of a thin
       // part, reached through the noise) would bias the fit.
-      if ((T[bm].R * lm[bm].normals[bi]).dot(obs.viewpoints()[k] - p) < 0) continue;
-      pairs.push_back({bm, bi, p, w_o2m, static_cast<int>(k)});
+      auto faces = [&](int i) { return (T[bm].R * lm[bm].normals[i]).dot(obs.viewpoints()[k] - p) >= 0; };
+      int gi = ri;
+      if (gradient_only) {
+        if (!faces(ri)) gi = bi;
+      } else {
+        bi = gi = ri;
+      }
+      if (!faces(bi)) continue;
+      pairs.push_back({bm, bi, p, w_o2m, static_cast<int>(k), gi});
     }
     const float margin = static_cast<float>(config_.occlusion_margin_m);
     Eigen::Vector3f partner;
@@ -140,7 +154,7 @@ SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in,
         const Eigen::Vector3f nw = T[m].R * lm[m].normals[i];
         const Observation::Match match = obs.ProjectiveMatch(mw, nw, margin, max_d, partner);
         if (match == Observation::Match::kMatched) {
-          if (w_m2o > 0) pairs.push_back({static_cast<int>(m), i, partner, w_m2o, -1});
+          if (w_m2o > 0) pairs.push_back({static_cast<int>(m), i, partner, w_m2o, -1, i});
           ++m2o_matched;
         } else if (match == Observation::Match::kMissed) {
           ++m2o_missed;
@@ -160,7 +174,7 @@ SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in,
   auto lever = [&](const Pair& pr) -> Eigen::Vector3f {
     const PoseF& Tm = T[pr.model];
     if (pr.observed < 0 || !(max_shift > 0)) return Tm.R * lm[pr.model].points[pr.point] + Tm.t;
-    return detail::OnRay(lm[pr.model], Tm, pr.point, pr.p, obs.viewpoints()[pr.observed], max_shift);
+    return detail::OnRay(lm[pr.model], Tm, pr.grad_point, pr.p, obs.viewpoints()[pr.observed], max_shift);
   };
   // Robust data cost (and, when `sums` is given, its per-link normal equations) for the pairs.
   auto evaluate = [&](LinkSums* sums) {
@@ -178,6 +192,7 @@ SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in,
       Loss(config_.loss, config_.loss_scale_m, r, rho2, w);
       cost += pr.weight * rho2;
       if (!sums) continue;
+      if (pr.grad_point != pr.point) n = Tm.R * lm[pr.model].normals[pr.grad_point];
       const Vec6 g = ResidualTwistGradient<float>(n, lever(pr), Tm.t).cast<double>();
       const double ww = pr.weight * w;
       sums->A[pr.model].noalias() += ww * g * g.transpose();

@@ -49,6 +49,7 @@ const std::vector<config::Field<ArticulatedConfig>>& ArticulatedFields() {
           config::Number("field_voxel_m", &A::field_voxel_m, kPositive),
           config::Number("max_correspondence_m", &A::max_correspondence_m, kPositive),
           config::Number("ray_partner_max_shift_m", &A::ray_partner_max_shift_m, kNonNegative),
+          config::Flag("ray_partner_gradient_only", &A::ray_partner_gradient_only),
           config::Choice("loss", &A::loss, {{"huber", RobustLoss::kHuber}, {"tukey", RobustLoss::kTukey}}),
           config::Number("loss_scale_m", &A::loss_scale_m, kPositive),
           config::Number("occlusion_margin_m", &A::occlusion_margin_m, kNonNegative),

@@ -129,6 +129,16 @@ void BM_ArticulatedAbsoluteStopsAllPointProbes(benchmark::State& state) {
 }
 BENCHMARK(BM_ArticulatedAbsoluteStopsAllPointProbes)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
+// The articulated tracker on the same frames with every residual's gradient at its nearest
+// model point (ray_partner_max_shift_m = 0), as until 2026-12-17: against
+// BM_TrackerByName/articulated, what the ray partner's extra lookup per observed point costs.
+void BM_ArticulatedNearestPointGradient(benchmark::State& state) {
+  TrackerConfig config;
+  config.articulated.ray_partner_max_shift_m = 0;
+  TrackFrames(state, config);
+}
+BENCHMARK(BM_ArticulatedNearestPointGradient)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
 // One observation→model association pass (every observed point against every link's search
 // structure, posed at the true q), per search structure: the choice the tracker makes.
 void BM_ArticulatedCorrespondences(benchmark::State& state, CorrespondenceSearch search) {

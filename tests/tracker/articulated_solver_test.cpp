@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace armsight::tracker {
@@ -92,6 +93,71 @@ TEST(ArticulatedSolver, AProbeAlongAJointItsBaseWasNotMadeForIsAnError) {
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "ArticulatedSolver::CostAlong: the probe base was not made for joint 5");
   }
+}
+
+TEST(ArticulatedSolver, TheRayGradientLeavesTheCostAsTheNearestPointGivesIt) {
+  // ray_partner_gradient_only changes the step's direction only: every cost (and so every probe)
+  // is the nearest-point cost, bit for bit, while the fit goes elsewhere.
+  const PaperRigSolver rig;
+  ArticulatedConfig nearest = rig.config;
+  nearest.ray_partner_max_shift_m = 0;
+  ArticulatedConfig ray = rig.config;
+  ray.ray_partner_max_shift_m = 0.01;
+  ray.ray_partner_gradient_only = true;
+  const ArticulatedSolver a(rig.world.robot(), rig.models, nearest), b(rig.world.robot(), rig.models, ray);
+  SolveInput in;
+  in.q_prediction = rig.q_true;
+  for (const double d : {0.0, 0.5, 2.0}) {
+    in.q_start = rig.q_true + Eigen::VectorXd::Constant(6, d * kDeg);
+    EXPECT_EQ(a.Cost(rig.obs, in), b.Cost(rig.obs, in)) << d << " deg";
+    EXPECT_EQ(a.Cost(rig.obs, in, 2), b.Cost(rig.obs, in, 2)) << d << " deg";
+  }
+  in.max_iterations = 8;
+  EXPECT_GT((a.Solve(rig.obs, in).q - b.Solve(rig.obs, in).q).cwiseAbs().maxCoeff(), 1e-4);
+}
+
+TEST(ArticulatedSolver, TheRayGradientRemovesMostOfTheNoiseBiasOfTheRoundForearm) {
+  // The home pose, held still: joint 4 turns the round forearm about its own axis. Depth noise
+  // along the rays correlates the nearest-point gradient with the residual, and the fit sits off
+  // by a bias that averaging frames does not remove (docs/performance.md, "Joint 4's bias").
+  // 24 R200 frame sets with their own noise, each fitted from the truth.
+  test::RenderedWorld world("paper_2xr200.yaml", "realsense_r200");
+  ArticulatedConfig nearest;
+  nearest.ray_partner_max_shift_m = 0;
+  ArticulatedConfig ray = nearest;
+  ray.ray_partner_max_shift_m = 0.01;
+  ray.ray_partner_gradient_only = true;
+  const LinkModels models(world.robot(), nearest);
+  const ArticulatedSolver a(world.robot(), models, nearest), b(world.robot(), models, ray);
+  const Eigen::VectorXd q_true = Eigen::VectorXd::Zero(6);
+  SolveInput in;
+  in.q_start = in.q_prediction = q_true;
+  in.max_iterations = 8;
+  constexpr int kSets = 24;
+  double sum_a = 0, sum_b = 0, sq_a = 0;
+  for (int k = 0; k < kSets; ++k) {
+    const Observation obs(world.Render(q_true, k / 60.0, 11), nearest);
+    const double ea = a.Solve(obs, in).q[3] - q_true[3], eb = b.Solve(obs, in).q[3] - q_true[3];
+    sum_a += ea;
+    sum_b += eb;
+    sq_a += ea * ea;
+  }
+  const double bias_a = sum_a / kSets, bias_b = sum_b / kSets;
+  const double se_a = std::sqrt(std::max(sq_a / kSets - bias_a * bias_a, 0.0) / kSets);
+  // What the noise adds: against the fit on noise-free depth (ideal sensor), which has a small
+  // bias of its own (the 4 mm model sampling).
+  test::RenderedWorld ideal_world("paper_2xr200.yaml", "ideal");
+  const Observation ideal(ideal_world.Render(q_true), nearest);
+  const double floor_a = a.Solve(ideal, in).q[3] - q_true[3], floor_b = b.Solve(ideal, in).q[3] - q_true[3];
+  EXPECT_LT(std::abs(floor_a), 0.2 * kDeg);
+  EXPECT_LT(std::abs(floor_b), 0.2 * kDeg);
+  // The nearest point's noise bias is real (about -0.3 deg, many standard errors); the ray
+  // gradient leaves at most half of it.
+  EXPECT_LT(bias_a - floor_a, -0.15 * kDeg);
+  EXPECT_GT(std::abs(bias_a - floor_a), 3 * se_a);
+  EXPECT_LT(std::abs(bias_b - floor_b), 0.5 * std::abs(bias_a - floor_a))
+      << "bias " << bias_a / kDeg << " vs " << bias_b / kDeg << " deg, noise-free " << floor_a / kDeg << " vs "
+      << floor_b / kDeg << " deg";
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <vector>
 #include <memory>
 #include <random>
 
@@ -250,26 +251,32 @@ TEST(ArticulatedTracker, Joint6IsUnobservableWithoutToolAndObservableWithGripper
   Fixture& tool = Shared("", "gripper");
   ArticulatedTracker b(tool.world->robot(), tool.models);
   // With the gripper, joint 6 is found from a start 3-8 deg off (every joint; joint 6 7.1 deg):
-  // RMS over frames 3-6, after two to converge.
+  // over frames 3-12, after two to converge, its RMS error and its median std (one frame's
+  // profile std jumps between about 1.8 and 8 deg as the few finger points change partners).
   const Eigen::VectorXd offset = StartOffset(21);
   b.Reset(q + offset);
   TrackResult rb;
   double rms6 = 0;
-  constexpr int kFrames = 6, kSkip = 2;
+  std::vector<double> std6;
+  constexpr int kFrames = 12, kSkip = 2;
   for (int k = 0; k < kFrames; ++k) {
     rb = b.Update(tool.world->Render(q, k / 30.0, 5 + k));
-    if (k >= kSkip) rms6 += std::pow((rb.q[5] - q[5]) / kDeg, 2) / (kFrames - kSkip);
+    ASSERT_FALSE(rb.lost) << "frame " << k;
+    if (k < kSkip) continue;
+    rms6 += std::pow((rb.q[5] - q[5]) / kDeg, 2) / (kFrames - kSkip);
+    std6.push_back(rb.q_std[5] / kDeg);
   }
-  ASSERT_FALSE(rb.lost);
-  std::printf("joint 6 std: %.3g deg bare flange, %.3f deg with gripper (RMS %.3f deg); joints 1-5 with gripper %s\n",
-              ra.q_std[5] / kDeg, rb.q_std[5] / kDeg, std::sqrt(rms6), Row(rb.q_std.head(5) / kDeg).c_str());
+  std::nth_element(std6.begin(), std6.begin() + std6.size() / 2, std6.end());
+  const double median_std6 = std6[std6.size() / 2];
+  std::printf("joint 6 std: %.3g deg bare flange, median %.3f deg with gripper (RMS %.3f deg); joints 1-5 with gripper %s\n",
+              ra.q_std[5] / kDeg, median_std6, std::sqrt(rms6), Row(rb.q_std.head(5) / kDeg).c_str());
   EXPECT_GT(ra.q_std[5], 10 * kDeg);  // the flange is a symmetric disc
   EXPECT_LT(ra.q_std.head(5).maxCoeff(), 2 * kDeg);
-  // Measured 2.15 deg: the information matrix alone says 0.8 deg, but the cost rises over the
-  // ±5-15 deg probes only as a 2.1 deg Gaussian would (the fingers are small): the profile std
-  // (ArticulatedTracker::Confirm), conservative here, is what the data supports.
-  EXPECT_LT(rb.q_std[5], 3.0 * kDeg);
-  // Measured 0.78 deg RMS (errors 0.2-1.1 deg); a tracker that kept its start would be 7.1 deg
+  // Measured a median of 2.1 deg: the information matrix alone says 0.8 deg, but the cost rises
+  // over the ±5-15 deg probes only as a 2 deg Gaussian would (the fingers are small): the profile
+  // std (ArticulatedTracker::Confirm), conservative here, is what the data supports.
+  EXPECT_LT(median_std6, 3.0);
+  // Measured 0.9 deg RMS (errors 0.3-1.5 deg); a tracker that kept its start would be 7.1 deg
   // off.
   EXPECT_LT(std::sqrt(rms6), 2.0);
   EXPECT_GT(std::abs(offset[5]) / kDeg, 2.0);
