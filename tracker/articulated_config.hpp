@@ -75,7 +75,9 @@ struct ArticulatedConfig {
   /** true (the default): the ray partner gives only the residual's gradient (its normal and
       lever arm), so the step's direction does not correlate with the noise; the residual, the
       cost and the probes stay the nearest model point's. Joint 4 at the still home pose:
-      0.48° → 0.31°, and every bundled scenario's mean error falls or stays. false: the ray
+      0.48° → 0.31°; every bundled scenario's mean error falls or stays, but the first second
+      of the Kinect v2 rig leaving home (joint 5 barely seen) gets worse, joint 5 0.76° → 0.93°;
+      an update costs 15-21 % more (docs/performance.md). false: the ray
       partner is the pair's model point in the cost too, which flattens the cost away from the
       truth (a partner moved further than the noise reaches is the pose's error, and it pulls
       less than the nearest point). */
