@@ -9,7 +9,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <random>
 #include <vector>
 
 namespace armsight::sim::detail {
@@ -33,38 +32,74 @@ inline std::uint64_t SplitMix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
+/// xoshiro256++ (Blackman and Vigna, "Scrambled linear pseudorandom number generators", 2021):
+/// 256 bits of state, period 2^256 - 1, and a few operations per number (a 64-bit Mersenne
+/// Twister costs several times more, which a frame's million draws felt). The state is seeded
+/// with four outputs of SplitMix64 of (seed, stream), as its authors recommend.
 class Rng {
  public:
-  Rng(std::uint64_t seed, Stream stream)
-      : gen_(SplitMix64(seed ^ SplitMix64(static_cast<std::uint64_t>(stream)))) {}
+  Rng(std::uint64_t seed, Stream stream) {
+    std::uint64_t x = seed ^ SplitMix64(static_cast<std::uint64_t>(stream));
+    for (std::uint64_t& word : s_) {
+      word = SplitMix64(x);
+      x += 0x9E3779B97F4A7C15ull;
+    }
+  }
+  /// The next 64 random bits.
+  std::uint64_t Next() {
+    const std::uint64_t result = Rotl(s_[0] + s_[3], 23) + s_[0];
+    const std::uint64_t t = s_[1] << 17;
+    s_[2] ^= s_[0];
+    s_[3] ^= s_[1];
+    s_[1] ^= s_[2];
+    s_[0] ^= s_[3];
+    s_[2] ^= t;
+    s_[3] = Rotl(s_[3], 45);
+    return result;
+  }
   /// Uniform in [0, 1), 53 random bits.
-  double Uniform() { return static_cast<double>(gen_() >> 11) * 0x1.0p-53; }
-  /// Standard normal (Box–Muller, both variates used).
+  double Uniform() { return static_cast<double>(Next() >> 11) * 0x1.0p-53; }
+  /// Standard normal: Marsaglia's polar method, both variates used. A point (x, y) uniform in
+  /// the unit disc (drawn from the square, 21 % rejected) with s = x^2 + y^2 gives the two
+  /// independent normals x m and y m, m = sqrt(-2 ln(s) / s): Box-Muller without its sine and
+  /// cosine.
   double Normal() {
     if (has_spare_) {
       has_spare_ = false;
       return spare_;
     }
-    const double u1 = 1.0 - Uniform();  // (0, 1]
-    const double u2 = Uniform();
-    const double r = std::sqrt(-2.0 * std::log(u1));
-    const double a = 2.0 * 3.14159265358979323846 * u2;
-    spare_ = r * std::sin(a);
+    double x, y, s;
+    do {
+      x = 2.0 * Uniform() - 1.0;
+      y = 2.0 * Uniform() - 1.0;
+      s = x * x + y * y;
+    } while (s >= 1.0 || s == 0.0);
+    const double m = std::sqrt(-2.0 * std::log(s) / s);
+    spare_ = y * m;
     has_spare_ = true;
-    return r * std::cos(a);
+    return x * m;
   }
 
  private:
-  std::mt19937_64 gen_;
+  static std::uint64_t Rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+  std::uint64_t s_[4];
   double spare_ = 0;
   bool has_spare_ = false;
 };
 
-/// Rays (z = 1) of every pixel of K, through the distortion model: table-free when undistorted.
+/// Rays (z = 1) of every pixel of K, through the distortion model. Undistorted, a ray is
+/// ((u - cx) / fx, (v - cy) / fy, 1): those quotients are kept per column and per row, so a
+/// lookup divides nothing; distorted, every pixel's ray is in a table.
 class PixelRays {
  public:
   explicit PixelRays(const CameraIntrinsics& K) : K_(K) {
-    if (K.distortion.IsZero()) return;
+    if (K.distortion.IsZero()) {
+      x_.resize(static_cast<size_t>(K.width));
+      y_.resize(static_cast<size_t>(K.height));
+      for (int u = 0; u < K.width; ++u) x_[static_cast<size_t>(u)] = (u - K.cx) / K.fx;
+      for (int v = 0; v < K.height; ++v) y_[static_cast<size_t>(v)] = (v - K.cy) / K.fy;
+      return;
+    }
     table_.resize(static_cast<size_t>(K.width) * K.height);
     for (int v = 0; v < K.height; ++v)
       for (int u = 0; u < K.width; ++u)
@@ -72,20 +107,24 @@ class PixelRays {
   }
   /// The ray through pixel (u, v), scaled so that its z is 1: the point at depth z is z * ray.
   Eigen::Vector3d Ray(int u, int v) const {
-    if (table_.empty()) return {(u - K_.cx) / K_.fx, (v - K_.cy) / K_.fy, 1.0};
+    if (table_.empty()) return {x_[static_cast<size_t>(u)], y_[static_cast<size_t>(v)], 1.0};
     return table_[static_cast<size_t>(v) * K_.width + u];
   }
 
  private:
   CameraIntrinsics K_;
+  std::vector<double> x_, y_;
   std::vector<Eigen::Vector3d> table_;
 };
 
-/// cos of the incidence angle between the camera ray `ray` and the surface normal (facing the
-/// camera), clamped to [0, 1].
-inline double IncidenceCos(const Eigen::Vector3f& normal, const Eigen::Vector3d& ray) {
-  const double c = -normal.cast<double>().dot(ray) / ray.norm();
+/// cos of the incidence angle between the camera ray `ray` (of length `ray_norm`) and the
+/// surface normal (facing the camera), clamped to [0, 1].
+inline double IncidenceCos(const Eigen::Vector3f& normal, const Eigen::Vector3d& ray, double ray_norm) {
+  const double c = -normal.cast<double>().dot(ray) / ray_norm;
   return c < 0 ? 0.0 : (c > 1 ? 1.0 : c);
+}
+inline double IncidenceCos(const Eigen::Vector3f& normal, const Eigen::Vector3d& ray) {
+  return IncidenceCos(normal, ray, ray.norm());
 }
 
 /// Index of the sub-pixel that stands for output pixel (u, v) in a view super-sampled s times:

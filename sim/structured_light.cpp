@@ -133,7 +133,7 @@ std::vector<float> SimulateStructuredLight(const StructuredLightParams& p, const
     if (p.interference && !in.other_projectors.empty()) {
       const Eigen::Vector3d p_world = mid.T_world_camera * (ray * static_cast<double>(mid.depth[idx]));
       const int lit = OtherProjectorsLighting(in.other_projectors, T_other_world, p_world, p.shadow_tolerance_m);
-      if (u_interference < 1.0 - std::pow(1.0 - p.interference_drop_probability, lit)) continue;
+      if (lit > 0 && u_interference < 1.0 - std::pow(1.0 - p.interference_drop_probability, lit)) continue;
     }
 
     // Step 6: noise in disparity, quantisation, limits.

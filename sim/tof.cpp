@@ -61,8 +61,9 @@ inline Sample Take(const DepthView& view, const PixelRays& rays, int U, int V) {
   const double z = view.depth[idx];
   if (!(z > 0)) return {};  // nothing hit: no light returns
   const Eigen::Vector3d ray = rays.Ray(U, V);
-  const double r = z * ray.norm();
-  const double cos_theta = IncidenceCos(view.normal[idx], ray);
+  const double ray_norm = ray.norm();
+  const double r = z * ray_norm;
+  const double cos_theta = IncidenceCos(view.normal[idx], ray, ray_norm);
   return {view.albedo[idx] * cos_theta / (r * r), r, cos_theta};
 }
 
@@ -80,14 +81,27 @@ constexpr double kFastSpreadM = 0.005;
 struct Block {
   int U0, V0, s;
 
+  /// Depths first, row by row: the albedo of a sub-pixel that saw nothing is 0 in every view.
   bool SameInAllViews(const std::vector<const DepthView*>& views) const {
     const DepthView& first = *views[0];
     for (size_t k = 1; k < views.size(); ++k)
-      for (int j = 0; j < s; ++j)
-        for (int i = 0; i < s; ++i) {
-          const size_t idx = first.Index(U0 + i, V0 + j);
-          if (views[k]->depth[idx] != first.depth[idx] || views[k]->albedo[idx] != first.albedo[idx]) return false;
-        }
+      for (int j = 0; j < s; ++j) {
+        const size_t row = first.Index(U0, V0 + j);
+        const float* d0 = first.depth.data() + row;
+        const float* dk = views[k]->depth.data() + row;
+        bool same = true;
+        for (int i = 0; i < s; ++i) same &= dk[i] == d0[i];
+        if (!same) return false;
+      }
+    for (size_t k = 1; k < views.size(); ++k)
+      for (int j = 0; j < s; ++j) {
+        const size_t row = first.Index(U0, V0 + j);
+        const float* d0 = first.depth.data() + row;
+        const float* a0 = first.albedo.data() + row;
+        const float* ak = views[k]->albedo.data() + row;
+        for (int i = 0; i < s; ++i)
+          if (d0[i] > 0 && ak[i] != a0[i]) return false;
+      }
     return true;
   }
 

@@ -2,6 +2,7 @@
 // ideal model, determinism, input checks, and the published formulas at known values.
 #include "sim/sensor_model.hpp"
 #include "sim/sensor_noise_models.hpp"
+#include "sim/sensor_noise_util.hpp"
 #include "synthetic_views.hpp"
 
 #include <gtest/gtest.h>
@@ -227,6 +228,43 @@ TEST(SensorModel, SameSeedSameBytesAnotherSeedDiffers) {
     EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)), 0) << name;
     EXPECT_NE(std::memcmp(a.data(), other.data(), a.size() * sizeof(float)), 0) << name;
   }
+}
+
+// The random streams behind every noise effect: moments of the uniform and normal variates
+// against their values, each within 5 standard errors (n = 10^6, fixed seed), no correlation
+// between neighbours or between two streams, and the normal tail at 3 sigma.
+TEST(SensorModel, RandomStreamsHaveTheirDistributionsMoments) {
+  const int n = 1000000;
+  detail::Rng a(42, detail::Stream::kSlAxial), b(42, detail::Stream::kSlLateral), u(42, detail::Stream::kSlOblique);
+  double m1 = 0, m2 = 0, m3 = 0, m4 = 0, lag = 0, cross = 0, prev = 0, u1 = 0, u2 = 0, lo = 1, hi = 0;
+  int tail = 0;
+  for (int i = 0; i < n; ++i) {
+    const double x = a.Normal(), y = b.Normal(), w = u.Uniform();
+    m1 += x, m2 += x * x, m3 += x * x * x, m4 += x * x * x * x;
+    lag += x * prev, cross += x * y, prev = x;
+    tail += std::abs(x) > 3;
+    u1 += w, u2 += w * w, lo = std::min(lo, w), hi = std::max(hi, w);
+  }
+  const double se = 1 / std::sqrt(static_cast<double>(n));
+  EXPECT_NEAR(m1 / n, 0.0, 5 * se);
+  EXPECT_NEAR(m2 / n, 1.0, 5 * std::sqrt(2.0) * se);
+  EXPECT_NEAR(m3 / n, 0.0, 5 * std::sqrt(15.0) * se);       // var(x^3) = 15
+  EXPECT_NEAR(m4 / n, 3.0, 5 * std::sqrt(96.0) * se);       // var(x^4) = 105 - 9
+  EXPECT_NEAR(lag / n, 0.0, 5 * se);
+  EXPECT_NEAR(cross / n, 0.0, 5 * se);
+  const double p3 = std::erfc(3 / std::sqrt(2.0));          // 0.0027
+  EXPECT_NEAR(static_cast<double>(tail) / n, p3, 5 * std::sqrt(p3 * (1 - p3)) * se);
+  EXPECT_NEAR(u1 / n, 0.5, 5 * std::sqrt(1.0 / 12) * se);
+  EXPECT_NEAR(u2 / n, 1.0 / 3, 5 * std::sqrt(4.0 / 45) * se);  // var(w^2) = 1/5 - 1/9
+  EXPECT_GE(lo, 0.0);
+  EXPECT_LT(hi, 1.0);
+  EXPECT_LT(lo, 1e-5);
+  EXPECT_GT(hi, 1 - 1e-5);
+  // The same seed and stream give the same numbers; another seed others.
+  detail::Rng again(42, detail::Stream::kSlAxial), other(43, detail::Stream::kSlAxial);
+  detail::Rng first(42, detail::Stream::kSlAxial);
+  EXPECT_EQ(first.Next(), again.Next());
+  EXPECT_NE(first.Next(), other.Next());
 }
 
 TEST(SensorModel, PublishedFormulasAtKnownValues) {
