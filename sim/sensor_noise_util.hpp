@@ -32,57 +32,68 @@ inline std::uint64_t SplitMix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-/// xoshiro256++ (Blackman and Vigna, "Scrambled linear pseudorandom number generators", 2021):
-/// 256 bits of state, period 2^256 - 1, and a few operations per number (a 64-bit Mersenne
-/// Twister costs several times more, which a frame's million draws felt). The state is seeded
-/// with four outputs of SplitMix64 of (seed, stream), as its authors recommend.
+/// The 64-bit Mersenne Twister MT19937-64 (Nishimura 2000), the same sequence as
+/// std::mt19937_64 seeded with the same number, with a branch-free twist: libstdc++'s twist
+/// branches on each word's low bit, a coin flip that the processor mispredicts half the time,
+/// and a frame's million draws spent a tenth of the frame there.
+class Mt19937x64 {
+ public:
+  explicit Mt19937x64(std::uint64_t seed) {
+    mt_[0] = seed;
+    for (int i = 1; i < kN; ++i) mt_[i] = 6364136223846793005ull * (mt_[i - 1] ^ (mt_[i - 1] >> 62)) + static_cast<std::uint64_t>(i);
+  }
+  std::uint64_t operator()() {
+    if (next_ >= kN) Twist();
+    std::uint64_t y = mt_[next_++];
+    y ^= (y >> 29) & 0x5555555555555555ull;
+    y ^= (y << 17) & 0x71D67FFFEDA60000ull;
+    y ^= (y << 37) & 0xFFF7EEE000000000ull;
+    return y ^ (y >> 43);
+  }
+
+ private:
+  static constexpr int kN = 312, kM = 156;
+  static constexpr std::uint64_t kUpper = ~0ull << 31, kLower = ~kUpper, kMatrixA = 0xB5026F5AA96619E9ull;
+  static std::uint64_t Step(std::uint64_t a, std::uint64_t b, std::uint64_t c) {
+    const std::uint64_t x = (a & kUpper) | (b & kLower);
+    return c ^ (x >> 1) ^ ((0 - (x & 1)) & kMatrixA);
+  }
+  void Twist() {
+    int i = 0;
+    for (; i < kN - kM; ++i) mt_[i] = Step(mt_[i], mt_[i + 1], mt_[i + kM]);
+    for (; i < kN - 1; ++i) mt_[i] = Step(mt_[i], mt_[i + 1], mt_[i + kM - kN]);
+    mt_[kN - 1] = Step(mt_[kN - 1], mt_[0], mt_[kM - 1]);
+    next_ = 0;
+  }
+  std::uint64_t mt_[kN];
+  int next_ = kN;
+};
+
 class Rng {
  public:
-  Rng(std::uint64_t seed, Stream stream) {
-    std::uint64_t x = seed ^ SplitMix64(static_cast<std::uint64_t>(stream));
-    for (std::uint64_t& word : s_) {
-      word = SplitMix64(x);
-      x += 0x9E3779B97F4A7C15ull;
-    }
-  }
+  Rng(std::uint64_t seed, Stream stream)
+      : gen_(SplitMix64(seed ^ SplitMix64(static_cast<std::uint64_t>(stream)))) {}
   /// The next 64 random bits.
-  std::uint64_t Next() {
-    const std::uint64_t result = Rotl(s_[0] + s_[3], 23) + s_[0];
-    const std::uint64_t t = s_[1] << 17;
-    s_[2] ^= s_[0];
-    s_[3] ^= s_[1];
-    s_[1] ^= s_[2];
-    s_[0] ^= s_[3];
-    s_[2] ^= t;
-    s_[3] = Rotl(s_[3], 45);
-    return result;
-  }
+  std::uint64_t Next() { return gen_(); }
   /// Uniform in [0, 1), 53 random bits.
-  double Uniform() { return static_cast<double>(Next() >> 11) * 0x1.0p-53; }
-  /// Standard normal: Marsaglia's polar method, both variates used. A point (x, y) uniform in
-  /// the unit disc (drawn from the square, 21 % rejected) with s = x^2 + y^2 gives the two
-  /// independent normals x m and y m, m = sqrt(-2 ln(s) / s): Box-Muller without its sine and
-  /// cosine.
+  double Uniform() { return static_cast<double>(gen_() >> 11) * 0x1.0p-53; }
+  /// Standard normal (Box–Muller, both variates used).
   double Normal() {
     if (has_spare_) {
       has_spare_ = false;
       return spare_;
     }
-    double x, y, s;
-    do {
-      x = 2.0 * Uniform() - 1.0;
-      y = 2.0 * Uniform() - 1.0;
-      s = x * x + y * y;
-    } while (s >= 1.0 || s == 0.0);
-    const double m = std::sqrt(-2.0 * std::log(s) / s);
-    spare_ = y * m;
+    const double u1 = 1.0 - Uniform();  // (0, 1]
+    const double u2 = Uniform();
+    const double r = std::sqrt(-2.0 * std::log(u1));
+    const double a = 2.0 * 3.14159265358979323846 * u2;
+    spare_ = r * std::sin(a);
     has_spare_ = true;
-    return x * m;
+    return r * std::cos(a);
   }
 
  private:
-  static std::uint64_t Rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
-  std::uint64_t s_[4];
+  Mt19937x64 gen_;
   double spare_ = 0;
   bool has_spare_ = false;
 };

@@ -26,13 +26,20 @@ namespace armsight::sim::detail {
 
 namespace {
 
+/// The sub-pixel an output pixel reads from: its index in the exposure views and its column and
+/// row (kept, so that its ray is looked up without dividing the index).
+struct Source {
+  size_t idx;
+  int U, V;
+};
+
 /// Step 1: the sub-pixel each output pixel reads from (row-major in the exposure views).
-std::vector<size_t> SourceSubpixels(const StructuredLightParams& p, const CameraIntrinsics& K,
+std::vector<Source> SourceSubpixels(const StructuredLightParams& p, const CameraIntrinsics& K,
                                     const DepthView& mid, int s, const PixelRays& rays,
                                     std::uint64_t seed) {
   const int Ws = mid.width(), Hs = mid.height();
   Rng lateral(seed, Stream::kSlLateral);
-  std::vector<size_t> src(static_cast<size_t>(K.width) * K.height);
+  std::vector<Source> src(static_cast<size_t>(K.width) * K.height);
   for (int v = 0; v < K.height; ++v)
     for (int u = 0; u < K.width; ++u) {
       int U = s * u + s / 2, V = s * v + s / 2;
@@ -44,17 +51,16 @@ std::vector<size_t> SourceSubpixels(const StructuredLightParams& p, const Camera
         U = std::clamp(U + static_cast<int>(std::lround(gu * sigma_px * s)), 0, Ws - 1);
         V = std::clamp(V + static_cast<int>(std::lround(gv * sigma_px * s)), 0, Hs - 1);
       }
-      src[static_cast<size_t>(v) * K.width + u] = mid.Index(U, V);
+      src[static_cast<size_t>(v) * K.width + u] = {mid.Index(U, V), U, V};
     }
   return src;
 }
 
 /// Steps 2-3: the exposure-combined disparity (0 = invalid).
 std::vector<float> CombinedDisparity(const StructuredLightParams& p, const SensorInputs& in,
-                                     const std::vector<size_t>& src, const PixelRays& rays,
+                                     const std::vector<Source>& src, const PixelRays& rays,
                                      double fB) {
   const size_t n = in.exposure.size();
-  const int Ws = in.exposure[0]->width();
   std::vector<Eigen::Isometry3d> T_projector_camera;
   if (p.shadows)
     for (size_t k = 0; k < n; ++k)
@@ -62,8 +68,8 @@ std::vector<float> CombinedDisparity(const StructuredLightParams& p, const Senso
 
   std::vector<float> disparity(src.size(), 0.0f);
   for (size_t i = 0; i < src.size(); ++i) {
-    const size_t idx = src[i];
-    const Eigen::Vector3d ray = rays.Ray(static_cast<int>(idx % Ws), static_cast<int>(idx / Ws));
+    const size_t idx = src[i].idx;
+    const Eigen::Vector3d ray = rays.Ray(src[i].U, src[i].V);
     double lo = std::numeric_limits<double>::infinity(), hi = -lo, sum = 0;
     bool ok = true;
     for (size_t k = 0; k < n && ok; ++k) {
@@ -107,7 +113,7 @@ std::vector<float> SimulateStructuredLight(const StructuredLightParams& p, const
   const double f = p.focal_px > 0 ? p.focal_px : K.fx;
   const double fB = f * p.baseline_m;  // d = f B / z
 
-  const std::vector<size_t> src = SourceSubpixels(p, K, mid, s, rays, seed);
+  const std::vector<Source> src = SourceSubpixels(p, K, mid, s, rays, seed);
   std::vector<float> disparity = CombinedDisparity(p, in, src, rays, fB);
   if (p.edge_dropout) EdgeDropout(disparity, K.width, K.height, p);
 
@@ -117,14 +123,13 @@ std::vector<float> SimulateStructuredLight(const StructuredLightParams& p, const
   Rng oblique(seed, Stream::kSlOblique), dark(seed, Stream::kSlAlbedo),
       interference(seed, Stream::kSlInterference), axial(seed, Stream::kSlAxial);
   const double q2_12 = p.subpixel_step_px * p.subpixel_step_px / 12.0;  // quantisation variance
-  const int Ws = mid.width();
   std::vector<float> out(src.size(), 0.0f);
   for (size_t i = 0; i < src.size(); ++i) {
     const double u_oblique = oblique.Uniform(), u_dark = dark.Uniform(),
                  u_interference = interference.Uniform(), g = axial.Normal();
     if (!(disparity[i] > 0)) continue;
-    const size_t idx = src[i];
-    const Eigen::Vector3d ray = rays.Ray(static_cast<int>(idx % Ws), static_cast<int>(idx / Ws));
+    const size_t idx = src[i].idx;
+    const Eigen::Vector3d ray = rays.Ray(src[i].U, src[i].V);
     const double theta = std::acos(IncidenceCos(mid.normal[idx], ray));
 
     // Step 5: random dropout.

@@ -230,6 +230,16 @@ TEST(SensorModel, SameSeedSameBytesAnotherSeedDiffers) {
   }
 }
 
+// Two routes to one sequence: the streams' branch-free Mersenne Twister against the standard
+// library's std::mt19937_64, over several twists and seeds.
+TEST(SensorModel, TheStreamsMersenneTwisterIsStdMt19937x64) {
+  for (std::uint64_t seed : {0ull, 1ull, 5489ull, 0x9E3779B97F4A7C15ull, ~0ull}) {
+    detail::Mt19937x64 ours(seed);
+    std::mt19937_64 theirs(seed);
+    for (int i = 0; i < 5000; ++i) ASSERT_EQ(ours(), theirs()) << "seed " << seed << ", draw " << i;
+  }
+}
+
 // The random streams behind every noise effect: moments of the uniform and normal variates
 // against their values, each within 5 standard errors (n = 10^6, fixed seed), no correlation
 // between neighbours or between two streams, and the normal tail at 3 sigma.
