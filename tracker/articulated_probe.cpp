@@ -30,7 +30,7 @@ double O2MCost(const LinkModels& models, const ArticulatedConfig& config, const 
   if (!L.moving || !(w_o2m > 0)) return 0;
   const Eigen::Vector3f& p = obs.points()[k];
   if (!config.ray_partner_gradient_only) {
-    i = detail::RayPartner(models, posed, static_cast<size_t>(m), i, p, obs.viewpoints()[k],
+    i = detail::RayPartner(models, posed, static_cast<size_t>(m), i, p, obs.rays()[k],
                            static_cast<float>(config.ray_partner_max_shift_m));
   }
   if ((posed.T[m].R * L.normals[i]).dot(obs.viewpoints()[k] - p) < 0) return 0;

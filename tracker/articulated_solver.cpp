@@ -131,7 +131,7 @@ SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in,
       // alone needs no gradient).
       const int ri = gradient_only && cost_only
                          ? bi
-                         : detail::RayPartner(models_, posed, static_cast<size_t>(bm), bi, p, obs.viewpoints()[k], max_shift);
+                         : detail::RayPartner(models_, posed, static_cast<size_t>(bm), bi, p, obs.rays()[k], max_shift);
       // A camera sees only surface facing it: a partner facing away (the far side of a thin
       // part, reached through the noise) would bias the fit.
       auto faces = [&](int i) { return (T[bm].R * lm[bm].normals[i]).dot(obs.viewpoints()[k] - p) >= 0; };
@@ -174,7 +174,7 @@ SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in,
   auto lever = [&](const Pair& pr) -> Eigen::Vector3f {
     const PoseF& Tm = T[pr.model];
     if (pr.observed < 0 || !(max_shift > 0)) return Tm.R * lm[pr.model].points[pr.point] + Tm.t;
-    return detail::OnRay(lm[pr.model], Tm, pr.grad_point, pr.p, obs.viewpoints()[pr.observed], max_shift);
+    return detail::OnRay(lm[pr.model], Tm, pr.grad_point, pr.p, obs.rays()[pr.observed], max_shift);
   };
   // Robust data cost (and, when `sums` is given, its per-link normal equations) for the pairs.
   auto evaluate = [&](LinkSums* sums) {

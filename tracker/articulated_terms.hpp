@@ -99,13 +99,13 @@ inline int NearestOn(const LinkModels& models, const PosedLinks& P, size_t m, co
 }
 
 /// The point where the plane of posed model point i (of link model L, posed T) crosses the ray
-/// from the camera centre c through p, if it is within `max_shift` of p along the ray; else (or
-/// where the plane is seen almost edge-on) the model point itself.
-inline Eigen::Vector3f OnRay(const LinkModel& L, const PoseF& T, int i, const Eigen::Vector3f& p, const Eigen::Vector3f& c,
+/// through p along the unit direction d (from the camera centre: Observation::rays), if it is
+/// within `max_shift` of p along the ray; else (or where the plane is seen almost edge-on) the
+/// model point itself.
+inline Eigen::Vector3f OnRay(const LinkModel& L, const PoseF& T, int i, const Eigen::Vector3f& p, const Eigen::Vector3f& d,
                              float max_shift) {
   const Eigen::Vector3f n = T.R * L.normals[i];
   const Eigen::Vector3f mw = T.R * L.points[i] + T.t;
-  const Eigen::Vector3f d = (p - c).normalized();
   const float cos_nd = n.dot(d);
   if (std::abs(cos_nd) < 0.2f) return mw;
   const float shift = n.dot(p - mw) / cos_nd;  // p - shift·d lies on the plane
@@ -113,17 +113,17 @@ inline Eigen::Vector3f OnRay(const LinkModel& L, const PoseF& T, int i, const Ei
   return p - shift * d;
 }
 
-/// The observation→model partner of p (seen from c) on link model m, given i, p's nearest model
+/// The observation→model partner of p (seen along the unit ray d) on link model m, given i, p's nearest model
 /// point: the model point nearest the point where i's plane crosses p's ray, when that is within
 /// `max_shift` of p. Depth noise moves p along its ray, and p's nearest model point moves with
 /// it; this partner does not (to first order), so the noise does not bias which surface normal p
 /// is paired with (docs/performance.md, "Joint 4's bias"). Shifts larger than the noise are the
 /// pose's error, where the nearest point pulls better: they keep i.
 inline int RayPartner(const LinkModels& models, const PosedLinks& P, size_t m, int i, const Eigen::Vector3f& p,
-                      const Eigen::Vector3f& c, float max_shift) {
+                      const Eigen::Vector3f& d, float max_shift) {
   if (!(max_shift > 0)) return i;
   const PoseF& T = P.T[m];
-  const Eigen::Vector3f x = OnRay(models.models()[m], T, i, p, c, max_shift);
+  const Eigen::Vector3f x = OnRay(models.models()[m], T, i, p, d, max_shift);
   const int j = models.Nearest(static_cast<int>(m), T.R.transpose() * (x - T.t));
   return j >= 0 ? j : i;
 }

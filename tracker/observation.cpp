@@ -17,10 +17,12 @@ Observation::Observation(const FrameSet& frames, const ArticulatedConfig& config
   const size_t keep = std::min(n, max_points);
   points_.reserve(keep);
   viewpoints_.reserve(keep);
+  rays_.reserve(keep);
   for (size_t k = 0; k < keep; ++k) {
     const size_t i = k * n / keep;
     points_.push_back(cloud.points[i]);
     viewpoints_.push_back(cloud.camera_centres[cloud.camera[i]]);
+    rays_.push_back((points_.back() - viewpoints_.back()).normalized());
   }
   for (const DepthFrame& f : frames.frames) {
     const CameraIntrinsics& K = f.intrinsics;
@@ -72,10 +74,12 @@ void Observation::ThinBalanced(size_t budget, const std::vector<int>& group, int
     if (!keep[k]) continue;
     points_[out] = points_[k];
     viewpoints_[out] = viewpoints_[k];
+    rays_[out] = rays_[k];
     ++out;
   }
   points_.resize(out);
   viewpoints_.resize(out);
+  rays_.resize(out);
 }
 
 Observation::Match Observation::ProjectiveMatch(const Eigen::Vector3f& p, const Eigen::Vector3f& n, float occlusion_margin,

@@ -20,6 +20,8 @@ class Observation {
   /// that, for ThinBalanced. Keeps a reference to `frames`, which must outlive this object.
   /// Never throws for bad frames.
   Observation(const FrameSet& frames, const ArticulatedConfig& config);
+  /// A temporary frame set would be gone before the projective association reads it.
+  Observation(FrameSet&& frames, const ArticulatedConfig& config) = delete;
   static constexpr size_t kCandidateFactor = 4;
   /// Stratified thinning to at most `budget` points: `group[k]` (>= 0) is point k's stratum (the
   /// link whose box holds it); each stratum keeps an equal share, a stratum smaller than its
@@ -36,6 +38,8 @@ class Observation {
   const std::vector<Eigen::Vector3f>& points() const { return points_; }
   /// Per point: the centre of the camera that saw it (world), for front-facing tests.
   const std::vector<Eigen::Vector3f>& viewpoints() const { return viewpoints_; }
+  /// Per point: the unit direction of the ray it was seen along, (point - viewpoint) normalised.
+  const std::vector<Eigen::Vector3f>& rays() const { return rays_; }
   size_t size() const { return points_.size(); }
   /// Projective association of the model point `p` with outward normal `n` (world): for each
   /// camera it faces and projects into, the depth at its pixel; a pixel without depth cannot
@@ -59,6 +63,7 @@ class Observation {
   };
   std::vector<Eigen::Vector3f> points_;
   std::vector<Eigen::Vector3f> viewpoints_;
+  std::vector<Eigen::Vector3f> rays_;
   std::vector<Camera> cameras_;
 };
 

@@ -25,7 +25,8 @@ struct PaperRigSolver {
   const LinkModels models{world.robot(), config};
   const ArticulatedSolver solver{world.robot(), models, config};
   const Eigen::VectorXd q_true = (Eigen::VectorXd(6) << 0.3, 0.4, -0.3, 0.5, 0.8, 0.2).finished();
-  const Observation obs{world.Render(q_true, 0.0, 7), config};
+  const FrameSet frames = world.Render(q_true, 0.0, 7);  // the observation keeps a reference
+  const Observation obs{frames, config};
 };
 
 TEST(ArticulatedSolver, ACostAlongOneJointIsExactlyTheCostOfAFullAssociation) {
@@ -136,7 +137,8 @@ TEST(ArticulatedSolver, TheRayGradientRemovesMostOfTheNoiseBiasOfTheRoundForearm
   constexpr int kSets = 24;
   double sum_a = 0, sum_b = 0, sq_a = 0;
   for (int k = 0; k < kSets; ++k) {
-    const Observation obs(world.Render(q_true, k / 60.0, 11), nearest);
+    const FrameSet frames = world.Render(q_true, k / 60.0, 11);
+    const Observation obs(frames, nearest);
     const double ea = a.Solve(obs, in).q[3] - q_true[3], eb = b.Solve(obs, in).q[3] - q_true[3];
     sum_a += ea;
     sum_b += eb;
@@ -147,7 +149,8 @@ TEST(ArticulatedSolver, TheRayGradientRemovesMostOfTheNoiseBiasOfTheRoundForearm
   // What the noise adds: against the fit on noise-free depth (ideal sensor), which has a small
   // bias of its own (the 4 mm model sampling).
   test::RenderedWorld ideal_world("paper_2xr200.yaml", "ideal");
-  const Observation ideal(ideal_world.Render(q_true), nearest);
+  const FrameSet ideal_frames = ideal_world.Render(q_true);
+  const Observation ideal(ideal_frames, nearest);
   const double floor_a = a.Solve(ideal, in).q[3] - q_true[3], floor_b = b.Solve(ideal, in).q[3] - q_true[3];
   EXPECT_LT(std::abs(floor_a), 0.2 * kDeg);
   EXPECT_LT(std::abs(floor_b), 0.2 * kDeg);

@@ -1,0 +1,54 @@
+// The tracker on a scenario's own frames, as `armsight run` tracks them: the frame sets of the
+// scenario's first second (SimFrameSource, captured once outside the timed loop), tracked in
+// order from the scenario's start pose with the scenario's tracker settings. Its time per update
+// is what `run` writes as tracker_ms in timing.csv for the same frames (median_ms: the median of
+// TrackResult::time_ms, the figure `run` reports), so the two can be compared in one session:
+//   taskset -c 0 build/bin/armsight_benchmarks --benchmark_filter=ScenarioTracking
+//   taskset -c 0 build/bin/armsight run scenarios/paper_2xr200.yaml --set duration_s=1 --out M
+#include "harness/scenario.hpp"
+#include "harness/sim_frame_source.hpp"
+#include "tracker/tracker_factory.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace armsight::harness {
+namespace {
+
+void ScenarioTracking(benchmark::State& state, const std::string& scenario) {
+  const Scenario s = LoadScenario(std::string(ARMSIGHT_SOURCE_DIR) + "/scenarios/" + scenario, {"duration_s=1"});
+  std::vector<tracker::FrameSet> frames;
+  Eigen::VectorXd q0;
+  {
+    SimFrameSource source(s);
+    q0 = source.truth().q;
+    while (std::optional<tracker::FrameSet> set = source.Next()) frames.push_back(std::move(*set));
+  }
+  const std::unique_ptr<tracker::Tracker> tracker = tracker::MakeTracker(s.tracker_robot, s.tracker.config);
+  std::vector<double> ms;
+  size_t k = 0;
+  for (auto _ : state) {
+    if (k % frames.size() == 0) {  // the run's start again: its start pose, a fresh filter
+      state.PauseTiming();
+      tracker->Reset(q0);
+      state.ResumeTiming();
+    }
+    const tracker::TrackResult r = tracker->Update(frames[k++ % frames.size()]);
+    ms.push_back(r.time_ms);
+    benchmark::DoNotOptimize(r.q.data());
+  }
+  std::nth_element(ms.begin(), ms.begin() + static_cast<long>(ms.size() / 2), ms.end());
+  state.counters["median_ms"] = ms.empty() ? 0 : ms[ms.size() / 2];
+  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.SetLabel(scenario + ", first second, " + std::to_string(frames.size()) + " frame sets");
+}
+
+BENCHMARK_CAPTURE(ScenarioTracking, paper_2xr200, std::string("paper_2xr200.yaml"))
+    ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+
+}  // namespace
+}  // namespace armsight::harness
