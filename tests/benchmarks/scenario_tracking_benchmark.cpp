@@ -1,8 +1,11 @@
 // The tracker on a scenario's own frames, as `armsight run` tracks them: the frame sets of the
 // scenario's first second (SimFrameSource, captured once outside the timed loop), tracked in
-// order from the scenario's start pose with the scenario's tracker settings. Its time per update
-// is what `run` writes as tracker_ms in timing.csv for the same frames (median_ms: the median of
-// TrackResult::time_ms, the figure `run` reports), so the two can be compared in one session:
+// order from the scenario's start pose with the scenario's tracker settings.
+// simulating:0 tracks them back to back, so the tracker's data stays in the caches.
+// simulating:1 first simulates a frame set, untimed, before each update, as run does; its views
+// evict part of the tracker's data from the caches. Its time per update (median_ms, the median
+// of TrackResult::time_ms) is then what `run` writes as tracker_ms in timing.csv for the same
+// frames, and the two can be compared in one session:
 //   taskset -c 0 build/bin/armsight_benchmarks --benchmark_filter=ScenarioTracking
 //   taskset -c 0 build/bin/armsight run scenarios/paper_2xr200.yaml --set duration_s=1 --out M
 #include "harness/scenario.hpp"
@@ -30,11 +33,21 @@ void ScenarioTracking(benchmark::State& state, const std::string& scenario) {
   }
   const std::unique_ptr<tracker::Tracker> tracker = tracker::MakeTracker(s.tracker_robot, s.tracker.config);
   std::vector<double> ms;
+  // With range(0) = 1, a second simulator of the scenario (which never runs out of frames)
+  // captures a frame set before each update, untimed: its views pass through the caches, as in
+  // run, and evict part of what the tracker keeps there.
+  const Scenario endless = LoadScenario(std::string(ARMSIGHT_SOURCE_DIR) + "/scenarios/" + scenario, {"duration_s=100000"});
+  const std::unique_ptr<SimFrameSource> simulator = state.range(0) > 0 ? std::make_unique<SimFrameSource>(endless) : nullptr;
   size_t k = 0;
   for (auto _ : state) {
     if (k % frames.size() == 0) {  // the run's start again: its start pose, a fresh filter
       state.PauseTiming();
       tracker->Reset(q0);
+      state.ResumeTiming();
+    }
+    if (simulator) {  // what run does between two updates: the next frame set is simulated
+      state.PauseTiming();
+      benchmark::DoNotOptimize(simulator->Next());
       state.ResumeTiming();
     }
     const tracker::TrackResult r = tracker->Update(frames[k++ % frames.size()]);
@@ -48,7 +61,7 @@ void ScenarioTracking(benchmark::State& state, const std::string& scenario) {
 }
 
 BENCHMARK_CAPTURE(ScenarioTracking, paper_2xr200, std::string("paper_2xr200.yaml"))
-    ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+    ->ArgName("simulating")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
 }  // namespace
 }  // namespace armsight::harness
