@@ -9,13 +9,12 @@
 #include <Eigen/Geometry>
 
 #include <cstdint>
-#include <cstring>
 #include <vector>
 
 namespace armsight::sim {
 
 /// Label of a pixel that saw nothing (background).
-constexpr std::uint16_t kNoLabel = 0;  // all zero bits: DepthView::Resize fills with memset
+constexpr std::uint16_t kNoLabel = 0;
 
 struct DepthView {
   CameraIntrinsics intrinsics;
@@ -34,16 +33,10 @@ struct DepthView {
   void Resize(const CameraIntrinsics& K) {
     intrinsics = K;
     const size_t n = static_cast<size_t>(K.width) * K.height;
-    // Zero bits are 0.0f, a zero normal and kNoLabel: memset fills the images several times
-    // faster than element-wise assignment does (a Kinect v2 view holds 2 million pixels).
-    depth.resize(n);
-    normal.resize(n);
-    label.resize(n);
-    albedo.resize(n);
-    std::memset(depth.data(), 0, n * sizeof(float));
-    std::memset(static_cast<void*>(normal.data()), 0, n * sizeof(Eigen::Vector3f));
-    std::memset(label.data(), 0, n * sizeof(std::uint16_t));
-    std::memset(albedo.data(), 0, n * sizeof(float));
+    depth.assign(n, 0.0f);
+    normal.assign(n, Eigen::Vector3f::Zero());
+    label.assign(n, kNoLabel);
+    albedo.assign(n, 0.0f);
   }
 };
 

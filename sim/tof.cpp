@@ -81,27 +81,14 @@ constexpr double kFastSpreadM = 0.005;
 struct Block {
   int U0, V0, s;
 
-  /// Depths first, row by row: the albedo of a sub-pixel that saw nothing is 0 in every view.
   bool SameInAllViews(const std::vector<const DepthView*>& views) const {
     const DepthView& first = *views[0];
     for (size_t k = 1; k < views.size(); ++k)
-      for (int j = 0; j < s; ++j) {
-        const size_t row = first.Index(U0, V0 + j);
-        const float* d0 = first.depth.data() + row;
-        const float* dk = views[k]->depth.data() + row;
-        bool same = true;
-        for (int i = 0; i < s; ++i) same &= dk[i] == d0[i];
-        if (!same) return false;
-      }
-    for (size_t k = 1; k < views.size(); ++k)
-      for (int j = 0; j < s; ++j) {
-        const size_t row = first.Index(U0, V0 + j);
-        const float* d0 = first.depth.data() + row;
-        const float* a0 = first.albedo.data() + row;
-        const float* ak = views[k]->albedo.data() + row;
-        for (int i = 0; i < s; ++i)
-          if (d0[i] > 0 && ak[i] != a0[i]) return false;
-      }
+      for (int j = 0; j < s; ++j)
+        for (int i = 0; i < s; ++i) {
+          const size_t idx = first.Index(U0 + i, V0 + j);
+          if (views[k]->depth[idx] != first.depth[idx] || views[k]->albedo[idx] != first.albedo[idx]) return false;
+        }
     return true;
   }
 
