@@ -45,6 +45,8 @@ CapturedFrame CaptureFrame(Renderer& renderer, Scene& scene, const ScenePoser& p
   for (const auto& v : projector) in.projector.push_back(&v);
   for (const auto& v : other_projectors) in.other_projectors.push_back(&v);
   frame.depth = SimulateDepth(cam.sensor, cam.intrinsics, in, seed);
+  for (std::vector<DepthView>* views : {&exposure, &projector, &other_projectors})
+    for (DepthView& v : *views) renderer.Recycle(std::move(v));
   return frame;
 }
 

@@ -24,6 +24,9 @@ struct DepthView {
   std::vector<Eigen::Vector3f> normal;  ///< unit surface normal, camera frame, facing the camera
   std::vector<std::uint16_t> label;     ///< object label; kNoLabel where nothing was hit
   std::vector<float> albedo;            ///< infrared reflectance of the surface, 0..1
+  /// Per row v, the columns [hit_span[v].x(), hit_span[v].y()) that hold every hit of the row
+  /// (x >= y: none): what Renderer::Recycle clears. Empty where nobody recorded them.
+  std::vector<Eigen::Vector2i> hit_span;
 
   int width() const { return intrinsics.width; }
   int height() const { return intrinsics.height; }
@@ -37,6 +40,7 @@ struct DepthView {
     normal.assign(n, Eigen::Vector3f::Zero());
     label.assign(n, kNoLabel);
     albedo.assign(n, 0.0f);
+    hit_span.clear();
   }
 };
 

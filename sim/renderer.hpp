@@ -28,6 +28,12 @@ class Renderer {
                    const Eigen::Isometry3d& T_world_camera, double time = 0,
                    double near_m = 0.05, double far_m = 20.0);
 
+  /// Hands back a view that Render returned, unmodified, once it is no longer needed. A later
+  /// Render of the same image size fills it instead of allocating a new one; only the pixels it
+  /// had hit are cleared, where a new view is zeroed whole (a Kinect v2 exposure sub-view is
+  /// 44 MB, and most of it sees nothing). A view without its hit spans is dropped.
+  void Recycle(DepthView&& view);
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -27,6 +27,9 @@ void SimulatedCamera(benchmark::State& state, const std::string& rig_file) {
   const ScenePoser pose = [&](Scene& s, double t) { PoseScene(s, robot, ForwardKinematics(robot, q), env, t); };
   Renderer renderer;
   std::int64_t frame = 0;
+  // One frame untimed first, as `run`'s capture threads are warm: the renderer's contexts, its
+  // display lists and the views it hands out again (Renderer::Recycle).
+  benchmark::DoNotOptimize(CaptureFrame(renderer, scene, pose, rig[0], 0.0, FrameSeed(1, 0, frame++)).depth.data());
   for (auto _ : state) {
     const CapturedFrame f = CaptureFrame(renderer, scene, pose, rig[0], 0.0, FrameSeed(1, 0, frame++));
     benchmark::DoNotOptimize(f.depth.data());

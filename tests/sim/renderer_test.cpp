@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 
 namespace armsight::sim {
@@ -193,6 +194,49 @@ TEST(Renderer, PixelConventionMatchesProject) {
   }
   EXPECT_GT(covered, 50);
   EXPECT_EQ(wrong, 0) << "projected face spans u " << lo.x() << ".." << hi.x() << ", v " << lo.y() << ".." << hi.y();
+}
+
+// Two routes to one view: a view handed back (Recycle) and filled again must be exactly the view
+// a fresh renderer gives, though the first render saw much that the second does not (the robot
+// from near, then from far; pinhole and distorted).
+TEST(Renderer, ARecycledViewIsTheFreshViewExactly) {
+  const RobotModel robot = LoadRobot(armsight::test::BundledRobot());
+  Eigen::VectorXd q(6);
+  q << 0.3, 0.4, -0.3, 0.5, 0.8, 0.2;
+  const Scene scene = RobotOnTable(robot, q);
+  for (const bool distorted : {false, true}) {
+    CameraIntrinsics K = SmallCamera();
+    if (distorted) K.distortion = Distortion{-0.12, 0.03, 0.001, -0.0005, 0};
+    const Eigen::Isometry3d T_near = LookAt({0.8, -0.5, 0.6}, {0.1, 0, 0.35});
+    const Eigen::Isometry3d T_far = LookAt({3.5, -2.5, 1.5}, {0.1, 0, 0.35});
+    Renderer renderer, fresh;
+    DepthView near = renderer.Render(scene, K, T_near, 0.5);
+    const DepthView fresh_near = fresh.Render(scene, K, T_near, 0.5);
+    ASSERT_EQ(near.depth, fresh_near.depth);
+    const size_t hit_near = static_cast<size_t>(std::count_if(near.depth.begin(), near.depth.end(), [](float z) { return z > 0; }));
+    const float* storage = near.depth.data();
+    renderer.Recycle(std::move(near));
+    const DepthView far = renderer.Render(scene, K, T_far, 1.5);
+    EXPECT_EQ(far.depth.data(), storage) << "the recycled view was not reused";
+    const DepthView expected = Renderer().Render(scene, K, T_far, 1.5);
+    const size_t hit_far = static_cast<size_t>(std::count_if(far.depth.begin(), far.depth.end(), [](float z) { return z > 0; }));
+    EXPECT_LT(hit_far * 2, hit_near) << "the far view should see much less";
+    EXPECT_GT(hit_far, 0u);
+    EXPECT_EQ(far.depth, expected.depth);
+    EXPECT_EQ(far.label, expected.label);
+    EXPECT_EQ(far.albedo, expected.albedo);
+    EXPECT_TRUE(far.normal == expected.normal);
+    EXPECT_EQ(far.time, 1.5);
+    EXPECT_TRUE(far.T_world_camera.isApprox(T_far, 0));
+    // A view of another size is not reused; one that Render did not make is dropped.
+    DepthView made;
+    made.Resize(K);
+    renderer.Recycle(std::move(made));
+    CameraIntrinsics K2 = K;
+    K2.width = 80;
+    K2.cx = 39.5;
+    EXPECT_EQ(renderer.Render(scene, K2, T_far).depth, Renderer().Render(scene, K2, T_far).depth);
+  }
 }
 
 TEST(Renderer, NearAndFarClipAndEmptyScene) {
