@@ -293,5 +293,28 @@ TEST(Run, ThePaperTrackerBySetOnTheCommandLine) {
   EXPECT_NE(missing.err.find("armsight run: error: file not found: " + dir / "none.yaml"), std::string::npos) << missing.err;
 }
 
+// The still-scene settings (scenarios/paper_2xr200_static_precise.yaml: 2 mm link models and
+// fields, link-balanced thinning, the filter's still model) against the defaults, 1 s of the
+// home pose held still: joint 4's error, mostly a bias with the defaults, falls below 0.2 deg
+// and within 2x its Cramer-Rao bound, and no joint gets worse by more than noise.
+TEST(Run, TheStillSceneSettingsBringJoint4WithinTwiceItsBoundAtTheStillHomePose) {
+  TempDir dir;
+  const std::string scenarios = test::SourceDir() + "/scenarios/";
+  for (const char* name : {"paper_2xr200_static", "paper_2xr200_static_precise"}) {
+    const auto r = test::RunCommand(test::Armsight() + " run " + scenarios + name + ".yaml --out " + dir / name +
+                                    " --set duration_s=1 --overlays 0 --quiet");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const nlohmann::json plain = Summary(dir / "paper_2xr200_static"), precise = Summary(dir / "paper_2xr200_static_precise");
+  const auto rms = [](const nlohmann::json& j, int joint) { return j["joint_rms_deg"][joint - 1].get<double>(); };
+  std::printf("still home pose, 1 s, joint 4 RMS: defaults %.3f deg, still-scene settings %.3f deg (bound %.3f deg)\n",
+              rms(plain, 4), rms(precise, 4), precise["cramer_rao"]["per_frame_set_deg"][3].get<double>());
+  EXPECT_GT(rms(plain, 4), 0.25) << "the defaults' joint 4 bias is what this test is about";
+  EXPECT_LT(rms(precise, 4), 0.2);
+  EXPECT_LT(precise["cramer_rao"]["rms_over_bound"][3].get<double>(), 2.0);
+  for (int joint = 1; joint <= 5; ++joint) EXPECT_LT(rms(precise, joint), rms(plain, joint) + 0.02) << "joint " << joint;
+  EXPECT_EQ(precise["frames_wrong_unflagged"].get<int>(), 0);
+}
+
 }  // namespace
 }  // namespace armsight::harness

@@ -22,7 +22,7 @@ std::string ErrorOf(const std::string& path, const std::vector<std::string>& set
 }
 
 TEST(Scenario, BundledScenariosLoad) {
-  for (const char* name : {"paper_2xr200", "paper_2xr200_static", "tof_2x", "three_cameras_60deg",
+  for (const char* name : {"paper_2xr200", "paper_2xr200_static", "paper_2xr200_static_precise", "tof_2x", "three_cameras_60deg",
                            "occlusion_human_arm", "occlusion_tcp_negative_y", "fast_motion"}) {
     const Scenario s = LoadScenario(test::SourceDir() + "/scenarios/" + name + ".yaml");
     EXPECT_EQ(s.name, name);
