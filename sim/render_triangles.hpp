@@ -144,19 +144,20 @@ struct TriGrid {
   }
 };
 
-// Intersection of the ray (x, y, 1)·t with triangle T of `o`. `tol_px`: how far outside the
-// triangle (in pixels, focal length `f`) the ray may pass and still count as inside: the
-// rasteriser decides coverage with 1/256-px fixed-point edges, so a pixel centre it gives to a
-// triangle can lie ~1e-4 px beyond that triangle's exact edge.
-inline Hit IntersectSeen(const SceneObject& o, const Tri& T, const Eigen::Vector3d& ray, double f, double tol_px) {
+// Intersection of the ray (x, y, 1)·t with triangle T of `o`. `tol_rad` = tol_px / f: how far
+// outside the triangle (tol_px pixels at focal length f) the ray may pass and still count as
+// inside: the rasteriser decides coverage with 1/256-px fixed-point edges, so a pixel centre it
+// gives to a triangle can lie ~1e-4 px beyond that triangle's exact edge. (Divided once per
+// render, not per pixel: the division waited on the depth's, and was the pixel loop's slowest.)
+inline Hit IntersectSeen(const SceneObject& o, const Tri& T, const Eigen::Vector3d& ray, double tol_rad) {
   Hit h;
   const double denom = T.n.dot(ray);
   if (std::abs(denom) < 1e-15 * T.n_norm) return h;  // edge-on
   h.z = T.n_dot_a / denom;
   const Eigen::Vector3d p = h.z * ray;
   // Inside when p is on the inner side of all three edges: n·(e × (p − v)) = |n| |e| · (signed
-  // distance of p from edge e), allowed down to −tol (metres at depth z: tol_px · z / f).
-  const double tol = tol_px * std::abs(h.z) / f * T.n_norm;
+  // distance of p from edge e), allowed down to −tol (metres at depth z: tol_rad · z).
+  const double tol = tol_rad * std::abs(h.z) * T.n_norm;
   h.inside = T.m[0].dot(p) - T.m_dot_v[0] >= -tol * T.e_norm[0] && T.m[1].dot(p) - T.m_dot_v[1] >= -tol * T.e_norm[1] &&
              T.m[2].dot(p) - T.m_dot_v[2] >= -tol * T.e_norm[2];
   h.object = &o;

@@ -338,6 +338,7 @@ DepthView Renderer::Render(const Scene& scene, const CameraIntrinsics& K,
     --lo;
     ++hi;
   };
+  const double tol_rad = 0.01 / std::min(R.fx, R.fy);  // a rasterised pixel centre may lie 0.01 px outside its triangle
   for (int v = 0; v < K.height; ++v) {
     int u_begin = 0, u_end = K.width;
     if (!distorted) {  // the output pixel is the lookup pixel: walk only the reachable columns
@@ -399,7 +400,7 @@ DepthView Renderer::Render(const Scene& scene, const CameraIntrinsics& K,
           if (object == 0) continue;
           const SceneObject& so = scene.objects[object - 1];
           const Tri& T = tris[object - 1].Get(*so.mesh, V_camera[object - 1], code & 0xffffff, render);
-          const Hit h = IntersectSeen(so, T, ray, std::min(R.fx, R.fy), 0.01);
+          const Hit h = IntersectSeen(so, T, ray, tol_rad);
           if (!h.inside || !(h.z > 0)) continue;
           if (ou == 0 && ov == 0 && uniform) {  // the rasteriser's own answer
             best = h;
@@ -424,8 +425,7 @@ DepthView Renderer::Render(const Scene& scene, const CameraIntrinsics& K,
             TriGrid& grid = impl_->grids[object - 1];
             if (grid.render != render) grid.Build(*so.mesh, V_camera[object - 1], R, render);
             for (std::uint32_t t : grid.Candidates(xy.x(), xy.y())) {
-              const Hit h = IntersectSeen(so, tris[object - 1].Get(*so.mesh, V_camera[object - 1], t, render), ray,
-                                          std::min(R.fx, R.fy), 0.0);
+              const Hit h = IntersectSeen(so, tris[object - 1].Get(*so.mesh, V_camera[object - 1], t, render), ray, 0.0);
               if (h.inside && h.z > 0 && (!best.inside || h.z < best.z)) best = h;
             }
           }

@@ -160,6 +160,28 @@ struct Block {
   }
 };
 
+/// Per output row, the output columns [x, y) whose sub-pixels may hold a hit in some view, from
+/// the views' hit spans (DepthView::hit_span); outside them every view saw nothing, so no light
+/// returns. Every column where a view has no hit spans.
+std::vector<Eigen::Vector2i> ReachedColumns(const std::vector<const DepthView*>& views, int s, const CameraIntrinsics& K) {
+  std::vector<Eigen::Vector2i> reach(static_cast<size_t>(K.height), Eigen::Vector2i(0, K.width));
+  for (const DepthView* view : views)
+    if (view->hit_span.size() != static_cast<size_t>(view->height()) || view->height() != s * K.height) return reach;
+  for (int v = 0; v < K.height; ++v) {
+    int lo = K.width * s, hi = 0;  // sub-pixel columns
+    for (const DepthView* view : views)
+      for (int j = 0; j < s; ++j) {
+        const Eigen::Vector2i& span = view->hit_span[static_cast<size_t>(s * v + j)];
+        if (span.x() >= span.y()) continue;
+        lo = std::min(lo, span.x());
+        hi = std::max(hi, span.y());
+      }
+    // Output column u holds sub-columns s u .. s u + s - 1.
+    reach[static_cast<size_t>(v)] = lo < hi ? Eigen::Vector2i(lo / s, (hi + s - 1) / s) : Eigen::Vector2i(0, 0);
+  }
+  return reach;
+}
+
 }  // namespace
 
 std::vector<float> SimulateTof(const TofParams& p, const CameraIntrinsics& K, const SensorInputs& in,
@@ -173,12 +195,15 @@ std::vector<float> SimulateTof(const TofParams& p, const CameraIntrinsics& K, co
   const std::array<std::vector<size_t>, 4> buckets = BucketViews(in.exposure.size());
   const std::vector<float> bias = p.multipath_gain > 0 ? MultipathBias(p, mid, s, K) : std::vector<float>{};
 
+  const std::vector<Eigen::Vector2i> reach = ReachedColumns(in.exposure, s, K);
+
   Rng axial(seed, Stream::kTofAxial);
   std::vector<float> out(static_cast<size_t>(K.width) * K.height, 0.0f);
   for (int v = 0; v < K.height; ++v)
     for (int u = 0; u < K.width; ++u) {
       const size_t i = static_cast<size_t>(v) * K.width + u;
-      const double g = axial.Normal();
+      const double g = axial.Normal();  // drawn for every pixel: the stream stays the same
+      if (u < reach[static_cast<size_t>(v)].x() || u >= reach[static_cast<size_t>(v)].y()) continue;  // no return
       const Block block{s * u, s * v, s};
       // Steps 1-2: the phasor. A pixel whose sub-pixels are the same in every view (static) is
       // the phasor mean of one view; the general case goes through the four buckets.

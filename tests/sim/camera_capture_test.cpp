@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 namespace armsight::sim {
@@ -85,6 +86,43 @@ TEST(CameraCapture, MotionSmearsOnlyWhenMoving) {
     moving_holes += moving.truth.depth[k] > 0 && moving.depth[k] == 0;
   }
   EXPECT_GT(moving_holes, still_holes + 20);
+}
+
+// Two routes to one ToF frame: from the renderer's views, whose hit spans let the model skip the
+// pixels no view saw (sim/tof.cpp, ReachedColumns), and from the same views without them. The
+// robot turns, so the four phase views differ and both the static and the moving pixels count.
+// A second frame from recycled views (Renderer::Recycle) is the fresh renderer's too.
+TEST(CameraCapture, AToFFrameFromTheViewsHitSpansIsTheFrameWithoutThem) {
+  World w;
+  CameraConfig cam = LoadRig(armsight::test::SourceDir() + "/scenarios/rigs/tof_2x.yaml")[0];
+  const ViewRequest req = RequiredViews(cam.sensor);
+  ASSERT_GT(req.supersample, 1);
+  const CameraIntrinsics K_render = SupersampledIntrinsics(cam.intrinsics, req.supersample);
+  Renderer r;
+  std::vector<DepthView> views, bare;
+  for (double t : ExposureSubTimes(req, 0.2)) {
+    w.Poser(3.0)(w.scene, t);
+    views.push_back(r.Render(w.scene, K_render, cam.T_world_camera, t));
+    bare.push_back(views.back());
+    bare.back().hit_span.clear();
+  }
+  SensorInputs with, without;
+  with.supersample = without.supersample = req.supersample;
+  for (size_t k = 0; k < views.size(); ++k) {
+    ASSERT_EQ(views[k].hit_span.size(), static_cast<size_t>(K_render.height));
+    with.exposure.push_back(&views[k]);
+    without.exposure.push_back(&bare[k]);
+  }
+  const std::vector<float> a = SimulateDepth(cam.sensor, cam.intrinsics, with, 5);
+  const std::vector<float> b = SimulateDepth(cam.sensor, cam.intrinsics, without, 5);
+  EXPECT_GT(std::count_if(a.begin(), a.end(), [](float z) { return z > 0; }), 5000);
+  EXPECT_TRUE(a == b);
+  Renderer fresh;
+  const CapturedFrame once = CaptureFrame(r, w.scene, w.Poser(3.0), cam, 0.4, 9);  // r's views were handed back
+  const CapturedFrame again = CaptureFrame(r, w.scene, w.Poser(3.0), cam, 0.4, 9);
+  const CapturedFrame first = CaptureFrame(fresh, w.scene, w.Poser(3.0), cam, 0.4, 9);
+  EXPECT_TRUE(once.depth == first.depth);
+  EXPECT_TRUE(again.depth == first.depth);
 }
 
 TEST(CameraCapture, FrameSeedsDiffer) {
