@@ -2,7 +2,7 @@
 # finer link models and distance fields (2 mm), every link an equal share of the observed points,
 # and the filter's still model. On this scene joint 4's error goes from 0.307 deg RMS (a bias of
 # -0.26 deg) to 0.145 deg, 1.15x the Cramer-Rao bound (docs/performance.md, "A still scene").
-# An update costs about 1.3x the default's and the tracker takes ~5 s longer to set up.
+# An update costs about what the default's does; the tracker takes ~6 s longer to set up.
 name: paper_2xr200_static_precise
 extends: paper_2xr200_static.yaml
 tracker:
