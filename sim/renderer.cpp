@@ -1,6 +1,7 @@
 #include "sim/renderer.hpp"
 
 #include "sim/render_triangles.hpp"
+#include "sim/view_pool.hpp"
 
 #define GL_GLEXT_PROTOTYPES
 #include <GL/gl.h>
@@ -38,6 +39,7 @@ using detail::IntersectSeen;
 using detail::Tri;
 using detail::TriCache;
 using detail::TriGrid;
+using detail::ViewPool;
 
 }  // namespace
 
@@ -72,26 +74,7 @@ struct Renderer::Impl {
   // Undistorted normalised coordinates of every output pixel, for the last distorted intrinsics.
   CameraIntrinsics map_K;
   std::vector<Eigen::Vector2d> undistorted;
-  // Views handed back (Renderer::Recycle), each all "nothing hit"; the oldest goes first.
-  static constexpr size_t kMaxPooledViews = 8;
-  std::vector<DepthView> pool;
-
-  /// A view of K's size, all "nothing hit": a pooled one when there is one.
-  DepthView TakeView(const CameraIntrinsics& K) {
-    DepthView view;
-    const auto it = std::find_if(pool.begin(), pool.end(), [&](const DepthView& v) {
-      return v.intrinsics.width == K.width && v.intrinsics.height == K.height;
-    });
-    if (it == pool.end()) {
-      view.Resize(K);
-    } else {
-      view = std::move(*it);
-      pool.erase(it);
-      view.intrinsics = K;
-    }
-    view.hit_span.assign(static_cast<size_t>(K.height), Eigen::Vector2i(K.width, 0));
-    return view;
-  }
+  ViewPool views;  // the views handed back (Renderer::Recycle)
   const std::vector<Eigen::Vector2d>& UndistortMap(const CameraIntrinsics& K) {
     const auto same = [](const CameraIntrinsics& a, const CameraIntrinsics& b) {
       return a.width == b.width && a.height == b.height && a.fx == b.fx && a.fy == b.fy && a.cx == b.cx &&
@@ -183,28 +166,7 @@ struct Renderer::Impl {
 Renderer::Renderer() : impl_(std::make_unique<Impl>()) {}
 Renderer::~Renderer() = default;
 
-void Renderer::Recycle(DepthView&& view) {
-  const size_t w = static_cast<size_t>(std::max(view.intrinsics.width, 0));
-  const size_t h = static_cast<size_t>(std::max(view.intrinsics.height, 0));
-  const size_t n = w * h;
-  if (view.hit_span.size() != h || view.depth.size() != n || view.normal.size() != n || view.label.size() != n ||
-      view.albedo.size() != n) {
-    return;  // not as Render returned it
-  }
-  for (size_t v = 0; v < h; ++v) {
-    const Eigen::Vector2i& span = view.hit_span[v];
-    if (span.x() >= span.y()) continue;
-    const size_t a = v * w + static_cast<size_t>(span.x()), b = v * w + static_cast<size_t>(span.y());
-    std::fill(view.depth.begin() + a, view.depth.begin() + b, 0.0f);
-    std::fill(view.normal.begin() + a, view.normal.begin() + b, Eigen::Vector3f::Zero());
-    std::fill(view.label.begin() + a, view.label.begin() + b, kNoLabel);
-    std::fill(view.albedo.begin() + a, view.albedo.begin() + b, 0.0f);
-  }
-  view.hit_span.clear();
-  std::vector<DepthView>& pool = impl_->pool;
-  if (pool.size() == Impl::kMaxPooledViews) pool.erase(pool.begin());
-  pool.push_back(std::move(view));
-}
+void Renderer::Recycle(DepthView&& view) { impl_->views.Give(std::move(view)); }
 
 DepthView Renderer::Render(const Scene& scene, const CameraIntrinsics& K,
                            const Eigen::Isometry3d& T_world_camera, double time, double near_m,
@@ -292,7 +254,7 @@ DepthView Renderer::Render(const Scene& scene, const CameraIntrinsics& K,
     V_camera[i].reserve(o.mesh->vertices.size());
     for (const Eigen::Vector3d& v : o.mesh->vertices) V_camera[i].push_back(T_camera_object * v);
   }
-  DepthView view = impl_->TakeView(K);
+  DepthView view = impl_->views.Take(K);
   view.T_world_camera = T_world_camera;
   view.time = time;
   const bool distorted = !K.distortion.IsZero();
