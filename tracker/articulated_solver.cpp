@@ -49,8 +49,9 @@ struct LinkSums {
 }  // namespace
 
 ArticulatedSolver::ArticulatedSolver(const RobotModel& robot, const LinkModels& models,
-                                     const ArticulatedConfig& config)
-    : robot_(robot), models_(models), config_(config), lower_(robot.LowerLimits()), upper_(robot.UpperLimits()) {
+                                     const ArticulatedConfig& config, WorkerPool* pool)
+    : robot_(robot), models_(models), config_(config), lower_(robot.LowerLimits()), upper_(robot.UpperLimits()),
+      pool_(pool) {
   // Which link models each joint moves: their pose changes when that joint alone does.
   const auto& lm = models_.models();
   Eigen::VectorXd q0 = Eigen::VectorXd::Zero(robot_.dof());
@@ -106,16 +107,29 @@ SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in,
   // model point of a moving link to the observed point on its pixel.
   // Every stride-th point, weighted by the stride, so that the data term keeps its weight
   // against the prior and the prediction.
-  size_t visited = 0;
-  auto associate = [&]() {
-    pairs.clear();
-    o2m_inliers = 0;
-    m2o_matched = m2o_missed = 0;
-    visited = 0;
-    const float w_o2m = static_cast<float>(config_.observation_to_model_weight) * static_cast<float>(stride);
-    const float w_m2o = static_cast<float>(config_.model_to_observation_weight) * static_cast<float>(stride);
-    for (size_t k = 0; k < obs.size(); k += static_cast<size_t>(stride)) {
-      ++visited;
+  // The work of one association, as one index range: u < n_o2m is observed point u·stride,
+  // u = n_o2m + v the v-th visited sparse point of the moving models (model order, every
+  // stride-th; m2o_begin[m] is model m's first v). Chunks of it run on the pool's threads, each
+  // into its own part; the parts, joined in order, are the one-thread association exactly.
+  const size_t st = static_cast<size_t>(stride);
+  const size_t n_o2m = (obs.size() + st - 1) / st;
+  const size_t visited = n_o2m;
+  std::vector<size_t> m2o_begin(nm + 1, 0);
+  for (size_t m = 0; m < nm; ++m) {
+    m2o_begin[m + 1] = m2o_begin[m] + (lm[m].moving ? (lm[m].sparse.size() + st - 1) / st : 0);
+  }
+  const size_t n_work = n_o2m + m2o_begin[nm];
+  struct Part {
+    std::vector<Pair> pairs;
+    int o2m_inliers = 0, m2o_matched = 0, m2o_missed = 0;
+  };
+  const float w_o2m = static_cast<float>(config_.observation_to_model_weight) * static_cast<float>(stride);
+  const float w_m2o = static_cast<float>(config_.model_to_observation_weight) * static_cast<float>(stride);
+  const float margin = static_cast<float>(config_.occlusion_margin_m);
+  auto associate_range = [&](size_t u0, size_t u1, std::vector<Pair>& out, Part& total) {
+    Part counts;  // here, not in `total`: the parts of other threads' chunks share its cache line
+    for (size_t u = u0; u < std::min(u1, n_o2m); ++u) {
+      const size_t k = u * st;
       const Eigen::Vector3f& p = obs.points()[k];
       float best = max_d * max_d;
       int bm = -1, bi = -1;
@@ -125,7 +139,7 @@ SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in,
         if (i >= 0 && d2 <= best) { best = d2; bm = static_cast<int>(m); bi = i; }
       }
       if (bm < 0) continue;
-      ++o2m_inliers;
+      ++counts.o2m_inliers;
       if (!lm[bm].moving || !(w_o2m > 0)) continue;
       // The ray partner: the pair's model point, or with gradient_only its gradient's (a cost
       // alone needs no gradient).
@@ -142,25 +156,58 @@ SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in,
         bi = gi = ri;
       }
       if (!faces(bi)) continue;
-      pairs.push_back({bm, bi, p, w_o2m, static_cast<int>(k), gi});
+      out.push_back({bm, bi, p, w_o2m, static_cast<int>(k), gi});
     }
-    const float margin = static_cast<float>(config_.occlusion_margin_m);
+    auto done = [&] {
+      total.o2m_inliers = counts.o2m_inliers;
+      total.m2o_matched = counts.m2o_matched;
+      total.m2o_missed = counts.m2o_missed;
+    };
+    if (u1 <= n_o2m) return done();
+    const size_t v0 = std::max(u0, n_o2m) - n_o2m, v1 = u1 - n_o2m;
+    size_t m = static_cast<size_t>(std::upper_bound(m2o_begin.begin(), m2o_begin.end(), v0) - m2o_begin.begin()) - 1;
     Eigen::Vector3f partner;
-    for (size_t m = 0; m < nm; ++m) {
-      if (!lm[m].moving) continue;
-      for (size_t s = 0; s < lm[m].sparse.size(); s += static_cast<size_t>(stride)) {
-        const int i = lm[m].sparse[s];
-        const Eigen::Vector3f mw = T[m].R * lm[m].points[i] + T[m].t;
-        const Eigen::Vector3f nw = T[m].R * lm[m].normals[i];
-        const Observation::Match match = obs.ProjectiveMatch(mw, nw, margin, max_d, partner);
-        if (match == Observation::Match::kMatched) {
-          if (w_m2o > 0) pairs.push_back({static_cast<int>(m), i, partner, w_m2o, -1, i});
-          ++m2o_matched;
-        } else if (match == Observation::Match::kMissed) {
-          ++m2o_missed;
-        }
+    for (size_t v = v0; v < v1; ++v) {
+      while (v >= m2o_begin[m + 1]) ++m;
+      const int i = lm[m].sparse[(v - m2o_begin[m]) * st];
+      const Eigen::Vector3f mw = T[m].R * lm[m].points[i] + T[m].t;
+      const Eigen::Vector3f nw = T[m].R * lm[m].normals[i];
+      const Observation::Match match = obs.ProjectiveMatch(mw, nw, margin, max_d, partner);
+      if (match == Observation::Match::kMatched) {
+        if (w_m2o > 0) out.push_back({static_cast<int>(m), i, partner, w_m2o, -1, i});
+        ++counts.m2o_matched;
+      } else if (match == Observation::Match::kMissed) {
+        ++counts.m2o_missed;
       }
     }
+    done();
+  };
+  std::vector<Part> parts;
+  auto associate = [&]() {
+    pairs.clear();
+    Part total;
+    if (ChunkCount(pool_, n_work) == 1) {
+      associate_range(0, n_work, pairs, total);
+    } else {
+      parts.resize(static_cast<size_t>(ChunkCount(pool_, n_work)));
+      ForChunks(pool_, n_work, [&](size_t u0, size_t u1, int c) {
+        // Filled as a local: the parts' vector headers share cache lines (false sharing).
+        Part& part = parts[static_cast<size_t>(c)];
+        std::vector<Pair> local = std::move(part.pairs);
+        local.clear();
+        associate_range(u0, u1, local, part);
+        part.pairs = std::move(local);
+      });
+      for (const Part& part : parts) {
+        pairs.insert(pairs.end(), part.pairs.begin(), part.pairs.end());
+        total.o2m_inliers += part.o2m_inliers;
+        total.m2o_matched += part.m2o_matched;
+        total.m2o_missed += part.m2o_missed;
+      }
+    }
+    o2m_inliers = total.o2m_inliers;
+    m2o_matched = total.m2o_matched;
+    m2o_missed = total.m2o_missed;
   };
   // Where a pair's residual gradient takes its lever arm. The exact gradient of n·(p - m) in the
   // link twist is [-n ; n × (p - o)]: with p noisy along its ray (p = p₀ + e·d), its rotational
@@ -176,6 +223,27 @@ SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in,
     if (pr.observed < 0 || !(max_shift > 0)) return Tm.R * lm[pr.model].points[pr.point] + Tm.t;
     return detail::OnRay(lm[pr.model], Tm, pr.grad_point, pr.p, obs.rays()[pr.observed], max_shift);
   };
+  // One pair's term: its residual r, w·2ρ, and with `g` its IRLS weight w·ρ'(r)/r (ww) and
+  // residual gradient.
+  auto term = [&](const Pair& pr, double& r, double& cost, double& ww, Vec6* g) {
+    const PoseF& Tm = T[pr.model];
+    Eigen::Vector3f n;
+    r = Residual(lm[pr.model], Tm, pr.point, pr.p, n);
+    double rho2, w;
+    Loss(config_.loss, config_.loss_scale_m, r, rho2, w);
+    cost = pr.weight * rho2;
+    if (!g) return;
+    if (pr.grad_point != pr.point) n = Tm.R * lm[pr.model].normals[pr.grad_point];
+    *g = ResidualTwistGradient<float>(n, lever(pr), Tm.t).cast<double>();
+    ww = pr.weight * w;
+  };
+  // On several threads, the pairs' terms first, in chunks (TermOf), then summed in pair order.
+  struct TermOf {
+    Vec6 g;
+    double r, cost, ww;
+  };
+  std::vector<TermOf> terms_of;
+  std::vector<std::vector<size_t>> pairs_of;  // per link model, its pairs' indices, in order
   // Robust data cost (and, when `sums` is given, its per-link normal equations) for the pairs.
   auto evaluate = [&](LinkSums* sums) {
     double cost = 0;
@@ -184,22 +252,61 @@ SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in,
       sums->b.assign(nm, Vec6::Zero());
       sums->wr2 = sums->r2 = sums->wsum = 0;
     }
-    for (const Pair& pr : pairs) {
-      const PoseF& Tm = T[pr.model];
-      Eigen::Vector3f n;
-      const double r = Residual(lm[pr.model], Tm, pr.point, pr.p, n);
-      double rho2, w;
-      Loss(config_.loss, config_.loss_scale_m, r, rho2, w);
-      cost += pr.weight * rho2;
-      if (!sums) continue;
-      if (pr.grad_point != pr.point) n = Tm.R * lm[pr.model].normals[pr.grad_point];
-      const Vec6 g = ResidualTwistGradient<float>(n, lever(pr), Tm.t).cast<double>();
-      const double ww = pr.weight * w;
+    auto add = [&](const Pair& pr, double r, double c, double ww, const Vec6& g) {
+      cost += c;
+      if (!sums) return;
       sums->A[pr.model].noalias() += ww * g * g.transpose();
       sums->b[pr.model].noalias() += ww * r * g;
       sums->wr2 += ww * r * r;
       sums->r2 += r * r;
       sums->wsum += ww;
+    };
+    if (ChunkCount(pool_, pairs.size()) == 1) {
+      Vec6 g = Vec6::Zero();
+      double r = 0, c = 0, ww = 0;
+      for (const Pair& pr : pairs) {
+        term(pr, r, c, ww, sums ? &g : nullptr);
+        add(pr, r, c, ww, g);
+      }
+    } else {
+      terms_of.resize(pairs.size());
+      ForChunks(pool_, pairs.size(), [&](size_t i0, size_t i1, int) {
+        for (size_t i = i0; i < i1; ++i) {
+          TermOf& t = terms_of[i];
+          term(pairs[i], t.r, t.cost, t.ww, sums ? &t.g : nullptr);
+        }
+      });
+      if (!sums) {
+        for (const TermOf& t : terms_of) cost += t.cost;
+      } else {
+        pairs_of.resize(nm);
+        for (auto& v : pairs_of) v.clear();
+        for (size_t i = 0; i < pairs.size(); ++i) pairs_of[static_cast<size_t>(pairs[i].model)].push_back(i);
+        // Each link's normal equations over its own pairs, in pair order, side by side; the
+        // scalar sums over all pairs, in order, as one more task.
+        pool_->Run(static_cast<int>(nm) + 1, [&](int task) {
+          const size_t m = static_cast<size_t>(task);
+          if (m == nm) {
+            for (const TermOf& t : terms_of) {
+              cost += t.cost;
+              sums->wr2 += t.ww * t.r * t.r;
+              sums->r2 += t.r * t.r;
+              sums->wsum += t.ww;
+            }
+            return;
+          }
+          // Summed here and stored once: the links' sums share cache lines at their ends.
+          Mat6 A = Mat6::Zero();
+          Vec6 b = Vec6::Zero();
+          for (const size_t i : pairs_of[m]) {
+            const TermOf& t = terms_of[i];
+            A.noalias() += t.ww * t.g * t.g.transpose();
+            b.noalias() += t.ww * t.r * t.g;
+          }
+          sums->A[m] = A;
+          sums->b[m] = b;
+        });
+      }
     }
     if (sums) sums->cost = cost;
     return cost * inv_s2;

@@ -13,6 +13,7 @@
 #include "tracker/link_models.hpp"
 #include "tracker/observation.hpp"
 #include "tracker/tracker.hpp"
+#include "tracker/worker_pool.hpp"
 
 #include <Eigen/Core>
 
@@ -77,8 +78,12 @@ int PointStride(size_t points, int target);
 
 class ArticulatedSolver {
  public:
-  /// Keeps references: `robot`, `models` and `config` must outlive the solver.
-  ArticulatedSolver(const RobotModel& robot, const LinkModels& models, const ArticulatedConfig& config);
+  /// Keeps references: `robot`, `models` and `config` must outlive the solver, as must `pool`
+  /// when given: the association, the residuals and the probes then run on its threads, with
+  /// the same results, bit for bit, as on one (the per-point parts are computed in chunks and
+  /// combined in point order).
+  ArticulatedSolver(const RobotModel& robot, const LinkModels& models, const ArticulatedConfig& config,
+                    WorkerPool* pool = nullptr);
   SolveResult Solve(const Observation& observation, const SolveInput& input) const;
   /// F at input.q_start (clamped to the box), associated there: the `cost` of a Solve with
   /// max_iterations = 0, without its normal equations and statistics (a probe's price). With
@@ -102,6 +107,7 @@ class ArticulatedSolver {
   const ArticulatedConfig& config_;
   Eigen::VectorXd lower_, upper_;
   std::vector<std::vector<bool>> moves_;  ///< [joint][link model]: the joint moves that model
+  WorkerPool* pool_ = nullptr;
 };
 
 }  // namespace armsight::tracker

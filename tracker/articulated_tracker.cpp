@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 namespace armsight::tracker {
 
@@ -19,7 +20,10 @@ ArticulatedTracker::ArticulatedTracker(const RobotModel& robot, std::shared_ptr<
     : robot_(robot), config_(config), filter_(config.process_acceleration_std, config.initial_velocity_std, config.manoeuvre_gate_sigma) {
   config_.ValidateOrThrow();
   models_ = models ? std::move(models) : std::make_shared<const LinkModels>(robot_, config_);
-  solver_ = std::make_unique<ArticulatedSolver>(robot_, *models_, config_);
+  // More threads than cores would only wait for each other (they spin between hand-overs).
+  const int threads = std::min(config_.threads, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  if (threads > 1) pool_ = std::make_unique<WorkerPool>(threads);
+  solver_ = std::make_unique<ArticulatedSolver>(robot_, *models_, config_, pool_.get());
   max_velocity_ = Eigen::VectorXd::Zero(robot_.dof());
   for (int j = 0; j < robot_.dof(); ++j) max_velocity_[j] = robot_.joints[robot_.q_joints[j]].max_velocity;
   filter_.set_max_velocity(max_velocity_);
@@ -266,7 +270,7 @@ TrackResult ArticulatedTracker::Update(const FrameSet& frames, const Prior* prio
   // No catch-all here: frames the back-projection cannot use (bad intrinsics, wrong sizes, NaN)
   // give no points and so `no_observation`; an exception is a bug or out of memory, not data.
   {
-    Observation obs(frames, config_);
+    Observation obs(frames, config_, pool_.get());
     const double t = std::isfinite(frames.time) ? frames.time : 0;
     const bool fresh = !started_ || lost_ || unseen_ || !(std::abs(t - filter_.time()) <= config_.max_extrapolation_s);
     Eigen::VectorXd q_pred = fresh ? last_good_ : filter_.PredictedQ(t);

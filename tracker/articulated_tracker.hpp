@@ -11,6 +11,7 @@
 #include "tracker/joint_filter.hpp"
 #include "tracker/link_models.hpp"
 #include "tracker/tracker.hpp"
+#include "tracker/worker_pool.hpp"
 
 #include <memory>
 
@@ -38,6 +39,8 @@ class ArticulatedTracker : public Tracker {
   const ArticulatedConfig& config() const { return config_; }
   const std::shared_ptr<const LinkModels>& models() const { return models_; }
   const RobotModel& robot() const { return robot_; }
+  /// The threads an update uses: config threads, at most the machine's cores.
+  int threads() const override { return pool_ ? pool_->threads() : 1; }
 
  private:
   std::vector<Eigen::VectorXd> Hypotheses(const Prior* prior) const;
@@ -64,6 +67,7 @@ class ArticulatedTracker : public Tracker {
   RobotModel robot_;
   ArticulatedConfig config_;
   std::shared_ptr<const LinkModels> models_;
+  std::unique_ptr<WorkerPool> pool_;  ///< config threads > 1 only
   std::unique_ptr<ArticulatedSolver> solver_;
   JointFilter filter_;
   Eigen::VectorXd max_velocity_;  ///< rad/s per joint (URDF `velocity`; 0: not given)

@@ -16,8 +16,9 @@ void BackProjectionConfig::ValidateOrThrow(const std::string& prefix) const {
   c.Compare("max_depth_m", max_depth_m, ">", "min_depth_m", min_depth_m);
 }
 
-WorldCloud BackProject(const FrameSet& frames, const BackProjectionConfig& c) {
+WorldCloud BackProject(const FrameSet& frames, const BackProjectionConfig& c, WorkerPool* pool) {
   WorldCloud cloud;
+  std::vector<std::vector<Eigen::Vector3f>> parts;  // per chunk of rows, on several threads
   for (size_t ci = 0; ci < frames.frames.size(); ++ci) {
     const DepthFrame& f = frames.frames[ci];
     const CameraIntrinsics& K = f.intrinsics;
@@ -30,24 +31,42 @@ WorldCloud BackProject(const FrameSet& frames, const BackProjectionConfig& c) {
     std::vector<float> x_of_u(static_cast<size_t>(K.width)), y_of_v(static_cast<size_t>(K.height));
     for (int u = 0; u < K.width; ++u) x_of_u[static_cast<size_t>(u)] = static_cast<float>((u - K.cx) / K.fx);
     for (int v = 0; v < K.height; ++v) y_of_v[static_cast<size_t>(v)] = static_cast<float>((v - K.cy) / K.fy);
-    for (int v = 0; v < K.height; v += c.pixel_stride) {
-      const float* row = f.depth.data() + static_cast<size_t>(v) * K.width;
-      for (int u = 0; u < K.width; u += c.pixel_stride) {
-        const float z = row[u];
-        if (!(z > c.min_depth_m && z < c.max_depth_m)) continue;  // also rejects NaN
-        Eigen::Vector3f p_cam;
-        if (distorted) {
-          p_cam = Unproject(K, u, v, z).cast<float>();
-        } else {
-          p_cam = {x_of_u[static_cast<size_t>(u)] * z, y_of_v[static_cast<size_t>(v)] * z, z};
+    // Rows r·stride for r in [r0, r1), in order, into `out`.
+    auto rows = [&](size_t r0, size_t r1, std::vector<Eigen::Vector3f>& out) {
+      for (size_t r = r0; r < r1; ++r) {
+        const int v = static_cast<int>(r) * c.pixel_stride;
+        const float* row = f.depth.data() + static_cast<size_t>(v) * K.width;
+        for (int u = 0; u < K.width; u += c.pixel_stride) {
+          const float z = row[u];
+          if (!(z > c.min_depth_m && z < c.max_depth_m)) continue;  // also rejects NaN
+          Eigen::Vector3f p_cam;
+          if (distorted) {
+            p_cam = Unproject(K, u, v, z).cast<float>();
+          } else {
+            p_cam = {x_of_u[static_cast<size_t>(u)] * z, y_of_v[static_cast<size_t>(v)] * z, z};
+          }
+          const Eigen::Vector3f p = R * p_cam + t;
+          if (!c.workspace.contains(p.cast<double>())) continue;
+          if (c.table_clearance_m >= 0 && p.z() < c.table_z_m + c.table_clearance_m) continue;
+          out.push_back(p);
         }
-        const Eigen::Vector3f p = R * p_cam + t;
-        if (!c.workspace.contains(p.cast<double>())) continue;
-        if (c.table_clearance_m >= 0 && p.z() < c.table_z_m + c.table_clearance_m) continue;
-        cloud.points.push_back(p);
-        cloud.camera.push_back(static_cast<int>(ci));
       }
+    };
+    const size_t n_rows = static_cast<size_t>((K.height + c.pixel_stride - 1) / c.pixel_stride);
+    if (ChunkCount(pool, n_rows) == 1) {
+      rows(0, n_rows, cloud.points);
+    } else {
+      parts.resize(static_cast<size_t>(ChunkCount(pool, n_rows)));
+      ForChunks(pool, n_rows, [&](size_t r0, size_t r1, int chunk) {
+        // Filled as a local: the parts' vector headers share cache lines (false sharing).
+        std::vector<Eigen::Vector3f> part = std::move(parts[static_cast<size_t>(chunk)]);
+        part.clear();
+        rows(r0, r1, part);
+        parts[static_cast<size_t>(chunk)] = std::move(part);
+      });
+      for (const auto& part : parts) cloud.points.insert(cloud.points.end(), part.begin(), part.end());
     }
+    cloud.camera.resize(cloud.points.size(), static_cast<int>(ci));
   }
   return cloud;
 }

@@ -3,6 +3,7 @@
 /// table removed. Plain loops, no PCL: the fast path every tracker starts from.
 
 #include "tracker/depth_frame.hpp"
+#include "tracker/worker_pool.hpp"
 
 #include <Eigen/Geometry>
 #include <string>
@@ -38,7 +39,8 @@ struct WorldCloud {
 
 /// Back-projects every valid pixel (finite, > 0, within the depth range) of every frame with its
 /// intrinsics (distortion honoured) and T_world_camera; keeps points inside the workspace and
-/// above the table. Frames of the wrong size are skipped (their points are not trusted).
-WorldCloud BackProject(const FrameSet& frames, const BackProjectionConfig& config);
+/// above the table. Frames of the wrong size are skipped (their points are not trusted). With
+/// `pool`, each frame's rows are back-projected in chunks on its threads (the same cloud).
+WorldCloud BackProject(const FrameSet& frames, const BackProjectionConfig& config, WorkerPool* pool = nullptr);
 
 }  // namespace armsight::tracker

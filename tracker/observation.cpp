@@ -9,8 +9,8 @@
 
 namespace armsight::tracker {
 
-Observation::Observation(const FrameSet& frames, const ArticulatedConfig& config) {
-  WorldCloud cloud = BackProject(frames, config.back_projection);
+Observation::Observation(const FrameSet& frames, const ArticulatedConfig& config, WorkerPool* pool) {
+  WorldCloud cloud = BackProject(frames, config.back_projection, pool);
   // Uniform thinning to the point budget (keeps the pixel pattern's coverage of every camera).
   const size_t n = cloud.points.size();
   const size_t max_points = static_cast<size_t>(config.max_observed_points) * (config.link_balanced_thinning ? kCandidateFactor : 1);

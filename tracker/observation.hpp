@@ -18,10 +18,11 @@ class Observation {
   /// Back-projects `frames` (config.back_projection) and thins uniformly to
   /// config.max_observed_points, or with config.link_balanced_thinning to kCandidateFactor times
   /// that, for ThinBalanced. Keeps a reference to `frames`, which must outlive this object.
-  /// Never throws for bad frames.
-  Observation(const FrameSet& frames, const ArticulatedConfig& config);
+  /// Never throws for bad frames. With `pool`, the back-projection runs on its threads (the same
+  /// points).
+  Observation(const FrameSet& frames, const ArticulatedConfig& config, WorkerPool* pool = nullptr);
   /// A temporary frame set would be gone before the projective association reads it.
-  Observation(FrameSet&& frames, const ArticulatedConfig& config) = delete;
+  Observation(FrameSet&& frames, const ArticulatedConfig& config, WorkerPool* pool = nullptr) = delete;
   static constexpr size_t kCandidateFactor = 4;
   /// Stratified thinning to at most `budget` points: `group[k]` (>= 0) is point k's stratum (the
   /// link whose box holds it); each stratum keeps an equal share, a stratum smaller than its

@@ -50,6 +50,8 @@ class Tracker {
   /// a camera with zero valid pixels): such frames give `no_observation`.
   virtual TrackResult Update(const FrameSet& frames, const Prior* prior = nullptr) = 0;
   virtual std::string name() const = 0;
+  /// The threads one Update uses (the articulated tracker's `threads` setting, capped).
+  virtual int threads() const { return 1; }
 };
 
 }  // namespace armsight::tracker

@@ -41,6 +41,7 @@ const std::vector<config::Field<ArticulatedConfig>>& ArticulatedFields() {
           config::Flag("link_balanced_thinning", &A::link_balanced_thinning),
           config::Integer("probe_observed_points", &A::probe_observed_points, Range::Closed(0, kMaxPoints)),
           config::Integer("min_observed_points", &A::min_observed_points, Range::Closed(1, kMaxPoints)),
+          config::Integer("threads", &A::threads, Range::Closed(1, 256)),
           config::Number("model_resolution_m", &A::model_resolution_m, kPositive),
           config::Integer("model_view_subdivisions", &A::model_view_subdivisions, Range::Closed(0, 4)),
           config::Number("model_to_observation_spacing_m", &A::model_to_observation_spacing_m, kPositive),

@@ -108,6 +108,17 @@ void BM_TrackerByName(benchmark::State& state, const char* method) {
 BENCHMARK_CAPTURE(BM_TrackerByName, paper, "paper")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK_CAPTURE(BM_TrackerByName, articulated, "articulated")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
+// The articulated tracker on the same frames with `threads` threads for one update
+// (ArticulatedConfig::threads; the same estimate for every count): against
+// BM_TrackerByName/articulated (one thread), how an update scales. Not pinned to one core:
+//   build/bin/armsight_benchmarks --benchmark_filter='TrackerByName/articulated|ArticulatedThreads'
+void BM_ArticulatedThreads(benchmark::State& state) {
+  TrackerConfig config;
+  config.articulated.threads = static_cast<int>(state.range(0));
+  TrackFrames(state, config);
+}
+BENCHMARK(BM_ArticulatedThreads)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
 // The articulated tracker on the same frames without its confirmation probes and profile std
 // (confirm_step_deg = 0): against BM_TrackerByName/articulated, what they cost.
 void BM_ArticulatedWithoutProbes(benchmark::State& state) {

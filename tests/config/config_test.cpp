@@ -142,6 +142,8 @@ TEST_F(ScenarioMessages, TrackerArticulated) {
             file() + ":3: tracker.articulated.pixel_stride: expected an integer in [1, 16384], got 0");
   EXPECT_EQ(Error("tracker:\n  articulated: {max_observed_points: 2e9}\n"),
             file() + ":3: tracker.articulated.max_observed_points: expected an integer in [1, 10000000], got 2e9");
+  EXPECT_EQ(Error("tracker:\n  articulated: {threads: 0}\n"),
+            file() + ":3: tracker.articulated.threads: expected an integer in [1, 256], got 0");
   EXPECT_EQ(Error("tracker:\n  articulated: {loss: cauchy}\n"),
             file() + ":3: tracker.articulated.loss: expected huber or tukey, got 'cauchy'");
   // A rule between two keys names both.

@@ -15,12 +15,14 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <regex>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace armsight::harness {
@@ -57,6 +59,34 @@ int CsvRows(const std::string& path) {
   int n = -1;  // the header
   while (std::getline(f, line)) ++n;
   return n;
+}
+
+TEST(Run, TheTrackerThreadsAreCappedByTheRunsShareOfTheCoresAndLeaveTheEstimatesAlone) {
+  // LP_NUM_THREADS is what a sweep gives each of its --jobs runs (harness/host_info.hpp).
+  TempDir dir;
+  const char* was = std::getenv("LP_NUM_THREADS");
+  const std::string saved = was ? was : "";
+  const Scenario one = LoadScenario(Paper(), {"duration_s=0.25"});
+  const Scenario four = LoadScenario(Paper(), {"duration_s=0.25", "tracker.articulated.threads=4"});
+  EXPECT_EQ(four.tracker.config.articulated.threads, 4);
+  RunScenario(one, dir / "one", {});
+  ::setenv("LP_NUM_THREADS", "2", 1);
+  RunScenario(four, dir / "two", {});
+  ::setenv("LP_NUM_THREADS", "1", 1);
+  RunScenario(four, dir / "capped", {});
+  if (was) {
+    ::setenv("LP_NUM_THREADS", saved.c_str(), 1);
+  } else {
+    ::unsetenv("LP_NUM_THREADS");
+  }
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  EXPECT_EQ(Summary(dir / "one")["provenance"]["tracker_threads"], 1);
+  EXPECT_EQ(Summary(dir / "two")["provenance"]["tracker_threads"], std::min(2, cores));
+  EXPECT_EQ(Summary(dir / "capped")["provenance"]["tracker_threads"], 1);
+  for (const char* f : {"frames.csv", "joints_rad.csv", "tcp_est.tum"}) {
+    EXPECT_EQ(ReadText(dir / (std::string("one/") + f)), ReadText(dir / (std::string("two/") + f))) << f;
+    EXPECT_EQ(ReadText(dir / (std::string("one/") + f)), ReadText(dir / (std::string("capped/") + f))) << f;
+  }
 }
 
 TEST(Run, LockstepIsScoredAndByteIdenticalForTheSameSeed) {

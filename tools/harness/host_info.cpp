@@ -35,6 +35,16 @@ std::string RenderThreads() {
   return v && *v ? v : "auto";
 }
 
+int CoresPerRun() {
+  int n = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (const char* lp = std::getenv("LP_NUM_THREADS"); lp != nullptr && *lp != '\0') {
+    char* end = nullptr;
+    const long v = std::strtol(lp, &end, 10);
+    if (end != lp && *end == '\0') n = static_cast<int>(std::clamp(v, 1L, 256L));
+  }
+  return std::clamp(n, 1, 256);
+}
+
 int RenderThreadsPerRun(int jobs) {
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   return std::max(1, cores / std::max(1, jobs));

@@ -16,5 +16,10 @@ std::string CpuModel();
 std::string RenderThreads();
 /// The llvmpipe threads one of `jobs` parallel runs should get: the cores / jobs, at least 1.
 int RenderThreadsPerRun(int jobs);
+/// The cores one run may keep busy: LP_NUM_THREADS when it is set to a number (what a sweep
+/// gives each of its parallel runs), else the machine's; in [1, 256]. The capture threads
+/// and the articulated tracker's `threads` are capped by it, so that `--jobs` runs do not
+/// oversubscribe the machine.
+int CoresPerRun();
 
 }  // namespace armsight::harness

@@ -1,7 +1,8 @@
 #include "harness/parallel_capture.hpp"
 
+#include "harness/host_info.hpp"
+
 #include <algorithm>
-#include <cstdlib>
 #include <string>
 
 namespace armsight::harness {
@@ -73,14 +74,6 @@ void ParallelCapture::Run(const std::vector<Job>& jobs) {
   }
 }
 
-int CaptureThreads(int cameras) {
-  int n = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  if (const char* lp = std::getenv("LP_NUM_THREADS"); lp != nullptr && *lp != '\0') {
-    char* end = nullptr;
-    const long v = std::strtol(lp, &end, 10);
-    if (end != lp && *end == '\0') n = static_cast<int>(std::clamp(v, 1L, 256L));
-  }
-  return std::clamp(n, 1, std::max(1, cameras));
-}
+int CaptureThreads(int cameras) { return std::clamp(CoresPerRun(), 1, std::max(1, cameras)); }
 
 }  // namespace armsight::harness

@@ -3,6 +3,7 @@
 #include "harness/closed_loop_outputs.hpp"
 #include "harness/output_dir.hpp"
 #include "harness/overlay.hpp"
+#include "harness/host_info.hpp"
 #include "harness/provenance.hpp"
 #include "harness/resource_log.hpp"
 #include "harness/run_outputs.hpp"
@@ -151,7 +152,9 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   const RobotModel& robot = s.tracker_robot;  // what the tracker believes (the truth is s.robot)
   const int dof = robot.dof();
 
-  std::unique_ptr<tracker::Tracker> tracker = tracker::MakeTracker(robot, s.tracker.config);
+  tracker::TrackerConfig tracker_config = s.tracker.config;
+  tracker_config.articulated.threads = std::min(tracker_config.articulated.threads, CoresPerRun());  // a sweep's share
+  std::unique_ptr<tracker::Tracker> tracker = tracker::MakeTracker(robot, tracker_config);
   // servo: / safety: close a loop through the tracker: the world follows what it streams.
   std::unique_ptr<ClosedLoop> closed = s.ClosedLoop() ? std::make_unique<ClosedLoop>(s) : nullptr;
   SimFrameSource source(s, {}, closed ? closed->Reference() : sim::ReferenceFn{});
@@ -301,6 +304,7 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   // Where and how it ran (a sweep's rows come from many machines): the one part of a lockstep
   // summary.json that differs between two runs of the same scenario and seed.
   j["provenance"] = BaseProvenance();
+  j["provenance"]["tracker_threads"] = tracker->threads();
   j["provenance"]["scenario_resolved"] = s.resolved;
   WriteJson((out / "summary.json").string(), j);
 

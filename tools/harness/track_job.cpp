@@ -4,6 +4,7 @@
 #include "harness/joint_args.hpp"
 #include "harness/output_dir.hpp"
 #include "harness/overlay.hpp"
+#include "harness/host_info.hpp"
 #include "harness/provenance.hpp"
 #include "harness/run_health.hpp"
 #include "harness/robot_args.hpp"
@@ -175,7 +176,9 @@ TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
       summary.start_from = "the truth at frame " + std::to_string(first);
     }
   }
-  std::unique_ptr<tracker::Tracker> tracker = tracker::MakeTracker(robot, section.config);
+  tracker::TrackerConfig tracker_config = section.config;
+  tracker_config.articulated.threads = std::min(tracker_config.articulated.threads, CoresPerRun());
+  std::unique_ptr<tracker::Tracker> tracker = tracker::MakeTracker(robot, tracker_config);
   tracker->Reset(q0);
 
   fs::create_directories(out / "plots");
@@ -253,6 +256,7 @@ TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
   j["warnings"] = summary.health.warnings;
   // Where and how it ran: the settings after --set, and the sources as given.
   j["provenance"] = BaseProvenance();
+  j["provenance"]["tracker_threads"] = tracker->threads();
   j["provenance"]["settings_resolved"] = YamlToJson(root);
   j["provenance"]["sources"] = o.sources;
   WriteJson((out / "summary.json").string(), j);
