@@ -228,7 +228,7 @@ TEST(Run, ProvenanceSaysHowItRanAndIsAllThatDiffersBetweenTwoRunsIntoOtherFolder
   const nlohmann::ordered_json& p = j["provenance"];
   std::vector<std::string> keys;
   for (const auto& kv : p.items()) keys.push_back(kv.key());
-  EXPECT_EQ(keys, (std::vector<std::string>{"command_line", "armsight_version", "git_commit", "host", "cpu", "threads",
+  EXPECT_EQ(keys, (std::vector<std::string>{"command_line", "armsight_version", "git_commit", "host", "cpu", "threads", "tracker_threads",
                                             "scenario_resolved"}));
   for (const char* moved : {"host", "cpu", "render_threads"}) EXPECT_FALSE(j.contains(moved)) << moved;
   EXPECT_EQ(p["command_line"], test::Armsight() + " run " + scenario + " --out " + dir / "a" + args);
@@ -240,6 +240,7 @@ TEST(Run, ProvenanceSaysHowItRanAndIsAllThatDiffersBetweenTwoRunsIntoOtherFolder
   EXPECT_FALSE(p["host"].get<std::string>().empty());
   EXPECT_FALSE(p["cpu"].get<std::string>().empty());
   EXPECT_FALSE(p["threads"].get<std::string>().empty());
+  EXPECT_EQ(p["tracker_threads"], 1);  // the default
   // The scenario as run: the file over its base, then --set.
   const nlohmann::ordered_json& sc = p["scenario_resolved"];
   EXPECT_EQ(sc["name"], "paper_2xr200_static");

@@ -208,7 +208,7 @@ TEST_F(TrackDir, WritesTheTcpTrajectoriesJointsInRadiansAndItsSettingsAsProvenan
     const nlohmann::ordered_json& p = j.at("provenance");
     std::vector<std::string> keys;
     for (const auto& kv : p.items()) keys.push_back(kv.key());
-    EXPECT_EQ(keys, (std::vector<std::string>{"command_line", "armsight_version", "git_commit", "host", "cpu", "threads",
+    EXPECT_EQ(keys, (std::vector<std::string>{"command_line", "armsight_version", "git_commit", "host", "cpu", "threads", "tracker_threads",
                                               "settings_resolved", "sources"}));
     EXPECT_EQ(p["settings_resolved"]["tracker"]["method"], "articulated");
     EXPECT_EQ(p["settings_resolved"]["scoring"]["joints"], nlohmann::ordered_json({1, 2, 3}));  // --set
