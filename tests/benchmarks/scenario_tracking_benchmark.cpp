@@ -6,8 +6,11 @@
 // evict part of the tracker's data from the caches. Its time per update (median_ms, the median
 // of TrackResult::time_ms) is then what `run` writes as tracker_ms in timing.csv for the same
 // frames, and the two can be compared in one session:
-//   taskset -c 0 build/bin/armsight_benchmarks --benchmark_filter=ScenarioTracking
+//   taskset -c 0 build/bin/armsight_benchmarks --benchmark_filter='ScenarioTracking.*threads:1'
 //   taskset -c 0 build/bin/armsight run scenarios/paper_2xr200.yaml --set duration_s=1 --out M
+// threads:2 gives the tracker two threads (tracker.articulated.threads; not pinned to a core):
+//   build/bin/armsight_benchmarks --benchmark_filter='ScenarioTracking.*simulating:1'
+//   build/bin/armsight run scenarios/paper_2xr200.yaml --set duration_s=1 --set tracker.articulated.threads=2 --out M
 #include "harness/scenario.hpp"
 #include "harness/sim_frame_source.hpp"
 #include "tracker/tracker_factory.hpp"
@@ -31,7 +34,9 @@ void ScenarioTracking(benchmark::State& state, const std::string& scenario) {
     q0 = source.truth().q;
     while (std::optional<tracker::FrameSet> set = source.Next()) frames.push_back(std::move(*set));
   }
-  const std::unique_ptr<tracker::Tracker> tracker = tracker::MakeTracker(s.tracker_robot, s.tracker.config);
+  tracker::TrackerConfig config = s.tracker.config;
+  config.articulated.threads = static_cast<int>(state.range(1));
+  const std::unique_ptr<tracker::Tracker> tracker = tracker::MakeTracker(s.tracker_robot, config);
   std::vector<double> ms;
   // With range(0) = 1, a second simulator of the scenario (which never runs out of frames)
   // captures a frame set before each update, untimed: its views pass through the caches, as in
@@ -61,7 +66,13 @@ void ScenarioTracking(benchmark::State& state, const std::string& scenario) {
 }
 
 BENCHMARK_CAPTURE(ScenarioTracking, paper_2xr200, std::string("paper_2xr200.yaml"))
-    ->ArgName("simulating")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+    ->ArgNames({"simulating", "threads"})
+    ->Args({0, 1})
+    ->Args({1, 1})
+    ->Args({1, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
 
 }  // namespace
 }  // namespace armsight::harness
