@@ -372,9 +372,20 @@ TEST(ArticulatedTracker, FlagsLostAndRecoversFromThePrior) {
   EXPECT_EQ(recovered_after, 1);
 }
 
+void BadFramesAreNoObservation(int threads);
+
 TEST(ArticulatedTracker, BadFramesAreNoObservationNeverAnException) {
+  for (const int threads : {1, 2}) {  // and so on several threads (tracker/worker_pool.hpp)
+    SCOPED_TRACE("threads " + std::to_string(threads));
+    BadFramesAreNoObservation(threads);
+  }
+}
+
+void BadFramesAreNoObservation(int threads) {
   Fixture& f = Shared("", "");
-  ArticulatedTracker tracker(f.world->robot(), f.models);
+  ArticulatedConfig config;
+  config.threads = threads;
+  ArticulatedTracker tracker(f.world->robot(), f.models, config);
   const Eigen::VectorXd q = PaperPose();
   tracker.Reset(q);
   const FrameSet good = f.world->Render(q, 0.0, 500);
