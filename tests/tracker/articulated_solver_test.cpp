@@ -21,7 +21,7 @@ constexpr double kDeg = M_PI / 180.0;
 /// The solver on one R200 frame pair of the paper's rig at a pose away from home.
 struct PaperRigSolver {
   test::RenderedWorld world{"paper_2xr200.yaml", "realsense_r200"};
-  const ArticulatedConfig config;
+  const ArticulatedConfig config{};
   const LinkModels models{world.robot(), config};
   const ArticulatedSolver solver{world.robot(), models, config};
   const Eigen::VectorXd q_true = (Eigen::VectorXd(6) << 0.3, 0.4, -0.3, 0.5, 0.8, 0.2).finished();

@@ -88,7 +88,7 @@ TEST(WorkerPool, TheChunksTileTheirRangeInOrder) {
 /// One R200 frame pair of the paper's rig at a pose away from home.
 struct PaperRig {
   test::RenderedWorld world{"paper_2xr200.yaml", "realsense_r200"};
-  const ArticulatedConfig config;
+  const ArticulatedConfig config{};
   const LinkModels models{world.robot(), config};
   const Eigen::VectorXd q_true = (Eigen::VectorXd(6) << 0.3, 0.4, -0.3, 0.5, 0.8, 0.2).finished();
   const FrameSet frames = world.Render(q_true, 0.0, 7);
