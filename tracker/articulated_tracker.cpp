@@ -19,10 +19,10 @@ ArticulatedTracker::ArticulatedTracker(const RobotModel& robot, std::shared_ptr<
                                        const ArticulatedConfig& config)
     : robot_(robot), config_(config), filter_(config.process_acceleration_std, config.initial_velocity_std, config.manoeuvre_gate_sigma) {
   config_.ValidateOrThrow();
-  models_ = models ? std::move(models) : std::make_shared<const LinkModels>(robot_, config_);
   // More threads than cores would only wait for each other (they spin between hand-overs).
   const int threads = std::min(config_.threads, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   if (threads > 1) pool_ = std::make_unique<WorkerPool>(threads);
+  models_ = models ? std::move(models) : std::make_shared<const LinkModels>(robot_, config_, pool_.get());
   solver_ = std::make_unique<ArticulatedSolver>(robot_, *models_, config_, pool_.get());
   max_velocity_ = Eigen::VectorXd::Zero(robot_.dof());
   for (int j = 0; j < robot_.dof(); ++j) max_velocity_[j] = robot_.joints[robot_.q_joints[j]].max_velocity;

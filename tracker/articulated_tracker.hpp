@@ -24,7 +24,8 @@ class Observation;
 
 class ArticulatedTracker : public Tracker {
  public:
-  /// Builds the link models (about a second). Throws std::invalid_argument for a bad config.
+  /// Builds the link models (about a second; on config threads side by side). Throws
+  /// std::invalid_argument for a bad config.
   explicit ArticulatedTracker(const RobotModel& robot, const ArticulatedConfig& config = {});
   /// Shares link models built for the same robot (and the same model/search fields of config).
   ArticulatedTracker(const RobotModel& robot, std::shared_ptr<const LinkModels> models,

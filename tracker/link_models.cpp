@@ -84,14 +84,20 @@ struct LinkModels::Field {
   }
 };
 
-LinkModels::LinkModels(const RobotModel& robot, const ArticulatedConfig& config)
+LinkModels::LinkModels(const RobotModel& robot, const ArticulatedConfig& config, WorkerPool* pool)
     : search_(config.search), margin_(static_cast<float>(config.max_correspondence_m)) {
   LinkCloudOptions options;
   options.resolution = config.model_resolution_m;
   options.view_subdivisions = config.model_view_subdivisions;
+  // Each link's surface sampled on its own (side by side on the pool's threads), kept in link order.
+  std::vector<SurfaceCloud> clouds(robot.links.size());
+  ForChunks(pool, robot.links.size(), [&](size_t l0, size_t l1, int) {
+    for (size_t l = l0; l < l1; ++l) {
+      if (!robot.links[l].visual.empty()) clouds[l] = SampleLinkCloud(robot.links[l].visual, options);
+    }
+  });
   for (size_t l = 0; l < robot.links.size(); ++l) {
-    if (robot.links[l].visual.empty()) continue;
-    const SurfaceCloud cloud = SampleLinkCloud(robot.links[l].visual, options);
+    const SurfaceCloud& cloud = clouds[l];
     if (cloud.size() == 0) continue;
     LinkModel m;
     m.link = static_cast<int>(l);
@@ -118,17 +124,21 @@ LinkModels::LinkModels(const RobotModel& robot, const ArticulatedConfig& config)
     f->nearest.assign(static_cast<size_t>(f->bricks.prod()) * 64, -1);
     // Keep a voxel's answer when its nearest point may be within the margin of some query in it.
     const float reach = margin_ + 0.5f * std::sqrt(3.0f) * voxel;
-    for (int z = 0; z < f->dims.z(); ++z) {
-      for (int y = 0; y < f->dims.y(); ++y) {
-        for (int x = 0; x < f->dims.x(); ++x) {
-          const Eigen::Vector3f c = f->origin + voxel * Eigen::Vector3f(x + 0.5f, y + 0.5f, z + 0.5f);
-          const int i = trees_.back()->Nearest(c);
-          if (i >= 0 && (m.points[i] - c).norm() <= reach) {
-            f->nearest[f->Index(x, y, z)] = i;
+    const KdTree& tree = *trees_.back();
+    // Slabs of whole bricks (4 z-planes) side by side: each a contiguous part of `nearest`.
+    ForChunks(pool, static_cast<size_t>(f->bricks.z()), [&](size_t b0, size_t b1, int) {
+      for (int z = static_cast<int>(4 * b0); z < std::min(f->dims.z(), static_cast<int>(4 * b1)); ++z) {
+        for (int y = 0; y < f->dims.y(); ++y) {
+          for (int x = 0; x < f->dims.x(); ++x) {
+            const Eigen::Vector3f c = f->origin + voxel * Eigen::Vector3f(x + 0.5f, y + 0.5f, z + 0.5f);
+            const int i = tree.Nearest(c);
+            if (i >= 0 && (m.points[i] - c).norm() <= reach) {
+              f->nearest[f->Index(x, y, z)] = i;
+            }
           }
         }
       }
-    }
+    });
     fields_.push_back(std::move(f));
   }
 }

@@ -27,7 +27,8 @@ class LinkModels {
  public:
   /// Samples every link with a visual mesh and builds its search structure (config fields
   /// model_*, search, field_voxel_m, max_correspondence_m). About a second for the IRB 120.
-  LinkModels(const RobotModel& robot, const ArticulatedConfig& config);
+  /// With `pool`, the links are sampled and their fields filled on its threads (the same models).
+  LinkModels(const RobotModel& robot, const ArticulatedConfig& config, WorkerPool* pool = nullptr);
   ~LinkModels();
   LinkModels(const LinkModels&) = delete;
   LinkModels& operator=(const LinkModels&) = delete;

@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <random>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -93,6 +94,38 @@ struct PaperRig {
   const Eigen::VectorXd q_true = (Eigen::VectorXd(6) << 0.3, 0.4, -0.3, 0.5, 0.8, 0.2).finished();
   const FrameSet frames = world.Render(q_true, 0.0, 7);
 };
+
+TEST(WorkerPool, TheLinkModelsAreTheSameOnSeveralThreads) {
+  // The tracker's setup: every link sampled, its field filled, side by side.
+  test::RenderedWorld world{"paper_2xr200.yaml", "ideal"};
+  ArticulatedConfig config;
+  config.field_voxel_m = 0.005;  // a quicker field; the same code
+  const LinkModels one(world.robot(), config);
+  WorkerPool pool(3);
+  const LinkModels many(world.robot(), config, &pool);
+  ASSERT_EQ(many.models().size(), one.models().size());
+  ASSERT_GE(one.models().size(), 6u);
+  std::mt19937 rng(5);
+  for (size_t m = 0; m < one.models().size(); ++m) {
+    const LinkModel &a = one.models()[m], &b = many.models()[m];
+    EXPECT_EQ(a.link, b.link);
+    ASSERT_EQ(a.points.size(), b.points.size()) << m;
+    EXPECT_EQ(std::memcmp(a.points.data(), b.points.data(), a.points.size() * sizeof(Eigen::Vector3f)), 0) << m;
+    EXPECT_EQ(std::memcmp(a.normals.data(), b.normals.data(), a.normals.size() * sizeof(Eigen::Vector3f)), 0) << m;
+    EXPECT_EQ(a.sparse, b.sparse) << m;
+    // The fields answer alike everywhere in and around the link's box.
+    std::uniform_real_distribution<float> ux(a.bounds.min().x() - 0.01f, a.bounds.max().x() + 0.01f),
+        uy(a.bounds.min().y() - 0.01f, a.bounds.max().y() + 0.01f), uz(a.bounds.min().z() - 0.01f, a.bounds.max().z() + 0.01f);
+    int found = 0;
+    for (int k = 0; k < 5000; ++k) {
+      const Eigen::Vector3f p(ux(rng), uy(rng), uz(rng));
+      const int i = one.Nearest(static_cast<int>(m), p);
+      ASSERT_EQ(i, many.Nearest(static_cast<int>(m), p)) << "link model " << m << " at " << p.transpose();
+      found += i >= 0;
+    }
+    EXPECT_GT(found, 100) << m;
+  }
+}
 
 TEST(WorkerPool, TheBackProjectionIsTheSameCloudOnSeveralThreads) {
   const PaperRig rig;
