@@ -83,6 +83,10 @@ TEST(Run, TheTrackerThreadsAreCappedByTheRunsShareOfTheCoresAndLeaveTheEstimates
   EXPECT_EQ(Summary(dir / "one")["provenance"]["tracker_threads"], 1);
   EXPECT_EQ(Summary(dir / "two")["provenance"]["tracker_threads"], std::min(2, cores));
   EXPECT_EQ(Summary(dir / "capped")["provenance"]["tracker_threads"], 1);
+  EXPECT_NE(ReadText(dir / "one/report.md").find(" ms per update on this machine (1 thread)."), std::string::npos);
+  if (cores >= 2) {
+    EXPECT_NE(ReadText(dir / "two/report.md").find(" ms per update on this machine (2 threads)."), std::string::npos);
+  }
   for (const char* f : {"frames.csv", "joints_rad.csv", "tcp_est.tum"}) {
     EXPECT_EQ(ReadText(dir / (std::string("one/") + f)), ReadText(dir / (std::string("two/") + f))) << f;
     EXPECT_EQ(ReadText(dir / (std::string("one/") + f)), ReadText(dir / (std::string("capped/") + f))) << f;

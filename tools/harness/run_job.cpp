@@ -28,7 +28,8 @@ namespace {
 
 void WriteRunReport(const fs::path& out, const Scenario& s, const std::vector<CameraBelief>& resolved, const RunSummary& sum,
                     const std::string& tracker, double rate, const std::vector<std::string>& overlay_files, const RunHealth& health,
-                    const nlohmann::ordered_json& bound, const nlohmann::ordered_json& stale, const std::string& closed_loop) {
+                    const nlohmann::ordered_json& bound, const nlohmann::ordered_json& stale, const std::string& closed_loop,
+                    int tracker_threads) {
   std::ofstream f(out / "report.md");
   f << "# " << s.name << " — " << tracker << " tracker, " << (s.timing.realtime ? "realtime" : "lockstep") << " (seed "
     << s.seed << ")\n\n";
@@ -82,7 +83,7 @@ void WriteRunReport(const fs::path& out, const Scenario& s, const std::vector<Ca
   f << "\nMean joint RMS over scored joints: **" << FixedOrNan(sum.joint_rms_deg_mean, 3) << " deg**; TCP RMS **"
     << FixedOrNan(sum.tcp_rms_mm, 2) << " mm** (max " << FixedOrNan(sum.tcp_max_mm, 2) << " mm); tracker median "
     << FixedOrNan(sum.tracker_ms_median, 2) << " ms, p95 " << FixedOrNan(sum.tracker_ms_p95, 2)
-    << " ms per update on this machine.\n\n";
+    << " ms per update on this machine" << ThreadsNote(tracker_threads) << ".\n\n";
   if (stale["age_ms_mean"].get<double>() > 0) {
     // Realtime (or a latency): the estimate is used later than its frame was captured.
     f << "Estimates are used on average " << FixedOrNan(stale["age_ms_mean"].get<double>(), 1) << " ms after their frames; ";
@@ -313,7 +314,7 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   WriteTimingPlot((out / "plots").string(), result.records, labels);
   if (closed) WriteClosedLoopFiles(out.string(), s, *closed, open_loop);
   WriteRunReport(out, s, resolved, sum, tracker->name(), s.cameras.front().rate_hz, overlay_files, health, j["cramer_rao"], j["stale_estimate"],
-                 closed ? ClosedLoopReport(s, servo_j, safety_j) : std::string());
+                 closed ? ClosedLoopReport(s, servo_j, safety_j) : std::string(), tracker->threads());
   if (options.health) *options.health = health;
   if (bag) bag->Commit();
   sum.report_path = (out / "report.md").string();

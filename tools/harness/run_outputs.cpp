@@ -34,6 +34,10 @@ std::string FixedOrNan(double v, int digits) {
   return s.str();
 }
 
+std::string ThreadsNote(int threads) {
+  return " (" + std::to_string(threads) + (threads == 1 ? " thread)" : " threads)");
+}
+
 std::vector<FrameRecord> StaleRecords(std::vector<FrameRecord> records) {
   for (FrameRecord& r : records) {
     if (r.q_stale.size() == r.q_est.size()) r.q_est = r.q_stale;

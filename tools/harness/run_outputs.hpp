@@ -16,6 +16,8 @@ namespace armsight::harness {
 
 /// "%.{digits}f", or "nan".
 std::string FixedOrNan(double v, int digits = 6);
+/// The reports' note on the threads an update used: " (1 thread)", " (2 threads)".
+std::string ThreadsNote(int threads);
 
 /// frames.csv: t, q_true_*, q_est_*, err_* (deg), tcp_err_mm, tracker_ms (only when
 /// `with_times`: lockstep runs leave it empty so that they are byte-identical), iterations,

@@ -88,7 +88,8 @@ std::string DefaultTruth(const TrackOptions& o) {
 }
 
 void WriteTrackReport(const fs::path& out, const TrackOptions& o, const tracker::FrameSource& source, const TrackSummary& t,
-                      const std::string& tracker, const std::vector<int>& scored, const std::vector<std::string>& overlays) {
+                      const std::string& tracker, const std::vector<int>& scored, const std::vector<std::string>& overlays,
+                      int tracker_threads) {
   const RunSummary& s = t.scores;
   std::ofstream f(out / "report.md");
   f << "# " << source.Describe() << " — " << tracker << " tracker\n\n";
@@ -98,7 +99,8 @@ void WriteTrackReport(const fs::path& out, const TrackOptions& o, const tracker:
     << t.start_from << ".\n\n";
   f << s.frames << " frames, " << s.frames_tracked << " tracked, " << s.frames_no_observation << " without observation, "
     << s.frames_lost << " with the track lost (" << s.lost_events << " lost event(s)); tracker median "
-    << FixedOrNan(s.tracker_ms_median, 2) << " ms, p95 " << FixedOrNan(s.tracker_ms_p95, 2) << " ms per update on this machine.\n\n";
+    << FixedOrNan(s.tracker_ms_median, 2) << " ms, p95 " << FixedOrNan(s.tracker_ms_p95, 2) << " ms per update on this machine"
+    << ThreadsNote(tracker_threads) << ".\n\n";
   for (const auto& n : source.Notes()) f << "Source: " << n << ".\n\n";
   if (!t.error.empty()) f << "**The run failed part-way:** " << t.error << "\n\n";
   if (t.health.degraded()) f << "**Degraded: this result cannot be trusted as a whole.**\n\n";
@@ -274,7 +276,7 @@ TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
     WriteEstimatePlots((out / "plots").string(), result.records, labels);
     WriteTimingPlot((out / "plots").string(), result.records, labels);
   }
-  WriteTrackReport(out, o, *source, summary, tracker->name(), scored, overlay_files);
+  WriteTrackReport(out, o, *source, summary, tracker->name(), scored, overlay_files, tracker->threads());
   summary.report_path = (out / "report.md").string();
   if (o.progress) {
     std::ostringstream line;
