@@ -62,7 +62,7 @@ struct LinkModels::KdTree {
 };
 
 /// Nearest model point per voxel centre over the link's grown bounds (-1: none within reach).
-/// Stored brick by brick (4x4x4 voxels, 256 bytes each): the lookups are the association's
+/// Stored brick by brick (4x4x4 voxels, 128 bytes each at 16 bits): the lookups are the association's
 /// cache misses, and consecutive observed points (neighbours in the image, so in space) can
 /// share a brick where a plain z-y-x array puts voxels one step apart in z a plane apart in
 /// memory. Measured: a few per cent of an update (docs/performance.md, "Where the fit stops").
@@ -71,7 +71,19 @@ struct LinkModels::Field {
   float inv_voxel = 1;
   Eigen::Vector3i dims;    // voxels
   Eigen::Vector3i bricks;  // dims / 4, rounded up
-  std::vector<std::int32_t> nearest;
+  // The nearest point's index per voxel: 16 bits where the link has fewer than 65535 points
+  // (kNone16 for none), which halves the field and so its cache misses; else 32 bits (-1: none).
+  static constexpr std::uint16_t kNone16 = 0xFFFF;
+  bool narrow = false;
+  std::vector<std::uint16_t> nearest16;
+  std::vector<std::int32_t> nearest32;
+  void Allocate(size_t voxels, size_t points) {
+    narrow = points < kNone16;
+    if (narrow) nearest16.assign(voxels, kNone16); else nearest32.assign(voxels, -1);
+  }
+  void Store(size_t index, int i) {
+    if (narrow) nearest16[index] = static_cast<std::uint16_t>(i); else nearest32[index] = i;
+  }
   size_t Index(int x, int y, int z) const {
     const size_t brick = (static_cast<size_t>(z >> 2) * bricks.y() + (y >> 2)) * bricks.x() + (x >> 2);
     return brick * 64 + static_cast<size_t>((z & 3) << 4 | (y & 3) << 2 | (x & 3));
@@ -80,7 +92,10 @@ struct LinkModels::Field {
     const Eigen::Vector3f g = (p - origin) * inv_voxel;
     const int x = static_cast<int>(g.x()), y = static_cast<int>(g.y()), z = static_cast<int>(g.z());
     if (g.x() < 0 || g.y() < 0 || g.z() < 0 || x >= dims.x() || y >= dims.y() || z >= dims.z()) return -1;
-    return nearest[Index(x, y, z)];
+    const size_t index = Index(x, y, z);
+    if (!narrow) return nearest32[index];
+    const std::uint16_t i = nearest16[index];
+    return i == kNone16 ? -1 : i;
   }
 };
 
@@ -121,11 +136,11 @@ LinkModels::LinkModels(const RobotModel& robot, const ArticulatedConfig& config,
     f->inv_voxel = 1.0f / voxel;
     f->dims = (m.bounds.sizes() / voxel).array().ceil().cast<int>().max(1);
     f->bricks = (f->dims.array() + 3) / 4;
-    f->nearest.assign(static_cast<size_t>(f->bricks.prod()) * 64, -1);
+    f->Allocate(static_cast<size_t>(f->bricks.prod()) * 64, m.points.size());
     // Keep a voxel's answer when its nearest point may be within the margin of some query in it.
     const float reach = margin_ + 0.5f * std::sqrt(3.0f) * voxel;
     const KdTree& tree = *trees_.back();
-    // Slabs of whole bricks (4 z-planes) side by side: each a contiguous part of `nearest`.
+    // Slabs of whole bricks (4 z-planes) side by side: each a contiguous part of the field.
     ForChunks(pool, static_cast<size_t>(f->bricks.z()), [&](size_t b0, size_t b1, int) {
       for (int z = static_cast<int>(4 * b0); z < std::min(f->dims.z(), static_cast<int>(4 * b1)); ++z) {
         for (int y = 0; y < f->dims.y(); ++y) {
@@ -133,7 +148,7 @@ LinkModels::LinkModels(const RobotModel& robot, const ArticulatedConfig& config,
             const Eigen::Vector3f c = f->origin + voxel * Eigen::Vector3f(x + 0.5f, y + 0.5f, z + 0.5f);
             const int i = tree.Nearest(c);
             if (i >= 0 && (m.points[i] - c).norm() <= reach) {
-              f->nearest[f->Index(x, y, z)] = i;
+              f->Store(f->Index(x, y, z), i);
             }
           }
         }

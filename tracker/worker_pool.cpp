@@ -135,13 +135,4 @@ int ChunkCount(const WorkerPool* pool, size_t n) {
   return static_cast<int>(std::min<size_t>(n, static_cast<size_t>(4 * pool->threads())));
 }
 
-void ForChunks(WorkerPool* pool, size_t n, const std::function<void(size_t, size_t, int)>& fn) {
-  const int chunks = ChunkCount(pool, n);
-  if (chunks == 1) {
-    fn(0, n, 0);
-    return;
-  }
-  pool->Run(chunks, [&](int c) { fn(ChunkBegin(n, chunks, c), ChunkBegin(n, chunks, c + 1), c); });
-}
-
 }  // namespace armsight::tracker

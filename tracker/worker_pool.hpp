@@ -62,7 +62,16 @@ inline size_t ChunkBegin(size_t n, int chunks, int c) {
 int ChunkCount(const WorkerPool* pool, size_t n);
 
 /// fn(begin, end, chunk) for chunk in [0, ChunkCount(pool, n)), over the ranges ChunkBegin
-/// gives, on the pool's threads; with one chunk, fn(0, n, 0) here.
-void ForChunks(WorkerPool* pool, size_t n, const std::function<void(size_t, size_t, int)>& fn);
+/// gives, on the pool's threads; with one chunk, fn(0, n, 0) here, called directly (the
+/// default one-thread update pays no std::function call: its loops inline into the caller).
+template <class Fn>
+void ForChunks(WorkerPool* pool, size_t n, const Fn& fn) {
+  const int chunks = ChunkCount(pool, n);
+  if (chunks == 1) {
+    fn(size_t{0}, n, 0);
+    return;
+  }
+  pool->Run(chunks, [&](int c) { fn(ChunkBegin(n, chunks, c), ChunkBegin(n, chunks, c + 1), c); });
+}
 
 }  // namespace armsight::tracker
