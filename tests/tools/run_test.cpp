@@ -13,6 +13,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -109,7 +110,7 @@ TEST(Run, LockstepIsScoredAndByteIdenticalForTheSameSeed) {
   EXPECT_EQ(CsvRows(dir / "a/frames.csv"), 16);
   EXPECT_EQ(ReadText(dir / "a/frames.csv"), ReadText(dir / "b/frames.csv"));
   EXPECT_EQ(SummaryWithoutProvenance(dir / "a"), SummaryWithoutProvenance(dir / "b"));
-  for (const char* f : {"joints_rad.csv", "tcp_true.tum", "tcp_est.tum"}) {
+  for (const char* f : {"joints_rad.csv", "cramer_rao.csv", "tcp_true.tum", "tcp_est.tum"}) {
     EXPECT_EQ(ReadText(dir / (std::string("a/") + f)), ReadText(dir / (std::string("b/") + f))) << f;
   }
   EXPECT_NE(ReadText(dir / "a/frames.csv"), ReadText(dir / "c/frames.csv"));  // other noise
@@ -131,7 +132,35 @@ TEST(Run, LockstepIsScoredAndByteIdenticalForTheSameSeed) {
     EXPECT_LT(crb["per_frame_set_deg"][k].get<double>(), 1.0) << k;
   }
   EXPECT_TRUE(crb["rms_over_bound"][5].is_null());
-  EXPECT_NE(ReadText(dir / "a/report.md").find("| Cramér–Rao bound, one frame set [deg] | RMS / bound |"), std::string::npos);
+  EXPECT_NE(ReadText(dir / "a/report.md").find("| Cramér–Rao bound, one frame set [deg] | RMS / bound | the bound's RMS over the run [deg] | RMS / that |"),
+            std::string::npos);
+  // cramer_rao.csv, the sampled frame sets one by one: its median and RMS per joint are the
+  // summary's, and its errors frames.csv's at the same frames.
+  const auto bound_rows = test::ReadCsv(dir / "a/cramer_rao.csv");
+  ASSERT_EQ(bound_rows.size(), 17u);
+  EXPECT_EQ(ReadText(dir / "a/cramer_rao.csv").substr(0, ReadText(dir / "a/cramer_rao.csv").find('\n')),
+            "t,frame,bound_1,bound_2,bound_3,bound_4,bound_5,bound_6,err_1,err_2,err_3,err_4,err_5,err_6");
+  const auto frame_rows = test::ReadCsv(dir / "a/frames.csv");
+  for (int k = 0; k < 6; ++k) {
+    std::vector<double> b;
+    double sum2 = 0;
+    for (size_t i = 1; i < bound_rows.size(); ++i) {
+      ASSERT_EQ(bound_rows[i].size(), 14u);
+      b.push_back(std::stod(bound_rows[i][2 + k]));
+      sum2 += b.back() * b.back();
+      EXPECT_EQ(bound_rows[i][0], frame_rows[i][0]);                 // t: one row per frame set here
+      EXPECT_EQ(bound_rows[i][8 + k], frame_rows[i][13 + k]) << i;  // err_k
+    }
+    std::sort(b.begin(), b.end());
+    EXPECT_NEAR(b[(b.size() - 1) / 2], crb["per_frame_set_deg"][k].get<double>(), 2e-6) << k;
+    EXPECT_NEAR(std::sqrt(sum2 / b.size()), crb["rms_deg"][k].get<double>(), 1e-5 * (1 + b.back())) << k;
+    if (k < 5) {
+      EXPECT_NEAR(crb["rms_over_rms_bound"][k].get<double>(), j["joint_rms_deg"][k].get<double>() / crb["rms_deg"][k].get<double>(), 1e-3) << k;
+    } else {
+      EXPECT_TRUE(crb["rms_over_rms_bound"][k].is_null());  // not scored
+    }
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir / "a/plots/cramer_rao.png"));
   // The articulated tracker on R200 frames from the known start: joints 1-3 well inside 0.2 deg.
   for (int k = 0; k < 3; ++k) EXPECT_LT(a.joint_rms_deg[k], 0.2) << "joint " << k + 1;
   EXPECT_LT(a.tcp_rms_mm, 3.0);

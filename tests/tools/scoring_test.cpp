@@ -1,15 +1,20 @@
 // Scoring records against ground truth (harness/scoring.hpp), on its own: RMS and maximum per
 // joint, the TCP error against the geometry of a rotation about the base axis, frame counts,
 // lost events, records without truth, percentiles.
+#include "harness/bound_outputs.hpp"
 #include "harness/robot_args.hpp"
 #include "harness/scoring.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "robots/kinematics.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <cstdio>
+#include <fstream>
 #include <limits>
 #include <random>
 #include <stdexcept>
@@ -216,6 +221,50 @@ TEST(Scoring, NoRecordsGiveZeroCountsAndNaNTimes) {
   EXPECT_TRUE(s.tcp_err_mm.empty());
   EXPECT_TRUE(std::isnan(s.tracker_ms_median));
   EXPECT_TRUE(std::isnan(s.tracker_ms_p95));
+}
+
+TEST(Scoring, TheBoundsMedianAndRmsOverTheRunAndTheirRatios) {
+  // Three sampled frame sets: joint 1's bound 1, 2, 2 deg; joint 2 seen in two of them (1 deg)
+  // and unobservable in the third. RMS errors 4 and 3 deg.
+  RunSummary sum;
+  sum.joint_rms_deg = {4.0, 3.0};
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::vector<Eigen::VectorXd> bounds = {Eigen::Vector2d(1 * kRad, 1 * kRad), Eigen::Vector2d(2 * kRad, 1 * kRad),
+                                               Eigen::Vector2d(2 * kRad, inf)};
+  const nlohmann::ordered_json b = BoundSummary(bounds, sum, {0, 1});
+  EXPECT_EQ(b["frame_sets_sampled"], 3);
+  EXPECT_NEAR(b["per_frame_set_deg"][0].get<double>(), 2.0, 1e-9);
+  EXPECT_NEAR(b["rms_deg"][0].get<double>(), 1.732051, 1e-9);  // sqrt((1 + 4 + 4) / 3)
+  EXPECT_NEAR(b["rms_over_bound"][0].get<double>(), 2.0, 1e-9);
+  EXPECT_NEAR(b["rms_over_rms_bound"][0].get<double>(), 2.309, 1e-9);  // 4 / sqrt(3), to 3 places
+  // Joint 2: the median is finite (unobservable in one of three), the RMS is not.
+  EXPECT_NEAR(b["per_frame_set_deg"][1].get<double>(), 1.0, 1e-9);
+  EXPECT_TRUE(b["rms_deg"][1].is_null());
+  EXPECT_TRUE(b["rms_over_rms_bound"][1].is_null());
+  // Not scored: no ratios.
+  const nlohmann::ordered_json unscored = BoundSummary(bounds, sum, {1});
+  EXPECT_TRUE(unscored["rms_over_bound"][0].is_null());
+  EXPECT_TRUE(unscored["rms_over_rms_bound"][0].is_null());
+  EXPECT_NEAR(unscored["rms_deg"][0].get<double>(), 1.732051, 1e-9);
+}
+
+TEST(Scoring, TheBoundCsvHasOneRowPerSampledFrameSetWithTheErrorThere) {
+  const RobotModel robot = LoadRobotWithTool(BundledRobotPath(), "", false);
+  std::vector<FrameRecord> records = {Record(0, 1, 0), Record(1, -1, 2), Record(2, 1, 0), Record(3, -1, 0)};
+  for (size_t i = 0; i < records.size(); ++i) records[i].index = static_cast<long>(i);
+  const RunSummary s = ScoreRecords(records, robot, {0, 1});
+  Eigen::VectorXd b = Eigen::VectorXd::Constant(6, 0.5 * kRad);
+  b[5] = std::numeric_limits<double>::infinity();
+  const std::string path = ::testing::TempDir() + "/armsight_bound.csv";
+  WriteBoundCsv(path, {1, 3}, {b, b}, records, s);
+  std::ifstream f(path);
+  std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text,
+            "t,frame,bound_1,bound_2,bound_3,bound_4,bound_5,bound_6,err_1,err_2,err_3,err_4,err_5,err_6\n"
+            "1.000000,1,0.500000,0.500000,0.500000,0.500000,0.500000,inf,-1.000000,2.000000,0.000000,0.000000,0.000000,0.000000\n"
+            "3.000000,3,0.500000,0.500000,0.500000,0.500000,0.500000,inf,-1.000000,0.000000,0.000000,0.000000,0.000000,0.000000\n");
+  std::remove(path.c_str());
+  EXPECT_THROW(WriteBoundCsv("/nonexistent-dir/x.csv", {1}, {b}, records, s), std::runtime_error);
 }
 
 }  // namespace

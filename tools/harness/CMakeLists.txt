@@ -22,6 +22,7 @@ add_library(harness STATIC
   closed_loop_outputs.cpp
   closed_loop_yaml.cpp
   sim_robot.cpp
+  bound_outputs.cpp
   cloud_preview.cpp
   frame_writer.cpp
   fk_json.cpp

@@ -1,5 +1,6 @@
 #include "harness/run_job.hpp"
 
+#include "harness/bound_outputs.hpp"
 #include "harness/closed_loop_outputs.hpp"
 #include "harness/output_dir.hpp"
 #include "harness/overlay.hpp"
@@ -66,8 +67,8 @@ void WriteRunReport(const fs::path& out, const Scenario& s, const std::vector<Ca
   if (health.degraded()) f << "**Degraded: this result cannot be trusted as a whole.**\n\n";
   for (const auto& w : health.warnings) f << "- warning: " << w << "\n";
   if (!health.warnings.empty()) f << "\n";
-  f << "| joint | RMS error [deg] | max error [deg] | Cramér–Rao bound, one frame set [deg] | RMS / bound | scored |\n"
-       "|---|---|---|---|---|---|\n";
+  f << "| joint | RMS error [deg] | max error [deg] | Cramér–Rao bound, one frame set [deg] | RMS / bound | the bound's RMS over the run [deg] | RMS / that | scored |\n"
+       "|---|---|---|---|---|---|---|---|\n";
   const auto cell = [](const nlohmann::ordered_json& v, int digits) {
     return v.is_null() ? std::string("unobservable") : FixedOrNan(v.get<double>(), digits);
   };
@@ -75,11 +76,15 @@ void WriteRunReport(const fs::path& out, const Scenario& s, const std::vector<Ca
     const bool sc = std::find(s.scored_joints.begin(), s.scored_joints.end(), static_cast<int>(j)) != s.scored_joints.end();
     f << "| " << j + 1 << " | " << FixedOrNan(sum.joint_rms_deg[j], 3) << " | " << FixedOrNan(sum.joint_max_deg[j], 3) << " | "
       << cell(bound["per_frame_set_deg"][j], 4) << " | " << (bound["rms_over_bound"][j].is_null() ? std::string("-") : cell(bound["rms_over_bound"][j], 2))
-      << " | " << (sc ? "yes" : "no (not observable in this scenario)") << " |\n";
+      << " | " << cell(bound["rms_deg"][j], 4) << " | "
+      << (bound["rms_over_rms_bound"][j].is_null() ? std::string("-") : cell(bound["rms_over_rms_bound"][j], 2)) << " | " << (sc ? "yes" : "no (not observable in this scenario)") << " |\n";
   }
   f << "\nThe bound (`sim/cramer_rao.hpp`, median over " << bound["frame_sets_sampled"].get<size_t>()
     << " sampled frame sets): the smallest standard deviation any unbiased estimate from one frame set can have, from the "
-       "visible geometry and the sensor's per-pixel depth noise. A still scene averaged over N frames can reach bound / sqrt(N).\n\n";
+       "visible geometry and the sensor's per-pixel depth noise. A still scene averaged over N frames can reach bound / sqrt(N). "
+       "Its RMS over the sampled frame sets is the RMS error the best estimate from each frame set alone would have over the run: "
+       "on a moving robot it shows the poses where a joint is hardly seen, which the median hides (per frame set: `cramer_rao.csv`).\n\n";
+  if (fs::exists(out / "plots" / "cramer_rao.png")) f << "![Cramér–Rao bound](plots/cramer_rao.png)\n\n";
   f << "\nMean joint RMS over scored joints: **" << FixedOrNan(sum.joint_rms_deg_mean, 3) << " deg**; TCP RMS **"
     << FixedOrNan(sum.tcp_rms_mm, 2) << " mm** (max " << FixedOrNan(sum.tcp_max_mm, 2) << " mm); tracker median "
     << FixedOrNan(sum.tracker_ms_median, 2) << " ms, p95 " << FixedOrNan(sum.tracker_ms_p95, 2)
@@ -101,34 +106,6 @@ void WriteRunReport(const fs::path& out, const Scenario& s, const std::vector<Ca
   f << "## Overlays (model at the estimate over the captured depth, as the paper's Fig. 1)\n\n";
   for (const auto& o : overlay_files) f << "![" << o << "](" << o << ")\n";
   if (!f) throw std::runtime_error("cannot write " + (out / "report.md").string());
-}
-
-// summary.json's "cramer_rao": per joint, the median over the sampled frame sets of the
-// one-frame-set bound (degrees; null for a joint unobservable in at least half of them), and the
-// run's RMS error over it for the scored joints (1: as good as any unbiased estimate from one frame set; below 1 takes
-// more than one frame, as the filter does on a still scene).
-nlohmann::ordered_json BoundSummary(const std::vector<Eigen::VectorXd>& bounds, const RunSummary& sum,
-                                    const std::vector<int>& scored_joints) {
-  nlohmann::ordered_json b;
-  b["frame_sets_sampled"] = bounds.size();
-  std::vector<nlohmann::ordered_json> per_joint, ratio;
-  const size_t dof = sum.joint_rms_deg.size();
-  for (size_t k = 0; k < dof; ++k) {
-    std::vector<double> v;
-    for (const Eigen::VectorXd& x : bounds) {
-      if (static_cast<size_t>(x.size()) == dof) v.push_back(x[static_cast<Eigen::Index>(k)] * 180 / M_PI);
-    }
-    std::sort(v.begin(), v.end());
-    const double median = v.empty() ? std::numeric_limits<double>::infinity() : v[(v.size() - 1) / 2];
-    const bool finite = std::isfinite(median);
-    per_joint.push_back(finite ? nlohmann::ordered_json(std::round(median * 1e6) / 1e6) : nlohmann::ordered_json(nullptr));
-    const bool scored = std::find(scored_joints.begin(), scored_joints.end(), static_cast<int>(k)) != scored_joints.end();
-    ratio.push_back(finite && median > 0 && scored ? nlohmann::ordered_json(std::round(sum.joint_rms_deg[k] / median * 1e3) / 1e3)
-                                         : nlohmann::ordered_json(nullptr));
-  }
-  b["per_frame_set_deg"] = per_joint;
-  b["rms_over_bound"] = ratio;
-  return b;
 }
 
 // One record into the bag: the frames as the cameras delivered them (with the true intrinsics:
@@ -312,6 +289,8 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   const PlotLabels labels{s.name, tracker->name(), s.timing.realtime ? "realtime" : "lockstep"};
   WriteErrorPlots((out / "plots").string(), result.records, sum, s.scored_joints, labels);
   WriteTimingPlot((out / "plots").string(), result.records, labels);
+  WriteBoundCsv((out / "cramer_rao.csv").string(), source.bound_frames(), source.bounds(), result.records, sum);
+  WriteBoundPlot((out / "plots").string(), source.bound_frames(), source.bounds(), result.records, s.scored_joints, labels);
   if (closed) WriteClosedLoopFiles(out.string(), s, *closed, open_loop);
   WriteRunReport(out, s, resolved, sum, tracker->name(), s.cameras.front().rate_hz, overlay_files, health, j["cramer_rao"], j["stale_estimate"],
                  closed ? ClosedLoopReport(s, servo_j, safety_j) : std::string(), tracker->threads());

@@ -127,6 +127,7 @@ std::optional<tracker::FrameSet> SimFrameSource::Next() {
     std::vector<sim::BoundView> views;
     for (size_t i = 0; i < truths.size(); ++i) views.push_back({&truths[i], &s_.cameras[served_[i]].sensor});
     bounds_.push_back(sim::JointCramerRao(s_.robot, state_.q, Eigen::Isometry3d::Identity(), views).sigma);
+    bound_frames_.push_back(k);
   }
   return set;
 }
