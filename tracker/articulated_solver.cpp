@@ -113,7 +113,6 @@ SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in,
   // into its own part; the parts, joined in order, are the one-thread association exactly.
   const size_t st = static_cast<size_t>(stride);
   const size_t n_o2m = (obs.size() + st - 1) / st;
-  const size_t visited = n_o2m;
   std::vector<size_t> m2o_begin(nm + 1, 0);
   for (size_t m = 0; m < nm; ++m) {
     m2o_begin[m + 1] = m2o_begin[m] + (lm[m].moving ? (lm[m].sparse.size() + st - 1) / st : 0);
@@ -397,7 +396,7 @@ SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in,
   // Statistics from the last association (at most one small step away from q).
   out.q = q;
   out.inliers = static_cast<int>(pairs.size());
-  out.inlier_fraction = visited ? static_cast<double>(o2m_inliers) / visited : 0;
+  out.inlier_fraction = n_o2m ? static_cast<double>(o2m_inliers) / n_o2m : 0;  // of the observed points visited
   out.model_match_fraction = m2o_matched + m2o_missed > 0 ? static_cast<double>(m2o_matched) / (m2o_matched + m2o_missed) : 0;
   out.residual_m = pairs.empty() ? 0 : std::sqrt(sums.r2 / pairs.size());
   // Covariance (H_data / σ̂² + P)⁻¹ with σ̂² = Σ w r² / (Σ w - dof) (weighted residual variance);

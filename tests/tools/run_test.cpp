@@ -139,17 +139,18 @@ TEST(Run, LockstepIsScoredAndByteIdenticalForTheSameSeed) {
   const auto bound_rows = test::ReadCsv(dir / "a/cramer_rao.csv");
   ASSERT_EQ(bound_rows.size(), 17u);
   EXPECT_EQ(ReadText(dir / "a/cramer_rao.csv").substr(0, ReadText(dir / "a/cramer_rao.csv").find('\n')),
-            "t,frame,bound_1,bound_2,bound_3,bound_4,bound_5,bound_6,err_1,err_2,err_3,err_4,err_5,err_6");
+            "t,frame,pixels,bound_1,bound_2,bound_3,bound_4,bound_5,bound_6,err_1,err_2,err_3,err_4,err_5,err_6");
   const auto frame_rows = test::ReadCsv(dir / "a/frames.csv");
   for (int k = 0; k < 6; ++k) {
     std::vector<double> b;
     double sum2 = 0;
     for (size_t i = 1; i < bound_rows.size(); ++i) {
-      ASSERT_EQ(bound_rows[i].size(), 14u);
-      b.push_back(std::stod(bound_rows[i][2 + k]));
+      ASSERT_EQ(bound_rows[i].size(), 15u);
+      EXPECT_GT(std::stol(bound_rows[i][2]), 1000);  // robot pixels in the two cameras
+      b.push_back(std::stod(bound_rows[i][3 + k]));
       sum2 += b.back() * b.back();
       EXPECT_EQ(bound_rows[i][0], frame_rows[i][0]);                 // t: one row per frame set here
-      EXPECT_EQ(bound_rows[i][8 + k], frame_rows[i][13 + k]) << i;  // err_k
+      EXPECT_EQ(bound_rows[i][9 + k], frame_rows[i][13 + k]) << i;  // err_k
     }
     std::sort(b.begin(), b.end());
     EXPECT_NEAR(b[(b.size() - 1) / 2], crb["per_frame_set_deg"][k].get<double>(), 2e-6) << k;

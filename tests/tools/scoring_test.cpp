@@ -256,15 +256,15 @@ TEST(Scoring, TheBoundCsvHasOneRowPerSampledFrameSetWithTheErrorThere) {
   Eigen::VectorXd b = Eigen::VectorXd::Constant(6, 0.5 * kRad);
   b[5] = std::numeric_limits<double>::infinity();
   const std::string path = ::testing::TempDir() + "/armsight_bound.csv";
-  WriteBoundCsv(path, {1, 3}, {b, b}, records, s);
+  WriteBoundCsv(path, {1, 3}, {5000, 6000}, {b, b}, records, s);
   std::ifstream f(path);
   std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
   EXPECT_EQ(text,
-            "t,frame,bound_1,bound_2,bound_3,bound_4,bound_5,bound_6,err_1,err_2,err_3,err_4,err_5,err_6\n"
-            "1.000000,1,0.500000,0.500000,0.500000,0.500000,0.500000,inf,-1.000000,2.000000,0.000000,0.000000,0.000000,0.000000\n"
-            "3.000000,3,0.500000,0.500000,0.500000,0.500000,0.500000,inf,-1.000000,0.000000,0.000000,0.000000,0.000000,0.000000\n");
+            "t,frame,pixels,bound_1,bound_2,bound_3,bound_4,bound_5,bound_6,err_1,err_2,err_3,err_4,err_5,err_6\n"
+            "1.000000,1,5000,0.500000,0.500000,0.500000,0.500000,0.500000,inf,-1.000000,2.000000,0.000000,0.000000,0.000000,0.000000\n"
+            "3.000000,3,6000,0.500000,0.500000,0.500000,0.500000,0.500000,inf,-1.000000,0.000000,0.000000,0.000000,0.000000,0.000000\n");
   std::remove(path.c_str());
-  EXPECT_THROW(WriteBoundCsv("/nonexistent-dir/x.csv", {1}, {b}, records, s), std::runtime_error);
+  EXPECT_THROW(WriteBoundCsv("/nonexistent-dir/x.csv", {1}, {1}, {b}, records, s), std::runtime_error);
 }
 
 }  // namespace

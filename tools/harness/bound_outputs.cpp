@@ -57,12 +57,12 @@ nlohmann::ordered_json BoundSummary(const std::vector<Eigen::VectorXd>& bounds, 
   return b;
 }
 
-void WriteBoundCsv(const std::string& path, const std::vector<long>& frames, const std::vector<Eigen::VectorXd>& bounds,
-                   const std::vector<FrameRecord>& records, const RunSummary& scores) {
+void WriteBoundCsv(const std::string& path, const std::vector<long>& frames, const std::vector<long>& pixels,
+                   const std::vector<Eigen::VectorXd>& bounds, const std::vector<FrameRecord>& records, const RunSummary& scores) {
   const size_t dof = records.empty() ? (bounds.empty() ? 0 : static_cast<size_t>(bounds.front().size()))
                                      : static_cast<size_t>(records.front().q_est.size());
   std::ofstream f(path);
-  f << "t,frame";
+  f << "t,frame,pixels";
   for (size_t j = 0; j < dof; ++j) f << ",bound_" << j + 1;
   for (size_t j = 0; j < dof; ++j) f << ",err_" << j + 1;
   f << "\n";
@@ -70,7 +70,7 @@ void WriteBoundCsv(const std::string& path, const std::vector<long>& frames, con
     size_t at = 0;
     const FrameRecord* r = RecordOf(records, frames[i], at);
     if (!r || static_cast<size_t>(bounds[i].size()) != dof) continue;
-    f << FixedOrNan(r->t, 6) << "," << frames[i];
+    f << FixedOrNan(r->t, 6) << "," << frames[i] << "," << (i < pixels.size() ? pixels[i] : 0);
     for (size_t j = 0; j < dof; ++j) {
       const double x = bounds[i][static_cast<Eigen::Index>(j)] * kDeg;
       f << "," << (std::isfinite(x) ? FixedOrNan(x, 6) : std::string("inf"));

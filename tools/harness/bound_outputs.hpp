@@ -30,11 +30,12 @@ nlohmann::ordered_json BoundSummary(const std::vector<Eigen::VectorXd>& bounds, 
                                     const std::vector<int>& scored_joints);
 
 /// cramer_rao.csv: per sampled frame set (`frames`: its index, as FrameRecord::index), its time,
-/// the bound of each joint and the estimate's error there, degrees:
-/// `t,frame,bound_1..N,err_1..N` ("inf" for an unobservable joint; the error empty without truth).
-/// Throws std::runtime_error naming the file when it cannot be written.
-void WriteBoundCsv(const std::string& path, const std::vector<long>& frames, const std::vector<Eigen::VectorXd>& bounds,
-                   const std::vector<FrameRecord>& records, const RunSummary& scores);
+/// the robot pixels the bound took (`pixels`: a tracker that fits n of them can reach at best
+/// about bound·sqrt(pixels / n)), each joint's bound and the estimate's error there, degrees:
+/// `t,frame,pixels,bound_1..N,err_1..N` ("inf" for an unobservable joint; the error empty
+/// without truth). Throws std::runtime_error naming the file when it cannot be written.
+void WriteBoundCsv(const std::string& path, const std::vector<long>& frames, const std::vector<long>& pixels,
+                   const std::vector<Eigen::VectorXd>& bounds, const std::vector<FrameRecord>& records, const RunSummary& scores);
 
 /// plots/cramer_rao.png: the bound of the scored joints over the sampled frame sets, log scale
 /// (beside plots/joint_error.png: what the data allowed, where the tracker's error is). Writes

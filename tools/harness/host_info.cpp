@@ -45,6 +45,8 @@ int CoresPerRun() {
   return std::clamp(n, 1, 256);
 }
 
+int TrackerThreadsPerRun(int wanted) { return std::min(wanted, CoresPerRun()); }
+
 int RenderThreadsPerRun(int jobs) {
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   return std::max(1, cores / std::max(1, jobs));

@@ -21,5 +21,8 @@ int RenderThreadsPerRun(int jobs);
 /// and the articulated tracker's `threads` are capped by it, so that `--jobs` runs do not
 /// oversubscribe the machine.
 int CoresPerRun();
+/// The threads one tracker update of a run may use: `wanted` (the articulated tracker's
+/// `threads`), at most CoresPerRun().
+int TrackerThreadsPerRun(int wanted);
 
 }  // namespace armsight::harness

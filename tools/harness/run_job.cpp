@@ -131,7 +131,7 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   const int dof = robot.dof();
 
   tracker::TrackerConfig tracker_config = s.tracker.config;
-  tracker_config.articulated.threads = std::min(tracker_config.articulated.threads, CoresPerRun());  // a sweep's share
+  tracker_config.articulated.threads = TrackerThreadsPerRun(tracker_config.articulated.threads);  // a sweep's share
   std::unique_ptr<tracker::Tracker> tracker = tracker::MakeTracker(robot, tracker_config);
   // servo: / safety: close a loop through the tracker: the world follows what it streams.
   std::unique_ptr<ClosedLoop> closed = s.ClosedLoop() ? std::make_unique<ClosedLoop>(s) : nullptr;
@@ -289,7 +289,7 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   const PlotLabels labels{s.name, tracker->name(), s.timing.realtime ? "realtime" : "lockstep"};
   WriteErrorPlots((out / "plots").string(), result.records, sum, s.scored_joints, labels);
   WriteTimingPlot((out / "plots").string(), result.records, labels);
-  WriteBoundCsv((out / "cramer_rao.csv").string(), source.bound_frames(), source.bounds(), result.records, sum);
+  WriteBoundCsv((out / "cramer_rao.csv").string(), source.bound_frames(), source.bound_pixels(), source.bounds(), result.records, sum);
   WriteBoundPlot((out / "plots").string(), source.bound_frames(), source.bounds(), result.records, s.scored_joints, labels);
   if (closed) WriteClosedLoopFiles(out.string(), s, *closed, open_loop);
   WriteRunReport(out, s, resolved, sum, tracker->name(), s.cameras.front().rate_hz, overlay_files, health, j["cramer_rao"], j["stale_estimate"],

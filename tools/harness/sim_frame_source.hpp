@@ -71,8 +71,10 @@ class SimFrameSource : public tracker::FrameSource {
   void SampleBoundEvery(long stride) { bound_stride_ = stride; }
   /// The bound per sampled frame set (rad or m per joint; +inf: unobservable), in frame order.
   const std::vector<Eigen::VectorXd>& bounds() const { return bounds_; }
-  /// The frame set index of each of bounds().
+  /// The frame set index of each of bounds(), and the robot pixels that went into it (all
+  /// cameras; JointBound::pixels).
   const std::vector<long>& bound_frames() const { return bound_frames_; }
+  const std::vector<long>& bound_pixels() const { return bound_pixels_; }
   /// Makes Next()/Skip() throw after `n` sets, as a camera that stops delivering (tests; the
   /// simulated device's fail_after). -1 = never.
   void FailAfter(long n) { fail_after_ = n; }
@@ -81,7 +83,7 @@ class SimFrameSource : public tracker::FrameSource {
   bool Advance();  // steps the world to the next frame instant; false at the end
   long bound_stride_ = 0;
   std::vector<Eigen::VectorXd> bounds_;
-  std::vector<long> bound_frames_;
+  std::vector<long> bound_frames_, bound_pixels_;
   const Scenario& s_;
   std::vector<int> served_;
   std::vector<tracker::SourceCamera> cameras_;

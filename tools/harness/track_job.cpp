@@ -179,7 +179,7 @@ TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
     }
   }
   tracker::TrackerConfig tracker_config = section.config;
-  tracker_config.articulated.threads = std::min(tracker_config.articulated.threads, CoresPerRun());
+  tracker_config.articulated.threads = TrackerThreadsPerRun(tracker_config.articulated.threads);  // a sweep's share
   std::unique_ptr<tracker::Tracker> tracker = tracker::MakeTracker(robot, tracker_config);
   tracker->Reset(q0);
 
