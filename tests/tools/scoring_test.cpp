@@ -229,8 +229,9 @@ TEST(Scoring, TheBoundsMedianAndRmsOverTheRunAndTheirRatios) {
   RunSummary sum;
   sum.joint_rms_deg = {4.0, 3.0};
   const double inf = std::numeric_limits<double>::infinity();
-  const std::vector<Eigen::VectorXd> bounds = {Eigen::Vector2d(1 * kRad, 1 * kRad), Eigen::Vector2d(2 * kRad, 1 * kRad),
-                                               Eigen::Vector2d(2 * kRad, inf)};
+  const std::vector<BoundSample> bounds = {{0, 100, Eigen::Vector2d(1 * kRad, 1 * kRad)},
+                                           {1, 100, Eigen::Vector2d(2 * kRad, 1 * kRad)},
+                                           {2, 100, Eigen::Vector2d(2 * kRad, inf)}};
   const nlohmann::ordered_json b = BoundSummary(bounds, sum, {0, 1});
   EXPECT_EQ(b["frame_sets_sampled"], 3);
   EXPECT_NEAR(b["per_frame_set_deg"][0].get<double>(), 2.0, 1e-9);
@@ -256,7 +257,7 @@ TEST(Scoring, TheBoundCsvHasOneRowPerSampledFrameSetWithTheErrorThere) {
   Eigen::VectorXd b = Eigen::VectorXd::Constant(6, 0.5 * kRad);
   b[5] = std::numeric_limits<double>::infinity();
   const std::string path = ::testing::TempDir() + "/armsight_bound.csv";
-  WriteBoundCsv(path, {1, 3}, {5000, 6000}, {b, b}, records, s);
+  WriteBoundCsv(path, {{1, 5000, b}, {3, 6000, b}}, records, s);
   std::ifstream f(path);
   std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
   EXPECT_EQ(text,
@@ -264,7 +265,7 @@ TEST(Scoring, TheBoundCsvHasOneRowPerSampledFrameSetWithTheErrorThere) {
             "1.000000,1,5000,0.500000,0.500000,0.500000,0.500000,0.500000,inf,-1.000000,2.000000,0.000000,0.000000,0.000000,0.000000\n"
             "3.000000,3,6000,0.500000,0.500000,0.500000,0.500000,0.500000,inf,-1.000000,0.000000,0.000000,0.000000,0.000000,0.000000\n");
   std::remove(path.c_str());
-  EXPECT_THROW(WriteBoundCsv("/nonexistent-dir/x.csv", {1}, {1}, {b}, records, s), std::runtime_error);
+  EXPECT_THROW(WriteBoundCsv("/nonexistent-dir/x.csv", {{1, 1, b}}, records, s), std::runtime_error);
 }
 
 }  // namespace

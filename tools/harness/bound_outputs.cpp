@@ -26,7 +26,7 @@ const FrameRecord* RecordOf(const std::vector<FrameRecord>& records, long frame,
 
 }  // namespace
 
-nlohmann::ordered_json BoundSummary(const std::vector<Eigen::VectorXd>& bounds, const RunSummary& sum,
+nlohmann::ordered_json BoundSummary(const std::vector<BoundSample>& bounds, const RunSummary& sum,
                                     const std::vector<int>& scored_joints) {
   nlohmann::ordered_json b;
   b["frame_sets_sampled"] = bounds.size();
@@ -34,8 +34,8 @@ nlohmann::ordered_json BoundSummary(const std::vector<Eigen::VectorXd>& bounds, 
   const size_t dof = sum.joint_rms_deg.size();
   for (size_t k = 0; k < dof; ++k) {
     std::vector<double> v;
-    for (const Eigen::VectorXd& x : bounds) {
-      if (static_cast<size_t>(x.size()) == dof) v.push_back(x[static_cast<Eigen::Index>(k)] * kDeg);
+    for (const BoundSample& b : bounds) {
+      if (static_cast<size_t>(b.sigma.size()) == dof) v.push_back(b.sigma[static_cast<Eigen::Index>(k)] * kDeg);
     }
     double sum2 = 0;  // Σ σ² (+inf once a sampled set leaves the joint unobservable)
     for (double x : v) sum2 += x * x;
@@ -57,22 +57,22 @@ nlohmann::ordered_json BoundSummary(const std::vector<Eigen::VectorXd>& bounds, 
   return b;
 }
 
-void WriteBoundCsv(const std::string& path, const std::vector<long>& frames, const std::vector<long>& pixels,
-                   const std::vector<Eigen::VectorXd>& bounds, const std::vector<FrameRecord>& records, const RunSummary& scores) {
-  const size_t dof = records.empty() ? (bounds.empty() ? 0 : static_cast<size_t>(bounds.front().size()))
+void WriteBoundCsv(const std::string& path, const std::vector<BoundSample>& bounds, const std::vector<FrameRecord>& records,
+                   const RunSummary& scores) {
+  const size_t dof = records.empty() ? (bounds.empty() ? 0 : static_cast<size_t>(bounds.front().sigma.size()))
                                      : static_cast<size_t>(records.front().q_est.size());
   std::ofstream f(path);
   f << "t,frame,pixels";
   for (size_t j = 0; j < dof; ++j) f << ",bound_" << j + 1;
   for (size_t j = 0; j < dof; ++j) f << ",err_" << j + 1;
   f << "\n";
-  for (size_t i = 0; i < bounds.size() && i < frames.size(); ++i) {
+  for (const BoundSample& b : bounds) {
     size_t at = 0;
-    const FrameRecord* r = RecordOf(records, frames[i], at);
-    if (!r || static_cast<size_t>(bounds[i].size()) != dof) continue;
-    f << FixedOrNan(r->t, 6) << "," << frames[i] << "," << (i < pixels.size() ? pixels[i] : 0);
+    const FrameRecord* r = RecordOf(records, b.frame, at);
+    if (!r || static_cast<size_t>(b.sigma.size()) != dof) continue;
+    f << FixedOrNan(r->t, 6) << "," << b.frame << "," << b.pixels;
     for (size_t j = 0; j < dof; ++j) {
-      const double x = bounds[i][static_cast<Eigen::Index>(j)] * kDeg;
+      const double x = b.sigma[static_cast<Eigen::Index>(j)] * kDeg;
       f << "," << (std::isfinite(x) ? FixedOrNan(x, 6) : std::string("inf"));
     }
     const bool truth = at < scores.joint_err.size() && static_cast<size_t>(scores.joint_err[at].size()) == dof;
@@ -82,16 +82,16 @@ void WriteBoundCsv(const std::string& path, const std::vector<long>& frames, con
   if (!f) throw std::runtime_error("cannot write " + path);
 }
 
-bool WriteBoundPlot(const std::string& dir, const std::vector<long>& frames, const std::vector<Eigen::VectorXd>& bounds,
-                    const std::vector<FrameRecord>& records, const std::vector<int>& scored_joints, const PlotLabels& l) {
+bool WriteBoundPlot(const std::string& dir, const std::vector<BoundSample>& bounds, const std::vector<FrameRecord>& records,
+                    const std::vector<int>& scored_joints, const PlotLabels& l) {
   std::vector<PlotSeries> series;
   for (int j : scored_joints) {
     PlotSeries s{"joint " + std::to_string(j + 1), {}, {}, {}};
-    for (size_t i = 0; i < bounds.size() && i < frames.size(); ++i) {
+    for (const BoundSample& b : bounds) {
       size_t at = 0;
-      const FrameRecord* r = RecordOf(records, frames[i], at);
-      if (!r || j >= bounds[i].size()) continue;
-      const double x = bounds[i][j] * kDeg;
+      const FrameRecord* r = RecordOf(records, b.frame, at);
+      if (!r || j >= b.sigma.size()) continue;
+      const double x = b.sigma[j] * kDeg;
       s.x.push_back(r->t);
       s.y.push_back(std::isfinite(x) ? x : std::numeric_limits<double>::quiet_NaN());
     }

@@ -3,6 +3,7 @@
 /// sets; SimFrameSource::SampleBoundEvery): summary.json's "cramer_rao", cramer_rao.csv and
 /// plots/cramer_rao.png.
 
+#include "harness/bound_sample.hpp"
 #include "harness/frame_record.hpp"
 #include "harness/plot.hpp"
 #include "harness/run_outputs.hpp"
@@ -25,22 +26,22 @@ namespace armsight::harness {
 ///   over it. On a moving robot the median hides the poses where a joint is hardly seen; the
 ///   RMS does not (a wrist that turns its flange away from every camera).
 /// The ratios are for the scored joints only (else null); below 1 takes more than one frame, as
-/// the filter does on a still scene. `bounds`: rad per joint, +inf for unobservable.
-nlohmann::ordered_json BoundSummary(const std::vector<Eigen::VectorXd>& bounds, const RunSummary& sum,
+/// the filter does on a still scene.
+nlohmann::ordered_json BoundSummary(const std::vector<BoundSample>& bounds, const RunSummary& sum,
                                     const std::vector<int>& scored_joints);
 
-/// cramer_rao.csv: per sampled frame set (`frames`: its index, as FrameRecord::index), its time,
-/// the robot pixels the bound took (`pixels`: a tracker that fits n of them can reach at best
-/// about bound·sqrt(pixels / n)), each joint's bound and the estimate's error there, degrees:
+/// cramer_rao.csv: per sampled frame set, its time and index, the robot pixels the bound took
+/// (a tracker that fits n of them can reach at best about bound·sqrt(pixels / n)), each joint's
+/// bound and the estimate's error there, degrees:
 /// `t,frame,pixels,bound_1..N,err_1..N` ("inf" for an unobservable joint; the error empty
 /// without truth). Throws std::runtime_error naming the file when it cannot be written.
-void WriteBoundCsv(const std::string& path, const std::vector<long>& frames, const std::vector<long>& pixels,
-                   const std::vector<Eigen::VectorXd>& bounds, const std::vector<FrameRecord>& records, const RunSummary& scores);
+void WriteBoundCsv(const std::string& path, const std::vector<BoundSample>& bounds, const std::vector<FrameRecord>& records,
+                   const RunSummary& scores);
 
 /// plots/cramer_rao.png: the bound of the scored joints over the sampled frame sets, log scale
 /// (beside plots/joint_error.png: what the data allowed, where the tracker's error is). Writes
 /// nothing (returns false) with fewer than two samples.
-bool WriteBoundPlot(const std::string& dir, const std::vector<long>& frames, const std::vector<Eigen::VectorXd>& bounds,
-                    const std::vector<FrameRecord>& records, const std::vector<int>& scored_joints, const PlotLabels& labels);
+bool WriteBoundPlot(const std::string& dir, const std::vector<BoundSample>& bounds, const std::vector<FrameRecord>& records,
+                    const std::vector<int>& scored_joints, const PlotLabels& labels);
 
 }  // namespace armsight::harness

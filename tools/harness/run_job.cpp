@@ -289,8 +289,8 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   const PlotLabels labels{s.name, tracker->name(), s.timing.realtime ? "realtime" : "lockstep"};
   WriteErrorPlots((out / "plots").string(), result.records, sum, s.scored_joints, labels);
   WriteTimingPlot((out / "plots").string(), result.records, labels);
-  WriteBoundCsv((out / "cramer_rao.csv").string(), source.bound_frames(), source.bound_pixels(), source.bounds(), result.records, sum);
-  WriteBoundPlot((out / "plots").string(), source.bound_frames(), source.bounds(), result.records, s.scored_joints, labels);
+  WriteBoundCsv((out / "cramer_rao.csv").string(), source.bounds(), result.records, sum);
+  WriteBoundPlot((out / "plots").string(), source.bounds(), result.records, s.scored_joints, labels);
   if (closed) WriteClosedLoopFiles(out.string(), s, *closed, open_loop);
   WriteRunReport(out, s, resolved, sum, tracker->name(), s.cameras.front().rate_hz, overlay_files, health, j["cramer_rao"], j["stale_estimate"],
                  closed ? ClosedLoopReport(s, servo_j, safety_j) : std::string(), tracker->threads());

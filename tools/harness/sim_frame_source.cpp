@@ -127,9 +127,7 @@ std::optional<tracker::FrameSet> SimFrameSource::Next() {
     std::vector<sim::BoundView> views;
     for (size_t i = 0; i < truths.size(); ++i) views.push_back({&truths[i], &s_.cameras[served_[i]].sensor});
     sim::JointBound b = sim::JointCramerRao(s_.robot, state_.q, Eigen::Isometry3d::Identity(), views);
-    bounds_.push_back(std::move(b.sigma));
-    bound_frames_.push_back(k);
-    bound_pixels_.push_back(b.pixels);
+    bounds_.push_back({k, b.pixels, std::move(b.sigma)});
   }
   return set;
 }

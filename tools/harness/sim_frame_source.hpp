@@ -11,6 +11,7 @@
 /// The scenario's belief (harness/belief.hpp): camera i captures at t_k + its delay + jitter,
 /// and the frames carry the believed pose and intrinsics and the stamp t_k + stamp error.
 
+#include "harness/bound_sample.hpp"
 #include "harness/parallel_capture.hpp"
 #include "harness/scenario.hpp"
 #include "sim/camera_capture.hpp"
@@ -69,12 +70,8 @@ class SimFrameSource : public tracker::FrameSource {
   /// Computes the joints' Cramér–Rao bound (sim/cramer_rao.hpp) from the served cameras' truth
   /// views on every `stride`-th frame set Next() makes (frame 0 included); 0 = never.
   void SampleBoundEvery(long stride) { bound_stride_ = stride; }
-  /// The bound per sampled frame set (rad or m per joint; +inf: unobservable), in frame order.
-  const std::vector<Eigen::VectorXd>& bounds() const { return bounds_; }
-  /// The frame set index of each of bounds(), and the robot pixels that went into it (all
-  /// cameras; JointBound::pixels).
-  const std::vector<long>& bound_frames() const { return bound_frames_; }
-  const std::vector<long>& bound_pixels() const { return bound_pixels_; }
+  /// The bound per sampled frame set, in frame order.
+  const std::vector<BoundSample>& bounds() const { return bounds_; }
   /// Makes Next()/Skip() throw after `n` sets, as a camera that stops delivering (tests; the
   /// simulated device's fail_after). -1 = never.
   void FailAfter(long n) { fail_after_ = n; }
@@ -82,8 +79,7 @@ class SimFrameSource : public tracker::FrameSource {
  private:
   bool Advance();  // steps the world to the next frame instant; false at the end
   long bound_stride_ = 0;
-  std::vector<Eigen::VectorXd> bounds_;
-  std::vector<long> bound_frames_, bound_pixels_;
+  std::vector<BoundSample> bounds_;
   const Scenario& s_;
   std::vector<int> served_;
   std::vector<tracker::SourceCamera> cameras_;

@@ -1,0 +1,15 @@
+#pragma once
+/// @file The joints' Cramér–Rao bound of one sampled frame set of a run (sim/cramer_rao.hpp;
+/// SimFrameSource::bounds, harness/bound_outputs.hpp).
+
+#include <Eigen/Core>
+
+namespace armsight::harness {
+
+struct BoundSample {
+  long frame = -1;        ///< the frame set's index, as FrameRecord::index
+  long pixels = 0;        ///< the robot pixels it took, all cameras (sim::JointBound::pixels)
+  Eigen::VectorXd sigma;  ///< per joint, rad or m; +inf: unobservable
+};
+
+}  // namespace armsight::harness
