@@ -34,8 +34,8 @@ nlohmann::ordered_json BoundSummary(const std::vector<BoundSample>& bounds, cons
   const size_t dof = sum.joint_rms_deg.size();
   for (size_t k = 0; k < dof; ++k) {
     std::vector<double> v;
-    for (const BoundSample& b : bounds) {
-      if (static_cast<size_t>(b.sigma.size()) == dof) v.push_back(b.sigma[static_cast<Eigen::Index>(k)] * kDeg);
+    for (const BoundSample& sample : bounds) {
+      if (static_cast<size_t>(sample.sigma.size()) == dof) v.push_back(sample.sigma[static_cast<Eigen::Index>(k)] * kDeg);
     }
     double sum2 = 0;  // Σ σ² (+inf once a sampled set leaves the joint unobservable)
     for (double x : v) sum2 += x * x;
