@@ -15,6 +15,9 @@ trajectory:
     - {type: hold, duration_s: 1}
 tracker:
   method: articulated                    # or paper (the reference paper's per-link ICP)
+  # The R200's depth noise (~4.4 mm at 1.5 m) biases the fit as its variance: average each pixel
+  # with its four neighbours first (docs/performance.md, "Session 30"). ToF depth: leave it off.
+  articulated: {smooth_depth: true}
 timing: {mode: lockstep, slowdown: 1}    # realtime: the tracker's speed decides which frames it gets
 scoring:
   joints: [1, 2, 3, 4, 5]                # joint 6 of a bare flange is not observable by any camera

@@ -2,3 +2,5 @@
 name: tof_2x
 extends: paper_2xr200.yaml
 rig: rigs/tof_2x.yaml
+tracker:
+  articulated: {smooth_depth: false}     # Kinect v2 noise is low: smoothing costs more than it gains

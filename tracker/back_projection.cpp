@@ -27,6 +27,8 @@ WorldCloud BackProject(const FrameSet& frames, const BackProjectionConfig& c, Wo
     const Eigen::Matrix3f R = f.T_world_camera.linear().cast<float>();
     const Eigen::Vector3f t = f.T_world_camera.translation().cast<float>();
     const bool distorted = !K.distortion.IsZero();
+    const bool smooth = c.smooth_depth;
+    const float band = static_cast<float>(c.smooth_depth_band_m);
     // The pinhole ray's x/z and y/z per column and row (the same numbers as per pixel).
     std::vector<float> x_of_u(static_cast<size_t>(K.width)), y_of_v(static_cast<size_t>(K.height));
     for (int u = 0; u < K.width; ++u) x_of_u[static_cast<size_t>(u)] = static_cast<float>((u - K.cx) / K.fx);
@@ -48,6 +50,11 @@ WorldCloud BackProject(const FrameSet& frames, const BackProjectionConfig& c, Wo
           const Eigen::Vector3f p = R * p_cam + t;
           if (!c.workspace.contains(p.cast<double>())) continue;
           if (c.table_clearance_m >= 0 && p.z() < c.table_z_m + c.table_clearance_m) continue;
+          if (smooth) {
+            p_cam *= SmoothedDepth(f.depth, K.width, K.height, u, v, band) / z;  // the same ray
+            out.push_back(R * p_cam + t);
+            continue;
+          }
           out.push_back(p);
         }
       }

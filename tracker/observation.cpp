@@ -9,7 +9,9 @@
 
 namespace armsight::tracker {
 
-Observation::Observation(const FrameSet& frames, const ArticulatedConfig& config, WorkerPool* pool) {
+Observation::Observation(const FrameSet& frames, const ArticulatedConfig& config, WorkerPool* pool)
+    : smooth_depth_(config.back_projection.smooth_depth),
+      smooth_band_(static_cast<float>(config.back_projection.smooth_depth_band_m)) {
   WorldCloud cloud = BackProject(frames, config.back_projection, pool);
   // Uniform thinning to the point budget (keeps the pixel pattern's coverage of every camera).
   const size_t n = cloud.points.size();
@@ -101,7 +103,8 @@ Observation::Match Observation::ProjectiveMatch(const Eigen::Vector3f& p, const 
     }
     const int iu = static_cast<int>(std::lround(u)), iv = static_cast<int>(std::lround(v));
     if (iu < 0 || iv < 0 || iu >= K.width || iv >= K.height) continue;
-    const float d = c.frame->depth[static_cast<size_t>(iv) * K.width + iu];
+    const float d = smooth_depth_ ? SmoothedDepth(c.frame->depth, K.width, K.height, iu, iv, smooth_band_)
+                                  : c.frame->depth[static_cast<size_t>(iv) * K.width + iu];
     if (!(d > 0) || !std::isfinite(d)) continue;  // no depth: cannot tell
     if (d < pc.z() - occlusion_margin) continue;   // something nearer hides it
     const Eigen::Vector3f q_cam = c.distorted ? Unproject(K, iu, iv, d).cast<float>()

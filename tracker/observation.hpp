@@ -46,7 +46,8 @@ class Observation {
   /// camera it faces and projects into, the depth at its pixel; a pixel without depth cannot
   /// tell; one nearer than p by more than `occlusion_margin` means another surface hides p.
   /// Otherwise the pixel's 3D point (world) is p's partner when within `max_distance`: returns
-  /// kMatched and sets `partner` (the first camera that gives one). kMissed: some camera sees
+  /// kMatched and sets `partner` (the first camera that gives one). With
+  /// back_projection.smooth_depth the pixel's depth is SmoothedDepth's, as the cloud's is. kMissed: some camera sees
   /// that pixel unhidden but its surface is further than max_distance from p (the model is
   /// where the data is not); kUnknown: no camera can tell (back-facing, outside, no depth, hidden).
   enum class Match { kUnknown, kMatched, kMissed };
@@ -62,6 +63,8 @@ class Observation {
     Eigen::Vector3f centre_world;
     bool distorted;
   };
+  bool smooth_depth_ = false;  ///< config.back_projection.smooth_depth, for the partners' depth too
+  float smooth_band_ = 0;
   std::vector<Eigen::Vector3f> points_;
   std::vector<Eigen::Vector3f> viewpoints_;
   std::vector<Eigen::Vector3f> rays_;

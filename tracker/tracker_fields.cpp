@@ -17,6 +17,8 @@ const std::vector<config::Field<BackProjectionConfig>>& BackProjectionFields() {
       config::Number("table_z_m", &B::table_z_m, Range::Finite()),
       config::Number("min_depth_m", &B::min_depth_m, kNonNegative),
       config::Number("max_depth_m", &B::max_depth_m, kPositive),
+      config::Flag("smooth_depth", &B::smooth_depth),
+      config::Number("smooth_depth_band_m", &B::smooth_depth_band_m, kPositive),
   };
   return f;
 }

@@ -13,7 +13,7 @@ axes:
   - name: sensor
     values:
       structured_light: {rig: rigs/paper_2xr200.yaml}
-      tof: {rig: rigs/tof_2x.yaml}
+      tof: {rig: rigs/tof_2x.yaml, tracker.articulated.smooth_depth: false}
 repetitions: 2
 curves:
   - {x: tracker, y: joint_rms_deg_mean, group: [sensor]}

@@ -16,7 +16,7 @@ axes:
   - name: sensor
     values:
       structured_light: {rig: rigs/paper_2xr200.yaml}
-      tof: {rig: rigs/tof_2x.yaml}
+      tof: {rig: rigs/tof_2x.yaml, tracker.articulated.smooth_depth: false}
   - name: tracker
     key: tracker.method
     values: [paper, articulated]

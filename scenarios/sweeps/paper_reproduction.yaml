@@ -18,7 +18,7 @@ axes:
   - name: sensor
     values:                           # each name sets several keys (here one)
       structured_light: {rig: ../rigs/paper_2xr200.yaml}   # relative to the base scenario (sweeps/)
-      tof: {rig: ../rigs/tof_2x.yaml}
+      tof: {rig: ../rigs/tof_2x.yaml, tracker.articulated.smooth_depth: false}
 repetitions: 2                        # seeds base_seed + 0..1 (base_seed: the scenario's seed)
 curves:
   - {x: joint_speed_deg_s, y: joint_rms_deg_mean, group: [tracker, sensor], x_scale: symlog, y_scale: log,

@@ -144,6 +144,8 @@ TEST_F(ScenarioMessages, TrackerArticulated) {
             file() + ":3: tracker.articulated.max_observed_points: expected an integer in [1, 10000000], got 2e9");
   EXPECT_EQ(Error("tracker:\n  articulated: {threads: 0}\n"),
             file() + ":3: tracker.articulated.threads: expected an integer in [1, 256], got 0");
+  EXPECT_EQ(Error("tracker:\n  articulated: {smooth_depth: true, smooth_depth_band_m: 0}\n"),
+            file() + ":3: tracker.articulated.smooth_depth_band_m: expected > 0, got 0");
   EXPECT_EQ(Error("tracker:\n  articulated: {loss: cauchy}\n"),
             file() + ":3: tracker.articulated.loss: expected huber or tukey, got 'cauchy'");
   // A rule between two keys names both.

@@ -156,7 +156,11 @@ TEST_F(Bags, TheRendersBagOpensInPythonRosbagWithTheTopicsTheRigAndThePngs) {
 
 TEST_F(Bags, A32FC1RunBagTrackedThroughBagIsTheRunItself) {
   const RunSummary& run = Run(bags::DepthEncoding::kFloat32M);
-  const TrackSummary t = Track("bag:" + RunBag(bags::DepthEncoding::kFloat32M), "track32");
+  // The scenario's tracker settings, which a bag does not carry: paper_2xr200.yaml smooths the
+  // R200's depth.
+  TrackOptions o;
+  o.set = {"tracker.articulated.smooth_depth=true"};
+  const TrackSummary t = Track("bag:" + RunBag(bags::DepthEncoding::kFloat32M), "track32", o);
   ASSERT_TRUE(t.error.empty()) << t.error;
   EXPECT_TRUE(t.has_truth);
   EXPECT_EQ(t.truth_path, "bag:" + RunBag(bags::DepthEncoding::kFloat32M) + " /joint_states");

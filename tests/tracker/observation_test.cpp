@@ -202,6 +202,30 @@ TEST(Observation, ThinBalancedGivesEveryGroupAnEqualShareByWaterFilling) {
   }
 }
 
+TEST(ProjectiveMatch, WithSmoothDepthThePartnerTakesTheSmoothedDepth) {
+  // One pixel of a plane 5 mm too deep: the raw partner is 5 mm (of depth) further along the
+  // ray, the smoothed one (itself and four exact neighbours) a fifth of that.
+  FrameSet set;
+  set.frames.push_back(PlaneCamera("a", Eigen::Vector3d(0.3, -0.9, 0.9), Distortion{}));
+  DepthFrame& f = set.frames[0];
+  const size_t i = static_cast<size_t>(30) * f.intrinsics.width + 40;
+  const float z0 = f.depth[i];
+  f.depth[i] = z0 + 0.005f;
+  const Eigen::Vector3d x = RayPlane(f, 40, 30);
+  const Eigen::Vector3f n = (f.T_world_camera.translation() - x).normalized().cast<float>();
+  const double to_z = (x - f.T_world_camera.translation()).norm() / z0;  // m along the ray per m of depth
+  Eigen::Vector3f partner;
+  const Observation raw(set, ArticulatedConfig{});
+  ASSERT_EQ(raw.ProjectiveMatch(x.cast<float>(), n, 0.02f, 0.03f, partner), Match::kMatched);
+  EXPECT_NEAR((partner.cast<double>() - x).norm(), 0.005 * to_z, 2e-6);
+  ArticulatedConfig config;
+  config.back_projection.smooth_depth = true;
+  const Observation smoothed(set, config);
+  ASSERT_EQ(smoothed.ProjectiveMatch(x.cast<float>(), n, 0.02f, 0.03f, partner), Match::kMatched);
+  // To 0.1 mm: on this tilted plane the depth is not linear across pixels of 1.7 cm.
+  EXPECT_NEAR((partner.cast<double>() - x).norm(), 0.001 * to_z, 1e-4);
+}
+
 TEST(ProjectiveMatch, CamerasOfTheWrongSizeAreIgnored) {
   FrameSet set;
   set.frames.push_back(PlaneCamera("a", Eigen::Vector3d(0.3, -0.9, 0.9), Distortion{}));
