@@ -108,6 +108,17 @@ void BM_TrackerByName(benchmark::State& state, const char* method) {
 BENCHMARK_CAPTURE(BM_TrackerByName, paper, "paper")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK_CAPTURE(BM_TrackerByName, articulated, "articulated")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
+// The articulated tracker as the bundled R200 scenarios configure it (paper_2xr200.yaml): the
+// depth smoothed over each pixel's four neighbours (back_projection.smooth_depth). In the same
+// run as the two above, its ratio to BM_TrackerByName/paper is the speed-up with that setting.
+void BM_TrackerSmoothDepth(benchmark::State& state) {
+  TrackerConfig config;
+  config.method = "articulated";
+  config.articulated.back_projection.smooth_depth = true;
+  TrackFrames(state, config);
+}
+BENCHMARK(BM_TrackerSmoothDepth)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
 // The articulated tracker on the same frames with `threads` threads for one update
 // (ArticulatedConfig::threads; the same estimate for every count): against
 // BM_TrackerByName/articulated (one thread), how an update scales. Not pinned to one core:
