@@ -55,7 +55,7 @@ struct WorldCloud {
 inline float SmoothedDepth(const std::vector<float>& depth, int width, int height, int u, int v, float band) {
   const size_t i = static_cast<size_t>(v) * width + u;
   const float z = depth[i];
-  if (!(z > 0) || !std::isfinite(z)) return z > 0 ? z : 0.0f;
+  if (!(z > 0) || !std::isfinite(z)) return 0.0f;
   float sum = z;
   int n = 1;
   auto add = [&](size_t j) {
