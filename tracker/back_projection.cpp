@@ -47,14 +47,10 @@ WorldCloud BackProject(const FrameSet& frames, const BackProjectionConfig& c, Wo
           } else {
             p_cam = {x_of_u[static_cast<size_t>(u)] * z, y_of_v[static_cast<size_t>(v)] * z, z};
           }
-          const Eigen::Vector3f p = R * p_cam + t;
+          Eigen::Vector3f p = R * p_cam + t;
           if (!c.workspace.contains(p.cast<double>())) continue;
           if (c.table_clearance_m >= 0 && p.z() < c.table_z_m + c.table_clearance_m) continue;
-          if (smooth) {
-            p_cam *= SmoothedDepth(f.depth, K.width, K.height, u, v, band) / z;  // the same ray
-            out.push_back(R * p_cam + t);
-            continue;
-          }
+          if (smooth) p = R * (p_cam * (SmoothedDepth(f.depth, K.width, K.height, u, v, band) / z)) + t;  // the same ray
           out.push_back(p);
         }
       }

@@ -46,10 +46,10 @@ class Observation {
   /// camera it faces and projects into, the depth at its pixel; a pixel without depth cannot
   /// tell; one nearer than p by more than `occlusion_margin` means another surface hides p.
   /// Otherwise the pixel's 3D point (world) is p's partner when within `max_distance`: returns
-  /// kMatched and sets `partner` (the first camera that gives one). With
-  /// back_projection.smooth_depth the pixel's depth is SmoothedDepth's, as the cloud's is. kMissed: some camera sees
+  /// kMatched and sets `partner` (the first camera that gives one). kMissed: some camera sees
   /// that pixel unhidden but its surface is further than max_distance from p (the model is
   /// where the data is not); kUnknown: no camera can tell (back-facing, outside, no depth, hidden).
+  /// With back_projection.smooth_depth the pixel's depth is SmoothedDepth's, as the cloud's is.
   enum class Match { kUnknown, kMatched, kMissed };
   Match ProjectiveMatch(const Eigen::Vector3f& p, const Eigen::Vector3f& n, float occlusion_margin,
                         float max_distance, Eigen::Vector3f& partner) const;
