@@ -16,9 +16,24 @@ void BackProjectionConfig::ValidateOrThrow(const std::string& prefix) const {
   c.Compare("max_depth_m", max_depth_m, ">", "min_depth_m", min_depth_m);
 }
 
+Eigen::Vector3f SmoothedPoint(const DepthFrame& f, const Eigen::Matrix3f& R, const Eigen::Vector3f& t, uint32_t pixel,
+                              float band) {
+  const CameraIntrinsics& K = f.intrinsics;
+  const int u = static_cast<int>(pixel % static_cast<uint32_t>(K.width)), v = static_cast<int>(pixel / static_cast<uint32_t>(K.width));
+  const float z = f.depth[pixel];
+  const Eigen::Vector3f p_cam = K.distortion.IsZero()
+                                    ? Eigen::Vector3f(static_cast<float>((u - K.cx) / K.fx) * z, static_cast<float>((v - K.cy) / K.fy) * z, z)
+                                    : Eigen::Vector3f(Unproject(K, u, v, z).cast<float>());
+  return R * (p_cam * (SmoothedDepth(f.depth, K.width, K.height, u, v, band) / z)) + t;  // the same ray
+}
+
 WorldCloud BackProject(const FrameSet& frames, const BackProjectionConfig& c, WorkerPool* pool) {
   WorldCloud cloud;
-  std::vector<std::vector<Eigen::Vector3f>> parts;  // per chunk of rows, on several threads
+  struct Part {
+    std::vector<Eigen::Vector3f> points;
+    std::vector<uint32_t> pixels;
+  };
+  std::vector<Part> parts;  // per chunk of rows, on several threads
   for (size_t ci = 0; ci < frames.frames.size(); ++ci) {
     const DepthFrame& f = frames.frames[ci];
     const CameraIntrinsics& K = f.intrinsics;
@@ -34,7 +49,7 @@ WorldCloud BackProject(const FrameSet& frames, const BackProjectionConfig& c, Wo
     for (int u = 0; u < K.width; ++u) x_of_u[static_cast<size_t>(u)] = static_cast<float>((u - K.cx) / K.fx);
     for (int v = 0; v < K.height; ++v) y_of_v[static_cast<size_t>(v)] = static_cast<float>((v - K.cy) / K.fy);
     // Rows r·stride for r in [r0, r1), in order, into `out`.
-    auto rows = [&](size_t r0, size_t r1, std::vector<Eigen::Vector3f>& out) {
+    auto rows = [&](size_t r0, size_t r1, std::vector<Eigen::Vector3f>& out, std::vector<uint32_t>& out_pixels) {
       for (size_t r = r0; r < r1; ++r) {
         const int v = static_cast<int>(r) * c.pixel_stride;
         const float* row = f.depth.data() + static_cast<size_t>(v) * K.width;
@@ -50,24 +65,29 @@ WorldCloud BackProject(const FrameSet& frames, const BackProjectionConfig& c, Wo
           Eigen::Vector3f p = R * p_cam + t;
           if (!c.workspace.contains(p.cast<double>())) continue;
           if (c.table_clearance_m >= 0 && p.z() < c.table_z_m + c.table_clearance_m) continue;
-          if (smooth) p = R * (p_cam * (SmoothedDepth(f.depth, K.width, K.height, u, v, band) / z)) + t;  // the same ray
-          out.push_back(p);
+          const uint32_t pixel = static_cast<uint32_t>(v) * static_cast<uint32_t>(K.width) + static_cast<uint32_t>(u);
+          out.push_back(smooth ? SmoothedPoint(f, R, t, pixel, band) : p);
+          out_pixels.push_back(pixel);
         }
       }
     };
     const size_t n_rows = static_cast<size_t>((K.height + c.pixel_stride - 1) / c.pixel_stride);
     if (ChunkCount(pool, n_rows) == 1) {
-      rows(0, n_rows, cloud.points);
+      rows(0, n_rows, cloud.points, cloud.pixel);
     } else {
       parts.resize(static_cast<size_t>(ChunkCount(pool, n_rows)));
       ForChunks(pool, n_rows, [&](size_t r0, size_t r1, int chunk) {
         // Filled as a local: the parts' vector headers share cache lines (false sharing).
-        std::vector<Eigen::Vector3f> part = std::move(parts[static_cast<size_t>(chunk)]);
-        part.clear();
-        rows(r0, r1, part);
+        Part part = std::move(parts[static_cast<size_t>(chunk)]);
+        part.points.clear();
+        part.pixels.clear();
+        rows(r0, r1, part.points, part.pixels);
         parts[static_cast<size_t>(chunk)] = std::move(part);
       });
-      for (const auto& part : parts) cloud.points.insert(cloud.points.end(), part.begin(), part.end());
+      for (const Part& part : parts) {
+        cloud.points.insert(cloud.points.end(), part.points.begin(), part.points.end());
+        cloud.pixel.insert(cloud.pixel.end(), part.pixels.begin(), part.pixels.end());
+      }
     }
     cloud.camera.resize(cloud.points.size(), static_cast<int>(ci));
   }

@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,7 @@ struct BackProjectionConfig {
 struct WorldCloud {
   std::vector<Eigen::Vector3f> points;  ///< m, world frame
   std::vector<int> camera;              ///< index into FrameSet::frames, per point
+  std::vector<uint32_t> pixel;          ///< per point: its pixel v * width + u in that frame's image
   /// Per camera: the camera centre in the world (for view-dependent checks).
   std::vector<Eigen::Vector3f> camera_centres;
   size_t size() const { return points.size(); }
@@ -71,6 +73,13 @@ inline float SmoothedDepth(const std::vector<float>& depth, int width, int heigh
   if (v + 1 < height) add(i + width);
   return sum / static_cast<float>(n);
 }
+
+/// The world point of `pixel` (v * width + u, a pixel with a valid depth) of frame `f` at its
+/// SmoothedDepth with `band`, R_world_camera `R` and t `t` being f.T_world_camera's as floats:
+/// the very numbers BackProject keeps there with smooth_depth (it calls this), so that a caller
+/// that keeps only some of the points can smooth those alone.
+Eigen::Vector3f SmoothedPoint(const DepthFrame& f, const Eigen::Matrix3f& R, const Eigen::Vector3f& t, uint32_t pixel,
+                              float band);
 
 /// Back-projects every valid pixel (finite, > 0, within the depth range) of every frame with its
 /// intrinsics (distortion honoured) and T_world_camera; keeps points inside the workspace and

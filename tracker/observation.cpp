@@ -12,7 +12,17 @@ namespace armsight::tracker {
 Observation::Observation(const FrameSet& frames, const ArticulatedConfig& config, WorkerPool* pool)
     : smooth_depth_(config.back_projection.smooth_depth),
       smooth_band_(static_cast<float>(config.back_projection.smooth_depth_band_m)) {
-  WorldCloud cloud = BackProject(frames, config.back_projection, pool);
+  // Back-projected unsmoothed: the thinning below picks points by their index alone, so only the
+  // points it keeps are smoothed (SmoothedPoint: the same numbers as BackProject's smoothing).
+  BackProjectionConfig unsmoothed = config.back_projection;
+  unsmoothed.smooth_depth = false;
+  WorldCloud cloud = BackProject(frames, unsmoothed, pool);
+  std::vector<Eigen::Matrix3f> R_world_camera;
+  std::vector<Eigen::Vector3f> t_world_camera;
+  for (const DepthFrame& f : frames.frames) {
+    R_world_camera.push_back(f.T_world_camera.linear().cast<float>());
+    t_world_camera.push_back(f.T_world_camera.translation().cast<float>());
+  }
   // Uniform thinning to the point budget (keeps the pixel pattern's coverage of every camera).
   const size_t n = cloud.points.size();
   const size_t max_points = static_cast<size_t>(config.max_observed_points) * (config.link_balanced_thinning ? kCandidateFactor : 1);
@@ -22,7 +32,9 @@ Observation::Observation(const FrameSet& frames, const ArticulatedConfig& config
   rays_.reserve(keep);
   for (size_t k = 0; k < keep; ++k) {
     const size_t i = k * n / keep;
-    points_.push_back(cloud.points[i]);
+    const size_t ci = static_cast<size_t>(cloud.camera[i]);
+    points_.push_back(smooth_depth_ ? SmoothedPoint(frames.frames[ci], R_world_camera[ci], t_world_camera[ci], cloud.pixel[i], smooth_band_)
+                                    : cloud.points[i]);
     viewpoints_.push_back(cloud.camera_centres[cloud.camera[i]]);
     rays_.push_back((points_.back() - viewpoints_.back()).normalized());
   }
