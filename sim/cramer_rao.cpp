@@ -52,6 +52,34 @@ double PixelReturnProbability(const SensorModel& s, double theta, double albedo)
   return w;
 }
 
+namespace {
+
+// sigma_j^2 = e_j^T F^+ e_j when e_j lies in F's range; infinite when it has a component in its
+// null space (the joint alone is not observable, e.g. a bare flange's roll).
+Eigen::VectorXd BoundOf(const Eigen::MatrixXd& fisher) {
+  const Eigen::Index dof = fisher.rows();
+  Eigen::VectorXd sigma = Eigen::VectorXd::Constant(dof, std::numeric_limits<double>::infinity());
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(fisher);
+  const Eigen::VectorXd& lambda = eig.eigenvalues();
+  const double tol = 1e-10 * std::max(lambda.maxCoeff(), 0.0);
+  if (!(lambda.maxCoeff() > 0)) return sigma;
+  for (Eigen::Index j = 0; j < dof; ++j) {
+    double var = 0, in_null = 0;
+    for (Eigen::Index k = 0; k < dof; ++k) {
+      const double vjk = eig.eigenvectors()(j, k);
+      if (lambda(k) > tol) {
+        var += vjk * vjk / lambda(k);
+      } else {
+        in_null += vjk * vjk;
+      }
+    }
+    if (in_null < 1e-6) sigma(j) = std::sqrt(var);
+  }
+  return sigma;
+}
+
+}  // namespace
+
 JointBound JointCramerRao(const RobotModel& robot, const Eigen::VectorXd& q, const Eigen::Isometry3d& T_world_base,
                           const std::vector<BoundView>& views) {
   const int dof = robot.dof();
@@ -59,10 +87,17 @@ JointBound JointCramerRao(const RobotModel& robot, const Eigen::VectorXd& q, con
   const LinkPoses poses = ForwardKinematics(robot, q);
   JointBound b;
   b.fisher = Eigen::MatrixXd::Zero(dof, dof);
+  Eigen::MatrixXd fisher_returned = Eigen::MatrixXd::Zero(dof, dof);
+  bool any_returned = false;
   const int links = static_cast<int>(robot.links.size());
   for (const BoundView& bv : views) {
     if (bv.truth == nullptr || bv.sensor == nullptr) throw std::invalid_argument("JointCramerRao: a view without its truth or sensor");
     const DepthView& v = *bv.truth;
+    if (bv.returned != nullptr && bv.returned->size() != v.depth.size()) {
+      throw std::invalid_argument("JointCramerRao: a view's returned depth has " + std::to_string(bv.returned->size()) +
+                                  " pixels, its truth " + std::to_string(v.depth.size()));
+    }
+    any_returned = any_returned || bv.returned != nullptr;
     const detail::PixelRays rays(v.intrinsics);
     const Eigen::Isometry3d T_base_camera = T_world_base.inverse() * v.T_world_camera;
     const Eigen::Matrix3d R = T_base_camera.rotation();
@@ -81,8 +116,10 @@ JointBound JointCramerRao(const RobotModel& robot, const Eigen::VectorXd& q, con
         const double theta = std::acos(cos_theta);
         const double sigma = PixelDepthSigma(*bv.sensor, focal, z, z * d.norm(), theta, v.albedo[i]);
         const double w = PixelReturnProbability(*bv.sensor, theta, v.albedo[i]);
-        if (!(w > 0)) continue;
-        ++b.pixels;
+        const bool returned = bv.returned != nullptr && (*bv.returned)[i] > 0;  // false for NaN
+        if (!(w > 0) && !returned) continue;
+        if (w > 0) ++b.pixels;
+        if (returned) ++b.pixels_returned;
         if (!(sigma > 0)) {
           b.noise_free = true;
           continue;
@@ -90,33 +127,18 @@ JointBound JointCramerRao(const RobotModel& robot, const Eigen::VectorXd& q, con
         const Eigen::Vector3d p_base = T_base_camera * (z * d);
         const Eigen::Matrix3Xd J = PointJacobian(robot, poses, link, p_base);
         const Eigen::RowVectorXd g = (R * n).transpose() * J / nd;  // (1): n, d in the base frame
-        b.fisher.noalias() += (w / (sigma * sigma)) * g.transpose() * g;
+        if (w > 0) b.fisher.noalias() += (w / (sigma * sigma)) * g.transpose() * g;
+        if (returned) fisher_returned.noalias() += (1 / (sigma * sigma)) * g.transpose() * g;
       }
     }
   }
-  b.sigma = Eigen::VectorXd::Constant(dof, std::numeric_limits<double>::infinity());
   if (b.noise_free) {
-    b.sigma.setZero();
+    b.sigma = Eigen::VectorXd::Zero(dof);
+    if (any_returned) b.sigma_returned = Eigen::VectorXd::Zero(dof);
     return b;
   }
-  // sigma_j^2 = e_j^T F^+ e_j when e_j lies in F's range; infinite when it has a component in its
-  // null space (the joint alone is not observable, e.g. a bare flange's roll).
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(b.fisher);
-  const Eigen::VectorXd& lambda = eig.eigenvalues();
-  const double tol = 1e-10 * std::max(lambda.maxCoeff(), 0.0);
-  if (!(lambda.maxCoeff() > 0)) return b;
-  for (int j = 0; j < dof; ++j) {
-    double var = 0, in_null = 0;
-    for (int k = 0; k < dof; ++k) {
-      const double vjk = eig.eigenvectors()(j, k);
-      if (lambda(k) > tol) {
-        var += vjk * vjk / lambda(k);
-      } else {
-        in_null += vjk * vjk;
-      }
-    }
-    if (in_null < 1e-6) b.sigma(j) = std::sqrt(var);
-  }
+  b.sigma = BoundOf(b.fisher);
+  if (any_returned) b.sigma_returned = BoundOf(fisher_returned);
   return b;
 }
 

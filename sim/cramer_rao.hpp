@@ -50,6 +50,11 @@ double PixelReturnProbability(const SensorModel& sensor, double theta_rad, doubl
 struct BoundView {
   const DepthView* truth = nullptr;
   const SensorModel* sensor = nullptr;
+  /// Optional: the depth the sensor reported for this view (truth's pixels, 0 = none). With it,
+  /// JointBound::sigma_returned is also computed, over the pixels that returned a depth, each
+  /// with w = 1: the bound of the frame set as it was captured, with every dropout as it fell
+  /// (the exposure's smear, depth edges, shadows, which (2)'s w does not model).
+  const std::vector<float>* returned = nullptr;
 };
 
 struct JointBound {
@@ -59,6 +64,11 @@ struct JointBound {
   Eigen::MatrixXd fisher;  ///< (2), 1/rad^2
   long pixels = 0;         ///< robot pixels that contributed
   bool noise_free = false; ///< some view saw the robot without noise: no bound (sigma 0)
+  /// Where some view has BoundView::returned: the bound over the robot pixels that returned a
+  /// depth (views without `returned` add nothing to it), as `sigma` (size 0 otherwise), and the
+  /// number of those pixels.
+  Eigen::VectorXd sigma_returned;
+  long pixels_returned = 0;
 };
 
 /// (1)-(2) for `robot` at joint state `q`, its base at T_world_base. Pixels whose label is not a

@@ -140,6 +140,45 @@ TEST(CramerRao, TheBoundScalesWithTheNoiseAndIsZeroForTheIdealSensor) {
   EXPECT_EQ(none.sigma, Eigen::VectorXd::Zero(6));
 }
 
+TEST(CramerRao, TheBoundOverTheReturnedPixelsIsTheExpectedOneWhenEveryPixelReturns) {
+  const Rig s;
+  Renderer renderer;
+  const DepthView view = s.Render(renderer, Pose());
+  SensorModel r200 = SensorPreset("realsense_r200");
+  r200.structured_light.oblique_dropout = false;  // w = 1 at every pixel
+  r200.structured_light.albedo_dropout = false;
+  // Every robot pixel returned (its true depth): the same sums, the same bound, exactly.
+  const JointBound all = JointCramerRao(s.robot, Pose(), Eigen::Isometry3d::Identity(), {{&view, &r200, &view.depth}});
+  ASSERT_EQ(all.sigma_returned.size(), 6);
+  EXPECT_EQ(all.pixels_returned, all.pixels);
+  EXPECT_EQ(all.sigma_returned, all.sigma);
+  // Link 5's pixels (label kFirstLinkLabel + 5) returned none: joints 1-4 lose little, the wrist
+  // bend (joint 5) the most; the expected bound does not change.
+  std::vector<float> returned = view.depth;
+  long dropped = 0;
+  for (size_t i = 0; i < returned.size(); ++i) {
+    if (view.label[i] == kFirstLinkLabel + 5) {
+      returned[i] = 0;
+      ++dropped;
+    }
+  }
+  ASSERT_GT(dropped, 50);
+  const JointBound cut = JointCramerRao(s.robot, Pose(), Eigen::Isometry3d::Identity(), {{&view, &r200, &returned}});
+  EXPECT_EQ(cut.pixels_returned, all.pixels - dropped);
+  EXPECT_EQ(cut.sigma, all.sigma);
+  for (int j = 0; j < 5; ++j) EXPECT_GE(cut.sigma_returned(j), all.sigma(j)) << j;
+  EXPECT_GT(cut.sigma_returned(4) / all.sigma(4), cut.sigma_returned(0) / all.sigma(0));
+  // Without `returned`, no such bound; a returned image of another size is refused.
+  EXPECT_EQ(JointCramerRao(s.robot, Pose(), Eigen::Isometry3d::Identity(), {{&view, &r200}}).sigma_returned.size(), 0);
+  const std::vector<float> small(10, 1.0f);
+  try {
+    JointCramerRao(s.robot, Pose(), Eigen::Isometry3d::Identity(), {{&view, &r200, &small}});
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "JointCramerRao: a view's returned depth has 10 pixels, its truth 76800");
+  }
+}
+
 TEST(CramerRao, AJointThatMovesNoSeenSurfaceIsUnobservable) {
   Rig s;
   Renderer renderer;

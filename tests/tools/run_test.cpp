@@ -132,6 +132,8 @@ TEST(Run, LockstepIsScoredAndByteIdenticalForTheSameSeed) {
     EXPECT_LT(crb["per_frame_set_deg"][k].get<double>(), 1.0) << k;
   }
   EXPECT_TRUE(crb["rms_over_bound"][5].is_null());
+  // Over the pixels that returned a depth (fewer than the bound's expected share): larger.
+  for (int k = 0; k < 5; ++k) EXPECT_GT(crb["returned_rms_deg"][k].get<double>(), crb["rms_deg"][k].get<double>()) << k;
   EXPECT_NE(ReadText(dir / "a/report.md").find("| Cramér–Rao bound, one frame set [deg] | RMS / bound | the bound's RMS over the run [deg] | RMS / that |"),
             std::string::npos);
   // cramer_rao.csv, the sampled frame sets one by one: its median and RMS per joint are the
@@ -139,14 +141,18 @@ TEST(Run, LockstepIsScoredAndByteIdenticalForTheSameSeed) {
   const auto bound_rows = test::ReadCsv(dir / "a/cramer_rao.csv");
   ASSERT_EQ(bound_rows.size(), 17u);
   EXPECT_EQ(ReadText(dir / "a/cramer_rao.csv").substr(0, ReadText(dir / "a/cramer_rao.csv").find('\n')),
-            "t,frame,pixels,bound_1,bound_2,bound_3,bound_4,bound_5,bound_6,err_1,err_2,err_3,err_4,err_5,err_6");
+            "t,frame,pixels,bound_1,bound_2,bound_3,bound_4,bound_5,bound_6,err_1,err_2,err_3,err_4,err_5,err_6,"
+            "returned_pixels,returned_bound_1,returned_bound_2,returned_bound_3,returned_bound_4,returned_bound_5,returned_bound_6");
   const auto frame_rows = test::ReadCsv(dir / "a/frames.csv");
   for (int k = 0; k < 6; ++k) {
     std::vector<double> b;
     double sum2 = 0;
     for (size_t i = 1; i < bound_rows.size(); ++i) {
-      ASSERT_EQ(bound_rows[i].size(), 15u);
+      ASSERT_EQ(bound_rows[i].size(), 22u);
       EXPECT_GT(std::stol(bound_rows[i][2]), 1000);  // robot pixels in the two cameras
+      // Those that returned a depth: fewer (the R200's dropouts).
+      EXPECT_GT(std::stol(bound_rows[i][15]), 500);
+      EXPECT_LT(std::stol(bound_rows[i][15]), std::stol(bound_rows[i][2]));
       b.push_back(std::stod(bound_rows[i][3 + k]));
       sum2 += b.back() * b.back();
       EXPECT_EQ(bound_rows[i][0], frame_rows[i][0]);                 // t: one row per frame set here

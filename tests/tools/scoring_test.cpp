@@ -229,9 +229,9 @@ TEST(Scoring, TheBoundsMedianAndRmsOverTheRunAndTheirRatios) {
   RunSummary sum;
   sum.joint_rms_deg = {4.0, 3.0};
   const double inf = std::numeric_limits<double>::infinity();
-  const std::vector<BoundSample> bounds = {{0, 100, Eigen::Vector2d(1 * kRad, 1 * kRad)},
-                                           {1, 100, Eigen::Vector2d(2 * kRad, 1 * kRad)},
-                                           {2, 100, Eigen::Vector2d(2 * kRad, inf)}};
+  const std::vector<BoundSample> bounds = {{0, 100, Eigen::Vector2d(1 * kRad, 1 * kRad), {}, 0},
+                                           {1, 100, Eigen::Vector2d(2 * kRad, 1 * kRad), {}, 0},
+                                           {2, 100, Eigen::Vector2d(2 * kRad, inf), {}, 0}};
   const nlohmann::ordered_json b = BoundSummary(bounds, sum, {0, 1});
   EXPECT_EQ(b["frame_sets_sampled"], 3);
   EXPECT_NEAR(b["per_frame_set_deg"][0].get<double>(), 2.0, 1e-9);
@@ -247,6 +247,15 @@ TEST(Scoring, TheBoundsMedianAndRmsOverTheRunAndTheirRatios) {
   EXPECT_TRUE(unscored["rms_over_bound"][0].is_null());
   EXPECT_TRUE(unscored["rms_over_rms_bound"][0].is_null());
   EXPECT_NEAR(unscored["rms_deg"][0].get<double>(), 1.732051, 1e-9);
+  // The bound over the returned pixels: null unless every sampled set has it; its RMS when they do.
+  EXPECT_TRUE(b["returned_rms_deg"][0].is_null());
+  std::vector<BoundSample> returned = bounds;
+  for (size_t i = 0; i < returned.size(); ++i) returned[i].sigma_returned = Eigen::Vector2d((i + 1) * kRad, inf);
+  const nlohmann::ordered_json r = BoundSummary(returned, sum, {0, 1});
+  EXPECT_NEAR(r["returned_rms_deg"][0].get<double>(), 2.160247, 1e-6);  // sqrt((1 + 4 + 9) / 3)
+  EXPECT_TRUE(r["returned_rms_deg"][1].is_null());
+  returned.back().sigma_returned.resize(0);
+  EXPECT_TRUE(BoundSummary(returned, sum, {0, 1})["returned_rms_deg"][0].is_null());
 }
 
 TEST(Scoring, TheBoundCsvHasOneRowPerSampledFrameSetWithTheErrorThere) {
@@ -257,15 +266,21 @@ TEST(Scoring, TheBoundCsvHasOneRowPerSampledFrameSetWithTheErrorThere) {
   Eigen::VectorXd b = Eigen::VectorXd::Constant(6, 0.5 * kRad);
   b[5] = std::numeric_limits<double>::infinity();
   const std::string path = ::testing::TempDir() + "/armsight_bound.csv";
-  WriteBoundCsv(path, {{1, 5000, b}, {3, 6000, b}}, records, s);
+  // Frame set 1 also has the bound over the pixels that returned a depth (fewer: larger); 3 not.
+  Eigen::VectorXd returned = 2 * b;
+  returned[4] = std::numeric_limits<double>::infinity();
+  WriteBoundCsv(path, {{1, 5000, b, returned, 4000}, {3, 6000, b, {}, 0}}, records, s);
   std::ifstream f(path);
   std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
   EXPECT_EQ(text,
-            "t,frame,pixels,bound_1,bound_2,bound_3,bound_4,bound_5,bound_6,err_1,err_2,err_3,err_4,err_5,err_6\n"
-            "1.000000,1,5000,0.500000,0.500000,0.500000,0.500000,0.500000,inf,-1.000000,2.000000,0.000000,0.000000,0.000000,0.000000\n"
-            "3.000000,3,6000,0.500000,0.500000,0.500000,0.500000,0.500000,inf,-1.000000,0.000000,0.000000,0.000000,0.000000,0.000000\n");
+            "t,frame,pixels,bound_1,bound_2,bound_3,bound_4,bound_5,bound_6,err_1,err_2,err_3,err_4,err_5,err_6,"
+            "returned_pixels,returned_bound_1,returned_bound_2,returned_bound_3,returned_bound_4,returned_bound_5,returned_bound_6\n"
+            "1.000000,1,5000,0.500000,0.500000,0.500000,0.500000,0.500000,inf,-1.000000,2.000000,0.000000,0.000000,0.000000,0.000000,"
+            "4000,1.000000,1.000000,1.000000,1.000000,inf,inf\n"
+            "3.000000,3,6000,0.500000,0.500000,0.500000,0.500000,0.500000,inf,-1.000000,0.000000,0.000000,0.000000,0.000000,0.000000,"
+            ",,,,,,\n");
   std::remove(path.c_str());
-  EXPECT_THROW(WriteBoundCsv("/nonexistent-dir/x.csv", {{1, 1, b}}, records, s), std::runtime_error);
+  EXPECT_THROW(WriteBoundCsv("/nonexistent-dir/x.csv", {{1, 1, b, {}, 0}}, records, s), std::runtime_error);
 }
 
 }  // namespace

@@ -30,7 +30,7 @@ nlohmann::ordered_json BoundSummary(const std::vector<BoundSample>& bounds, cons
                                     const std::vector<int>& scored_joints) {
   nlohmann::ordered_json b;
   b["frame_sets_sampled"] = bounds.size();
-  std::vector<nlohmann::ordered_json> per_joint, ratio, rms, rms_ratio;
+  std::vector<nlohmann::ordered_json> per_joint, ratio, rms, rms_ratio, returned_rms;
   const size_t dof = sum.joint_rms_deg.size();
   for (size_t k = 0; k < dof; ++k) {
     std::vector<double> v;
@@ -49,11 +49,24 @@ nlohmann::ordered_json BoundSummary(const std::vector<BoundSample>& bounds, cons
     ratio.push_back(Rounded(over(median), 1e3));
     rms.push_back(Rounded(rms_bound, 1e6));
     rms_ratio.push_back(Rounded(over(rms_bound), 1e3));
+    // The same RMS over the pixels that returned a depth, where every sampled set has that bound.
+    double returned2 = 0;
+    size_t n_returned = 0;
+    for (const BoundSample& sample : bounds) {
+      if (static_cast<size_t>(sample.sigma_returned.size()) != dof) continue;
+      const double x = sample.sigma_returned[static_cast<Eigen::Index>(k)] * kDeg;
+      returned2 += x * x;
+      ++n_returned;
+    }
+    returned_rms.push_back(Rounded(n_returned > 0 && n_returned == bounds.size() ? std::sqrt(returned2 / static_cast<double>(n_returned))
+                                                                                 : std::numeric_limits<double>::infinity(),
+                                   1e6));
   }
   b["per_frame_set_deg"] = per_joint;
   b["rms_over_bound"] = ratio;
   b["rms_deg"] = rms;
   b["rms_over_rms_bound"] = rms_ratio;
+  b["returned_rms_deg"] = returned_rms;
   return b;
 }
 
@@ -65,6 +78,8 @@ void WriteBoundCsv(const std::string& path, const std::vector<BoundSample>& boun
   f << "t,frame,pixels";
   for (size_t j = 0; j < dof; ++j) f << ",bound_" << j + 1;
   for (size_t j = 0; j < dof; ++j) f << ",err_" << j + 1;
+  f << ",returned_pixels";
+  for (size_t j = 0; j < dof; ++j) f << ",returned_bound_" << j + 1;
   f << "\n";
   for (const BoundSample& b : bounds) {
     size_t at = 0;
@@ -77,6 +92,12 @@ void WriteBoundCsv(const std::string& path, const std::vector<BoundSample>& boun
     }
     const bool truth = at < scores.joint_err.size() && static_cast<size_t>(scores.joint_err[at].size()) == dof;
     for (size_t j = 0; j < dof; ++j) f << "," << (truth ? FixedOrNan(scores.joint_err[at][static_cast<Eigen::Index>(j)] * kDeg, 6) : "");
+    const bool returned = static_cast<size_t>(b.sigma_returned.size()) == dof;
+    f << "," << (returned ? std::to_string(b.pixels_returned) : std::string());
+    for (size_t j = 0; j < dof; ++j) {
+      const double x = returned ? b.sigma_returned[static_cast<Eigen::Index>(j)] * kDeg : 0;
+      f << "," << (!returned ? std::string() : std::isfinite(x) ? FixedOrNan(x, 6) : std::string("inf"));
+    }
     f << "\n";
   }
   if (!f) throw std::runtime_error("cannot write " + path);

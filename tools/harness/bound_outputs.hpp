@@ -25,6 +25,10 @@ namespace armsight::harness {
 ///   some sampled set leaves the joint unobservable), and rms_over_rms_bound, the run's RMS error
 ///   over it. On a moving robot the median hides the poses where a joint is hardly seen; the
 ///   RMS does not (a wrist that turns its flange away from every camera).
+/// - returned_rms_deg: rms_deg's RMS of the bound over the robot pixels that returned a depth
+///   (BoundSample::sigma_returned; null where some sampled set lacks it or leaves the joint
+///   unobservable): what the frames as captured allowed, with every dropout (the exposure's
+///   smear, depth edges) as it fell, which the expected bound does not model.
 /// The ratios are for the scored joints only (else null); below 1 takes more than one frame, as
 /// the filter does on a still scene.
 nlohmann::ordered_json BoundSummary(const std::vector<BoundSample>& bounds, const RunSummary& sum,
@@ -33,8 +37,11 @@ nlohmann::ordered_json BoundSummary(const std::vector<BoundSample>& bounds, cons
 /// cramer_rao.csv: per sampled frame set, its time and index, the robot pixels the bound took
 /// (a tracker that fits n of them can reach at best about bound·sqrt(pixels / n)), each joint's
 /// bound and the estimate's error there, degrees:
-/// `t,frame,pixels,bound_1..N,err_1..N` ("inf" for an unobservable joint; the error empty
-/// without truth). Throws std::runtime_error naming the file when it cannot be written.
+/// `t,frame,pixels,bound_1..N,err_1..N,returned_pixels,returned_bound_1..N` ("inf" for an
+/// unobservable joint; the error empty without truth). The returned_ columns are the bound over
+/// the robot pixels that returned a depth in that frame set (BoundSample::sigma_returned: every
+/// dropout as it fell, the exposure's smear and depth edges included; empty where not computed).
+/// Throws std::runtime_error naming the file when it cannot be written.
 void WriteBoundCsv(const std::string& path, const std::vector<BoundSample>& bounds, const std::vector<FrameRecord>& records,
                    const RunSummary& scores);
 

@@ -67,8 +67,9 @@ void WriteRunReport(const fs::path& out, const Scenario& s, const std::vector<Ca
   if (health.degraded()) f << "**Degraded: this result cannot be trusted as a whole.**\n\n";
   for (const auto& w : health.warnings) f << "- warning: " << w << "\n";
   if (!health.warnings.empty()) f << "\n";
-  f << "| joint | RMS error [deg] | max error [deg] | Cramér–Rao bound, one frame set [deg] | RMS / bound | the bound's RMS over the run [deg] | RMS / that | scored |\n"
-       "|---|---|---|---|---|---|---|---|\n";
+  f << "| joint | RMS error [deg] | max error [deg] | Cramér–Rao bound, one frame set [deg] | RMS / bound | the bound's RMS over the run [deg] | RMS / that | "
+       "that RMS over the pixels returned [deg] | scored |\n"
+       "|---|---|---|---|---|---|---|---|---|\n";
   const auto cell = [](const nlohmann::ordered_json& v, int digits) {
     return v.is_null() ? std::string("unobservable") : FixedOrNan(v.get<double>(), digits);
   };
@@ -77,13 +78,16 @@ void WriteRunReport(const fs::path& out, const Scenario& s, const std::vector<Ca
     f << "| " << j + 1 << " | " << FixedOrNan(sum.joint_rms_deg[j], 3) << " | " << FixedOrNan(sum.joint_max_deg[j], 3) << " | "
       << cell(bound["per_frame_set_deg"][j], 4) << " | " << (bound["rms_over_bound"][j].is_null() ? std::string("-") : cell(bound["rms_over_bound"][j], 2))
       << " | " << cell(bound["rms_deg"][j], 4) << " | "
-      << (bound["rms_over_rms_bound"][j].is_null() ? std::string("-") : cell(bound["rms_over_rms_bound"][j], 2)) << " | " << (sc ? "yes" : "no (not observable in this scenario)") << " |\n";
+      << (bound["rms_over_rms_bound"][j].is_null() ? std::string("-") : cell(bound["rms_over_rms_bound"][j], 2)) << " | "
+      << cell(bound["returned_rms_deg"][j], 4) << " | " << (sc ? "yes" : "no (not observable in this scenario)") << " |\n";
   }
   f << "\nThe bound (`sim/cramer_rao.hpp`, median over " << bound["frame_sets_sampled"].get<size_t>()
     << " sampled frame sets): the smallest standard deviation any unbiased estimate from one frame set can have, from the "
        "visible geometry and the sensor's per-pixel depth noise. A still scene averaged over N frames can reach bound / sqrt(N). "
        "Its RMS over the sampled frame sets is the RMS error the best estimate from each frame set alone would have over the run: "
-       "on a moving robot it shows the poses where a joint is hardly seen, which the median hides (per frame set: `cramer_rao.csv`).\n\n";
+       "on a moving robot it shows the poses where a joint is hardly seen, which the median hides (per frame set: `cramer_rao.csv`). "
+       "The bound models the random dropouts by their probability; over the pixels that returned a depth (the next column) it "
+       "is what the frames as captured allowed, with the exposure's smear and the depth edges' dropout as they fell.\n\n";
   if (fs::exists(out / "plots" / "cramer_rao.png")) f << "![Cramér–Rao bound](plots/cramer_rao.png)\n\n";
   f << "\nMean joint RMS over scored joints: **" << FixedOrNan(sum.joint_rms_deg_mean, 3) << " deg**; TCP RMS **"
     << FixedOrNan(sum.tcp_rms_mm, 2) << " mm** (max " << FixedOrNan(sum.tcp_max_mm, 2) << " mm); tracker median "

@@ -125,9 +125,9 @@ std::optional<tracker::FrameSet> SimFrameSource::Next() {
   }
   if (bound) {
     std::vector<sim::BoundView> views;
-    for (size_t i = 0; i < truths.size(); ++i) views.push_back({&truths[i], &s_.cameras[served_[i]].sensor});
+    for (size_t i = 0; i < truths.size(); ++i) views.push_back({&truths[i], &s_.cameras[served_[i]].sensor, &captured[i].depth});
     sim::JointBound b = sim::JointCramerRao(s_.robot, state_.q, Eigen::Isometry3d::Identity(), views);
-    bounds_.push_back({k, b.pixels, std::move(b.sigma)});
+    bounds_.push_back({k, b.pixels, std::move(b.sigma), std::move(b.sigma_returned), b.pixels_returned});
   }
   return set;
 }
