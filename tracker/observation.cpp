@@ -17,11 +17,13 @@ Observation::Observation(const FrameSet& frames, const ArticulatedConfig& config
   BackProjectionConfig unsmoothed = config.back_projection;
   unsmoothed.smooth_depth = false;
   WorldCloud cloud = BackProject(frames, unsmoothed, pool);
-  std::vector<Eigen::Matrix3f> R_world_camera;
+  std::vector<Eigen::Matrix3f> R_world_camera;  // per frame (cloud.camera's index), for the smoothing
   std::vector<Eigen::Vector3f> t_world_camera;
-  for (const DepthFrame& f : frames.frames) {
-    R_world_camera.push_back(f.T_world_camera.linear().cast<float>());
-    t_world_camera.push_back(f.T_world_camera.translation().cast<float>());
+  if (smooth_depth_) {
+    for (const DepthFrame& f : frames.frames) {
+      R_world_camera.push_back(f.T_world_camera.linear().cast<float>());
+      t_world_camera.push_back(f.T_world_camera.translation().cast<float>());
+    }
   }
   // Uniform thinning to the point budget (keeps the pixel pattern's coverage of every camera).
   const size_t n = cloud.points.size();

@@ -81,22 +81,26 @@ void WriteBoundCsv(const std::string& path, const std::vector<BoundSample>& boun
   f << ",returned_pixels";
   for (size_t j = 0; j < dof; ++j) f << ",returned_bound_" << j + 1;
   f << "\n";
+  // A bound's cells, degrees ("inf": unobservable).
+  const auto bound_cells = [&](const Eigen::VectorXd& sigma) {
+    for (size_t j = 0; j < dof; ++j) {
+      const double x = sigma[static_cast<Eigen::Index>(j)] * kDeg;
+      f << "," << (std::isfinite(x) ? FixedOrNan(x, 6) : std::string("inf"));
+    }
+  };
   for (const BoundSample& b : bounds) {
     size_t at = 0;
     const FrameRecord* r = RecordOf(records, b.frame, at);
     if (!r || static_cast<size_t>(b.sigma.size()) != dof) continue;
     f << FixedOrNan(r->t, 6) << "," << b.frame << "," << b.pixels;
-    for (size_t j = 0; j < dof; ++j) {
-      const double x = b.sigma[static_cast<Eigen::Index>(j)] * kDeg;
-      f << "," << (std::isfinite(x) ? FixedOrNan(x, 6) : std::string("inf"));
-    }
+    bound_cells(b.sigma);
     const bool truth = at < scores.joint_err.size() && static_cast<size_t>(scores.joint_err[at].size()) == dof;
     for (size_t j = 0; j < dof; ++j) f << "," << (truth ? FixedOrNan(scores.joint_err[at][static_cast<Eigen::Index>(j)] * kDeg, 6) : "");
-    const bool returned = static_cast<size_t>(b.sigma_returned.size()) == dof;
-    f << "," << (returned ? std::to_string(b.pixels_returned) : std::string());
-    for (size_t j = 0; j < dof; ++j) {
-      const double x = returned ? b.sigma_returned[static_cast<Eigen::Index>(j)] * kDeg : 0;
-      f << "," << (!returned ? std::string() : std::isfinite(x) ? FixedOrNan(x, 6) : std::string("inf"));
+    if (static_cast<size_t>(b.sigma_returned.size()) == dof) {
+      f << "," << b.pixels_returned;
+      bound_cells(b.sigma_returned);
+    } else {
+      f << std::string(dof + 1, ',');  // not computed: empty cells
     }
     f << "\n";
   }
