@@ -140,14 +140,19 @@ struct ArticulatedConfig {
 
   // --- motion model and prior -----------------------------------------------------------------
   /** Temporal fusion (joint_filter.hpp): white-noise acceleration of the constant-velocity model,
-      rad/s². Smaller smooths more and lags more under acceleration. @pre > 0 */
-  double process_acceleration_std = 3.0;
+      rad/s² (1500°/s²). Smaller smooths more and lags more under acceleration: a joint swinging
+      at 90°/s accelerates at ~280°/s², at 250°/s at ~1700°/s², and a filter whose velocity lags
+      that predicts each next start (and, in realtime, the published estimate) behind the joint.
+      The still model below keeps the smoothing of a joint at rest (docs/performance.md,
+      "Session 32"). @pre > 0 */
+  double process_acceleration_std = 1500.0 * 3.14159265358979323846 / 180;
   /** The filter's second, still model (JointFilter::set_still_model): its white-noise
-      acceleration, rad/s² (0: one model, the default), and the mean time each model lasts, s.
-      A joint at rest is averaged over more frames; one that starts to move hands over to the
-      model above. Opt-in: 0.1 rad/s² gained little on the bundled scenarios and made an update
-      35 % slower (docs/performance.md, "Joint 4's bias"). @pre >= 0, > 0 */
-  double still_acceleration_std = 0.0;
+      acceleration, rad/s² (60°/s²; 0: one model), and the mean time each model lasts, s. A joint
+      at rest or moving steadily is averaged over many frames; one that accelerates hands over to
+      the agile model above within a frame or two. With the moving model at 172°/s² (the default
+      before session 32) it gained little; with a moving model agile enough for fast joints it is
+      what keeps a still scene as smooth as before. @pre >= 0, > 0 */
+  double still_acceleration_std = 60.0 * 3.14159265358979323846 / 180;
   double model_switch_time_s = 0.5;
   /** A joint the data cannot fix (held by the fit) gets no measurement: the filter predicts
       it, its std grows, and its velocity decays with this time constant, s (0: never; see

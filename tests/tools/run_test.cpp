@@ -380,8 +380,9 @@ TEST(Run, TheStillSceneSettingsBringJoint4WithinTwiceItsBoundAtTheStillHomePose)
   const auto rms = [](const nlohmann::json& j, int joint) { return j["joint_rms_deg"][joint - 1].get<double>(); };
   std::printf("still home pose, 1 s, joint 4 RMS: defaults %.3f deg, still-scene settings %.3f deg (bound %.3f deg)\n",
               rms(plain, 4), rms(precise, 4), precise["cramer_rao"]["per_frame_set_deg"][3].get<double>());
-  // With the R200's depth smoothed (paper_2xr200.yaml) the defaults give 0.22 deg (0.31 deg before).
-  EXPECT_GT(rms(plain, 4), rms(precise, 4) + 0.03) << "the defaults' joint 4 bias is what this test is about";
+  // With the R200's depth smoothed (paper_2xr200.yaml) the defaults give 0.197 deg (0.22 deg with
+  // the one-model filter before session 32, 0.31 deg before the smoothing); the settings 0.166.
+  EXPECT_GT(rms(plain, 4), rms(precise, 4) + 0.02) << "the defaults' joint 4 bias is what this test is about";
   EXPECT_LT(rms(precise, 4), 0.2);
   EXPECT_LT(precise["cramer_rao"]["rms_over_bound"][3].get<double>(), 2.0);
   for (int joint = 1; joint <= 5; ++joint) EXPECT_LT(rms(precise, joint), rms(plain, joint) + 0.02) << "joint " << joint;

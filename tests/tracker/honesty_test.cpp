@@ -56,20 +56,30 @@ Honesty CountConfidentlyWrong(test::RenderedWorld& world, ArticulatedTracker& tr
 TEST(ArticulatedTracker, NeverConfidentlyWrongOnAFastWristOrAHiddenOne) {
   // Two inputs where a tracker goes wrong, each tracked with the default tracker and with its
   // honesty measures off (no confirmation probes and no profile std, no manoeuvre gate): the
-  // default is never confidently wrong; without the measures the fast wrist is far more often
-  // wrong. (Before the residuals' lever arms were taken at noise-free points, the tracker without
-  // the measures was also confidently wrong on the hidden wrist; now it is not.)
+  // default is never confidently wrong. The fast wrist is also tracked with the filter's motion
+  // model as it was before session 32 (one constant-velocity model, 3 rad/s²), with and without
+  // the measures: that filter lags the wrist, and only the measures keep its lag honest; the
+  // default filter (agile moving model plus a still one) does not lag that far. (Before the
+  // residuals' lever arms were taken at noise-free points, the tracker without the measures was
+  // also confidently wrong on the hidden wrist.)
   test::RenderedWorld world("paper_2xr200.yaml", "");
   const auto models = std::make_shared<const LinkModels>(world.robot(), ArticulatedConfig{});
   ArticulatedConfig off;
   off.confirm_step_rad = 0;
   off.manoeuvre_gate_sigma = 1e6;
-  // The sequence tracked by the default tracker and by one with the measures off.
-  auto DefaultAndMeasuresOff = [&](const char* what, auto q_of_t, int frames, std::uint64_t seed) {
-    ArticulatedTracker honest(world.robot(), models), plain(world.robot(), models, off);
+  ArticulatedConfig lagging;  // the old filter
+  lagging.process_acceleration_std = 3.0;
+  lagging.still_acceleration_std = 0;
+  ArticulatedConfig lagging_off = off;
+  lagging_off.process_acceleration_std = lagging.process_acceleration_std;
+  lagging_off.still_acceleration_std = 0;
+  // The sequence tracked by a tracker with `on` and by one with `measures_off`.
+  auto OnAndOff = [&](const char* what, const ArticulatedConfig& on, const ArticulatedConfig& measures_off, auto q_of_t, int frames,
+                      std::uint64_t seed) {
+    ArticulatedTracker honest(world.robot(), models, on), plain(world.robot(), models, measures_off);
     const Honesty a = CountConfidentlyWrong(world, honest, q_of_t, frames, 60.0, seed);
     const Honesty b = CountConfidentlyWrong(world, plain, q_of_t, frames, 60.0, seed);
-    std::printf("%s, %d frames: default %d wrong, %d confidently (worst %.1f deg); measures off %d wrong, %d confidently (worst %.1f deg)\n",
+    std::printf("%s, %d frames: measures on %d wrong, %d confidently (worst %.1f deg); measures off %d wrong, %d confidently (worst %.1f deg)\n",
                 what, frames, a.wrong, a.unflagged, a.worst_deg, b.wrong, b.unflagged, b.worst_deg);
     return std::pair<Honesty, Honesty>(a, b);
   };
@@ -84,14 +94,19 @@ TEST(ArticulatedTracker, NeverConfidentlyWrongOnAFastWristOrAHiddenOne) {
       for (int j = 0; j < 5; ++j) q[j] += amp[j] * std::sin(peak[j] / amp[j] * t);
       return q;
     };
-    const auto [a, b] = DefaultAndMeasuresOff("fast wrist", q_of_t, 36, 700);
-    // Measured: default 1 of 36 frames more than 5 deg off (5.2 deg, flagged; worst 4.2 deg with
-    // the nearest point's step direction); without the probes and the gate 18 (worst 12.5 deg),
-    // all but one of them carrying a large std (the filter's lag behind the fit is part of the
-    // reported std).
+    const auto [a, b] = OnAndOff("fast wrist, default filter", ArticulatedConfig{}, off, q_of_t, 36, 700);
+    // Measured: the default 0 of 36 frames more than 5 deg off (worst 2.8 deg); without the
+    // measures also 0 (worst 2.9 deg).
     EXPECT_EQ(a.unflagged, 0);
     EXPECT_LE(a.wrong, 2);
-    EXPECT_GE(b.wrong, 10);
+    EXPECT_EQ(b.unflagged, 0);
+    const auto [c, d] = OnAndOff("fast wrist, the old filter", lagging, lagging_off, q_of_t, 36, 700);
+    // Measured with that filter (as before session 32): 1 of 36 frames more than 5 deg off (5.2 deg,
+    // flagged); without the probes and the gate 18 (worst 12.5 deg), all but one of them carrying
+    // a large std (the filter's lag behind the fit is part of the reported std).
+    EXPECT_EQ(c.unflagged, 0);
+    EXPECT_LE(c.wrong, 2);
+    EXPECT_GE(d.wrong, 10);
   }
   {
     // occlusion_tcp_negative_y-like: the TCP behind the robot (joint 1 at -120 deg), where the
@@ -103,10 +118,9 @@ TEST(ArticulatedTracker, NeverConfidentlyWrongOnAFastWristOrAHiddenOne) {
       q[4] += 20 * kDeg * std::sin(2.5 * t);
       return q;
     };
-    const auto [a, b] = DefaultAndMeasuresOff("hidden wrist", q_of_t, 60, 800);
-    // Measured: the default 1 frame of 60 more than 5 deg off (6.5 deg, with the step's
-    // direction from the ray partner; none with the nearest point's, worst 3.8 deg), flagged;
-    // without the measures none (worst 4.7 deg).
+    const auto [a, b] = OnAndOff("hidden wrist", ArticulatedConfig{}, off, q_of_t, 60, 800);
+    // Measured: the default 1 frame of 60 more than 5 deg off (5.5 deg), flagged; without the
+    // measures 1, confidently (5.1 deg with a std below 2.5 deg).
     EXPECT_EQ(a.unflagged, 0);
     EXPECT_LE(a.wrong, 2);
   }
