@@ -3,8 +3,10 @@
 /// of calibrated cameras, by joint-space Levenberg–Marquardt on robust point-to-plane residuals
 /// in both directions (articulated_solver.hpp), started from a constant-velocity prediction,
 /// with an optional encoder prior, lost detection and recovery (wrist-flip hypotheses). Each
-/// frame's fit is fused over time by a per-joint constant-velocity Kalman filter
-/// (joint_filter.hpp), whose prediction also starts the next fit.
+/// frame's fit is fused over time by a per-joint Kalman filter of two constant-velocity models,
+/// an agile and a still one mixed by their likelihoods (joint_filter.hpp, ArticulatedConfig's
+/// process_acceleration_std and still_acceleration_std), whose prediction also starts the next
+/// fit.
 
 #include "robots/robot_model.hpp"
 #include "tracker/articulated_config.hpp"
