@@ -3,6 +3,7 @@
 #include "tracker/tracker_fields.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -44,27 +45,49 @@ WorldCloud BackProject(const FrameSet& frames, const BackProjectionConfig& c, Wo
     const bool distorted = !K.distortion.IsZero();
     const bool smooth = c.smooth_depth;
     const float band = static_cast<float>(c.smooth_depth_band_m);
+    // The depth range and the crop in float, the same decisions as in double: a float x is >= (or
+    // <) a double m exactly when it is >= (<) the smallest float not below m, and > (<=) m
+    // exactly when it is > (<=) the largest float not above m.
+    const auto float_at_least = [](double m) {
+      const float f = static_cast<float>(m);
+      return static_cast<double>(f) < m ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+    };
+    const auto float_at_most = [](double m) {
+      const float f = static_cast<float>(m);
+      return static_cast<double>(f) > m ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+    };
+    const Eigen::Vector3f box_min(float_at_least(c.workspace.min().x()), float_at_least(c.workspace.min().y()),
+                                  float_at_least(c.workspace.min().z()));
+    const Eigen::Vector3f box_max(float_at_most(c.workspace.max().x()), float_at_most(c.workspace.max().y()),
+                                  float_at_most(c.workspace.max().z()));
+    const float depth_above = float_at_most(c.min_depth_m), depth_below = float_at_least(c.max_depth_m);
+    const bool crop_table = c.table_clearance_m >= 0;
+    const float table_top = float_at_least(c.table_z_m + c.table_clearance_m);  // p.z() < it: on the table
     // The pinhole ray's x/z and y/z per column and row (the same numbers as per pixel).
     std::vector<float> x_of_u(static_cast<size_t>(K.width)), y_of_v(static_cast<size_t>(K.height));
     for (int u = 0; u < K.width; ++u) x_of_u[static_cast<size_t>(u)] = static_cast<float>((u - K.cx) / K.fx);
     for (int v = 0; v < K.height; ++v) y_of_v[static_cast<size_t>(v)] = static_cast<float>((v - K.cy) / K.fy);
     // Rows r·stride for r in [r0, r1), in order, into `out`.
     auto rows = [&](size_t r0, size_t r1, std::vector<Eigen::Vector3f>& out, std::vector<uint32_t>& out_pixels) {
+      // Locals, not the captured references: the pushes below could alias them for the compiler,
+      // which would then reload every bound for every pixel.
+      const float z_above = depth_above, z_below = depth_below;
+      const int stride = c.pixel_stride, width = K.width;
       for (size_t r = r0; r < r1; ++r) {
-        const int v = static_cast<int>(r) * c.pixel_stride;
-        const float* row = f.depth.data() + static_cast<size_t>(v) * K.width;
-        for (int u = 0; u < K.width; u += c.pixel_stride) {
+        const int v = static_cast<int>(r) * stride;
+        const float* row = f.depth.data() + static_cast<size_t>(v) * width;
+        for (int u = 0; u < width; u += stride) {
           const float z = row[u];
-          if (!(z > c.min_depth_m && z < c.max_depth_m)) continue;  // also rejects NaN
+          if (!(z > z_above && z < z_below)) continue;  // z in (min_depth_m, max_depth_m); rejects NaN
           Eigen::Vector3f p_cam;
           if (distorted) {
             p_cam = Unproject(K, u, v, z).cast<float>();
           } else {
             p_cam = {x_of_u[static_cast<size_t>(u)] * z, y_of_v[static_cast<size_t>(v)] * z, z};
           }
-          Eigen::Vector3f p = R * p_cam + t;
-          if (!c.workspace.contains(p.cast<double>())) continue;
-          if (c.table_clearance_m >= 0 && p.z() < c.table_z_m + c.table_clearance_m) continue;
+          const Eigen::Vector3f p = R * p_cam + t;
+          if (crop_table && p.z() < table_top) continue;
+          if (!((p.array() >= box_min.array()).all() && (p.array() <= box_max.array()).all())) continue;
           const uint32_t pixel = static_cast<uint32_t>(v) * static_cast<uint32_t>(K.width) + static_cast<uint32_t>(u);
           out.push_back(smooth ? SmoothedPoint(f, R, t, pixel, band) : p);
           out_pixels.push_back(pixel);

@@ -53,6 +53,59 @@ TEST(BackProjection, BadFramesGiveNoPoints) {
   EXPECT_EQ(BackProject(FrameSet{}, {}).size(), 0u);
 }
 
+// The depth range, the table and the workspace are tested in float (the per-pixel loop's
+// price); the decisions must be those of the config's double bounds, also for the depths one and
+// two float steps either side of a bound that no float represents.
+TEST(BackProjection, TheCropDecidesAsTheDoubleBoundsDo) {
+  BackProjectionConfig wide;
+  wide.min_depth_m = 0.01;
+  wide.max_depth_m = 5;
+  wide.table_clearance_m = -1;  // no table
+  wide.workspace = Eigen::AlignedBox3d(Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(1, 1, 4));
+  std::vector<std::pair<BackProjectionConfig, double>> cases;  // a config and its one binding bound
+  BackProjectionConfig c = wide;
+  c.min_depth_m = 0.3;
+  cases.emplace_back(c, c.min_depth_m);
+  c = wide;
+  c.max_depth_m = 1.7;
+  cases.emplace_back(c, c.max_depth_m);
+  c = wide;
+  c.table_z_m = 0.4;
+  c.table_clearance_m = 0.0333;
+  cases.emplace_back(c, c.table_z_m + c.table_clearance_m);
+  c = wide;
+  c.workspace.max().z() = 0.9;
+  cases.emplace_back(c, c.workspace.max().z());
+  c = wide;
+  c.workspace.min().z() = 0.7;
+  cases.emplace_back(c, c.workspace.min().z());
+  for (const auto& [config, bound] : cases) {
+    ASSERT_NE(static_cast<double>(static_cast<float>(bound)), bound);
+    FrameSet set;
+    std::vector<float> depths;
+    float z = std::nextafter(std::nextafter(static_cast<float>(bound), 0.0f), 0.0f);
+    for (int k = 0; k < 5; ++k, z = std::nextafter(z, 10.0f)) {
+      depths.push_back(z);
+      DepthFrame f;  // a one-pixel camera at the world origin looking along +z: p = (0, 0, z)
+      f.intrinsics.width = f.intrinsics.height = 1;
+      f.intrinsics.fx = f.intrinsics.fy = 1;
+      f.intrinsics.cx = f.intrinsics.cy = 0;
+      f.depth = {z};
+      set.frames.push_back(f);
+    }
+    std::vector<float> kept, expected;
+    for (const Eigen::Vector3f& p : BackProject(set, config).points) kept.push_back(p.z());
+    for (const float zf : depths) {
+      const double zd = zf;
+      const bool in_range = zd > config.min_depth_m && zd < config.max_depth_m;
+      const bool on_table = config.table_clearance_m >= 0 && zd < config.table_z_m + config.table_clearance_m;
+      if (in_range && !on_table && config.workspace.contains(Eigen::Vector3d(0, 0, zd))) expected.push_back(zf);
+    }
+    EXPECT_EQ(kept, expected) << "bound " << bound;
+    EXPECT_TRUE(!expected.empty() && expected.size() < depths.size()) << "bound " << bound << " does not cut the depths";
+  }
+}
+
 TEST(BackProjection, SmoothedDepthAveragesTheFourNeighboursWithinTheBand) {
   // 4 x 3, row-major. Column 3 is another surface (5 cm and more behind); (1, 2) has no depth,
   // (2, 2) is NaN.
