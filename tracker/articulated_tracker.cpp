@@ -23,7 +23,12 @@ ArticulatedTracker::ArticulatedTracker(const RobotModel& robot, std::shared_ptr<
   const int threads = std::min(config_.threads, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   if (threads > 1) pool_ = std::make_unique<WorkerPool>(threads);
   models_ = models ? std::move(models) : std::make_shared<const LinkModels>(robot_, config_, pool_.get());
-  solver_ = std::make_unique<ArticulatedSolver>(robot_, *models_, config_, pool_.get());
+  fine_config_ = config_;
+  if (config_.fine_loss_scale_m > 0) {
+    fine_config_.loss_scale_m = config_.fine_loss_scale_m;
+    coarse_solver_ = std::make_unique<ArticulatedSolver>(robot_, *models_, config_, pool_.get());
+  }
+  solver_ = std::make_unique<ArticulatedSolver>(robot_, *models_, fine_config_, pool_.get());
   max_velocity_ = Eigen::VectorXd::Zero(robot_.dof());
   for (int j = 0; j < robot_.dof(); ++j) max_velocity_[j] = robot_.joints[robot_.q_joints[j]].max_velocity;
   filter_.set_max_velocity(max_velocity_);
@@ -299,7 +304,8 @@ TrackResult ArticulatedTracker::Update(const FrameSet& frames, const Prior* prio
     in.q_prediction = in.q_start;
     in.prior = prior;
     in.max_iterations = fresh ? config_.recovery_iterations : config_.max_iterations;
-    SolveResult best = solver_->Solve(obs, in);
+    const ArticulatedSolver& fit = coarse_solver_ ? *coarse_solver_ : *solver_;
+    SolveResult best = fit.Solve(obs, in);
     int iterations = best.iterations;
     if (lost_ || !Passes(best)) {
       // Recovery (this frame failed, or the track is lost): restart from the prior, the last
@@ -308,12 +314,21 @@ TrackResult ArticulatedTracker::Update(const FrameSet& frames, const Prior* prio
       for (const Eigen::VectorXd& start : Hypotheses(prior)) {
         in.q_start = in.q_prediction = start;
         in.max_iterations = config_.recovery_iterations;
-        SolveResult s = solver_->Solve(obs, in);
+        SolveResult s = fit.Solve(obs, in);
         iterations += s.iterations;
         const bool pass_s = Passes(s);
         const bool better = pass_s != Passes(best) ? pass_s : Score(s) < Score(best);
         if (better) best = std::move(s);
       }
+    }
+    if (coarse_solver_) {
+      // The fit continued with the narrow loss (fine_loss_scale_m), from where the wide one got.
+      SolveInput again = in;
+      again.q_start = best.q;
+      again.max_iterations = config_.max_iterations;
+      SolveResult s = solver_->Solve(obs, again);
+      iterations += s.iterations;
+      if (Passes(s) || !Passes(best)) best = std::move(s);
     }
     const Eigen::Array<bool, Eigen::Dynamic, 1> found = Search(obs, in, best, iterations, t);
     const Confirmation confirmation = Confirm(obs, in, best, iterations);

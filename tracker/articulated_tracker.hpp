@@ -71,7 +71,11 @@ class ArticulatedTracker : public Tracker {
   ArticulatedConfig config_;
   std::shared_ptr<const LinkModels> models_;
   std::unique_ptr<WorkerPool> pool_;  ///< config threads > 1 only
+  /// config_ with loss_scale_m = fine_loss_scale_m when that is set: solver_'s, for the fit's
+  /// continuation, the scan and the probes; coarse_solver_ (only then) fits with config_.
+  ArticulatedConfig fine_config_;
   std::unique_ptr<ArticulatedSolver> solver_;
+  std::unique_ptr<ArticulatedSolver> coarse_solver_;
   JointFilter filter_;
   Eigen::VectorXd max_velocity_;  ///< rad/s per joint (URDF `velocity`; 0: not given)
   Eigen::VectorXd last_good_;  ///< the last estimate that passed the checks (held when lost)

@@ -55,6 +55,7 @@ const std::vector<config::Field<ArticulatedConfig>>& ArticulatedFields() {
           config::Flag("ray_partner_gradient_only", &A::ray_partner_gradient_only),
           config::Choice("loss", &A::loss, {{"huber", RobustLoss::kHuber}, {"tukey", RobustLoss::kTukey}}),
           config::Number("loss_scale_m", &A::loss_scale_m, kPositive),
+          config::Number("fine_loss_scale_m", &A::fine_loss_scale_m, kNonNegative),
           config::Number("occlusion_margin_m", &A::occlusion_margin_m, kNonNegative),
           config::Number("observation_to_model_weight", &A::observation_to_model_weight, kNonNegative),
           config::Number("model_to_observation_weight", &A::model_to_observation_weight, kNonNegative),
