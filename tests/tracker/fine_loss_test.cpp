@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <vector>
 
 namespace armsight::tracker {
@@ -39,11 +40,13 @@ TEST(FineLoss, KinectV2MovingWristIsFitBetterWithTheNarrowLoss) {
   const int frames = 16;
   std::vector<FrameSet> sets;
   for (int k = 0; k < frames; ++k) sets.push_back(world.RenderMoving(q_of_t, t0 + k / fps, 3));
+  // The link models do not depend on the loss: built once for both trackers.
+  const auto models = std::make_shared<const LinkModels>(world.robot(), ArticulatedConfig{});
   auto track = [&](double fine) {
     ArticulatedConfig c;
     c.back_projection.smooth_depth = false;
     c.fine_loss_scale_m = fine;
-    ArticulatedTracker tracker(world.robot(), c);
+    ArticulatedTracker tracker(world.robot(), models, c);
     tracker.Reset(q_of_t(t0));
     Eigen::VectorXd sum2 = Eigen::VectorXd::Zero(6);
     for (int k = 0; k < frames; ++k) {
