@@ -1,7 +1,7 @@
 #pragma once
 /// @file Reading a ROS 1 bag with Debian's librosbag_storage: the topics, depth images one at a
 /// time, camera infos, joint states and static transforms (bags/bag_types.hpp). What the `bag:`
-/// frame source (tracker/bag_frame_source.hpp) and `armsight track`'s scoring against a bag's
+/// frame source (sources/bag_frame_source.hpp) and `armsight track`'s scoring against a bag's
 /// /joint_states are built on.
 ///
 /// Errors are std::runtime_error naming the bag and, where there is one, the topic: a file that

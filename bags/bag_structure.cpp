@@ -137,6 +137,8 @@ std::string Decompress(const std::string& compression, std::string data, std::ui
   return out;
 }
 
+// Long (over ~80 lines) on purpose: checks the bag's records in file order; each check names the
+// offset it fails at.
 void Check(std::ifstream& in, std::uint64_t file_size) {
   char magic[kMagicSize];
   if (file_size < kMagicSize || !in.read(magic, kMagicSize) || std::memcmp(magic, kMagic, kMagicSize) != 0) {

@@ -229,6 +229,8 @@ bool ObstacleDetector::SeenThrough(const tracker::FrameSet& frames, size_t from,
   return false;
 }
 
+// Long (over ~80 lines) on purpose: the detector's pipeline in order (points, explained by the
+// robot, voxel clusters, rules), sharing one pass's buffers.
 ObstacleCloud ObstacleDetector::Detect(const tracker::FrameSet& frames, const Eigen::VectorXd& q) const {
   const LinkPoses T_base_link = ForwardKinematics(model_, q);  // throws for a bad q
   tracker::BackProjectionConfig bp;

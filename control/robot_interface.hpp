@@ -1,6 +1,6 @@
 #pragma once
 /// @file The one way a controller moves a robot: joint references streamed to it, joint feedback
-/// read from it. The simulator implements it (harness/sim_robot.hpp); a real robot's streaming
+/// read from it. The simulator implements it (harness/pipeline/sim_robot.hpp); a real robot's streaming
 /// interface maps onto it one to one. For an ABB robot that is Externally Guided Motion (EGM,
 /// joint mode): Send() is one EgmSensor message (planned.joints in degrees, speedRef.joints in
 /// degrees/s, at up to 250 Hz), Read() the last EgmRobot message (feedback.joints, feedBack.time)

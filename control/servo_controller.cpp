@@ -174,6 +174,8 @@ double ServoController::JointVelocity(int j, double goal, double reference, doub
   return v_prev + std::clamp(desired - v_prev, -dv, dv);
 }
 
+// Long (over ~80 lines) on purpose: the controller's state machine (docs/servo.md): one case per
+// state, each a few lines.
 ServoCommand ServoController::Update(const ServoInput& in) {
   static const std::string where = "ServoController::Update";
   if (!started_) throw std::logic_error(where + ": called before Reset()");

@@ -15,12 +15,12 @@ function(armsight_fuzz_entries lib source project_lib)
 endfunction()
 armsight_fuzz_entries(fuzz_robots entries/robot_entries.cpp robots)
 armsight_fuzz_entries(fuzz_sim entries/sim_entries.cpp sim)
-armsight_fuzz_entries(fuzz_tracker entries/tracker_entries.cpp tracker)
+armsight_fuzz_entries(fuzz_sources entries/sources_entries.cpp sources)
 armsight_fuzz_entries(fuzz_harness entries/harness_entries.cpp harness)
 
 # Every entry by name (fuzz::Targets), for tests/fuzz_regressions_test.cpp.
 add_library(fuzz_entries STATIC entries/targets.cpp)
-target_link_libraries(fuzz_entries PUBLIC fuzz_robots fuzz_sim fuzz_tracker fuzz_harness)
+target_link_libraries(fuzz_entries PUBLIC fuzz_robots fuzz_sim fuzz_sources fuzz_harness)
 armsight_warnings(fuzz_entries)
 
 if(ARMSIGHT_FUZZ)
@@ -28,7 +28,7 @@ if(ARMSIGHT_FUZZ)
   set(targets
       urdf Urdf fuzz_robots  mesh_stl MeshStl fuzz_robots  mesh_obj MeshObj fuzz_robots
       mesh_dae MeshDae fuzz_robots  dh DhTable fuzz_robots  pcd Pcd fuzz_robots
-      depth_dir DepthDir fuzz_tracker  bag Bag fuzz_tracker  rig Rig fuzz_sim
+      depth_dir DepthDir fuzz_sources  bag Bag fuzz_sources  rig Rig fuzz_sim
       scenario Scenario fuzz_harness  sweep Sweep fuzz_harness)
   while(targets)
     list(POP_FRONT targets name entry lib)

@@ -71,6 +71,8 @@ bool IsNumberList(const std::string& tag) {
 
 }  // namespace
 
+// Long (over ~80 lines) on purpose: checks the document's elements in file order, each naming what
+// it found.
 void Check(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) Fail(path, 0, "cannot open the file");

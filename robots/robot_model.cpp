@@ -65,4 +65,11 @@ double RobotModel::TotalMass() const {
   return m;
 }
 
+int TcpLink(const RobotModel& robot) {
+  for (const char* name : {"gripper_tcp", "tool0"}) {
+    if (robot.FindLink(name) >= 0) return robot.FindLink(name);
+  }
+  return static_cast<int>(robot.links.size()) - 1;
+}
+
 }  // namespace armsight

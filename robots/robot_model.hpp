@@ -75,4 +75,7 @@ struct RobotModel {
   double TotalMass() const;
 };
 
+/// The link whose origin is the TCP: gripper_tcp, else tool0, else the last link.
+int TcpLink(const RobotModel& robot);
+
 }  // namespace armsight

@@ -183,6 +183,8 @@ JointType ToJointType(int urdf_type) {
 
 }  // namespace
 
+// Long (over ~80 lines) on purpose: reads the URDF's elements in document order, one block each,
+// sharing the error context (file, link, joint).
 RobotModel ParseUrdf(const std::string& xml, const std::string& source,
                      const UrdfLoadOptions& options) {
   const SourceMap lines = ValidateXml(xml, source);

@@ -41,6 +41,15 @@ if(TRACKER_TESTS)
   target_include_directories(tracker_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 endif()
 
+# sources_test: every tests/sources/*_test.cpp (dir:, TUM RGB-D, the URI parser; the OpenNI2
+# sources are tested against the simulated device in openni2_test)
+file(GLOB SOURCES_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sources/*_test.cpp)
+armsight_test(sources_test SOURCES ${SOURCES_TESTS} LIBS sources opencv_core opencv_imgcodecs)
+
+# calibration_test: every tests/calibration/*_test.cpp (frames made by the simulator)
+file(GLOB CALIBRATION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/calibration/*_test.cpp)
+armsight_test(calibration_test SOURCES ${CALIBRATION_TESTS} LIBS calibration sim)
+
 # control_test: every tests/control/*_test.cpp (the tests may use the simulator to make frames;
 # the control library itself never links it)
 file(GLOB CONTROL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/control/*_test.cpp)

@@ -87,6 +87,8 @@ double ArticulatedTracker::Score(const SolveResult& s) const {
   return s.inlier_fraction * s.residual_m * s.residual_m + (1 - s.inlier_fraction) * d * d;
 }
 
+// Long (over ~80 lines) on purpose: the confirmation's probes joint by joint, sharing one probe
+// base.
 ArticulatedTracker::Confirmation ArticulatedTracker::Confirm(const Observation& obs, const SolveInput& in, SolveResult& best,
                                                             int& iterations) const {
   // The fit must be the data's minimum at the scale that matters, not a point where the solver
@@ -260,6 +262,8 @@ std::vector<int> ArticulatedTracker::LinkGroups(const Observation& obs, const Ei
   return group;
 }
 
+// Long (over ~80 lines) on purpose: the update's stages in order (observation, prediction, fit,
+// confirmation, filter, flags), each a call; the length is the flags' bookkeeping between them.
 TrackResult ArticulatedTracker::Update(const FrameSet& frames, const Prior* prior) {
   const auto t0 = std::chrono::steady_clock::now();
   ++updates_;

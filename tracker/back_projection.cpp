@@ -28,6 +28,8 @@ Eigen::Vector3f SmoothedPoint(const DepthFrame& f, const Eigen::Matrix3f& R, con
   return R * (p_cam * (SmoothedDepth(f.depth, K.width, K.height, u, v, band) / z)) + t;  // the same ray
 }
 
+// Long (over ~80 lines) on purpose: the hot per-pixel loop, its crop bounds held in locals so
+// that the compiler keeps them in registers (docs/performance.md, the back-projection's crop).
 WorldCloud BackProject(const FrameSet& frames, const BackProjectionConfig& c, WorkerPool* pool) {
   WorldCloud cloud;
   struct Part {

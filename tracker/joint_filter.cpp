@@ -94,6 +94,8 @@ Eigen::VectorXd JointFilter::PredictedStd(double t) const {
   return var.sqrt();
 }
 
+// Long (over ~80 lines) on purpose: the two-model IMM update in its textbook order (mixing,
+// per-model Kalman update, model probabilities, combination); the steps share the models' states.
 void JointFilter::Update(const Eigen::VectorXd& z, const Eigen::VectorXd& z_std, double t) {
   if (models_.empty()) return;  // not Reset yet
   const double dt = std::isfinite(t) ? std::max(0.0, t - t_) : 0;

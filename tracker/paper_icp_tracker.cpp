@@ -180,6 +180,8 @@ std::vector<int> PaperIcpTracker::ModelPointCounts() const {
   return n;
 }
 
+// Long (over ~80 lines) on purpose: the paper's per-frame procedure as the paper lists it
+// (preprocess, then link by link ICP down the chain); kept as one to be read against the paper.
 TrackResult PaperIcpTracker::Update(const FrameSet& frames, const Prior* /*prior: the paper has none*/) {
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed_ms = [&] {

@@ -39,9 +39,9 @@ void DhTable(const std::uint8_t* data, std::size_t size);
 void Pcd(const std::uint8_t* data, std::size_t size);
 /// `camera_info NUL timestamps NUL cameras NUL png`: a `dir:` render folder with camera `cam`
 /// (cam/camera_info.yaml, cam/timestamps.csv, cameras.yaml when not empty, cam/depth_000000.png
-/// and depth_000001.png); tracker::OpenDirSource, then every frame.
+/// and depth_000001.png); sources::OpenDirSource, then every frame.
 void DepthDir(const std::uint8_t* data, std::size_t size);
-/// A ROS 1 bag -> bag/fuzz.bag; tracker::OpenBagSource, then up to three frame sets.
+/// A ROS 1 bag -> bag/fuzz.bag; sources::OpenBagSource, then up to three frame sets.
 void Bag(const std::uint8_t* data, std::size_t size);
 
 struct Target {

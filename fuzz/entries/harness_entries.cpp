@@ -2,8 +2,8 @@
 #include "fuzz_entries.hpp"
 #include "scratch_dir.hpp"
 
-#include "harness/scenario.hpp"
-#include "harness/sweep_spec.hpp"
+#include "harness/scenario/scenario.hpp"
+#include "harness/sweep/sweep_file.hpp"
 
 #include <sstream>
 

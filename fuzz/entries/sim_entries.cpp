@@ -2,7 +2,7 @@
 #include "fuzz_entries.hpp"
 #include "scratch_dir.hpp"
 
-#include "sim/camera_rig.hpp"
+#include "sim/cameras/camera_rig.hpp"
 
 namespace armsight::fuzz {
 

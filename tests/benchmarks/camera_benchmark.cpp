@@ -4,13 +4,13 @@
 // And what `armsight run` does per frame set (harness::SimFrameSource::Next): every camera of a
 // scenario's rig, moving, captured on 1 or 2 threads.
 //   build/bin/armsight_benchmarks --benchmark_filter=SimulatedFrameSet
-#include "harness/scenario.hpp"
-#include "harness/sim_frame_source.hpp"
+#include "harness/scenario/scenario.hpp"
+#include "harness/pipeline/sim_frame_source.hpp"
 #include "robots/kinematics.hpp"
 #include "robots/urdf_loader.hpp"
-#include "sim/camera_capture.hpp"
-#include "sim/camera_rig.hpp"
-#include "sim/scene_builder.hpp"
+#include "sim/cameras/camera_capture.hpp"
+#include "sim/cameras/camera_rig.hpp"
+#include "sim/render/scene_builder.hpp"
 
 #include <benchmark/benchmark.h>
 

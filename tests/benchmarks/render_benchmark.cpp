@@ -3,9 +3,9 @@
 #include "robots/kinematics.hpp"
 #include "robots/primitives.hpp"
 #include "robots/urdf_loader.hpp"
-#include "sim/renderer.hpp"
+#include "sim/render/renderer.hpp"
 
-#include "sim/frame_memory.hpp"
+#include "sim/render/frame_memory.hpp"
 
 #include <benchmark/benchmark.h>
 

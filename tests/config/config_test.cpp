@@ -4,8 +4,8 @@
 #include "config/check.hpp"
 #include "config/field.hpp"
 #include "config/yaml_fields.hpp"
-#include "harness/scenario.hpp"
-#include "harness/sweep_spec.hpp"
+#include "harness/scenario/scenario.hpp"
+#include "harness/sweep/sweep_file.hpp"
 #include "robots/dh.hpp"
 #include "test_util.hpp"
 

@@ -7,7 +7,7 @@
 #include "config/config_error.hpp"
 #include "robots/kinematics.hpp"
 #include "robots/link_cloud.hpp"
-#include "sim/frame_memory.hpp"
+#include "sim/render/frame_memory.hpp"
 #include "rendered_obstacles.hpp"
 #include "tracker/rendered_frames.hpp"
 

@@ -5,7 +5,7 @@
 #include "control/obstacle_detector.hpp"
 
 #include "rendered_obstacles.hpp"
-#include "sim/frame_memory.hpp"
+#include "sim/render/frame_memory.hpp"
 #include "tracker/rendered_frames.hpp"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
-#include "harness/frame_writer.hpp"
+#include "harness/outputs/camera_frame_files.hpp"
 #include "test_util.hpp"
-#include "tracker/camera_info.hpp"
+#include "sources/camera_info.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,7 +20,7 @@ TEST(CameraInfo, ReadsWhatRenderWrites) {
   K.distortion = {0.1, -0.02, 0.001, -0.002, 0.003};
   harness::WriteCameraInfo(tmp / "c.yaml", "cam_a", K);
   std::string name;
-  const CameraIntrinsics R = tracker::ReadCameraInfo(tmp / "c.yaml", &name);
+  const CameraIntrinsics R = sources::ReadCameraInfo(tmp / "c.yaml", &name);
   EXPECT_EQ(name, "cam_a");
   EXPECT_EQ(R.width, 628);
   EXPECT_EQ(R.height, 468);

@@ -1,6 +1,6 @@
 #pragma once
 // Comparing OpenNI2 frames with the simulator's.
-#include "harness/sim_frame_source.hpp"
+#include "harness/pipeline/sim_frame_source.hpp"
 #include "openni2_driver/depth_mm.hpp"
 
 #include <gtest/gtest.h>

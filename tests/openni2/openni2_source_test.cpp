@@ -2,10 +2,10 @@
 #include "frame_check.hpp"
 #include "sim_env.hpp"
 
-#include "harness/frame_writer.hpp"
-#include "harness/sim_frame_source.hpp"
-#include "tracker/openni2_frame_source.hpp"
-#include "tracker/source_uri.hpp"
+#include "harness/outputs/camera_frame_files.hpp"
+#include "harness/pipeline/sim_frame_source.hpp"
+#include "sources/openni2_frame_source.hpp"
+#include "sources/source_uri.hpp"
 
 #include <gtest/gtest.h>
 
@@ -22,9 +22,9 @@ TEST(OpenNI2Source, AnyGivesEveryFrameOfEveryCameraAsTheSimulatorRendersIt) {
   const harness::Scenario s = test::LoadSimScenario();
   harness::SimFrameSource sim(s);
   ASSERT_EQ(sim.frames(), test::kSimFrames);
-  tracker::SourceOptions o;
+  sources::SourceOptions o;
   o.speed = 0;
-  auto source = tracker::OpenFrameSource("openni2:any", o);
+  auto source = sources::OpenFrameSource("openni2:any", o);
   EXPECT_EQ(source->Describe(), "openni2:any");
   ASSERT_EQ(source->Cameras().size(), 2u);
   for (size_t i = 0; i < 2; ++i) {
@@ -54,10 +54,10 @@ TEST(OpenNI2Source, AnyGivesEveryFrameOfEveryCameraAsTheSimulatorRendersIt) {
 
 TEST(OpenNI2Source, DeviceThatStopsDeliveringFailsNamingTheSource) {
   test::UseSimDevice("3");
-  tracker::SourceOptions o;
+  sources::SourceOptions o;
   o.speed = 0;
   o.timeout_s = test::Allowance(1);
-  auto source = tracker::OpenFrameSource("openni2:any", o);
+  auto source = sources::OpenFrameSource("openni2:any", o);
   for (int k = 0; k < 3; ++k) ASSERT_TRUE(source->Next().has_value());
   const std::string e = ErrorOf([&] { source->Next(); });
   EXPECT_NE(e.find("openni2:any: no frame for " + test::AllowanceArg(1) + " s after frame 2"), std::string::npos) << e;
@@ -66,7 +66,7 @@ TEST(OpenNI2Source, DeviceThatStopsDeliveringFailsNamingTheSource) {
 
 TEST(OpenNI2Source, NoDeviceNamesTheDriversFolderAndTheEnvScript) {
   test::UseNoSimDevice();
-  const std::string e = ErrorOf([] { tracker::OpenFrameSource("openni2:"); });
+  const std::string e = ErrorOf([] { sources::OpenFrameSource("openni2:"); });
   EXPECT_NE(e.find("openni2:: no OpenNI2 device connected"), std::string::npos) << e;
   EXPECT_NE(e.find("OpenNI2/Drivers"), std::string::npos) << e;
   EXPECT_NE(e.find("tools/openni2-env.sh"), std::string::npos) << e;
@@ -74,7 +74,7 @@ TEST(OpenNI2Source, NoDeviceNamesTheDriversFolderAndTheEnvScript) {
 
 TEST(OpenNI2Source, UnknownDeviceUriListsTheConnectedOnes) {
   test::UseSimDevice();
-  const std::string e = ErrorOf([] { tracker::OpenFrameSource("openni2:armsight-sim://nothing#here"); });
+  const std::string e = ErrorOf([] { sources::OpenFrameSource("openni2:armsight-sim://nothing#here"); });
   EXPECT_NE(e.find("no OpenNI2 device 'armsight-sim://nothing#here'"), std::string::npos) << e;
   EXPECT_NE(e.find(test::SimUri("r200_front")), std::string::npos) << e;
   EXPECT_NE(e.find(test::SimUri("r200_left")), std::string::npos) << e;
@@ -82,9 +82,9 @@ TEST(OpenNI2Source, UnknownDeviceUriListsTheConnectedOnes) {
 
 TEST(OpenNI2Source, OneDeviceByUriAndAModeItDoesNotHave) {
   test::UseSimDevice();
-  tracker::SourceOptions o;
+  sources::SourceOptions o;
   o.speed = 0;
-  auto source = tracker::OpenFrameSource("openni2:" + test::SimUri("r200_left"), o);
+  auto source = sources::OpenFrameSource("openni2:" + test::SimUri("r200_left"), o);
   ASSERT_EQ(source->Cameras().size(), 1u);
   EXPECT_EQ(source->Cameras()[0].name, "r200_left");
   const auto set = source->Next();
@@ -93,7 +93,7 @@ TEST(OpenNI2Source, OneDeviceByUriAndAModeItDoesNotHave) {
   source.reset();
   o.width = 1920;
   o.height = 1080;
-  const std::string e = ErrorOf([&] { tracker::OpenFrameSource("openni2:" + test::SimUri("r200_left"), o); });
+  const std::string e = ErrorOf([&] { sources::OpenFrameSource("openni2:" + test::SimUri("r200_left"), o); });
   EXPECT_NE(e.find("has no depth mode 1920x1080"), std::string::npos) << e;
   EXPECT_NE(e.find("its modes: "), std::string::npos) << e;
   EXPECT_NE(e.find("@60 DEPTH_1_MM"), std::string::npos) << e;
@@ -101,7 +101,7 @@ TEST(OpenNI2Source, OneDeviceByUriAndAModeItDoesNotHave) {
 
 TEST(OpenNI2Source, UnknownDepthUnitIsAnError) {
   test::UseSimDevice(nullptr, "shift");
-  const std::string e = ErrorOf([] { tracker::OpenFrameSource("openni2:"); });
+  const std::string e = ErrorOf([] { sources::OpenFrameSource("openni2:"); });
   EXPECT_NE(e.find("openni2:: camera 'r200_front' delivers SHIFT_9_2, not a depth unit"), std::string::npos) << e;
 }
 
@@ -110,9 +110,9 @@ TEST(OpenNI2Source, DepthIn100MicrometreUnitsIsHonoured) {
   test::UseSimDevice(nullptr, "depth_100_um");
   const harness::Scenario s = test::LoadSimScenario();
   harness::SimFrameSource sim(s, {0});
-  tracker::SourceOptions o;
+  sources::SourceOptions o;
   o.speed = 0;
-  auto source = tracker::OpenFrameSource("openni2:", o);
+  auto source = sources::OpenFrameSource("openni2:", o);
   const tracker::FrameSet got = *source->Next();
   const tracker::FrameSet want = *sim.Next();
   ASSERT_EQ(got.frames[0].depth.size(), want.frames[0].depth.size());
@@ -138,9 +138,9 @@ TEST(OpenNI2Source, CameraInfoReplacesTheFieldOfViewIntrinsics) {
   K.cx += 3.25;
   K.distortion.k1 = 0.01;
   harness::WriteCameraInfo(tmp / "front.yaml", "r200_front", K);
-  tracker::SourceOptions o;
+  sources::SourceOptions o;
   o.camera_info["r200_front"] = tmp / "front.yaml";
-  auto source = tracker::OpenFrameSource("openni2:any", o);
+  auto source = sources::OpenFrameSource("openni2:any", o);
   EXPECT_DOUBLE_EQ(source->Cameras()[0].intrinsics.fx, K.fx);
   EXPECT_DOUBLE_EQ(source->Cameras()[0].intrinsics.cx, K.cx);
   EXPECT_DOUBLE_EQ(source->Cameras()[0].intrinsics.distortion.k1, 0.01);
@@ -148,7 +148,7 @@ TEST(OpenNI2Source, CameraInfoReplacesTheFieldOfViewIntrinsics) {
 }
 
 TEST(SourceUri, UnknownSchemeListsTheValidOnes) {
-  const std::string e = ErrorOf([] { tracker::OpenFrameSource("usb:0"); });
+  const std::string e = ErrorOf([] { sources::OpenFrameSource("usb:0"); });
   EXPECT_NE(e.find("source 'usb:0': unknown kind; expected openni2:[URI|any], oni:FILE, dir:PATH or bag:FILE"), std::string::npos) << e;
 }
 

@@ -2,7 +2,7 @@
 #include "frame_check.hpp"
 #include "sim_env.hpp"
 
-#include "harness/sim_frame_source.hpp"
+#include "harness/pipeline/sim_frame_source.hpp"
 
 #include <pcl/io/openni2_grabber.h>
 #include <pcl/io/image_depth.h>

@@ -2,9 +2,9 @@
 #include "frame_check.hpp"
 #include "sim_env.hpp"
 
-#include "harness/sim_frame_source.hpp"
-#include "tracker/openni2_recorder.hpp"
-#include "tracker/source_uri.hpp"
+#include "harness/pipeline/sim_frame_source.hpp"
+#include "sources/openni2_recorder.hpp"
+#include "sources/source_uri.hpp"
 
 #include <gtest/gtest.h>
 
@@ -45,9 +45,9 @@ TEST(RecordPlayback, EveryFrameOfBothDevicesIsRecordedAndPlaysBackBitIdentical) 
     EXPECT_TRUE(test::ReadText(file) == test::ReadText(tmp / ("again/" + name + ".oni"))) << name << ": two recordings differ";
     const std::vector<tracker::DepthFrame> want = SimFrames(s, camera);
     ASSERT_EQ(static_cast<long>(want.size()), test::kSimFrames);
-    tracker::SourceOptions o;
+    sources::SourceOptions o;
     o.speed = 0;
-    auto source = tracker::OpenFrameSource("oni:" + file, o);
+    auto source = sources::OpenFrameSource("oni:" + file, o);
     ASSERT_EQ(source->Cameras().size(), 1u);
     EXPECT_EQ(source->Cameras()[0].name, name);  // the file's stem: the camera's name
     EXPECT_EQ(source->Cameras()[0].intrinsics.width, s.cameras[static_cast<size_t>(camera)].intrinsics.width);
@@ -63,7 +63,7 @@ TEST(RecordPlayback, EveryFrameOfBothDevicesIsRecordedAndPlaysBackBitIdentical) 
     // source goes first.)
     source.reset();
     o.start_frame = 4;
-    auto from4 = tracker::OpenFrameSource("oni:" + file, o);
+    auto from4 = sources::OpenFrameSource("oni:" + file, o);
     for (long k = 4; k < test::kSimFrames; ++k) {
       const auto set = from4->Next();
       ASSERT_TRUE(set) << name << " frame " << k;
@@ -75,12 +75,12 @@ TEST(RecordPlayback, EveryFrameOfBothDevicesIsRecordedAndPlaysBackBitIdentical) 
   }
 
   // Opened, read to its end and closed again and again: OniFile's player thread must not see a
-  // closed stream (it crashed in about one of a hundred closes; tracker/openni2_devices.cpp).
+  // closed stream (it crashed in about one of a hundred closes; sources/openni2_devices.cpp).
   for (int i = 0; i < 20; ++i) {
-    tracker::SourceOptions o;
+    sources::SourceOptions o;
     o.speed = 0;
     o.timeout_s = test::Allowance(2);
-    auto source = tracker::OpenFrameSource("oni:" + tmp / "rec/r200_left.oni", o);
+    auto source = sources::OpenFrameSource("oni:" + tmp / "rec/r200_left.oni", o);
     long n = 0;
     while (source->Next()) ++n;
     ASSERT_EQ(n, test::kSimFrames) << "open " << i;
@@ -98,10 +98,10 @@ TEST(RecordPlayback, EveryFrameOfBothDevicesIsRecordedAndPlaysBackBitIdentical) 
   }
   for (const std::string& bad : {truncated, garbage}) {
     const std::string e = ErrorOf([&] {
-      tracker::SourceOptions o;
+      sources::SourceOptions o;
       o.speed = 0;
       o.timeout_s = test::Allowance(2);
-      auto source = tracker::OpenFrameSource("oni:" + bad, o);
+      auto source = sources::OpenFrameSource("oni:" + bad, o);
       while (source->Next()) {
       }
     });
@@ -109,30 +109,30 @@ TEST(RecordPlayback, EveryFrameOfBothDevicesIsRecordedAndPlaysBackBitIdentical) 
     EXPECT_NE(e.find("oni:" + bad), std::string::npos) << e;
   }
   // `#NAME` names the camera of a recording whatever the file is called.
-  EXPECT_EQ(tracker::OpenFrameSource("oni:" + (tmp / "rec/r200_left.oni") + "#left")->Cameras()[0].name, "left");
-  const std::string missing = ErrorOf([&] { tracker::OpenFrameSource("oni:" + tmp / "none.oni"); });
+  EXPECT_EQ(sources::OpenFrameSource("oni:" + (tmp / "rec/r200_left.oni") + "#left")->Cameras()[0].name, "left");
+  const std::string missing = ErrorOf([&] { sources::OpenFrameSource("oni:" + tmp / "none.oni"); });
   EXPECT_NE(missing.find("recording not found: " + tmp / "none.oni"), std::string::npos) << missing;
 }
 
 TEST(RecordPlayback, SeveralDevicesArePlannedAsOneFileEachAndOneProcessRecordsOne) {
   test::UseSimDevice();
   test::TempDir tmp;
-  tracker::RecordOptions o;
+  sources::RecordOptions o;
   o.device = "any";
   o.out = tmp / "take.oni";
-  const std::vector<tracker::RecordTarget> plan = tracker::PlanRecording(o);
+  const std::vector<sources::RecordTarget> plan = sources::PlanRecording(o);
   ASSERT_EQ(plan.size(), 2u);
   EXPECT_EQ(plan[0].camera, "r200_front");
   EXPECT_EQ(plan[0].file, tmp / "take/r200_front.oni");
   EXPECT_EQ(plan[1].camera, "r200_left");
   EXPECT_EQ(plan[1].file, tmp / "take/r200_left.oni");
   EXPECT_EQ(plan[1].uri, test::SimUri("r200_left"));
-  EXPECT_EQ(ErrorOf([&] { tracker::RecordOni(o); }),
+  EXPECT_EQ(ErrorOf([&] { sources::RecordOni(o); }),
             "openni2:any: 2 devices; one process records one (OpenNI2's depth compressor is not thread-safe): name one "
             "with openni2:URI, or let `armsight record` start one process per device");
   EXPECT_FALSE(std::filesystem::exists(tmp / "take")) << "nothing written";
   o.device = test::SimUri("r200_left");
-  const std::vector<tracker::RecordTarget> one = tracker::PlanRecording(o);
+  const std::vector<sources::RecordTarget> one = sources::PlanRecording(o);
   ASSERT_EQ(one.size(), 1u);
   EXPECT_EQ(one[0].file, o.out);
 }

@@ -3,7 +3,7 @@
 // process, and the driver reads ARMSIGHT_SIM_* when OpenNI2 initialises, so each test sets its
 // environment first (Use...) and then opens OpenNI2.
 
-#include "harness/scenario.hpp"
+#include "harness/scenario/scenario.hpp"
 #include "openni2_driver/depth_mm.hpp"
 #include "test_util.hpp"
 

@@ -3,10 +3,10 @@
 // against the direct `armsight run` of the same scenario. The three sources carry the same
 // 16-bit millimetre depth, so they agree with each other to the time stamps' microsecond
 // rounding; with the run (float depth) to the effect of the 1 mm quantisation.
-#include "harness/render_job.hpp"
-#include "harness/run_job.hpp"
+#include "harness/jobs/render_job.hpp"
+#include "harness/jobs/run_job.hpp"
 #include "sim_env.hpp"
-#include "tracker/source_uri.hpp"
+#include "sources/source_uri.hpp"
 
 #include <gtest/gtest.h>
 
@@ -144,10 +144,10 @@ TEST(SimDeviceDir, ServesARenderExactlyAsTheDirSourceReadsIt) {
   render.frames = 4;
   harness::RenderScenario(s, render, tmp / "render");
   ::setenv("ARMSIGHT_SIM_DIR", (tmp / "render").c_str(), 1);
-  tracker::SourceOptions o;
+  sources::SourceOptions o;
   o.speed = 0;
-  auto device = tracker::OpenFrameSource("openni2:any", o);
-  auto dir = tracker::OpenFrameSource("dir:" + (tmp / "render"));
+  auto device = sources::OpenFrameSource("openni2:any", o);
+  auto dir = sources::OpenFrameSource("dir:" + (tmp / "render"));
   ASSERT_EQ(device->Cameras().size(), 2u);
   EXPECT_EQ(device->Cameras()[0].frames, 4);
   for (int k = 0; k < 4; ++k) {

@@ -1,5 +1,5 @@
 // BulletWorld contact events: none at home, self-contact, obstacles, moving occluders, onset.
-#include "sim/bullet_world.hpp"
+#include "sim/physics/bullet_world.hpp"
 
 #include "bullet_test_fixture.hpp"
 

@@ -2,7 +2,7 @@
 // Shared by the BulletWorld tests: the bundled IRB 120 (alone and with the gripper on tool0),
 // loaded once per suite, and small helpers.
 
-#include "sim/bullet_world.hpp"
+#include "sim/physics/bullet_world.hpp"
 
 #include "robots/kinematics.hpp"
 #include "robots/tool_mount.hpp"

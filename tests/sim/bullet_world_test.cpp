@@ -1,7 +1,7 @@
-#include "sim/bullet_world.hpp"
+#include "sim/physics/bullet_world.hpp"
 
 #include "bullet_test_fixture.hpp"
-#include "sim/body_layout.hpp"
+#include "sim/physics/body_layout.hpp"
 
 #include <gtest/gtest.h>
 

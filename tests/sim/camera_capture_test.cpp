@@ -1,8 +1,8 @@
-#include "sim/camera_capture.hpp"
+#include "sim/cameras/camera_capture.hpp"
 
 #include "robots/kinematics.hpp"
 #include "robots/urdf_loader.hpp"
-#include "sim/scene_builder.hpp"
+#include "sim/render/scene_builder.hpp"
 #include "test_util.hpp"
 
 #include <gtest/gtest.h>
@@ -89,7 +89,7 @@ TEST(CameraCapture, MotionSmearsOnlyWhenMoving) {
 }
 
 // Two routes to one ToF frame: from the renderer's views, whose hit spans let the model skip the
-// pixels no view saw (sim/tof.cpp, ReachedColumns), and from the same views without them. The
+// pixels no view saw (sim/sensors/tof.cpp, ReachedColumns), and from the same views without them. The
 // robot turns, so the four phase views differ and both the static and the moving pixels count.
 // A second frame from recycled views (Renderer::Recycle) is the fresh renderer's too.
 TEST(CameraCapture, AToFFrameFromTheViewsHitSpansIsTheFrameWithoutThem) {

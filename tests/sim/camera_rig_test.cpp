@@ -1,4 +1,4 @@
-#include "sim/camera_rig.hpp"
+#include "sim/cameras/camera_rig.hpp"
 
 #include "test_util.hpp"
 

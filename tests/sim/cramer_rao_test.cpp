@@ -1,14 +1,14 @@
-// The joints' Cramér–Rao bound (sim/cramer_rao.hpp): the analytic depth sensitivities (1) agree
+// The joints' Cramér–Rao bound (sim/sensors/cramer_rao.hpp): the analytic depth sensitivities (1) agree
 // with depths rendered at perturbed joints (two routes to one Fisher information), the bound
 // scales with the sensor's noise as the formula says, the ideal sensor has none, and a joint
 // that moves no seen surface is unobservable.
-#include "sim/cramer_rao.hpp"
+#include "sim/sensors/cramer_rao.hpp"
 
 #include "robots/camera.hpp"
 #include "robots/kinematics.hpp"
 #include "robots/urdf_loader.hpp"
-#include "sim/renderer.hpp"
-#include "sim/scene.hpp"
+#include "sim/render/renderer.hpp"
+#include "sim/render/scene.hpp"
 #include "test_util.hpp"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
-// The structured-light edge dropout (sim/structured_light_dropout.cpp) against its definition.
-#include "sim/sensor_model.hpp"
-#include "sim/sensor_noise_util.hpp"
-#include "sim/structured_light.hpp"
+// The structured-light edge dropout (sim/sensors/structured_light_dropout.cpp) against its definition.
+#include "sim/sensors/sensor_model.hpp"
+#include "sim/sensors/sensor_noise_util.hpp"
+#include "sim/sensors/structured_light.hpp"
 
 #include <gtest/gtest.h>
 

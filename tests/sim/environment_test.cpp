@@ -1,4 +1,4 @@
-#include "sim/environment.hpp"
+#include "sim/world/environment.hpp"
 
 #include "robots/mesh.hpp"
 

@@ -1,7 +1,7 @@
 #pragma once
 // A brute-force CPU ray caster: the independent route to the renderer's depth and labels.
-#include "sim/depth_view.hpp"
-#include "sim/scene.hpp"
+#include "sim/render/depth_view.hpp"
+#include "sim/render/scene.hpp"
 
 #include <cmath>
 #include <limits>

@@ -1,4 +1,4 @@
-#include "sim/renderer.hpp"
+#include "sim/render/renderer.hpp"
 
 #include "robots/kinematics.hpp"
 #include "robots/primitives.hpp"

@@ -1,8 +1,8 @@
 // Sensor-model front door: presets, validation messages, view requests, super-sampling, the
 // ideal model, determinism, input checks, and the published formulas at known values.
-#include "sim/sensor_model.hpp"
-#include "sim/sensor_noise_models.hpp"
-#include "sim/sensor_noise_util.hpp"
+#include "sim/sensors/sensor_model.hpp"
+#include "sim/sensors/sensor_noise_models.hpp"
+#include "sim/sensors/sensor_noise_util.hpp"
 #include "synthetic_views.hpp"
 
 #include <gtest/gtest.h>

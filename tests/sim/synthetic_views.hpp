@@ -4,8 +4,8 @@
 // along +z unless a pose is given (world frame = optical frame: x right, y down, z forward).
 
 #include "robots/camera.hpp"
-#include "sim/depth_view.hpp"
-#include "sim/sensor_model.hpp"
+#include "sim/render/depth_view.hpp"
+#include "sim/sensors/sensor_model.hpp"
 
 #include <Eigen/Geometry>
 

@@ -1,6 +1,6 @@
 // Time-of-flight model: each effect measured on analytic views against its formula.
-#include "sim/sensor_model.hpp"
-#include "sim/sensor_noise_models.hpp"
+#include "sim/sensors/sensor_model.hpp"
+#include "sim/sensors/sensor_noise_models.hpp"
 #include "synthetic_views.hpp"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 #pragma once
 // Helpers shared by the trajectory tests.
-#include "sim/trajectory.hpp"
+#include "sim/world/trajectory.hpp"
 
 #include "robots/urdf_loader.hpp"
 #include "test_util.hpp"

@@ -2,7 +2,7 @@
 // sines, holds, validation messages and the YAML form. Limits are the bundled IRB 120's:
 // joint_1 ±165, joint_2 ±110, joint_3 [-110, 70], joint_4 ±160, joint_5 ±120, joint_6 ±400 deg;
 // velocity 250, 250, 250, 320, 320, 420 deg/s.
-#include "sim/trajectory.hpp"
+#include "sim/world/trajectory.hpp"
 
 #include "robots/urdf_loader.hpp"
 #include "test_util.hpp"
@@ -14,7 +14,7 @@
 #include <random>
 
 #include "trajectory_test_util.hpp"
-#include "sim/trajectory_yaml.hpp"
+#include "sim/world/trajectory_yaml.hpp"
 
 #include <yaml-cpp/yaml.h>
 

@@ -1,4 +1,4 @@
-#include "sim/world_playback.hpp"
+#include "sim/physics/world_playback.hpp"
 
 #include "robots/urdf_loader.hpp"
 #include "test_util.hpp"

@@ -1,15 +1,15 @@
-// ROS 1 bags in and out (bags/, harness/bag_export.hpp, tracker/bag_frame_source.hpp,
-// harness/bag_truth.hpp): a render's and a run's bag read by python3-rosbag (ROS's own client)
+// ROS 1 bags in and out (bags/, harness/outputs/bag_export.hpp, sources/bag_frame_source.hpp,
+// harness/pipeline/bag_truth.hpp): a render's and a run's bag read by python3-rosbag (ROS's own client)
 // and compared with the PNGs and the rig; a run's bag tracked through `bag:` against the run
 // (32FC1: the same estimates; 16UC1: the render's, tracked through `dir:`); a bag written by hand
 // with the rosbag Python API (unsynchronised cameras, a tf chain, encoders on their own clock)
 // tracked and scored; and bad bags, each with its message.
-#include "harness/bag_truth.hpp"
-#include "harness/render_job.hpp"
-#include "harness/run_job.hpp"
-#include "harness/track_job.hpp"
+#include "harness/pipeline/bag_truth.hpp"
+#include "harness/jobs/render_job.hpp"
+#include "harness/jobs/run_job.hpp"
+#include "harness/jobs/track_job.hpp"
 #include "robots/kinematics.hpp"
-#include "tracker/source_uri.hpp"
+#include "sources/source_uri.hpp"
 
 #include "test_util.hpp"
 
@@ -266,21 +266,21 @@ TEST_F(Bags, AHandWrittenBagWithUnsynchronisedCamerasAndItsOwnEncoderClockIsTrac
 TEST_F(Bags, BadBagsAreClearErrorsNamingTheTopicOrJoint) {
   const auto make = [](const std::string& mode) { return Fixture(mode); };
   const std::string nodepth = make("nodepth");
-  EXPECT_EQ(ErrorOf([&] { tracker::OpenFrameSource("bag:" + nodepth); }),
+  EXPECT_EQ(ErrorOf([&] { sources::OpenFrameSource("bag:" + nodepth); }),
             "bag:" + nodepth + ": no depth topic (no sensor_msgs/Image topic in 16UC1 or 32FC1; its image topics: /front/color/image_raw (rgb8), /side/color/image_raw (rgb8))");
   const std::string noinfo = make("noinfo");
-  EXPECT_EQ(ErrorOf([&] { tracker::OpenFrameSource("bag:" + noinfo); }),
+  EXPECT_EQ(ErrorOf([&] { sources::OpenFrameSource("bag:" + noinfo); }),
             "bag:" + noinfo + ": depth topic /front/depth/image_rect_raw has no CameraInfo (no sensor_msgs/CameraInfo on /front/depth/camera_info); give its intrinsics with --camera-info front=FILE");
   const std::string rgb = make("rgb");
-  tracker::SourceOptions pick;
+  sources::SourceOptions pick;
   pick.depth_topics = {"/front/depth/image_rect_raw"};
-  EXPECT_EQ(ErrorOf([&] { tracker::OpenFrameSource("bag:" + rgb, pick); }),
+  EXPECT_EQ(ErrorOf([&] { sources::OpenFrameSource("bag:" + rgb, pick); }),
             "bag:" + rgb + ": topic /front/depth/image_rect_raw: depth encoding 'rgb8' cannot be read (expected 16UC1 in millimetres or 32FC1 in metres)");
   pick.depth_topics = {"/front/depth/points"};
-  EXPECT_EQ(ErrorOf([&] { tracker::OpenFrameSource("bag:" + rgb, pick); }),
+  EXPECT_EQ(ErrorOf([&] { sources::OpenFrameSource("bag:" + rgb, pick); }),
             "bag:" + rgb + ": no topic /front/depth/points (its image topics: /front/color/image_raw, /front/depth/image_rect_raw, /side/color/image_raw, /side/depth/image_rect_raw)");
   const std::string hidden = make("hidden");
-  EXPECT_EQ(ErrorOf([&] { tracker::OpenFrameSource("bag:" + hidden); }),
+  EXPECT_EQ(ErrorOf([&] { sources::OpenFrameSource("bag:" + hidden); }),
             "bag:" + hidden + ": depth topics /front/depth/image_raw, /front/depth/image_rect_raw are all camera 'front': choose the ones to track with --depth-topic TOPIC");
   const std::string badnames = make("badnames");
   EXPECT_EQ(ErrorOf([&] { Track("bag:" + badnames, "track_badnames"); }),
@@ -289,12 +289,12 @@ TEST_F(Bags, BadBagsAreClearErrorsNamingTheTopicOrJoint) {
   const std::string cut = *dir_ / "cut.bag";
   fs::copy_file(*dir_ / "render.bag", cut, fs::copy_options::overwrite_existing);
   fs::resize_file(cut, fs::file_size(cut) / 2);
-  const std::string e = ErrorOf([&] { tracker::OpenFrameSource("bag:" + cut); });
+  const std::string e = ErrorOf([&] { sources::OpenFrameSource("bag:" + cut); });
   EXPECT_EQ(e.rfind("bag " + cut + ": truncated, corrupt or not a ROS 1 bag (a record's data longer than the file at byte ", 0), 0u) << e;
   EXPECT_NE(e.find("); a recording that was cut short may be repaired with `rosbag reindex`"), std::string::npos) << e;
   test::WriteText(*dir_ / "text.bag", "not a bag\n");
-  EXPECT_EQ(ErrorOf([&] { tracker::OpenFrameSource("bag:" + (*dir_ / "text.bag")); }).rfind("bag " + (*dir_ / "text.bag") + ": truncated, corrupt or not a ROS 1 bag (", 0), 0u);
-  EXPECT_EQ(ErrorOf([&] { tracker::OpenFrameSource("bag:" + (*dir_ / "none.bag")); }), "bag " + (*dir_ / "none.bag") + ": no such file");
+  EXPECT_EQ(ErrorOf([&] { sources::OpenFrameSource("bag:" + (*dir_ / "text.bag")); }).rfind("bag " + (*dir_ / "text.bag") + ": truncated, corrupt or not a ROS 1 bag (", 0), 0u);
+  EXPECT_EQ(ErrorOf([&] { sources::OpenFrameSource("bag:" + (*dir_ / "none.bag")); }), "bag " + (*dir_ / "none.bag") + ": no such file");
 }
 
 TEST_F(Bags, TheCommandLineRefusesAnExistingBagAndKeepsWhatAFailedTrackWrote) {

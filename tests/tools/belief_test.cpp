@@ -1,12 +1,12 @@
-// The tracker's belief (tools/harness/belief.hpp): seeded camera errors of exactly the configured
+// The tracker's belief (tools/harness/scenario/belief.hpp): seeded camera errors of exactly the configured
 // size, explicit offsets composed exactly, capture delays rendered at their own instant (two
 // routes to one frame), latency scored against the later truth, exact messages for bad values,
 // and the accuracy a wrong belief costs.
-#include "harness/belief.hpp"
-#include "harness/run_job.hpp"
-#include "harness/sim_frame_source.hpp"
-#include "harness/sim_frames.hpp"
-#include "sim/scene_builder.hpp"
+#include "harness/scenario/belief.hpp"
+#include "harness/jobs/run_job.hpp"
+#include "harness/pipeline/sim_frame_source.hpp"
+#include "harness/pipeline/sim_frames.hpp"
+#include "sim/render/scene_builder.hpp"
 #include "test_util.hpp"
 
 #include <gtest/gtest.h>

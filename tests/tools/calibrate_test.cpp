@@ -1,4 +1,4 @@
-#include "harness/calibrate_job.hpp"
+#include "harness/jobs/calibrate_job.hpp"
 
 #include "test_util.hpp"
 

@@ -1,5 +1,5 @@
 // The command line as users and scripts see it: exit codes, stdout JSON, stderr messages.
-#include "harness/output_dir.hpp"
+#include "harness/outputs/output_dir.hpp"
 #include "test_util.hpp"
 
 #include <gtest/gtest.h>

@@ -1,10 +1,10 @@
-// Closed-loop runs (tools/harness/closed_loop.hpp; docs/servo.md, docs/safety.md): servoing
+// Closed-loop runs (tools/harness/pipeline/closed_loop.hpp; docs/servo.md, docs/safety.md): servoing
 // removes a hidden encoder offset to within the tracker's accuracy while the open-loop robot keeps
 // it; a lost track stops the robot; the person scenario stops before contact with safety on and
 // makes contact with it off; no false stop on paper_2xr200; lockstep is byte-identical; bad
 // servo:/safety: input names its key.
-#include "harness/closed_loop.hpp"
-#include "harness/run_job.hpp"
+#include "harness/pipeline/closed_loop.hpp"
+#include "harness/jobs/run_job.hpp"
 
 #include "test_util.hpp"
 

@@ -1,4 +1,4 @@
-#include "harness/joint_args.hpp"
+#include "harness/scenario/joint_args.hpp"
 #include "robots/urdf_loader.hpp"
 #include "test_util.hpp"
 

@@ -1,5 +1,5 @@
-#include "harness/model_report.hpp"
-#include "harness/robot_args.hpp"
+#include "harness/jobs/model_job.hpp"
+#include "harness/scenario/robot_args.hpp"
 #include "robots/surface_cloud.hpp"
 #include "test_util.hpp"
 

@@ -1,6 +1,6 @@
-// A run owns its --out (harness/output_dir.hpp): a fresh folder renamed in when complete, a
+// A run owns its --out (harness/outputs/output_dir.hpp): a fresh folder renamed in when complete, a
 // refused non-empty folder, a failed run kept aside, names that cannot leave their folder.
-#include "harness/output_dir.hpp"
+#include "harness/outputs/output_dir.hpp"
 #include "test_util.hpp"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
-// Where a plot's legend goes (harness/plot_legend.hpp): a free inside corner of the plot area,
+// Where a plot's legend goes (harness/outputs/plot_legend.hpp): a free inside corner of the plot area,
 // else outside it; and in the drawn PNG no series pixel under the legend.
-#include "harness/plot.hpp"
-#include "harness/plot_legend.hpp"
+#include "harness/outputs/plot.hpp"
+#include "harness/outputs/plot_legend.hpp"
 #include "test_util.hpp"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // The PNG line-plot writer: size, series colours, NaN handling, determinism, errors.
-#include "harness/plot.hpp"
+#include "harness/outputs/plot.hpp"
 #include "test_util.hpp"
 
 #include <gtest/gtest.h>

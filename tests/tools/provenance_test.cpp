@@ -1,8 +1,9 @@
-// summary.json's provenance (harness/provenance.hpp): a command line the shell reads back,
+// summary.json's provenance (harness/outputs/provenance.hpp): a command line the shell reads back,
 // the YAML document as JSON with YAML's own scalar types, and the build's commit and version.
-#include "harness/provenance.hpp"
-#include "harness/sweep_collect.hpp"
-#include "harness/sweep_table.hpp"
+#include "harness/outputs/provenance.hpp"
+#include "harness/scenario/yaml_json.hpp"
+#include "harness/sweep/collect.hpp"
+#include "harness/sweep/sweep_csv.hpp"
 
 #include "test_util.hpp"
 

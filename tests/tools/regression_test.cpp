@@ -1,5 +1,5 @@
 // The CI regression check: tolerances, lost tracks, missing runs, baseline round trip.
-#include "harness/regression.hpp"
+#include "harness/sweep/regression.hpp"
 #include "test_util.hpp"
 
 #include <gtest/gtest.h>

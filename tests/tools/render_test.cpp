@@ -1,5 +1,5 @@
 // `armsight render`: outputs, determinism, scenario errors.
-#include "tracker/dir_frame_source.hpp"
+#include "sources/dir_frame_source.hpp"
 #include "test_util.hpp"
 
 #include <gtest/gtest.h>
@@ -55,7 +55,7 @@ TEST(Render, DepthPngHoldsMillimetres) {
                   "position: [1.5, 0, 0.5], look_at: [0, 0, 0.3]}\n");
   ASSERT_EQ(RunCommand(Armsight() + " render " + (dir / "s.yaml") + " --out " + (dir / "o")).exit_code, 0);
   // Read back as the dir: source reads it (the size checked against 640 x 480).
-  const std::vector<float> d = tracker::ReadDepthPngMm(dir / "o/c/depth_000000.png", 640, 480);
+  const std::vector<float> d = sources::ReadDepthPngMm(dir / "o/c/depth_000000.png", 640, 480);
   // The table top under the camera's centre ray and the robot: depths between 1 and 2 m.
   int valid = 0;
   for (float z : d) {

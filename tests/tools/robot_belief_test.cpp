@@ -1,12 +1,12 @@
-// The robot part of the tracker's belief (tools/harness/robot_belief.hpp) and calibration in the
+// The robot part of the tracker's belief (tools/harness/scenario/robot_belief.hpp) and calibration in the
 // loop (belief_calibration.hpp): a joint-zero error is exactly an offset of that joint (two
 // routes to one pose), link errors have exactly their size, unmodelled objects reach the
 // rendered robot only, bad values are named, the calibrated poses are what the calibration
 // finds, and a wrong robot costs joint accuracy but not the TCP's.
-#include "harness/belief_calibration.hpp"
-#include "harness/run_job.hpp"
-#include "harness/scenario.hpp"
-#include "harness/sim_frames.hpp"
+#include "harness/pipeline/belief_calibration.hpp"
+#include "harness/jobs/run_job.hpp"
+#include "harness/scenario/scenario.hpp"
+#include "harness/pipeline/sim_frames.hpp"
 #include "robots/gravity.hpp"
 #include "robots/kinematics.hpp"
 #include "test_util.hpp"

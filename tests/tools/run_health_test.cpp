@@ -1,6 +1,6 @@
-// Whether a run's result can be trusted as a whole (harness/run_health.hpp): what each camera
+// Whether a run's result can be trusted as a whole (harness/pipeline/run_health.hpp): what each camera
 // saw, and whether the tracker ever held the robot.
-#include "harness/run_health.hpp"
+#include "harness/pipeline/run_health.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
-// `armsight run` (tools/harness/run_job.hpp): a short piece of the paper scenario tracked and
+// `armsight run` (tools/harness/jobs/run_job.hpp): a short piece of the paper scenario tracked and
 // scored, byte-identical outputs in lockstep, dropped frames in realtime with a slowdown, both
 // trackers by name, and the CLI's --set and errors; the TCP trajectories (TUM), the joints in
 // radians and summary.json's provenance.
-#include "harness/run_job.hpp"
+#include "harness/jobs/run_job.hpp"
 
 #include "robots/kinematics.hpp"
 
@@ -63,7 +63,7 @@ int CsvRows(const std::string& path) {
 }
 
 TEST(Run, TheTrackerThreadsAreCappedByTheRunsShareOfTheCoresAndLeaveTheEstimatesAlone) {
-  // LP_NUM_THREADS is what a sweep gives each of its --jobs runs (harness/host_info.hpp).
+  // LP_NUM_THREADS is what a sweep gives each of its --jobs runs (harness/pipeline/host_info.hpp).
   TempDir dir;
   const char* was = std::getenv("LP_NUM_THREADS");
   const std::string saved = was ? was : "";

@@ -1,6 +1,6 @@
-// Scenario files (tools/harness/scenario.hpp, scenario_tree.hpp): `extends`, `--set`, the
+// Scenario files (tools/harness/scenario/scenario.hpp, scenario_tree.hpp): `extends`, `--set`, the
 // bundled scenarios, and messages that name the file, line and key.
-#include "harness/scenario.hpp"
+#include "harness/scenario/scenario.hpp"
 
 #include "test_util.hpp"
 

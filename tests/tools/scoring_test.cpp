@@ -1,9 +1,9 @@
-// Scoring records against ground truth (harness/scoring.hpp), on its own: RMS and maximum per
+// Scoring records against ground truth (harness/pipeline/scoring.hpp), on its own: RMS and maximum per
 // joint, the TCP error against the geometry of a rotation about the base axis, frame counts,
 // lost events, records without truth, percentiles.
-#include "harness/bound_outputs.hpp"
-#include "harness/robot_args.hpp"
-#include "harness/scoring.hpp"
+#include "harness/outputs/cramer_rao_outputs.hpp"
+#include "harness/scenario/robot_args.hpp"
+#include "harness/pipeline/scoring.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

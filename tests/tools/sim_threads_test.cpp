@@ -1,8 +1,8 @@
 // Simulated cameras in threads of their own (as the simulated OpenNI2 device serves them, one
-// stream thread per camera; as `run` captures a frame set's cameras, harness/parallel_capture.hpp):
+// stream thread per camera; as `run` captures a frame set's cameras, harness/pipeline/parallel_capture.hpp):
 // each gives exactly the frames it gives alone.
-#include "harness/parallel_capture.hpp"
-#include "harness/sim_frame_source.hpp"
+#include "harness/pipeline/parallel_capture.hpp"
+#include "harness/pipeline/sim_frame_source.hpp"
 #include "test_util.hpp"
 
 #include <gtest/gtest.h>

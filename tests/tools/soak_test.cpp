@@ -3,10 +3,10 @@
 // resident set may not grow by more than a few kB per frame after the first N (a leaked depth
 // image is 691 kB per camera and frame, a leaked link cloud ~100 kB), and the tracker's points
 // and iterations per frame late in the run may not exceed those early on.
-#include "harness/resource_log.hpp"
-#include "harness/run_job.hpp"
-#include "harness/sim_frame_source.hpp"
-#include "harness/tracking_loop.hpp"
+#include "harness/outputs/resources_csv.hpp"
+#include "harness/jobs/run_job.hpp"
+#include "harness/pipeline/sim_frame_source.hpp"
+#include "harness/pipeline/tracking_loop.hpp"
 #include "test_util.hpp"
 #include "tracker/tracker_factory.hpp"
 

@@ -1,10 +1,10 @@
 // The sweep engine under faults: runs killed at random, a killed sweep, a full disk, a cut or
 // corrupt sweep.csv; resume finishes with no run lost or repeated, or says what is wrong.
 
-#include "harness/output_dir.hpp"
-#include "harness/sweep_report.hpp"
-#include "harness/sweep_runner.hpp"
-#include "harness/sweep_spec.hpp"
+#include "harness/outputs/output_dir.hpp"
+#include "harness/sweep/report.hpp"
+#include "harness/sweep/runner.hpp"
+#include "harness/sweep/sweep_file.hpp"
 #include "sweep_test_util.hpp"
 #include "test_util.hpp"
 

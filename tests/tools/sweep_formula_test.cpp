@@ -1,9 +1,9 @@
-// Sweep axes with ranges and formulas (tools/harness/sweep_formula.hpp): the arithmetic against
+// Sweep axes with ranges and formulas (tools/harness/sweep/axis_formula.hpp): the arithmetic against
 // hand-computed values, range spacing, the --set text each run gets, and exact messages.
-#include "harness/sweep_formula.hpp"
-#include "harness/sweep_report.hpp"
-#include "harness/sweep_spec.hpp"
-#include "harness/sweep_table.hpp"
+#include "harness/sweep/axis_formula.hpp"
+#include "harness/sweep/report.hpp"
+#include "harness/sweep/sweep_file.hpp"
+#include "harness/sweep/sweep_csv.hpp"
 
 #include "test_util.hpp"
 

@@ -1,7 +1,8 @@
 // A sweep on another scheduler: `sweep --list` commands run by GNU parallel and gathered by
 // `sweep --collect` give the same sweep.csv, byte for byte, as `armsight sweep` itself (two
 // routes to one table); what --collect does with missing and failed runs; shell quoting.
-#include "harness/sweep_collect.hpp"
+#include "harness/outputs/provenance.hpp"
+#include "harness/sweep/collect.hpp"
 #include "test_util.hpp"
 
 #include <gtest/gtest.h>

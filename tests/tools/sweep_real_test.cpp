@@ -1,7 +1,7 @@
 // `armsight sweep` with real `armsight run` children (the engine's own tests use a stub runner):
 // a sweep killed with kill -9 after its first row and resumed ends with the same sweep.csv,
 // byte for byte, as an uninterrupted one.
-#include "harness/sweep_table.hpp"
+#include "harness/sweep/sweep_csv.hpp"
 #include "test_util.hpp"
 
 #include <gtest/gtest.h>

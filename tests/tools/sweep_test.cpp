@@ -1,11 +1,11 @@
 // The sweep engine against a stub runner (armsight-stub-run): grid, shards, jobs, kill -9 and
 // --resume, merge, errors, report; and the `armsight sweep` command line.
 
-#include "harness/output_dir.hpp"
-#include "harness/sweep_report.hpp"
-#include "harness/sweep_merge.hpp"
-#include "harness/sweep_runner.hpp"
-#include "harness/sweep_spec.hpp"
+#include "harness/outputs/output_dir.hpp"
+#include "harness/sweep/report.hpp"
+#include "harness/sweep/merge.hpp"
+#include "harness/sweep/runner.hpp"
+#include "harness/sweep/sweep_file.hpp"
 #include "sweep_test_util.hpp"
 #include "test_util.hpp"
 

@@ -2,7 +2,7 @@
 // runner (armsight-stub-run), its options, and a row count.
 #pragma once
 
-#include "harness/sweep_runner.hpp"
+#include "harness/sweep/runner.hpp"
 #include "test_util.hpp"
 
 #include <algorithm>

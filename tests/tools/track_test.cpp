@@ -1,17 +1,17 @@
-// `armsight track` (harness/track_job.hpp) on a `dir:` render of a scenario: the rig round trip
+// `armsight track` (harness/jobs/track_job.hpp) on a `dir:` render of a scenario: the rig round trip
 // (cameras.yaml read back as a rig), the estimates matching `armsight run` of the same scenario
 // to the depth quantisation, scoring against the render's truth.csv, and bad input: a rig
 // without a camera, a corrupt frame part-way (everything before it written), Ctrl-C.
-#include "harness/frame_writer.hpp"
-#include "harness/render_job.hpp"
-#include "harness/run_job.hpp"
-#include "harness/sim_frame_source.hpp"
-#include "harness/track_job.hpp"
-#include "harness/tracking_loop.hpp"
-#include "tracker/source_uri.hpp"
+#include "harness/outputs/camera_frame_files.hpp"
+#include "harness/jobs/render_job.hpp"
+#include "harness/jobs/run_job.hpp"
+#include "harness/pipeline/sim_frame_source.hpp"
+#include "harness/jobs/track_job.hpp"
+#include "harness/pipeline/tracking_loop.hpp"
+#include "sources/source_uri.hpp"
 #include "tracker/tracker_factory.hpp"
 #include "robots/kinematics.hpp"
-#include "sim/camera_rig.hpp"
+#include "sim/cameras/camera_rig.hpp"
 
 #include "test_util.hpp"
 
@@ -217,11 +217,11 @@ TEST_F(TrackDir, WritesTheTcpTrajectoriesJointsInRadiansAndItsSettingsAsProvenan
 }
 
 /// The simulator's frames with the depth rounded to whole millimetres, as a 16-bit PNG holds it.
-class MillimetreSource : public tracker::FrameSource {
+class MillimetreSource : public sources::FrameSource {
  public:
   explicit MillimetreSource(const Scenario& s) : sim_(s) {}
   std::string Describe() const override { return "mm:" + sim_.Describe(); }
-  const std::vector<tracker::SourceCamera>& Cameras() const override { return sim_.Cameras(); }
+  const std::vector<sources::SourceCamera>& Cameras() const override { return sim_.Cameras(); }
   std::optional<tracker::FrameSet> Next() override {
     std::optional<tracker::FrameSet> set = sim_.Next();
     if (!set) return set;
@@ -242,14 +242,14 @@ class MillimetreSource : public tracker::FrameSource {
 TEST_F(TrackDir, TheRenderTrackedIsTheRunsFramesRoundedToMillimetres) {
   // Two routes to one result: the dir: source reading the render, and the simulator's own frames
   // rounded to mm in memory, tracked by the same tracker from the same start.
-  auto track = [&](tracker::FrameSource& source) {
+  auto track = [&](sources::FrameSource& source) {
     std::unique_ptr<tracker::Tracker> t = tracker::MakeTracker(scenario_->robot, scenario_->tracker.config);
     const Eigen::VectorXd q0 = scenario_->trajectory->Position(0);
     t->Reset(q0);
     return RunTrackingLoop(source, *t, q0, {});
   };
   MillimetreSource mm(*scenario_);
-  std::unique_ptr<tracker::FrameSource> dir = tracker::OpenFrameSource("dir:" + (*dir_ / "render"));
+  std::unique_ptr<sources::FrameSource> dir = sources::OpenFrameSource("dir:" + (*dir_ / "render"));
   const LoopResult a = track(mm), b = track(*dir);
   ASSERT_EQ(a.records.size(), 16u);
   ASSERT_EQ(b.records.size(), 16u);
@@ -364,9 +364,9 @@ TEST_F(TrackDir, CameraInfoOverridesAndMustNameACameraOfTheSource) {
   CameraIntrinsics K = scenario_->cameras[0].intrinsics;
   K.fx *= 1.02;
   WriteCameraInfo(*dir_ / "front_info.yaml", "r200_front", K);
-  tracker::SourceOptions so;
+  sources::SourceOptions so;
   so.camera_info["r200_front"] = *dir_ / "front_info.yaml";
-  std::unique_ptr<tracker::FrameSource> s = tracker::OpenFrameSource("dir:" + (*dir_ / "render"), so);
+  std::unique_ptr<sources::FrameSource> s = sources::OpenFrameSource("dir:" + (*dir_ / "render"), so);
   EXPECT_DOUBLE_EQ(s->Next()->frames[0].intrinsics.fx, K.fx);
   EXPECT_DOUBLE_EQ(s->Cameras()[1].intrinsics.fx, scenario_->cameras[1].intrinsics.fx);
   const auto r = test::RunCommand(test::Armsight() + " track --source dir:" + (*dir_ / "render") + " --camera-info r200_back=" +

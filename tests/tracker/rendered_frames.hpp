@@ -4,8 +4,8 @@
 #include "robots/kinematics.hpp"
 #include "robots/tool_mount.hpp"
 #include "robots/urdf_loader.hpp"
-#include "sim/camera_capture.hpp"
-#include "sim/scene_builder.hpp"
+#include "sim/cameras/camera_capture.hpp"
+#include "sim/render/scene_builder.hpp"
 #include "test_util.hpp"
 #include "tracker/depth_frame.hpp"
 

@@ -1,8 +1,8 @@
 #pragma once
 /// @file `--bag FILE.bag` and `--bag-depth` of `armsight render` and `armsight run`
-/// (harness/bag_export.hpp).
+/// (harness/outputs/bag_export.hpp).
 
-#include "harness/bag_export.hpp"
+#include "harness/outputs/bag_export.hpp"
 
 #include <CLI/CLI.hpp>
 

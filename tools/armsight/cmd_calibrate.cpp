@@ -2,7 +2,7 @@
 #include "armsight/cli_checks.hpp"
 #include "armsight/progress_line.hpp"
 
-#include "harness/calibrate_job.hpp"
+#include "harness/jobs/calibrate_job.hpp"
 
 #include <cstdio>
 #include <filesystem>

@@ -1,7 +1,7 @@
 #include "armsight/commands.hpp"
 #include "armsight/cli_checks.hpp"
 
-#include "harness/robot_args.hpp"
+#include "harness/scenario/robot_args.hpp"
 #include "robots/dh_check.hpp"
 #include "robots/robot_checks.hpp"
 #include "robots/urdf_loader.hpp"

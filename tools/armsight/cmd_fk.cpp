@@ -1,8 +1,8 @@
 #include "armsight/commands.hpp"
 
-#include "harness/fk_json.hpp"
-#include "harness/joint_args.hpp"
-#include "harness/robot_args.hpp"
+#include "harness/outputs/fk_json.hpp"
+#include "harness/scenario/joint_args.hpp"
+#include "harness/scenario/robot_args.hpp"
 
 #include <iostream>
 

@@ -1,9 +1,9 @@
 #include "armsight/commands.hpp"
 #include "armsight/cli_checks.hpp"
 
-#include "harness/joint_args.hpp"
-#include "harness/model_report.hpp"
-#include "harness/robot_args.hpp"
+#include "harness/scenario/joint_args.hpp"
+#include "harness/jobs/model_job.hpp"
+#include "harness/scenario/robot_args.hpp"
 
 #include <filesystem>
 #include <iostream>

@@ -2,7 +2,7 @@
 #include "armsight/cli_checks.hpp"
 #include "armsight/progress_line.hpp"
 
-#include "tracker/openni2_recorder.hpp"
+#include "sources/openni2_recorder.hpp"
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -40,12 +40,12 @@ std::function<void(long)> RecordProgress(const std::string& name, long total) {
 
 // One child process: `armsight record` of one device, its stdout read through a pipe.
 struct Child {
-  tracker::RecordTarget target;
+  sources::RecordTarget target;
   pid_t pid = -1;
   FILE* out = nullptr;
 };
 
-Child StartChild(const tracker::RecordTarget& t, const Args& a) {
+Child StartChild(const sources::RecordTarget& t, const Args& a) {
   std::vector<std::string> args = {"/proc/self/exe", "record", "--source", "openni2:" + t.uri, "--out", t.file,
                                    "--frames", std::to_string(a.frames), "--speed", a.speed,
                                    "--timeout", std::to_string(a.timeout_s), "--progress-name", t.camera};
@@ -70,14 +70,14 @@ Child StartChild(const tracker::RecordTarget& t, const Args& a) {
   return {t, pid, ::fdopen(fds[0], "r")};
 }
 
-// Several devices: one process each (tracker/openni2_recorder.hpp says why), in parallel.
-tracker::RecordSummary RecordInProcesses(const std::vector<tracker::RecordTarget>& targets, const Args& a) {
+// Several devices: one process each (sources/openni2_recorder.hpp says why), in parallel.
+sources::RecordSummary RecordInProcesses(const std::vector<sources::RecordTarget>& targets, const Args& a) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::filesystem::path dir = std::filesystem::path(targets.front().file).parent_path();
   std::filesystem::create_directories(dir);
   std::vector<Child> children;
   for (const auto& t : targets) children.push_back(StartChild(t, a));
-  tracker::RecordSummary sum;
+  sources::RecordSummary sum;
   sum.frames = -1;
   std::string failed;
   for (Child& c : children) {
@@ -131,7 +131,7 @@ void AddRecord(CLI::App& app) {
     if (args->source.compare(0, scheme.size(), scheme) != 0) {
       throw std::invalid_argument("--source: expected openni2:[URI|any], got '" + args->source + "'");
     }
-    tracker::RecordOptions o;
+    sources::RecordOptions o;
     o.device = args->source.substr(scheme.size());
     o.out = args->out;
     o.frames = args->frames;
@@ -146,17 +146,17 @@ void AddRecord(CLI::App& app) {
       }
       if (!(o.speed > 0) || !std::isfinite(o.speed)) throw std::invalid_argument("--speed: expected a number > 0 or max, got '" + args->speed + "'");
     }
-    tracker::RecordSummary s;
+    sources::RecordSummary s;
     if (args->progress_name.empty()) {
-      const std::vector<tracker::RecordTarget> targets = tracker::PlanRecording(o);
+      const std::vector<sources::RecordTarget> targets = sources::PlanRecording(o);
       if (targets.size() > 1) {
         s = RecordInProcesses(targets, *args);
       } else {
         o.device = targets.front().uri;
-        s = tracker::RecordOni(o, RecordProgress("", o.frames));
+        s = sources::RecordOni(o, RecordProgress("", o.frames));
       }
     } else {
-      s = tracker::RecordOni(o, RecordProgress(args->progress_name, o.frames));
+      s = sources::RecordOni(o, RecordProgress(args->progress_name, o.frames));
     }
     std::printf("recorded %ld frame set(s) of %zu camera(s) in %.1f s (%.1f sets/s)\n", s.frames, s.cameras.size(), s.seconds,
                 s.seconds > 0 ? s.frames / s.seconds : 0.0);

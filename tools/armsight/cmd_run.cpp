@@ -3,8 +3,8 @@
 #include "armsight/cli_checks.hpp"
 #include "armsight/progress_line.hpp"
 
-#include "harness/run_job.hpp"
-#include "harness/scenario.hpp"
+#include "harness/jobs/run_job.hpp"
+#include "harness/scenario/scenario.hpp"
 
 #include <cstdio>
 #include <filesystem>

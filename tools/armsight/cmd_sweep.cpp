@@ -2,13 +2,13 @@
 #include "armsight/cli_checks.hpp"
 #include "armsight/progress_line.hpp"
 
-#include "harness/host_info.hpp"
-#include "harness/regression.hpp"
-#include "harness/sweep_collect.hpp"
-#include "harness/sweep_report.hpp"
-#include "harness/sweep_merge.hpp"
-#include "harness/sweep_runner.hpp"
-#include "harness/sweep_spec.hpp"
+#include "harness/pipeline/host_info.hpp"
+#include "harness/sweep/regression.hpp"
+#include "harness/sweep/collect.hpp"
+#include "harness/sweep/report.hpp"
+#include "harness/sweep/merge.hpp"
+#include "harness/sweep/runner.hpp"
+#include "harness/sweep/sweep_file.hpp"
 
 #include <unistd.h>
 
@@ -47,6 +47,8 @@ std::string SweepProgressText(const std::string& name, const harness::SweepProgr
 
 }  // namespace
 
+// Long (over ~80 lines) on purpose: a flat list of the subcommand's flags and its one callback;
+// split, its --help text would be scattered.
 void AddSweep(CLI::App& app) {
   struct Args {
     std::string sweep;

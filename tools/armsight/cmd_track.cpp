@@ -2,7 +2,7 @@
 #include "armsight/cli_checks.hpp"
 #include "armsight/progress_line.hpp"
 
-#include "harness/track_job.hpp"
+#include "harness/jobs/track_job.hpp"
 
 #include <unistd.h>
 
@@ -22,6 +22,8 @@ extern "C" void OnInterrupt(int) { g_stop = true; }
 
 }  // namespace
 
+// Long (over ~80 lines) on purpose: a flat list of the subcommand's flags and its one callback;
+// split, its --help text would be scattered.
 void AddTrack(CLI::App& app) {
   struct Args {
     harness::TrackOptions o;

@@ -1,6 +1,6 @@
 #pragma once
 // Each subcommand registers its options and its callback on the app.
-#include "harness/output_dir.hpp"
+#include "harness/outputs/output_dir.hpp"
 
 #include <CLI/CLI.hpp>
 

@@ -1,7 +1,7 @@
 // armsight: simulation-and-test harness for depth-based robot joint tracking.
 #include "armsight/commands.hpp"
-#include "harness/provenance.hpp"
-#include "sim/frame_memory.hpp"
+#include "harness/outputs/provenance.hpp"
+#include "sim/render/frame_memory.hpp"
 
 #include <csignal>
 #include <iostream>

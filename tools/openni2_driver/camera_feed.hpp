@@ -2,7 +2,7 @@
 /// @file What one simulated OpenNI2 device serves: one camera's depth frames, produced on the
 /// device's own thread (scenario_feed.hpp: rendered; dir_feed.hpp: read from a folder).
 
-#include "tracker/frame_source.hpp"
+#include "sources/frame_source.hpp"
 
 #include <optional>
 #include <string>
@@ -13,7 +13,7 @@ class CameraFeed {
  public:
   virtual ~CameraFeed() = default;
   /// The camera: name, intrinsics, rate.
-  virtual const tracker::SourceCamera& Camera() const = 0;
+  virtual const sources::SourceCamera& Camera() const = 0;
   /// The device's URI: armsight-sim://<scenario file or folder>#<camera>.
   virtual std::string Uri() const = 0;
   /// The next frame (depth in m, time in s of sim time); std::nullopt after the last one.

@@ -19,7 +19,7 @@ OniStatus Put(void* data, int* size, const T& value) {
 
 }  // namespace
 
-OniVideoMode SimDepthStream::ModeOf(const tracker::SourceCamera& camera, const SimDriverConfig& config) {
+OniVideoMode SimDepthStream::ModeOf(const sources::SourceCamera& camera, const SimDriverConfig& config) {
   OniVideoMode m{};
   m.pixelFormat = config.shift_format   ? ONI_PIXEL_FORMAT_SHIFT_9_2
                   : config.format_100um ? ONI_PIXEL_FORMAT_DEPTH_100_UM
@@ -30,7 +30,7 @@ OniVideoMode SimDepthStream::ModeOf(const tracker::SourceCamera& camera, const S
   return m;
 }
 
-SimDepthStream::SimDepthStream(const tracker::SourceCamera& camera, FeedFactory make_feed, const SimDriverConfig& config,
+SimDepthStream::SimDepthStream(const sources::SourceCamera& camera, FeedFactory make_feed, const SimDriverConfig& config,
                                oni::driver::DriverServices& services, double speed)
     : camera_(camera), make_feed_(std::move(make_feed)), config_(config), services_(services),
       mode_(ModeOf(camera, config)), speed_(speed) {}

@@ -33,7 +33,7 @@ class SimDepthStream : public oni::driver::StreamBase {
   using FeedFactory = std::function<std::unique_ptr<CameraFeed>()>;
   /// `camera`: what the feed will serve (for the video mode and field of view before the first
   /// frame); `make_feed` is called on the stream's thread when it first starts.
-  SimDepthStream(const tracker::SourceCamera& camera, FeedFactory make_feed, const SimDriverConfig& config,
+  SimDepthStream(const sources::SourceCamera& camera, FeedFactory make_feed, const SimDriverConfig& config,
                  oni::driver::DriverServices& services, double speed);
   ~SimDepthStream() override;
 
@@ -51,7 +51,7 @@ class SimDepthStream : public oni::driver::StreamBase {
 
   /// The one video mode: the camera's resolution and rate, depth in mm (or SHIFT_9_2 when the
   /// configuration asks for it).
-  static OniVideoMode ModeOf(const tracker::SourceCamera& camera, const SimDriverConfig& config);
+  static OniVideoMode ModeOf(const sources::SourceCamera& camera, const SimDriverConfig& config);
 
  private:
   void Run();
@@ -59,7 +59,7 @@ class SimDepthStream : public oni::driver::StreamBase {
   void Deliver(const tracker::DepthFrame& frame);
   void Log(const std::string& message);
 
-  tracker::SourceCamera camera_;
+  sources::SourceCamera camera_;
   FeedFactory make_feed_;
   SimDriverConfig config_;
   oni::driver::DriverServices& services_;

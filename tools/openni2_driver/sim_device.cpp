@@ -5,7 +5,7 @@
 
 namespace armsight::openni2_driver {
 
-SimDevice::SimDevice(const tracker::SourceCamera& camera, SimDepthStream::FeedFactory make_feed, const SimDriverConfig& config,
+SimDevice::SimDevice(const sources::SourceCamera& camera, SimDepthStream::FeedFactory make_feed, const SimDriverConfig& config,
                      oni::driver::DriverServices& services)
     : camera_(camera), make_feed_(std::move(make_feed)), config_(config), services_(services),
       mode_(SimDepthStream::ModeOf(camera, config)) {

@@ -13,7 +13,7 @@ namespace armsight::openni2_driver {
 
 class SimDevice : public oni::driver::DeviceBase {
  public:
-  SimDevice(const tracker::SourceCamera& camera, SimDepthStream::FeedFactory make_feed, const SimDriverConfig& config,
+  SimDevice(const sources::SourceCamera& camera, SimDepthStream::FeedFactory make_feed, const SimDriverConfig& config,
             oni::driver::DriverServices& services);
   ~SimDevice() override;
 
@@ -26,7 +26,7 @@ class SimDevice : public oni::driver::DeviceBase {
   OniStatus tryManualTrigger() override;
 
  private:
-  tracker::SourceCamera camera_;
+  sources::SourceCamera camera_;
   SimDepthStream::FeedFactory make_feed_;
   SimDriverConfig config_;
   oni::driver::DriverServices& services_;

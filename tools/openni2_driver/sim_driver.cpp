@@ -1,7 +1,7 @@
 // The OpenNI2 driver entry: libArmsightSim.so.0 (sim_driver_config.hpp: the environment;
 // docs/openni2.md). One device per camera of ARMSIGHT_SIM_SCENARIO (or ARMSIGHT_SIM_DIR), listed
 // when OpenNI2 initialises. Nothing is thrown across OpenNI2's C API: errors go to its error log.
-#include "harness/scenario.hpp"
+#include "harness/scenario/scenario.hpp"
 #include "openni2_driver/dir_feed.hpp"
 #include "openni2_driver/oni_driver_api.hpp"
 #include "openni2_driver/scenario_feed.hpp"
@@ -19,7 +19,7 @@ namespace {
 
 struct Camera {
   OniDeviceInfo info{};
-  tracker::SourceCamera camera;
+  sources::SourceCamera camera;
   SimDepthStream::FeedFactory make_feed;
 };
 
@@ -36,7 +36,7 @@ class SimDriver : public oni::driver::DriverBase {
         auto scenario = std::make_shared<const harness::Scenario>(harness::LoadScenario(config_.scenario, config_.overrides));
         for (size_t i = 0; i < scenario->cameras.size(); ++i) {
           const int index = static_cast<int>(i);
-          tracker::SourceCamera c;
+          sources::SourceCamera c;
           c.name = scenario->cameras[i].name;
           c.intrinsics = scenario->cameras[i].intrinsics;
           c.rate_hz = scenario->cameras[i].rate_hz;
@@ -85,7 +85,7 @@ class SimDriver : public oni::driver::DriverBase {
   void shutdown() override { cameras_.clear(); }
 
  private:
-  void Add(const tracker::SourceCamera& camera, const std::string& uri, SimDepthStream::FeedFactory make_feed) {
+  void Add(const sources::SourceCamera& camera, const std::string& uri, SimDepthStream::FeedFactory make_feed) {
     auto c = std::make_unique<Camera>();
     std::snprintf(c->info.uri, sizeof(c->info.uri), "%s", uri.c_str());
     std::snprintf(c->info.name, sizeof(c->info.name), "%s", camera.name.c_str());

@@ -1,0 +1,16 @@
+#pragma once
+/// @file The sensor parameters as a scenario spells them (`sensor: {structured_light: {...}}`,
+/// `tof: {...}`): key, member, unit and range of each (config/field.hpp), for reading and for
+/// ValidateOrThrow alike.
+
+#include "config/field.hpp"
+#include "sim/sensors/sensor_model.hpp"
+
+#include <vector>
+
+namespace armsight::sim {
+
+const std::vector<config::Field<StructuredLightParams>>& StructuredLightFields();
+const std::vector<config::Field<TofParams>>& TofFields();
+
+}  // namespace armsight::sim
