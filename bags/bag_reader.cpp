@@ -39,17 +39,21 @@ struct BagReader::Impl {
 
 BagReader::BagReader(const std::string& path) : path_(path), impl_(std::make_unique<Impl>()) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw std::runtime_error("bag " + path + ": no such file");
-  CheckBagStructure(path);  // rosbag trusts the file's offsets: a corrupt one would make it read out of bounds
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw std::runtime_error("bag " + path + ": no such file");
+  CheckBagStructure(
+      path);  // rosbag trusts the file's offsets: a corrupt one would make it read out of bounds
   try {
     impl_->bag.open(path, rosbag::bagmode::Read);
   } catch (const rosbag::BagUnindexedException&) {
-    throw std::runtime_error("bag " + path + ": truncated or not closed (it has no index; `rosbag reindex` repairs it)");
+    throw std::runtime_error(
+        "bag " + path + ": truncated or not closed (it has no index; `rosbag reindex` repairs it)");
   } catch (const ros::Exception& e) {
     // A recording cut short loses its index at the end (`rosbag reindex` rebuilds it from the
     // chunks that are whole); anything else is not a ROS 1 bag.
-    throw std::runtime_error("bag " + path + ": truncated, corrupt or not a ROS 1 bag (" + e.what() +
-                             "); a recording that was cut short may be repaired with `rosbag reindex`");
+    throw std::runtime_error(
+        "bag " + path + ": truncated, corrupt or not a ROS 1 bag (" + e.what() +
+        "); a recording that was cut short may be repaired with `rosbag reindex`");
   }
   try {
     rosbag::View all(impl_->bag);
@@ -59,7 +63,8 @@ BagReader::BagReader(const std::string& path) : path_(path), impl_(std::make_uni
       t.topic = c->topic;
       t.datatype = c->datatype;
     }
-    for (auto& [name, t] : topics) t.messages = static_cast<long>(rosbag::View(impl_->bag, rosbag::TopicQuery(name)).size());
+    for (auto& [name, t] : topics)
+      t.messages = static_cast<long>(rosbag::View(impl_->bag, rosbag::TopicQuery(name)).size());
     for (auto& [name, t] : topics) topics_.push_back(t);
   } catch (const ros::Exception& e) {
     throw std::runtime_error("bag " + path + ": cannot read its index: " + e.what());
@@ -80,18 +85,22 @@ namespace {
 /// Calls f(message) for every message of `topic` of type Msg; throws naming the topic when one
 /// is of another type.
 template <class Msg, class F>
-void ForEach(rosbag::Bag& bag, const std::string& path, const std::string& topic, const char* type, F&& f) {
+void ForEach(rosbag::Bag& bag, const std::string& path, const std::string& topic, const char* type,
+             F&& f) {
   try {
     rosbag::View view(bag, rosbag::TopicQuery(topic));
     for (const rosbag::MessageInstance& m : view) {
       const boost::shared_ptr<Msg> msg = m.instantiate<Msg>();
       if (!msg) {
-        throw std::runtime_error("bag " + path + ": topic " + topic + " holds " + m.getDataType() + ", expected " + type);
+        throw std::runtime_error("bag " + path + ": topic " + topic + " holds " + m.getDataType() +
+                                 ", expected " + type);
       }
       f(*msg);
     }
-  } catch (const ros::Exception& e) {  // rosbag's and the messages' deserialisation (a buffer overrun)
-    throw std::runtime_error("bag " + path + ": topic " + topic + ": cannot read it (truncated or corrupt?): " + e.what());
+  } catch (
+      const ros::Exception& e) {  // rosbag's and the messages' deserialisation (a buffer overrun)
+    throw std::runtime_error("bag " + path + ": topic " + topic +
+                             ": cannot read it (truncated or corrupt?): " + e.what());
   }
 }
 
@@ -99,9 +108,11 @@ void ForEach(rosbag::Bag& bag, const std::string& path, const std::string& topic
 
 std::vector<ImageHeader> BagReader::ImageHeaders(const std::string& topic) const {
   std::vector<ImageHeader> out;
-  ForEach<sensor_msgs::Image>(impl_->bag, path_, topic, "sensor_msgs/Image", [&](const sensor_msgs::Image& im) {
-    out.push_back({ToSeconds(im.header.stamp), im.header.frame_id, im.encoding, static_cast<int>(im.width), static_cast<int>(im.height)});
-  });
+  ForEach<sensor_msgs::Image>(
+      impl_->bag, path_, topic, "sensor_msgs/Image", [&](const sensor_msgs::Image& im) {
+        out.push_back({ToSeconds(im.header.stamp), im.header.frame_id, im.encoding,
+                       static_cast<int>(im.width), static_cast<int>(im.height)});
+      });
   return out;
 }
 
@@ -121,28 +132,36 @@ DepthImage Convert(const sensor_msgs::Image& im, const std::string& where) {
     d.encoding = DepthEncoding::kFloat32M;
     bytes = 4;
   } else {
-    throw std::runtime_error(where + ": depth encoding '" + im.encoding + "' cannot be read (expected 16UC1 in millimetres or 32FC1 in metres)");
+    throw std::runtime_error(where + ": depth encoding '" + im.encoding +
+                             "' cannot be read (expected 16UC1 in millimetres or 32FC1 in metres)");
   }
   const size_t w = im.width, h = im.height;
-  if (w == 0 || h == 0 || w > static_cast<size_t>(kMaxImageSide) || h > static_cast<size_t>(kMaxImageSide)) {
-    throw std::runtime_error(where + ": image size " + std::to_string(w) + "x" + std::to_string(h) + " (expected 1.." +
-                             std::to_string(kMaxImageSide) + " each way)");
+  if (w == 0 || h == 0 || w > static_cast<size_t>(kMaxImageSide) ||
+      h > static_cast<size_t>(kMaxImageSide)) {
+    throw std::runtime_error(where + ": image size " + std::to_string(w) + "x" + std::to_string(h) +
+                             " (expected 1.." + std::to_string(kMaxImageSide) + " each way)");
   }
   if (im.step < w * bytes || im.data.size() < static_cast<size_t>(im.step) * (h - 1) + w * bytes) {
-    throw std::runtime_error(where + ": " + std::to_string(im.data.size()) + " bytes of data (step " + std::to_string(im.step) +
-                             ") for a " + std::to_string(w) + "x" + std::to_string(h) + " " + im.encoding + " image");
+    throw std::runtime_error(where + ": " + std::to_string(im.data.size()) +
+                             " bytes of data (step " + std::to_string(im.step) + ") for a " +
+                             std::to_string(w) + "x" + std::to_string(h) + " " + im.encoding +
+                             " image");
   }
   const bool swap = im.is_bigendian != 0;
-  if (bytes == 2) d.mm.resize(w * h);
-  else d.metres.resize(w * h);
+  if (bytes == 2)
+    d.mm.resize(w * h);
+  else
+    d.metres.resize(w * h);
   for (size_t v = 0; v < h; ++v) {
     const std::uint8_t* row = im.data.data() + v * im.step;
     for (size_t u = 0; u < w; ++u) {
       std::uint8_t b[4];
       std::memcpy(b, row + u * bytes, bytes);
       if (swap) std::reverse(b, b + bytes);
-      if (bytes == 2) std::memcpy(&d.mm[v * w + u], b, 2);
-      else std::memcpy(&d.metres[v * w + u], b, 4);
+      if (bytes == 2)
+        std::memcpy(&d.mm[v * w + u], b, 2);
+      else
+        std::memcpy(&d.metres[v * w + u], b, 4);
     }
   }
   return d;
@@ -151,7 +170,8 @@ DepthImage Convert(const sensor_msgs::Image& im, const std::string& where) {
 }  // namespace
 
 DepthImage BagReader::ReadDepth(const std::string& topic, long index) {
-  const std::string where = "bag " + path_ + ": topic " + topic + ", image " + std::to_string(index);
+  const std::string where =
+      "bag " + path_ + ": topic " + topic + ", image " + std::to_string(index);
   try {
     Cursor& c = impl_->cursors[topic];
     if (!c.view || index < c.index) {  // first use, or going back: a new pass
@@ -162,7 +182,9 @@ DepthImage BagReader::ReadDepth(const std::string& topic, long index) {
     while (c.it != c.view->end() && c.index < index) ++c.it, ++c.index;
     if (c.it == c.view->end()) throw std::runtime_error(where + ": past the topic's last image");
     const boost::shared_ptr<sensor_msgs::Image> im = c.it->instantiate<sensor_msgs::Image>();
-    if (!im) throw std::runtime_error(where + ": holds " + c.it->getDataType() + ", expected sensor_msgs/Image");
+    if (!im)
+      throw std::runtime_error(where + ": holds " + c.it->getDataType() +
+                               ", expected sensor_msgs/Image");
     return Convert(*im, where);
   } catch (const ros::Exception& e) {
     throw std::runtime_error(where + ": cannot read it (truncated or corrupt?): " + e.what());
@@ -175,8 +197,11 @@ std::optional<CameraIntrinsics> BagReader::FirstCameraInfo(const std::string& to
   try {
     rosbag::View view(impl_->bag, rosbag::TopicQuery(topic));
     for (const rosbag::MessageInstance& m : view) {
-      const boost::shared_ptr<sensor_msgs::CameraInfo> ci = m.instantiate<sensor_msgs::CameraInfo>();
-      if (!ci) throw std::runtime_error("bag " + path_ + ": topic " + topic + " holds " + m.getDataType() + ", expected sensor_msgs/CameraInfo");
+      const boost::shared_ptr<sensor_msgs::CameraInfo> ci =
+          m.instantiate<sensor_msgs::CameraInfo>();
+      if (!ci)
+        throw std::runtime_error("bag " + path_ + ": topic " + topic + " holds " + m.getDataType() +
+                                 ", expected sensor_msgs/CameraInfo");
       CameraIntrinsics K;
       K.width = static_cast<int>(ci->width);
       K.height = static_cast<int>(ci->height);
@@ -188,11 +213,13 @@ std::optional<CameraIntrinsics> BagReader::FirstCameraInfo(const std::string& to
       const std::vector<double>& D = ci->D;
       if (model == "plumb_bob" || model == "rational_polynomial") {
         // rational_polynomial's k4..k6 are not modelled; a real driver's are 0 or small.
-        double* k[] = {&K.distortion.k1, &K.distortion.k2, &K.distortion.p1, &K.distortion.p2, &K.distortion.k3};
+        double* k[] = {&K.distortion.k1, &K.distortion.k2, &K.distortion.p1, &K.distortion.p2,
+                       &K.distortion.k3};
         for (size_t i = 0; i < D.size() && i < 5; ++i) *k[i] = D[i];
-      } else if (!model.empty() && std::any_of(D.begin(), D.end(), [](double v) { return v != 0; })) {
-        throw std::runtime_error("bag " + path_ + ": topic " + topic + ": distortion model '" + model +
-                                 "' is not supported (expected plumb_bob)");
+      } else if (!model.empty() &&
+                 std::any_of(D.begin(), D.end(), [](double v) { return v != 0; })) {
+        throw std::runtime_error("bag " + path_ + ": topic " + topic + ": distortion model '" +
+                                 model + "' is not supported (expected plumb_bob)");
       }
       try {
         K.ValidateOrThrow();
@@ -203,56 +230,64 @@ std::optional<CameraIntrinsics> BagReader::FirstCameraInfo(const std::string& to
       break;
     }
   } catch (const ros::Exception& e) {
-    throw std::runtime_error("bag " + path_ + ": topic " + topic + ": cannot read it (truncated or corrupt?): " + e.what());
+    throw std::runtime_error("bag " + path_ + ": topic " + topic +
+                             ": cannot read it (truncated or corrupt?): " + e.what());
   }
   return out;
 }
 
 std::vector<JointStateSample> BagReader::JointStates(const std::string& topic) const {
   std::vector<JointStateSample> out;
-  ForEach<sensor_msgs::JointState>(impl_->bag, path_, topic, "sensor_msgs/JointState", [&](const sensor_msgs::JointState& js) {
-    if (js.position.size() != js.name.size()) {
-      throw std::runtime_error("bag " + path_ + ": topic " + topic + ": a message with " + std::to_string(js.name.size()) +
-                               " names and " + std::to_string(js.position.size()) + " positions");
-    }
-    out.push_back({ToSeconds(js.header.stamp), js.name, js.position});
-  });
+  ForEach<sensor_msgs::JointState>(
+      impl_->bag, path_, topic, "sensor_msgs/JointState", [&](const sensor_msgs::JointState& js) {
+        if (js.position.size() != js.name.size()) {
+          throw std::runtime_error("bag " + path_ + ": topic " + topic + ": a message with " +
+                                   std::to_string(js.name.size()) + " names and " +
+                                   std::to_string(js.position.size()) + " positions");
+        }
+        out.push_back({ToSeconds(js.header.stamp), js.name, js.position});
+      });
   return out;
 }
 
 std::vector<FrameTransform> BagReader::Transforms(const std::string& topic) const {
   std::vector<FrameTransform> out;
   if (!Find(topic)) return out;
-  ForEach<tf2_msgs::TFMessage>(impl_->bag, path_, topic, "tf2_msgs/TFMessage", [&](const tf2_msgs::TFMessage& m) {
-    for (const auto& ts : m.transforms) {
-      FrameTransform f;
-      f.parent = ts.header.frame_id;
-      f.child = ts.child_frame_id;
-      // tf frame ids may carry a leading '/' (tf1 style); the image's frame_id may not.
-      if (!f.parent.empty() && f.parent[0] == '/') f.parent.erase(0, 1);
-      if (!f.child.empty() && f.child[0] == '/') f.child.erase(0, 1);
-      const auto& r = ts.transform.rotation;
-      const auto& p = ts.transform.translation;
-      f.T_parent_child.linear() = Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
-      f.T_parent_child.translation() = Eigen::Vector3d(p.x, p.y, p.z);
-      out.push_back(f);
-    }
-  });
+  ForEach<tf2_msgs::TFMessage>(
+      impl_->bag, path_, topic, "tf2_msgs/TFMessage", [&](const tf2_msgs::TFMessage& m) {
+        for (const auto& ts : m.transforms) {
+          FrameTransform f;
+          f.parent = ts.header.frame_id;
+          f.child = ts.child_frame_id;
+          // tf frame ids may carry a leading '/' (tf1 style); the image's frame_id may not.
+          if (!f.parent.empty() && f.parent[0] == '/') f.parent.erase(0, 1);
+          if (!f.child.empty() && f.child[0] == '/') f.child.erase(0, 1);
+          const auto& r = ts.transform.rotation;
+          const auto& p = ts.transform.translation;
+          f.T_parent_child.linear() =
+              Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
+          f.T_parent_child.translation() = Eigen::Vector3d(p.x, p.y, p.z);
+          out.push_back(f);
+        }
+      });
   return out;
 }
 
 std::vector<std::string> BagReader::Strings(const std::string& topic) const {
   std::vector<std::string> out;
   if (!Find(topic)) return out;
-  ForEach<std_msgs::String>(impl_->bag, path_, topic, "std_msgs/String", [&](const std_msgs::String& m) { out.push_back(m.data); });
+  ForEach<std_msgs::String>(impl_->bag, path_, topic, "std_msgs/String",
+                            [&](const std_msgs::String& m) { out.push_back(m.data); });
   return out;
 }
 
-std::optional<Eigen::Isometry3d> ChainTransforms(const std::vector<FrameTransform>& transforms, const std::string& root,
+std::optional<Eigen::Isometry3d> ChainTransforms(const std::vector<FrameTransform>& transforms,
+                                                 const std::string& root,
                                                  const std::string& frame) {
   const auto strip = [](std::string s) { return !s.empty() && s[0] == '/' ? s.substr(1) : s; };
   std::map<std::string, const FrameTransform*> parent_of;
-  for (const FrameTransform& t : transforms) parent_of[t.child] = &t;  // a later one replaces an earlier
+  for (const FrameTransform& t : transforms)
+    parent_of[t.child] = &t;                            // a later one replaces an earlier
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();  // T_current_frame
   std::string current = strip(frame);
   std::set<std::string> seen;

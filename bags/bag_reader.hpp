@@ -70,7 +70,7 @@ class BagReader {
 
 /// T_root_frame by chaining `transforms` from `frame` up to `root` (each child has one parent);
 /// nullopt when `frame` does not lead to `root`.
-std::optional<Eigen::Isometry3d> ChainTransforms(const std::vector<FrameTransform>& transforms, const std::string& root,
-                                                 const std::string& frame);
+std::optional<Eigen::Isometry3d> ChainTransforms(const std::vector<FrameTransform>& transforms,
+                                                 const std::string& root, const std::string& frame);
 
 }  // namespace armsight::bags

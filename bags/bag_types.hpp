@@ -27,8 +27,8 @@ const char* EncodingName(DepthEncoding e);
 /// A depth image as it is in the bag: its samples in the bag's encoding, rows packed (the reader
 /// removes any row padding and converts big-endian data).
 struct DepthImage {
-  double stamp = 0;        ///< s, header.stamp
-  std::string frame_id;    ///< header.frame_id: the optical frame
+  double stamp = 0;      ///< s, header.stamp
+  std::string frame_id;  ///< header.frame_id: the optical frame
   int width = 0, height = 0;
   DepthEncoding encoding = DepthEncoding::kMono16Mm;
   std::vector<std::uint16_t> mm;  ///< 16UC1, width x height, row-major
@@ -71,7 +71,8 @@ std::string SiblingCameraInfoTopic(const std::string& image_topic);
 inline constexpr const char* kJointStatesTopic = "/joint_states";
 inline constexpr const char* kEstimateTopic = "/armsight/estimate/joint_states";
 inline constexpr const char* kCloudTopic = "/armsight/cloud";
-/// std_msgs/String, JSON: what wrote the bag ({"armsight": "run", "scenario": ..., "scored_joints": [1, ...]}).
+/// std_msgs/String, JSON: what wrote the bag ({"armsight": "run", "scenario": ..., "scored_joints":
+/// [1, ...]}).
 inline constexpr const char* kInfoTopic = "/armsight/info";
 
 }  // namespace armsight::bags

@@ -25,7 +25,9 @@ struct BagWriter::Impl {
 };
 
 std::uint16_t DepthToMillimetres(float depth_m) {
-  const double mm = std::isfinite(depth_m) && depth_m > 0 ? std::round(static_cast<double>(depth_m) * 1000.0) : 0.0;
+  const double mm = std::isfinite(depth_m) && depth_m > 0
+                        ? std::round(static_cast<double>(depth_m) * 1000.0)
+                        : 0.0;
   return mm > 65535 ? 0 : static_cast<std::uint16_t>(mm);
 }
 
@@ -59,7 +61,8 @@ void BagWriter::Close() {
 namespace {
 
 template <class Msg>
-void Write(rosbag::Bag& bag, const std::string& path, const std::string& topic, const ros::Time& stamp, const Msg& m) {
+void Write(rosbag::Bag& bag, const std::string& path, const std::string& topic,
+           const ros::Time& stamp, const Msg& m) {
   try {
     bag.write(topic, RecordTime(stamp), m);
   } catch (const rosbag::BagException& e) {
@@ -69,12 +72,14 @@ void Write(rosbag::Bag& bag, const std::string& path, const std::string& topic, 
 
 }  // namespace
 
-void BagWriter::WriteDepth(const std::string& camera, double t, const CameraIntrinsics& K, const std::vector<float>& depth_m,
-                           DepthEncoding encoding) {
+void BagWriter::WriteDepth(const std::string& camera, double t, const CameraIntrinsics& K,
+                           const std::vector<float>& depth_m, DepthEncoding encoding) {
   const size_t n = static_cast<size_t>(K.width) * static_cast<size_t>(K.height);
   if (depth_m.size() != n) {
-    throw std::invalid_argument("bag " + path_ + ": camera '" + camera + "': " + std::to_string(depth_m.size()) +
-                                " depth samples for a " + std::to_string(K.width) + "x" + std::to_string(K.height) + " image");
+    throw std::invalid_argument("bag " + path_ + ": camera '" + camera +
+                                "': " + std::to_string(depth_m.size()) + " depth samples for a " +
+                                std::to_string(K.width) + "x" + std::to_string(K.height) +
+                                " image");
   }
   const ros::Time stamp = ToRosTime(t);
   sensor_msgs::Image im;
@@ -113,9 +118,11 @@ void BagWriter::WriteDepth(const std::string& camera, double t, const CameraIntr
   Write(impl_->bag, path_, CameraInfoTopic(camera), stamp, ci);
 }
 
-void BagWriter::WriteJointState(const std::string& topic, double t, const std::vector<std::string>& names, const Eigen::VectorXd& q) {
+void BagWriter::WriteJointState(const std::string& topic, double t,
+                                const std::vector<std::string>& names, const Eigen::VectorXd& q) {
   if (static_cast<size_t>(q.size()) != names.size()) {
-    throw std::invalid_argument("bag " + path_ + ": topic " + topic + ": " + std::to_string(q.size()) + " positions for " +
+    throw std::invalid_argument("bag " + path_ + ": topic " + topic + ": " +
+                                std::to_string(q.size()) + " positions for " +
                                 std::to_string(names.size()) + " joint names");
   }
   sensor_msgs::JointState js;
@@ -149,7 +156,8 @@ void BagWriter::WriteStaticTransforms(double t, const std::vector<FrameTransform
 
 void BagWriter::WriteCloud(const std::string& topic, const LabelledCloud& c) {
   if (c.labels.size() != c.points.size() || c.cameras.size() != c.points.size()) {
-    throw std::invalid_argument("bag " + path_ + ": topic " + topic + ": points, labels and cameras differ in number");
+    throw std::invalid_argument("bag " + path_ + ": topic " + topic +
+                                ": points, labels and cameras differ in number");
   }
   sensor_msgs::PointCloud2 m;
   m.header.stamp = ToRosTime(c.stamp);
@@ -164,8 +172,10 @@ void BagWriter::WriteCloud(const std::string& topic, const LabelledCloud& c) {
     f.count = 1;
     return f;
   };
-  m.fields = {field("x", 0, sensor_msgs::PointField::FLOAT32), field("y", 4, sensor_msgs::PointField::FLOAT32),
-              field("z", 8, sensor_msgs::PointField::FLOAT32), field("label", 12, sensor_msgs::PointField::UINT16),
+  m.fields = {field("x", 0, sensor_msgs::PointField::FLOAT32),
+              field("y", 4, sensor_msgs::PointField::FLOAT32),
+              field("z", 8, sensor_msgs::PointField::FLOAT32),
+              field("label", 12, sensor_msgs::PointField::UINT16),
               field("camera", 14, sensor_msgs::PointField::UINT8)};
   m.is_bigendian = false;
   m.point_step = 16;

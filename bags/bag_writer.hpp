@@ -25,10 +25,11 @@ class BagWriter {
   /// sensor_msgs/Image on DepthTopic(camera) in `encoding` (16UC1: rounded to whole millimetres,
   /// beyond 65.535 m invalid, as the render's PNGs), and the intrinsics as a
   /// sensor_msgs/CameraInfo on CameraInfoTopic(camera), both stamped `t`, frame OpticalFrame().
-  void WriteDepth(const std::string& camera, double t, const CameraIntrinsics& K, const std::vector<float>& depth_m,
-                  DepthEncoding encoding);
+  void WriteDepth(const std::string& camera, double t, const CameraIntrinsics& K,
+                  const std::vector<float>& depth_m, DepthEncoding encoding);
   /// A sensor_msgs/JointState on `topic` (positions only).
-  void WriteJointState(const std::string& topic, double t, const std::vector<std::string>& names, const Eigen::VectorXd& q);
+  void WriteJointState(const std::string& topic, double t, const std::vector<std::string>& names,
+                       const Eigen::VectorXd& q);
   /// One tf2_msgs/TFMessage on /tf_static holding every transform, stamped `t`.
   void WriteStaticTransforms(double t, const std::vector<FrameTransform>& transforms);
   void WriteCloud(const std::string& topic, const LabelledCloud& cloud);

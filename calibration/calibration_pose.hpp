@@ -39,8 +39,8 @@ using armsight::CameraRollPitchYaw;
 
 /// An estimate against the truth.
 struct PoseError {
-  double translation_m = 0;   ///< |t_estimate - t_truth|, m
-  double rotation_rad = 0;    ///< angle of R_truth^T R_estimate, rad, in [0, pi]
+  double translation_m = 0;  ///< |t_estimate - t_truth|, m
+  double rotation_rad = 0;   ///< angle of R_truth^T R_estimate, rad, in [0, pi]
   /// Per-axis differences estimate - truth: translation (world x, y, z), m, and body
   /// (roll, pitch, yaw), rad, wrapped to (-pi, pi].
   Eigen::Vector3d translation_xyz_m = Eigen::Vector3d::Zero();

@@ -85,7 +85,8 @@ int RefinePlane(const std::vector<Eigen::Vector3d>& all, double band, bool inver
     const Eigen::Vector3d abc = -plane.head<3>() / plane[3];
     s.clear();
     for (const Eigen::Vector3d& p : points) {
-      s.push_back(inverse_depth ? 1.0 / p.z() - abc.dot(p / p.z()) : plane.head<3>().dot(p) + plane[3]);
+      s.push_back(inverse_depth ? 1.0 / p.z() - abc.dot(p / p.z())
+                                : plane.head<3>().dot(p) + plane[3]);
     }
     std::vector<double> a(s.size());
     std::transform(s.begin(), s.end(), a.begin(), [](double v) { return std::abs(v); });
@@ -138,10 +139,13 @@ int RefinePlane(const std::vector<Eigen::Vector3d>& all, double band, bool inver
 void PlaneCalibrationConfig::ValidateOrThrow() const {
   if (pixel_stride < 1) Fail("pixel_stride", ">= 1", pixel_stride);
   if (!(min_depth_m >= 0) || !std::isfinite(min_depth_m)) Fail("min_depth_m", ">= 0", min_depth_m);
-  if (!(max_depth_m > min_depth_m)) Fail("max_depth_m", "> min_depth_m (" + Num(min_depth_m) + ")", max_depth_m);
-  if (!(ransac_distance_m > 0) || !std::isfinite(ransac_distance_m)) Fail("ransac_distance_m", "> 0", ransac_distance_m);
+  if (!(max_depth_m > min_depth_m))
+    Fail("max_depth_m", "> min_depth_m (" + Num(min_depth_m) + ")", max_depth_m);
+  if (!(ransac_distance_m > 0) || !std::isfinite(ransac_distance_m))
+    Fail("ransac_distance_m", "> 0", ransac_distance_m);
   if (ransac_iterations < 1) Fail("ransac_iterations", ">= 1", ransac_iterations);
-  if (!(refine_scale_m >= 0) || !std::isfinite(refine_scale_m)) Fail("refine_scale_m", ">= 0", refine_scale_m);
+  if (!(refine_scale_m >= 0) || !std::isfinite(refine_scale_m))
+    Fail("refine_scale_m", ">= 0", refine_scale_m);
   if (min_inliers < 3) Fail("min_inliers", ">= 3", min_inliers);
   if (!(max_normal_deviation_rad > 0 && max_normal_deviation_rad <= M_PI / 2)) {
     Fail("max_normal_deviation_rad", "in (0, pi/2]", max_normal_deviation_rad);
@@ -171,13 +175,15 @@ PlaneCalibrationResult CalibrateFromTablePlane(const tracker::DepthFrame& frame,
       CameraFramePoints(frame, config.pixel_stride, config.min_depth_m, config.max_depth_m);
   result.points = static_cast<int>(points.size());
   if (result.points < config.min_inliers) {
-    result.reason = "only " + std::to_string(result.points) + " valid depth points (min_inliers = " +
-                    std::to_string(config.min_inliers) + ")";
+    result.reason = "only " + std::to_string(result.points) +
+                    " valid depth points (min_inliers = " + std::to_string(config.min_inliers) +
+                    ")";
     return result;
   }
 
   // The nominal pose's expectations: world up in the camera frame, and the camera's height.
-  const Eigen::Vector3d up_nominal = T_world_camera_nominal.linear().transpose() * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d up_nominal =
+      T_world_camera_nominal.linear().transpose() * Eigen::Vector3d::UnitZ();
   const double height_nominal = T_world_camera_nominal.translation().z() - config.table_z_m;
 
   pcl::SACSegmentation<pcl::PointXYZ> seg;
@@ -188,7 +194,8 @@ PlaneCalibrationResult CalibrateFromTablePlane(const tracker::DepthFrame& frame,
   seg.setMaxIterations(config.ransac_iterations);
 
   std::string rejected;
-  while (result.planes_tried < config.max_planes && static_cast<int>(points.size()) >= config.min_inliers) {
+  while (result.planes_tried < config.max_planes &&
+         static_cast<int>(points.size()) >= config.min_inliers) {
     pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
     cloud->reserve(points.size());
     for (const Eigen::Vector3d& p : points) cloud->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
@@ -200,20 +207,25 @@ PlaneCalibrationResult CalibrateFromTablePlane(const tracker::DepthFrame& frame,
     const int n_in = static_cast<int>(inliers.indices.size());
     if (n_in < config.min_inliers || coefficients.values.size() != 4) {
       rejected += (rejected.empty() ? "" : "; ") + std::string("largest remaining plane has ") +
-                  std::to_string(n_in) + " points (min_inliers = " + std::to_string(config.min_inliers) + ")";
+                  std::to_string(n_in) +
+                  " points (min_inliers = " + std::to_string(config.min_inliers) + ")";
       break;
     }
-    Eigen::Vector4d plane = TowardsCamera(Eigen::Vector4d(coefficients.values[0], coefficients.values[1],
-                                                          coefficients.values[2], coefficients.values[3]));
+    Eigen::Vector4d plane =
+        TowardsCamera(Eigen::Vector4d(coefficients.values[0], coefficients.values[1],
+                                      coefficients.values[2], coefficients.values[3]));
     // The table's checks use the RANSAC plane (refining first could let a wrong plane drift).
     const double deviation = std::acos(std::clamp(plane.head<3>().dot(up_nominal), -1.0, 1.0));
-    const std::string which = "plane " + std::to_string(result.planes_tried) + " (" + std::to_string(n_in) + " points)";
+    const std::string which =
+        "plane " + std::to_string(result.planes_tried) + " (" + std::to_string(n_in) + " points)";
     std::string why;
     if (deviation > config.max_normal_deviation_rad) {
-      why = which + ": normal " + Num(deviation * kDeg) + " deg from the nominal up (max_normal_deviation_rad = " +
+      why = which + ": normal " + Num(deviation * kDeg) +
+            " deg from the nominal up (max_normal_deviation_rad = " +
             Num(config.max_normal_deviation_rad * kDeg) + " deg)";
     } else if (std::abs(plane[3] - height_nominal) > config.max_height_deviation_m) {
-      why = which + ": " + Num(plane[3] - height_nominal) + " m from the nominal table height (max_height_deviation_m = " +
+      why = which + ": " + Num(plane[3] - height_nominal) +
+            " m from the nominal table height (max_height_deviation_m = " +
             Num(config.max_height_deviation_m) + ")";
     }
     if (!why.empty()) {
@@ -221,13 +233,15 @@ PlaneCalibrationResult CalibrateFromTablePlane(const tracker::DepthFrame& frame,
       std::vector<char> drop(points.size(), 0);
       for (int i : inliers.indices) drop[static_cast<size_t>(i)] = 1;
       std::vector<Eigen::Vector3d> rest;
-      for (size_t i = 0; i < points.size(); ++i) if (!drop[i]) rest.push_back(points[i]);
+      for (size_t i = 0; i < points.size(); ++i)
+        if (!drop[i]) rest.push_back(points[i]);
       points.swap(rest);
       continue;
     }
 
     if (config.refine_scale_m > 0) {
-      result.refine_iterations = RefinePlane(points, config.refine_scale_m, config.inverse_depth_fit, plane);
+      result.refine_iterations =
+          RefinePlane(points, config.refine_scale_m, config.inverse_depth_fit, plane);
     }
     // Inliers and residual of the final plane.
     double ss = 0;
@@ -262,8 +276,8 @@ PlaneCalibrationResult CalibrateFromTablePlane(const tracker::DepthFrame& frame,
     return result;
   }
   if (rejected.empty()) {
-    rejected = "only " + std::to_string(points.size()) + " points left (min_inliers = " +
-               std::to_string(config.min_inliers) + ")";
+    rejected = "only " + std::to_string(points.size()) +
+               " points left (min_inliers = " + std::to_string(config.min_inliers) + ")";
   }
   result.reason = "no table plane found: " + rejected;
   return result;

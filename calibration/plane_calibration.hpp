@@ -76,12 +76,12 @@ struct PlaneCalibrationResult {
   /// Eq. (7): the angle between the plane normal and the image-plane normal (the optical axis),
   /// rad. The camera's pitch (down) is this minus pi/2.
   double dihedral_angle_rad = 0;
-  double height_m = 0;         ///< camera centre above the table plane, m (= d)
-  int points = 0;              ///< valid points in the frame (after the stride)
-  int inliers = 0;             ///< points on the table plane (within ransac_distance_m)
-  double rms_residual_m = 0;   ///< RMS distance of the inliers from the plane, m
-  int planes_tried = 0;        ///< RANSAC runs (one per candidate plane)
-  int refine_iterations = 0;   ///< iterations of the reweighted refinement
+  double height_m = 0;        ///< camera centre above the table plane, m (= d)
+  int points = 0;             ///< valid points in the frame (after the stride)
+  int inliers = 0;            ///< points on the table plane (within ransac_distance_m)
+  double rms_residual_m = 0;  ///< RMS distance of the inliers from the plane, m
+  int planes_tried = 0;       ///< RANSAC runs (one per candidate plane)
+  int refine_iterations = 0;  ///< iterations of the reweighted refinement
 };
 
 /// Calibrates one camera from one depth frame showing (part of) the table. `frame`'s own

@@ -34,12 +34,17 @@ bool Positive(double v) { return v > 0 && std::isfinite(v); }
 struct PointsAdaptor {
   const std::vector<Eigen::Vector3d>* points = nullptr;
   size_t kdtree_get_point_count() const { return points->size(); }
-  double kdtree_get_pt(size_t i, size_t d) const { return (*points)[i][static_cast<Eigen::Index>(d)]; }
+  double kdtree_get_pt(size_t i, size_t d) const {
+    return (*points)[i][static_cast<Eigen::Index>(d)];
+  }
   template <class Box>
-  bool kdtree_get_bbox(Box&) const { return false; }
+  bool kdtree_get_bbox(Box&) const {
+    return false;
+  }
 };
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointsAdaptor>,
-                                                   PointsAdaptor, 3, std::uint32_t>;
+using KdTree =
+    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointsAdaptor>,
+                                        PointsAdaptor, 3, std::uint32_t>;
 
 /// One view: the robot's surface posed at its q (world frame) and the frame's points (camera
 /// frame).
@@ -61,19 +66,25 @@ void RobotTargetConfig::ValidateOrThrow() const {
   if (!(max_depth_m > min_depth_m)) Fail("max_depth_m", "> min_depth_m", max_depth_m);
   if (!Positive(model_resolution_m)) Fail("model_resolution_m", "> 0", model_resolution_m);
   if (!std::isfinite(table_z_m)) Fail("table_z_m", "a finite number", table_z_m);
-  if (!(table_clearance_m >= 0) || !std::isfinite(table_clearance_m)) Fail("table_clearance_m", ">= 0", table_clearance_m);
-  if (!Positive(max_correspondence_end_m)) Fail("max_correspondence_end_m", "> 0", max_correspondence_end_m);
-  if (!(max_correspondence_start_m >= max_correspondence_end_m) || !std::isfinite(max_correspondence_start_m)) {
+  if (!(table_clearance_m >= 0) || !std::isfinite(table_clearance_m))
+    Fail("table_clearance_m", ">= 0", table_clearance_m);
+  if (!Positive(max_correspondence_end_m))
+    Fail("max_correspondence_end_m", "> 0", max_correspondence_end_m);
+  if (!(max_correspondence_start_m >= max_correspondence_end_m) ||
+      !std::isfinite(max_correspondence_start_m)) {
     Fail("max_correspondence_start_m", ">= max_correspondence_end_m", max_correspondence_start_m);
   }
   if (!(gate_shrink > 0 && gate_shrink <= 1)) Fail("gate_shrink", "in (0, 1]", gate_shrink);
-  if (!(depth_sigma_1m_m >= 0) || !std::isfinite(depth_sigma_1m_m)) Fail("depth_sigma_1m_m", ">= 0", depth_sigma_1m_m);
-  if (!std::isfinite(depth_sigma_exponent)) Fail("depth_sigma_exponent", "a finite number", depth_sigma_exponent);
+  if (!(depth_sigma_1m_m >= 0) || !std::isfinite(depth_sigma_1m_m))
+    Fail("depth_sigma_1m_m", ">= 0", depth_sigma_1m_m);
+  if (!std::isfinite(depth_sigma_exponent))
+    Fail("depth_sigma_exponent", "a finite number", depth_sigma_exponent);
   if (!Positive(model_sigma_m)) Fail("model_sigma_m", "> 0", model_sigma_m);
   if (!Positive(huber_sigmas)) Fail("huber_sigmas", "> 0", huber_sigmas);
   if (max_iterations < 1) Fail("max_iterations", ">= 1", max_iterations);
   if (!Positive(convergence_m)) Fail("convergence_m", "> 0", convergence_m);
-  if (!(min_inlier_fraction >= 0 && min_inlier_fraction <= 1)) Fail("min_inlier_fraction", "in [0, 1]", min_inlier_fraction);
+  if (!(min_inlier_fraction >= 0 && min_inlier_fraction <= 1))
+    Fail("min_inlier_fraction", "in [0, 1]", min_inlier_fraction);
   if (min_correspondences < 6) Fail("min_correspondences", ">= 6", min_correspondences);
 }
 
@@ -88,7 +99,8 @@ std::vector<SurfaceCloud> SampleRobotLinkClouds(const RobotModel& robot, double 
   return clouds;
 }
 
-RobotTargetResult CalibrateFromRobot(const RobotModel& robot, const std::vector<RobotTargetView>& views,
+RobotTargetResult CalibrateFromRobot(const RobotModel& robot,
+                                     const std::vector<RobotTargetView>& views,
                                      const Eigen::Isometry3d& T_world_camera_initial,
                                      const RobotTargetConfig& config) {
   config.ValidateOrThrow();
@@ -99,15 +111,17 @@ RobotTargetResult CalibrateFromRobot(const RobotModel& robot, const std::vector<
 // Long (over ~80 lines) on purpose: one damped Gauss–Newton loop over all views (associate, normal
 // equations, step, accept); its steps share the views' posed clouds and the running pose, as
 // ArticulatedSolver's did before it was split.
-RobotTargetResult CalibrateFromRobot(const RobotModel& robot, const std::vector<SurfaceCloud>& link_clouds,
+RobotTargetResult CalibrateFromRobot(const RobotModel& robot,
+                                     const std::vector<SurfaceCloud>& link_clouds,
                                      const std::vector<RobotTargetView>& views,
                                      const Eigen::Isometry3d& T_world_camera_initial,
                                      const RobotTargetConfig& config) {
   config.ValidateOrThrow();
-  if (views.empty()) throw std::invalid_argument("robot_target.views: expected at least one view, got 0");
+  if (views.empty())
+    throw std::invalid_argument("robot_target.views: expected at least one view, got 0");
   if (link_clouds.size() != robot.links.size()) {
-    throw std::invalid_argument("robot_target.link_clouds: expected one per link (" + Count(robot.links.size()) +
-                                "), got " + Count(link_clouds.size()));
+    throw std::invalid_argument("robot_target.link_clouds: expected one per link (" +
+                                Count(robot.links.size()) + "), got " + Count(link_clouds.size()));
   }
   for (const RobotTargetView& v : views) CheckJointVector(robot, v.second);
 
@@ -126,11 +140,13 @@ RobotTargetResult CalibrateFromRobot(const RobotModel& robot, const std::vector<
         view->box.extend(view->model_points.back());
       }
     }
-    view->data = CameraFramePoints(v.first, config.pixel_stride, config.min_depth_m, config.max_depth_m);
+    view->data =
+        CameraFramePoints(v.first, config.pixel_stride, config.min_depth_m, config.max_depth_m);
     result.points += static_cast<int>(view->data.size());
     view->adaptor.points = &view->model_points;
     if (!view->model_points.empty()) {
-      view->tree = std::make_unique<KdTree>(3, view->adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+      view->tree =
+          std::make_unique<KdTree>(3, view->adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
     }
     posed.push_back(std::move(view));
   }
@@ -165,8 +181,8 @@ RobotTargetResult CalibrateFromRobot(const RobotModel& robot, const std::vector<
       int view_count = 0;
       for (const Eigen::Vector3d& p : view.data) {
         const Eigen::Vector3d x = T * p;
-        if (x.z() < table_top) continue;                        // the table
-        if (view.box.exteriorDistance(x) > gate) continue;      // far from the robot
+        if (x.z() < table_top) continue;                    // the table
+        if (view.box.exteriorDistance(x) > gate) continue;  // far from the robot
         ++candidates;
         std::uint32_t idx[kNeighbours];
         double d2[kNeighbours];
@@ -204,9 +220,12 @@ RobotTargetResult CalibrateFromRobot(const RobotModel& robot, const std::vector<
     result.final_gate_m = gate;
     result.inlier_fraction = candidates ? static_cast<double>(count) / candidates : 0;
     if (count < config.min_correspondences) {
-      result.reason = "only " + Count(static_cast<size_t>(count)) + " of " + Count(static_cast<size_t>(result.points)) +
-                      " points matched the robot model within " + std::to_string(gate) +
-                      " m (min_correspondences = " + Count(static_cast<size_t>(config.min_correspondences)) + ")";
+      result.reason =
+          "only " + Count(static_cast<size_t>(count)) + " of " +
+          Count(static_cast<size_t>(result.points)) + " points matched the robot model within " +
+          std::to_string(gate) +
+          " m (min_correspondences = " + Count(static_cast<size_t>(config.min_correspondences)) +
+          ")";
       result.T_world_camera = T;
       return result;
     }
@@ -218,11 +237,14 @@ RobotTargetResult CalibrateFromRobot(const RobotModel& robot, const std::vector<
       const Eigen::Matrix<double, 6, 6> cov = ldlt.solve(Eigen::Matrix<double, 6, 6>::Identity());
       Eigen::Matrix<double, 3, 6> A;
       const Eigen::Vector3d& c = centre;
-      A << Eigen::Matrix3d::Identity(), (Eigen::Matrix3d() << 0, c.z(), -c.y(), -c.z(), 0, c.x(), c.y(), -c.x(), 0).finished();
+      A << Eigen::Matrix3d::Identity(),
+          (Eigen::Matrix3d() << 0, c.z(), -c.y(), -c.z(), 0, c.x(), c.y(), -c.x(), 0).finished();
       const Eigen::Matrix3d cov_c = A * cov * A.transpose();
       const Eigen::Matrix3d cov_w = cov.bottomRightCorner<3, 3>();
-      result.position_std_m = std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov_c).eigenvalues()[2]));
-      result.rotation_std_rad = std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov_w).eigenvalues()[2]));
+      result.position_std_m = std::sqrt(
+          std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov_c).eigenvalues()[2]));
+      result.rotation_std_rad = std::sqrt(
+          std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov_w).eigenvalues()[2]));
     }
     if (!delta.allFinite()) {
       result.reason = "degenerate normal equations (the views do not constrain all six DoF)";
@@ -242,10 +264,13 @@ RobotTargetResult CalibrateFromRobot(const RobotModel& robot, const std::vector<
     // Converged: a negligible step, or back where it was two steps ago (the correspondences
     // flip between two sets, and the pose between two poses a few um apart).
     const Eigen::Isometry3d back = T_2ago.inverse() * T;
-    const bool cycling = it >= 2 && back.translation().norm() + Eigen::AngleAxisd(back.linear()).angle() < config.convergence_m;
+    const bool cycling =
+        it >= 2 &&
+        back.translation().norm() + Eigen::AngleAxisd(back.linear()).angle() < config.convergence_m;
     T_2ago = T_1ago;
     T_1ago = T;
-    if (gate <= config.max_correspondence_end_m && (v.norm() + angle < config.convergence_m || cycling)) {
+    if (gate <= config.max_correspondence_end_m &&
+        (v.norm() + angle < config.convergence_m || cycling)) {
       if (result.inlier_fraction < config.min_inlier_fraction) {
         std::ostringstream why;
         why.precision(3);
@@ -261,7 +286,8 @@ RobotTargetResult CalibrateFromRobot(const RobotModel& robot, const std::vector<
     }
     gate = std::max(config.max_correspondence_end_m, gate * config.gate_shrink);
   }
-  result.reason = "not converged in " + Count(static_cast<size_t>(config.max_iterations)) + " iterations";
+  result.reason =
+      "not converged in " + Count(static_cast<size_t>(config.max_iterations)) + " iterations";
   return result;
 }
 

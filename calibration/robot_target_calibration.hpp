@@ -100,15 +100,15 @@ struct RobotTargetResult {
   /// All six when converged; none otherwise.
   DofMask determined;
   int iterations = 0;
-  double rms_residual_m = 0;        ///< point-to-plane RMS of the final correspondences, m
-  int inliers = 0;                  ///< final correspondences, all views
-  std::vector<int> view_inliers;    ///< per view
-  int points = 0;                   ///< valid data points (after the stride), all views
+  double rms_residual_m = 0;      ///< point-to-plane RMS of the final correspondences, m
+  int inliers = 0;                ///< final correspondences, all views
+  std::vector<int> view_inliers;  ///< per view
+  int points = 0;                 ///< valid data points (after the stride), all views
   /// inliers / the data points above the table within the gate of the model's bounding box:
   /// near 1 when the model explains what the camera sees around the robot; low for a wrong
   /// local minimum (or clutter next to the robot).
   double inlier_fraction = 0;
-  double final_gate_m = 0;          ///< the correspondence gate of the last iteration, m
+  double final_gate_m = 0;  ///< the correspondence gate of the last iteration, m
   /// Predicted 1-sigma uncertainty from the Gauss-Newton information matrix under the config's
   /// noise model (independent pixels; real sensors correlate neighbours, so take it as a lower
   /// bound): the largest standard deviation of the camera centre over all directions, m, and of
@@ -127,11 +127,13 @@ std::vector<SurfaceCloud> SampleRobotLinkClouds(const RobotModel& robot, double 
 /// nominal pose, or CalibrateFromTablePlane's result). Deterministic. Throws
 /// std::invalid_argument for an invalid config, no views, or a q of the wrong size; bad frames
 /// (wrong size, no depth, robot out of view) give converged = false.
-RobotTargetResult CalibrateFromRobot(const RobotModel& robot, const std::vector<RobotTargetView>& views,
+RobotTargetResult CalibrateFromRobot(const RobotModel& robot,
+                                     const std::vector<RobotTargetView>& views,
                                      const Eigen::Isometry3d& T_world_camera_initial,
                                      const RobotTargetConfig& config = {});
 /// The same with link clouds from SampleRobotLinkClouds (one per link, link frame).
-RobotTargetResult CalibrateFromRobot(const RobotModel& robot, const std::vector<SurfaceCloud>& link_clouds,
+RobotTargetResult CalibrateFromRobot(const RobotModel& robot,
+                                     const std::vector<SurfaceCloud>& link_clouds,
                                      const std::vector<RobotTargetView>& views,
                                      const Eigen::Isometry3d& T_world_camera_initial,
                                      const RobotTargetConfig& config = {});

@@ -22,14 +22,15 @@ class Check {
   /// `prefix`: the section, "articulated." or "" for none.
   explicit Check(std::string prefix = "") : prefix_(std::move(prefix)) {}
 
-  [[noreturn]] void Fail(const std::string& field, const std::string& expected, const std::string& got) const;
+  [[noreturn]] void Fail(const std::string& field, const std::string& expected,
+                         const std::string& got) const;
   [[noreturn]] void Fail(const std::string& field, const std::string& expected, double got) const;
   /// `value` (internal units) in `range` (user units; value = user value x scale).
   void InRange(const std::string& field, double value, const Range& range, double scale = 1) const;
   /// `value op other`, op one of "<", "<=", ">", ">=" (both in internal units, printed / scale):
   /// "max_range_m: expected > tof.min_range_m (0.5), got 0.3".
-  void Compare(const std::string& field, double value, const std::string& op, const std::string& other_field,
-               double other, double scale = 1) const;
+  void Compare(const std::string& field, double value, const std::string& op,
+               const std::string& other_field, double other, double scale = 1) const;
   /// A condition with its own words ("expected an odd number >= 3, got 4").
   void Require(bool ok, const std::string& field, const std::string& expected, double got) const {
     if (!ok) Fail(field, expected, got);

@@ -2,16 +2,15 @@
 
 namespace armsight::config {
 
-std::string ConfigError::Message(const std::string& field, const std::string& expected, const std::string& got) {
+std::string ConfigError::Message(const std::string& field, const std::string& expected,
+                                 const std::string& got) {
   return field + ": expected " + expected + (got.empty() ? "" : ", got " + got);
 }
 
-ConfigError::ConfigError(std::string field, std::string expected, std::string got, std::string other)
-    : std::invalid_argument(Message(field, expected, got)),
-      field_(std::move(field)),
-      expected_(std::move(expected)),
-      got_(std::move(got)),
-      other_(std::move(other)) {}
+ConfigError::ConfigError(std::string field, std::string expected, std::string got,
+                         std::string other)
+    : std::invalid_argument(Message(field, expected, got)), field_(std::move(field)),
+      expected_(std::move(expected)), got_(std::move(got)), other_(std::move(other)) {}
 
 ConfigError ConfigError::Prefixed(const std::string& prefix) const {
   if (other_.empty()) return ConfigError(prefix + field_, expected_, got_);

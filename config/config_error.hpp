@@ -16,7 +16,8 @@ class ConfigError : public std::invalid_argument {
   ConfigError(std::string field, std::string expected, std::string got, std::string other = "");
 
   /// "FIELD: expected EXPECTED, got GOT" (", got ..." left out when `got` is empty).
-  static std::string Message(const std::string& field, const std::string& expected, const std::string& got);
+  static std::string Message(const std::string& field, const std::string& expected,
+                             const std::string& got);
 
   const std::string& field() const { return field_; }
   const std::string& expected() const { return expected_; }

@@ -2,7 +2,8 @@
 
 namespace armsight::config {
 
-void ValidateField(const FieldSpec& spec, double value, size_t text_count, const std::string& prefix) {
+void ValidateField(const FieldSpec& spec, double value, size_t text_count,
+                   const std::string& prefix) {
   const Check check(prefix);
   switch (spec.kind) {
     case FieldKind::kNumber:
@@ -13,7 +14,9 @@ void ValidateField(const FieldSpec& spec, double value, size_t text_count, const
       return;
     case FieldKind::kTextList:
       if (text_count < spec.min_count) {
-        check.Fail(spec.key, "at least " + std::to_string(spec.min_count) + (spec.min_count == 1 ? " name" : " names"),
+        check.Fail(spec.key,
+                   "at least " + std::to_string(spec.min_count) +
+                       (spec.min_count == 1 ? " name" : " names"),
                    std::to_string(text_count));
       }
       return;

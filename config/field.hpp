@@ -10,11 +10,13 @@
 ///     static const std::vector<config::Field<A>> f = {
 ///         config::Integer("max_iterations", &A::max_iterations, config::Range::Closed(1, 10000)),
 ///         config::Angle("max_step_deg", &A::max_step_rad, config::Range::Above(0)),
-///         config::Choice("loss", &A::loss, {{"huber", RobustLoss::kHuber}, {"tukey", RobustLoss::kTukey}}),
+///         config::Choice("loss", &A::loss, {{"huber", RobustLoss::kHuber}, {"tukey",
+///         RobustLoss::kTukey}}),
 ///     };
 ///     return f;
 ///   }
-///   void ArticulatedConfig::ValidateOrThrow() const { config::Validate(*this, ArticulatedFields(), "articulated."); }
+///   void ArticulatedConfig::ValidateOrThrow() const { config::Validate(*this, ArticulatedFields(),
+///   "articulated."); }
 
 #include "config/check.hpp"
 #include "config/range.hpp"
@@ -34,8 +36,8 @@ enum class FieldKind { kNumber, kInteger, kBool, kChoice, kText, kTextList };
 struct FieldSpec {
   std::string key;
   FieldKind kind = FieldKind::kNumber;
-  Range range;       ///< kNumber, kInteger: in the key's units
-  double scale = 1;  ///< member value = YAML value x scale
+  Range range;                                       ///< kNumber, kInteger: in the key's units
+  double scale = 1;                                  ///< member value = YAML value x scale
   std::vector<std::pair<std::string, int>> choices;  ///< kChoice: name -> value
   bool required = false;
   size_t min_count = 0;  ///< kTextList: at least this many names
@@ -93,7 +95,8 @@ Field<C> Flag(std::string key, bool C::*member) {
 
 /// An enum (or any member) set from one of a fixed list of names.
 template <typename C, typename E>
-Field<C> Choice(std::string key, E C::*member, const std::vector<std::pair<std::string, E>>& names) {
+Field<C> Choice(std::string key, E C::*member,
+                const std::vector<std::pair<std::string, E>>& names) {
   Field<C> f;
   f.key = std::move(key);
   f.kind = FieldKind::kChoice;
@@ -134,7 +137,10 @@ std::vector<Field<C>> Nested(S C::*sub, const std::vector<Field<S>>& fields) {
     if (s.get) f.get = [sub, g = s.get](const C& c) { return g(c.*sub); };
     if (s.set) f.set = [sub, st = s.set](C& c, double v) { st(c.*sub, v); };
     if (s.get_texts) f.get_texts = [sub, g = s.get_texts](const C& c) { return g(c.*sub); };
-    if (s.set_texts) f.set_texts = [sub, st = s.set_texts](C& c, const std::vector<std::string>& v) { st(c.*sub, v); };
+    if (s.set_texts)
+      f.set_texts = [sub, st = s.set_texts](C& c, const std::vector<std::string>& v) {
+        st(c.*sub, v);
+      };
     out.push_back(std::move(f));
   }
   return out;
@@ -157,7 +163,8 @@ std::vector<std::string> Keys(const std::vector<Field<C>>& fields) {
 
 /// Checks one field's value (numbers and integers against the range; text lists against their
 /// minimum count). Throws ConfigError "PREFIX.KEY: expected RANGE, got VALUE" in the key's units.
-void ValidateField(const FieldSpec& spec, double value, size_t text_count, const std::string& prefix);
+void ValidateField(const FieldSpec& spec, double value, size_t text_count,
+                   const std::string& prefix);
 
 /// Checks every field of `c` in declaration order; `prefix` names the section ("articulated.").
 template <typename C>

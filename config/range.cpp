@@ -15,7 +15,8 @@ bool Range::Contains(double value, double scale) const {
 std::string Range::Describe() const {
   const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
   if (has_lo && has_hi) {
-    return std::string("in ") + (lo_open ? "(" : "[") + FormatNumber(lo) + ", " + FormatNumber(hi) + (hi_open ? ")" : "]");
+    return std::string("in ") + (lo_open ? "(" : "[") + FormatNumber(lo) + ", " + FormatNumber(hi) +
+           (hi_open ? ")" : "]");
   }
   if (has_lo) return (lo_open ? "> " : ">= ") + FormatNumber(lo);
   if (has_hi) return (hi_open ? "< " : "<= ") + FormatNumber(hi);
@@ -30,7 +31,8 @@ Range Range::ForInt() const {
 }
 
 std::string FormatNumber(double v) {
-  if (std::isfinite(v) && v == std::floor(v) && std::fabs(v) < 1e15) return std::to_string(static_cast<long long>(v));
+  if (std::isfinite(v) && v == std::floor(v) && std::fabs(v) < 1e15)
+    return std::to_string(static_cast<long long>(v));
   std::ostringstream s;
   s << v;
   return s.str();

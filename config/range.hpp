@@ -14,10 +14,10 @@ struct Range {
   bool hi_open = false;
 
   static Range Finite() { return {}; }
-  static Range Above(double lo) { return {lo, kInf, true, false}; }          ///< > lo
-  static Range AtLeast(double lo) { return {lo, kInf, false, false}; }       ///< >= lo
-  static Range AtMost(double hi) { return {-kInf, hi, false, false}; }       ///< <= hi
-  static Range Closed(double lo, double hi) { return {lo, hi, false, false}; }  ///< [lo, hi]
+  static Range Above(double lo) { return {lo, kInf, true, false}; }                ///< > lo
+  static Range AtLeast(double lo) { return {lo, kInf, false, false}; }             ///< >= lo
+  static Range AtMost(double hi) { return {-kInf, hi, false, false}; }             ///< <= hi
+  static Range Closed(double lo, double hi) { return {lo, hi, false, false}; }     ///< [lo, hi]
   static Range OpenClosed(double lo, double hi) { return {lo, hi, true, false}; }  ///< (lo, hi]
 
   /// Whether `value` (in internal units, = user units x scale) is finite and inside.

@@ -10,7 +10,8 @@ namespace armsight::config {
 inline bool IsSafeName(const std::string& name) {
   if (name.empty() || name.size() > 100 || name == "." || name == "..") return false;
   for (const char c : name) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' || c == '.';
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '_' || c == '-' || c == '.';
     if (!ok) return false;
   }
   return true;
@@ -36,7 +37,8 @@ inline std::string QuotedName(const std::string& name) {
 /// The message for a name that is not safe (without the key), e.g.
 /// "expected a name of letters, digits, '_', '-', '.', got '../x'".
 inline std::string UnsafeNameMessage(const std::string& name) {
-  return "expected a name of letters, digits, '_', '-', '.' (at most 100, not '.' or '..'), got " + QuotedName(name);
+  return "expected a name of letters, digits, '_', '-', '.' (at most 100, not '.' or '..'), got " +
+         QuotedName(name);
 }
 
 }  // namespace armsight::config

@@ -15,16 +15,18 @@ namespace armsight::config {
 
 /// Reads one field's value from `n` (kind, finiteness and range checked; x scale applied):
 /// numbers, integers, flags and choices as a double.
-double ReadValue(const YAML::Node& n, const YamlReader& reader, const std::string& path, const FieldSpec& spec);
+double ReadValue(const YAML::Node& n, const YamlReader& reader, const std::string& path,
+                 const FieldSpec& spec);
 /// kText (one) and kTextList values.
-std::vector<std::string> ReadTexts(const YAML::Node& n, const YamlReader& reader, const std::string& path,
-                                   const FieldSpec& spec);
+std::vector<std::string> ReadTexts(const YAML::Node& n, const YamlReader& reader,
+                                   const std::string& path, const FieldSpec& spec);
 
 /// Sets the members of `c` whose keys `map` has; unknown keys (other than `extra_keys`, which
 /// the caller reads) and missing required ones are errors.
 template <typename C>
 void ReadFields(const YAML::Node& map, const YamlReader& reader, const std::string& path,
-                const std::vector<Field<C>>& fields, C& c, const std::vector<std::string>& extra_keys = {}) {
+                const std::vector<Field<C>>& fields, C& c,
+                const std::vector<std::string>& extra_keys = {}) {
   std::vector<std::string> keys = Keys(fields);
   keys.insert(keys.end(), extra_keys.begin(), extra_keys.end());
   reader.CheckKeys(map, path, keys);
@@ -44,15 +46,14 @@ void ReadFields(const YAML::Node& map, const YamlReader& reader, const std::stri
 }
 
 /// Runs `validate` (a ValidateOrThrow() of what was read from `section`); a ConfigError it
-/// throws is rethrown naming the key below `key_path`, with its file and line (YamlReader::Rethrow).
+/// throws is rethrown naming the key below `key_path`, with its file and line
+/// (YamlReader::Rethrow).
 template <typename F>
-void ValidateAt(const YamlReader& reader, const YAML::Node& section, const std::string& key_path, F&& validate,
-                const std::string& strip = "") {
+void ValidateAt(const YamlReader& reader, const YAML::Node& section, const std::string& key_path,
+                F&& validate, const std::string& strip = "") {
   try {
     validate();
-  } catch (const ConfigError& e) {
-    reader.Rethrow(e, section, key_path, strip);
-  }
+  } catch (const ConfigError& e) { reader.Rethrow(e, section, key_path, strip); }
 }
 
 }  // namespace armsight::config

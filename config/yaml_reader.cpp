@@ -11,9 +11,12 @@ namespace armsight::config {
 
 namespace {
 
-std::string Child(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+std::string Child(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
 
-void CheckDuplicates(const YAML::Node& n, const std::string& path, const std::string& source, bool lines) {
+void CheckDuplicates(const YAML::Node& n, const std::string& path, const std::string& source,
+                     bool lines) {
   if (n.IsMap()) {
     std::map<std::string, int> first_line;
     for (const auto& kv : n) {
@@ -21,13 +24,16 @@ void CheckDuplicates(const YAML::Node& n, const std::string& path, const std::st
       const int line = kv.first.Mark().line + 1;
       const auto [it, inserted] = first_line.emplace(key, line);
       if (!inserted) {
-        throw std::runtime_error(source + (lines && line > 0 ? ":" + std::to_string(line) : "") + ": " + Child(path, key) +
-                                 ": duplicate key" + (lines ? " (first at line " + std::to_string(it->second) + ")" : ""));
+        throw std::runtime_error(
+            source + (lines && line > 0 ? ":" + std::to_string(line) : "") + ": " +
+            Child(path, key) + ": duplicate key" +
+            (lines ? " (first at line " + std::to_string(it->second) + ")" : ""));
       }
       CheckDuplicates(kv.second, Child(path, key), source, lines);
     }
   } else if (n.IsSequence()) {
-    for (size_t i = 0; i < n.size(); ++i) CheckDuplicates(n[i], path + "[" + std::to_string(i) + "]", source, lines);
+    for (size_t i = 0; i < n.size(); ++i)
+      CheckDuplicates(n[i], path + "[" + std::to_string(i) + "]", source, lines);
   }
 }
 
@@ -45,7 +51,9 @@ bool Holds(const YAML::Node& tree, const YAML::Node& at) {
   return false;
 }
 
-bool IsIndex(const std::string& s) { return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos; }
+bool IsIndex(const std::string& s) {
+  return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
+}
 
 }  // namespace
 
@@ -56,7 +64,8 @@ YAML::Node YamlReader::LoadFile(const std::string& path) {
   } catch (const YAML::BadFile&) {
     throw std::runtime_error("file not found: " + path);
   } catch (const YAML::ParserException& e) {
-    throw std::runtime_error(path + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
+    throw std::runtime_error(path + ":" + std::to_string(e.mark.line + 1) +
+                             ": malformed YAML: " + e.msg);
   }
   CheckDuplicateKeys(root, path);
   return root;
@@ -85,17 +94,20 @@ std::string YamlReader::FileOf(const YAML::Node& at) const {
   return s ? s->name : file_;
 }
 
-void YamlReader::Fail(const YAML::Node& at, const std::string& key_path, const std::string& what) const {
+void YamlReader::Fail(const YAML::Node& at, const std::string& key_path,
+                      const std::string& what) const {
   const Source* s = SourceOf(at);
   const bool lines = s ? s->lines : true;
   const int line = lines && at.IsDefined() && at.Mark().line >= 0 ? at.Mark().line + 1 : 0;
-  throw std::runtime_error((s ? s->name : file_) + (line > 0 ? ":" + std::to_string(line) : "") + ": " +
-                           (key_path.empty() ? "" : key_path + ": ") + what);
+  throw std::runtime_error((s ? s->name : file_) + (line > 0 ? ":" + std::to_string(line) : "") +
+                           ": " + (key_path.empty() ? "" : key_path + ": ") + what);
 }
 
-void YamlReader::Rethrow(const ConfigError& e, const YAML::Node& section, const std::string& key_path,
-                         const std::string& strip) const {
-  const auto stripped = [&](const std::string& name) { return name.rfind(strip, 0) == 0 ? name.substr(strip.size()) : name; };
+void YamlReader::Rethrow(const ConfigError& e, const YAML::Node& section,
+                         const std::string& key_path, const std::string& strip) const {
+  const auto stripped = [&](const std::string& name) {
+    return name.rfind(strip, 0) == 0 ? name.substr(strip.size()) : name;
+  };
   // Walk the field's path ("obstacles[1].radius") down the section as far as the document has it.
   YAML::Node at = section;
   const std::string field = stripped(e.field());
@@ -119,9 +131,11 @@ void YamlReader::Rethrow(const ConfigError& e, const YAML::Node& section, const 
   std::string expected = e.expected();
   if (!e.other().empty()) {
     const size_t pos = expected.find(e.other());
-    if (pos != std::string::npos) expected.replace(pos, e.other().size(), Child(key_path, stripped(e.other())));
+    if (pos != std::string::npos)
+      expected.replace(pos, e.other().size(), Child(key_path, stripped(e.other())));
   }
-  Fail(at, Child(key_path, field), "expected " + expected + (e.got().empty() ? "" : ", got " + e.got()));
+  Fail(at, Child(key_path, field),
+       "expected " + expected + (e.got().empty() ? "" : ", got " + e.got()));
 }
 
 std::string NearestName(const std::string& name, const std::vector<std::string>& valid) {
@@ -148,12 +162,13 @@ std::string NearestName(const std::string& name, const std::vector<std::string>&
   return best;
 }
 
-std::string UnknownName(const std::string& what, const std::string& name, const std::vector<std::string>& valid,
-                        const std::string& plural) {
+std::string UnknownName(const std::string& what, const std::string& name,
+                        const std::vector<std::string>& valid, const std::string& plural) {
   const std::string near = NearestName(name, valid);
   std::string list;
   for (const auto& n : valid) list += (list.empty() ? "" : ", ") + n;
-  return "unknown " + what + (near.empty() ? "" : " (did you mean '" + near + "'?)") + "; valid " + plural + ": " + list;
+  return "unknown " + what + (near.empty() ? "" : " (did you mean '" + near + "'?)") + "; valid " +
+         plural + ": " + list;
 }
 
 void YamlReader::CheckKeys(const YAML::Node& map, const std::string& key_path,
@@ -161,7 +176,8 @@ void YamlReader::CheckKeys(const YAML::Node& map, const std::string& key_path,
   CheckKeys(map, key_path, std::vector<std::string>(valid.begin(), valid.end()));
 }
 
-void YamlReader::CheckKeys(const YAML::Node& map, const std::string& key_path, const std::vector<std::string>& names) const {
+void YamlReader::CheckKeys(const YAML::Node& map, const std::string& key_path,
+                           const std::vector<std::string>& names) const {
   if (!map.IsMap()) Fail(map, key_path, "expected a map");
   for (const auto& kv : map) {
     const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "?";
@@ -170,16 +186,18 @@ void YamlReader::CheckKeys(const YAML::Node& map, const std::string& key_path, c
   }
 }
 
-double YamlReader::NumberAt(const YAML::Node& n, const std::string& path, const Range& range) const {
+double YamlReader::NumberAt(const YAML::Node& n, const std::string& path,
+                            const Range& range) const {
   if (!n.IsScalar()) {
-    Fail(n, path, std::string("expected a number, got ") + (n.IsSequence() ? "a list" : n.IsMap() ? "a map" : "nothing"));
+    Fail(n, path,
+         std::string("expected a number, got ") + (n.IsSequence() ? "a list"
+                                                   : n.IsMap()    ? "a map"
+                                                                  : "nothing"));
   }
   double v = 0;
   try {
     v = n.as<double>();
-  } catch (const YAML::Exception&) {
-    Fail(n, path, "expected a number, got '" + n.Scalar() + "'");
-  }
+  } catch (const YAML::Exception&) { Fail(n, path, "expected a number, got '" + n.Scalar() + "'"); }
   if (!std::isfinite(v)) Fail(n, path, "expected a finite number, got '" + n.Scalar() + "'");
   if (!range.Contains(v)) Fail(n, path, "expected " + range.Describe() + ", got " + n.Scalar());
   return v;
@@ -188,14 +206,16 @@ double YamlReader::NumberAt(const YAML::Node& n, const std::string& path, const 
 int YamlReader::IntegerAt(const YAML::Node& n, const std::string& path, const Range& range) const {
   const double v = NumberAt(n, path);
   if (v != std::floor(v)) Fail(n, path, "expected an integer, got " + n.Scalar());
-  if (!range.ForInt().Contains(v)) Fail(n, path, "expected " + range.DescribeInt() + ", got " + n.Scalar());
+  if (!range.ForInt().Contains(v))
+    Fail(n, path, "expected " + range.DescribeInt() + ", got " + n.Scalar());
   return static_cast<int>(v);
 }
 
 bool YamlReader::BoolAt(const YAML::Node& n, const std::string& path) const {
   bool b = false;
   if (!n.IsScalar() || !YAML::convert<bool>::decode(n, b)) {
-    Fail(n, path, "expected true or false, got '" + (n.IsScalar() ? n.Scalar() : std::string("?")) + "'");
+    Fail(n, path,
+         "expected true or false, got '" + (n.IsScalar() ? n.Scalar() : std::string("?")) + "'");
   }
   return b;
 }
@@ -216,28 +236,33 @@ int YamlReader::ChoiceAt(const YAML::Node& n, const std::string& path,
   Fail(n, path, "expected " + OneOf(names) + ", got '" + s + "'");
 }
 
-Eigen::VectorXd YamlReader::VectorAt(const YAML::Node& node, const std::string& path, int n, double scale) const {
+Eigen::VectorXd YamlReader::VectorAt(const YAML::Node& node, const std::string& path, int n,
+                                     double scale) const {
   if (!node.IsSequence()) Fail(node, path, "expected a list of " + std::to_string(n) + " numbers");
   if (static_cast<int>(node.size()) != n) {
-    Fail(node, path, "expected " + std::to_string(n) + " values, got " + std::to_string(node.size()));
+    Fail(node, path,
+         "expected " + std::to_string(n) + " values, got " + std::to_string(node.size()));
   }
   Eigen::VectorXd v(n);
-  for (int i = 0; i < n; ++i) v[i] = NumberAt(node[i], path + "[" + std::to_string(i) + "]") * scale;
+  for (int i = 0; i < n; ++i)
+    v[i] = NumberAt(node[i], path + "[" + std::to_string(i) + "]") * scale;
   return v;
 }
 
-YAML::Node YamlReader::Required(const YAML::Node& map, const std::string& key, const std::string& key_path) const {
+YAML::Node YamlReader::Required(const YAML::Node& map, const std::string& key,
+                                const std::string& key_path) const {
   const YAML::Node n = map[key];
   if (!n) Fail(map, key_path, "missing key '" + key + "'");
   return n;
 }
 
-double YamlReader::Number(const YAML::Node& map, const std::string& key, const std::string& key_path) const {
+double YamlReader::Number(const YAML::Node& map, const std::string& key,
+                          const std::string& key_path) const {
   return NumberAt(Required(map, key, key_path), Child(key_path, key));
 }
 
-double YamlReader::Number(const YAML::Node& map, const std::string& key, const std::string& key_path,
-                          double fallback) const {
+double YamlReader::Number(const YAML::Node& map, const std::string& key,
+                          const std::string& key_path, double fallback) const {
   return map[key] ? Number(map, key, key_path) : fallback;
 }
 
@@ -246,21 +271,23 @@ int YamlReader::Integer(const YAML::Node& map, const std::string& key, const std
   return map[key] ? IntegerAt(map[key], Child(key_path, key)) : fallback;
 }
 
-std::string YamlReader::Text(const YAML::Node& map, const std::string& key, const std::string& key_path) const {
+std::string YamlReader::Text(const YAML::Node& map, const std::string& key,
+                             const std::string& key_path) const {
   return TextAt(Required(map, key, key_path), Child(key_path, key));
 }
 
-std::string YamlReader::Text(const YAML::Node& map, const std::string& key, const std::string& key_path,
-                             const std::string& fallback) const {
+std::string YamlReader::Text(const YAML::Node& map, const std::string& key,
+                             const std::string& key_path, const std::string& fallback) const {
   return map[key] ? Text(map, key, key_path) : fallback;
 }
 
-bool YamlReader::Bool(const YAML::Node& map, const std::string& key, const std::string& key_path, bool fallback) const {
+bool YamlReader::Bool(const YAML::Node& map, const std::string& key, const std::string& key_path,
+                      bool fallback) const {
   return map[key] ? BoolAt(map[key], Child(key_path, key)) : fallback;
 }
 
-Eigen::VectorXd YamlReader::Vector(const YAML::Node& map, const std::string& key, const std::string& key_path,
-                                   int n) const {
+Eigen::VectorXd YamlReader::Vector(const YAML::Node& map, const std::string& key,
+                                   const std::string& key_path, int n) const {
   return VectorAt(Required(map, key, key_path), Child(key_path, key), n);
 }
 

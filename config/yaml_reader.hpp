@@ -28,48 +28,63 @@ class YamlReader {
   static YAML::Node LoadFile(const std::string& path);
   /// Throws std::runtime_error for a key given twice in one map anywhere below `root`; `source`
   /// names the document (a file, or "--set k=v" with `lines` false); `path`: the key path of root.
-  static void CheckDuplicateKeys(const YAML::Node& root, const std::string& source, bool lines = true,
-                                 const std::string& path = "");
+  static void CheckDuplicateKeys(const YAML::Node& root, const std::string& source,
+                                 bool lines = true, const std::string& path = "");
 
-  [[noreturn]] void Fail(const YAML::Node& at, const std::string& key_path, const std::string& what) const;
+  [[noreturn]] void Fail(const YAML::Node& at, const std::string& key_path,
+                         const std::string& what) const;
   /// Rethrows a ConfigError from validating what was read from `section` (at `key_path`): its
   /// field is a key path below the section (after `strip`, a prefix the validation adds, e.g.
   /// "environment."); the message points at that key's line when the document has it, else at
   /// the nearest enclosing node it has.
-  [[noreturn]] void Rethrow(const ConfigError& e, const YAML::Node& section, const std::string& key_path,
-                            const std::string& strip = "") const;
+  [[noreturn]] void Rethrow(const ConfigError& e, const YAML::Node& section,
+                            const std::string& key_path, const std::string& strip = "") const;
 
   /// Throws for any key of `map` not in `valid`: "KEY_PATH.KEY: unknown key (did you mean
   /// 'x'?); valid keys: a, b, c".
-  void CheckKeys(const YAML::Node& map, const std::string& key_path, std::initializer_list<const char*> valid) const;
-  void CheckKeys(const YAML::Node& map, const std::string& key_path, const std::vector<std::string>& valid) const;
+  void CheckKeys(const YAML::Node& map, const std::string& key_path,
+                 std::initializer_list<const char*> valid) const;
+  void CheckKeys(const YAML::Node& map, const std::string& key_path,
+                 const std::vector<std::string>& valid) const;
 
   // A node's value; `path` is its key path.
-  double NumberAt(const YAML::Node& n, const std::string& path, const Range& range = Range::Finite()) const;
-  /// A whole number in `range` ("expected an integer, got 2.5"; "expected an integer in [0, 9], got 1e308").
-  int IntegerAt(const YAML::Node& n, const std::string& path, const Range& range = Range::Finite()) const;
+  double NumberAt(const YAML::Node& n, const std::string& path,
+                  const Range& range = Range::Finite()) const;
+  /// A whole number in `range` ("expected an integer, got 2.5"; "expected an integer in [0, 9], got
+  /// 1e308").
+  int IntegerAt(const YAML::Node& n, const std::string& path,
+                const Range& range = Range::Finite()) const;
   bool BoolAt(const YAML::Node& n, const std::string& path) const;
   std::string TextAt(const YAML::Node& n, const std::string& path) const;
   /// The value of the name `n` holds ("expected huber or tukey, got 'x'").
-  int ChoiceAt(const YAML::Node& n, const std::string& path, const std::vector<std::pair<std::string, int>>& choices) const;
+  int ChoiceAt(const YAML::Node& n, const std::string& path,
+               const std::vector<std::pair<std::string, int>>& choices) const;
   /// A list of exactly `size` finite numbers, each x scale.
-  Eigen::VectorXd VectorAt(const YAML::Node& n, const std::string& path, int size, double scale = 1) const;
+  Eigen::VectorXd VectorAt(const YAML::Node& n, const std::string& path, int size,
+                           double scale = 1) const;
 
   // The value of `map[key]`; `key_path` is the map's path. Without a fallback the key is required.
   double Number(const YAML::Node& map, const std::string& key, const std::string& key_path) const;
-  double Number(const YAML::Node& map, const std::string& key, const std::string& key_path, double fallback) const;
-  int Integer(const YAML::Node& map, const std::string& key, const std::string& key_path, int fallback) const;
-  std::string Text(const YAML::Node& map, const std::string& key, const std::string& key_path) const;
+  double Number(const YAML::Node& map, const std::string& key, const std::string& key_path,
+                double fallback) const;
+  int Integer(const YAML::Node& map, const std::string& key, const std::string& key_path,
+              int fallback) const;
+  std::string Text(const YAML::Node& map, const std::string& key,
+                   const std::string& key_path) const;
   std::string Text(const YAML::Node& map, const std::string& key, const std::string& key_path,
                    const std::string& fallback) const;
-  bool Bool(const YAML::Node& map, const std::string& key, const std::string& key_path, bool fallback) const;
+  bool Bool(const YAML::Node& map, const std::string& key, const std::string& key_path,
+            bool fallback) const;
   /// A list of exactly `n` numbers.
-  Eigen::VectorXd Vector(const YAML::Node& map, const std::string& key, const std::string& key_path, int n) const;
-  Eigen::Vector3d Vector3(const YAML::Node& map, const std::string& key, const std::string& key_path) const {
+  Eigen::VectorXd Vector(const YAML::Node& map, const std::string& key, const std::string& key_path,
+                         int n) const;
+  Eigen::Vector3d Vector3(const YAML::Node& map, const std::string& key,
+                          const std::string& key_path) const {
     return Vector(map, key, key_path, 3);
   }
   /// `map[key]`, failing with "missing key 'KEY'" when absent.
-  YAML::Node Required(const YAML::Node& map, const std::string& key, const std::string& key_path) const;
+  YAML::Node Required(const YAML::Node& map, const std::string& key,
+                      const std::string& key_path) const;
   const std::string& file() const { return file_; }
 
   /// A document merged from several sources (a scenario and the one it `extends`, `--set`
@@ -94,7 +109,7 @@ class YamlReader {
 std::string NearestName(const std::string& name, const std::vector<std::string>& valid);
 /// The one "unknown" message: "unknown WHAT (did you mean 'x'?); valid PLURAL: a, b, c", the
 /// suggestion the valid name nearest to `name`. WHAT: "key" (its path names it) or "axis 'foo'".
-std::string UnknownName(const std::string& what, const std::string& name, const std::vector<std::string>& valid,
-                        const std::string& plural);
+std::string UnknownName(const std::string& what, const std::string& name,
+                        const std::vector<std::string>& valid, const std::string& plural);
 
 }  // namespace armsight::config

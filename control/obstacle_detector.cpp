@@ -27,24 +27,31 @@ struct PointsAdaptor {
   size_t kdtree_get_point_count() const { return pts->size(); }
   double kdtree_get_pt(size_t i, size_t d) const { return (*pts)[i][static_cast<int>(d)]; }
   template <class Box>
-  bool kdtree_get_bbox(Box&) const { return false; }
+  bool kdtree_get_bbox(Box&) const {
+    return false;
+  }
 };
 
-using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointsAdaptor>, PointsAdaptor, 3>;
+using Tree =
+    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointsAdaptor>,
+                                        PointsAdaptor, 3>;
 
 using VoxelKey = std::array<std::int32_t, 3>;
 
 VoxelKey KeyOf(const Eigen::Vector3d& p, double voxel) {
-  return {static_cast<std::int32_t>(std::floor(p.x() / voxel)), static_cast<std::int32_t>(std::floor(p.y() / voxel)),
+  return {static_cast<std::int32_t>(std::floor(p.x() / voxel)),
+          static_cast<std::int32_t>(std::floor(p.y() / voxel)),
           static_cast<std::int32_t>(std::floor(p.z() / voxel))};
 }
 
 void CheckKnownObject(const KnownObject& o, size_t i) {
   const config::Check c("known_objects[" + std::to_string(i) + "] (" + o.name + ").");
-  if (!o.T_base_object.matrix().allFinite()) c.Fail("T_base_object", "a finite pose", "a non-finite one");
+  if (!o.T_base_object.matrix().allFinite())
+    c.Fail("T_base_object", "a finite pose", "a non-finite one");
   switch (o.shape) {
     case KnownObject::Shape::kBox:
-      for (int a = 0; a < 3; ++a) c.Require(o.size[a] > 0 && std::isfinite(o.size[a]), "size", "finite edges > 0", o.size[a]);
+      for (int a = 0; a < 3; ++a)
+        c.Require(o.size[a] > 0 && std::isfinite(o.size[a]), "size", "finite edges > 0", o.size[a]);
       return;
     case KnownObject::Shape::kCylinder:
       c.Require(o.length > 0 && std::isfinite(o.length), "length", "> 0", o.length);
@@ -110,7 +117,8 @@ struct ObstacleDetector::LinkIndex {
   }
 };
 
-ObstacleDetector::ObstacleDetector(const RobotModel& model, std::vector<KnownObject> known, ObstacleConfig config)
+ObstacleDetector::ObstacleDetector(const RobotModel& model, std::vector<KnownObject> known,
+                                   ObstacleConfig config)
     : model_(model), known_(std::move(known)), config_(std::move(config)) {
   config_.ValidateOrThrow();
   for (size_t i = 0; i < known_.size(); ++i) CheckKnownObject(known_[i], i);
@@ -122,7 +130,8 @@ ObstacleDetector::ObstacleDetector(const RobotModel& model, std::vector<KnownObj
     if (model_.links[l].visual.empty()) continue;
     link_surfaces_[l] = SampleLinkCloud(model_.links[l].visual, options);
     if (link_surfaces_[l].size() == 0) continue;
-    link_index_.push_back(std::make_unique<LinkIndex>(static_cast<int>(l), link_surfaces_[l].points));
+    link_index_.push_back(
+        std::make_unique<LinkIndex>(static_cast<int>(l), link_surfaces_[l].points));
   }
 }
 
@@ -135,18 +144,22 @@ struct ObstacleDetector::ShadowMap {
   int cols = 0, rows = 0;
   std::vector<float> depth;  ///< per cell: the nearest robot surface depth; +inf: no robot
 
-  /// Whether the camera sees `p_base` in a robot cell at or behind the robot's surface, less `margin`.
+  /// Whether the camera sees `p_base` in a robot cell at or behind the robot's surface, less
+  /// `margin`.
   bool Shadowed(const Eigen::Vector3d& p_base, double margin) const {
     if (depth.empty()) return false;
     const Eigen::Vector3d x = T_camera_base * p_base;
     if (!(x.z() > 0)) return false;
     const double u = (fx * x.x() / x.z() + cx) / cell, v = (fy * x.y() / x.z() + cy) / cell;
     if (!(u >= 0 && v >= 0 && u < cols && v < rows)) return false;
-    return x.z() >= depth[static_cast<size_t>(v) * static_cast<size_t>(cols) + static_cast<size_t>(u)] - margin;
+    return x.z() >=
+           depth[static_cast<size_t>(v) * static_cast<size_t>(cols) + static_cast<size_t>(u)] -
+               margin;
   }
 };
 
-std::vector<ObstacleDetector::ShadowMap> ObstacleDetector::Shadows(const tracker::FrameSet& frames, const LinkPoses& T_base_link) const {
+std::vector<ObstacleDetector::ShadowMap> ObstacleDetector::Shadows(
+    const tracker::FrameSet& frames, const LinkPoses& T_base_link) const {
   std::vector<ShadowMap> maps(frames.frames.size());
   for (size_t c = 0; c < frames.frames.size(); ++c) {
     const tracker::DepthFrame& f = frames.frames[c];
@@ -176,7 +189,8 @@ std::vector<ObstacleDetector::ShadowMap> ObstacleDetector::Shadows(const tracker
     std::vector<float> raw(static_cast<size_t>(m.cols) * static_cast<size_t>(m.rows), INFINITY);
     for (const Eigen::Vector3d& x : xs) {
       if (!(x.z() > 0)) continue;
-      const double u = (m.fx * x.x() / x.z() + m.cx) / m.cell, v = (m.fy * x.y() / x.z() + m.cy) / m.cell;
+      const double u = (m.fx * x.x() / x.z() + m.cx) / m.cell,
+                   v = (m.fy * x.y() / x.z() + m.cy) / m.cell;
       if (!(u >= 0 && v >= 0 && u < m.cols && v < m.rows)) continue;
       float& d = raw[static_cast<size_t>(v) * static_cast<size_t>(m.cols) + static_cast<size_t>(u)];
       d = std::min(d, static_cast<float>(x.z()));
@@ -189,7 +203,8 @@ std::vector<ObstacleDetector::ShadowMap> ObstacleDetector::Shadows(const tracker
         for (int dv = -1; dv <= 1; ++dv) {
           for (int du = -1; du <= 1; ++du) {
             const int uu = u + du, vv = v + dv;
-            if (uu >= 0 && vv >= 0 && uu < m.cols && vv < m.rows) d = std::min(d, raw[static_cast<size_t>(vv) * m.cols + uu]);
+            if (uu >= 0 && vv >= 0 && uu < m.cols && vv < m.rows)
+              d = std::min(d, raw[static_cast<size_t>(vv) * m.cols + uu]);
           }
         }
         m.depth[static_cast<size_t>(v) * m.cols + u] = d;
@@ -199,7 +214,8 @@ std::vector<ObstacleDetector::ShadowMap> ObstacleDetector::Shadows(const tracker
   return maps;
 }
 
-bool ObstacleDetector::SeenThrough(const tracker::FrameSet& frames, size_t from, const Eigen::Vector3d& p_base) const {
+bool ObstacleDetector::SeenThrough(const tracker::FrameSet& frames, size_t from,
+                                   const Eigen::Vector3d& p_base) const {
   // Space carving: another camera whose ray to p measures clearly past it (every valid pixel of
   // the 3 x 3 around p's projection farther than p by see_through_margin_m) looks through the
   // place where p would be, so nothing opaque is there: p is the first camera's artefact (a ToF
@@ -209,16 +225,20 @@ bool ObstacleDetector::SeenThrough(const tracker::FrameSet& frames, size_t from,
     if (c == from) continue;
     const tracker::DepthFrame& f = frames.frames[c];
     const CameraIntrinsics& K = f.intrinsics;
-    if (K.width <= 0 || K.height <= 0 || f.depth.size() != static_cast<size_t>(K.width) * static_cast<size_t>(K.height)) continue;
+    if (K.width <= 0 || K.height <= 0 ||
+        f.depth.size() != static_cast<size_t>(K.width) * static_cast<size_t>(K.height))
+      continue;
     const Eigen::Vector3d x = f.T_world_camera.inverse(Eigen::Isometry) * p_base;
     if (!(x.z() > 0)) continue;
-    const long u = std::lround(K.fx * x.x() / x.z() + K.cx), v = std::lround(K.fy * x.y() / x.z() + K.cy);
+    const long u = std::lround(K.fx * x.x() / x.z() + K.cx),
+               v = std::lround(K.fy * x.y() / x.z() + K.cy);
     if (u < 1 || v < 1 || u >= K.width - 1 || v >= K.height - 1) continue;
     bool past = true;
     int valid = 0;
     for (long dv = -1; dv <= 1 && past; ++dv) {
       for (long du = -1; du <= 1 && past; ++du) {
-        const float d = f.depth[static_cast<size_t>(v + dv) * static_cast<size_t>(K.width) + static_cast<size_t>(u + du)];
+        const float d = f.depth[static_cast<size_t>(v + dv) * static_cast<size_t>(K.width) +
+                                static_cast<size_t>(u + du)];
         if (!(d > 0) || !std::isfinite(d)) continue;
         ++valid;
         past = d > x.z() + config_.see_through_margin_m;
@@ -231,7 +251,8 @@ bool ObstacleDetector::SeenThrough(const tracker::FrameSet& frames, size_t from,
 
 // Long (over ~80 lines) on purpose: the detector's pipeline in order (points, explained by the
 // robot, voxel clusters, rules), sharing one pass's buffers.
-ObstacleCloud ObstacleDetector::Detect(const tracker::FrameSet& frames, const Eigen::VectorXd& q) const {
+ObstacleCloud ObstacleDetector::Detect(const tracker::FrameSet& frames,
+                                       const Eigen::VectorXd& q) const {
   const LinkPoses T_base_link = ForwardKinematics(model_, q);  // throws for a bad q
   tracker::BackProjectionConfig bp;
   bp.pixel_stride = config_.pixel_stride;
@@ -253,7 +274,8 @@ ObstacleCloud ObstacleDetector::Detect(const tracker::FrameSet& frames, const Ei
   std::vector<Posed> links;
   for (const auto& li : link_index_) {
     const Eigen::Isometry3d& T = T_base_link[li->link];
-    links.push_back({li.get(), T.inverse(Eigen::Isometry), T * li->centre, std::pow(li->radius + margin, 2)});
+    links.push_back(
+        {li.get(), T.inverse(Eigen::Isometry), T * li->centre, std::pow(li->radius + margin, 2)});
   }
 
   // The robot's shadow in each camera: a coarse z-buffer of the posed model's surface samples
@@ -266,7 +288,8 @@ ObstacleCloud ObstacleDetector::Detect(const tracker::FrameSet& frames, const Ei
   for (size_t i = 0; i < cloud.points.size(); ++i) {
     const Eigen::Vector3d p = cloud.points[i].cast<double>();
     const size_t cam = static_cast<size_t>(cloud.camera[i]);
-    bool explained = (cam < shadows.size() && shadows[cam].Shadowed(p, margin)) || SeenThrough(frames, cam, p);
+    bool explained =
+        (cam < shadows.size() && shadows[cam].Shadowed(p, margin)) || SeenThrough(frames, cam, p);
     for (const KnownObject& o : known_) {
       if (o.SignedDistance(p) < config_.environment_margin_m) {
         explained = true;
@@ -286,13 +309,15 @@ ObstacleCloud ObstacleDetector::Detect(const tracker::FrameSet& frames, const Ei
   const double voxel = config_.voxel_m;
   std::vector<std::pair<VoxelKey, size_t>> keyed(unexplained.size());
   for (size_t i = 0; i < unexplained.size(); ++i) keyed[i] = {KeyOf(unexplained[i], voxel), i};
-  std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::stable_sort(keyed.begin(), keyed.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<VoxelKey> keys;
   std::vector<Eigen::Vector3d> means;
   for (size_t i = 0; i < keyed.size();) {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     size_t j = i;
-    for (; j < keyed.size() && keyed[j].first == keyed[i].first; ++j) sum += unexplained[keyed[j].second];
+    for (; j < keyed.size() && keyed[j].first == keyed[i].first; ++j)
+      sum += unexplained[keyed[j].second];
     keys.push_back(keyed[i].first);
     means.push_back(sum / static_cast<double>(j - i));
     i = j;
@@ -340,13 +365,16 @@ Separation ObstacleDetector::Separate(const ObstacleCloud& obstacles, const Eige
                                       const Eigen::VectorXd& qd) const {
   const LinkPoses T_base_link = ForwardKinematics(model_, q);  // throws for a bad q
   if (qd.size() != model_.dof()) {
-    throw std::invalid_argument("ObstacleDetector::Separate: expected " + std::to_string(model_.dof()) +
-                                " joint velocities, got " + std::to_string(qd.size()));
+    throw std::invalid_argument("ObstacleDetector::Separate: expected " +
+                                std::to_string(model_.dof()) + " joint velocities, got " +
+                                std::to_string(qd.size()));
   }
-  if (!qd.allFinite()) throw std::invalid_argument("ObstacleDetector::Separate: expected finite joint velocities");
+  if (!qd.allFinite())
+    throw std::invalid_argument("ObstacleDetector::Separate: expected finite joint velocities");
   for (size_t i = 0; i < obstacles.points.size(); ++i) {
     if (!obstacles.points[i].allFinite()) {
-      throw std::invalid_argument("ObstacleDetector::Separate: obstacle point " + std::to_string(i) + " is not finite");
+      throw std::invalid_argument("ObstacleDetector::Separate: obstacle point " +
+                                  std::to_string(i) + " is not finite");
     }
   }
 
@@ -384,7 +412,8 @@ Separation ObstacleDetector::Separate(const ObstacleCloud& obstacles, const Eige
   const Eigen::Vector3d v = PointJacobian(model_, T_base_link, s.link, s.robot_point) * qd;
   const Eigen::Vector3d towards = s.obstacle_point - s.robot_point;
   const double n = towards.norm();
-  s.robot_speed_m_s = n > 1e-12 ? std::max(0.0, v.dot(towards / n)) : v.norm();  // touching: any motion closes
+  s.robot_speed_m_s =
+      n > 1e-12 ? std::max(0.0, v.dot(towards / n)) : v.norm();  // touching: any motion closes
   return s;
 }
 

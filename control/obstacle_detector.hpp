@@ -53,7 +53,8 @@ struct Separation {
   /// m/s: speed of the closest robot point towards the obstacle point (J(q) qd along the line
   /// between them; >= 0, 0 when moving away).
   double robot_speed_m_s = 0;
-  std::vector<double> per_link_m;  ///< per RobotModel::links entry (+inf: no geometry or no obstacle)
+  std::vector<double>
+      per_link_m;  ///< per RobotModel::links entry (+inf: no geometry or no obstacle)
 };
 
 class ObstacleDetector {
@@ -74,7 +75,8 @@ class ObstacleDetector {
   /// Only the cameras' side of an obstacle is in the cloud, so a hidden near side makes it longer
   /// too (the uncertainty Z of the monitor is to cover both). Throws std::invalid_argument for a
   /// bad q or qd, or a non-finite obstacle point.
-  Separation Separate(const ObstacleCloud& obstacles, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const;
+  Separation Separate(const ObstacleCloud& obstacles, const Eigen::VectorXd& q,
+                      const Eigen::VectorXd& qd) const;
 
   const std::vector<KnownObject>& known() const { return known_; }
   /// Every link's sampled surface, link frame (per RobotModel::links entry; empty: no geometry).
@@ -82,14 +84,16 @@ class ObstacleDetector {
 
  private:
   struct ShadowMap;  ///< one camera's coarse z-buffer of the posed robot
-  bool SeenThrough(const tracker::FrameSet& frames, size_t from, const Eigen::Vector3d& p_base) const;
-  std::vector<ShadowMap> Shadows(const tracker::FrameSet& frames, const LinkPoses& T_base_link) const;
+  bool SeenThrough(const tracker::FrameSet& frames, size_t from,
+                   const Eigen::Vector3d& p_base) const;
+  std::vector<ShadowMap> Shadows(const tracker::FrameSet& frames,
+                                 const LinkPoses& T_base_link) const;
 
   const RobotModel& model_;
   std::vector<KnownObject> known_;
   ObstacleConfig config_;
-  std::vector<SurfaceCloud> link_surfaces_;  ///< per RobotModel::links entry, link frame
-  struct LinkIndex;                          ///< a link's k-d tree and bounding sphere
+  std::vector<SurfaceCloud> link_surfaces_;             ///< per RobotModel::links entry, link frame
+  struct LinkIndex;                                     ///< a link's k-d tree and bounding sphere
   std::vector<std::unique_ptr<LinkIndex>> link_index_;  ///< links with samples, in link order
 };
 

@@ -1,10 +1,11 @@
 #pragma once
 /// @file The one way a controller moves a robot: joint references streamed to it, joint feedback
-/// read from it. The simulator implements it (harness/pipeline/sim_robot.hpp); a real robot's streaming
-/// interface maps onto it one to one. For an ABB robot that is Externally Guided Motion (EGM,
-/// joint mode): Send() is one EgmSensor message (planned.joints in degrees, speedRef.joints in
-/// degrees/s, at up to 250 Hz), Read() the last EgmRobot message (feedback.joints, feedBack.time)
-/// — a driver is a thin adapter with a UDP socket and the protobuf types (docs/servo.md).
+/// read from it. The simulator implements it (harness/pipeline/sim_robot.hpp); a real robot's
+/// streaming interface maps onto it one to one. For an ABB robot that is Externally Guided Motion
+/// (EGM, joint mode): Send() is one EgmSensor message (planned.joints in degrees, speedRef.joints
+/// in degrees/s, at up to 250 Hz), Read() the last EgmRobot message (feedback.joints,
+/// feedBack.time) — a driver is a thin adapter with a UDP socket and the protobuf types
+/// (docs/servo.md).
 ///
 /// Units: rad and rad/s (m, m/s for a prismatic joint), seconds on the controller's clock; joints
 /// in the RobotModel's q order. The robot's own joint servo follows the reference; its encoders

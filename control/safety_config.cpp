@@ -45,7 +45,8 @@ const std::vector<config::Field<ObstacleConfig>>& ObstacleFields() {
 const std::vector<config::Field<SafetyConfig>>& SafetyFields() {
   using S = SafetyConfig;
   static const std::vector<config::Field<S>> f =
-      config::Concat<S>(config::Concat<S>({config::Flag("enabled", &S::enabled)}, config::Nested(&S::separation, SeparationFields())),
+      config::Concat<S>(config::Concat<S>({config::Flag("enabled", &S::enabled)},
+                                          config::Nested(&S::separation, SeparationFields())),
                         config::Nested(&S::obstacles, ObstacleFields()));
   return f;
 }
@@ -58,7 +59,9 @@ void ObstacleConfig::ValidateOrThrow() const {
   }
 }
 
-void SeparationConfig::ValidateOrThrow() const { config::Validate(*this, SeparationFields(), "safety."); }
+void SeparationConfig::ValidateOrThrow() const {
+  config::Validate(*this, SeparationFields(), "safety.");
+}
 
 void SafetyConfig::ValidateOrThrow() const {
   // In SafetyFields() order: the separation fields, then the obstacle fields.

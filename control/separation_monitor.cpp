@@ -35,7 +35,9 @@ const char* SafetyStateName(SafetyState state) {
   return "?";
 }
 
-SeparationMonitor::SeparationMonitor(SeparationConfig config) : config_(std::move(config)) { config_.ValidateOrThrow(); }
+SeparationMonitor::SeparationMonitor(SeparationConfig config) : config_(std::move(config)) {
+  config_.ValidateOrThrow();
+}
 
 void SeparationMonitor::Reset() {
   seen_in_a_row_ = 0;
@@ -54,19 +56,21 @@ double SeparationMonitor::ProtectiveDistance(double robot_speed_m_s, double unce
   // v_r T_s / 2): S_p = v_h (T_r + T_s) + v_r T_r + v_r T_s / 2 + C + Z.
   const SeparationConfig& c = config_;
   const double T_r = c.reaction_time_s + extra_reaction_time_s, T_s = c.stopping_time_s;
-  return c.human_speed_m_s * (T_r + T_s) + robot_speed_m_s * T_r + robot_speed_m_s * T_s / 2 + c.intrusion_distance_m +
-         c.uncertainty_m + uncertainty_m;
+  return c.human_speed_m_s * (T_r + T_s) + robot_speed_m_s * T_r + robot_speed_m_s * T_s / 2 +
+         c.intrusion_distance_m + c.uncertainty_m + uncertainty_m;
 }
 
 SafetyDecision SeparationMonitor::Update(const SafetyInput& in) {
   if (!std::isfinite(in.time)) Bad("expected a finite time", in.time);
   if (started_ && in.time < last_time_) {
     std::ostringstream s;
-    s << "SeparationMonitor::Update: time went back from " << last_time_ << " s to " << in.time << " s";
+    s << "SeparationMonitor::Update: time went back from " << last_time_ << " s to " << in.time
+      << " s";
     throw std::invalid_argument(s.str());
   }
   if (std::isnan(in.distance_m)) Bad("expected a distance (+inf: no obstacle)", in.distance_m);
-  if (!(in.robot_speed_m_s >= 0) || !std::isfinite(in.robot_speed_m_s)) Bad("expected a robot speed >= 0", in.robot_speed_m_s);
+  if (!(in.robot_speed_m_s >= 0) || !std::isfinite(in.robot_speed_m_s))
+    Bad("expected a robot speed >= 0", in.robot_speed_m_s);
   if (!(in.tracking_uncertainty_m >= 0) || !std::isfinite(in.tracking_uncertainty_m)) {
     Bad("expected a tracking uncertainty >= 0", in.tracking_uncertainty_m);
   }
@@ -88,16 +92,20 @@ SafetyDecision SeparationMonitor::Update(const SafetyInput& in) {
     closing_started_ = false;
   } else if (dt > 0) {
     const double raw = -(d - last_distance_) / dt;
-    closing_ = closing_started_ ? closing_ + (1 - std::exp(-dt / kClosingTimeConstant)) * (raw - closing_) : raw;
+    closing_ = closing_started_
+                   ? closing_ + (1 - std::exp(-dt / kClosingTimeConstant)) * (raw - closing_)
+                   : raw;
     closing_started_ = true;
   }
   last_distance_ = d;
   last_time_ = in.time;
   started_ = true;
   out.closing_speed_m_s = std::max(0.0, closing_);
-  out.time_to_contact_s = out.closing_speed_m_s > 1e-6 && std::isfinite(d) ? d / out.closing_speed_m_s : kInf;
+  out.time_to_contact_s =
+      out.closing_speed_m_s > 1e-6 && std::isfinite(d) ? d / out.closing_speed_m_s : kInf;
 
-  const double S_p = ProtectiveDistance(in.robot_speed_m_s, in.tracking_uncertainty_m, in.extra_reaction_time_s);
+  const double S_p =
+      ProtectiveDistance(in.robot_speed_m_s, in.tracking_uncertainty_m, in.extra_reaction_time_s);
   out.protective_distance_m = S_p;
   if (!stopped_ && d < S_p) {
     stopped_ = true;  // protective stop, latched

@@ -20,9 +20,9 @@ enum class SafetyState { kClear, kSlow, kStop };
 const char* SafetyStateName(SafetyState state);  ///< "clear", "slow", "stop"
 
 struct SafetyInput {
-  double time = 0;  ///< s
+  double time = 0;                                              ///< s
   double distance_m = std::numeric_limits<double>::infinity();  ///< Separation::distance_m
-  double robot_speed_m_s = 0;    ///< v_r, Separation::robot_speed_m_s
+  double robot_speed_m_s = 0;         ///< v_r, Separation::robot_speed_m_s
   double tracking_uncertainty_m = 0;  ///< added to Z
   /// Extra reaction time, s (the loop's measured latency: the estimate's age when it is used).
   double extra_reaction_time_s = 0;
@@ -30,10 +30,11 @@ struct SafetyInput {
 
 struct SafetyDecision {
   SafetyState state = SafetyState::kClear;
-  double speed_scale = 1;              ///< 0..1 for the controller
-  double protective_distance_m = 0;    ///< S_p at this cycle
-  double distance_m = std::numeric_limits<double>::infinity();  ///< d as acted on (after confirm_frames)
-  double closing_speed_m_s = 0;        ///< -dd/dt, smoothed (>= 0)
+  double speed_scale = 1;            ///< 0..1 for the controller
+  double protective_distance_m = 0;  ///< S_p at this cycle
+  double distance_m =
+      std::numeric_limits<double>::infinity();  ///< d as acted on (after confirm_frames)
+  double closing_speed_m_s = 0;                 ///< -dd/dt, smoothed (>= 0)
   double time_to_contact_s = std::numeric_limits<double>::infinity();  ///< d / closing speed
 };
 
@@ -48,17 +49,20 @@ class SeparationMonitor {
   /// unconfirmed obstacle starts the filter), and 0 while either of the last two is +inf.
   SafetyDecision Update(const SafetyInput& in);
   /// S_p for these speeds and uncertainty (the formula above).
-  double ProtectiveDistance(double robot_speed_m_s, double uncertainty_m, double extra_reaction_time_s = 0) const;
+  double ProtectiveDistance(double robot_speed_m_s, double uncertainty_m,
+                            double extra_reaction_time_s = 0) const;
   const SeparationConfig& config() const { return config_; }
 
  private:
   SeparationConfig config_;
   int seen_in_a_row_ = 0;
   bool stopped_ = false;
-  double clear_since_ = std::numeric_limits<double>::quiet_NaN();  ///< s: since when d > S_p + resume margin; NaN: not
+  double clear_since_ = std::numeric_limits<double>::quiet_NaN();  ///< s: since when d > S_p +
+                                                                   ///< resume margin; NaN: not
   double last_time_ = 0, last_distance_ = std::numeric_limits<double>::infinity();
   double closing_ = 0;
-  bool closing_started_ = false;  ///< closing_ holds a difference (the next one is smoothed into it)
+  bool closing_started_ =
+      false;  ///< closing_ holds a difference (the next one is smoothed into it)
   bool started_ = false;
 };
 

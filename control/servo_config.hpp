@@ -36,11 +36,13 @@ struct ServoConfig {
   /// false: open loop, the robot is commanded to the target by its encoders alone (the baseline
   /// a servoed run is compared with).
   bool enabled = true;
-  double gain = 2.0;  ///< 1/s: commanded joint speed per unit of remaining error (Eq. in docs/servo.md)
+  double gain =
+      2.0;  ///< 1/s: commanded joint speed per unit of remaining error (Eq. in docs/servo.md)
   /// rad/s and rad/s² per joint; one value applies to every joint. Default: 30°/s, 120°/s².
   /// The velocity is never above a joint's URDF velocity limit (where the URDF gives one).
   Eigen::VectorXd max_velocity, max_acceleration;
-  double dead_band = 0.05 * config::kDegree;  ///< rad: a joint closer than this to its goal is not moved
+  double dead_band =
+      0.05 * config::kDegree;  ///< rad: a joint closer than this to its goal is not moved
   /// rad: a needed joint whose estimate std is above this (or +inf: unobservable) for
   /// unobservable_frames new estimates stops the robot.
   double max_std = 3.0 * config::kDegree;

@@ -31,23 +31,25 @@ Eigen::VectorXd PerJoint(const Eigen::VectorXd& v, int dof, double fallback) {
 void CheckVector(const RobotModel& model, const std::string& where, const std::string& name,
                  const Eigen::VectorXd& v) {
   if (v.size() != model.dof())
-    throw std::invalid_argument(where + ": " + name + ": expected " + std::to_string(model.dof()) + " values, got " +
-                                std::to_string(v.size()));
+    throw std::invalid_argument(where + ": " + name + ": expected " + std::to_string(model.dof()) +
+                                " values, got " + std::to_string(v.size()));
   for (int j = 0; j < model.dof(); ++j)
     if (!std::isfinite(v[j]))
-      throw std::invalid_argument(where + ": " + name + ": expected finite values, got " + Num(v[j]) + " for " +
-                                  model.JointName(j));
+      throw std::invalid_argument(where + ": " + name + ": expected finite values, got " +
+                                  Num(v[j]) + " for " + model.JointName(j));
 }
 
 void CheckFeedback(const RobotModel& model, const std::string& where, const std::string& name,
                    const JointFeedback& f) {
   if (!std::isfinite(f.time))
-    throw std::invalid_argument(where + ": " + name + ".time: expected a finite time, got " + Num(f.time));
+    throw std::invalid_argument(where + ": " + name + ".time: expected a finite time, got " +
+                                Num(f.time));
   CheckVector(model, where, name + ".q", f.q);
   if (f.qd.size() != 0) CheckVector(model, where, name + ".qd", f.qd);
 }
 
-/// The largest speed (rad/s) from which braking at `a` stops within `d` (control/servo_controller.cpp).
+/// The largest speed (rad/s) from which braking at `a` stops within `d`
+/// (control/servo_controller.cpp).
 double BrakingSpeed(double d, double a, double dt) {
   // In units of u = a dt (speed) and u dt (distance): from speed v = m + f (m whole, 0 <= f < 1),
   // slowing by u per cycle, with r += v dt after each change, covers
@@ -70,12 +72,18 @@ double BrakingSpeed(double d, double a, double dt) {
 
 const char* ServoStateName(ServoState state) {
   switch (state) {
-    case ServoState::kMoving: return "moving";
-    case ServoState::kSettled: return "settled";
-    case ServoState::kSlowed: return "slowed";
-    case ServoState::kStoppingLost: return "stopping_lost";
-    case ServoState::kStoppingUnobservable: return "stopping_unobservable";
-    case ServoState::kProtectiveStop: return "protective_stop";
+    case ServoState::kMoving:
+      return "moving";
+    case ServoState::kSettled:
+      return "settled";
+    case ServoState::kSlowed:
+      return "slowed";
+    case ServoState::kStoppingLost:
+      return "stopping_lost";
+    case ServoState::kStoppingUnobservable:
+      return "stopping_unobservable";
+    case ServoState::kProtectiveStop:
+      return "protective_stop";
   }
   return "unknown";
 }
@@ -100,7 +108,8 @@ ServoController::ServoController(const RobotModel& model, ServoConfig config)
     if (tcp_link_ < 0) tcp_link_ = static_cast<int>(model_.links.size()) - 1;
   } else {
     tcp_link_ = model_.FindLink(config_.tcp_link);
-    if (tcp_link_ < 0) throw config::ConfigError("servo.tcp_link", "a link of " + model_.name, config_.tcp_link);
+    if (tcp_link_ < 0)
+      throw config::ConfigError("servo.tcp_link", "a link of " + model_.name, config_.tcp_link);
   }
 }
 
@@ -120,8 +129,8 @@ void ServoController::Reset(const JointFeedback& start) {
       std::ostringstream s;
       s << "servo.target_tcp: cannot be reached from the start configuration: the closest pose of "
         << model_.links[tcp_link_].name << " found is " << ik.position_error_m * 1e3 << " mm and "
-        << ik.orientation_error_rad / config::kDegree << " deg off (expected within 0.1 mm and 0.01 deg, "
-        << ik.iterations << " iterations)";
+        << ik.orientation_error_rad / config::kDegree
+        << " deg off (expected within 0.1 mm and 0.01 deg, " << ik.iterations << " iterations)";
       throw std::invalid_argument(s.str());
     }
     target_ = ik.q;
@@ -150,16 +159,17 @@ Eigen::VectorXd ServoController::EncoderAt(double t) const {
   if (t <= history_.front().time) return history_.front().q;
   if (t >= history_.back().time) return history_.back().q;
   // The first sample after t, then linear interpolation between it and the one before.
-  const auto after = std::upper_bound(history_.begin(), history_.end(), t,
-                                      [](double time, const JointFeedback& f) { return time < f.time; });
+  const auto after =
+      std::upper_bound(history_.begin(), history_.end(), t,
+                       [](double time, const JointFeedback& f) { return time < f.time; });
   const JointFeedback& b = *after;
   const JointFeedback& a = *(after - 1);
   const double w = (t - a.time) / (b.time - a.time);
   return (1 - w) * a.q + w * b.q;
 }
 
-double ServoController::JointVelocity(int j, double goal, double reference, double v_prev, double v_limit,
-                                      double dt, bool stop) const {
+double ServoController::JointVelocity(int j, double goal, double reference, double v_prev,
+                                      double v_limit, double dt, bool stop) const {
   if (dt <= 0) return v_prev;  // no time: no change of speed, no motion
   const double err = goal - reference;
   const double d = std::fabs(err);
@@ -181,23 +191,26 @@ ServoCommand ServoController::Update(const ServoInput& in) {
   if (!started_) throw std::logic_error(where + ": called before Reset()");
   const int n = model_.dof();
   if (!std::isfinite(in.time) || in.time < last_time_)
-    throw std::invalid_argument(where + ": time: expected >= " + Num(last_time_) + " s (the last cycle's), got " +
-                                Num(in.time) + " s");
+    throw std::invalid_argument(where + ": time: expected >= " + Num(last_time_) +
+                                " s (the last cycle's), got " + Num(in.time) + " s");
   CheckFeedback(model_, where, "feedback", in.feedback);
   if (in.feedback.time < history_.back().time)
-    throw std::invalid_argument(where + ": feedback.time: expected >= " + Num(history_.back().time) +
+    throw std::invalid_argument(where +
+                                ": feedback.time: expected >= " + Num(history_.back().time) +
                                 " s (the last feedback's), got " + Num(in.feedback.time) + " s");
   if (!std::isfinite(in.speed_scale))
-    throw std::invalid_argument(where + ": speed_scale: expected a number in [0, 1], got " + Num(in.speed_scale));
+    throw std::invalid_argument(where + ": speed_scale: expected a number in [0, 1], got " +
+                                Num(in.speed_scale));
   if (in.has_estimate) {
     if (in.q_estimate.size() != n)
-      throw std::invalid_argument(where + ": q_estimate: expected " + std::to_string(n) + " values, got " +
-                                  std::to_string(in.q_estimate.size()));
+      throw std::invalid_argument(where + ": q_estimate: expected " + std::to_string(n) +
+                                  " values, got " + std::to_string(in.q_estimate.size()));
     if (in.q_std.size() != n)
-      throw std::invalid_argument(where + ": q_std: expected " + std::to_string(n) + " values, got " +
-                                  std::to_string(in.q_std.size()));
+      throw std::invalid_argument(where + ": q_std: expected " + std::to_string(n) +
+                                  " values, got " + std::to_string(in.q_std.size()));
     if (!std::isfinite(in.estimate_time))
-      throw std::invalid_argument(where + ": estimate_time: expected a finite time, got " + Num(in.estimate_time));
+      throw std::invalid_argument(where + ": estimate_time: expected a finite time, got " +
+                                  Num(in.estimate_time));
   }
   const double dt = in.time - last_time_;
   last_time_ = in.time;
@@ -208,11 +221,13 @@ ServoCommand ServoController::Update(const ServoInput& in) {
   } else {
     history_.push_back(in.feedback);
   }
-  while (history_.size() > 1 && history_[1].time <= history_.back().time - kHistorySeconds) history_.pop_front();
+  while (history_.size() > 1 && history_[1].time <= history_.back().time - kHistorySeconds)
+    history_.pop_front();
 
   // c = q_v - e(t_v) per joint the estimate sees well enough; a joint it does not keeps its last c.
   const auto joint_ok = [&](int j) {
-    return std::isfinite(in.q_estimate[j]) && std::isfinite(in.q_std[j]) && in.q_std[j] <= config_.max_std;
+    return std::isfinite(in.q_estimate[j]) && std::isfinite(in.q_std[j]) &&
+           in.q_std[j] <= config_.max_std;
   };
   bool needed_ok = true;
   bool new_estimate = false;
@@ -220,7 +235,8 @@ ServoCommand ServoController::Update(const ServoInput& in) {
     new_estimate = !had_estimate_ || in.estimate_time != last_estimate_time_;
     had_estimate_ = true;
     last_estimate_time_ = in.estimate_time;
-    const Eigen::VectorXd e_v = config_.latency_compensation ? EncoderAt(in.estimate_time) : in.feedback.q;
+    const Eigen::VectorXd e_v =
+        config_.latency_compensation ? EncoderAt(in.estimate_time) : in.feedback.q;
     for (int j = 0; j < n; ++j) {
       const bool ok = joint_ok(j);
       int& bad = bad_in_a_row_[static_cast<size_t>(j)];

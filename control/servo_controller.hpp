@@ -36,10 +36,10 @@ namespace armsight::control {
 
 /// What the controller does this cycle.
 enum class ServoState {
-  kMoving,        ///< towards the target
-  kSettled,       ///< every joint within the dead band of its goal
-  kSlowed,        ///< moving, speed scaled down by the safety monitor (0 < s < 1)
-  kStoppingLost,  ///< stopping (or stopped): the track is lost
+  kMoving,                ///< towards the target
+  kSettled,               ///< every joint within the dead band of its goal
+  kSlowed,                ///< moving, speed scaled down by the safety monitor (0 < s < 1)
+  kStoppingLost,          ///< stopping (or stopped): the track is lost
   kStoppingUnobservable,  ///< stopping (or stopped): a needed joint is not observable
   kProtectiveStop,        ///< stopping (or stopped): speed scale 0 (separation monitor)
 };
@@ -47,9 +47,9 @@ const char* ServoStateName(ServoState state);  ///< "moving", "settled", ... as 
 
 /// One cycle's input.
 struct ServoInput {
-  double time = 0;  ///< s, the command time
-  JointFeedback feedback;  ///< the robot's encoders now (RobotInterface::Read)
-  bool has_estimate = false;  ///< false: no estimate yet (or the tracker has none): hold
+  double time = 0;             ///< s, the command time
+  JointFeedback feedback;      ///< the robot's encoders now (RobotInterface::Read)
+  bool has_estimate = false;   ///< false: no estimate yet (or the tracker has none): hold
   Eigen::VectorXd q_estimate;  ///< rad, the tracker's estimate, as it finished
   Eigen::VectorXd q_std;       ///< rad per joint (+inf: unobservable)
   double estimate_time = 0;    ///< s, the time of the frames it was made from
@@ -58,7 +58,7 @@ struct ServoInput {
 };
 
 struct ServoCommand {
-  JointReference reference;   ///< what was sent (encoder space)
+  JointReference reference;  ///< what was sent (encoder space)
   ServoState state = ServoState::kMoving;
   Eigen::VectorXd q_compensated;  ///< q̂(t): the estimate carried to the command time
   Eigen::VectorXd goal;           ///< r*: the encoder reference that puts the joints on target
@@ -96,19 +96,19 @@ class ServoController {
 
   /// The limited velocity of one joint towards `goal` from `reference` (dead band, braking
   /// distance, speed and acceleration limits), `stop`: towards zero at a_max.
-  double JointVelocity(int j, double goal, double reference, double v_prev, double v_limit, double dt,
-                       bool stop) const;
+  double JointVelocity(int j, double goal, double reference, double v_prev, double v_limit,
+                       double dt, bool stop) const;
 
   const RobotModel& model_;
   ServoConfig config_;
   int tcp_link_ = -1;  ///< the TCP target's link (kTcp only)
   Eigen::VectorXd target_, lower_, upper_, vmax_, amax_;
   Eigen::VectorXd reference_, velocity_, correction_;
-  Eigen::VectorXd goal_;  ///< r*, frozen during a stop
+  Eigen::VectorXd goal_;      ///< r*, frozen during a stop
   std::vector<bool> needed_;  ///< the joints whose estimate must be good to move (Reset)
   double last_time_ = 0;
   bool started_ = false;
-  bool stopped_ = false;  ///< a vision stop (lost, unobservable, no estimate yet) in progress
+  bool stopped_ = false;   ///< a vision stop (lost, unobservable, no estimate yet) in progress
   int good_in_a_row_ = 0;  ///< new good estimates since the stop's cause went away
   ServoState stop_reason_ = ServoState::kMoving;
   bool had_estimate_ = false;

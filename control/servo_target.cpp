@@ -12,12 +12,12 @@ namespace armsight::control {
 
 namespace {
 
-constexpr double kLambda = 1e-2;             // damping of the least-squares step (m and rad alike)
-constexpr double kMaxStepRad = 0.2;          // largest change of any joint in one iteration
-constexpr double kMaxPositionStepM = 0.1;    // the task-space error one step aims to remove
+constexpr double kLambda = 1e-2;           // damping of the least-squares step (m and rad alike)
+constexpr double kMaxStepRad = 0.2;        // largest change of any joint in one iteration
+constexpr double kMaxPositionStepM = 0.1;  // the task-space error one step aims to remove
 constexpr double kMaxRotationStepRad = 0.5;
-constexpr double kPositionTolM = 1e-4;                       // 0.1 mm
-constexpr double kOrientationTolRad = 0.01 * M_PI / 180.0;   // 0.01°
+constexpr double kPositionTolM = 1e-4;                      // 0.1 mm
+constexpr double kOrientationTolRad = 0.01 * M_PI / 180.0;  // 0.01°
 
 struct PoseError {
   Eigen::Matrix<double, 6, 1> twist;  // [p_target - p; w], w = log(R_target R^T), base frame
@@ -45,12 +45,15 @@ IkResult SolveTcpTarget(const RobotModel& model, int tcp_link, const Eigen::Isom
                         const Eigen::VectorXd& q_start, int max_iterations) {
   if (tcp_link < 0 || tcp_link >= static_cast<int>(model.links.size()))
     throw std::invalid_argument("SolveTcpTarget: tcp_link: expected a link index in [0, " +
-                                std::to_string(model.links.size()) + "), got " + std::to_string(tcp_link));
+                                std::to_string(model.links.size()) + "), got " +
+                                std::to_string(tcp_link));
   CheckJointVector(model, q_start);
   if (!T_base_tcp.matrix().allFinite())
-    throw std::invalid_argument("SolveTcpTarget: T_base_tcp: expected a finite pose, got a non-finite value");
+    throw std::invalid_argument(
+        "SolveTcpTarget: T_base_tcp: expected a finite pose, got a non-finite value");
   if (max_iterations < 0)
-    throw std::invalid_argument("SolveTcpTarget: max_iterations: expected >= 0, got " + std::to_string(max_iterations));
+    throw std::invalid_argument("SolveTcpTarget: max_iterations: expected >= 0, got " +
+                                std::to_string(max_iterations));
 
   const Eigen::VectorXd lower = model.LowerLimits(), upper = model.UpperLimits();
   Eigen::VectorXd q = q_start.cwiseMax(lower).cwiseMin(upper);

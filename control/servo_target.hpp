@@ -10,11 +10,11 @@
 namespace armsight::control {
 
 struct IkResult {
-  Eigen::VectorXd q;         ///< rad
-  double position_error_m = 0;     ///< |p(q) - p_target|
+  Eigen::VectorXd q;                 ///< rad
+  double position_error_m = 0;       ///< |p(q) - p_target|
   double orientation_error_rad = 0;  ///< angle of R(q)^T R_target
   int iterations = 0;
-  bool converged = false;    ///< within 0.1 mm and 0.01°
+  bool converged = false;  ///< within 0.1 mm and 0.01°
 };
 
 /// Solves FK(model, q).link(tcp_link) = T_base_tcp, from `q_start`. Never throws for an

@@ -13,7 +13,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const std::exception& e) {
     const std::string reason = armsight::fuzz::UnclearReason(e);
     if (!reason.empty()) {
-      std::fprintf(stderr, "unclear rejection: %s (%s): %s\n", reason.c_str(), typeid(e).name(), e.what());
+      std::fprintf(stderr, "unclear rejection: %s (%s): %s\n", reason.c_str(), typeid(e).name(),
+                   e.what());
       std::abort();
     }
   }

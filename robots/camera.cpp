@@ -25,7 +25,8 @@ const std::vector<config::Field<CameraIntrinsics>>& IntrinsicsFields() {
 void CameraIntrinsics::ValidateOrThrow() const {
   config::Validate(*this, IntrinsicsFields(), "intrinsics.");
   const config::Check c("intrinsics.");
-  for (const double k : {distortion.k1, distortion.k2, distortion.p1, distortion.p2, distortion.k3}) {
+  for (const double k :
+       {distortion.k1, distortion.k2, distortion.p1, distortion.p2, distortion.k3}) {
     c.InRange("distortion", k, config::Range::Finite());
   }
 }
@@ -68,7 +69,8 @@ Eigen::Isometry3d LookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& targ
   if (z.norm() < 1e-12) throw std::invalid_argument("LookAt: eye and target coincide");
   const Eigen::Vector3d zn = z.normalized();
   const Eigen::Vector3d x = zn.cross(up);  // image right = forward x up
-  if (x.norm() < 1e-9) throw std::invalid_argument("LookAt: the up vector is along the view direction");
+  if (x.norm() < 1e-9)
+    throw std::invalid_argument("LookAt: the up vector is along the view direction");
   const Eigen::Vector3d xn = x.normalized();
   const Eigen::Vector3d yn = zn.cross(xn);  // image down
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -90,7 +92,8 @@ Eigen::Matrix3d RBodyOptical() {
 
 Eigen::Isometry3d CameraPoseFromXyzRpy(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+  T.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
                 Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
                    .toRotationMatrix() *
                RBodyOptical();

@@ -56,13 +56,13 @@ bool IsNumber(const std::string& w) {
 }
 
 bool IsArray(const std::string& tag) {
-  return tag == "float_array" || tag == "int_array" || tag == "Name_array" || tag == "IDREF_array" ||
-         tag == "bool_array";
+  return tag == "float_array" || tag == "int_array" || tag == "Name_array" ||
+         tag == "IDREF_array" || tag == "bool_array";
 }
 
 bool IsPrimitive(const std::string& tag) {
-  return tag == "triangles" || tag == "polylist" || tag == "polygons" || tag == "lines" || tag == "linestrips" ||
-         tag == "trifans" || tag == "tristrips";
+  return tag == "triangles" || tag == "polylist" || tag == "polygons" || tag == "lines" ||
+         tag == "linestrips" || tag == "trifans" || tag == "tristrips";
 }
 
 bool IsNumberList(const std::string& tag) {
@@ -84,7 +84,8 @@ void Check(const std::string& path) {
   TiXmlDocument doc;
   doc.Parse(text.c_str());
   if (doc.Error()) {
-    Fail(path, 0, "malformed XML (line " + std::to_string(doc.ErrorRow()) + "): " + doc.ErrorDesc());
+    Fail(path, 0,
+         "malformed XML (line " + std::to_string(doc.ErrorRow()) + "): " + doc.ErrorDesc());
   }
   const TiXmlElement* root = doc.RootElement();
   if (root == nullptr || root->ValueStr() != "COLLADA") {
@@ -110,7 +111,8 @@ void Check(const std::string& path) {
     }
     if (IsArray(tag)) {
       std::uint64_t count = 0;
-      if (e->Attribute("count") == nullptr) Fail(path, e->Row(), "<" + tag + "> has no count attribute");
+      if (e->Attribute("count") == nullptr)
+        Fail(path, e->Row(), "<" + tag + "> has no count attribute");
       if (!ParseCount(e->Attribute("count"), count)) {
         Fail(path, e->Row(), Describe(e, "count") + ": expected a non-negative integer");
       }
@@ -127,20 +129,24 @@ void Check(const std::string& path) {
         Fail(path, e->Row(), Describe(e, "count") + ": expected a non-negative integer");
       }
       if (count > 0 && e->FirstChildElement("p") == nullptr) {
-        Fail(path, e->Row(), "<" + tag + " count=\"" + e->Attribute("count") + "\"> has no <p> index list");
+        Fail(path, e->Row(),
+             "<" + tag + " count=\"" + e->Attribute("count") + "\"> has no <p> index list");
       }
     }
     if (tag == "accessor") accessors.push_back(e);
     for (const char* attr : {"source", "url", "target"}) {
-      if (const char* ref = e->Attribute(attr); ref != nullptr && ref[0] == '#') refs.emplace_back(e, attr);
+      if (const char* ref = e->Attribute(attr); ref != nullptr && ref[0] == '#')
+        refs.emplace_back(e, attr);
     }
-    for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) pending.push_back(c);
+    for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement())
+      pending.push_back(c);
   }
 
   for (const auto& [e, attr] : refs) {
     const std::string ref = e->Attribute(attr);
     // `target` may address a part of an element ("#node/transform.X").
-    const std::string id = std::string(attr) == "target" ? ref.substr(1, ref.find_first_of("/.(") - 1) : ref.substr(1);
+    const std::string id =
+        std::string(attr) == "target" ? ref.substr(1, ref.find_first_of("/.(") - 1) : ref.substr(1);
     if (!ids.count(id)) Fail(path, e->Row(), Describe(e, attr) + " names no element of the file");
   }
 
@@ -158,20 +164,26 @@ void Check(const std::string& path) {
       Fail(path, a->Row(), Describe(a, "offset") + ": expected a non-negative integer");
     }
     std::uint64_t params = 0;
-    for (const TiXmlElement* p = a->FirstChildElement("param"); p; p = p->NextSiblingElement("param")) ++params;
+    for (const TiXmlElement* p = a->FirstChildElement("param"); p;
+         p = p->NextSiblingElement("param"))
+      ++params;
     if (params > stride) {
-      Fail(path, a->Row(), "<accessor> has " + std::to_string(params) + " <param>s but a stride of " +
-                               std::to_string(stride));
+      Fail(path, a->Row(),
+           "<accessor> has " + std::to_string(params) + " <param>s but a stride of " +
+               std::to_string(stride));
     }
     const char* source = a->Attribute("source");
-    if (source == nullptr || source[0] != '#') Fail(path, a->Row(), "<accessor> has no source=\"#id\"");
+    if (source == nullptr || source[0] != '#')
+      Fail(path, a->Row(), "<accessor> has no source=\"#id\"");
     const auto it = array_size.find(source + 1);
-    if (it == array_size.end()) Fail(path, a->Row(), Describe(a, "source") + " names no value array");
+    if (it == array_size.end())
+      Fail(path, a->Row(), Describe(a, "source") + " names no value array");
     const std::uint64_t size = it->second;
     if (offset > size || count > (size - offset) / stride) {
       Fail(path, a->Row(),
-           "<accessor> reads " + std::to_string(count) + " x " + std::to_string(stride) + " values from offset " +
-               std::to_string(offset) + " of <" + source + ">, which holds " + std::to_string(size));
+           "<accessor> reads " + std::to_string(count) + " x " + std::to_string(stride) +
+               " values from offset " + std::to_string(offset) + " of <" + source +
+               ">, which holds " + std::to_string(size));
     }
   }
 }

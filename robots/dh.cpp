@@ -24,10 +24,13 @@ DhTable LoadDhTable(const std::string& path) {
   const config::YamlReader r(path);
   using H = DhHeader;
   static const std::vector<config::Field<H>> header_fields = {
-      config::Choice("convention", &H::convention,
-                     {{"standard", DhConvention::kStandard}, {"modified", DhConvention::kModified}}),
-      config::Choice("length_unit", &H::millimetres, std::vector<std::pair<std::string, bool>>{{"m", false}, {"mm", true}}),
-      config::Choice("angle_unit", &H::radians, std::vector<std::pair<std::string, bool>>{{"deg", false}, {"rad", true}}),
+      config::Choice(
+          "convention", &H::convention,
+          {{"standard", DhConvention::kStandard}, {"modified", DhConvention::kModified}}),
+      config::Choice("length_unit", &H::millimetres,
+                     std::vector<std::pair<std::string, bool>>{{"m", false}, {"mm", true}}),
+      config::Choice("angle_unit", &H::radians,
+                     std::vector<std::pair<std::string, bool>>{{"deg", false}, {"rad", true}}),
       config::Text("base_frame", &H::base_frame),
       config::Text("tool_frame", &H::tool_frame),
   };
@@ -55,7 +58,9 @@ DhTable LoadDhTable(const std::string& path) {
   }
   for (size_t i = 0; i < rows.size(); ++i) {
     const std::string row_path = "rows[" + std::to_string(i) + "]";
-    if (!rows[i].IsMap()) r.Fail(rows[i], row_path, "expected a DH row with keys joint, link, theta_offset, d, a, alpha");
+    if (!rows[i].IsMap())
+      r.Fail(rows[i], row_path,
+             "expected a DH row with keys joint, link, theta_offset, d, a, alpha");
     DhRow row;
     config::ReadFields(rows[i], r, row_path, row_fields, row);
     table.rows.push_back(row);

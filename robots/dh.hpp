@@ -18,12 +18,12 @@ enum class DhConvention {
 };
 
 struct DhRow {
-  std::string joint;          ///< URDF joint this row's theta belongs to
-  std::string link;           ///< URDF link that frame i is fixed to
-  double theta_offset = 0;    ///< rad; theta_i = q_i + theta_offset
-  double d = 0;               ///< m
-  double a = 0;               ///< m
-  double alpha = 0;           ///< rad
+  std::string joint;        ///< URDF joint this row's theta belongs to
+  std::string link;         ///< URDF link that frame i is fixed to
+  double theta_offset = 0;  ///< rad; theta_i = q_i + theta_offset
+  double d = 0;             ///< m
+  double a = 0;             ///< m
+  double alpha = 0;         ///< rad
 };
 
 struct DhTable {

@@ -6,7 +6,8 @@
 
 namespace armsight {
 
-Eigen::VectorXd GravityTorques(const RobotModel& robot, const Eigen::VectorXd& q, const Eigen::Vector3d& gravity) {
+Eigen::VectorXd GravityTorques(const RobotModel& robot, const Eigen::VectorXd& q,
+                               const Eigen::Vector3d& gravity) {
   const LinkPoses poses = ForwardKinematics(robot, q);
   Eigen::VectorXd tau = Eigen::VectorXd::Zero(robot.dof());
   for (size_t l = 0; l < robot.links.size(); ++l) {
@@ -19,8 +20,8 @@ Eigen::VectorXd GravityTorques(const RobotModel& robot, const Eigen::VectorXd& q
   return tau;
 }
 
-Eigen::VectorXd GravitySag(const RobotModel& robot, const Eigen::VectorXd& q, const Eigen::Vector3d& gravity,
-                           double stiffness) {
+Eigen::VectorXd GravitySag(const RobotModel& robot, const Eigen::VectorXd& q,
+                           const Eigen::Vector3d& gravity, double stiffness) {
   if (!(stiffness > 0)) throw std::invalid_argument("GravitySag: stiffness must be > 0");
   return GravityTorques(robot, q, gravity) / stiffness;
 }

@@ -11,12 +11,13 @@ namespace armsight {
 
 /// Gravity torques (N m; N for a prismatic joint) on every q entry at `q`, with `gravity` in
 /// the base frame (m/s^2, e.g. (0, 0, -9.81)).
-Eigen::VectorXd GravityTorques(const RobotModel& robot, const Eigen::VectorXd& q, const Eigen::Vector3d& gravity);
+Eigen::VectorXd GravityTorques(const RobotModel& robot, const Eigen::VectorXd& q,
+                               const Eigen::Vector3d& gravity);
 
 /// Gravity sag of compliant joints: how far each joint's link turns past its motor's angle
 /// under gravity, tau / stiffness (rad), with one `stiffness` (N m / rad) for every joint.
 /// @pre stiffness > 0
-Eigen::VectorXd GravitySag(const RobotModel& robot, const Eigen::VectorXd& q, const Eigen::Vector3d& gravity,
-                           double stiffness);
+Eigen::VectorXd GravitySag(const RobotModel& robot, const Eigen::VectorXd& q,
+                           const Eigen::Vector3d& gravity, double stiffness);
 
 }  // namespace armsight

@@ -49,7 +49,8 @@ LinkPoses ForwardKinematics(const RobotModel& model, const Eigen::VectorXd& q) {
   for (size_t i = 1; i < model.links.size(); ++i) {  // links[0] is the root
     const int ji = model.links[i].parent_joint;
     const Joint& j = model.joints[ji];
-    T_base[i] = T_base[j.parent_link] * j.T_parent_joint * JointMotion(j, JointPosition(model, ji, q));
+    T_base[i] =
+        T_base[j.parent_link] * j.T_parent_joint * JointMotion(j, JointPosition(model, ji, q));
   }
   return T_base;
 }

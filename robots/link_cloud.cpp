@@ -51,10 +51,14 @@ void RenderView(const Mesh& mesh, const std::vector<Eigen::Vector3d>& normals,
     const Eigen::Vector3d &a = proj[tri[0]], &b = proj[tri[1]], &c = proj[tri[2]];
     const double area = (b.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (b.y() - a.y());
     if (std::abs(area) < 1e-18) continue;
-    const int x0 = std::max(0, static_cast<int>(std::floor((std::min({a.x(), b.x(), c.x()}) - origin.x()) / pixel)));
-    const int x1 = std::min(w - 1, static_cast<int>(std::ceil((std::max({a.x(), b.x(), c.x()}) - origin.x()) / pixel)));
-    const int y0 = std::max(0, static_cast<int>(std::floor((std::min({a.y(), b.y(), c.y()}) - origin.y()) / pixel)));
-    const int y1 = std::min(h - 1, static_cast<int>(std::ceil((std::max({a.y(), b.y(), c.y()}) - origin.y()) / pixel)));
+    const int x0 = std::max(
+        0, static_cast<int>(std::floor((std::min({a.x(), b.x(), c.x()}) - origin.x()) / pixel)));
+    const int x1 = std::min(
+        w - 1, static_cast<int>(std::ceil((std::max({a.x(), b.x(), c.x()}) - origin.x()) / pixel)));
+    const int y0 = std::max(
+        0, static_cast<int>(std::floor((std::min({a.y(), b.y(), c.y()}) - origin.y()) / pixel)));
+    const int y1 = std::min(
+        h - 1, static_cast<int>(std::ceil((std::max({a.y(), b.y(), c.y()}) - origin.y()) / pixel)));
     for (int y = y0; y <= y1; ++y) {
       const double py = origin.y() + (y + 0.5) * pixel;
       for (int x = x0; x <= x1; ++x) {
@@ -102,7 +106,8 @@ SurfaceCloud SampleLinkCloud(const Mesh& mesh, const LinkCloudOptions& options) 
   const double r = options.resolution;
   for (size_t i = 0; i < samples.size(); ++i) {
     const Eigen::Vector3d cell = (samples[i].point / r).array().floor();
-    const Key key{static_cast<long>(cell.x()), static_cast<long>(cell.y()), static_cast<long>(cell.z())};
+    const Key key{static_cast<long>(cell.x()), static_cast<long>(cell.y()),
+                  static_cast<long>(cell.z())};
     const double d2 = (samples[i].point - (cell.array() + 0.5).matrix() * r).squaredNorm();
     const auto it = best.find(key);
     if (it == best.end() || d2 < it->second.first) best[key] = {d2, i};

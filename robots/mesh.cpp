@@ -36,8 +36,8 @@ Eigen::AlignedBox3d Bounds(const Mesh& mesh) {
 
 Eigen::Vector3d TriangleNormal(const Mesh& mesh, size_t i) {
   const auto& t = mesh.triangles[i];
-  const Eigen::Vector3d n = (mesh.vertices[t[1]] - mesh.vertices[t[0]])
-                                .cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]);
+  const Eigen::Vector3d n =
+      (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]);
   const double len = n.norm();
   return len > 0 ? Eigen::Vector3d(n / len) : Eigen::Vector3d::Zero();
 }
@@ -144,8 +144,8 @@ Eigen::Vector3d ClosestPointOnMesh(const Mesh& mesh, const Eigen::Vector3d& p) {
   Eigen::Vector3d best = p;
   double best_d2 = INFINITY;
   for (const auto& t : mesh.triangles) {
-    const Eigen::Vector3d q = ClosestPointOnTriangle(p, mesh.vertices[t[0]], mesh.vertices[t[1]],
-                                                     mesh.vertices[t[2]]);
+    const Eigen::Vector3d q =
+        ClosestPointOnTriangle(p, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
     const double d2 = (q - p).squaredNorm();
     if (d2 < best_d2) {
       best_d2 = d2;

@@ -32,14 +32,16 @@ void CollectNode(const aiScene* scene, const aiNode* node, const Eigen::Matrix4d
   const Eigen::Matrix4d T = T_parent * ToEigen(node->mTransformation);
   const size_t first_triangle = out.triangles.size();
   for (unsigned k = 0; k < node->mNumMeshes; ++k) {
-    if (node->mMeshes[k] >= scene->mNumMeshes) throw std::runtime_error("a node refers to a mesh that does not exist");
+    if (node->mMeshes[k] >= scene->mNumMeshes)
+      throw std::runtime_error("a node refers to a mesh that does not exist");
     const aiMesh* am = scene->mMeshes[node->mMeshes[k]];
     const int offset = static_cast<int>(out.vertices.size());
     for (unsigned v = 0; v < am->mNumVertices; ++v) {
       const aiVector3D& p = am->mVertices[v];
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
         std::ostringstream msg;
-        msg << "vertex " << out.vertices.size() << " is not finite (" << p.x << ' ' << p.y << ' ' << p.z << ")";
+        msg << "vertex " << out.vertices.size() << " is not finite (" << p.x << ' ' << p.y << ' '
+            << p.z << ")";
         throw std::runtime_error(msg.str());
       }
       out.vertices.push_back((T * Eigen::Vector4d(p.x, p.y, p.z, 1.0)).head<3>());
@@ -48,7 +50,8 @@ void CollectNode(const aiScene* scene, const aiNode* node, const Eigen::Matrix4d
       const aiFace& face = am->mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines carry no surface
       for (unsigned i = 0; i < 3; ++i) {
-        if (face.mIndices[i] >= am->mNumVertices) throw std::runtime_error("a face refers to a vertex that does not exist");
+        if (face.mIndices[i] >= am->mNumVertices)
+          throw std::runtime_error("a face refers to a vertex that does not exist");
       }
       out.triangles.emplace_back(offset + static_cast<int>(face.mIndices[0]),
                                  offset + static_cast<int>(face.mIndices[1]),
@@ -73,9 +76,7 @@ bool IsCollada(const std::string& path) {
 }  // namespace
 
 Mesh LoadMesh(const std::string& path) {
-  if (!std::filesystem::exists(path)) {
-    throw std::runtime_error("mesh file not found: " + path);
-  }
+  if (!std::filesystem::exists(path)) { throw std::runtime_error("mesh file not found: " + path); }
   if (IsCollada(path)) collada::Check(path);
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
@@ -84,9 +85,9 @@ Mesh LoadMesh(const std::string& path) {
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
                               aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
                                   aiComponent_COLORS | aiComponent_TEXCOORDS);
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                aiProcess_SortByPType);
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_RemoveComponent | aiProcess_Triangulate |
+                                  aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     throw std::runtime_error("cannot read mesh " + path + ": " + importer.GetErrorString());
   }

@@ -26,8 +26,9 @@ Mesh MakeBox(const Eigen::Vector3d& size) {
 }
 
 Mesh MakeCylinder(double radius, double length, int segments) {
-  if (segments < 3) throw std::invalid_argument("MakeCylinder: expected segments >= 3, got " +
-                                                std::to_string(segments));
+  if (segments < 3)
+    throw std::invalid_argument("MakeCylinder: expected segments >= 3, got " +
+                                std::to_string(segments));
   Mesh m;
   const double h = length / 2;
   for (int i = 0; i < segments; ++i) {
@@ -54,8 +55,8 @@ namespace {
 Mesh Icosphere(int subdivisions) {
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
   Mesh m;
-  m.vertices = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  m.vertices = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
   for (auto& v : m.vertices) v.normalize();
   m.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
                  {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},

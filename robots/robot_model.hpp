@@ -17,17 +17,17 @@ const char* ToString(JointType type);
 
 /// Mass properties of a link, in the link frame.
 struct Inertial {
-  double mass = 0;                                       ///< kg
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();         ///< centre of mass, m, link frame
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();     ///< kg m², about the COM, link axes
+  double mass = 0;                                    ///< kg
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();      ///< centre of mass, m, link frame
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< kg m², about the COM, link axes
 };
 
 struct Link {
   std::string name;
   int parent_joint = -1;  ///< index into RobotModel::joints; -1 for the root link
   Inertial inertial;
-  Mesh visual;            ///< all <visual> geometry merged, in the link frame, metres
-  Mesh collision;         ///< all <collision> geometry merged (the visual when none is given)
+  Mesh visual;     ///< all <visual> geometry merged, in the link frame, metres
+  Mesh collision;  ///< all <collision> geometry merged (the visual when none is given)
   std::vector<std::string> mesh_files;  ///< resolved mesh paths, for reports and messages
 };
 
@@ -39,8 +39,8 @@ struct Joint {
   /// Pose of the joint frame (= the child link frame at zero motion) in the parent link frame.
   Eigen::Isometry3d T_parent_joint = Eigen::Isometry3d::Identity();
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit, in the joint frame
-  double lower = 0;         ///< rad or m; -inf for continuous joints
-  double upper = 0;         ///< rad or m; +inf for continuous joints
+  double lower = 0;                                 ///< rad or m; -inf for continuous joints
+  double upper = 0;                                 ///< rad or m; +inf for continuous joints
   double max_velocity = 0;  ///< rad/s or m/s (URDF `velocity`); 0 = not given
   double max_effort = 0;    ///< N m or N (URDF `effort`); 0 = not given
   int q_index = -1;         ///< position in the joint vector q; -1 for fixed and mimic joints
@@ -54,7 +54,7 @@ struct Joint {
 /// (links[0] is the root); q holds the non-fixed, non-mimic joints in URDF document order.
 struct RobotModel {
   std::string name;
-  std::string source;        ///< the file it was loaded from
+  std::string source;  ///< the file it was loaded from
   std::vector<Link> links;
   std::vector<Joint> joints;
   std::vector<int> q_joints;  ///< q_joints[i] = index into `joints` of q[i]

@@ -18,8 +18,9 @@ void WritePcd(const SurfaceCloud& cloud, const std::string& path) {
       << "POINTS " << cloud.size() << "\nDATA binary\n";
   for (size_t i = 0; i < cloud.size(); ++i) {
     const Eigen::Vector3f p = cloud.points[i].cast<float>();
-    const Eigen::Vector3f n = i < cloud.normals.size() ? Eigen::Vector3f(cloud.normals[i].cast<float>())
-                                                       : Eigen::Vector3f::Zero();
+    const Eigen::Vector3f n = i < cloud.normals.size()
+                                  ? Eigen::Vector3f(cloud.normals[i].cast<float>())
+                                  : Eigen::Vector3f::Zero();
     const float rec[7] = {p.x(), p.y(), p.z(), n.x(), n.y(), n.z(), 0.0f};
     out.write(reinterpret_cast<const char*>(rec), sizeof(rec));
   }
@@ -45,7 +46,8 @@ SurfaceCloud ReadPcd(const std::string& path) {
       for (int s; ls >> s;) sizes.push_back(s);
     } else if (key == "TYPE") {
       for (std::string t; ls >> t;) {
-        if (t != "F") throw std::runtime_error(path + ": only float fields are supported, got " + t);
+        if (t != "F")
+          throw std::runtime_error(path + ": only float fields are supported, got " + t);
       }
     } else if (key == "COUNT") {
       for (int c; ls >> c;) {
@@ -66,7 +68,8 @@ SurfaceCloud ReadPcd(const std::string& path) {
   for (int s : sizes) {
     if (s != 4) throw std::runtime_error(path + ": only 4-byte float fields are supported");
   }
-  const bool has_normals = index.count("normal_x") && index.count("normal_y") && index.count("normal_z");
+  const bool has_normals =
+      index.count("normal_x") && index.count("normal_y") && index.count("normal_z");
   SurfaceCloud cloud;
   std::vector<float> rec(fields.size());
   for (size_t k = 0; k < points; ++k) {
@@ -77,11 +80,13 @@ SurfaceCloud ReadPcd(const std::string& path) {
     } else {
       throw std::runtime_error(path + ": unsupported PCD DATA '" + data + "'");
     }
-    if (!in) throw std::runtime_error(path + ": truncated after " + std::to_string(k) + " of " +
-                                      std::to_string(points) + " points");
+    if (!in)
+      throw std::runtime_error(path + ": truncated after " + std::to_string(k) + " of " +
+                               std::to_string(points) + " points");
     cloud.points.emplace_back(rec[index["x"]], rec[index["y"]], rec[index["z"]]);
     if (has_normals) {
-      cloud.normals.emplace_back(rec[index["normal_x"]], rec[index["normal_y"]], rec[index["normal_z"]]);
+      cloud.normals.emplace_back(rec[index["normal_x"]], rec[index["normal_y"]],
+                                 rec[index["normal_z"]]);
     }
   }
   return cloud;

@@ -45,8 +45,8 @@ RobotModel MountTool(const RobotModel& robot, const RobotModel& tool, const std:
   for (const auto& j : tool.joints) {
     for (const auto& r : robot.joints) {
       if (r.name == j.name) {
-        throw std::invalid_argument("cannot mount tool '" + tool.name + "': joint name '" +
-                                    j.name + "' is already used by robot '" + robot.name + "'");
+        throw std::invalid_argument("cannot mount tool '" + tool.name + "': joint name '" + j.name +
+                                    "' is already used by robot '" + robot.name + "'");
       }
     }
     Joint copy = j;

@@ -30,8 +30,10 @@ using urdf_xml::ValidateXml;
 class CapturingHandler : public console_bridge::OutputHandler {
  public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages += (messages.empty() ? "" : "; ") + text;
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) errors += (errors.empty() ? "" : "; ") + text;
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN)
+      messages += (messages.empty() ? "" : "; ") + text;
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR)
+      errors += (errors.empty() ? "" : "; ") + text;
   }
   std::string messages;
   std::string errors;  ///< urdfdom goes on after an error, dropping the element it could not read
@@ -45,9 +47,9 @@ urdf::ModelInterfaceSharedPtr ParseWithUrdfdom(const std::string& xml, const std
   urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
   console_bridge::restorePreviousOutputHandler();
   if (!model) {
-    Fail(source, 0, "urdfdom cannot parse the URDF: " +
-                        (handler.messages.empty() ? std::string("(no reason given)")
-                                                  : handler.messages));
+    Fail(source, 0,
+         "urdfdom cannot parse the URDF: " +
+             (handler.messages.empty() ? std::string("(no reason given)") : handler.messages));
   }
   if (!handler.errors.empty()) Fail(source, 0, "urdfdom: " + handler.errors);
   return model;
@@ -68,7 +70,8 @@ std::string Numbers(std::initializer_list<double> values) {
   return out.str();
 }
 
-/// Every value finite and > 0 (a size, a radius), else "WHAT: expected positive finite ..., got ...".
+/// Every value finite and > 0 (a size, a radius), else "WHAT: expected positive finite ..., got
+/// ...".
 void RequirePositive(const std::string& source, int line, const std::string& what,
                      std::initializer_list<double> values) {
   for (double v : values) {
@@ -81,21 +84,25 @@ void RequirePositive(const std::string& source, int line, const std::string& wha
 void RequireFinite(const std::string& source, int line, const std::string& what,
                    std::initializer_list<double> values) {
   for (double v : values) {
-    if (!std::isfinite(v)) Fail(source, line, what + ": expected finite values, got " + Numbers(values));
+    if (!std::isfinite(v))
+      Fail(source, line, what + ": expected finite values, got " + Numbers(values));
   }
 }
 
 /// An <origin xyz rpy>: urdfdom keeps the rotation as a quaternion; a NaN in rpy makes it NaN.
-void RequireFinitePose(const std::string& source, int line, const std::string& what, const urdf::Pose& p) {
+void RequireFinitePose(const std::string& source, int line, const std::string& what,
+                       const urdf::Pose& p) {
   double roll = 0, pitch = 0, yaw = 0;
   p.rotation.getRPY(roll, pitch, yaw);
-  const bool finite = std::isfinite(p.position.x) && std::isfinite(p.position.y) && std::isfinite(p.position.z) &&
-                      std::isfinite(p.rotation.x) && std::isfinite(p.rotation.y) && std::isfinite(p.rotation.z) &&
+  const bool finite = std::isfinite(p.position.x) && std::isfinite(p.position.y) &&
+                      std::isfinite(p.position.z) && std::isfinite(p.rotation.x) &&
+                      std::isfinite(p.rotation.y) && std::isfinite(p.rotation.z) &&
                       std::isfinite(p.rotation.w);
   if (!finite) {
-    Fail(source, line, what + " <origin>: expected finite xyz and rpy, got xyz " +
-                           Numbers({p.position.x, p.position.y, p.position.z}) + ", rpy " +
-                           Numbers({roll, pitch, yaw}));
+    Fail(source, line,
+         what + " <origin>: expected finite xyz and rpy, got xyz " +
+             Numbers({p.position.x, p.position.y, p.position.z}) + ", rpy " +
+             Numbers({roll, pitch, yaw}));
   }
 }
 
@@ -136,27 +143,24 @@ class GeometryLoader {
         // A negative scale mirrors (Mesh::Scaled keeps the triangles outward); zero flattens.
         for (double v : {m.scale.x, m.scale.y, m.scale.z}) {
           if (!std::isfinite(v) || v == 0) {
-            Fail(source_, line, what + " <mesh scale>: expected finite non-zero factors, got " +
-                                    Numbers({m.scale.x, m.scale.y, m.scale.z}));
+            Fail(source_, line,
+                 what + " <mesh scale>: expected finite non-zero factors, got " +
+                     Numbers({m.scale.x, m.scale.y, m.scale.z}));
           }
         }
         std::string path;
         try {
           path = ResolveResourceUri(m.filename, urdf_dir_);
-        } catch (const std::exception& e) {
-          Fail(source_, line, what + ": " + e.what());
-        }
+        } catch (const std::exception& e) { Fail(source_, line, what + ": " + e.what()); }
         if (!fs::exists(path)) {
-          Fail(source_, line, what + ": mesh file not found: '" + m.filename + "' (looked at " +
-                                  path + ")");
+          Fail(source_, line,
+               what + ": mesh file not found: '" + m.filename + "' (looked at " + path + ")");
         }
         auto it = cache_.find(path);
         if (it == cache_.end()) {
           try {
             it = cache_.emplace(path, LoadMesh(path)).first;
-          } catch (const std::exception& e) {
-            Fail(source_, line, what + ": " + e.what());
-          }
+          } catch (const std::exception& e) { Fail(source_, line, what + ": " + e.what()); }
         }
         mesh = it->second.Scaled({m.scale.x, m.scale.y, m.scale.z});
         mesh_files.push_back(path);
@@ -174,10 +178,14 @@ class GeometryLoader {
 
 JointType ToJointType(int urdf_type) {
   switch (urdf_type) {
-    case urdf::Joint::REVOLUTE: return JointType::kRevolute;
-    case urdf::Joint::CONTINUOUS: return JointType::kContinuous;
-    case urdf::Joint::PRISMATIC: return JointType::kPrismatic;
-    default: return JointType::kFixed;  // other types were rejected by ValidateXml
+    case urdf::Joint::REVOLUTE:
+      return JointType::kRevolute;
+    case urdf::Joint::CONTINUOUS:
+      return JointType::kContinuous;
+    case urdf::Joint::PRISMATIC:
+      return JointType::kPrismatic;
+    default:
+      return JointType::kFixed;  // other types were rejected by ValidateXml
   }
 }
 
@@ -214,9 +222,11 @@ RobotModel ParseUrdf(const std::string& xml, const std::string& source,
       const std::string what = "link '" + link.name + "' <inertial>";
       RequireFinitePose(source, line, what, in.origin);
       if (!(std::isfinite(in.mass) && in.mass >= 0)) {
-        Fail(source, line, what + " <mass value>: expected a finite mass >= 0 kg, got " + Numbers({in.mass}));
+        Fail(source, line,
+             what + " <mass value>: expected a finite mass >= 0 kg, got " + Numbers({in.mass}));
       }
-      RequireFinite(source, line, what + " <inertia>", {in.ixx, in.ixy, in.ixz, in.iyy, in.iyz, in.izz});
+      RequireFinite(source, line, what + " <inertia>",
+                    {in.ixx, in.ixy, in.ixz, in.iyy, in.iyz, in.izz});
       const Eigen::Isometry3d T = ToIsometry(in.origin);
       Eigen::Matrix3d I;
       I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
@@ -256,11 +266,13 @@ RobotModel ParseUrdf(const std::string& xml, const std::string& source,
       j.type = ToJointType(uj->type);
       j.parent_link = link_index;
       const int joint_line = lines.joint_line.at(j.name);
-      RequireFinitePose(source, joint_line, "joint '" + j.name + "'", uj->parent_to_joint_origin_transform);
+      RequireFinitePose(source, joint_line, "joint '" + j.name + "'",
+                        uj->parent_to_joint_origin_transform);
       j.T_parent_joint = ToIsometry(uj->parent_to_joint_origin_transform);
       if (j.type != JointType::kFixed) {
         const Eigen::Vector3d axis(uj->axis.x, uj->axis.y, uj->axis.z);
-        RequireFinite(source, joint_line, "joint '" + j.name + "' <axis xyz>", {axis.x(), axis.y(), axis.z()});
+        RequireFinite(source, joint_line, "joint '" + j.name + "' <axis xyz>",
+                      {axis.x(), axis.y(), axis.z()});
         if (!(axis.norm() > 1e-9)) {
           Fail(source, lines.joint_line.at(j.name), "joint '" + j.name + "' has a zero axis");
         }
@@ -274,12 +286,14 @@ RobotModel ParseUrdf(const std::string& xml, const std::string& source,
         j.upper = uj->limits->upper;
       }
       if (uj->limits) {
-        RequireFinite(source, joint_line, "joint '" + j.name + "' <limit>",
-                      {uj->limits->lower, uj->limits->upper, uj->limits->velocity, uj->limits->effort});
+        RequireFinite(
+            source, joint_line, "joint '" + j.name + "' <limit>",
+            {uj->limits->lower, uj->limits->upper, uj->limits->velocity, uj->limits->effort});
         j.max_velocity = uj->limits->velocity;
         j.max_effort = uj->limits->effort;
       }
-      if (j.type != JointType::kContinuous && j.type != JointType::kFixed && !(j.lower <= j.upper)) {
+      if (j.type != JointType::kContinuous && j.type != JointType::kFixed &&
+          !(j.lower <= j.upper)) {
         Fail(source, lines.joint_line.at(j.name),
              "joint '" + j.name + "': expected lower <= upper limit, got " +
                  std::to_string(j.lower) + " > " + std::to_string(j.upper));
@@ -308,11 +322,12 @@ RobotModel ParseUrdf(const std::string& xml, const std::string& source,
     const auto leader = std::find_if(model.joints.begin(), model.joints.end(),
                                      [&](const Joint& o) { return o.name == mimic->joint_name; });
     if (leader == model.joints.end() || leader->q_index < 0) {
-      Fail(source, lines.joint_line.at(j.name), "joint '" + j.name + "' mimics '" +
-                                                    mimic->joint_name +
-                                                    "', which is not an independent joint");
+      Fail(source, lines.joint_line.at(j.name),
+           "joint '" + j.name + "' mimics '" + mimic->joint_name +
+               "', which is not an independent joint");
     }
-    RequireFinite(source, lines.joint_line.at(j.name), "joint '" + j.name + "' <mimic multiplier offset>",
+    RequireFinite(source, lines.joint_line.at(j.name),
+                  "joint '" + j.name + "' <mimic multiplier offset>",
                   {mimic->multiplier, mimic->offset});
     j.mimic_q_index = leader->q_index;
     j.mimic_multiplier = mimic->multiplier;

@@ -38,13 +38,15 @@ void CheckNumbers(const std::string& source, const TiXmlElement* e, const char* 
   for (std::string w; words >> w;) tokens.push_back(w);
   const std::string what = where + " <" + e->ValueStr() + " " + attr + "=\"" + text + "\">";
   if (tokens.size() != count) {
-    Fail(source, e->Row(), what + ": expected " + std::to_string(count) + (count == 1 ? " number" : " numbers") +
-                               ", got " + std::to_string(tokens.size()));
+    Fail(source, e->Row(),
+         what + ": expected " + std::to_string(count) + (count == 1 ? " number" : " numbers") +
+             ", got " + std::to_string(tokens.size()));
   }
   for (const std::string& t : tokens) {
     char* end = nullptr;
     const double v = std::strtod(t.c_str(), &end);
-    if (end == t.c_str() || *end != '\0') Fail(source, e->Row(), what + ": '" + t + "' is not a number");
+    if (end == t.c_str() || *end != '\0')
+      Fail(source, e->Row(), what + ": '" + t + "' is not a number");
     if (!std::isfinite(v)) Fail(source, e->Row(), what + ": expected finite numbers, got " + t);
   }
 }
@@ -56,7 +58,8 @@ void CheckOrigin(const std::string& source, const TiXmlElement* parent, const st
 }
 
 /// The numbers of a link's <inertial>, <visual> and <collision> elements.
-void CheckLinkNumbers(const std::string& source, const TiXmlElement* link, const std::string& where) {
+void CheckLinkNumbers(const std::string& source, const TiXmlElement* link,
+                      const std::string& where) {
   if (const TiXmlElement* in = link->FirstChildElement("inertial")) {
     const std::string w = where + " <inertial>";
     CheckOrigin(source, in, w);
@@ -80,18 +83,21 @@ void CheckLinkNumbers(const std::string& source, const TiXmlElement* link, const
   }
 }
 
-void CheckJointNumbers(const std::string& source, const TiXmlElement* joint, const std::string& where) {
+void CheckJointNumbers(const std::string& source, const TiXmlElement* joint,
+                       const std::string& where) {
   CheckOrigin(source, joint, where);
   CheckNumbers(source, joint->FirstChildElement("axis"), "xyz", 3, where);
   for (const char* a : {"lower", "upper", "effort", "velocity"}) {
     CheckNumbers(source, joint->FirstChildElement("limit"), a, 1, where);
   }
-  for (const char* a : {"multiplier", "offset"}) CheckNumbers(source, joint->FirstChildElement("mimic"), a, 1, where);
+  for (const char* a : {"multiplier", "offset"})
+    CheckNumbers(source, joint->FirstChildElement("mimic"), a, 1, where);
 }
 
 /// The joints must form a tree: following parents from any link ends at a root. urdfdom
 /// does not check this before it links the links to each other, and a loop leaks them.
-void CheckNoLoop(const std::string& source, const std::map<std::string, std::pair<std::string, int>>& parent_of) {
+void CheckNoLoop(const std::string& source,
+                 const std::map<std::string, std::pair<std::string, int>>& parent_of) {
   std::set<std::string> acyclic;  // links whose chain of parents ends at a root
   for (const auto& entry : parent_of) {
     std::vector<std::string> chain;
@@ -126,13 +132,13 @@ SourceMap ValidateXml(const std::string& xml, const std::string& source) {
   const TiXmlElement* robot = doc.RootElement();
   if (robot == nullptr || robot->ValueStr() != "robot") {
     Fail(source, robot ? robot->Row() : 0,
-         std::string("expected root element <robot>, got <") + (robot ? robot->Value() : "") +
-             ">");
+         std::string("expected root element <robot>, got <") + (robot ? robot->Value() : "") + ">");
   }
   SourceMap map;
   int order = 0;
   std::map<std::string, std::string> parent_joint;  // child link -> its joint
-  std::map<std::string, std::pair<std::string, int>> parent_of;  // child link -> parent link, joint line
+  std::map<std::string, std::pair<std::string, int>>
+      parent_of;  // child link -> parent link, joint line
   for (const TiXmlElement* j = robot->FirstChildElement("joint"); j;
        j = j->NextSiblingElement("joint")) {
     const char* name = j->Attribute("name");
@@ -142,12 +148,14 @@ SourceMap ValidateXml(const std::string& xml, const std::string& source) {
     if (type == nullptr) Fail(source, j->Row(), where + " has no type attribute");
     const std::string t = type;
     if (t == "floating" || t == "planar") {
-      Fail(source, j->Row(), where + ": unsupported joint type '" + t +
-                                 "' (armsight supports revolute, continuous, prismatic, fixed)");
+      Fail(source, j->Row(),
+           where + ": unsupported joint type '" + t +
+               "' (armsight supports revolute, continuous, prismatic, fixed)");
     }
     if (t != "revolute" && t != "continuous" && t != "prismatic" && t != "fixed") {
-      Fail(source, j->Row(), where + ": unknown joint type '" + t +
-                                 "'; expected revolute, continuous, prismatic or fixed");
+      Fail(source, j->Row(),
+           where + ": unknown joint type '" + t +
+               "'; expected revolute, continuous, prismatic or fixed");
     }
     if ((t == "revolute" || t == "prismatic") && j->FirstChildElement("limit") == nullptr) {
       Fail(source, j->Row(), where + " (" + t + ") has no <limit> element");
@@ -165,7 +173,9 @@ SourceMap ValidateXml(const std::string& xml, const std::string& source) {
       Fail(source, j->Row(), where + " has link '" + parent_link + "' as both parent and child");
     }
     if (const auto [it, fresh] = parent_joint.emplace(child_link, name); !fresh) {
-      Fail(source, j->Row(), where + ": link '" + child_link + "' is already the child of joint '" + it->second + "'");
+      Fail(
+          source, j->Row(),
+          where + ": link '" + child_link + "' is already the child of joint '" + it->second + "'");
     }
     parent_of[child_link] = {parent_link, j->Row()};
   }

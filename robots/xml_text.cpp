@@ -41,8 +41,8 @@ void CheckXmlText(const std::string& text, const std::string& prefix) {
     const auto byte = static_cast<unsigned char>(text[i]);
     if (byte == '\n') ++line;
     if (byte < 0x20 && byte != '\t' && byte != '\n' && byte != '\r') {
-      throw std::runtime_error(prefix + ":" + std::to_string(line) + ": control character " + Hex(byte) +
-                               " (XML does not allow it)");
+      throw std::runtime_error(prefix + ":" + std::to_string(line) + ": control character " +
+                               Hex(byte) + " (XML does not allow it)");
     }
     const std::size_t n = Utf8Length(text, i);
     if (n == 0) {

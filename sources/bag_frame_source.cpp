@@ -38,12 +38,15 @@ struct BagCamera {
 
 class BagFrameSource : public FrameSource {
  public:
-  BagFrameSource(const std::string& path, const SourceOptions& o) : reader_(path), describe_("bag:" + path) {
+  BagFrameSource(const std::string& path, const SourceOptions& o)
+      : reader_(path), describe_("bag:" + path) {
     ChooseTopics(o);
     for (size_t i = 0; i < bag_cameras_.size(); ++i) AddCamera(i, o);
     Group(o);
-    if (o.start_frame < 0 || (o.start_frame > 0 && o.start_frame >= static_cast<long>(sets_.size()))) {
-      throw std::runtime_error(describe_ + ": start frame " + std::to_string(o.start_frame) + " is out of range 0.." +
+    if (o.start_frame < 0 ||
+        (o.start_frame > 0 && o.start_frame >= static_cast<long>(sets_.size()))) {
+      throw std::runtime_error(describe_ + ": start frame " + std::to_string(o.start_frame) +
+                               " is out of range 0.." +
                                std::to_string(static_cast<long>(sets_.size()) - 1));
     }
     next_ = static_cast<size_t>(o.start_frame);
@@ -64,12 +67,14 @@ class BagFrameSource : public FrameSource {
   std::vector<std::string> Notes() const override {
     std::vector<std::string> notes;
     if (cameras_.size() > 1) {
-      notes.push_back(std::to_string(sets_.size()) + " frame sets around camera " + cameras_.front().name +
-                      "'s images, every other camera's nearest image within " + FormatMs(tolerance_) + " ms");
+      notes.push_back(
+          std::to_string(sets_.size()) + " frame sets around camera " + cameras_.front().name +
+          "'s images, every other camera's nearest image within " + FormatMs(tolerance_) + " ms");
     }
     if (passed_over_ > 0) {
       notes.push_back(std::to_string(passed_over_) + " image(s) of " + cameras_.front().name +
-                      " passed over: no image of every other camera within " + FormatMs(tolerance_) + " ms");
+                      " passed over: no image of every other camera within " +
+                      FormatMs(tolerance_) + " ms");
     }
     return notes;
   }
@@ -84,8 +89,9 @@ class BagFrameSource : public FrameSource {
       const bags::DepthImage im = reader_.ReadDepth(bc.topic, s.image[i]);
       const CameraIntrinsics& K = cameras_[i].intrinsics;
       if (im.width != K.width || im.height != K.height) {
-        throw std::runtime_error(describe_ + ": topic " + bc.topic + ", image " + std::to_string(s.image[i]) + ": " +
-                                 std::to_string(im.width) + "x" + std::to_string(im.height) + " but its camera info says " +
+        throw std::runtime_error(describe_ + ": topic " + bc.topic + ", image " +
+                                 std::to_string(s.image[i]) + ": " + std::to_string(im.width) +
+                                 "x" + std::to_string(im.height) + " but its camera info says " +
                                  std::to_string(K.width) + "x" + std::to_string(K.height));
       }
       DepthFrame f;
@@ -121,14 +127,17 @@ class BagFrameSource : public FrameSource {
       for (const bags::TopicInfo& t : reader_.Topics()) {
         if (t.datatype != "sensor_msgs/Image" || t.messages == 0) continue;
         const std::vector<bags::ImageHeader>& h = headers[t.topic] = reader_.ImageHeaders(t.topic);
-        if (IsDepthEncoding(h.front().encoding)) topics.push_back(t.topic);
-        else other.push_back(t.topic + " (" + h.front().encoding + ")");
+        if (IsDepthEncoding(h.front().encoding))
+          topics.push_back(t.topic);
+        else
+          other.push_back(t.topic + " (" + h.front().encoding + ")");
       }
       if (topics.empty()) {
         std::string list;
         for (const auto& t : other) list += (list.empty() ? "" : ", ") + t;
-        throw std::runtime_error(describe_ + ": no depth topic (no sensor_msgs/Image topic in 16UC1 or 32FC1" +
-                                 (list.empty() ? std::string(")") : "; its image topics: " + list + ")"));
+        throw std::runtime_error(
+            describe_ + ": no depth topic (no sensor_msgs/Image topic in 16UC1 or 32FC1" +
+            (list.empty() ? std::string(")") : "; its image topics: " + list + ")"));
       }
       // Two topics of one camera (image_raw and image_rect_raw, say): the user chooses.
       std::map<std::string, std::vector<std::string>> by_name;
@@ -146,29 +155,34 @@ class BagFrameSource : public FrameSource {
       const bags::TopicInfo* info = reader_.Find(t);
       if (!info) throw std::runtime_error(describe_ + ": no topic " + t + AvailableImageTopics());
       if (info->datatype != "sensor_msgs/Image") {
-        throw std::runtime_error(describe_ + ": topic " + t + " holds " + info->datatype + ", expected sensor_msgs/Image");
+        throw std::runtime_error(describe_ + ": topic " + t + " holds " + info->datatype +
+                                 ", expected sensor_msgs/Image");
       }
       const std::string name = CameraName(t);
       if (name.empty()) throw std::runtime_error(describe_ + ": topic '" + t + "' names no camera");
       if (names.count(name)) {
-        throw std::runtime_error(describe_ + ": depth topics " + names[name] + " and " + t + " are both camera '" + name + "'");
+        throw std::runtime_error(describe_ + ": depth topics " + names[name] + " and " + t +
+                                 " are both camera '" + name + "'");
       }
       names[name] = t;
       BagCamera bc;
       bc.topic = t;
       const auto known = headers.find(t);
       bc.headers = known != headers.end() ? std::move(known->second) : reader_.ImageHeaders(t);
-      if (bc.headers.empty()) throw std::runtime_error(describe_ + ": topic " + t + " has no image");
+      if (bc.headers.empty())
+        throw std::runtime_error(describe_ + ": topic " + t + " has no image");
       for (const auto& h : bc.headers) {
         if (!IsDepthEncoding(h.encoding)) {
-          throw std::runtime_error(describe_ + ": topic " + t + ": depth encoding '" + h.encoding +
-                                   "' cannot be read (expected 16UC1 in millimetres or 32FC1 in metres)");
+          throw std::runtime_error(
+              describe_ + ": topic " + t + ": depth encoding '" + h.encoding +
+              "' cannot be read (expected 16UC1 in millimetres or 32FC1 in metres)");
         }
       }
       bc.by_time.resize(bc.headers.size());
       for (size_t k = 0; k < bc.headers.size(); ++k) bc.by_time[k] = static_cast<long>(k);
-      std::stable_sort(bc.by_time.begin(), bc.by_time.end(),
-                       [&h = bc.headers](long a, long b) { return h[static_cast<size_t>(a)].stamp < h[static_cast<size_t>(b)].stamp; });
+      std::stable_sort(bc.by_time.begin(), bc.by_time.end(), [&h = bc.headers](long a, long b) {
+        return h[static_cast<size_t>(a)].stamp < h[static_cast<size_t>(b)].stamp;
+      });
       bag_cameras_.push_back(std::move(bc));
     }
   }
@@ -192,18 +206,21 @@ class BagFrameSource : public FrameSource {
     } else if (const auto K = reader_.FirstCameraInfo(info_topic)) {
       c.intrinsics = *K;
     } else {
-      throw std::runtime_error(describe_ + ": depth topic " + bc.topic + " has no CameraInfo (no sensor_msgs/CameraInfo on " +
-                               info_topic + "); give its intrinsics with --camera-info " + c.name + "=FILE");
+      throw std::runtime_error(describe_ + ": depth topic " + bc.topic +
+                               " has no CameraInfo (no sensor_msgs/CameraInfo on " + info_topic +
+                               "); give its intrinsics with --camera-info " + c.name + "=FILE");
     }
     if (c.intrinsics.width != first.width || c.intrinsics.height != first.height) {
-      throw std::runtime_error(describe_ + ": topic " + bc.topic + ": images are " + std::to_string(first.width) + "x" +
-                               std::to_string(first.height) + " but the camera info says " + std::to_string(c.intrinsics.width) +
+      throw std::runtime_error(describe_ + ": topic " + bc.topic + ": images are " +
+                               std::to_string(first.width) + "x" + std::to_string(first.height) +
+                               " but the camera info says " + std::to_string(c.intrinsics.width) +
                                "x" + std::to_string(c.intrinsics.height));
     }
     if (bc.headers.size() > 1) {
       std::vector<double> dt;
       for (size_t k = 1; k < bc.by_time.size(); ++k) {
-        dt.push_back(bc.headers[static_cast<size_t>(bc.by_time[k])].stamp - bc.headers[static_cast<size_t>(bc.by_time[k - 1])].stamp);
+        dt.push_back(bc.headers[static_cast<size_t>(bc.by_time[k])].stamp -
+                     bc.headers[static_cast<size_t>(bc.by_time[k - 1])].stamp);
       }
       std::nth_element(dt.begin(), dt.begin() + static_cast<long>(dt.size() / 2), dt.end());
       const double median = dt[dt.size() / 2];
@@ -224,7 +241,8 @@ class BagFrameSource : public FrameSource {
     double tol = o.sync_tolerance_s;
     if (!(tol > 0)) tol = cameras_.front().rate_hz > 0 ? 0.5 / cameras_.front().rate_hz : 0;
     tolerance_ = tol;
-    std::vector<size_t> next(bag_cameras_.size(), 0);  // per camera: the first by_time position still free
+    std::vector<size_t> next(bag_cameras_.size(),
+                             0);  // per camera: the first by_time position still free
     for (long r : ref.by_time) {
       Set s;
       s.time = ref.headers[static_cast<size_t>(r)].stamp;
@@ -247,12 +265,15 @@ class BagFrameSource : public FrameSource {
         s.image.push_back(c.by_time[best]);
         next[i] = best + 1;
       }
-      if (complete) sets_.push_back(std::move(s));
-      else ++passed_over_;
+      if (complete)
+        sets_.push_back(std::move(s));
+      else
+        ++passed_over_;
     }
     if (sets_.empty()) {
-      throw std::runtime_error(describe_ + ": no frame set: no image of " + cameras_.front().name + " has an image of every other camera within " +
-                               FormatMs(tol) + " ms (--sync-tolerance)");
+      throw std::runtime_error(describe_ + ": no frame set: no image of " + cameras_.front().name +
+                               " has an image of every other camera within " + FormatMs(tol) +
+                               " ms (--sync-tolerance)");
     }
   }
 

@@ -15,8 +15,9 @@
 /// camera gives its image nearest in time stamp to it, if within SourceOptions::sync_tolerance_s
 /// (default: half the reference camera's median frame interval) and not used by an earlier set;
 /// a reference image without a partner from every camera is passed over (counted in
-/// Notes(), which track writes to summary.json source_notes). The set's time is the reference image's stamp; each frame keeps its own.
-/// Images are ordered by header stamp, not by bag record time.
+/// Notes(), which track writes to summary.json source_notes). The set's time is the reference
+/// image's stamp; each frame keeps its own. Images are ordered by header stamp, not by bag record
+/// time.
 
 #include "sources/frame_source.hpp"
 #include "sources/source_uri.hpp"
@@ -30,6 +31,7 @@ namespace armsight::sources {
 /// bag without a depth topic, a depth topic without CameraInfo, an encoding it cannot read, an
 /// ambiguous choice of topics, a named topic the bag lacks. Next() throws for an image whose
 /// size differs from its CameraInfo or whose data is short.
-std::unique_ptr<FrameSource> OpenBagSource(const std::string& path, const SourceOptions& options = {});
+std::unique_ptr<FrameSource> OpenBagSource(const std::string& path,
+                                           const SourceOptions& options = {});
 
 }  // namespace armsight::sources

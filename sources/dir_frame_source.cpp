@@ -21,23 +21,30 @@
 namespace armsight::sources {
 namespace fs = std::filesystem;
 
-std::vector<float> ReadDepthPng(const std::string& path, double metres_per_unit, const std::string& unit, int width, int height) {
+std::vector<float> ReadDepthPng(const std::string& path, double metres_per_unit,
+                                const std::string& unit, int width, int height) {
   if (!fs::exists(path)) throw std::runtime_error(path + ": no such file");
   const cv::Mat img = cv::imread(path, cv::IMREAD_UNCHANGED);
-  if (img.empty()) throw std::runtime_error(path + ": not a readable image (truncated or corrupt?)");
+  if (img.empty())
+    throw std::runtime_error(path + ": not a readable image (truncated or corrupt?)");
   if (img.depth() != CV_16U || img.channels() != 1) {
-    const int bits = img.depth() == CV_8U || img.depth() == CV_8S ? 8 : img.depth() == CV_16U || img.depth() == CV_16S ? 16 : 32;
-    throw std::runtime_error(path + ": expected a 16-bit single-channel depth PNG (" + unit + "), got " +
-                             std::to_string(bits) + "-bit with " + std::to_string(img.channels()) + " channel(s)");
+    const int bits = img.depth() == CV_8U || img.depth() == CV_8S     ? 8
+                     : img.depth() == CV_16U || img.depth() == CV_16S ? 16
+                                                                      : 32;
+    throw std::runtime_error(path + ": expected a 16-bit single-channel depth PNG (" + unit +
+                             "), got " + std::to_string(bits) + "-bit with " +
+                             std::to_string(img.channels()) + " channel(s)");
   }
   if ((width > 0 && img.cols != width) || (height > 0 && img.rows != height)) {
-    throw std::runtime_error(path + ": image is " + std::to_string(img.cols) + "x" + std::to_string(img.rows) +
-                             ", the camera's camera_info says " + std::to_string(width) + "x" + std::to_string(height));
+    throw std::runtime_error(path + ": image is " + std::to_string(img.cols) + "x" +
+                             std::to_string(img.rows) + ", the camera's camera_info says " +
+                             std::to_string(width) + "x" + std::to_string(height));
   }
   std::vector<float> depth(static_cast<size_t>(img.rows) * img.cols);
   for (int v = 0; v < img.rows; ++v) {
     const auto* row = img.ptr<std::uint16_t>(v);
-    for (int u = 0; u < img.cols; ++u) depth[static_cast<size_t>(v) * img.cols + u] = DepthSampleToMetres(row[u], metres_per_unit);
+    for (int u = 0; u < img.cols; ++u)
+      depth[static_cast<size_t>(v) * img.cols + u] = DepthSampleToMetres(row[u], metres_per_unit);
   }
   return depth;
 }
@@ -72,7 +79,9 @@ class DirFrameSource : public FrameSource {
       for (const auto& d : dirs) AddCamera(d, d.filename().string());
     }
     if (cameras_.empty()) {
-      throw std::runtime_error("dir:" + path + ": no camera (expected cameras.yaml or sub-folders holding camera_info.yaml)");
+      throw std::runtime_error(
+          "dir:" + path +
+          ": no camera (expected cameras.yaml or sub-folders holding camera_info.yaml)");
     }
     frames_ = -1;
     for (const auto& d : dirs_) {
@@ -80,9 +89,12 @@ class DirFrameSource : public FrameSource {
       while (fs::exists(FrameFile(d, n))) ++n;
       frames_ = frames_ < 0 ? n : std::min(frames_, n);
     }
-    if (frames_ == 0) throw std::runtime_error("dir:" + path + ": no depth_000000.png in " + dirs_.front().string());
+    if (frames_ == 0)
+      throw std::runtime_error("dir:" + path + ": no depth_000000.png in " +
+                               dirs_.front().string());
     if (options.start_frame < 0 || options.start_frame >= frames_) {
-      throw std::runtime_error("dir:" + path + ": start frame " + std::to_string(options.start_frame) + " is out of range 0.." +
+      throw std::runtime_error("dir:" + path + ": start frame " +
+                               std::to_string(options.start_frame) + " is out of range 0.." +
                                std::to_string(frames_ - 1));
     }
     for (auto& c : cameras_) c.frames = frames_ - options.start_frame;
@@ -132,12 +144,14 @@ class DirFrameSource : public FrameSource {
     const YAML::Node root = config::YamlReader::LoadFile(file.string());
     const config::YamlReader reader(file.string());
     const YAML::Node cams = root.IsMap() ? root["cameras"] : YAML::Node();
-    if (!cams || !cams.IsSequence()) throw std::runtime_error(file.string() + ": expected a 'cameras' list");
+    if (!cams || !cams.IsSequence())
+      throw std::runtime_error(file.string() + ": expected a 'cameras' list");
     for (size_t i = 0; i < cams.size(); ++i) {
       const YAML::Node c = cams[i];
       const std::string key = "cameras[" + std::to_string(i) + "]";
       const std::string at = file.string() + ":" + std::to_string(c.Mark().line + 1) + ": ";
-      if (!c.IsMap()) throw std::runtime_error(at + "expected a camera (name, rate_hz, T_world_camera)");
+      if (!c.IsMap())
+        throw std::runtime_error(at + "expected a camera (name, rate_hz, T_world_camera)");
       const std::string name = c["name"] && c["name"].IsScalar() ? c["name"].Scalar() : "";
       if (name.empty()) throw std::runtime_error(at + "camera without a name");
       // The name is a sub-folder of the render: never a path that leaves it.
@@ -146,32 +160,40 @@ class DirFrameSource : public FrameSource {
       }
       AddCamera(root_ / name, name);
       SourceCamera& sc = cameras_.back();
-      if (c["rate_hz"]) sc.rate_hz = reader.NumberAt(c["rate_hz"], key + ".rate_hz", config::Range::Above(0));
+      if (c["rate_hz"])
+        sc.rate_hz = reader.NumberAt(c["rate_hz"], key + ".rate_hz", config::Range::Above(0));
       if (const YAML::Node T = c["T_world_camera"]) {
         const std::string tk = key + ".T_world_camera";
         if (!T.IsMap()) reader.Fail(T, tk, "expected a map (xyz, quaternion_wxyz)");
         const Eigen::VectorXd p = reader.VectorAt(reader.Required(T, "xyz", tk), tk + ".xyz", 3);
-        const Eigen::VectorXd q = reader.VectorAt(reader.Required(T, "quaternion_wxyz", tk), tk + ".quaternion_wxyz", 4);
-        if (!(q.norm() > 1e-9)) reader.Fail(T["quaternion_wxyz"], tk + ".quaternion_wxyz", "expected a non-zero quaternion, got 0");
+        const Eigen::VectorXd q =
+            reader.VectorAt(reader.Required(T, "quaternion_wxyz", tk), tk + ".quaternion_wxyz", 4);
+        if (!(q.norm() > 1e-9))
+          reader.Fail(T["quaternion_wxyz"], tk + ".quaternion_wxyz",
+                      "expected a non-zero quaternion, got 0");
         sc.T_world_camera = Eigen::Isometry3d::Identity();
         sc.T_world_camera.translation() = p;
-        sc.T_world_camera.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+        sc.T_world_camera.linear() =
+            Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
         sc.has_extrinsics = true;
       }
     }
   }
 
   void AddCamera(const fs::path& dir, const std::string& name) {
-    if (!fs::is_directory(dir)) throw std::runtime_error("dir:" + root_.string() + ": no folder for camera '" + name + "' (" + dir.string() + ")");
+    if (!fs::is_directory(dir))
+      throw std::runtime_error("dir:" + root_.string() + ": no folder for camera '" + name + "' (" +
+                               dir.string() + ")");
     SourceCamera c;
     c.name = name;
     c.intrinsics = ReadCameraInfo((dir / "camera_info.yaml").string());
     if (const auto other = camera_info_.find(name); other != camera_info_.end()) {  // --camera-info
       const CameraIntrinsics K = ReadCameraInfo(other->second);
       if (K.width != c.intrinsics.width || K.height != c.intrinsics.height) {
-        throw std::runtime_error("dir:" + root_.string() + ": camera '" + name + "': " + other->second + " is for " +
-                                 std::to_string(K.width) + "x" + std::to_string(K.height) + ", the recording is " +
-                                 std::to_string(c.intrinsics.width) + "x" + std::to_string(c.intrinsics.height));
+        throw std::runtime_error(
+            "dir:" + root_.string() + ": camera '" + name + "': " + other->second + " is for " +
+            std::to_string(K.width) + "x" + std::to_string(K.height) + ", the recording is " +
+            std::to_string(c.intrinsics.width) + "x" + std::to_string(c.intrinsics.height));
       }
       c.intrinsics = K;
     }
@@ -188,7 +210,8 @@ class DirFrameSource : public FrameSource {
         char comma = 0;
         double ti = 0;
         if (!(s >> idx >> comma >> ti) || comma != ',' || idx != k) {
-          throw std::runtime_error((dir / "timestamps.csv").string() + ":" + std::to_string(k + 2) + ": expected 'frame,t' for frame " + std::to_string(k));
+          throw std::runtime_error((dir / "timestamps.csv").string() + ":" + std::to_string(k + 2) +
+                                   ": expected 'frame,t' for frame " + std::to_string(k));
         }
         t.push_back(ti);
         ++k;

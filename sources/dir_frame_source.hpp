@@ -11,8 +11,8 @@
 /// Without cameras.yaml the cameras are the sub-folders holding a camera_info.yaml, by name;
 /// PATH may also be one camera's folder itself. Set k holds frame k of every camera; the stream
 /// has as many sets as every camera has consecutive frames from 0. SourceOptions::camera_info
-/// replaces a camera's intrinsics (same size), start_frame skips the first frames. Frames are read as fast as
-/// they are asked for (PeekTime is known, so a realtime emulation can pass over frames).
+/// replaces a camera's intrinsics (same size), start_frame skips the first frames. Frames are read
+/// as fast as they are asked for (PeekTime is known, so a realtime emulation can pass over frames).
 
 #include "sources/frame_source.hpp"
 #include "sources/source_uri.hpp"
@@ -29,14 +29,15 @@ namespace armsight::sources {
 /// Throws std::runtime_error naming the folder (or the file) for a missing folder, a folder
 /// with no camera, or a malformed camera_info.yaml / cameras.yaml. Next() throws for a PNG that
 /// is not 16-bit single-channel or not the camera's size.
-std::unique_ptr<FrameSource> OpenDirSource(const std::string& path, const SourceOptions& options = {});
+std::unique_ptr<FrameSource> OpenDirSource(const std::string& path,
+                                           const SourceOptions& options = {});
 
 /// Reads a 16-bit depth PNG of `metres_per_unit` (1e-3: millimetres; TUM RGB-D: 1/5000) into
 /// metres (0 = invalid; DepthSampleToMetres). Throws std::runtime_error naming the file for an
 /// unreadable image, another bit depth or channel count ("expected a 16-bit single-channel depth
 /// PNG (UNIT), got ..."), or (when width/height > 0) another size.
-std::vector<float> ReadDepthPng(const std::string& path, double metres_per_unit, const std::string& unit, int width = 0,
-                                int height = 0);
+std::vector<float> ReadDepthPng(const std::string& path, double metres_per_unit,
+                                const std::string& unit, int width = 0, int height = 0);
 
 /// ReadDepthPng of a render's millimetres.
 std::vector<float> ReadDepthPngMm(const std::string& path, int width = 0, int height = 0);

@@ -15,7 +15,8 @@ std::string Names(const std::vector<std::string>& names) {
 /// A source whose frames get the extrinsics of a rig, camera by camera.
 class WithExtrinsics : public FrameSource {
  public:
-  WithExtrinsics(std::unique_ptr<FrameSource> inner, const std::vector<CameraExtrinsics>& rig, const std::string& rig_name)
+  WithExtrinsics(std::unique_ptr<FrameSource> inner, const std::vector<CameraExtrinsics>& rig,
+                 const std::string& rig_name)
       : inner_(std::move(inner)), cameras_(inner_->Cameras()) {
     std::vector<std::string> rig_names, source_names;
     for (const auto& c : rig) rig_names.push_back(c.name);
@@ -26,8 +27,9 @@ class WithExtrinsics : public FrameSource {
         if (r.name == c.name) match = &r;
       }
       if (!match) {
-        throw std::invalid_argument(rig_name + " has no camera '" + c.name + "' of the source " + inner_->Describe() +
-                                    " (the source's cameras: " + Names(source_names) + "; the rig's: " + Names(rig_names) + ")");
+        throw std::invalid_argument(rig_name + " has no camera '" + c.name + "' of the source " +
+                                    inner_->Describe() + " (the source's cameras: " +
+                                    Names(source_names) + "; the rig's: " + Names(rig_names) + ")");
       }
       c.T_world_camera = match->T_world_camera;
       c.has_extrinsics = true;
@@ -56,13 +58,15 @@ class WithExtrinsics : public FrameSource {
 
 class Combined : public FrameSource {
  public:
-  explicit Combined(std::vector<std::unique_ptr<FrameSource>> sources) : sources_(std::move(sources)) {
+  explicit Combined(std::vector<std::unique_ptr<FrameSource>> sources)
+      : sources_(std::move(sources)) {
     if (sources_.empty()) throw std::invalid_argument("no frame source given");
     std::set<std::string> names;
     for (const auto& s : sources_) {
       for (const auto& c : s->Cameras()) {
         if (!names.insert(c.name).second) {
-          throw std::invalid_argument("two sources have a camera named '" + c.name + "' (" + Describe() + ")");
+          throw std::invalid_argument("two sources have a camera named '" + c.name + "' (" +
+                                      Describe() + ")");
         }
         cameras_.push_back(c);
       }
@@ -108,7 +112,8 @@ class Combined : public FrameSource {
 
 }  // namespace
 
-std::unique_ptr<FrameSource> ApplyExtrinsics(std::unique_ptr<FrameSource> source, const std::vector<CameraExtrinsics>& rig,
+std::unique_ptr<FrameSource> ApplyExtrinsics(std::unique_ptr<FrameSource> source,
+                                             const std::vector<CameraExtrinsics>& rig,
                                              const std::string& rig_name) {
   return std::make_unique<WithExtrinsics>(std::move(source), rig, rig_name);
 }

@@ -1,8 +1,8 @@
 #pragma once
-/// @file Where a tracker's frames come from: the simulator (harness/pipeline/sim_frame_source.hpp), an
-/// OpenNI2 camera or `.oni` recording (sources/openni2_frame_source.hpp), a folder as
-/// `armsight render` writes it (sources/dir_frame_source.hpp). `armsight run` and `armsight
-/// track` share everything after the source: the tracking loop, the records, scoring, writers.
+/// @file Where a tracker's frames come from: the simulator (harness/pipeline/sim_frame_source.hpp),
+/// an OpenNI2 camera or `.oni` recording (sources/openni2_frame_source.hpp), a folder as `armsight
+/// render` writes it (sources/dir_frame_source.hpp). `armsight run` and `armsight track` share
+/// everything after the source: the tracking loop, the records, scoring, writers.
 
 #include "robots/camera.hpp"
 #include "tracker/depth_frame.hpp"

@@ -32,17 +32,28 @@ std::string LastError() {
 
 std::string PixelFormatName(openni::PixelFormat f) {
   switch (f) {
-    case openni::PIXEL_FORMAT_DEPTH_1_MM: return "DEPTH_1_MM";
-    case openni::PIXEL_FORMAT_DEPTH_100_UM: return "DEPTH_100_UM";
-    case openni::PIXEL_FORMAT_SHIFT_9_2: return "SHIFT_9_2";
-    case openni::PIXEL_FORMAT_SHIFT_9_3: return "SHIFT_9_3";
-    case openni::PIXEL_FORMAT_RGB888: return "RGB888";
-    case openni::PIXEL_FORMAT_YUV422: return "YUV422";
-    case openni::PIXEL_FORMAT_GRAY8: return "GRAY8";
-    case openni::PIXEL_FORMAT_GRAY16: return "GRAY16";
-    case openni::PIXEL_FORMAT_JPEG: return "JPEG";
-    case openni::PIXEL_FORMAT_YUYV: return "YUYV";
-    default: return "pixel format " + std::to_string(static_cast<int>(f));
+    case openni::PIXEL_FORMAT_DEPTH_1_MM:
+      return "DEPTH_1_MM";
+    case openni::PIXEL_FORMAT_DEPTH_100_UM:
+      return "DEPTH_100_UM";
+    case openni::PIXEL_FORMAT_SHIFT_9_2:
+      return "SHIFT_9_2";
+    case openni::PIXEL_FORMAT_SHIFT_9_3:
+      return "SHIFT_9_3";
+    case openni::PIXEL_FORMAT_RGB888:
+      return "RGB888";
+    case openni::PIXEL_FORMAT_YUV422:
+      return "YUV422";
+    case openni::PIXEL_FORMAT_GRAY8:
+      return "GRAY8";
+    case openni::PIXEL_FORMAT_GRAY16:
+      return "GRAY16";
+    case openni::PIXEL_FORMAT_JPEG:
+      return "JPEG";
+    case openni::PIXEL_FORMAT_YUYV:
+      return "YUYV";
+    default:
+      return "pixel format " + std::to_string(static_cast<int>(f));
   }
 }
 
@@ -59,8 +70,9 @@ std::vector<std::string> SelectDevices(const std::string& device, const std::str
   std::vector<std::string> uris;
   for (int i = 0; i < list.getSize(); ++i) uris.push_back(list[i].getUri());
   if (uris.empty()) {
-    throw std::runtime_error(source + ": no OpenNI2 device connected (drivers searched in " + OpenNI2DriversDir() +
-                             "; for the simulated device: source tools/openni2-env.sh BUILD_DIR SCENARIO)");
+    throw std::runtime_error(
+        source + ": no OpenNI2 device connected (drivers searched in " + OpenNI2DriversDir() +
+        "; for the simulated device: source tools/openni2-env.sh BUILD_DIR SCENARIO)");
   }
   if (device.empty()) return {uris.front()};
   if (device == "any") return uris;
@@ -69,14 +81,16 @@ std::vector<std::string> SelectDevices(const std::string& device, const std::str
   }
   std::string listed;
   for (const auto& u : uris) listed += (listed.empty() ? "" : ", ") + u;
-  throw std::runtime_error(source + ": no OpenNI2 device '" + device + "' (connected: " + listed + ")");
+  throw std::runtime_error(source + ": no OpenNI2 device '" + device + "' (connected: " + listed +
+                           ")");
 }
 
 namespace {
 
 std::string ModeText(const openni::VideoMode& m) {
   std::ostringstream s;
-  s << m.getResolutionX() << "x" << m.getResolutionY() << "@" << m.getFps() << " " << PixelFormatName(m.getPixelFormat());
+  s << m.getResolutionX() << "x" << m.getResolutionY() << "@" << m.getFps() << " "
+    << PixelFormatName(m.getPixelFormat());
   return s.str();
 }
 
@@ -84,7 +98,8 @@ std::string CameraName(openni::Device& d, const std::string& uri) {
   if (d.isPropertySupported(openni::DEVICE_PROPERTY_SERIAL_NUMBER)) {
     char serial[ONI_MAX_STR] = {};
     int size = sizeof(serial);
-    if (d.getProperty(openni::DEVICE_PROPERTY_SERIAL_NUMBER, serial, &size) == openni::STATUS_OK && serial[0] != '\0') {
+    if (d.getProperty(openni::DEVICE_PROPERTY_SERIAL_NUMBER, serial, &size) == openni::STATUS_OK &&
+        serial[0] != '\0') {
       return std::string(serial, strnlen(serial, sizeof(serial)));
     }
   }
@@ -94,7 +109,8 @@ std::string CameraName(openni::Device& d, const std::string& uri) {
 
 }  // namespace
 
-std::unique_ptr<DepthDevice> OpenDepthDevice(const std::string& uri, const SourceOptions& options, const std::string& source) {
+std::unique_ptr<DepthDevice> OpenDepthDevice(const std::string& uri, const SourceOptions& options,
+                                             const std::string& source) {
   auto d = std::make_unique<DepthDevice>();
   d->uri = uri;
   d->device = std::make_unique<openni::Device>();
@@ -103,10 +119,12 @@ std::unique_ptr<DepthDevice> OpenDepthDevice(const std::string& uri, const Sourc
   }
   d->camera = CameraName(*d->device, uri);
   const openni::SensorInfo* info = d->device->getSensorInfo(openni::SENSOR_DEPTH);
-  if (info == nullptr) throw std::runtime_error(source + ": device '" + uri + "' has no depth stream");
+  if (info == nullptr)
+    throw std::runtime_error(source + ": device '" + uri + "' has no depth stream");
   d->depth = std::make_unique<openni::VideoStream>();
   if (d->depth->create(*d->device, openni::SENSOR_DEPTH) != openni::STATUS_OK) {
-    throw std::runtime_error(source + ": device '" + uri + "': cannot create its depth stream: " + LastError());
+    throw std::runtime_error(source + ": device '" + uri +
+                             "': cannot create its depth stream: " + LastError());
   }
   d->mode = d->depth->getVideoMode();
   if (options.width > 0 || options.height > 0 || options.fps > 0) {
@@ -114,8 +132,10 @@ std::unique_ptr<DepthDevice> OpenDepthDevice(const std::string& uri, const Sourc
     const openni::VideoMode* chosen = nullptr;
     for (int i = 0; i < modes.getSize() && chosen == nullptr; ++i) {
       const openni::VideoMode& m = modes[i];
-      const bool depth_unit = m.getPixelFormat() == openni::PIXEL_FORMAT_DEPTH_1_MM || m.getPixelFormat() == openni::PIXEL_FORMAT_DEPTH_100_UM;
-      if ((options.width <= 0 || m.getResolutionX() == options.width) && (options.height <= 0 || m.getResolutionY() == options.height) &&
+      const bool depth_unit = m.getPixelFormat() == openni::PIXEL_FORMAT_DEPTH_1_MM ||
+                              m.getPixelFormat() == openni::PIXEL_FORMAT_DEPTH_100_UM;
+      if ((options.width <= 0 || m.getResolutionX() == options.width) &&
+          (options.height <= 0 || m.getResolutionY() == options.height) &&
           (options.fps <= 0 || std::abs(m.getFps() - options.fps) < 0.5) && depth_unit) {
         chosen = &m;
       }
@@ -123,12 +143,14 @@ std::unique_ptr<DepthDevice> OpenDepthDevice(const std::string& uri, const Sourc
     if (chosen == nullptr) {
       std::string listed;
       for (int i = 0; i < modes.getSize(); ++i) listed += (i ? ", " : "") + ModeText(modes[i]);
-      throw std::runtime_error(source + ": device '" + uri + "' has no depth mode " + std::to_string(options.width) + "x" +
-                               std::to_string(options.height) + "@" + std::to_string(static_cast<int>(options.fps)) +
-                               " (its modes: " + listed + ")");
+      throw std::runtime_error(
+          source + ": device '" + uri + "' has no depth mode " + std::to_string(options.width) +
+          "x" + std::to_string(options.height) + "@" +
+          std::to_string(static_cast<int>(options.fps)) + " (its modes: " + listed + ")");
     }
     if (d->depth->setVideoMode(*chosen) != openni::STATUS_OK) {
-      throw std::runtime_error(source + ": device '" + uri + "': cannot set depth mode " + ModeText(*chosen) + ": " + LastError());
+      throw std::runtime_error(source + ": device '" + uri + "': cannot set depth mode " +
+                               ModeText(*chosen) + ": " + LastError());
     }
     d->mode = *chosen;
   }
@@ -139,7 +161,8 @@ bool SetPlaybackSpeed(openni::Device& device, double speed, const std::string& s
   if (!device.isPropertySupported(openni::DEVICE_PROPERTY_PLAYBACK_SPEED)) return false;
   const float s = speed == 0 ? -1.0f : static_cast<float>(speed);
   if (device.setProperty(openni::DEVICE_PROPERTY_PLAYBACK_SPEED, s) != openni::STATUS_OK) {
-    throw std::runtime_error(source + ": cannot set playback speed " + std::to_string(speed) + ": " + LastError());
+    throw std::runtime_error(source + ": cannot set playback speed " + std::to_string(speed) +
+                             ": " + LastError());
   }
   return true;
 }

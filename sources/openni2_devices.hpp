@@ -29,11 +29,13 @@ struct DepthDevice {
 std::vector<std::string> SelectDevices(const std::string& device, const std::string& source);
 
 /// Opens the device at `uri` and creates its depth stream in the mode `options` asks for.
-std::unique_ptr<DepthDevice> OpenDepthDevice(const std::string& uri, const SourceOptions& options, const std::string& source);
+std::unique_ptr<DepthDevice> OpenDepthDevice(const std::string& uri, const SourceOptions& options,
+                                             const std::string& source);
 
 /// Metres per depth unit of a depth pixel format; throws std::runtime_error naming `source`,
 /// `camera` and the format for any other.
-double MetresPerUnit(openni::PixelFormat format, const std::string& source, const std::string& camera);
+double MetresPerUnit(openni::PixelFormat format, const std::string& source,
+                     const std::string& camera);
 
 /// "DEPTH_1_MM", "SHIFT_9_2", ...
 std::string PixelFormatName(openni::PixelFormat format);

@@ -10,7 +10,8 @@
 /// frame index (a recording's frame number, 0 = its first frame). Intrinsics: from the stream's
 /// fields of view (fx = (w/2)/tan(hfov/2), cx = (w-1)/2, the same for y) unless
 /// SourceOptions::camera_info names a camera_info YAML for the camera. Camera names: the
-/// device's serial number, else its name, else its URI; a recording's: the file's stem, or NAME in `oni:FILE#NAME`.
+/// device's serial number, else its name, else its URI; a recording's: the file's stem, or NAME in
+/// `oni:FILE#NAME`.
 ///
 /// Several devices (`openni2:any`): each set holds one frame of every device, cameras in the
 /// order OpenNI2 lists the devices. Sets are grouped by order of arrival: a set is complete when
@@ -22,7 +23,8 @@
 /// one): 1 = real time; 0 = every frame exactly once, as fast as the reader takes them (OpenNI2's
 /// manual mode, speed -1: a frame per wait). Recordings play once (no repeat), start at
 /// SourceOptions::start_frame (the frames before it are read and dropped:
-/// Debian's OniFile crashes in PlaybackControl::seek, see the .cpp) and end (std::nullopt) after their last frame.
+/// Debian's OniFile crashes in PlaybackControl::seek, see the .cpp) and end (std::nullopt) after
+/// their last frame.
 ///
 /// A source that gets no frame for SourceOptions::timeout_s throws from Next():
 /// "SOURCE: no frame for N s after frame K (the device stopped delivering)".
@@ -38,7 +40,8 @@ namespace armsight::sources {
 /// URI. Throws std::runtime_error when no device is connected (naming the drivers folder
 /// searched), when the URI is not connected (listing those that are), for a mode or pixel format
 /// that does not fit.
-std::unique_ptr<FrameSource> OpenOpenNI2Source(const std::string& device, const SourceOptions& options);
+std::unique_ptr<FrameSource> OpenOpenNI2Source(const std::string& device,
+                                               const SourceOptions& options);
 
 /// An `.oni` recording through OpenNI2's OniFile driver. Throws std::runtime_error for a missing
 /// file, one OpenNI2 cannot open (truncated or corrupt), one without a depth stream.

@@ -26,20 +26,20 @@
 namespace armsight::sources {
 
 struct RecordOptions {
-  std::string device;   ///< as after `openni2:`: "" first, "any" all, or a device URI
-  std::string out;      ///< .oni file
+  std::string device;  ///< as after `openni2:`: "" first, "any" all, or a device URI
+  std::string out;     ///< .oni file
   /// Frame sets to record; 0 = as many as the devices say their streams have (the simulated
   /// device), else until they stop delivering for timeout_s.
   long frames = 0;
-  double speed = 1.0;   ///< devices with a playback speed: 1 real time, 0 every frame, fastest
-  double timeout_s = 5; ///< no frame for this long: the devices stopped (the end when frames = 0)
+  double speed = 1.0;    ///< devices with a playback speed: 1 real time, 0 every frame, fastest
+  double timeout_s = 5;  ///< no frame for this long: the devices stopped (the end when frames = 0)
 };
 
 struct RecordSummary {
-  long frames = 0;                  ///< frame sets recorded (one frame per device each)
+  long frames = 0;  ///< frame sets recorded (one frame per device each)
   std::vector<std::string> cameras;
-  std::vector<std::string> files;   ///< one per camera
-  double seconds = 0;               ///< wall time
+  std::vector<std::string> files;  ///< one per camera
+  double seconds = 0;              ///< wall time
 };
 
 /// One device of a recording: its URI, its camera name, and the file it is recorded into.
@@ -59,6 +59,7 @@ std::vector<RecordTarget> PlanRecording(const RecordOptions& options);
 /// std::invalid_argument when it selects several (see the file comment), std::runtime_error
 /// naming the source or file otherwise. `progress(frames)` after each frame. With frames > 0, a
 /// device that stops before is an error ("... no frame for N s ...").
-RecordSummary RecordOni(const RecordOptions& options, const std::function<void(long)>& progress = {});
+RecordSummary RecordOni(const RecordOptions& options,
+                        const std::function<void(long)>& progress = {});
 
 }  // namespace armsight::sources

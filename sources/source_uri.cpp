@@ -22,7 +22,9 @@ std::unique_ptr<FrameSource> OpenFrameSource(const std::string& uri, const Sourc
     if (rest.empty()) throw std::runtime_error("source 'bag:': expected bag:FILE");
     return OpenBagSource(rest, options);
   }
-  throw std::runtime_error("source '" + uri + "': unknown kind; expected openni2:[URI|any], oni:FILE, dir:PATH or bag:FILE");
+  throw std::runtime_error(
+      "source '" + uri +
+      "': unknown kind; expected openni2:[URI|any], oni:FILE, dir:PATH or bag:FILE");
 }
 
 }  // namespace armsight::sources

@@ -19,7 +19,8 @@ namespace {
 std::string CameraName(const fs::path& folder) {
   std::string name = fs::weakly_canonical(folder).filename().string();
   for (char& c : name) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' || c == '.';
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '_' || c == '-' || c == '.';
     if (!ok) c = '_';
   }
   if (name.size() > 100) name.resize(100);
@@ -39,13 +40,16 @@ class TumRgbdSource : public FrameSource {
     } else if (fs::exists(root_ / "camera_info.yaml")) {
       c.intrinsics = ReadCameraInfo((root_ / "camera_info.yaml").string());
     } else {
-      throw std::runtime_error("dir:" + folder + ": a TUM RGB-D sequence (depth.txt) without intrinsics: put a camera_info.yaml "
-                               "(ROS format) into the folder or pass --camera-info " + c.name +
-                               "=FILE (the sequences' intrinsics differ: freiburg1, 2, 3)");
+      throw std::runtime_error(
+          "dir:" + folder +
+          ": a TUM RGB-D sequence (depth.txt) without intrinsics: put a camera_info.yaml "
+          "(ROS format) into the folder or pass --camera-info " +
+          c.name + "=FILE (the sequences' intrinsics differ: freiburg1, 2, 3)");
     }
     const long n = static_cast<long>(frames_.size());
     if (options.start_frame < 0 || options.start_frame >= n) {
-      throw std::runtime_error("dir:" + folder + ": start frame " + std::to_string(options.start_frame) + " is out of range 0.." +
+      throw std::runtime_error("dir:" + folder + ": start frame " +
+                               std::to_string(options.start_frame) + " is out of range 0.." +
                                std::to_string(n - 1));
     }
     c.frames = n - options.start_frame;
@@ -77,9 +81,11 @@ class TumRgbdSource : public FrameSource {
     f.intrinsics = c.intrinsics;
     f.time = e.time;
     try {
-      f.depth = ReadDepthPng(e.file, kTumMetresPerUnit, "5000 per metre", c.intrinsics.width, c.intrinsics.height);
+      f.depth = ReadDepthPng(e.file, kTumMetresPerUnit, "5000 per metre", c.intrinsics.width,
+                             c.intrinsics.height);
     } catch (const std::runtime_error& err) {
-      throw std::runtime_error((root_ / "depth.txt").string() + ":" + std::to_string(e.line) + ": " + err.what());
+      throw std::runtime_error((root_ / "depth.txt").string() + ":" + std::to_string(e.line) +
+                               ": " + err.what());
     }
     FrameSet set;
     set.index = k;
@@ -97,7 +103,9 @@ class TumRgbdSource : public FrameSource {
 
 }  // namespace
 
-bool IsTumRgbdFolder(const std::string& folder) { return fs::is_regular_file(fs::path(folder) / "depth.txt"); }
+bool IsTumRgbdFolder(const std::string& folder) {
+  return fs::is_regular_file(fs::path(folder) / "depth.txt");
+}
 
 std::vector<TumDepthEntry> ReadTumDepthList(const std::string& folder) {
   const std::string list = (fs::path(folder) / "depth.txt").string();
@@ -112,28 +120,31 @@ std::vector<TumDepthEntry> ReadTumDepthList(const std::string& folder) {
     const std::string at = list + ":" + std::to_string(line) + ": ";
     std::istringstream s(text);
     std::string stamp, file, extra;
-    if (!(s >> stamp >> file) || (s >> extra)) throw std::runtime_error(at + "expected 'timestamp filename', got '" + text + "'");
+    if (!(s >> stamp >> file) || (s >> extra))
+      throw std::runtime_error(at + "expected 'timestamp filename', got '" + text + "'");
     TumDepthEntry e;
     size_t used = 0;
     try {
       e.time = std::stod(stamp, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != stamp.size() || !std::isfinite(e.time)) throw std::runtime_error(at + "time stamp '" + stamp + "' is not a number");
+    } catch (const std::exception&) { used = 0; }
+    if (used != stamp.size() || !std::isfinite(e.time))
+      throw std::runtime_error(at + "time stamp '" + stamp + "' is not a number");
     if (!out.empty() && !(e.time > out.back().time)) {
-      throw std::runtime_error(at + "time stamp " + stamp + " is not after the one on line " + std::to_string(out.back().line));
+      throw std::runtime_error(at + "time stamp " + stamp + " is not after the one on line " +
+                               std::to_string(out.back().line));
     }
     e.file = (fs::path(folder) / file).string();
     e.line = line;
     if (!fs::is_regular_file(e.file)) throw std::runtime_error(at + e.file + ": no such file");
     out.push_back(std::move(e));
   }
-  if (out.empty()) throw std::runtime_error(list + ": no frames (every line is empty or a # comment)");
+  if (out.empty())
+    throw std::runtime_error(list + ": no frames (every line is empty or a # comment)");
   return out;
 }
 
-std::unique_ptr<FrameSource> OpenTumRgbdSource(const std::string& folder, const SourceOptions& options) {
+std::unique_ptr<FrameSource> OpenTumRgbdSource(const std::string& folder,
+                                               const SourceOptions& options) {
   return std::make_unique<TumRgbdSource>(folder, options);
 }
 

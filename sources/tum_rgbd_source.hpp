@@ -30,9 +30,9 @@ constexpr double kTumMetresPerUnit = 1.0 / 5000.0;
 
 /// One frame of depth.txt.
 struct TumDepthEntry {
-  double time = 0;       ///< s, as written
-  std::string file;      ///< the PNG, PATH joined with the line's file name
-  int line = 0;          ///< its line in depth.txt (1-based), for messages
+  double time = 0;   ///< s, as written
+  std::string file;  ///< the PNG, PATH joined with the line's file name
+  int line = 0;      ///< its line in depth.txt (1-based), for messages
 };
 
 /// Reads PATH/depth.txt. Throws std::runtime_error naming the file and line for a line that is
@@ -43,7 +43,8 @@ std::vector<TumDepthEntry> ReadTumDepthList(const std::string& folder);
 /// Throws std::runtime_error naming the file (and line) for bad input as ReadTumDepthList, no
 /// intrinsics, or a malformed camera_info; Next() for a PNG that is not 16-bit single-channel
 /// or not the intrinsics' size (naming depth.txt's line and the PNG).
-std::unique_ptr<FrameSource> OpenTumRgbdSource(const std::string& folder, const SourceOptions& options = {});
+std::unique_ptr<FrameSource> OpenTumRgbdSource(const std::string& folder,
+                                               const SourceOptions& options = {});
 
 /// Whether `folder` is laid out as a TUM RGB-D sequence (it holds a depth.txt).
 bool IsTumRgbdFolder(const std::string& folder);

@@ -27,7 +27,9 @@ struct Case {
   fs::path file;
 };
 
-void PrintTo(const Case& c, std::ostream* os) { *os << c.target << " " << c.file.filename().string(); }
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.target << " " << c.file.filename().string();
+}
 
 std::string ReadBytes(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -57,7 +59,8 @@ std::string Outcome(const Case& c) {
     std::string what = e.what();
     for (const auto& [from, to] : {std::pair<std::string, std::string>{ScratchDir(), "<scratch>"},
                                    {kSource.string(), "<source>"}}) {
-      for (size_t at; (at = what.find(from)) != std::string::npos;) what.replace(at, from.size(), to);
+      for (size_t at; (at = what.find(from)) != std::string::npos;)
+        what.replace(at, from.size(), to);
     }
     return what;
   }
@@ -77,10 +80,12 @@ std::vector<Case> RegressionCases() {
   const fs::path root = kSource / "fuzz" / "regressions";
   for (const auto& dir : fs::directory_iterator(root)) {
     for (const auto& file : fs::directory_iterator(dir.path())) {
-      if (file.path().extension() != ".expected") cases.push_back({dir.path().filename().string(), file.path()});
+      if (file.path().extension() != ".expected")
+        cases.push_back({dir.path().filename().string(), file.path()});
     }
   }
-  std::sort(cases.begin(), cases.end(), [](const Case& a, const Case& b) { return a.file < b.file; });
+  std::sort(cases.begin(), cases.end(),
+            [](const Case& a, const Case& b) { return a.file < b.file; });
   return cases;
 }
 
@@ -106,7 +111,8 @@ class FuzzRegression : public ::testing::TestWithParam<Case> {};
 
 TEST_P(FuzzRegression, GivesTheExpectedOutcome) {
   const fs::path expected_file = GetParam().file.string() + ".expected";
-  // For a new regression input: ARMSIGHT_FUZZ_WRITE_EXPECTED=1 writes what it gives now (to review).
+  // For a new regression input: ARMSIGHT_FUZZ_WRITE_EXPECTED=1 writes what it gives now (to
+  // review).
   if (std::getenv("ARMSIGHT_FUZZ_WRITE_EXPECTED") && !fs::exists(expected_file)) {
     std::ofstream(expected_file) << Outcome(GetParam()) << "\n";
   }
@@ -127,14 +133,16 @@ INSTANTIATE_TEST_SUITE_P(Fuzz, FuzzSeed, ::testing::ValuesIn(SeedCases()), Name)
 TEST(FuzzSeeds, EveryTargetHasSeeds) {
   const std::vector<Case> seeds = SeedCases();
   for (const auto& t : Targets()) {
-    EXPECT_TRUE(std::any_of(seeds.begin(), seeds.end(), [&](const Case& c) { return c.target == t.name; }))
-        << t.name;
+    EXPECT_TRUE(std::any_of(seeds.begin(), seeds.end(), [&](const Case& c) {
+      return c.target == t.name;
+    })) << t.name;
   }
 }
 
 TEST(FuzzInput, SplitsAtTheFirstNulBytesOnly) {
   const std::uint8_t data[] = {'a', 0, 'b', 0, 'c', 0, 'd'};
-  EXPECT_EQ(SplitInput(data, sizeof(data), 3), (std::vector<std::string>{"a", "b", std::string("c\0d", 3)}));
+  EXPECT_EQ(SplitInput(data, sizeof(data), 3),
+            (std::vector<std::string>{"a", "b", std::string("c\0d", 3)}));
   EXPECT_EQ(SplitInput(data, 1, 3), (std::vector<std::string>{"a", "", ""}));
 }
 

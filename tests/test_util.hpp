@@ -21,7 +21,9 @@ inline std::string BinDir() { return ARMSIGHT_BIN_DIR; }
 inline std::string BundledRobot() { return SourceDir() + "/robots/irb120"; }
 /// The bundled paper scenarios, the usual bases of scenario-level tests.
 inline std::string PaperScenario() { return SourceDir() + "/scenarios/paper_2xr200.yaml"; }
-inline std::string PaperStaticScenario() { return SourceDir() + "/scenarios/paper_2xr200_static.yaml"; }
+inline std::string PaperStaticScenario() {
+  return SourceDir() + "/scenarios/paper_2xr200_static.yaml";
+}
 inline std::string ThirdPartyUrdf() {
   return SourceDir() + "/tests/data/abb_irb120_support/urdf/irb120_3_58.urdf";
 }
@@ -33,9 +35,11 @@ class TempDir {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     // Outside a test (a suite's set-up, shared by the tests of one process): named by the process,
     // since ctest runs each test in its own, in parallel.
-    std::string name = std::string("armsight_") + (info ? info->test_suite_name() + std::string("_") + info->name()
-                                                        : "suite_" + std::to_string(::getpid()));
-    for (char& c : name) if (c == '/') c = '_';
+    std::string name =
+        std::string("armsight_") + (info ? info->test_suite_name() + std::string("_") + info->name()
+                                         : "suite_" + std::to_string(::getpid()));
+    for (char& c : name)
+      if (c == '/') c = '_';
     path_ = std::filesystem::temp_directory_path() / name;
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
@@ -103,9 +107,7 @@ inline std::string AllowanceArg(double seconds) {
 inline std::string ErrorOf(const std::function<void()>& f) {
   try {
     f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
+  } catch (const std::exception& e) { return e.what(); }
   return "(no error)";
 }
 

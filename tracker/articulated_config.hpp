@@ -48,10 +48,11 @@ struct ArticulatedConfig {
   /** Fewer observed points than this: `no_observation`, the estimate is held. @pre >= 1 */
   int min_observed_points = 50;
   /** Threads of one update, counting the caller's: the association, the residuals, the probes
-      and the back-projection run in chunks on them (and the link models are built on them). The estimate is the same, bit for bit, for
-      every count (the chunks' parts are combined in point order). 1 (the default) starts none:
-      an update stays on one core, and `armsight sweep --jobs N` runs N updates side by side
-      (docs/performance.md, "The tracker on more threads"). @pre 1..256 */
+      and the back-projection run in chunks on them (and the link models are built on them). The
+     estimate is the same, bit for bit, for every count (the chunks' parts are combined in point
+     order). 1 (the default) starts none: an update stays on one core, and `armsight sweep --jobs N`
+     runs N updates side by side (docs/performance.md, "The tracker on more threads"). @pre 1..256
+   */
   int threads = 1;
 
   // --- link models ----------------------------------------------------------------------------

@@ -16,7 +16,8 @@ namespace armsight::tracker {
 
 namespace {
 
-constexpr double kNoPair = std::numeric_limits<double>::quiet_NaN();  // a visited point without a pair
+constexpr double kNoPair =
+    std::numeric_limits<double>::quiet_NaN();  // a visited point without a pair
 
 using detail::Loss;
 using detail::NearestOn;
@@ -27,10 +28,11 @@ using detail::Terms;
 /// The observation→model pair cost of observed point k whose nearest model point is i of link
 /// model m (posed): w·2ρ with its partner as Run finds it (detail::RayPartner), or 0 when Run
 /// makes no pair of them (a fixed link, or the partner faces away from the camera).
-double O2MCost(const LinkModels& models, const ArticulatedConfig& config, const Observation& obs, const PosedLinks& posed,
-               size_t k, int m, int i, int stride) {
+double O2MCost(const LinkModels& models, const ArticulatedConfig& config, const Observation& obs,
+               const PosedLinks& posed, size_t k, int m, int i, int stride) {
   const LinkModel& L = models.models()[m];
-  const float w_o2m = static_cast<float>(config.observation_to_model_weight) * static_cast<float>(stride);
+  const float w_o2m =
+      static_cast<float>(config.observation_to_model_weight) * static_cast<float>(stride);
   if (!L.moving || !(w_o2m > 0)) return 0;
   const Eigen::Vector3f& p = obs.points()[k];
   if (!config.ray_partner_gradient_only) {
@@ -48,23 +50,28 @@ double O2MCost(const LinkModels& models, const ArticulatedConfig& config, const 
 /// Run's order: of the link models `moved` flags (all when it is null) computed and appended to
 /// `record` (when given), of the others taken from `kept`. The pairs are found in chunks on
 /// `pool` (when given) and added here, in order.
-double M2OCost(const LinkModels& models, const ArticulatedConfig& config, const Observation& obs, const PosedLinks& posed,
-               const std::vector<bool>* moved, const std::vector<std::vector<double>>* kept,
-               std::vector<std::vector<double>>* record, double cost, int stride, WorkerPool* pool) {
+double M2OCost(const LinkModels& models, const ArticulatedConfig& config, const Observation& obs,
+               const PosedLinks& posed, const std::vector<bool>* moved,
+               const std::vector<std::vector<double>>* kept,
+               std::vector<std::vector<double>>* record, double cost, int stride,
+               WorkerPool* pool) {
   const auto& lm = models.models();
   const size_t nm = lm.size(), st = static_cast<size_t>(stride);
   const float margin = static_cast<float>(config.occlusion_margin_m);
   const float max_d = static_cast<float>(config.max_correspondence_m);
-  const float w_m2o = static_cast<float>(config.model_to_observation_weight) * static_cast<float>(stride);
+  const float w_m2o =
+      static_cast<float>(config.model_to_observation_weight) * static_cast<float>(stride);
   auto computed = [&](size_t m) { return lm[m].moving && (!moved || (*moved)[m]); };
   // The visited sparse points of the computed models as one index range: model m's are
   // [begin[m], begin[m + 1]).
   std::vector<size_t> begin(nm + 1, 0);
-  for (size_t m = 0; m < nm; ++m) begin[m + 1] = begin[m] + (computed(m) ? (lm[m].sparse.size() + st - 1) / st : 0);
+  for (size_t m = 0; m < nm; ++m)
+    begin[m + 1] = begin[m] + (computed(m) ? (lm[m].sparse.size() + st - 1) / st : 0);
   std::vector<double> pair_cost(begin[nm]);
   std::vector<char> paired(begin[nm], 0);
   ForChunks(pool, begin[nm], [&](size_t v0, size_t v1, int) {
-    size_t m = static_cast<size_t>(std::upper_bound(begin.begin(), begin.end(), v0) - begin.begin()) - 1;
+    size_t m =
+        static_cast<size_t>(std::upper_bound(begin.begin(), begin.end(), v0) - begin.begin()) - 1;
     double rho2 = 0, w = 0;
     Eigen::Vector3f partner, n;
     for (size_t v = v0; v < v1; ++v) {
@@ -72,7 +79,9 @@ double M2OCost(const LinkModels& models, const ArticulatedConfig& config, const 
       const int i = lm[m].sparse[(v - begin[m]) * st];
       const Eigen::Vector3f mw = posed.T[m].R * lm[m].points[i] + posed.T[m].t;
       const Eigen::Vector3f nw = posed.T[m].R * lm[m].normals[i];
-      if (obs.ProjectiveMatch(mw, nw, margin, max_d, partner) != Observation::Match::kMatched || !(w_m2o > 0)) continue;
+      if (obs.ProjectiveMatch(mw, nw, margin, max_d, partner) != Observation::Match::kMatched ||
+          !(w_m2o > 0))
+        continue;
       Loss(config.loss, config.loss_scale_m, Residual(lm[m], posed.T[m], i, partner, n), rho2, w);
       pair_cost[v] = w_m2o * rho2;
       paired[v] = 1;
@@ -105,8 +114,10 @@ ProbeBase ArticulatedSolver::Probe(const Observation& obs, const SolveInput& in,
   base.stride = std::max(1, stride);
   const size_t st = static_cast<size_t>(base.stride);
   const auto& lm = models_.models();
-  const size_t nm = lm.size(), np = (obs.size() + st - 1) / st;  // np: the points visited, k = kk·stride
-  const float max_d2 = static_cast<float>(config_.max_correspondence_m * config_.max_correspondence_m);
+  const size_t nm = lm.size(),
+               np = (obs.size() + st - 1) / st;  // np: the points visited, k = kk·stride
+  const float max_d2 =
+      static_cast<float>(config_.max_correspondence_m * config_.max_correspondence_m);
   PosedLinks posed;
   posed.Set(lm, ForwardKinematics(robot_, base.q));
   std::vector<int> nearest(np * nm);
@@ -117,10 +128,16 @@ ProbeBase ArticulatedSolver::Probe(const Observation& obs, const SolveInput& in,
       float best = max_d2;
       int bm = -1, bi = -1;
       for (size_t m = 0; m < nm; ++m) {
-        const int i = nearest[kk * nm + m] = NearestOn(models_, posed, m, obs.points()[kk * st], d2[kk * nm + m]);
-        if (i >= 0 && d2[kk * nm + m] <= best) { best = d2[kk * nm + m]; bm = static_cast<int>(m); bi = i; }
+        const int i = nearest[kk * nm + m] =
+            NearestOn(models_, posed, m, obs.points()[kk * st], d2[kk * nm + m]);
+        if (i >= 0 && d2[kk * nm + m] <= best) {
+          best = d2[kk * nm + m];
+          bm = static_cast<int>(m);
+          bi = i;
+        }
       }
-      point_cost[kk] = bm >= 0 ? O2MCost(models_, config_, obs, posed, kk * st, bm, bi, base.stride) : kNoPair;
+      point_cost[kk] =
+          bm >= 0 ? O2MCost(models_, config_, obs, posed, kk * st, bm, bi, base.stride) : kNoPair;
     }
   });
   double cost = 0;
@@ -128,7 +145,8 @@ ProbeBase ArticulatedSolver::Probe(const Observation& obs, const SolveInput& in,
     if (!std::isnan(c)) cost += c;
   }
   base.m2o.assign(nm, {});
-  cost = M2OCost(models_, config_, obs, posed, nullptr, nullptr, &base.m2o, cost, base.stride, pool_);
+  cost =
+      M2OCost(models_, config_, obs, posed, nullptr, nullptr, &base.m2o, cost, base.stride, pool_);
   const double inv_s2 = 1.0 / (config_.residual_sigma_m * config_.residual_sigma_m);
   base.cost = cost * inv_s2 + terms.Cost(base.q);
 
@@ -149,21 +167,26 @@ ProbeBase ArticulatedSolver::Probe(const Observation& obs, const SolveInput& in,
         int bm = -1, bi = -1;
         for (size_t m = 0; m < nm; ++m) {  // the association's order: ties go to the later model
           const int i = nearest[kk * nm + m];
-          if (!moves_[j][m] && i >= 0 && d2[kk * nm + m] <= best) { best = d2[kk * nm + m]; bm = static_cast<int>(m); bi = i; }
+          if (!moves_[j][m] && i >= 0 && d2[kk * nm + m] <= best) {
+            best = d2[kk * nm + m];
+            bm = static_cast<int>(m);
+            bi = i;
+          }
         }
         if (bm < 0) continue;
         base.still_model[j][kk] = bm;
         base.still_point[j][kk] = bi;
         base.still_d2[j][kk] = best;
-        base.still_cost[j][kk] = O2MCost(models_, config_, obs, posed, kk * st, bm, bi, base.stride);
+        base.still_cost[j][kk] =
+            O2MCost(models_, config_, obs, posed, kk * st, bm, bi, base.stride);
       }
     });
   }
   return base;
 }
 
-double ArticulatedSolver::CostAlong(const Observation& obs, const SolveInput& in, const ProbeBase& base, int joint,
-                                    double value) const {
+double ArticulatedSolver::CostAlong(const Observation& obs, const SolveInput& in,
+                                    const ProbeBase& base, int joint, double value) const {
   const Terms terms(in, config_, lower_, upper_);
   Eigen::VectorXd q = base.q;
   q[joint] = value;
@@ -173,7 +196,9 @@ double ArticulatedSolver::CostAlong(const Observation& obs, const SolveInput& in
   posed.Set(lm, ForwardKinematics(robot_, q));
   const size_t j = static_cast<size_t>(joint);
   if (base.still_model.size() <= j || base.still_model[j].empty() != (obs.size() == 0)) {
-    throw std::invalid_argument("ArticulatedSolver::CostAlong: the probe base was not made for joint " + std::to_string(joint + 1));
+    throw std::invalid_argument(
+        "ArticulatedSolver::CostAlong: the probe base was not made for joint " +
+        std::to_string(joint + 1));
   }
   const std::vector<bool>& moved = moves_[j];
   const size_t st = static_cast<size_t>(base.stride);
@@ -199,14 +224,17 @@ double ArticulatedSolver::CostAlong(const Observation& obs, const SolveInput& in
           again = true;
         }
       }
-      point_cost[kk] = bm < 0 ? kNoPair : again ? O2MCost(models_, config_, obs, posed, k, bm, bi, base.stride) : base.still_cost[j][kk];
+      point_cost[kk] = bm < 0  ? kNoPair
+                       : again ? O2MCost(models_, config_, obs, posed, k, bm, bi, base.stride)
+                               : base.still_cost[j][kk];
     }
   });
   double cost = 0;
   for (double c : point_cost) {
     if (!std::isnan(c)) cost += c;
   }
-  cost = M2OCost(models_, config_, obs, posed, &moved, &base.m2o, nullptr, cost, base.stride, pool_);
+  cost =
+      M2OCost(models_, config_, obs, posed, &moved, &base.m2o, nullptr, cost, base.stride, pool_);
   const double inv_s2 = 1.0 / (config_.residual_sigma_m * config_.residual_sigma_m);
   return cost * inv_s2 + terms.Cost(q);
 }

@@ -31,7 +31,7 @@ struct Pair {
   int point;
   Eigen::Vector3f p;
   float weight;  // direction weight
-  int observed;   // observation→model: the index of the observed point p; model→observation: -1
+  int observed;  // observation→model: the index of the observed point p; model→observation: -1
   int grad_point;  // the model point whose normal and plane the residual's gradient takes: `point`,
                    // or with ray_partner_gradient_only its ray partner
 };
@@ -40,9 +40,9 @@ struct Pair {
 struct LinkSums {
   std::vector<Mat6> A;
   std::vector<Vec6> b;
-  double cost = 0;   // Σ w 2ρ
-  double wr2 = 0;    // Σ w_irls w r², for the residual variance
-  double r2 = 0;     // Σ r²
+  double cost = 0;  // Σ w 2ρ
+  double wr2 = 0;   // Σ w_irls w r², for the residual variance
+  double r2 = 0;    // Σ r²
   double wsum = 0;
 };
 
@@ -52,10 +52,10 @@ struct LinkSums {
 /// Gauss–Newton step with Levenberg–Marquardt damping (TakeStep) and the statistics.
 class SolveRun {
  public:
-  SolveRun(const LinkModels& models, const ArticulatedConfig& config, WorkerPool* pool, const Observation& obs,
-           bool cost_only, int stride)
-      : models_(models), lm_(models.models()), nm_(lm_.size()), config_(config), pool_(pool), obs_(obs),
-        cost_only_(cost_only), stride_(stride), st_(static_cast<size_t>(stride)),
+  SolveRun(const LinkModels& models, const ArticulatedConfig& config, WorkerPool* pool,
+           const Observation& obs, bool cost_only, int stride)
+      : models_(models), lm_(models.models()), nm_(lm_.size()), config_(config), pool_(pool),
+        obs_(obs), cost_only_(cost_only), stride_(stride), st_(static_cast<size_t>(stride)),
         max_shift_(static_cast<float>(config.ray_partner_max_shift_m)),
         inv_s2_(1.0 / (config.residual_sigma_m * config.residual_sigma_m)) {
     pairs_.reserve(obs.size() + 4096);
@@ -66,14 +66,16 @@ class SolveRun {
     n_o2m_ = (obs.size() + st_ - 1) / st_;
     m2o_begin_.assign(nm_ + 1, 0);
     for (size_t m = 0; m < nm_; ++m) {
-      m2o_begin_[m + 1] = m2o_begin_[m] + (lm_[m].moving ? (lm_[m].sparse.size() + st_ - 1) / st_ : 0);
+      m2o_begin_[m + 1] =
+          m2o_begin_[m] + (lm_[m].moving ? (lm_[m].sparse.size() + st_ - 1) / st_ : 0);
     }
     n_work_ = n_o2m_ + m2o_begin_[nm_];
   }
 
   void SetPoses(const LinkPoses& poses) { posed_.Set(lm_, poses); }
   void Associate();
-  /// Robust data cost / σ² (and, when `sums` is given, its per-link normal equations) for the pairs.
+  /// Robust data cost / σ² (and, when `sums` is given, its per-link normal equations) for the
+  /// pairs.
   double Evaluate(LinkSums* sums);
 
   const std::vector<Pair>& pairs() const { return pairs_; }
@@ -134,8 +136,10 @@ void SolveRun::AssociateRange(size_t u0, size_t u1, std::vector<Pair>& out, Part
   const float max_shift = max_shift_;
   const bool gradient_only = config_.ray_partner_gradient_only;
   const bool cost_only = cost_only_;
-  const float w_o2m = static_cast<float>(config_.observation_to_model_weight) * static_cast<float>(stride_);
-  const float w_m2o = static_cast<float>(config_.model_to_observation_weight) * static_cast<float>(stride_);
+  const float w_o2m =
+      static_cast<float>(config_.observation_to_model_weight) * static_cast<float>(stride_);
+  const float w_m2o =
+      static_cast<float>(config_.model_to_observation_weight) * static_cast<float>(stride_);
   const float margin = static_cast<float>(config_.occlusion_margin_m);
   Part counts;  // here, not in `total`: the parts of other threads' chunks share its cache line
   for (size_t u = u0; u < std::min(u1, n_o2m); ++u) {
@@ -146,7 +150,11 @@ void SolveRun::AssociateRange(size_t u0, size_t u1, std::vector<Pair>& out, Part
     for (size_t m = 0; m < nm; ++m) {
       float d2 = 0;
       const int i = NearestOn(models_, posed_, m, p, d2);
-      if (i >= 0 && d2 <= best) { best = d2; bm = static_cast<int>(m); bi = i; }
+      if (i >= 0 && d2 <= best) {
+        best = d2;
+        bm = static_cast<int>(m);
+        bi = i;
+      }
     }
     if (bm < 0) continue;
     ++counts.o2m_inliers;
@@ -155,10 +163,13 @@ void SolveRun::AssociateRange(size_t u0, size_t u1, std::vector<Pair>& out, Part
     // alone needs no gradient).
     const int ri = gradient_only && cost_only
                        ? bi
-                       : detail::RayPartner(models_, posed_, static_cast<size_t>(bm), bi, p, obs.rays()[k], max_shift);
+                       : detail::RayPartner(models_, posed_, static_cast<size_t>(bm), bi, p,
+                                            obs.rays()[k], max_shift);
     // A camera sees only surface facing it: a partner facing away (the far side of a thin
     // part, reached through the noise) would bias the fit.
-    auto faces = [&](int i) { return (T[bm].R * lm[bm].normals[i]).dot(obs.viewpoints()[k] - p) >= 0; };
+    auto faces = [&](int i) {
+      return (T[bm].R * lm[bm].normals[i]).dot(obs.viewpoints()[k] - p) >= 0;
+    };
     int gi = ri;
     if (gradient_only) {
       if (!faces(ri)) gi = bi;
@@ -175,7 +186,9 @@ void SolveRun::AssociateRange(size_t u0, size_t u1, std::vector<Pair>& out, Part
   };
   if (u1 <= n_o2m) return done();
   const size_t v0 = std::max(u0, n_o2m) - n_o2m, v1 = u1 - n_o2m;
-  size_t m = static_cast<size_t>(std::upper_bound(m2o_begin_.begin(), m2o_begin_.end(), v0) - m2o_begin_.begin()) - 1;
+  size_t m = static_cast<size_t>(std::upper_bound(m2o_begin_.begin(), m2o_begin_.end(), v0) -
+                                 m2o_begin_.begin()) -
+             1;
   Eigen::Vector3f partner;
   for (size_t v = v0; v < v1; ++v) {
     while (v >= m2o_begin_[m + 1]) ++m;
@@ -232,7 +245,8 @@ void SolveRun::Associate() {
 Eigen::Vector3f SolveRun::Lever(const Pair& pr) const {
   const PoseF& Tm = posed_.T[pr.model];
   if (pr.observed < 0 || !(max_shift_ > 0)) return Tm.R * lm_[pr.model].points[pr.point] + Tm.t;
-  return detail::OnRay(lm_[pr.model], Tm, pr.grad_point, pr.p, obs_.rays()[pr.observed], max_shift_);
+  return detail::OnRay(lm_[pr.model], Tm, pr.grad_point, pr.p, obs_.rays()[pr.observed],
+                       max_shift_);
 }
 
 // One pair's term: its residual r, w·2ρ, and with `g` its IRLS weight w·ρ'(r)/r (ww) and
@@ -293,7 +307,8 @@ double SolveRun::Evaluate(LinkSums* sums) {
 void SolveRun::SumByLink(LinkSums* sums, double& cost) {
   pairs_of_.resize(nm_);
   for (auto& v : pairs_of_) v.clear();
-  for (size_t i = 0; i < pairs_.size(); ++i) pairs_of_[static_cast<size_t>(pairs_[i].model)].push_back(i);
+  for (size_t i = 0; i < pairs_.size(); ++i)
+    pairs_of_[static_cast<size_t>(pairs_[i].model)].push_back(i);
   pool_->Run(static_cast<int>(nm_) + 1, [&](int task) {
     const size_t m = static_cast<size_t>(task);
     if (m == nm_) {
@@ -319,27 +334,33 @@ void SolveRun::SumByLink(LinkSums* sums, double& cost) {
 }
 
 /// The covariance and fit statistics of `out.q` from the last association and its sums.
-void Statistics(const SolveRun& run, const LinkSums& sums, const Eigen::MatrixXd& H_data, const Eigen::VectorXd& P,
-                int dof, SolveResult& out) {
+void Statistics(const SolveRun& run, const LinkSums& sums, const Eigen::MatrixXd& H_data,
+                const Eigen::VectorXd& P, int dof, SolveResult& out) {
   // Statistics from the last association (at most one small step away from q).
   const std::vector<Pair>& pairs = run.pairs();
   const size_t n_o2m = run.n_o2m();
   out.inliers = static_cast<int>(pairs.size());
-  out.inlier_fraction = n_o2m ? static_cast<double>(run.o2m_inliers()) / n_o2m : 0;  // of the observed points visited
+  out.inlier_fraction =
+      n_o2m ? static_cast<double>(run.o2m_inliers()) / n_o2m : 0;  // of the observed points visited
   const int matched = run.m2o_matched(), missed = run.m2o_missed();
-  out.model_match_fraction = matched + missed > 0 ? static_cast<double>(matched) / (matched + missed) : 0;
+  out.model_match_fraction =
+      matched + missed > 0 ? static_cast<double>(matched) / (matched + missed) : 0;
   out.residual_m = pairs.empty() ? 0 : std::sqrt(sums.r2 / pairs.size());
   // Covariance (H_data / σ̂² + P)⁻¹ with σ̂² = Σ w r² / (Σ w - dof) (weighted residual variance);
   // a direction the data does not constrain has a ~0 eigenvalue and so a huge std.
-  const double var = sums.wsum > dof ? sums.wr2 / (sums.wsum - dof) : std::numeric_limits<double>::infinity();
+  const double var =
+      sums.wsum > dof ? sums.wr2 / (sums.wsum - dof) : std::numeric_limits<double>::infinity();
   out.residual_variance_m2 = var;
   Eigen::MatrixXd info = Eigen::MatrixXd(P.asDiagonal());
   if (std::isfinite(var) && var > 0) info += H_data / var;
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(info);
-  const Eigen::VectorXd ev = eig.eigenvalues().cwiseMax(std::max(1e-14 * eig.eigenvalues().maxCoeff(), 1e-300));
-  const Eigen::MatrixXd cov = eig.eigenvectors() * ev.cwiseInverse().asDiagonal() * eig.eigenvectors().transpose();
+  const Eigen::VectorXd ev =
+      eig.eigenvalues().cwiseMax(std::max(1e-14 * eig.eigenvalues().maxCoeff(), 1e-300));
+  const Eigen::MatrixXd cov =
+      eig.eigenvectors() * ev.cwiseInverse().asDiagonal() * eig.eigenvectors().transpose();
   out.q_std = cov.diagonal().cwiseMax(0).cwiseSqrt();
-  out.q_std_conditional = info.diagonal().cwiseMax(1e-300).cwiseInverse().cwiseSqrt().cwiseMin(out.q_std);
+  out.q_std_conditional =
+      info.diagonal().cwiseMax(1e-300).cwiseInverse().cwiseSqrt().cwiseMin(out.q_std);
   if (!(info.diagonal().maxCoeff() > 0)) {
     out.q_std.setConstant(std::numeric_limits<double>::infinity());
     out.q_std_conditional.setConstant(std::numeric_limits<double>::infinity());
@@ -348,9 +369,9 @@ void Statistics(const SolveRun& run, const LinkSums& sums, const Eigen::MatrixXd
 
 /// One Gauss–Newton step from q with Levenberg–Marquardt damping `lambda` (both updated when the
 /// step is taken); true when the fit has converged.
-bool TakeStep(const RobotModel& robot, const ArticulatedConfig& config, SolveRun& run, const Terms& terms,
-              const Eigen::MatrixXd& H_data, const Eigen::VectorXd& grad, double F, Eigen::VectorXd& q, double& lambda,
-              SolveResult& out) {
+bool TakeStep(const RobotModel& robot, const ArticulatedConfig& config, SolveRun& run,
+              const Terms& terms, const Eigen::MatrixXd& H_data, const Eigen::VectorXd& grad,
+              double F, Eigen::VectorXd& q, double& lambda, SolveResult& out) {
   const int dof = robot.dof();
   const double inv_s2 = 1.0 / (config.residual_sigma_m * config.residual_sigma_m);
   const Eigen::VectorXd& P = terms.P;
@@ -358,7 +379,8 @@ bool TakeStep(const RobotModel& robot, const ArticulatedConfig& config, SolveRun
   //   (H/σ² + P + R) δ = -(Jᵀb/σ² + P (q - q̂) + R (q - q̃)),   plus the LM damping below.
   Eigen::MatrixXd H = H_data * inv_s2;
   H.diagonal() += P + Eigen::VectorXd::Constant(dof, terms.R);
-  Eigen::VectorXd rhs = -grad * inv_s2 - (P.array() * (q - terms.q_prior).array()).matrix() - terms.R * (q - terms.q_prediction);
+  Eigen::VectorXd rhs = -grad * inv_s2 - (P.array() * (q - terms.q_prior).array()).matrix() -
+                        terms.R * (q - terms.q_prediction);
   // Joints the data (and prior) cannot fix on their own stay where they are.
   const double min_info = 1.0 / (config.unobservable_std_rad * config.unobservable_std_rad);
   out.held = Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(dof, false);
@@ -379,7 +401,8 @@ bool TakeStep(const RobotModel& robot, const ArticulatedConfig& config, SolveRun
       if (std::isfinite(sd[j])) tolerance[j] = std::max(tolerance[j], tol_std * sd[j]);
     }
   }
-  // Levenberg–Marquardt: a step is taken when it lowers F, else the damping grows and it is tried again.
+  // Levenberg–Marquardt: a step is taken when it lowers F, else the damping grows and it is tried
+  // again.
   bool accepted = false;
   Eigen::VectorXd step = Eigen::VectorXd::Zero(dof);
   for (int tr = 0; tr <= config.max_step_retries; ++tr) {
@@ -409,8 +432,8 @@ bool TakeStep(const RobotModel& robot, const ArticulatedConfig& config, SolveRun
 
 ArticulatedSolver::ArticulatedSolver(const RobotModel& robot, const LinkModels& models,
                                      const ArticulatedConfig& config, WorkerPool* pool)
-    : robot_(robot), models_(models), config_(config), lower_(robot.LowerLimits()), upper_(robot.UpperLimits()),
-      pool_(pool) {
+    : robot_(robot), models_(models), config_(config), lower_(robot.LowerLimits()),
+      upper_(robot.UpperLimits()), pool_(pool) {
   // Which link models each joint moves: their pose changes when that joint alone does.
   const auto& lm = models_.models();
   Eigen::VectorXd q0 = Eigen::VectorXd::Zero(robot_.dof());
@@ -434,13 +457,16 @@ int PointStride(size_t points, int target) {
   return std::max<int>(1, static_cast<int>(points / static_cast<size_t>(target)));
 }
 
-SolveResult ArticulatedSolver::Solve(const Observation& obs, const SolveInput& in) const { return Run(obs, in, false, 1); }
+SolveResult ArticulatedSolver::Solve(const Observation& obs, const SolveInput& in) const {
+  return Run(obs, in, false, 1);
+}
 
 double ArticulatedSolver::Cost(const Observation& obs, const SolveInput& in, int stride) const {
   return Run(obs, in, true, std::max(1, stride)).cost;
 }
 
-SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in, bool cost_only, int stride) const {
+SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in, bool cost_only,
+                                   int stride) const {
   const int dof = robot_.dof();
   const auto& lm = models_.models();
   const Terms terms(in, config_, lower_, upper_);

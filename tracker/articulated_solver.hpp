@@ -25,7 +25,7 @@ struct SolveInput {
   Eigen::VectorXd q_start;       ///< rad
   Eigen::VectorXd q_prediction;  ///< rad, target of the weak prediction term
   const Prior* prior = nullptr;  ///< joints with a non-finite or non-positive std are ignored
-  int max_iterations = 1;  ///< 0: no step, only the statistics at q_start
+  int max_iterations = 1;        ///< 0: no step, only the statistics at q_start
   /// rad, a box inside the joint limits the fit must stay in (e.g. what the joint speed limits
   /// allow since the last frame); empty: the joint limits.
   Eigen::VectorXd lower, upper;
@@ -43,13 +43,13 @@ struct SolveResult {
   Eigen::Array<bool, Eigen::Dynamic, 1> held;
   int iterations = 0;
   bool converged = false;
-  double cost = 0;              ///< F at the last association
-  double residual_m = 0;        ///< RMS of the paired residuals, m
+  double cost = 0;        ///< F at the last association
+  double residual_m = 0;  ///< RMS of the paired residuals, m
   /// σ̂², m²: the weighted residual variance the std is scaled by (Σ w r² / (Σ w - dof));
   /// infinite with too few pairs. cost · σ²/σ̂² is the fit's χ² (σ: residual_sigma_m).
   double residual_variance_m2 = 0;
-  int inliers = 0;              ///< pairs in both directions
-  double inlier_fraction = 0;   ///< observed points with a model point within reach
+  int inliers = 0;             ///< pairs in both directions
+  double inlier_fraction = 0;  ///< observed points with a model point within reach
   /// Of the model points some camera can judge (facing it, in view, not hidden by something
   /// nearer), the fraction with observed surface within reach: low when the model is posed
   /// where the robot is not; unaffected by extra points (an occluder, a person).
@@ -82,8 +82,8 @@ class ArticulatedSolver {
   /// when given: the association, the residuals and the probes then run on its threads, with
   /// the same results, bit for bit, as on one (the per-point parts are computed in chunks and
   /// combined in point order).
-  ArticulatedSolver(const RobotModel& robot, const LinkModels& models, const ArticulatedConfig& config,
-                    WorkerPool* pool = nullptr);
+  ArticulatedSolver(const RobotModel& robot, const LinkModels& models,
+                    const ArticulatedConfig& config, WorkerPool* pool = nullptr);
   SolveResult Solve(const Observation& observation, const SolveInput& input) const;
   /// F at input.q_start (clamped to the box), associated there: the `cost` of a Solve with
   /// max_iterations = 0, without its normal equations and statistics (a probe's price). With
@@ -95,12 +95,13 @@ class ArticulatedSolver {
                   const std::vector<bool>& joints = {}) const;
   /// Cost at base.q with joint `joint` at `value`: the same number as Cost there, but only the
   /// link models the joint moves are associated again (the input must be the base's).
-  double CostAlong(const Observation& observation, const SolveInput& input, const ProbeBase& base, int joint,
-                   double value) const;
+  double CostAlong(const Observation& observation, const SolveInput& input, const ProbeBase& base,
+                   int joint, double value) const;
 
  private:
   /// On every stride-th observed and model→observation point, each pair weighted by the stride.
-  SolveResult Run(const Observation& observation, const SolveInput& input, bool cost_only, int stride) const;
+  SolveResult Run(const Observation& observation, const SolveInput& input, bool cost_only,
+                  int stride) const;
 
   const RobotModel& robot_;
   const LinkModels& models_;

@@ -26,13 +26,22 @@ struct PoseF {
 inline void Loss(RobustLoss loss, double s, double r, double& rho2, double& w) {
   const double a = std::abs(r);
   if (loss == RobustLoss::kHuber) {
-    if (a <= s) { rho2 = r * r; w = 1; } else { rho2 = 2 * s * a - s * s; w = s / a; }
+    if (a <= s) {
+      rho2 = r * r;
+      w = 1;
+    } else {
+      rho2 = 2 * s * a - s * s;
+      w = s / a;
+    }
   } else {
     if (a < s) {
       const double u = 1 - (r / s) * (r / s);
       rho2 = s * s / 3 * (1 - u * u * u);
       w = u * u;
-    } else { rho2 = s * s / 3; w = 0; }
+    } else {
+      rho2 = s * s / 3;
+      w = 0;
+    }
   }
 }
 
@@ -42,9 +51,10 @@ struct Terms {
   Eigen::VectorXd P, q_prior, lo, hi;
   double R = 0;
   const Eigen::VectorXd& q_prediction;
-  Terms(const SolveInput& in, const ArticulatedConfig& config, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper)
-      : P(Eigen::VectorXd::Zero(lower.size())), q_prior(Eigen::VectorXd::Zero(lower.size())), lo(lower), hi(upper),
-        R(config.prediction_weight), q_prediction(in.q_prediction) {
+  Terms(const SolveInput& in, const ArticulatedConfig& config, const Eigen::VectorXd& lower,
+        const Eigen::VectorXd& upper)
+      : P(Eigen::VectorXd::Zero(lower.size())), q_prior(Eigen::VectorXd::Zero(lower.size())),
+        lo(lower), hi(upper), R(config.prediction_weight), q_prediction(in.q_prediction) {
     const Eigen::Index dof = lower.size();
     if (in.prior && in.prior->q.size() == dof && in.prior->std.size() == dof) {
       for (Eigen::Index j = 0; j < dof; ++j) {
@@ -61,7 +71,8 @@ struct Terms {
     }
   }
   double Cost(const Eigen::VectorXd& q) const {
-    return (P.array() * (q - q_prior).array().square()).sum() + R * (q - q_prediction).squaredNorm();
+    return (P.array() * (q - q_prior).array().square()).sum() +
+           R * (q - q_prediction).squaredNorm();
   }
   Eigen::VectorXd Clamp(Eigen::VectorXd q) const {
     for (Eigen::Index j = 0; j < q.size(); ++j) q[j] = std::clamp(q[j], lo[j], hi[j]);
@@ -90,7 +101,8 @@ struct PosedLinks {
 
 /// The model point of link model m nearest the world point p (its squared distance in d2), or
 /// -1: p is outside the link's sphere or reach.
-inline int NearestOn(const LinkModels& models, const PosedLinks& P, size_t m, const Eigen::Vector3f& p, float& d2) {
+inline int NearestOn(const LinkModels& models, const PosedLinks& P, size_t m,
+                     const Eigen::Vector3f& p, float& d2) {
   if ((p - P.centre[m]).squaredNorm() > P.r2[m]) return -1;  // cheap cull
   const Eigen::Vector3f pl = P.T[m].R.transpose() * (p - P.T[m].t);
   const int i = models.Nearest(static_cast<int>(m), pl);
@@ -102,8 +114,8 @@ inline int NearestOn(const LinkModels& models, const PosedLinks& P, size_t m, co
 /// through p along the unit direction d (from the camera centre: Observation::rays), if it is
 /// within `max_shift` of p along the ray; else (or where the plane is seen almost edge-on) the
 /// model point itself.
-inline Eigen::Vector3f OnRay(const LinkModel& L, const PoseF& T, int i, const Eigen::Vector3f& p, const Eigen::Vector3f& d,
-                             float max_shift) {
+inline Eigen::Vector3f OnRay(const LinkModel& L, const PoseF& T, int i, const Eigen::Vector3f& p,
+                             const Eigen::Vector3f& d, float max_shift) {
   const Eigen::Vector3f n = T.R * L.normals[i];
   const Eigen::Vector3f mw = T.R * L.points[i] + T.t;
   const float cos_nd = n.dot(d);
@@ -113,14 +125,14 @@ inline Eigen::Vector3f OnRay(const LinkModel& L, const PoseF& T, int i, const Ei
   return p - shift * d;
 }
 
-/// The observation→model partner of p (seen along the unit ray d) on link model m, given i, p's nearest model
-/// point: the model point nearest the point where i's plane crosses p's ray, when that is within
-/// `max_shift` of p. Depth noise moves p along its ray, and p's nearest model point moves with
-/// it; this partner does not (to first order), so the noise does not bias which surface normal p
-/// is paired with (docs/performance.md, "Joint 4's bias"). Shifts larger than the noise are the
-/// pose's error, where the nearest point pulls better: they keep i.
-inline int RayPartner(const LinkModels& models, const PosedLinks& P, size_t m, int i, const Eigen::Vector3f& p,
-                      const Eigen::Vector3f& d, float max_shift) {
+/// The observation→model partner of p (seen along the unit ray d) on link model m, given i, p's
+/// nearest model point: the model point nearest the point where i's plane crosses p's ray, when
+/// that is within `max_shift` of p. Depth noise moves p along its ray, and p's nearest model point
+/// moves with it; this partner does not (to first order), so the noise does not bias which surface
+/// normal p is paired with (docs/performance.md, "Joint 4's bias"). Shifts larger than the noise
+/// are the pose's error, where the nearest point pulls better: they keep i.
+inline int RayPartner(const LinkModels& models, const PosedLinks& P, size_t m, int i,
+                      const Eigen::Vector3f& p, const Eigen::Vector3f& d, float max_shift) {
   if (!(max_shift > 0)) return i;
   const PoseF& T = P.T[m];
   const Eigen::Vector3f x = OnRay(models.models()[m], T, i, p, d, max_shift);
@@ -129,7 +141,8 @@ inline int RayPartner(const LinkModels& models, const PosedLinks& P, size_t m, i
 }
 
 /// The point-to-plane residual of model point `i` of link model L, posed T, with world point p.
-inline float Residual(const LinkModel& L, const PoseF& T, int i, const Eigen::Vector3f& p, Eigen::Vector3f& n) {
+inline float Residual(const LinkModel& L, const PoseF& T, int i, const Eigen::Vector3f& p,
+                      Eigen::Vector3f& n) {
   n = T.R * L.normals[i];
   const Eigen::Vector3f mw = T.R * L.points[i] + T.t;
   return n.dot(p - mw);

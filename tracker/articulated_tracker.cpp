@@ -15,14 +15,19 @@ namespace armsight::tracker {
 ArticulatedTracker::ArticulatedTracker(const RobotModel& robot, const ArticulatedConfig& config)
     : ArticulatedTracker(robot, nullptr, config) {}
 
-ArticulatedTracker::ArticulatedTracker(const RobotModel& robot, std::shared_ptr<const LinkModels> models,
+ArticulatedTracker::ArticulatedTracker(const RobotModel& robot,
+                                       std::shared_ptr<const LinkModels> models,
                                        const ArticulatedConfig& config)
-    : robot_(robot), config_(config), filter_(config.process_acceleration_std, config.initial_velocity_std, config.manoeuvre_gate_sigma) {
+    : robot_(robot), config_(config),
+      filter_(config.process_acceleration_std, config.initial_velocity_std,
+              config.manoeuvre_gate_sigma) {
   config_.ValidateOrThrow();
   // More threads than cores would only wait for each other (they spin between hand-overs).
-  const int threads = std::min(config_.threads, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  const int threads = std::min(config_.threads,
+                               static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   if (threads > 1) pool_ = std::make_unique<WorkerPool>(threads);
-  models_ = models ? std::move(models) : std::make_shared<const LinkModels>(robot_, config_, pool_.get());
+  models_ =
+      models ? std::move(models) : std::make_shared<const LinkModels>(robot_, config_, pool_.get());
   fine_config_ = config_;
   if (config_.fine_loss_scale_m > 0) {
     fine_config_.loss_scale_m = config_.fine_loss_scale_m;
@@ -30,7 +35,8 @@ ArticulatedTracker::ArticulatedTracker(const RobotModel& robot, std::shared_ptr<
   }
   solver_ = std::make_unique<ArticulatedSolver>(robot_, *models_, fine_config_, pool_.get());
   max_velocity_ = Eigen::VectorXd::Zero(robot_.dof());
-  for (int j = 0; j < robot_.dof(); ++j) max_velocity_[j] = robot_.joints[robot_.q_joints[j]].max_velocity;
+  for (int j = 0; j < robot_.dof(); ++j)
+    max_velocity_[j] = robot_.joints[robot_.q_joints[j]].max_velocity;
   filter_.set_max_velocity(max_velocity_);
   filter_.set_unobserved_velocity_decay(config_.unobserved_velocity_decay_s);
   filter_.set_still_model(config_.still_acceleration_std, config_.model_switch_time_s);
@@ -56,8 +62,10 @@ bool ArticulatedTracker::Passes(const SolveResult& s) const {
   // Both fractions high: a good fit. Extra points (an occluder, a person) lower only the inlier
   // fraction: then the model must match where it is seen almost perfectly.
   if (s.residual_m > config_.max_residual_m) return false;
-  if (s.inlier_fraction >= config_.min_inlier_fraction) return s.model_match_fraction >= config_.min_model_match_fraction;
-  return s.inlier_fraction >= config_.min_occluded_inlier_fraction && s.model_match_fraction >= config_.min_occluded_model_match_fraction;
+  if (s.inlier_fraction >= config_.min_inlier_fraction)
+    return s.model_match_fraction >= config_.min_model_match_fraction;
+  return s.inlier_fraction >= config_.min_occluded_inlier_fraction &&
+         s.model_match_fraction >= config_.min_occluded_model_match_fraction;
 }
 
 std::vector<Eigen::VectorXd> ArticulatedTracker::Hypotheses(const Prior* prior) const {
@@ -89,8 +97,10 @@ double ArticulatedTracker::Score(const SolveResult& s) const {
 
 // Long (over ~80 lines) on purpose: the confirmation's probes joint by joint, sharing one probe
 // base.
-ArticulatedTracker::Confirmation ArticulatedTracker::Confirm(const Observation& obs, const SolveInput& in, SolveResult& best,
-                                                            int& iterations) const {
+ArticulatedTracker::Confirmation ArticulatedTracker::Confirm(const Observation& obs,
+                                                             const SolveInput& in,
+                                                             SolveResult& best,
+                                                             int& iterations) const {
   // The fit must be the data's minimum at the scale that matters, not a point where the solver
   // stopped (a fast joint, the flat valley of a small wrist): for each joint the data moves
   // (std above confirm_min_std) the cost is probed at q ± k·confirm_step, k = 1, 2, 3, along
@@ -119,7 +129,8 @@ ArticulatedTracker::Confirmation ArticulatedTracker::Confirm(const Observation& 
   Eigen::Array<bool, Eigen::Dynamic, 1> probed = c.unconfirmed;
   std::vector<bool> probe_joints(static_cast<size_t>(robot_.dof()), false);
   for (int j = 0; j < robot_.dof(); ++j) {
-    probed[j] = best.q_std[j] > config_.confirm_min_std_rad && best.q_std[j] < config_.unobservable_std_rad;
+    probed[j] =
+        best.q_std[j] > config_.confirm_min_std_rad && best.q_std[j] < config_.unobservable_std_rad;
     probe_joints[static_cast<size_t>(j)] = probed[j];
   }
   if (!probed.any()) return c;
@@ -131,7 +142,8 @@ ArticulatedTracker::Confirmation ArticulatedTracker::Confirm(const Observation& 
   const double F0 = base.cost;
   const double sigma = config_.residual_sigma_m;
   const double to_chi2 = std::isfinite(best.residual_variance_m2) && best.residual_variance_m2 > 0
-                             ? sigma * sigma / best.residual_variance_m2 : 0;
+                             ? sigma * sigma / best.residual_variance_m2
+                             : 0;
   double F_best = F0;
   Eigen::VectorXd q_lower;
   for (int j = 0; j < robot_.dof(); ++j) {
@@ -152,13 +164,15 @@ ArticulatedTracker::Confirmation ArticulatedTracker::Confirm(const Observation& 
     if (to_chi2 > 0) {
       for (int k = 1; k <= 3; ++k) {
         const double rise = (std::min(F_at[k - 1][0], F_at[k - 1][1]) - F0) * to_chi2;
-        c.profile_std[j] = std::max(c.profile_std[j], k * config_.confirm_step_rad / std::sqrt(std::max(rise, 1.0)));
+        c.profile_std[j] = std::max(c.profile_std[j],
+                                    k * config_.confirm_step_rad / std::sqrt(std::max(rise, 1.0)));
       }
       // The probe held the other joints: widen by the coupling the information matrix shows.
       const double widen = best.q_std[j] / best.q_std_conditional[j];
       if (std::isfinite(widen) && widen > 1) c.profile_std[j] *= widen;
     } else {
-      c.profile_std[j] = 3 * config_.confirm_step_rad;  // no residual variance: no evidence (as flat)
+      c.profile_std[j] =
+          3 * config_.confirm_step_rad;  // no residual variance: no evidence (as flat)
     }
   }
   if (q_lower.size() == 0) return c;
@@ -174,14 +188,17 @@ ArticulatedTracker::Confirmation ArticulatedTracker::Confirm(const Observation& 
   return c;
 }
 
-Eigen::Array<bool, Eigen::Dynamic, 1> ArticulatedTracker::Search(const Observation& obs, const SolveInput& in, SolveResult& best,
-                                                                  int& iterations, double t) {
+Eigen::Array<bool, Eigen::Dynamic, 1> ArticulatedTracker::Search(const Observation& obs,
+                                                                 const SolveInput& in,
+                                                                 SolveResult& best, int& iterations,
+                                                                 double t) {
   // A joint whose fit is no longer pinned by the data (std above search_min_std), though it
   // was once, may have left the basin of its true value (a wrist that turned while hidden
   // behind its own housing: joint 5 of the IRB 120 seen only through the round housing, then
   // the flange in view again some 30 deg away). Its cost along the joint is then flat where the
   // estimate is and low only near the truth: a scan over the joint's range finds it.
-  Eigen::Array<bool, Eigen::Dynamic, 1> found = Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(robot_.dof(), false);
+  Eigen::Array<bool, Eigen::Dynamic, 1> found =
+      Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(robot_.dof(), false);
   if (!(config_.search_step_rad > 0)) return found;
   const double sigma = config_.residual_sigma_m;
   if (!(std::isfinite(best.residual_variance_m2) && best.residual_variance_m2 > 0)) return found;
@@ -194,12 +211,15 @@ Eigen::Array<bool, Eigen::Dynamic, 1> ArticulatedTracker::Search(const Observati
     probe.q_start = best.q;
     std::vector<bool> joint(static_cast<size_t>(robot_.dof()), false);
     joint[static_cast<size_t>(j)] = true;
-    const ProbeBase base = solver_->Probe(obs, probe, 1, joint);  // every point: a rare, decisive scan
+    const ProbeBase base =
+        solver_->Probe(obs, probe, 1, joint);  // every point: a rare, decisive scan
     const double F0 = base.cost;
-    double a = std::isfinite(lo[j]) ? lo[j] : best.q[j] - M_PI, b = std::isfinite(hi[j]) ? hi[j] : best.q[j] + M_PI;
+    double a = std::isfinite(lo[j]) ? lo[j] : best.q[j] - M_PI,
+           b = std::isfinite(hi[j]) ? hi[j] : best.q[j] + M_PI;
     // Only as far as the joint's speed limit allows since it was last seen well (a step more).
     if (max_velocity_[j] > 0 && std::isfinite(t - well_t_[j])) {
-      const double reach = max_velocity_[j] * std::max(0.0, t - well_t_[j]) + config_.search_step_rad;
+      const double reach =
+          max_velocity_[j] * std::max(0.0, t - well_t_[j]) + config_.search_step_rad;
       a = std::max(a, well_q_[j] - reach);
       b = std::min(b, well_q_[j] + reach);
     }
@@ -209,13 +229,15 @@ Eigen::Array<bool, Eigen::Dynamic, 1> ArticulatedTracker::Search(const Observati
       scan.emplace_back(x, solver_->CostAlong(obs, probe, base, j, x));
     }
     if (scan.empty()) continue;
-    const auto lowest = std::min_element(scan.begin(), scan.end(), [](const auto& u, const auto& v) { return u.second < v.second; });
+    const auto lowest = std::min_element(
+        scan.begin(), scan.end(), [](const auto& u, const auto& v) { return u.second < v.second; });
     // The scan's minimum must stand out: clearly below the fit, and clearly below every scan
     // point outside its own basin (more than 1.5 steps away) and the fit's (an ambiguous
     // profile, e.g. a hidden flange whose points another link explains as well, is left alone).
     double F_other = F0;
     for (const auto& [x, F] : scan) {
-      if (std::abs(x - lowest->first) > 1.5 * config_.search_step_rad) F_other = std::min(F_other, F);
+      if (std::abs(x - lowest->first) > 1.5 * config_.search_step_rad)
+        F_other = std::min(F_other, F);
     }
     if ((F_other - lowest->second) * to_chi2 < config_.search_min_chi2_drop) continue;
     Eigen::VectorXd q_min = best.q;
@@ -224,10 +246,13 @@ Eigen::Array<bool, Eigen::Dynamic, 1> ArticulatedTracker::Search(const Observati
     again.q_start = q_min;
     SolveResult s = solver_->Solve(obs, again);
     iterations += s.iterations;
-    probe.q_start = s.q;  // the new fit's cost at its own q (Solve's cost is at its last association)
+    probe.q_start =
+        s.q;  // the new fit's cost at its own q (Solve's cost is at its last association)
     // Accepted only as a clear measurement: not held, pinned by the data, and clearly better.
-    const bool pinned = s.held.size() == robot_.dof() && !s.held[j] && s.q_std[j] < config_.search_min_std_rad;
-    if (pinned && Passes(s) && (F0 - solver_->Cost(obs, probe)) * to_chi2 >= config_.search_min_chi2_drop) {
+    const bool pinned =
+        s.held.size() == robot_.dof() && !s.held[j] && s.q_std[j] < config_.search_min_std_rad;
+    if (pinned && Passes(s) &&
+        (F0 - solver_->Cost(obs, probe)) * to_chi2 >= config_.search_min_chi2_drop) {
       best = std::move(s);
       found[j] = true;
     }
@@ -235,14 +260,16 @@ Eigen::Array<bool, Eigen::Dynamic, 1> ArticulatedTracker::Search(const Observati
   return found;
 }
 
-std::vector<int> ArticulatedTracker::LinkGroups(const Observation& obs, const Eigen::VectorXd& q) const {
+std::vector<int> ArticulatedTracker::LinkGroups(const Observation& obs,
+                                                const Eigen::VectorXd& q) const {
   // Each point to the smallest (by volume) link box, posed at q, that holds it; none: the last
   // group (the table's edge, an occluder, a link far from where it is predicted).
   const auto& lm = models_->models();
   const LinkPoses poses = ForwardKinematics(robot_, q);
   std::vector<int> order(lm.size());
   for (size_t m = 0; m < lm.size(); ++m) order[m] = static_cast<int>(m);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return lm[a].bounds.volume() < lm[b].bounds.volume(); });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return lm[a].bounds.volume() < lm[b].bounds.volume(); });
   std::vector<Eigen::Matrix3f> R(lm.size());
   std::vector<Eigen::Vector3f> tr(lm.size());
   for (size_t m = 0; m < lm.size(); ++m) {
@@ -272,21 +299,25 @@ TrackResult ArticulatedTracker::Update(const FrameSet& frames, const Prior* prio
   result.q_std = Eigen::VectorXd::Constant(robot_.dof(), std::numeric_limits<double>::infinity());
   result.lost = lost_;
   auto finish = [&]() {
-    result.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    result.time_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return result;
   };
-  if (prior && (prior->q.size() != robot_.dof() || prior->std.size() != robot_.dof())) prior = nullptr;
+  if (prior && (prior->q.size() != robot_.dof() || prior->std.size() != robot_.dof()))
+    prior = nullptr;
   // No catch-all here: frames the back-projection cannot use (bad intrinsics, wrong sizes, NaN)
   // give no points and so `no_observation`; an exception is a bug or out of memory, not data.
   {
     Observation obs(frames, config_, pool_.get());
     const double t = std::isfinite(frames.time) ? frames.time : 0;
-    const bool fresh = !started_ || lost_ || unseen_ || !(std::abs(t - filter_.time()) <= config_.max_extrapolation_s);
+    const bool fresh = !started_ || lost_ || unseen_ ||
+                       !(std::abs(t - filter_.time()) <= config_.max_extrapolation_s);
     Eigen::VectorXd q_pred = fresh ? last_good_ : filter_.PredictedQ(t);
     q_pred = q_pred.cwiseMax(robot_.LowerLimits()).cwiseMin(robot_.UpperLimits());
     if (config_.link_balanced_thinning) {
       // The points no link box holds keep their share: the checks count them (Passes).
-      obs.ThinBalanced(static_cast<size_t>(config_.max_observed_points), LinkGroups(obs, q_pred), static_cast<int>(models_->models().size()));
+      obs.ThinBalanced(static_cast<size_t>(config_.max_observed_points), LinkGroups(obs, q_pred),
+                       static_cast<int>(models_->models().size()));
     }
     result.points = static_cast<int>(obs.size());
     if (obs.size() < static_cast<size_t>(config_.min_observed_points)) {
@@ -353,7 +384,8 @@ TrackResult ArticulatedTracker::Update(const FrameSet& frames, const Prior* prio
       if (!fresh) {
         filter_.Update(best.q, z_filter, t);
       } else if (!started_ && !lost_) {
-        filter_.Reset(last_good_, Eigen::VectorXd::Constant(robot_.dof(), config_.reset_std_rad), t);  // q0
+        filter_.Reset(last_good_, Eigen::VectorXd::Constant(robot_.dof(), config_.reset_std_rad),
+                      t);  // q0
         filter_.Update(best.q, z_filter, t);
       } else {
         filter_.Reset(best.q, z_std.cwiseMin(1.0), t);  // after a gap or a loss: this fit alone
@@ -369,7 +401,8 @@ TrackResult ArticulatedTracker::Update(const FrameSet& frames, const Prior* prio
         well_q_[j] = best.q[j];
         well_t_[j] = t;
       }
-      last_good_ = working_ = filter_.q().cwiseMax(robot_.LowerLimits()).cwiseMin(robot_.UpperLimits());
+      last_good_ = working_ =
+          filter_.q().cwiseMax(robot_.LowerLimits()).cwiseMin(robot_.UpperLimits());
       result.q = last_good_;
       // The estimate reported is the filter's, which may sit away from the fit (smoothing, a lag
       // behind a fast joint): its distance from the data's minimum adds in quadrature. A held
@@ -378,7 +411,8 @@ TrackResult ArticulatedTracker::Update(const FrameSet& frames, const Prior* prio
       // corrected alike: the profile sums the same correlated points.
       const Eigen::VectorXd filter_std = filter_.q_std();
       result.q_std = z_std.cwiseMax(confirmation.profile_std * config_.measurement_std_scale);
-      result.q_std = (result.q_std.cwiseProduct(result.q_std) + (last_good_ - best.q).cwiseAbs2()).cwiseSqrt();
+      result.q_std =
+          (result.q_std.cwiseProduct(result.q_std) + (last_good_ - best.q).cwiseAbs2()).cwiseSqrt();
       for (int j = 0; j < robot_.dof(); ++j) {
         if (unconfirmed[j]) result.q_std[j] = std::max(result.q_std[j], config_.confirm_step_rad);
         if (!std::isfinite(z_filter[j])) result.q_std[j] = std::max(result.q_std[j], filter_std[j]);

@@ -60,12 +60,13 @@ class ArticulatedTracker : public Tracker {
     Eigen::VectorXd profile_std;
   };
   /// Probes the fit's neighbours (see the definition); may replace `best` with a better fit.
-  Confirmation Confirm(const Observation& obs, const SolveInput& in, SolveResult& best, int& iterations) const;
+  Confirmation Confirm(const Observation& obs, const SolveInput& in, SolveResult& best,
+                       int& iterations) const;
 
   /// Scans the joints the data has lost hold of (config search_*); may replace `best`. Returns
   /// per joint whether the scan moved it (found again: not motion, for the filter).
-  Eigen::Array<bool, Eigen::Dynamic, 1> Search(const Observation& obs, const SolveInput& in, SolveResult& best, int& iterations,
-                                               double t);
+  Eigen::Array<bool, Eigen::Dynamic, 1> Search(const Observation& obs, const SolveInput& in,
+                                               SolveResult& best, int& iterations, double t);
 
   RobotModel robot_;
   ArticulatedConfig config_;
@@ -78,19 +79,19 @@ class ArticulatedTracker : public Tracker {
   std::unique_ptr<ArticulatedSolver> coarse_solver_;
   JointFilter filter_;
   Eigen::VectorXd max_velocity_;  ///< rad/s per joint (URDF `velocity`; 0: not given)
-  Eigen::VectorXd last_good_;  ///< the last estimate that passed the checks (held when lost)
-  Eigen::VectorXd working_;    ///< where the next failed-track search continues from
-  bool started_ = false;       ///< the filter has a time base (a frame passed since Reset)
+  Eigen::VectorXd last_good_;     ///< the last estimate that passed the checks (held when lost)
+  Eigen::VectorXd working_;       ///< where the next failed-track search continues from
+  bool started_ = false;          ///< the filter has a time base (a frame passed since Reset)
   /// Per joint: some fit since Reset had a std below search_min_std_rad / 2 (the joint can be
   /// seen on this rig); only such joints are searched.
   Eigen::Array<bool, Eigen::Dynamic, 1> seen_well_;
   /// Per joint, where and when (frame time) it was last seen well: a scan covers only what the
   /// joint's speed limit allows since then.
   Eigen::VectorXd well_q_, well_t_;
-  long updates_ = 0;           ///< Update calls since Reset (search_every's clock)
+  long updates_ = 0;  ///< Update calls since Reset (search_every's clock)
   bool lost_ = false;
-  bool unseen_ = false;        ///< the last frame(s) had no observation
-  double unseen_since_ = 0;    ///< time of the first of them
+  bool unseen_ = false;      ///< the last frame(s) had no observation
+  double unseen_since_ = 0;  ///< time of the first of them
 };
 
 }  // namespace armsight::tracker

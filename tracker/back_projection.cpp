@@ -17,15 +17,18 @@ void BackProjectionConfig::ValidateOrThrow(const std::string& prefix) const {
   c.Compare("max_depth_m", max_depth_m, ">", "min_depth_m", min_depth_m);
 }
 
-Eigen::Vector3f SmoothedPoint(const DepthFrame& f, const Eigen::Matrix3f& R, const Eigen::Vector3f& t, uint32_t pixel,
-                              float band) {
+Eigen::Vector3f SmoothedPoint(const DepthFrame& f, const Eigen::Matrix3f& R,
+                              const Eigen::Vector3f& t, uint32_t pixel, float band) {
   const CameraIntrinsics& K = f.intrinsics;
-  const int u = static_cast<int>(pixel % static_cast<uint32_t>(K.width)), v = static_cast<int>(pixel / static_cast<uint32_t>(K.width));
+  const int u = static_cast<int>(pixel % static_cast<uint32_t>(K.width)),
+            v = static_cast<int>(pixel / static_cast<uint32_t>(K.width));
   const float z = f.depth[pixel];
   const Eigen::Vector3f p_cam = K.distortion.IsZero()
-                                    ? Eigen::Vector3f(static_cast<float>((u - K.cx) / K.fx) * z, static_cast<float>((v - K.cy) / K.fy) * z, z)
+                                    ? Eigen::Vector3f(static_cast<float>((u - K.cx) / K.fx) * z,
+                                                      static_cast<float>((v - K.cy) / K.fy) * z, z)
                                     : Eigen::Vector3f(Unproject(K, u, v, z).cast<float>());
-  return R * (p_cam * (SmoothedDepth(f.depth, K.width, K.height, u, v, band) / z)) + t;  // the same ray
+  return R * (p_cam * (SmoothedDepth(f.depth, K.width, K.height, u, v, band) / z)) +
+         t;  // the same ray
 }
 
 // Long (over ~80 lines) on purpose: the hot per-pixel loop, its crop bounds held in locals so
@@ -41,7 +44,8 @@ WorldCloud BackProject(const FrameSet& frames, const BackProjectionConfig& c, Wo
     const DepthFrame& f = frames.frames[ci];
     const CameraIntrinsics& K = f.intrinsics;
     cloud.camera_centres.push_back(f.T_world_camera.translation().cast<float>());
-    if (K.width <= 0 || K.height <= 0 || f.depth.size() != static_cast<size_t>(K.width) * K.height) continue;
+    if (K.width <= 0 || K.height <= 0 || f.depth.size() != static_cast<size_t>(K.width) * K.height)
+      continue;
     const Eigen::Matrix3f R = f.T_world_camera.linear().cast<float>();
     const Eigen::Vector3f t = f.T_world_camera.translation().cast<float>();
     const bool distorted = !K.distortion.IsZero();
@@ -52,25 +56,34 @@ WorldCloud BackProject(const FrameSet& frames, const BackProjectionConfig& c, Wo
     // exactly when it is > (<=) the largest float not above m.
     const auto float_at_least = [](double m) {
       const float f = static_cast<float>(m);
-      return static_cast<double>(f) < m ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+      return static_cast<double>(f) < m ? std::nextafter(f, std::numeric_limits<float>::infinity())
+                                        : f;
     };
     const auto float_at_most = [](double m) {
       const float f = static_cast<float>(m);
-      return static_cast<double>(f) > m ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+      return static_cast<double>(f) > m ? std::nextafter(f, -std::numeric_limits<float>::infinity())
+                                        : f;
     };
-    const Eigen::Vector3f box_min(float_at_least(c.workspace.min().x()), float_at_least(c.workspace.min().y()),
+    const Eigen::Vector3f box_min(float_at_least(c.workspace.min().x()),
+                                  float_at_least(c.workspace.min().y()),
                                   float_at_least(c.workspace.min().z()));
-    const Eigen::Vector3f box_max(float_at_most(c.workspace.max().x()), float_at_most(c.workspace.max().y()),
+    const Eigen::Vector3f box_max(float_at_most(c.workspace.max().x()),
+                                  float_at_most(c.workspace.max().y()),
                                   float_at_most(c.workspace.max().z()));
-    const float depth_above = float_at_most(c.min_depth_m), depth_below = float_at_least(c.max_depth_m);
+    const float depth_above = float_at_most(c.min_depth_m),
+                depth_below = float_at_least(c.max_depth_m);
     const bool crop_table = c.table_clearance_m >= 0;
-    const float table_top = float_at_least(c.table_z_m + c.table_clearance_m);  // p.z() < it: on the table
+    const float table_top =
+        float_at_least(c.table_z_m + c.table_clearance_m);  // p.z() < it: on the table
     // The pinhole ray's x/z and y/z per column and row (the same numbers as per pixel).
     std::vector<float> x_of_u(static_cast<size_t>(K.width)), y_of_v(static_cast<size_t>(K.height));
-    for (int u = 0; u < K.width; ++u) x_of_u[static_cast<size_t>(u)] = static_cast<float>((u - K.cx) / K.fx);
-    for (int v = 0; v < K.height; ++v) y_of_v[static_cast<size_t>(v)] = static_cast<float>((v - K.cy) / K.fy);
+    for (int u = 0; u < K.width; ++u)
+      x_of_u[static_cast<size_t>(u)] = static_cast<float>((u - K.cx) / K.fx);
+    for (int v = 0; v < K.height; ++v)
+      y_of_v[static_cast<size_t>(v)] = static_cast<float>((v - K.cy) / K.fy);
     // Rows r·stride for r in [r0, r1), in order, into `out`.
-    auto rows = [&](size_t r0, size_t r1, std::vector<Eigen::Vector3f>& out, std::vector<uint32_t>& out_pixels) {
+    auto rows = [&](size_t r0, size_t r1, std::vector<Eigen::Vector3f>& out,
+                    std::vector<uint32_t>& out_pixels) {
       // Locals, not the captured references: the pushes below could alias them for the compiler,
       // which would then reload every bound for every pixel.
       const float z_above = depth_above, z_below = depth_below;
@@ -80,7 +93,8 @@ WorldCloud BackProject(const FrameSet& frames, const BackProjectionConfig& c, Wo
         const float* row = f.depth.data() + static_cast<size_t>(v) * width;
         for (int u = 0; u < width; u += stride) {
           const float z = row[u];
-          if (!(z > z_above && z < z_below)) continue;  // z in (min_depth_m, max_depth_m); rejects NaN
+          if (!(z > z_above && z < z_below))
+            continue;  // z in (min_depth_m, max_depth_m); rejects NaN
           Eigen::Vector3f p_cam;
           if (distorted) {
             p_cam = Unproject(K, u, v, z).cast<float>();
@@ -89,8 +103,10 @@ WorldCloud BackProject(const FrameSet& frames, const BackProjectionConfig& c, Wo
           }
           const Eigen::Vector3f p = R * p_cam + t;
           if (crop_table && p.z() < table_top) continue;
-          if (!((p.array() >= box_min.array()).all() && (p.array() <= box_max.array()).all())) continue;
-          const uint32_t pixel = static_cast<uint32_t>(v) * static_cast<uint32_t>(K.width) + static_cast<uint32_t>(u);
+          if (!((p.array() >= box_min.array()).all() && (p.array() <= box_max.array()).all()))
+            continue;
+          const uint32_t pixel =
+              static_cast<uint32_t>(v) * static_cast<uint32_t>(K.width) + static_cast<uint32_t>(u);
           out.push_back(smooth ? SmoothedPoint(f, R, t, pixel, band) : p);
           out_pixels.push_back(pixel);
         }

@@ -19,7 +19,8 @@ struct BackProjectionConfig {
   int pixel_stride = 2;
   /** World-frame box the robot can be in, m; points outside are dropped. Default: the IRB 120's
       reach (0.58 m) around its base, above the table. */
-  Eigen::AlignedBox3d workspace{Eigen::Vector3d(-0.75, -0.75, -0.02), Eigen::Vector3d(0.75, 0.75, 1.10)};
+  Eigen::AlignedBox3d workspace{Eigen::Vector3d(-0.75, -0.75, -0.02),
+                                Eigen::Vector3d(0.75, 0.75, 1.10)};
   /** Drop points within this height above the table plane z = table_z_m (the robot's base
       stands on it), m. Negative: keep the table. @pre finite */
   double table_clearance_m = 0.01;
@@ -45,7 +46,7 @@ struct BackProjectionConfig {
 struct WorldCloud {
   std::vector<Eigen::Vector3f> points;  ///< m, world frame
   std::vector<int> camera;              ///< index into FrameSet::frames, per point
-  std::vector<uint32_t> pixel;          ///< per point: its pixel v * width + u in that frame's image
+  std::vector<uint32_t> pixel;  ///< per point: its pixel v * width + u in that frame's image
   /// Per camera: the camera centre in the world (for view-dependent checks).
   std::vector<Eigen::Vector3f> camera_centres;
   size_t size() const { return points.size(); }
@@ -54,7 +55,8 @@ struct WorldCloud {
 /// The depth of pixel (u, v) of a `width` x `height` image averaged with its four neighbours'
 /// depths (left, right, above, below) that are valid and within `band` of it, m; the pixel's own
 /// depth where it has none (0 where it is invalid itself). A valid depth is finite and > 0.
-inline float SmoothedDepth(const std::vector<float>& depth, int width, int height, int u, int v, float band) {
+inline float SmoothedDepth(const std::vector<float>& depth, int width, int height, int u, int v,
+                           float band) {
   const size_t i = static_cast<size_t>(v) * width + u;
   const float z = depth[i];
   if (!(z > 0) || !std::isfinite(z)) return 0.0f;
@@ -78,14 +80,15 @@ inline float SmoothedDepth(const std::vector<float>& depth, int width, int heigh
 /// SmoothedDepth with `band`, R_world_camera `R` and t `t` being f.T_world_camera's as floats:
 /// the very numbers BackProject keeps there with smooth_depth (it calls this), so that a caller
 /// that keeps only some of the points can smooth those alone.
-Eigen::Vector3f SmoothedPoint(const DepthFrame& f, const Eigen::Matrix3f& R, const Eigen::Vector3f& t, uint32_t pixel,
-                              float band);
+Eigen::Vector3f SmoothedPoint(const DepthFrame& f, const Eigen::Matrix3f& R,
+                              const Eigen::Vector3f& t, uint32_t pixel, float band);
 
 /// Back-projects every valid pixel (finite, > 0, within the depth range) of every frame with its
 /// intrinsics (distortion honoured) and T_world_camera; keeps points inside the workspace and
 /// above the table (judged on the pixel's own depth), with its depth smoothed when
 /// config.smooth_depth. Frames of the wrong size are skipped (their points are not trusted). With
 /// `pool`, each frame's rows are back-projected in chunks on its threads (the same cloud).
-WorldCloud BackProject(const FrameSet& frames, const BackProjectionConfig& config, WorkerPool* pool = nullptr);
+WorldCloud BackProject(const FrameSet& frames, const BackProjectionConfig& config,
+                       WorkerPool* pool = nullptr);
 
 }  // namespace armsight::tracker

@@ -50,7 +50,8 @@ Voxelised Voxelise(const WorldCloud& in, double voxel) {
   std::map<std::tuple<int, int, int>, Acc> cells;
   for (size_t i = 0; i < in.size(); ++i) {
     const Eigen::Vector3f& p = in.points[i];
-    const std::tuple<int, int, int> key{static_cast<int>(std::floor(p.x() / voxel)), static_cast<int>(std::floor(p.y() / voxel)),
+    const std::tuple<int, int, int> key{static_cast<int>(std::floor(p.x() / voxel)),
+                                        static_cast<int>(std::floor(p.y() / voxel)),
                                         static_cast<int>(std::floor(p.z() / voxel))};
     Acc& a = cells[key];
     if (a.n == 0) a.camera = in.camera[i];
@@ -59,7 +60,8 @@ Voxelised Voxelise(const WorldCloud& in, double voxel) {
   }
   for (const auto& [key, a] : cells) {
     const Eigen::Vector3d c = a.sum / a.n;
-    out.cloud->push_back(pcl::PointXYZ(static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())));
+    out.cloud->push_back(pcl::PointXYZ(static_cast<float>(c.x()), static_cast<float>(c.y()),
+                                       static_cast<float>(c.z())));
     out.camera.push_back(a.camera);
   }
   return out;

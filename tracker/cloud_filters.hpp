@@ -18,8 +18,8 @@ struct CloudFilterConfig {
       distance to their k neighbours is more than outlier_std standard deviations above the
       mean. */
   bool outlier_removal = true;
-  int outlier_k = 12;         ///< @pre >= 2
-  double outlier_std = 2.0;   ///< @pre > 0
+  int outlier_k = 12;        ///< @pre >= 2
+  double outlier_std = 2.0;  ///< @pre > 0
   /** Moving least squares smoothing (PCL MovingLeastSquares), radius m. The paper reports it
       did not help with R200 data. */
   bool mls = false;

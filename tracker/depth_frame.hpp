@@ -21,12 +21,12 @@ inline float DepthSampleToMetres(std::uint16_t sample, double metres_per_unit) {
 
 struct DepthFrame {
   std::string camera;
-  double time = 0;                 ///< s
+  double time = 0;  ///< s
   CameraIntrinsics intrinsics;
   /// Calibrated pose of the optical frame (x right, y down, z forward) in the world frame
   /// (the robot's base_link frame).
   Eigen::Isometry3d T_world_camera = Eigen::Isometry3d::Identity();
-  std::vector<float> depth;        ///< z, m, row-major width x height; 0 or NaN = invalid
+  std::vector<float> depth;  ///< z, m, row-major width x height; 0 or NaN = invalid
 };
 
 /// The frames of all cameras for one instant.

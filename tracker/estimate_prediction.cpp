@@ -5,10 +5,13 @@
 
 namespace armsight::tracker {
 
-PredictedEstimate PredictEstimate(const TrackResult& r, double dt, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
+PredictedEstimate PredictEstimate(const TrackResult& r, double dt, const Eigen::VectorXd& lower,
+                                  const Eigen::VectorXd& upper) {
   PredictedEstimate p{r.q, r.q_std};
   const auto n = r.q.size();
-  if (!(dt > 0) || !std::isfinite(dt) || r.q_velocity.size() != n || r.q_velocity_std.size() != n || r.q_std.size() != n) return p;
+  if (!(dt > 0) || !std::isfinite(dt) || r.q_velocity.size() != n || r.q_velocity_std.size() != n ||
+      r.q_std.size() != n)
+    return p;
   const double a = r.acceleration_std * dt * dt / 2;
   for (Eigen::Index j = 0; j < n; ++j) {
     if (!std::isfinite(r.q_velocity[j])) continue;

@@ -24,7 +24,8 @@ struct PredictedEstimate {
 /// `r` predicted `dt` seconds past its frame set's time, within the joint limits `lower` and
 /// `upper` when given (rad; empty: none). Without a velocity (a tracker without a motion model,
 /// a lost or unseen estimate), or for dt <= 0 or non-finite, `r` as it is.
-PredictedEstimate PredictEstimate(const TrackResult& r, double dt, const Eigen::VectorXd& lower = {},
+PredictedEstimate PredictEstimate(const TrackResult& r, double dt,
+                                  const Eigen::VectorXd& lower = {},
                                   const Eigen::VectorXd& upper = {});
 
 }  // namespace armsight::tracker

@@ -15,7 +15,8 @@ void JointFilter::Reset(const Eigen::VectorXd& q, const Eigen::VectorXd& q_std, 
   s.Pqv = Eigen::VectorXd::Zero(q.size());
   s.Pvv = Eigen::VectorXd::Constant(q.size(), v0_std_ * v0_std_);
   models_.assign(sigma_.size(), s);
-  mu_.assign(sigma_.size(), Eigen::VectorXd::Constant(q.size(), 1.0 / static_cast<double>(sigma_.size())));
+  mu_.assign(sigma_.size(),
+             Eigen::VectorXd::Constant(q.size(), 1.0 / static_cast<double>(sigma_.size())));
   t_ = std::isfinite(t) ? t : 0;
   Combine();
 }
@@ -87,7 +88,8 @@ Eigen::VectorXd JointFilter::PredictedStd(double t) const {
   for (size_t m = 0; m < models_.size(); ++m) {
     const State& s = models_[m];
     const double a2 = sigma_[m] * sigma_[m];
-    const Eigen::ArrayXd pm = s.Pqq.array() + 2 * dt * s.Pqv.array() + dt * dt * s.Pvv.array() + a2 * std::pow(dt, 4) / 4;
+    const Eigen::ArrayXd pm =
+        s.Pqq.array() + 2 * dt * s.Pqv.array() + dt * dt * s.Pvv.array() + a2 * std::pow(dt, 4) / 4;
     const Eigen::ArrayXd d = (s.q + s.v * dt).array() - q_pred;
     var += mu_[m].array() * (pm + d * d);  // one model: d = 0
   }

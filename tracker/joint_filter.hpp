@@ -26,7 +26,8 @@ class JointFilter {
   /// `acceleration_std`: rad/s², the white-noise acceleration (process noise);
   /// `initial_velocity_std`: rad/s, the velocity uncertainty after a (re)start.
   /// `gate_sigma`: the innovation gate g in standard deviations (+inf: never restart).
-  JointFilter(double acceleration_std = 3.0, double initial_velocity_std = 3.0, double gate_sigma = 4.0)
+  JointFilter(double acceleration_std = 3.0, double initial_velocity_std = 3.0,
+              double gate_sigma = 4.0)
       : accel_std_(acceleration_std), v0_std_(initial_velocity_std), gate_(gate_sigma) {}
 
   /// A joint that gets no information (an infinite std or a NaN measurement: a joint the data
@@ -51,9 +52,9 @@ class JointFilter {
   Eigen::VectorXd PredictedStd(double t) const;
   /// Fuses a measurement z (std per joint; +inf or a NaN z: no information, prediction only) at
   /// time t (a joint without information is predicted, its velocity decaying: see
-  /// set_unobserved_velocity_decay). A t before the last update (or NaN) fuses as at the last time, without motion; a
-  /// step so long that the prediction's covariance overflows restarts the joint at z, at rest.
-  /// A joint whose innovation fails the gate is restarted from z (a manoeuvre).
+  /// set_unobserved_velocity_decay). A t before the last update (or NaN) fuses as at the last time,
+  /// without motion; a step so long that the prediction's covariance overflows restarts the joint
+  /// at z, at rest. A joint whose innovation fails the gate is restarted from z (a manoeuvre).
   void Update(const Eigen::VectorXd& z, const Eigen::VectorXd& z_std, double t);
   /// Restarts joint j alone at q (std q_std), velocity 0 ± initial_velocity_std: a jump that
   /// is not motion (the joint found again by a scan) must not leave a velocity behind.

@@ -15,7 +15,8 @@ SwingTwist DecomposeSwingTwist(const Eigen::Quaterniond& R, const Eigen::Vector3
   const double along = q.vec().dot(a);
   const double norm = std::hypot(q.w(), along);
   if (norm < 1e-12) return out;  // a half-turn swing: the twist is undefined
-  out.twist = Eigen::Quaterniond(q.w() / norm, a.x() * along / norm, a.y() * along / norm, a.z() * along / norm);
+  out.twist = Eigen::Quaterniond(q.w() / norm, a.x() * along / norm, a.y() * along / norm,
+                                 a.z() * along / norm);
   out.swing = q * out.twist.conjugate();
   double angle = 2.0 * std::atan2(along, q.w());  // (-2 pi, 2 pi]
   if (angle > M_PI) angle -= 2.0 * M_PI;

@@ -17,7 +17,9 @@ struct PointsAdaptor {
   size_t kdtree_get_point_count() const { return pts->size(); }
   float kdtree_get_pt(size_t i, size_t d) const { return (*pts)[i][static_cast<int>(d)]; }
   template <class Box>
-  bool kdtree_get_bbox(Box&) const { return false; }
+  bool kdtree_get_bbox(Box&) const {
+    return false;
+  }
 };
 
 using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, PointsAdaptor>,
@@ -39,7 +41,8 @@ std::vector<int> Thin(const std::vector<Eigen::Vector3f>& pts, double spacing) {
   for (size_t i = 0; i < pts.size(); ++i) {
     const Eigen::Vector3i k = (pts[i].cast<double>() / spacing).array().floor().cast<int>();
     const std::int64_t key = (static_cast<std::int64_t>(k.x() + (1 << 20)) << 42) ^
-                             (static_cast<std::int64_t>(k.y() + (1 << 20)) << 21) ^ (k.z() + (1 << 20));
+                             (static_cast<std::int64_t>(k.y() + (1 << 20)) << 21) ^
+                             (k.z() + (1 << 20));
     if (seen.emplace(key, static_cast<int>(i)).second) keep.push_back(static_cast<int>(i));
   }
   return keep;
@@ -62,10 +65,10 @@ struct LinkModels::KdTree {
 };
 
 /// Nearest model point per voxel centre over the link's grown bounds (-1: none within reach).
-/// Stored brick by brick (4x4x4 voxels, 128 bytes each at 16 bits): the lookups are the association's
-/// cache misses, and consecutive observed points (neighbours in the image, so in space) can
-/// share a brick where a plain z-y-x array puts voxels one step apart in z a plane apart in
-/// memory. Measured: a few per cent of an update (docs/performance.md, "Where the fit stops").
+/// Stored brick by brick (4x4x4 voxels, 128 bytes each at 16 bits): the lookups are the
+/// association's cache misses, and consecutive observed points (neighbours in the image, so in
+/// space) can share a brick where a plain z-y-x array puts voxels one step apart in z a plane apart
+/// in memory. Measured: a few per cent of an update (docs/performance.md, "Where the fit stops").
 struct LinkModels::Field {
   Eigen::Vector3f origin;  // corner of voxel (0,0,0)
   float inv_voxel = 1;
@@ -79,19 +82,27 @@ struct LinkModels::Field {
   std::vector<std::int32_t> nearest32;
   void Allocate(size_t voxels, size_t points) {
     narrow = points < kNone16;
-    if (narrow) nearest16.assign(voxels, kNone16); else nearest32.assign(voxels, -1);
+    if (narrow)
+      nearest16.assign(voxels, kNone16);
+    else
+      nearest32.assign(voxels, -1);
   }
   void Store(size_t index, int i) {
-    if (narrow) nearest16[index] = static_cast<std::uint16_t>(i); else nearest32[index] = i;
+    if (narrow)
+      nearest16[index] = static_cast<std::uint16_t>(i);
+    else
+      nearest32[index] = i;
   }
   size_t Index(int x, int y, int z) const {
-    const size_t brick = (static_cast<size_t>(z >> 2) * bricks.y() + (y >> 2)) * bricks.x() + (x >> 2);
+    const size_t brick =
+        (static_cast<size_t>(z >> 2) * bricks.y() + (y >> 2)) * bricks.x() + (x >> 2);
     return brick * 64 + static_cast<size_t>((z & 3) << 4 | (y & 3) << 2 | (x & 3));
   }
   int Lookup(const Eigen::Vector3f& p) const {
     const Eigen::Vector3f g = (p - origin) * inv_voxel;
     const int x = static_cast<int>(g.x()), y = static_cast<int>(g.y()), z = static_cast<int>(g.z());
-    if (g.x() < 0 || g.y() < 0 || g.z() < 0 || x >= dims.x() || y >= dims.y() || z >= dims.z()) return -1;
+    if (g.x() < 0 || g.y() < 0 || g.z() < 0 || x >= dims.x() || y >= dims.y() || z >= dims.z())
+      return -1;
     const size_t index = Index(x, y, z);
     if (!narrow) return nearest32[index];
     const std::uint16_t i = nearest16[index];
@@ -104,11 +115,13 @@ LinkModels::LinkModels(const RobotModel& robot, const ArticulatedConfig& config,
   LinkCloudOptions options;
   options.resolution = config.model_resolution_m;
   options.view_subdivisions = config.model_view_subdivisions;
-  // Each link's surface sampled on its own (side by side on the pool's threads), kept in link order.
+  // Each link's surface sampled on its own (side by side on the pool's threads), kept in link
+  // order.
   std::vector<SurfaceCloud> clouds(robot.links.size());
   ForChunks(pool, robot.links.size(), [&](size_t l0, size_t l1, int) {
     for (size_t l = l0; l < l1; ++l) {
-      if (!robot.links[l].visual.empty()) clouds[l] = SampleLinkCloud(robot.links[l].visual, options);
+      if (!robot.links[l].visual.empty())
+        clouds[l] = SampleLinkCloud(robot.links[l].visual, options);
     }
   });
   for (size_t l = 0; l < robot.links.size(); ++l) {
@@ -142,14 +155,14 @@ LinkModels::LinkModels(const RobotModel& robot, const ArticulatedConfig& config,
     const KdTree& tree = *trees_.back();
     // Slabs of whole bricks (4 z-planes) side by side: each a contiguous part of the field.
     ForChunks(pool, static_cast<size_t>(f->bricks.z()), [&](size_t b0, size_t b1, int) {
-      for (int z = static_cast<int>(4 * b0); z < std::min(f->dims.z(), static_cast<int>(4 * b1)); ++z) {
+      for (int z = static_cast<int>(4 * b0); z < std::min(f->dims.z(), static_cast<int>(4 * b1));
+           ++z) {
         for (int y = 0; y < f->dims.y(); ++y) {
           for (int x = 0; x < f->dims.x(); ++x) {
-            const Eigen::Vector3f c = f->origin + voxel * Eigen::Vector3f(x + 0.5f, y + 0.5f, z + 0.5f);
+            const Eigen::Vector3f c =
+                f->origin + voxel * Eigen::Vector3f(x + 0.5f, y + 0.5f, z + 0.5f);
             const int i = tree.Nearest(c);
-            if (i >= 0 && (m.points[i] - c).norm() <= reach) {
-              f->Store(f->Index(x, y, z), i);
-            }
+            if (i >= 0 && (m.points[i] - c).norm() <= reach) { f->Store(f->Index(x, y, z), i); }
           }
         }
       }

@@ -22,7 +22,8 @@ class Observation {
   /// points).
   Observation(const FrameSet& frames, const ArticulatedConfig& config, WorkerPool* pool = nullptr);
   /// A temporary frame set would be gone before the projective association reads it.
-  Observation(FrameSet&& frames, const ArticulatedConfig& config, WorkerPool* pool = nullptr) = delete;
+  Observation(FrameSet&& frames, const ArticulatedConfig& config,
+              WorkerPool* pool = nullptr) = delete;
   static constexpr size_t kCandidateFactor = 4;
   /// Stratified thinning to at most `budget` points: `group[k]` (>= 0) is point k's stratum (the
   /// link whose box holds it); each stratum keeps an equal share, a stratum smaller than its

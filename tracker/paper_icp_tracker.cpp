@@ -35,19 +35,22 @@ class Tree : public pcl::search::KdTree<pcl::PointXYZ> {
   using Ptr = std::shared_ptr<Tree>;
   using pcl::search::KdTree<pcl::PointXYZ>::nearestKSearch;
   Tree() : pcl::search::KdTree<pcl::PointXYZ>(false) {}
-  void setInputCloud(const PointCloudConstPtr& cloud, const IndicesConstPtr& indices = IndicesConstPtr()) override {
+  void setInputCloud(const PointCloudConstPtr& cloud,
+                     const IndicesConstPtr& indices = IndicesConstPtr()) override {
     input_ = cloud;
     indices_ = indices;  // ignored: ICP here always searches whole clouds
     adaptor_.cloud = cloud.get();
     index_ = std::make_unique<Index>(3, adaptor_, nanoflann::KDTreeSingleIndexAdaptorParams(10));
     index_->buildIndex();
   }
-  int nearestKSearch(const pcl::PointXYZ& p, int k, pcl::Indices& k_indices, std::vector<float>& k_sqr_distances) const override {
+  int nearestKSearch(const pcl::PointXYZ& p, int k, pcl::Indices& k_indices,
+                     std::vector<float>& k_sqr_distances) const override {
     k_indices.resize(static_cast<size_t>(std::max(k, 0)));
     k_sqr_distances.resize(k_indices.size());
     if (!index_ || k <= 0) return 0;
     std::vector<unsigned int> idx(k_indices.size());
-    const size_t n = index_->knnSearch(p.data, static_cast<size_t>(k), idx.data(), k_sqr_distances.data());
+    const size_t n =
+        index_->knnSearch(p.data, static_cast<size_t>(k), idx.data(), k_sqr_distances.data());
     k_indices.resize(n);
     k_sqr_distances.resize(n);
     for (size_t i = 0; i < n; ++i) k_indices[i] = static_cast<pcl::index_t>(idx[i]);
@@ -60,9 +63,12 @@ class Tree : public pcl::search::KdTree<pcl::PointXYZ> {
     size_t kdtree_get_point_count() const { return cloud->size(); }
     float kdtree_get_pt(size_t i, size_t d) const { return (*cloud)[i].data[d]; }
     template <class Box>
-    bool kdtree_get_bbox(Box&) const { return false; }
+    bool kdtree_get_bbox(Box&) const {
+      return false;
+    }
   };
-  using Index = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, Adaptor>, Adaptor, 3>;
+  using Index =
+      nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, Adaptor>, Adaptor, 3>;
   Adaptor adaptor_;
   std::unique_ptr<Index> index_;
 };
@@ -86,7 +92,9 @@ class CountingIcp : public pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointX
 // process-global, so it is restored on exit.
 class QuietPcl {
  public:
-  QuietPcl() : saved_(pcl::console::getVerbosityLevel()) { pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS); }
+  QuietPcl() : saved_(pcl::console::getVerbosityLevel()) {
+    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+  }
   ~QuietPcl() { pcl::console::setVerbosityLevel(saved_); }
   QuietPcl(const QuietPcl&) = delete;
   QuietPcl& operator=(const QuietPcl&) = delete;
@@ -116,7 +124,8 @@ Fit Inliers(const Cloud& model, const Eigen::Isometry3f& T_world_link, Tree& tre
   const float gate2 = static_cast<float>(gate_m * gate_m);
   for (const pcl::PointXYZ& p : model) {
     const Eigen::Vector3f w = T_world_link * p.getVector3fMap();
-    if (tree.nearestKSearch(pcl::PointXYZ(w.x(), w.y(), w.z()), 1, index, d2) == 1 && d2[0] <= gate2) {
+    if (tree.nearestKSearch(pcl::PointXYZ(w.x(), w.y(), w.z()), 1, index, d2) == 1 &&
+        d2[0] <= gate2) {
       ++f.inliers;
       f.sum_sq += d2[0];
     }
@@ -130,17 +139,18 @@ Fit Inliers(const Cloud& model, const Eigen::Isometry3f& T_world_link, Tree& tre
 
 struct PaperIcpTracker::Impl {
   struct LinkModel {
-    int link = -1;     // index into robot.links
-    int q_index = -1;  // the parent joint's entry in q
-    Eigen::Vector3d axis;  // joint axis, unit, joint (= child link) frame
-    Cloud::Ptr cloud;      // model points, link frame
+    int link = -1;            // index into robot.links
+    int q_index = -1;         // the parent joint's entry in q
+    Eigen::Vector3d axis;     // joint axis, unit, joint (= child link) frame
+    Cloud::Ptr cloud;         // model points, link frame
     Eigen::AlignedBox3f box;  // of the model points, link frame
   };
   std::vector<LinkModel> links;
 };
 
 PaperIcpTracker::PaperIcpTracker(const RobotModel& robot, PaperIcpConfig config)
-    : robot_(robot), config_(std::move(config)), q_(Eigen::VectorXd::Zero(robot.dof())), impl_(new Impl) {
+    : robot_(robot), config_(std::move(config)), q_(Eigen::VectorXd::Zero(robot.dof())),
+      impl_(new Impl) {
   config_.ValidateOrThrow();
   LinkCloudOptions options;
   options.resolution = config_.model_resolution_m;
@@ -149,9 +159,11 @@ PaperIcpTracker::PaperIcpTracker(const RobotModel& robot, PaperIcpConfig config)
     const int l = robot_.FindLink(name);
     if (l < 0) Fail("links", "links of " + robot_.name, "'" + name + "'");
     const Link& link = robot_.links[l];
-    if (link.visual.empty()) Fail("links", "links with a visual mesh", "'" + name + "' without one");
+    if (link.visual.empty())
+      Fail("links", "links with a visual mesh", "'" + name + "' without one");
     const Joint* j = link.parent_joint >= 0 ? &robot_.joints[link.parent_joint] : nullptr;
-    if (!j || j->q_index < 0 || (j->type != JointType::kRevolute && j->type != JointType::kContinuous))
+    if (!j || j->q_index < 0 ||
+        (j->type != JointType::kRevolute && j->type != JointType::kContinuous))
       Fail("links", "links whose parent joint is a revolute joint of q", "'" + name + "'");
     Impl::LinkModel m;
     m.link = l;
@@ -159,7 +171,8 @@ PaperIcpTracker::PaperIcpTracker(const RobotModel& robot, PaperIcpConfig config)
     m.axis = j->axis.normalized();
     m.cloud.reset(new Cloud);
     for (const Eigen::Vector3d& p : SampleLinkCloud(link.visual, options).points) {
-      m.cloud->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
+      m.cloud->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                       static_cast<float>(p.z())));
       m.box.extend(p.cast<float>());
     }
     impl_->links.push_back(m);
@@ -182,10 +195,12 @@ std::vector<int> PaperIcpTracker::ModelPointCounts() const {
 
 // Long (over ~80 lines) on purpose: the paper's per-frame procedure as the paper lists it
 // (preprocess, then link by link ICP down the chain); kept as one to be read against the paper.
-TrackResult PaperIcpTracker::Update(const FrameSet& frames, const Prior* /*prior: the paper has none*/) {
+TrackResult PaperIcpTracker::Update(const FrameSet& frames,
+                                    const Prior* /*prior: the paper has none*/) {
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed_ms = [&] {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+        .count();
   };
   TrackResult r;
   r.q = q_;
@@ -193,7 +208,8 @@ TrackResult PaperIcpTracker::Update(const FrameSet& frames, const Prior* /*prior
 
   // Preprocessing: back-projection into the base frame (the paper's plane calibration gives the
   // same), table removal, voxel grid, outlier removal.
-  const FilteredCloud observed = FilterCloud(BackProject(frames, config_.back_projection), config_.filter);
+  const FilteredCloud observed =
+      FilterCloud(BackProject(frames, config_.back_projection), config_.filter);
   r.points = static_cast<int>(observed.size());
   if (r.points < config_.min_points) {
     r.no_observation = true;
@@ -217,7 +233,8 @@ TrackResult PaperIcpTracker::Update(const FrameSet& frames, const Prior* /*prior
       return;
     }
     Eigen::AlignedBox3f box = m.box;
-    const Eigen::Vector3f margin = Eigen::Vector3f::Constant(static_cast<float>(config_.crop_margin_m));
+    const Eigen::Vector3f margin =
+        Eigen::Vector3f::Constant(static_cast<float>(config_.crop_margin_m));
     box.min() -= margin;
     box.max() += margin;
     const Eigen::Isometry3f T_link_world = T_world_link.inverse();
@@ -244,7 +261,8 @@ TrackResult PaperIcpTracker::Update(const FrameSet& frames, const Prior* /*prior
       // Eq. (2): the link's pose from the chain at the current estimate, which already holds the
       // rotations found for the links before it (Eq. 4).
       const Eigen::Isometry3d T_world_link = ForwardKinematics(robot_, q_)[m.link];
-      const Eigen::Isometry3f guess = T_world_link.cast<float>();  // for the crop and the gate check
+      const Eigen::Isometry3f guess =
+          T_world_link.cast<float>();  // for the crop and the gate check
       Cloud::Ptr target;
       Tree::Ptr tree;
       target_for(m, guess, target, tree);
@@ -283,7 +301,8 @@ TrackResult PaperIcpTracker::Update(const FrameSet& frames, const Prior* /*prior
       // ICP's correction D = F G^-1 (world frame), seen in the joint frame: G^-1 D G = G^-1 F,
       // i.e. Eq. (3) solved for T_alpha. Eq. (6): keep only its rotation about the joint axis
       // (the swing and the translation are discarded).
-      const Eigen::Matrix3d R_link_correction = T_world_link.linear().transpose() * F.topLeftCorner<3, 3>();
+      const Eigen::Matrix3d R_link_correction =
+          T_world_link.linear().transpose() * F.topLeftCorner<3, 3>();
       match.alpha_rad = TwistAngle(R_link_correction, m.axis);
       // Eq. (4): the joint's transform becomes ^{n-1}T_n T_alpha; the children follow through
       // the chain (Eq. 2) when they are posed.
@@ -312,7 +331,8 @@ TrackResult PaperIcpTracker::Update(const FrameSet& frames, const Prior* /*prior
   }
   r.residual_m = r.inliers > 0 ? std::sqrt(sum_sq / r.inliers) : 0.0;
   r.converged = all_converged;
-  const double inlier_fraction = model_points > 0 ? static_cast<double>(r.inliers) / model_points : 0.0;
+  const double inlier_fraction =
+      model_points > 0 ? static_cast<double>(r.inliers) / model_points : 0.0;
   r.lost = inlier_fraction < config_.lost_min_inlier_fraction || r.inliers == 0;
   if (r.lost) q_ = q_before;  // hold the last good estimate
   r.q = q_;

@@ -74,7 +74,8 @@ struct PaperIcpConfig {
   /** Fewer observed points after preprocessing: no_observation. @pre >= 1 */
   int min_points = 50;
   /** A link with fewer model points within the gate of the observed cloud at its initial pose is
-      not matched (its joint is held, the link counts as not converged). PCL needs >= 3. @pre >= 3 */
+      not matched (its joint is held, the link counts as not converged). PCL needs >= 3. @pre >= 3
+   */
   int min_correspondences = 10;
   /** The fitness test: lost when, after the update, fewer than this fraction of all matched
       links' model points have an observed point within the gate. A perfect fit on the paper's
@@ -105,14 +106,14 @@ struct PaperIcpConfig {
 /// What happened to one link in the last Update (last sweep), for reports and tests.
 struct PaperLinkMatch {
   std::string link;
-  int q_index = -1;          ///< the joint it estimates
-  bool matched = false;      ///< false: too few correspondences, ICP not run, joint held
-  bool converged = false;    ///< ICP stopped on an epsilon (not the iteration cap, not failure)
+  int q_index = -1;        ///< the joint it estimates
+  bool matched = false;    ///< false: too few correspondences, ICP not run, joint held
+  bool converged = false;  ///< ICP stopped on an epsilon (not the iteration cap, not failure)
   int iterations = 0;
-  double alpha_rad = 0;      ///< Eq. (6): the twist about the joint axis applied to q
+  double alpha_rad = 0;  ///< Eq. (6): the twist about the joint axis applied to q
   int model_points = 0;
-  int inliers = 0;           ///< model points within the gate at the final estimate
-  double residual_m = 0;     ///< RMS inlier distance at the final estimate, m
+  int inliers = 0;        ///< model points within the gate at the final estimate
+  double residual_m = 0;  ///< RMS inlier distance at the final estimate, m
 };
 
 /// The paper's per-link ICP tracker. Not thread-safe (one instance per thread); Update silences
@@ -124,9 +125,9 @@ struct PaperLinkMatch {
 /// final estimate; `inliers` = their number; `points` = observed points after preprocessing;
 /// `q_std` = NaN for every joint: the method estimates no uncertainty (NaN = "not estimated",
 /// not "unobservable"); `lost` = the inlier fraction is below lost_min_inlier_fraction (or no
-/// inliers at all), in which case q is held at the estimate before the update; `no_observation` = fewer than
-/// min_points observed points (empty, all-NaN, table-only or blank frames), q held. The prior is
-/// ignored: the paper uses none.
+/// inliers at all), in which case q is held at the estimate before the update; `no_observation` =
+/// fewer than min_points observed points (empty, all-NaN, table-only or blank frames), q held. The
+/// prior is ignored: the paper uses none.
 class PaperIcpTracker : public Tracker {
  public:
   /// Samples the link model clouds (SampleLinkCloud, like pcl_mesh2pcd). Throws

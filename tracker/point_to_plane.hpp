@@ -19,14 +19,15 @@
 namespace armsight::tracker {
 
 struct PlaneCorrespondence {
-  int link = -1;                                     ///< index into RobotModel::links
-  Eigen::Vector3d m_link = Eigen::Vector3d::Zero();  ///< model point, link frame, m
-  Eigen::Vector3d n_link = Eigen::Vector3d::UnitZ(); ///< its unit outward normal, link frame
-  Eigen::Vector3d p_world = Eigen::Vector3d::Zero(); ///< the observed point, world frame, m
+  int link = -1;                                      ///< index into RobotModel::links
+  Eigen::Vector3d m_link = Eigen::Vector3d::Zero();   ///< model point, link frame, m
+  Eigen::Vector3d n_link = Eigen::Vector3d::UnitZ();  ///< its unit outward normal, link frame
+  Eigen::Vector3d p_world = Eigen::Vector3d::Zero();  ///< the observed point, world frame, m
 };
 
 /// r = n_w · (p - m_w), m.
-inline double PointToPlaneResidual(const Eigen::Isometry3d& T_world_link, const PlaneCorrespondence& c) {
+inline double PointToPlaneResidual(const Eigen::Isometry3d& T_world_link,
+                                   const PlaneCorrespondence& c) {
   return (T_world_link.linear() * c.n_link).dot(c.p_world - T_world_link * c.m_link);
 }
 

@@ -18,7 +18,7 @@ struct Prior {
 };
 
 struct TrackResult {
-  Eigen::VectorXd q;      ///< rad, the estimate (held at the last good one when lost)
+  Eigen::VectorXd q;  ///< rad, the estimate (held at the last good one when lost)
   /// rad, per joint, from the Gauss-Newton information matrix; a joint the data cannot fix
   /// (unobservable, occluded) reports a large value (or +inf) instead of noise as a value.
   Eigen::VectorXd q_std;
@@ -33,7 +33,7 @@ struct TrackResult {
   /// better); its q_std is at least the tracker's probe step. Not lost, but not to be trusted
   /// to better than that std.
   bool unconfirmed = false;
-  double time_ms = 0;           ///< compute time of this update (wall clock, this thread)
+  double time_ms = 0;  ///< compute time of this update (wall clock, this thread)
   /// rad/s per joint: the estimate's velocity by the tracker's motion model, and its std; empty
   /// when it has none (the paper tracker; a lost or unseen estimate). PredictEstimate
   /// (estimate_prediction.hpp) carries q to the time it is used.

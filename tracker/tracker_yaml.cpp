@@ -5,7 +5,8 @@
 
 namespace armsight::tracker {
 
-TrackerConfig TrackerConfigFromYaml(const YAML::Node& node, const config::YamlReader& r, const std::string& key_path,
+TrackerConfig TrackerConfigFromYaml(const YAML::Node& node, const config::YamlReader& r,
+                                    const std::string& key_path,
                                     const std::vector<std::string>& extra_keys) {
   TrackerConfig c;
   if (!node) return c;
@@ -13,8 +14,10 @@ TrackerConfig TrackerConfigFromYaml(const YAML::Node& node, const config::YamlRe
   keys.insert(keys.end(), extra_keys.begin(), extra_keys.end());
   r.CheckKeys(node, key_path, keys);
   c.method = r.Text(node, "method", key_path, c.method);
-  if (const YAML::Node a = node["articulated"]) config::ReadFields(a, r, key_path + ".articulated", ArticulatedFields(), c.articulated);
-  if (const YAML::Node p = node["paper"]) config::ReadFields(p, r, key_path + ".paper", PaperIcpFields(), c.paper);
+  if (const YAML::Node a = node["articulated"])
+    config::ReadFields(a, r, key_path + ".articulated", ArticulatedFields(), c.articulated);
+  if (const YAML::Node p = node["paper"])
+    config::ReadFields(p, r, key_path + ".paper", PaperIcpFields(), c.paper);
   config::ValidateAt(r, node, key_path, [&] {
     c.ValidateOrThrow();
     // A section given for the other method is checked too: its mistake should not wait for a

@@ -102,9 +102,7 @@ void WorkerPool::Run(int tasks, const std::function<void(int)>& fn) {
     for (int t = 0; t < tasks; ++t) {
       try {
         fn(t);
-      } catch (...) {
-        job.errors[static_cast<size_t>(t)] = std::current_exception();
-      }
+      } catch (...) { job.errors[static_cast<size_t>(t)] = std::current_exception(); }
     }
   } else {
     job.generation = generation_.load() + 1;

@@ -52,7 +52,8 @@ struct Target {
 const std::vector<Target>& Targets();
 
 /// The input cut at its first `max_parts - 1` NUL bytes (missing parts are empty).
-std::vector<std::string> SplitInput(const std::uint8_t* data, std::size_t size, std::size_t max_parts);
+std::vector<std::string> SplitInput(const std::uint8_t* data, std::size_t size,
+                                    std::size_t max_parts);
 
 /// Whether a rejection says what was wrong in the user's terms: not a bare allocation failure,
 /// a library's internal message ("vector::reserve", "stoi", "bad conversion", "map::at", a raw

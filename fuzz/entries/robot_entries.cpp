@@ -14,8 +14,8 @@ namespace armsight::fuzz {
 namespace {
 
 void Mesh(const char* extension, const std::uint8_t* data, std::size_t size) {
-  const std::string path =
-      WriteScratch(std::string("mesh/m.") + extension, std::string(reinterpret_cast<const char*>(data), size));
+  const std::string path = WriteScratch(std::string("mesh/m.") + extension,
+                                        std::string(reinterpret_cast<const char*>(data), size));
   const armsight::Mesh mesh = LoadMesh(path);
   Bounds(mesh);
   IsClosedAndConsistent(mesh);
@@ -43,13 +43,15 @@ void MeshObj(const std::uint8_t* data, std::size_t size) { Mesh("obj", data, siz
 void MeshDae(const std::uint8_t* data, std::size_t size) { Mesh("dae", data, size); }
 
 void DhTable(const std::uint8_t* data, std::size_t size) {
-  const std::string path = WriteScratch("dh.yaml", std::string(reinterpret_cast<const char*>(data), size));
+  const std::string path =
+      WriteScratch("dh.yaml", std::string(reinterpret_cast<const char*>(data), size));
   const armsight::DhTable table = LoadDhTable(path);
   DhForwardKinematics(table, Eigen::VectorXd::Zero(static_cast<Eigen::Index>(table.rows.size())));
 }
 
 void Pcd(const std::uint8_t* data, std::size_t size) {
-  const std::string path = WriteScratch("cloud.pcd", std::string(reinterpret_cast<const char*>(data), size));
+  const std::string path =
+      WriteScratch("cloud.pcd", std::string(reinterpret_cast<const char*>(data), size));
   ReadPcd(path);
 }
 

@@ -13,7 +13,8 @@ namespace {
 void Link(const fs::path& target, const fs::path& link) {
   std::error_code ec;
   fs::create_symlink(target, link, ec);
-  if (ec) throw std::runtime_error("fuzz scratch: cannot link " + link.string() + ": " + ec.message());
+  if (ec)
+    throw std::runtime_error("fuzz scratch: cannot link " + link.string() + ": " + ec.message());
 }
 
 // Mirrors the source tree's scenarios/ (real folders, linked files) so that relative paths in
@@ -35,8 +36,9 @@ void Populate(const fs::path& dir) {
   fs::create_directories(dir / "urdf" / "meshes");
   Link(src / "robots" / "irb120", dir / "urdf" / "irb120");
   Link(src / "tests" / "data" / "abb_irb120_support", dir / "urdf" / "abb_irb120_support");
-  for (const fs::path& meshes : {src / "robots" / "irb120" / "meshes",
-                                 src / "robots" / "end_effectors" / "two_finger_gripper" / "meshes"}) {
+  for (const fs::path& meshes :
+       {src / "robots" / "irb120" / "meshes",
+        src / "robots" / "end_effectors" / "two_finger_gripper" / "meshes"}) {
     for (const auto& e : fs::directory_iterator(meshes)) {
       Link(e.path(), dir / "urdf" / "meshes" / e.path().filename());
     }
@@ -47,7 +49,8 @@ struct Scratch {
   Scratch() {
     const char* tmp = std::getenv("TMPDIR");
     std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/armsight-fuzz-XXXXXX";
-    if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("fuzz scratch: mkdtemp failed");
+    if (mkdtemp(pattern.data()) == nullptr)
+      throw std::runtime_error("fuzz scratch: mkdtemp failed");
     path = pattern;
     Populate(path);
   }

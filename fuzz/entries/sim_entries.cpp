@@ -7,8 +7,8 @@
 namespace armsight::fuzz {
 
 void Rig(const std::uint8_t* data, std::size_t size) {
-  const std::string path =
-      WriteScratch("scenarios/rigs_fuzz.yaml", std::string(reinterpret_cast<const char*>(data), size));
+  const std::string path = WriteScratch("scenarios/rigs_fuzz.yaml",
+                                        std::string(reinterpret_cast<const char*>(data), size));
   sim::LoadRig(path);
 }
 

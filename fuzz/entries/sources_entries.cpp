@@ -19,16 +19,14 @@ void DepthDir(const std::uint8_t* data, std::size_t size) {
     WriteScratch("depth/cam/depth_000001.png", parts[3]);
   }
   const auto source = sources::OpenDirSource(ScratchDir() + "/depth");
-  for (int k = 0; k < 3 && source->Next(); ++k) {
-  }
+  for (int k = 0; k < 3 && source->Next(); ++k) {}
 }
 
 void Bag(const std::uint8_t* data, std::size_t size) {
   RemoveScratch("bag");
   WriteScratch("bag/fuzz.bag", std::string(reinterpret_cast<const char*>(data), size));
   const auto source = sources::OpenBagSource(ScratchDir() + "/bag/fuzz.bag");
-  for (int k = 0; k < 3 && source->Next(); ++k) {
-  }
+  for (int k = 0; k < 3 && source->Next(); ++k) {}
 }
 
 }  // namespace armsight::fuzz

@@ -3,7 +3,8 @@
 namespace armsight::sim {
 
 std::uint64_t FrameSeed(std::uint64_t run_seed, int camera_index, std::int64_t frame_index) {
-  std::uint64_t z = run_seed * 0x9E3779B97F4A7C15ull ^ (static_cast<std::uint64_t>(camera_index) << 48) ^
+  std::uint64_t z = run_seed * 0x9E3779B97F4A7C15ull ^
+                    (static_cast<std::uint64_t>(camera_index) << 48) ^
                     static_cast<std::uint64_t>(frame_index);
   // splitmix64 finaliser
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
@@ -11,8 +12,9 @@ std::uint64_t FrameSeed(std::uint64_t run_seed, int camera_index, std::int64_t f
   return z ^ (z >> 31);
 }
 
-CapturedFrame CaptureFrame(Renderer& renderer, Scene& scene, const ScenePoser& pose, const CameraConfig& cam,
-                           double t, std::uint64_t seed, const std::vector<const CameraConfig*>& others) {
+CapturedFrame CaptureFrame(Renderer& renderer, Scene& scene, const ScenePoser& pose,
+                           const CameraConfig& cam, double t, std::uint64_t seed,
+                           const std::vector<const CameraConfig*>& others) {
   const ViewRequest req = RequiredViews(cam.sensor);
   const CameraIntrinsics K_render = SupersampledIntrinsics(cam.intrinsics, req.supersample);
   const std::vector<double> times = ExposureSubTimes(req, t);
@@ -24,7 +26,8 @@ CapturedFrame CaptureFrame(Renderer& renderer, Scene& scene, const ScenePoser& p
     pose(scene, ti);
     exposure.push_back(renderer.Render(scene, K_render, cam.T_world_camera, ti));
     if (req.projector_view) {
-      projector.push_back(renderer.Render(scene, K_render, cam.T_world_camera * req.T_camera_projector, ti));
+      projector.push_back(
+          renderer.Render(scene, K_render, cam.T_world_camera * req.T_camera_projector, ti));
     }
   }
   pose(scene, t);
@@ -35,7 +38,8 @@ CapturedFrame CaptureFrame(Renderer& renderer, Scene& scene, const ScenePoser& p
     for (const CameraConfig* o : others) {
       if (o == &cam || o->sensor.type != SensorType::kStructuredLight) continue;
       const ViewRequest oreq = RequiredViews(o->sensor);
-      other_projectors.push_back(renderer.Render(scene, o->intrinsics, o->T_world_camera * oreq.T_camera_projector, t));
+      other_projectors.push_back(
+          renderer.Render(scene, o->intrinsics, o->T_world_camera * oreq.T_camera_projector, t));
     }
   }
 

@@ -16,9 +16,9 @@ namespace armsight::sim {
 using ScenePoser = std::function<void(Scene& scene, double t)>;
 
 struct CapturedFrame {
-  double time = 0;            ///< s, the frame's sim time (mid-exposure)
-  std::vector<float> depth;   ///< what the sensor reports: m, 0 = invalid, row-major
-  DepthView truth;            ///< the exact view at `time`, output resolution: labels, normals
+  double time = 0;           ///< s, the frame's sim time (mid-exposure)
+  std::vector<float> depth;  ///< what the sensor reports: m, 0 = invalid, row-major
+  DepthView truth;           ///< the exact view at `time`, output resolution: labels, normals
 };
 
 /// A seed per (run seed, camera, frame), well mixed (splitmix64), so that frames and cameras
@@ -27,7 +27,8 @@ std::uint64_t FrameSeed(std::uint64_t run_seed, int camera_index, std::int64_t f
 
 /// Renders and simulates camera `cam` at sim time `t`. `others`: the other cameras of the rig,
 /// whose projectors can interfere (used only when the model enables interference).
-CapturedFrame CaptureFrame(Renderer& renderer, Scene& scene, const ScenePoser& pose, const CameraConfig& cam,
-                           double t, std::uint64_t seed, const std::vector<const CameraConfig*>& others = {});
+CapturedFrame CaptureFrame(Renderer& renderer, Scene& scene, const ScenePoser& pose,
+                           const CameraConfig& cam, double t, std::uint64_t seed,
+                           const std::vector<const CameraConfig*>& others = {});
 
 }  // namespace armsight::sim

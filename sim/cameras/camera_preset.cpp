@@ -13,10 +13,12 @@ std::vector<std::string> CameraPresetNames() {
 CameraPreset GetCameraPreset(const std::string& name) {
   // Intrinsics: the depth stream's native ones (PresetIntrinsics, with their sources). Rates:
   // R200's 480x360 @ 60 Hz preset (docs/sensors.md); Kinect v1/v2 and Azure Kinect: 30 Hz.
-  if (name == "realsense_r200") return {name, PresetIntrinsics("realsense_r200"), 60.0, "realsense_r200"};
+  if (name == "realsense_r200")
+    return {name, PresetIntrinsics("realsense_r200"), 60.0, "realsense_r200"};
   if (name == "kinect_v1") return {name, PresetIntrinsics("kinect_v1"), 30.0, "kinect_v1"};
   if (name == "kinect_v2") return {name, PresetIntrinsics("kinect_v2"), 30.0, "kinect_v2"};
-  if (name == "azure_kinect_nfov") return {name, PresetIntrinsics("azure_kinect_nfov"), 30.0, "azure_kinect_nfov"};
+  if (name == "azure_kinect_nfov")
+    return {name, PresetIntrinsics("azure_kinect_nfov"), 30.0, "azure_kinect_nfov"};
   if (name == "ideal_vga") return {name, PresetIntrinsics("ideal"), 30.0, "ideal"};
   std::string list;
   for (const auto& n : CameraPresetNames()) list += (list.empty() ? "" : ", ") + n;

@@ -15,10 +15,10 @@ namespace armsight::sim {
 
 struct CameraConfig {
   std::string name;
-  std::string preset;                  ///< the CameraPreset it started from
+  std::string preset;  ///< the CameraPreset it started from
   CameraIntrinsics intrinsics;
-  double rate_hz = 30;                 ///< frames per second of sim time
-  double time_offset_s = 0;            ///< first frame at this sim time (cameras need not be in phase)
+  double rate_hz = 30;       ///< frames per second of sim time
+  double time_offset_s = 0;  ///< first frame at this sim time (cameras need not be in phase)
   SensorModel sensor;
   /// Pose of the optical frame (x right, y down, z forward) in the world frame.
   Eigen::Isometry3d T_world_camera = Eigen::Isometry3d::Identity();

@@ -7,8 +7,8 @@ namespace armsight::sim {
 void Diagonalise(const Eigen::Matrix3d& inertia, Eigen::Matrix3d* R, Eigen::Vector3d* moments) {
   const Eigen::Matrix3d sym = 0.5 * (inertia + inertia.transpose());
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(sym);
-  *R = eig.eigenvectors();                // columns: principal axes; sym = R diag R^T
-  *moments = eig.eigenvalues();           // ascending
+  *R = eig.eigenvectors();                    // columns: principal axes; sym = R diag R^T
+  *moments = eig.eigenvalues();               // ascending
   if (R->determinant() < 0) R->col(2) *= -1;  // flipping an eigenvector keeps it one
 }
 
@@ -51,7 +51,8 @@ BodyLayout MakeBodyLayout(const RobotModel& model) {
       mass += in.mass;
       weighted += in.mass * (layout.T_body_link[l] * in.com);
     }
-    const Eigen::Vector3d com = mass > 0 ? Eigen::Vector3d(weighted / mass) : Eigen::Vector3d::Zero();
+    const Eigen::Vector3d com =
+        mass > 0 ? Eigen::Vector3d(weighted / mass) : Eigen::Vector3d::Zero();
     Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
     for (int l : b.links) {
       const Inertial& in = model.links[l].inertial;

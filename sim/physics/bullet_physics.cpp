@@ -60,7 +60,8 @@ Plan MakePlan(const RobotModel& model, const Environment& env, const WorldConfig
   plan.layout = MakeBodyLayout(model);
   const BodyLayout& layout = plan.layout;
   plan.T_body_bullet.assign(layout.bodies.size(), Eigen::Isometry3d::Identity());
-  for (size_t b = 1; b < layout.bodies.size(); ++b) plan.T_body_bullet[b] = layout.bodies[b].T_body_principal;
+  for (size_t b = 1; b < layout.bodies.size(); ++b)
+    plan.T_body_bullet[b] = layout.bodies[b].T_body_principal;
   for (size_t b = 1; b < layout.bodies.size(); ++b) {
     const Joint& j = model.joints[layout.bodies[b].joint];
     Dof d;
@@ -130,9 +131,10 @@ std::unique_ptr<Physics> MakePhysics(const RobotModel& model, const Plan& plan,
     btQuaternion rot_parent_to_this;
     ToBt(Eigen::Matrix3d(R_PC0.transpose())).getRotation(rot_parent_to_this);
     const btVector3 axis = ToBt(Eigen::Vector3d(Tc.linear().transpose() * j.axis.normalized()));
-    const btVector3 parent_com_to_pivot =
-        ToBt(Eigen::Vector3d(Tp.linear().transpose() * (b.T_parent_joint.translation() - Tp.translation())));
-    const btVector3 pivot_to_com = ToBt(Eigen::Vector3d(Tc.linear().transpose() * Tc.translation()));
+    const btVector3 parent_com_to_pivot = ToBt(Eigen::Vector3d(
+        Tp.linear().transpose() * (b.T_parent_joint.translation() - Tp.translation())));
+    const btVector3 pivot_to_com =
+        ToBt(Eigen::Vector3d(Tc.linear().transpose() * Tc.translation()));
     const btScalar mass = btScalar(std::max(b.mass, kMinBodyMass));
     if (j.type == JointType::kPrismatic) {
       mb.setupPrismatic(d, mass, inertia(b), b.parent - 1, rot_parent_to_this, axis,
@@ -157,7 +159,8 @@ std::unique_ptr<Physics> MakePhysics(const RobotModel& model, const Plan& plan,
     c->setUserIndex(kKindRobot);
     c->setUserIndex2(static_cast<int>(b));
     c->setActivationState(DISABLE_DEACTIVATION);  // checked every step, also in kinematic mode
-    p.world.addCollisionObject(c.get(), b == 0 ? kGroupBase : kGroupLink, b == 0 ? kMaskBase : kMaskLink);
+    p.world.addCollisionObject(c.get(), b == 0 ? kGroupBase : kGroupLink,
+                               b == 0 ? kMaskBase : kMaskLink);
     if (b == 0) {
       mb.setBaseCollider(c.get());
     } else {
@@ -171,8 +174,8 @@ std::unique_ptr<Physics> MakePhysics(const RobotModel& model, const Plan& plan,
   p.limits.resize(n);
   for (int d = 0; d < n; ++d) {
     if (!std::isfinite(dofs[d].lower) || !std::isfinite(dofs[d].upper)) continue;
-    p.limits[d] = std::make_unique<btMultiBodyJointLimitConstraint>(
-        &mb, d, btScalar(dofs[d].lower), btScalar(dofs[d].upper));
+    p.limits[d] = std::make_unique<btMultiBodyJointLimitConstraint>(&mb, d, btScalar(dofs[d].lower),
+                                                                    btScalar(dofs[d].upper));
     p.world.addMultiBodyConstraint(p.limits[d].get());
   }
 
@@ -201,12 +204,14 @@ std::unique_ptr<Physics> MakePhysics(const RobotModel& model, const Plan& plan,
     return body;
   };
   if (plan.table_shape) {
-    p.table = add_body(plan.table_shape, env.table.T_world_table(), false, kKindTable, 0, kGroupTable, kMaskTable);
+    p.table = add_body(plan.table_shape, env.table.T_world_table(), false, kKindTable, 0,
+                       kGroupTable, kMaskTable);
   }
   for (int k = 0; k < env.ObjectCount(); ++k) {
     const PlacedObject o = env.ObjectAt(k, 0);
-    p.objects.push_back(add_body(plan.object_shape[k], o.T_world_object, o.kind == ObjectKind::kOccluder,
-                                 kKindObject, k, kGroupObject, kMaskObject));
+    p.objects.push_back(add_body(plan.object_shape[k], o.T_world_object,
+                                 o.kind == ObjectKind::kOccluder, kKindObject, k, kGroupObject,
+                                 kMaskObject));
   }
   return physics;
 }

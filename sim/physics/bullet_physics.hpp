@@ -45,9 +45,9 @@ struct Plan {
   std::vector<int> dof_of_q;  ///< per q entry
 
   std::vector<std::unique_ptr<btCollisionShape>> owned_shapes;
-  std::vector<btCollisionShape*> body_shape;  ///< per body; null: no collision geometry
-  std::vector<std::vector<int>> child_link;   ///< per body: compound child -> URDF link
-  btCollisionShape* table_shape = nullptr;    ///< null: no table
+  std::vector<btCollisionShape*> body_shape;    ///< per body; null: no collision geometry
+  std::vector<std::vector<int>> child_link;     ///< per body: compound child -> URDF link
+  btCollisionShape* table_shape = nullptr;      ///< null: no table
   std::vector<btCollisionShape*> object_shape;  ///< per environment object k
 };
 
@@ -61,8 +61,8 @@ struct Physics {
   btMultiBodyConstraintSolver solver;
   btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
   std::unique_ptr<btMultiBody> multibody;
-  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  ///< per body; null: none
-  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;       ///< per Dof; dynamic mode
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;       ///< per body; null: none
+  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;            ///< per Dof; dynamic mode
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;  ///< per Dof; null: none
   std::unique_ptr<btRigidBody> table;
   std::vector<std::unique_ptr<btRigidBody>> objects;  ///< per environment object k

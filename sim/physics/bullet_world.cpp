@@ -3,7 +3,6 @@
 #include "sim/physics/bullet_physics.hpp"
 #include "sim/physics/bullet_shapes.hpp"
 
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -14,9 +13,9 @@
 
 namespace armsight::sim {
 
+using bullet::Dof;
 using bullet::ToBt;
 using bullet::ToEigen;
-using bullet::Dof;
 
 namespace {
 
@@ -33,7 +32,9 @@ constexpr double kLimitTolerance = 1e-9;  // rad or m a command may exceed a lim
 const std::vector<config::Field<WorldConfig>>& PhysicsFields() {
   using W = WorldConfig;
   static const std::vector<config::Field<W>> fields = {
-      config::Choice("mode", &W::kinematic, std::vector<std::pair<std::string, bool>>{{"kinematic", true}, {"dynamic", false}}),
+      config::Choice(
+          "mode", &W::kinematic,
+          std::vector<std::pair<std::string, bool>>{{"kinematic", true}, {"dynamic", false}}),
       config::Number("dt_s", &W::physics_dt, config::Range::Closed(1e-6, 1)),
   };
   return fields;
@@ -42,10 +43,11 @@ const std::vector<config::Field<WorldConfig>>& PhysicsFields() {
 void WorldConfig::ValidateOrThrow() const {
   config::Validate(*this, PhysicsFields(), "physics.");
   const config::Check c("physics.");
-  for (int i = 0; i < 3; ++i) c.InRange("gravity[" + std::to_string(i) + "]", gravity[i], config::Range::Finite());
+  for (int i = 0; i < 3; ++i)
+    c.InRange("gravity[" + std::to_string(i) + "]", gravity[i], config::Range::Finite());
   c.InRange("position_gain", position_gain, config::Range::AtLeast(0));
-  c.Require(position_gain * physics_dt < 2, "position_gain", "< 2 / dt_s = " + config::FormatNumber(2 / physics_dt) + " 1/s",
-            position_gain);
+  c.Require(position_gain * physics_dt < 2, "position_gain",
+            "< 2 / dt_s = " + config::FormatNumber(2 / physics_dt) + " 1/s", position_gain);
   c.InRange("solver_iterations", solver_iterations, config::Range::Closed(1, 10000));
   c.InRange("collision_margin", collision_margin, config::Range::Above(0));
   c.InRange("default_max_effort", default_max_effort, config::Range::Above(0));
@@ -90,7 +92,8 @@ void BulletWorld::Impl::CheckVector(const Eigen::VectorXd& v, const char* what) 
   for (int i = 0; i < v.size(); ++i) {
     if (!std::isfinite(v[i])) {
       throw std::invalid_argument(std::string(what) + "[" + std::to_string(i) + "] (" +
-                                  model.JointName(i) + "): expected a finite value, got " + Num(v[i]));
+                                  model.JointName(i) + "): expected a finite value, got " +
+                                  Num(v[i]));
     }
   }
 }
@@ -157,10 +160,13 @@ int BulletWorld::Impl::ContactId(const btCollisionObject* o, int child) const {
     case bullet::kKindRobot: {
       const int b = o->getUserIndex2();
       const auto& links = plan.child_link[b];
-      return child >= 0 && child < static_cast<int>(links.size()) ? links[child] : plan.layout.bodies[b].link;
+      return child >= 0 && child < static_cast<int>(links.size()) ? links[child]
+                                                                  : plan.layout.bodies[b].link;
     }
-    case bullet::kKindTable: return n;
-    default: return n + 1 + o->getUserIndex2();
+    case bullet::kKindTable:
+      return n;
+    default:
+      return n + 1 + o->getUserIndex2();
   }
 }
 
@@ -187,7 +193,8 @@ void BulletWorld::Impl::CollectContacts(double t) {
       const double depth = -pt.getDistance();
       if (depth <= e.depth_m) continue;
       e.depth_m = depth;
-      e.position_world = 0.5 * (ToEigen(pt.getPositionWorldOnA()) + ToEigen(pt.getPositionWorldOnB()));
+      e.position_world =
+          0.5 * (ToEigen(pt.getPositionWorldOnA()) + ToEigen(pt.getPositionWorldOnB()));
     }
   }
   std::set<std::pair<int, int>> now;
@@ -216,8 +223,9 @@ BulletWorld::BulletWorld(const RobotModel& model, const Environment& environment
     if (model.FindLink(name) >= 0) {
       const bool obstacle = k < static_cast<int>(environment.obstacles.size());
       const int i = obstacle ? k : k - static_cast<int>(environment.obstacles.size());
-      throw std::invalid_argument(std::string("environment.") + (obstacle ? "obstacles" : "occluders") +
-                                  "[" + std::to_string(i) + "].name: expected a name that is not a robot link, got \"" +
+      throw std::invalid_argument(std::string("environment.") +
+                                  (obstacle ? "obstacles" : "occluders") + "[" + std::to_string(i) +
+                                  "].name: expected a name that is not a robot link, got \"" +
                                   name + "\"");
     }
   }
@@ -226,7 +234,9 @@ BulletWorld::BulletWorld(const RobotModel& model, const Environment& environment
   m.env = environment;
   m.cfg = config;
   m.plan = bullet::MakePlan(model, environment, config);
-  Reset(Eigen::VectorXd::Zero(model.dof()).cwiseMax(model.LowerLimits()).cwiseMin(model.UpperLimits()));
+  Reset(Eigen::VectorXd::Zero(model.dof())
+            .cwiseMax(model.LowerLimits())
+            .cwiseMin(model.UpperLimits()));
 }
 
 BulletWorld::~BulletWorld() = default;
@@ -282,7 +292,8 @@ void BulletWorld::Step(const Eigen::VectorXd& q_cmd, const Eigen::VectorXd& qd_c
     const Dof& dof = m.plan.dofs[d];
     const Joint& j = m.model.joints[dof.joint];
     const double target = std::clamp(m.DofValue(static_cast<int>(d), q_cmd), dof.lower, dof.upper);
-    const double ff = j.q_index >= 0 ? qd_cmd[j.q_index] : j.mimic_multiplier * qd_cmd[j.mimic_q_index];
+    const double ff =
+        j.q_index >= 0 ? qd_cmd[j.q_index] : j.mimic_multiplier * qd_cmd[j.mimic_q_index];
     // (q_cmd, qd_cmd) is the reference at the end of the step; the P term acts on the error at
     // its start (reference extrapolated back by dt), which makes a ramp track without lag or
     // lead (Bullet integrates q += dt v with the new velocity).
@@ -363,7 +374,8 @@ LinkPoses BulletWorld::BulletLinkPosesWorld() const {
       T_world_bullet.setBasis(mb.localFrameToWorld(b - 1, btMatrix3x3::getIdentity()));
       T_world_bullet.setOrigin(mb.localPosToWorld(b - 1, btVector3(0, 0, 0)));
     }
-    out[l] = ToEigen(T_world_bullet) * m.plan.T_body_bullet[b].inverse() * m.plan.layout.T_body_link[l];
+    out[l] =
+        ToEigen(T_world_bullet) * m.plan.T_body_bullet[b].inverse() * m.plan.layout.T_body_link[l];
   }
   return out;
 }

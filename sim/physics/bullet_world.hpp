@@ -110,8 +110,8 @@ class BulletWorld {
   /// limits stop the joint). Kinematic mode: q += clamped qd_cmd dt, stopped at the limits.
   void StepVelocity(const Eigen::VectorXd& qd_cmd);
 
-  double time() const;  ///< s since Reset
-  long steps() const;   ///< physics steps since Reset
+  double time() const;                      ///< s since Reset
+  long steps() const;                       ///< physics steps since Reset
   Eigen::VectorXd JointPositions() const;   ///< rad or m, ordered as model.q_joints
   Eigen::VectorXd JointVelocities() const;  ///< rad/s or m/s
   /// N m or N applied by each joint's motor in the last step (|tau| <= effort); zero in

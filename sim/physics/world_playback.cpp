@@ -6,16 +6,19 @@
 namespace armsight::sim {
 
 WorldPlayback::WorldPlayback(const RobotModel& robot, const Environment& env,
-                             std::shared_ptr<const Trajectory> trajectory, const WorldConfig& config)
-    : WorldPlayback(robot, env,
-                    [trajectory = std::move(trajectory)](double t) { return JointTarget{trajectory->Position(t), trajectory->Velocity(t)}; },
-                    config) {}
+                             std::shared_ptr<const Trajectory> trajectory,
+                             const WorldConfig& config)
+    : WorldPlayback(
+          robot, env,
+          [trajectory = std::move(trajectory)](double t) {
+            return JointTarget{trajectory->Position(t), trajectory->Velocity(t)};
+          },
+          config) {}
 
-WorldPlayback::WorldPlayback(const RobotModel& robot, const Environment& env, ReferenceFn reference, const WorldConfig& config)
-    : reference_(std::move(reference)),
-      world_(std::make_unique<BulletWorld>(robot, env, config)),
-      kinematic_(config.kinematic),
-      dt_(config.physics_dt) {
+WorldPlayback::WorldPlayback(const RobotModel& robot, const Environment& env, ReferenceFn reference,
+                             const WorldConfig& config)
+    : reference_(std::move(reference)), world_(std::make_unique<BulletWorld>(robot, env, config)),
+      kinematic_(config.kinematic), dt_(config.physics_dt) {
   world_->Reset(reference_(0).q);
   curr_ = {0.0, world_->JointPositions(), world_->JointVelocities()};
   prev_ = curr_;
@@ -23,8 +26,8 @@ WorldPlayback::WorldPlayback(const RobotModel& robot, const Environment& env, Re
 
 JointState WorldPlayback::AdvanceTo(double t) {
   if (t < last_t_ - 1e-12) {
-    throw std::invalid_argument("WorldPlayback: time must not go back (" + std::to_string(t) + " s after " +
-                                std::to_string(last_t_) + " s)");
+    throw std::invalid_argument("WorldPlayback: time must not go back (" + std::to_string(t) +
+                                " s after " + std::to_string(last_t_) + " s)");
   }
   last_t_ = t;
   while (curr_.time < t - 1e-12) {

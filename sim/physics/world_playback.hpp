@@ -17,7 +17,8 @@ struct JointState {
 };
 
 /// The reference the robot's joint servo follows: position (rad) and velocity (rad/s) at sim time
-/// t. A trajectory is one; a controller streaming references (harness/pipeline/sim_robot.hpp) another.
+/// t. A trajectory is one; a controller streaming references (harness/pipeline/sim_robot.hpp)
+/// another.
 struct JointTarget {
   Eigen::VectorXd q, qd;
 };
@@ -26,11 +27,12 @@ using ReferenceFn = std::function<JointTarget(double t)>;
 class WorldPlayback {
  public:
   /// Resets the world to the trajectory's start.
-  WorldPlayback(const RobotModel& robot, const Environment& env, std::shared_ptr<const Trajectory> trajectory,
-                const WorldConfig& config);
+  WorldPlayback(const RobotModel& robot, const Environment& env,
+                std::shared_ptr<const Trajectory> trajectory, const WorldConfig& config);
   /// Resets the world to reference(0) and follows `reference` (called with every physics step's
   /// end time, and with t in kinematic mode; it must stay within the joint limits).
-  WorldPlayback(const RobotModel& robot, const Environment& env, ReferenceFn reference, const WorldConfig& config);
+  WorldPlayback(const RobotModel& robot, const Environment& env, ReferenceFn reference,
+                const WorldConfig& config);
   /// Steps the world (physics_dt at a time, commanding the reference's position and velocity)
   /// up to sim time `t` and returns the joint state there: the commanded one exactly in
   /// kinematic mode; in dynamic mode linearly interpolated between the two physics steps around

@@ -26,10 +26,22 @@ void LoadProjection(const CameraIntrinsics& K, double n, double f) {
   const double W = K.width, H = K.height;
   // Column-major 4x4. x_ndc = 2(u + 0.5)/W - 1 with u = fx X/Z + cx, and likewise for y with
   // window row H - v - 0.5 (see docs in renderer.hpp); eye = (X, -Y, -Z).
-  const double m[16] = {2 * K.fx / W, 0, 0, 0,
-                        0, 2 * K.fy / H, 0, 0,
-                        (W - 2 * (K.cx + 0.5)) / W, -(H - 2 * (K.cy + 0.5)) / H, -(f + n) / (f - n), -1,
-                        0, 0, -2 * f * n / (f - n), 0};
+  const double m[16] = {2 * K.fx / W,
+                        0,
+                        0,
+                        0,
+                        0,
+                        2 * K.fy / H,
+                        0,
+                        0,
+                        (W - 2 * (K.cx + 0.5)) / W,
+                        -(H - 2 * (K.cy + 0.5)) / H,
+                        -(f + n) / (f - n),
+                        -1,
+                        0,
+                        0,
+                        -2 * f * n / (f - n),
+                        0};
   glMatrixMode(GL_PROJECTION);
   glLoadMatrixd(m);
 }
@@ -65,21 +77,23 @@ struct Renderer::Impl {
   };
   std::vector<Cached> lists;
   std::vector<std::vector<Eigen::Vector3d>> vertices;  // per object, camera frame (reused)
-  std::vector<TriCache> triangles;                      // per object, camera frame (reused)
-  std::vector<TriGrid> grids;                           // per object, built when a ray needs it
-  std::uint32_t render = 0;                             // stamps the triangles filled this render
-  std::vector<int> span_lo, span_hi;                    // per buffer row: the drawn columns (reused)
-  std::vector<Eigen::Vector2i> lookup_rows;             // distorted: per output row, its lookup rows
-  std::uint64_t map_version = 0, lookup_map = 0;        // undistort maps built; the one lookup_rows is for
+  std::vector<TriCache> triangles;                     // per object, camera frame (reused)
+  std::vector<TriGrid> grids;                          // per object, built when a ray needs it
+  std::uint32_t render = 0;                            // stamps the triangles filled this render
+  std::vector<int> span_lo, span_hi;                   // per buffer row: the drawn columns (reused)
+  std::vector<Eigen::Vector2i> lookup_rows;            // distorted: per output row, its lookup rows
+  std::uint64_t map_version = 0,
+                lookup_map = 0;  // undistort maps built; the one lookup_rows is for
   // Undistorted normalised coordinates of every output pixel, for the last distorted intrinsics.
   CameraIntrinsics map_K;
   std::vector<Eigen::Vector2d> undistorted;
   ViewPool views;  // the views handed back (Renderer::Recycle)
   const std::vector<Eigen::Vector2d>& UndistortMap(const CameraIntrinsics& K) {
     const auto same = [](const CameraIntrinsics& a, const CameraIntrinsics& b) {
-      return a.width == b.width && a.height == b.height && a.fx == b.fx && a.fy == b.fy && a.cx == b.cx &&
-             a.cy == b.cy && a.distortion.k1 == b.distortion.k1 && a.distortion.k2 == b.distortion.k2 &&
-             a.distortion.k3 == b.distortion.k3 && a.distortion.p1 == b.distortion.p1 && a.distortion.p2 == b.distortion.p2;
+      return a.width == b.width && a.height == b.height && a.fx == b.fx && a.fy == b.fy &&
+             a.cx == b.cx && a.cy == b.cy && a.distortion.k1 == b.distortion.k1 &&
+             a.distortion.k2 == b.distortion.k2 && a.distortion.k3 == b.distortion.k3 &&
+             a.distortion.p1 == b.distortion.p1 && a.distortion.p2 == b.distortion.p2;
     };
     if (undistorted.empty() || !same(K, map_K)) {
       map_K = K;
@@ -106,7 +120,13 @@ struct Renderer::Impl {
     }
   }
   static OSMesaContext Create(OSMesaContext share) {
-    const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0};
+    const int attribs[] = {OSMESA_FORMAT,
+                           OSMESA_RGBA,
+                           OSMESA_DEPTH_BITS,
+                           24,
+                           OSMESA_PROFILE,
+                           OSMESA_COMPAT_PROFILE,
+                           0};
     OSMesaContext ctx = OSMesaCreateContextAttribs(attribs, share);
     if (ctx == nullptr) throw std::runtime_error("OSMesa: cannot create an off-screen context");
     return ctx;
@@ -119,8 +139,10 @@ struct Renderer::Impl {
     }
     if (s == nullptr && surfaces.front().width == 0) s = &surfaces.front();  // the first render
     if (s == nullptr) {
-      if (surfaces.size() == kMaxSurfaces) {  // the least recently used, never the first (it owns the lists)
-        s = &*std::min_element(surfaces.begin() + 1, surfaces.end(), [](const Surface& a, const Surface& b) { return a.used < b.used; });
+      if (surfaces.size() ==
+          kMaxSurfaces) {  // the least recently used, never the first (it owns the lists)
+        s = &*std::min_element(surfaces.begin() + 1, surfaces.end(),
+                               [](const Surface& a, const Surface& b) { return a.used < b.used; });
         OSMesaDestroyContext(s->ctx);
         *s = Surface{};
       } else {
@@ -166,8 +188,8 @@ struct Renderer::Impl {
 
   /// Draws every object's triangles with their colour codes (object, triangle) into a surface
   /// of R's size: the rasteriser's answer to which triangle each pixel centre sees.
-  void Rasterise(const Scene& scene, const CameraIntrinsics& R, const Eigen::Isometry3d& T_camera_world, double near_m,
-                 double far_m) {
+  void Rasterise(const Scene& scene, const CameraIntrinsics& R,
+                 const Eigen::Isometry3d& T_camera_world, double near_m, double far_m) {
     MakeCurrent(R.width, R.height);
     glViewport(0, 0, R.width, R.height);
     glDisable(GL_LIGHTING);
@@ -220,14 +242,16 @@ struct Renderer::Impl {
 
   /// Distorted: per output row, the lookup rows its pixels fall on (as Render's loop computes
   /// them); R follows from K, so it is kept while the undistort map is.
-  void UpdateLookupRows(const CameraIntrinsics& K, const CameraIntrinsics& R, const std::vector<Eigen::Vector2d>& map) {
+  void UpdateLookupRows(const CameraIntrinsics& K, const CameraIntrinsics& R,
+                        const std::vector<Eigen::Vector2d>& map) {
     if (lookup_map == map_version) return;
     lookup_map = map_version;
     lookup_rows.resize(static_cast<size_t>(K.height));
     for (int v = 0; v < K.height; ++v) {
       Eigen::Vector2i rows(R.height, -1);
       for (int u = 0; u < K.width; ++u) {
-        const int rv = static_cast<int>(std::lround(R.fy * map[static_cast<size_t>(v) * K.width + u].y() + R.cy));
+        const int rv = static_cast<int>(
+            std::lround(R.fy * map[static_cast<size_t>(v) * K.width + u].y() + R.cy));
         rows[0] = std::min(rows[0], rv);
         rows[1] = std::max(rows[1], rv);
       }
@@ -287,8 +311,8 @@ struct Renderer::Impl {
   /// Pinhole: the triangle the rasteriser saw at this very pixel centre (checked against the
   /// exact ray). Distorted: the lookup pixel's ray differs slightly from this pixel's, so the
   /// nearest of the triangles seen in the 3x3 lookup neighbourhood that the ray hits.
-  Hit NeighbourhoodHit(const Scene& scene, const CameraIntrinsics& R, int ru, int rv, const Eigen::Vector3d& ray,
-                       bool distorted, double tol_rad) {
+  Hit NeighbourhoodHit(const Scene& scene, const CameraIntrinsics& R, int ru, int rv,
+                       const Eigen::Vector3d& ray, bool distorted, double tol_rad) {
     Hit best;
     bool uniform = !distorted;  // pinhole: only the centre matters
     if (distorted && ru > 0 && rv > 0 && ru + 1 < R.width && rv + 1 < R.height) {
@@ -296,7 +320,8 @@ struct Renderer::Impl {
       const std::uint32_t* row = buffer().data() + static_cast<size_t>(rv) * R.width + ru;
       const std::uint32_t c = row[0];
       uniform = c != 0 && row[-1] == c && row[1] == c && row[-R.width] == c && row[R.width] == c &&
-                row[-R.width - 1] == c && row[-R.width + 1] == c && row[R.width - 1] == c && row[R.width + 1] == c;
+                row[-R.width - 1] == c && row[-R.width + 1] == c && row[R.width - 1] == c &&
+                row[R.width + 1] == c;
     }
     for (int dv = 0; dv <= 2 && !best.exact_centre; ++dv) {
       for (int du = 0; du <= 2; ++du) {
@@ -308,7 +333,8 @@ struct Renderer::Impl {
         const std::uint32_t object = code >> 24;
         if (object == 0) continue;
         const SceneObject& so = scene.objects[object - 1];
-        const Tri& T = triangles[object - 1].Get(*so.mesh, vertices[object - 1], code & 0xffffff, render);
+        const Tri& T =
+            triangles[object - 1].Get(*so.mesh, vertices[object - 1], code & 0xffffff, render);
         const Hit h = IntersectSeen(so, T, ray, tol_rad);
         if (!h.inside || !(h.z > 0)) continue;
         if (ou == 0 && ov == 0 && uniform) {  // the rasteriser's own answer
@@ -324,8 +350,8 @@ struct Renderer::Impl {
 
   /// When no neighbour's triangle holds the ray (thin facets can slip between the lookup
   /// pixels' centres): the ray cast against the meshes of the objects seen around (ru, rv).
-  Hit CastAround(const Scene& scene, const CameraIntrinsics& R, int ru, int rv, const Eigen::Vector2d& xy,
-                 const Eigen::Vector3d& ray) {
+  Hit CastAround(const Scene& scene, const CameraIntrinsics& R, int ru, int rv,
+                 const Eigen::Vector2d& xy, const Eigen::Vector3d& ray) {
     Hit best;
     std::uint32_t tried[9];
     int n_tried = 0;
@@ -339,7 +365,8 @@ struct Renderer::Impl {
         TriGrid& grid = grids[object - 1];
         if (grid.render != render) grid.Build(*so.mesh, vertices[object - 1], R, render);
         for (std::uint32_t t : grid.Candidates(xy.x(), xy.y())) {
-          const Hit h = IntersectSeen(so, triangles[object - 1].Get(*so.mesh, vertices[object - 1], t, render), ray, 0.0);
+          const Hit h = IntersectSeen(
+              so, triangles[object - 1].Get(*so.mesh, vertices[object - 1], t, render), ray, 0.0);
           if (h.inside && h.z > 0 && (!best.inside || h.z < best.z)) best = h;
         }
       }
@@ -368,18 +395,24 @@ void CheckScene(const Scene& scene) {
 }
 
 /// The pinhole image the rasteriser draws: K itself, or with distortion one wide enough to cover
-/// every distorted pixel's ray, at twice the resolution (each output pixel's ray is looked up in it).
+/// every distorted pixel's ray, at twice the resolution (each output pixel's ray is looked up in
+/// it).
 CameraIntrinsics LookupIntrinsics(const CameraIntrinsics& K) {
   CameraIntrinsics R = K;
   R.distortion = Distortion{};
   if (K.distortion.IsZero()) return R;
   double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
   for (int i = 0; i <= 64; ++i) {
-    for (const auto& uv : {Eigen::Vector2d(i * (K.width - 1) / 64.0, 0), Eigen::Vector2d(i * (K.width - 1) / 64.0, K.height - 1),
-                           Eigen::Vector2d(0, i * (K.height - 1) / 64.0), Eigen::Vector2d(K.width - 1, i * (K.height - 1) / 64.0)}) {
-      const Eigen::Vector2d xy = Undistort(K.distortion, {(uv.x() - K.cx) / K.fx, (uv.y() - K.cy) / K.fy});
-      x0 = std::min(x0, xy.x()); x1 = std::max(x1, xy.x());
-      y0 = std::min(y0, xy.y()); y1 = std::max(y1, xy.y());
+    for (const auto& uv : {Eigen::Vector2d(i * (K.width - 1) / 64.0, 0),
+                           Eigen::Vector2d(i * (K.width - 1) / 64.0, K.height - 1),
+                           Eigen::Vector2d(0, i * (K.height - 1) / 64.0),
+                           Eigen::Vector2d(K.width - 1, i * (K.height - 1) / 64.0)}) {
+      const Eigen::Vector2d xy =
+          Undistort(K.distortion, {(uv.x() - K.cx) / K.fx, (uv.y() - K.cy) / K.fy});
+      x0 = std::min(x0, xy.x());
+      x1 = std::max(x1, xy.x());
+      y0 = std::min(y0, xy.y());
+      y1 = std::max(y1, xy.y());
     }
   }
   // Rendered at twice the resolution, so that thin features between output rays are seen.
@@ -413,7 +446,9 @@ DepthView Renderer::Render(const Scene& scene, const CameraIntrinsics& K,
   const std::vector<Eigen::Vector2d>* undistorted = distorted ? &impl_->UndistortMap(K) : nullptr;
   if (distorted) impl_->UpdateLookupRows(K, R, *undistorted);
   impl_->MeasureSpans(R.width, R.height);
-  const double tol_rad = 0.01 / std::min(R.fx, R.fy);  // a rasterised pixel centre may lie 0.01 px outside its triangle
+  const double tol_rad =
+      0.01 /
+      std::min(R.fx, R.fy);  // a rasterised pixel centre may lie 0.01 px outside its triangle
   for (int v = 0; v < K.height; ++v) {
     int u_begin = 0, u_end = K.width;
     if (!distorted) {  // the output pixel is the lookup pixel: walk only the reachable columns

@@ -25,8 +25,8 @@ class Renderer {
   /// `near_m` or beyond `far_m` are not seen. Throws std::invalid_argument for invalid
   /// intrinsics or a scene with more than 255 objects / 2^24 triangles per object.
   DepthView Render(const Scene& scene, const CameraIntrinsics& K,
-                   const Eigen::Isometry3d& T_world_camera, double time = 0,
-                   double near_m = 0.05, double far_m = 20.0);
+                   const Eigen::Isometry3d& T_world_camera, double time = 0, double near_m = 0.05,
+                   double far_m = 20.0);
 
   /// Hands back a view that Render returned, unmodified, once it is no longer needed. A later
   /// Render of the same image size fills it instead of allocating a new one; only the pixels it

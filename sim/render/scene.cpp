@@ -14,9 +14,10 @@ void Scene::AddRobot(const RobotModel& robot, float albedo) {
   }
 }
 
-void Scene::SetRobotPoses(const RobotModel& robot,
-                          const std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>>& T_base_link,
-                          const Eigen::Isometry3d& T_world_base) {
+void Scene::SetRobotPoses(
+    const RobotModel& robot,
+    const std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>>& T_base_link,
+    const Eigen::Isometry3d& T_world_base) {
   for (auto& o : objects) {
     if (o.label < kFirstLinkLabel || o.label >= kFirstObstacleLabel) continue;
     const size_t link = o.label - kFirstLinkLabel;

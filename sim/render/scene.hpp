@@ -35,7 +35,9 @@ struct Scene {
   /// Adds every link of `robot` that has visual geometry, labelled kFirstLinkLabel + link index.
   void AddRobot(const RobotModel& robot, float albedo = 0.6f);
   /// Sets the robot link poses from ForwardKinematics output, world = T_world_base * base frame.
-  void SetRobotPoses(const RobotModel& robot, const std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>>& T_base_link,
+  void SetRobotPoses(const RobotModel& robot,
+                     const std::vector<Eigen::Isometry3d,
+                                       Eigen::aligned_allocator<Eigen::Isometry3d>>& T_base_link,
                      const Eigen::Isometry3d& T_world_base = Eigen::Isometry3d::Identity());
   /// The object with this label, or nullptr.
   const SceneObject* FindLabel(std::uint16_t label) const;

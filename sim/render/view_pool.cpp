@@ -24,8 +24,8 @@ void ViewPool::Give(DepthView&& view) {
   const int w = std::max(view.intrinsics.width, 0);
   const size_t h = static_cast<size_t>(std::max(view.intrinsics.height, 0));
   const size_t n = static_cast<size_t>(w) * h;
-  if (view.hit_span.size() != h || view.depth.size() != n || view.normal.size() != n || view.label.size() != n ||
-      view.albedo.size() != n) {
+  if (view.hit_span.size() != h || view.depth.size() != n || view.normal.size() != n ||
+      view.label.size() != n || view.albedo.size() != n) {
     return;  // not as a renderer made it
   }
   for (size_t v = 0; v < h; ++v) {

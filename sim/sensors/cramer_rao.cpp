@@ -14,7 +14,8 @@
 
 namespace armsight::sim {
 
-double PixelDepthSigma(const SensorModel& s, double focal_px, double z, double range, double theta, double albedo) {
+double PixelDepthSigma(const SensorModel& s, double focal_px, double z, double range, double theta,
+                       double albedo) {
   switch (s.type) {
     case SensorType::kIdeal:
       return 0;
@@ -27,8 +28,9 @@ double PixelDepthSigma(const SensorModel& s, double focal_px, double z, double r
       // (the model adds sigma^2 - q^2/12 before quantising), else the quantisation's alone.
       double var_d = q2_12;
       if (p.noise) {
-        const double sigma_d = (p.noise_model == StructuredLightNoise::kDisparity ? p.disparity_sigma_px
-                                                                                   : NguyenAxialSigma(p, z, theta) * fB / (z * z)) *
+        const double sigma_d = (p.noise_model == StructuredLightNoise::kDisparity
+                                    ? p.disparity_sigma_px
+                                    : NguyenAxialSigma(p, z, theta) * fB / (z * z)) *
                                p.noise_scale;
         var_d = std::max(var_d, sigma_d * sigma_d);
       }
@@ -80,10 +82,13 @@ Eigen::VectorXd BoundOf(const Eigen::MatrixXd& fisher) {
 
 }  // namespace
 
-JointBound JointCramerRao(const RobotModel& robot, const Eigen::VectorXd& q, const Eigen::Isometry3d& T_world_base,
+JointBound JointCramerRao(const RobotModel& robot, const Eigen::VectorXd& q,
+                          const Eigen::Isometry3d& T_world_base,
                           const std::vector<BoundView>& views) {
   const int dof = robot.dof();
-  if (q.size() != dof) throw std::invalid_argument("JointCramerRao: q has " + std::to_string(q.size()) + " values, the robot " + std::to_string(dof) + " joints");
+  if (q.size() != dof)
+    throw std::invalid_argument("JointCramerRao: q has " + std::to_string(q.size()) +
+                                " values, the robot " + std::to_string(dof) + " joints");
   const LinkPoses poses = ForwardKinematics(robot, q);
   JointBound b;
   b.fisher = Eigen::MatrixXd::Zero(dof, dof);
@@ -91,11 +96,13 @@ JointBound JointCramerRao(const RobotModel& robot, const Eigen::VectorXd& q, con
   bool any_returned = false;
   const int links = static_cast<int>(robot.links.size());
   for (const BoundView& bv : views) {
-    if (bv.truth == nullptr || bv.sensor == nullptr) throw std::invalid_argument("JointCramerRao: a view without its truth or sensor");
+    if (bv.truth == nullptr || bv.sensor == nullptr)
+      throw std::invalid_argument("JointCramerRao: a view without its truth or sensor");
     const DepthView& v = *bv.truth;
     if (bv.returned != nullptr && bv.returned->size() != v.depth.size()) {
-      throw std::invalid_argument("JointCramerRao: a view's returned depth has " + std::to_string(bv.returned->size()) +
-                                  " pixels, its truth " + std::to_string(v.depth.size()));
+      throw std::invalid_argument("JointCramerRao: a view's returned depth has " +
+                                  std::to_string(bv.returned->size()) + " pixels, its truth " +
+                                  std::to_string(v.depth.size()));
     }
     any_returned = any_returned || bv.returned != nullptr;
     const detail::PixelRays rays(v.intrinsics);
@@ -106,7 +113,8 @@ JointBound JointCramerRao(const RobotModel& robot, const Eigen::VectorXd& q, con
       for (int x = 0; x < v.width(); ++x) {
         const size_t i = v.Index(x, y);
         const int link = static_cast<int>(v.label[i]) - kFirstLinkLabel;
-        if (!(v.depth[i] > 0) || v.label[i] >= kFirstObstacleLabel || link < 0 || link >= links) continue;
+        if (!(v.depth[i] > 0) || v.label[i] >= kFirstObstacleLabel || link < 0 || link >= links)
+          continue;
         const Eigen::Vector3d d = rays.Ray(x, y);  // z = 1
         const Eigen::Vector3d n = v.normal[i].cast<double>();
         const double z = v.depth[i];
@@ -114,7 +122,8 @@ JointBound JointCramerRao(const RobotModel& robot, const Eigen::VectorXd& q, con
         if (std::abs(nd) < 1e-9) continue;  // grazing: no depth to speak of
         const double cos_theta = std::min(1.0, std::abs(nd) / d.norm());
         const double theta = std::acos(cos_theta);
-        const double sigma = PixelDepthSigma(*bv.sensor, focal, z, z * d.norm(), theta, v.albedo[i]);
+        const double sigma =
+            PixelDepthSigma(*bv.sensor, focal, z, z * d.norm(), theta, v.albedo[i]);
         const double w = PixelReturnProbability(*bv.sensor, theta, v.albedo[i]);
         const bool returned = bv.returned != nullptr && (*bv.returned)[i] > 0;  // false for NaN
         if (!(w > 0) && !returned) continue;

@@ -39,8 +39,8 @@ namespace armsight::sim {
 /// sigma_d / (f B) with the published disparity sigma (or Nguyen et al.'s axial sigma), at least
 /// the quantisation's; ToF: TofSigma at the unmixed amplitude albedo cos(theta) / r^2. 0 for the
 /// ideal sensor and for a model with its noise switched off and no quantisation.
-double PixelDepthSigma(const SensorModel& sensor, double focal_px, double z_m, double range_m, double theta_rad,
-                       double albedo);
+double PixelDepthSigma(const SensorModel& sensor, double focal_px, double z_m, double range_m,
+                       double theta_rad, double albedo);
 
 /// The probability that the pixel returns a depth (the random dropouts the model applies).
 double PixelReturnProbability(const SensorModel& sensor, double theta_rad, double albedo);
@@ -61,9 +61,9 @@ struct JointBound {
   /// Per joint (model.q_joints order): the bound's standard deviation, rad (revolute) or m;
   /// +inf where the views do not observe the joint; 0 for noise-free views.
   Eigen::VectorXd sigma;
-  Eigen::MatrixXd fisher;  ///< (2), 1/rad^2
-  long pixels = 0;         ///< robot pixels that contributed
-  bool noise_free = false; ///< some view saw the robot without noise: no bound (sigma 0)
+  Eigen::MatrixXd fisher;   ///< (2), 1/rad^2
+  long pixels = 0;          ///< robot pixels that contributed
+  bool noise_free = false;  ///< some view saw the robot without noise: no bound (sigma 0)
   /// Where some view has BoundView::returned: the bound over the robot pixels that returned a
   /// depth (views without `returned` add nothing to it), as `sigma` (size 0 otherwise), and the
   /// number of those pixels.
@@ -73,7 +73,8 @@ struct JointBound {
 
 /// (1)-(2) for `robot` at joint state `q`, its base at T_world_base. Pixels whose label is not a
 /// robot link (sim::kFirstLinkLabel + link index) are skipped.
-JointBound JointCramerRao(const RobotModel& robot, const Eigen::VectorXd& q, const Eigen::Isometry3d& T_world_base,
+JointBound JointCramerRao(const RobotModel& robot, const Eigen::VectorXd& q,
+                          const Eigen::Isometry3d& T_world_base,
                           const std::vector<BoundView>& views);
 
 }  // namespace armsight::sim

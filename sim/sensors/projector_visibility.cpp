@@ -14,7 +14,8 @@ ProjectorSight SeenFrom(const DepthView& projector, const Eigen::Vector3d& p, do
   if (!(p.z() > 0)) return ProjectorSight::kOutside;
   const CameraIntrinsics& K = projector.intrinsics;
   // Undistorted, Project's distortion is the identity, exactly: skip its call.
-  const Eigen::Vector2d uv = K.distortion.IsZero() ? Eigen::Vector2d(K.fx * (p.x() / p.z()) + K.cx, K.fy * (p.y() / p.z()) + K.cy)
+  const Eigen::Vector2d uv = K.distortion.IsZero() ? Eigen::Vector2d(K.fx * (p.x() / p.z()) + K.cx,
+                                                                     K.fy * (p.y() / p.z()) + K.cy)
                                                    : Project(K, p);
   if (!(uv.x() >= -0.5 && uv.x() < K.width - 0.5 && uv.y() >= -0.5 && uv.y() < K.height - 0.5))
     return ProjectorSight::kOutside;

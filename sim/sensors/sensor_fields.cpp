@@ -39,10 +39,12 @@ const std::vector<config::Field<StructuredLightParams>>& StructuredLightFields()
       config::Number("albedo_full_drop", &P::albedo_full_drop, Range::Closed(0, 1)),
       config::Number("albedo_no_drop", &P::albedo_no_drop, Range::Closed(0, 1)),
       config::Flag("interference", &P::interference),
-      config::Number("interference_drop_probability", &P::interference_drop_probability, Range::Closed(0, 1)),
+      config::Number("interference_drop_probability", &P::interference_drop_probability,
+                     Range::Closed(0, 1)),
       config::Integer("exposure_samples", &P::exposure_samples, Range::Closed(1, 64)),
       config::Number("exposure_s", &P::exposure_s, non_negative),
-      config::Number("motion_disparity_tolerance_px", &P::motion_disparity_tolerance_px, non_negative),
+      config::Number("motion_disparity_tolerance_px", &P::motion_disparity_tolerance_px,
+                     non_negative),
   };
   return fields;
 }

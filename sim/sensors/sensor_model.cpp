@@ -58,20 +58,21 @@ CameraIntrinsics SupersampledIntrinsics(const CameraIntrinsics& K, int s) {
 namespace {
 
 void CheckView(const DepthView* view, const std::string& name, int width, int height) {
-  if (view == nullptr) throw std::invalid_argument("SimulateDepth: " + name + ": expected a view, got null");
+  if (view == nullptr)
+    throw std::invalid_argument("SimulateDepth: " + name + ": expected a view, got null");
   if (view->width() != width || view->height() != height)
-    throw std::invalid_argument("SimulateDepth: " + name + ": expected " + std::to_string(width) + "x" +
-                                std::to_string(height) + ", got " + std::to_string(view->width()) +
-                                "x" + std::to_string(view->height()));
+    throw std::invalid_argument("SimulateDepth: " + name + ": expected " + std::to_string(width) +
+                                "x" + std::to_string(height) + ", got " +
+                                std::to_string(view->width()) + "x" +
+                                std::to_string(view->height()));
   const size_t n = static_cast<size_t>(view->width()) * view->height();
   if (view->depth.size() != n || view->normal.size() != n || view->label.size() != n ||
       view->albedo.size() != n)
-    throw std::invalid_argument("SimulateDepth: " + name + ": expected images of " +
-                                std::to_string(n) + " pixels, got depth " +
-                                std::to_string(view->depth.size()) + ", normal " +
-                                std::to_string(view->normal.size()) + ", label " +
-                                std::to_string(view->label.size()) + ", albedo " +
-                                std::to_string(view->albedo.size()));
+    throw std::invalid_argument(
+        "SimulateDepth: " + name + ": expected images of " + std::to_string(n) +
+        " pixels, got depth " + std::to_string(view->depth.size()) + ", normal " +
+        std::to_string(view->normal.size()) + ", label " + std::to_string(view->label.size()) +
+        ", albedo " + std::to_string(view->albedo.size()));
 }
 
 void CheckInputs(const SensorModel& model, const CameraIntrinsics& output, const SensorInputs& in) {
@@ -87,10 +88,9 @@ void CheckInputs(const SensorModel& model, const CameraIntrinsics& output, const
   const StructuredLightParams& p = model.structured_light;
   if (p.shadows) {
     if (in.projector.size() != in.exposure.size())
-      throw std::invalid_argument("SimulateDepth: inputs.projector: expected " +
-                                  std::to_string(in.exposure.size()) +
-                                  " views (one per exposure view), got " +
-                                  std::to_string(in.projector.size()));
+      throw std::invalid_argument(
+          "SimulateDepth: inputs.projector: expected " + std::to_string(in.exposure.size()) +
+          " views (one per exposure view), got " + std::to_string(in.projector.size()));
     for (size_t k = 0; k < in.projector.size(); ++k)
       CheckView(in.projector[k], "inputs.projector[" + std::to_string(k) + "]", w, h);
   }
@@ -98,7 +98,8 @@ void CheckInputs(const SensorModel& model, const CameraIntrinsics& output, const
     for (size_t k = 0; k < in.other_projectors.size(); ++k) {
       const DepthView* v = in.other_projectors[k];
       const std::string name = "inputs.other_projectors[" + std::to_string(k) + "]";
-      if (v == nullptr) throw std::invalid_argument("SimulateDepth: " + name + ": expected a view, got null");
+      if (v == nullptr)
+        throw std::invalid_argument("SimulateDepth: " + name + ": expected a view, got null");
       CheckView(v, name, v->width(), v->height());
     }
 }
@@ -109,7 +110,8 @@ std::vector<float> Ideal(const CameraIntrinsics& K, const SensorInputs& in) {
   std::vector<float> out(static_cast<size_t>(K.width) * K.height);
   for (int v = 0; v < K.height; ++v)
     for (int u = 0; u < K.width; ++u)
-      out[static_cast<size_t>(v) * K.width + u] = mid.depth[detail::CentreSubpixel(mid, in.supersample, u, v)];
+      out[static_cast<size_t>(v) * K.width + u] =
+          mid.depth[detail::CentreSubpixel(mid, in.supersample, u, v)];
   return out;
 }
 

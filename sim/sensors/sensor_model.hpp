@@ -152,7 +152,8 @@ struct StructuredLightParams {
 struct TofParams {
   // ---- phase measurement ----
   /** Modulation frequency of the phase measurement, Hz. Kinect v2: 80 MHz, the middle one of
-      its 16/80/120 MHz ⚠ (libfreenect2). Mixed pixels average phasors exp(i 4 pi f r / c). @pre > 0 */
+      its 16/80/120 MHz ⚠ (libfreenect2). Mixed pixels average phasors exp(i 4 pi f r / c). @pre > 0
+   */
   double modulation_frequency_hz{80e6};
   /** Frequency whose half wavelength is the unambiguous range c / (2 f_u), Hz (the common divisor
       of the modulation frequencies). Kinect v2: 8 MHz -> 18.74 m ⚠ (Lawin et al. 2016).
@@ -188,7 +189,8 @@ struct TofParams {
   /** Albedo at which the published sigma holds (Fankhauser's target albedo is not published;
       0.6 = the scene's default albedo). @pre in (0, 1] */
   double noise_reference_albedo{0.6};
-  /** gamma: phase noise ~ 1/sqrt(amplitude) in the shot-noise limit (Lange & Seitz 2001). @pre >= 0 */
+  /** gamma: phase noise ~ 1/sqrt(amplitude) in the shot-noise limit (Lange & Seitz 2001). @pre >= 0
+   */
   double amplitude_noise_exponent{0.5};
   /** Cap on sigma, m; 0 = none. Azure: random error <= 17 mm (Microsoft spec, confirmed by
       Tölgyessy et al. 2021). @pre >= 0 */

@@ -8,8 +8,8 @@
 
 namespace armsight::sim {
 
-SensorModel SensorModelFromYaml(const YAML::Node& node, const config::YamlReader& r, const std::string& key_path,
-                                const SensorModel& fallback) {
+SensorModel SensorModelFromYaml(const YAML::Node& node, const config::YamlReader& r,
+                                const std::string& key_path, const SensorModel& fallback) {
   if (!node.IsMap()) r.Fail(node, key_path, "expected a map with 'preset' and parameter blocks");
   r.CheckKeys(node, key_path, {"preset", "structured_light", "tof", "noise_model", "noise_scale"});
   SensorModel m = fallback;
@@ -21,23 +21,30 @@ SensorModel SensorModelFromYaml(const YAML::Node& node, const config::YamlReader
     }
   }
   if (const YAML::Node sl = node["structured_light"]) {
-    if (m.type != SensorType::kStructuredLight) r.Fail(sl, key_path + ".structured_light", "the sensor '" + m.preset + "' is not structured light");
-    config::ReadFields(sl, r, key_path + ".structured_light", StructuredLightFields(), m.structured_light);
+    if (m.type != SensorType::kStructuredLight)
+      r.Fail(sl, key_path + ".structured_light",
+             "the sensor '" + m.preset + "' is not structured light");
+    config::ReadFields(sl, r, key_path + ".structured_light", StructuredLightFields(),
+                       m.structured_light);
   }
   if (const YAML::Node nm = node["noise_model"]) {
-    m.structured_light.noise_model = static_cast<StructuredLightNoise>(r.ChoiceAt(
-        nm, key_path + ".noise_model",
-        {{"disparity", static_cast<int>(StructuredLightNoise::kDisparity)}, {"nguyen", static_cast<int>(StructuredLightNoise::kNguyen)}}));
+    m.structured_light.noise_model = static_cast<StructuredLightNoise>(
+        r.ChoiceAt(nm, key_path + ".noise_model",
+                   {{"disparity", static_cast<int>(StructuredLightNoise::kDisparity)},
+                    {"nguyen", static_cast<int>(StructuredLightNoise::kNguyen)}}));
   }
   if (const YAML::Node tof = node["tof"]) {
-    if (m.type != SensorType::kTof) r.Fail(tof, key_path + ".tof", "the sensor '" + m.preset + "' is not time of flight");
+    if (m.type != SensorType::kTof)
+      r.Fail(tof, key_path + ".tof", "the sensor '" + m.preset + "' is not time of flight");
     config::ReadFields(tof, r, key_path + ".tof", TofFields(), m.tof);
   }
   if (node["noise_scale"]) {
-    // Either kind's noise: whatever this camera's sensor is (a scenario's `sensor:` applies to all).
+    // Either kind's noise: whatever this camera's sensor is (a scenario's `sensor:` applies to
+    // all).
     const double scale = r.Number(node, "noise_scale", key_path);
     if (!(scale >= 0) || !std::isfinite(scale)) {
-      r.Fail(node["noise_scale"], key_path + ".noise_scale", "expected >= 0, got " + r.Text(node, "noise_scale", key_path));
+      r.Fail(node["noise_scale"], key_path + ".noise_scale",
+             "expected >= 0, got " + r.Text(node, "noise_scale", key_path));
     }
     m.structured_light.noise_scale = scale;
     m.tof.noise_scale = scale;

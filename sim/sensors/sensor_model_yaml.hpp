@@ -13,8 +13,8 @@
 namespace armsight::sim {
 
 /// Starts from `fallback` (or from `preset` when given) and applies the overrides; validates.
-SensorModel SensorModelFromYaml(const YAML::Node& node, const config::YamlReader& reader, const std::string& key_path,
-                                const SensorModel& fallback);
+SensorModel SensorModelFromYaml(const YAML::Node& node, const config::YamlReader& reader,
+                                const std::string& key_path, const SensorModel& fallback);
 
 /// The YAML keys settable for a sensor type.
 std::vector<std::string> SensorParameterNames(SensorType type);

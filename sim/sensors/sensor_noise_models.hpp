@@ -17,7 +17,8 @@ double DisparityQuantumDepth(double z_m, double focal_px, double baseline_m, dou
 /// theta)^2, with theta clamped to pi/2 - 1e-3.
 double NguyenAxialSigma(const StructuredLightParams& p, double z_m, double theta_rad);
 
-/// Nguyen et al. 2012 lateral noise in pixels: lateral_px + lateral_angle_px theta / (pi/2 - theta).
+/// Nguyen et al. 2012 lateral noise in pixels: lateral_px + lateral_angle_px theta / (pi/2 -
+/// theta).
 double NguyenLateralSigmaPx(const StructuredLightParams& p, double theta_rad);
 
 /// Fankhauser et al. 2015 Kinect v2 axial noise (coefficients from TofParams): c0 + c1 z + c2 z^2 +

@@ -40,7 +40,9 @@ class Mt19937x64 {
  public:
   explicit Mt19937x64(std::uint64_t seed) {
     mt_[0] = seed;
-    for (int i = 1; i < kN; ++i) mt_[i] = 6364136223846793005ull * (mt_[i - 1] ^ (mt_[i - 1] >> 62)) + static_cast<std::uint64_t>(i);
+    for (int i = 1; i < kN; ++i)
+      mt_[i] = 6364136223846793005ull * (mt_[i - 1] ^ (mt_[i - 1] >> 62)) +
+               static_cast<std::uint64_t>(i);
   }
   std::uint64_t operator()() {
     if (next_ >= kN) Twist();
@@ -53,7 +55,8 @@ class Mt19937x64 {
 
  private:
   static constexpr int kN = 312, kM = 156;
-  static constexpr std::uint64_t kUpper = ~0ull << 31, kLower = ~kUpper, kMatrixA = 0xB5026F5AA96619E9ull;
+  static constexpr std::uint64_t kUpper = ~0ull << 31, kLower = ~kUpper,
+                                 kMatrixA = 0xB5026F5AA96619E9ull;
   static std::uint64_t Step(std::uint64_t a, std::uint64_t b, std::uint64_t c) {
     const std::uint64_t x = (a & kUpper) | (b & kLower);
     return c ^ (x >> 1) ^ ((0 - (x & 1)) & kMatrixA);
@@ -130,7 +133,8 @@ class PixelRays {
 
 /// cos of the incidence angle between the camera ray `ray` (of length `ray_norm`) and the
 /// surface normal (facing the camera), clamped to [0, 1].
-inline double IncidenceCos(const Eigen::Vector3f& normal, const Eigen::Vector3d& ray, double ray_norm) {
+inline double IncidenceCos(const Eigen::Vector3f& normal, const Eigen::Vector3d& ray,
+                           double ray_norm) {
   const double c = -normal.cast<double>().dot(ray) / ray_norm;
   return c < 0 ? 0.0 : (c > 1 ? 1.0 : c);
 }

@@ -25,13 +25,13 @@ SensorModel KinectV1() {
   m.type = SensorType::kStructuredLight;
   m.preset = "kinect_v1";
   StructuredLightParams& p = m.structured_light;
-  p.baseline_m = 0.075;                       // BlenSor, simkinect
+  p.baseline_m = 0.075;                           // BlenSor, simkinect
   p.noise_model = StructuredLightNoise::kNguyen;  // Nguyen et al. 2012
-  p.subpixel_step_px = 1.0 / 8.0;             // simkinect, BlenSor
-  p.lateral_noise = true;                     // Nguyen et al. 2012
-  p.max_disparity_px = 0;                     // the range limits below bound it instead
-  p.min_range_m = 0.5;   // ⚠ OpenNI / libfreenect report from ~0.5 m (Microsoft SDK default 0.8 m)
-  p.max_range_m = 4.0;   // ⚠ Microsoft Kinect for Windows SDK default range 0.8-4 m
+  p.subpixel_step_px = 1.0 / 8.0;                 // simkinect, BlenSor
+  p.lateral_noise = true;                         // Nguyen et al. 2012
+  p.max_disparity_px = 0;                         // the range limits below bound it instead
+  p.min_range_m = 0.5;  // ⚠ OpenNI / libfreenect report from ~0.5 m (Microsoft SDK default 0.8 m)
+  p.max_range_m = 4.0;  // ⚠ Microsoft Kinect for Windows SDK default range 0.8-4 m
   p.projector_wider_than_camera = true;  // its projector covers more than the IR camera's field
   p.interference = true;                 // Maimone & Fuchs 2012
   return m;
@@ -54,7 +54,7 @@ SensorModel AzureKinectNfov() {
   p.phase_capture_s = 0.0128;  // NFOV unbinned exposure 12.8 ms (Microsoft hardware spec)
   p.min_range_m = 0.5;         // NFOV unbinned operating range 0.5-3.86 m (Microsoft spec)
   p.max_range_m = 3.86;
-  p.max_sigma_m = 0.017;       // random error <= 17 mm (spec; Tölgyessy et al. 2021)
+  p.max_sigma_m = 0.017;  // random error <= 17 mm (spec; Tölgyessy et al. 2021)
   // Noise curve: Kinect v2's (Fankhauser 2015) ⚠ — Bioniks 2022 (Sensors 22:2469) found the two
   // comparable below 2.5 m and the Azure better beyond; no published Azure curve at hand.
   // Modulation frequencies: Kinect v2's kept ⚠ (Azure's are not in our sources).

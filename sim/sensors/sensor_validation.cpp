@@ -14,7 +14,8 @@ void StructuredLightParams::ValidateOrThrow() const {
   const config::Check c(prefix);
   c.Compare("max_range_m", max_range_m, ">", "min_range_m", min_range_m);
   c.Require(edge_window_px % 2 == 1, "edge_window_px", "an odd number >= 3", edge_window_px);
-  c.Compare("oblique_full_deg", oblique_full_rad, ">", "oblique_start_deg", oblique_start_rad, config::kDegree);
+  c.Compare("oblique_full_deg", oblique_full_rad, ">", "oblique_start_deg", oblique_start_rad,
+            config::kDegree);
   c.Compare("albedo_no_drop", albedo_no_drop, ">=", "albedo_full_drop", albedo_full_drop);
 }
 
@@ -22,7 +23,8 @@ void TofParams::ValidateOrThrow() const {
   const std::string prefix = "tof.";
   config::Validate(*this, TofFields(), prefix);
   const config::Check c(prefix);
-  c.Compare("unwrap_frequency_hz", unwrap_frequency_hz, "<=", "modulation_frequency_hz", modulation_frequency_hz);
+  c.Compare("unwrap_frequency_hz", unwrap_frequency_hz, "<=", "modulation_frequency_hz",
+            modulation_frequency_hz);
   c.Compare("max_amplitude", max_amplitude, ">", "min_amplitude", min_amplitude);
   c.Compare("max_range_m", max_range_m, ">", "min_range_m", min_range_m);
 }

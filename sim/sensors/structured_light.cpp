@@ -46,7 +46,8 @@ std::vector<Source> SourceSubpixels(const StructuredLightParams& p, const Camera
       if (p.lateral_noise) {
         const double gu = lateral.Normal(), gv = lateral.Normal();
         const size_t c = mid.Index(U, V);
-        const double theta = mid.depth[c] > 0 ? std::acos(IncidenceCos(mid.normal[c], rays.Ray(U, V))) : 0.0;
+        const double theta =
+            mid.depth[c] > 0 ? std::acos(IncidenceCos(mid.normal[c], rays.Ray(U, V))) : 0.0;
         const double sigma_px = NguyenLateralSigmaPx(p, theta) * p.noise_scale;  // output pixels
         U = std::clamp(U + static_cast<int>(std::lround(gu * sigma_px * s)), 0, Ws - 1);
         V = std::clamp(V + static_cast<int>(std::lround(gv * sigma_px * s)), 0, Hs - 1);
@@ -64,7 +65,8 @@ std::vector<float> CombinedDisparity(const StructuredLightParams& p, const Senso
   std::vector<Eigen::Isometry3d> T_projector_camera;
   if (p.shadows)
     for (size_t k = 0; k < n; ++k)
-      T_projector_camera.push_back(in.projector[k]->T_world_camera.inverse() * in.exposure[k]->T_world_camera);
+      T_projector_camera.push_back(in.projector[k]->T_world_camera.inverse() *
+                                   in.exposure[k]->T_world_camera);
 
   std::vector<float> disparity(src.size(), 0.0f);
   for (size_t i = 0; i < src.size(); ++i) {
@@ -79,7 +81,8 @@ std::vector<float> CombinedDisparity(const StructuredLightParams& p, const Senso
         break;
       }
       if (p.shadows) {
-        const ProjectorSight sight = SeenFrom(*in.projector[k], T_projector_camera[k] * (ray * z), p.shadow_tolerance_m);
+        const ProjectorSight sight =
+            SeenFrom(*in.projector[k], T_projector_camera[k] * (ray * z), p.shadow_tolerance_m);
         ok = sight == ProjectorSight::kLit ||
              (sight == ProjectorSight::kOutside && p.projector_wider_than_camera);
       }
@@ -88,7 +91,8 @@ std::vector<float> CombinedDisparity(const StructuredLightParams& p, const Senso
       hi = std::max(hi, d);
       sum += d;
     }
-    if (ok && hi - lo <= p.motion_disparity_tolerance_px) disparity[i] = static_cast<float>(sum / n);
+    if (ok && hi - lo <= p.motion_disparity_tolerance_px)
+      disparity[i] = static_cast<float>(sum / n);
   }
   return disparity;
 }
@@ -105,8 +109,9 @@ int OtherProjectorsLighting(const std::vector<const DepthView*>& others,
 
 }  // namespace
 
-std::vector<float> SimulateStructuredLight(const StructuredLightParams& p, const CameraIntrinsics& K,
-                                           const SensorInputs& in, std::uint64_t seed) {
+std::vector<float> SimulateStructuredLight(const StructuredLightParams& p,
+                                           const CameraIntrinsics& K, const SensorInputs& in,
+                                           std::uint64_t seed) {
   const int s = in.supersample;
   const DepthView& mid = *in.exposure[in.exposure.size() / 2];
   const PixelRays rays(mid.intrinsics);
@@ -118,7 +123,8 @@ std::vector<float> SimulateStructuredLight(const StructuredLightParams& p, const
   if (p.edge_dropout) EdgeDropout(disparity, K.width, K.height, p);
 
   std::vector<Eigen::Isometry3d> T_other_world;
-  for (const DepthView* o : in.other_projectors) T_other_world.push_back(o->T_world_camera.inverse());
+  for (const DepthView* o : in.other_projectors)
+    T_other_world.push_back(o->T_world_camera.inverse());
 
   Rng oblique(seed, Stream::kSlOblique), dark(seed, Stream::kSlAlbedo),
       interference(seed, Stream::kSlInterference), axial(seed, Stream::kSlAxial);
@@ -136,18 +142,22 @@ std::vector<float> SimulateStructuredLight(const StructuredLightParams& p, const
     if (p.oblique_dropout && u_oblique < ObliqueDropProbability(p, theta)) continue;
     if (p.albedo_dropout && u_dark < AlbedoDropProbability(p, mid.albedo[idx])) continue;
     if (p.interference && !in.other_projectors.empty()) {
-      const Eigen::Vector3d p_world = mid.T_world_camera * (ray * static_cast<double>(mid.depth[idx]));
-      const int lit = OtherProjectorsLighting(in.other_projectors, T_other_world, p_world, p.shadow_tolerance_m);
-      if (lit > 0 && u_interference < 1.0 - std::pow(1.0 - p.interference_drop_probability, lit)) continue;
+      const Eigen::Vector3d p_world =
+          mid.T_world_camera * (ray * static_cast<double>(mid.depth[idx]));
+      const int lit = OtherProjectorsLighting(in.other_projectors, T_other_world, p_world,
+                                              p.shadow_tolerance_m);
+      if (lit > 0 && u_interference < 1.0 - std::pow(1.0 - p.interference_drop_probability, lit))
+        continue;
     }
 
     // Step 6: noise in disparity, quantisation, limits.
     double d = disparity[i];
     if (p.noise) {
       const double z = fB / d;
-      double sigma_d = p.noise_model == StructuredLightNoise::kDisparity
-                                 ? p.disparity_sigma_px
-                                 : NguyenAxialSigma(p, z, theta) * fB / (z * z);  // sigma_d = sigma_z fB / z^2
+      double sigma_d =
+          p.noise_model == StructuredLightNoise::kDisparity
+              ? p.disparity_sigma_px
+              : NguyenAxialSigma(p, z, theta) * fB / (z * z);  // sigma_d = sigma_z fB / z^2
       sigma_d *= p.noise_scale;
       // The published sigma is that of the quantised output: add sigma^2 - q^2/12 before
       // quantising (Sheppard's correction), so the reported depth has the published sigma.

@@ -12,8 +12,9 @@
 namespace armsight::sim::detail {
 
 /// The structured-light pipeline (structured_light.cpp). Inputs already checked.
-std::vector<float> SimulateStructuredLight(const StructuredLightParams& p, const CameraIntrinsics& K,
-                                           const SensorInputs& in, std::uint64_t seed);
+std::vector<float> SimulateStructuredLight(const StructuredLightParams& p,
+                                           const CameraIntrinsics& K, const SensorInputs& in,
+                                           std::uint64_t seed);
 
 enum class ProjectorSight { kLit, kShadowed, kOutside };
 
@@ -27,6 +28,7 @@ ProjectorSight SeenFrom(const DepthView& projector, const Eigen::Vector3d& p_pro
 /// simkinect-style window test on a disparity image (0 = invalid), in place: a pixel survives
 /// when at least edge_valid_fraction of its window (clipped to the image) is valid and at least
 /// that fraction are inliers |d_i - mean| < edge_inlier_px * w_i (structured_light_dropout.cpp).
-void EdgeDropout(std::vector<float>& disparity, int width, int height, const StructuredLightParams& p);
+void EdgeDropout(std::vector<float>& disparity, int width, int height,
+                 const StructuredLightParams& p);
 
 }  // namespace armsight::sim::detail

@@ -19,7 +19,8 @@
 
 namespace armsight::sim::detail {
 
-void EdgeDropout(std::vector<float>& disparity, int width, int height, const StructuredLightParams& p) {
+void EdgeDropout(std::vector<float>& disparity, int width, int height,
+                 const StructuredLightParams& p) {
   const std::vector<float> in = disparity;
   const int h = p.edge_window_px / 2;
   const int side = 2 * h + 1;
@@ -27,7 +28,8 @@ void EdgeDropout(std::vector<float>& disparity, int width, int height, const Str
   for (int dy = -h; dy <= h; ++dy)
     for (int dx = -h; dx <= h; ++dx) {
       const int r2 = dx * dx + dy * dy;
-      threshold[(dy + h) * side + (dx + h)] = p.edge_inlier_px * (r2 == 0 ? 1.0 : p.edge_distance_weight * r2);
+      threshold[(dy + h) * side + (dx + h)] =
+          p.edge_inlier_px * (r2 == 0 ? 1.0 : p.edge_distance_weight * r2);
     }
 
   // The window's valid count and disparity sum come from running sums: per column over the

@@ -45,10 +45,10 @@ std::array<std::vector<size_t>, 4> BucketViews(size_t n) {
 
 /// What a pixel's samples add up to.
 struct Phasor {
-  double amplitude = 0;  ///< |I + iQ|
-  double r_wrapped = 0;  ///< phase range in [0, c / 2f)
+  double amplitude = 0;                        ///< |I + iQ|
+  double r_wrapped = 0;                        ///< phase range in [0, c / 2f)
   double a_sum = 0, ar_sum = 0, acos_sum = 0;  ///< sums of a, a r, a cos(theta) over the samples
-  int samples = 0;                              ///< samples taken, with or without a return
+  int samples = 0;                             ///< samples taken, with or without a return
 };
 
 /// One sub-pixel sample: amplitude a = albedo cos(theta) / r^2 and range r (a = 0: no return).
@@ -87,7 +87,9 @@ struct Block {
       for (int j = 0; j < s; ++j)
         for (int i = 0; i < s; ++i) {
           const size_t idx = first.Index(U0 + i, V0 + j);
-          if (views[k]->depth[idx] != first.depth[idx] || views[k]->albedo[idx] != first.albedo[idx]) return false;
+          if (views[k]->depth[idx] != first.depth[idx] ||
+              views[k]->albedo[idx] != first.albedo[idx])
+            return false;
         }
     return true;
   }
@@ -130,8 +132,9 @@ struct Block {
 
   /// General case: C_b = mean a cos(phi - b pi/2) over bucket b's views; I = (C0 - C2)/2,
   /// Q = (C1 - C3)/2.
-  Phasor Buckets(const std::vector<const DepthView*>& views, const std::array<std::vector<size_t>, 4>& buckets,
-                 const PixelRays& rays, double phase_per_m) const {
+  Phasor Buckets(const std::vector<const DepthView*>& views,
+                 const std::array<std::vector<size_t>, 4>& buckets, const PixelRays& rays,
+                 double phase_per_m) const {
     Phasor ph;
     std::array<double, 4> C{};
     for (int b = 0; b < 4; ++b) {
@@ -145,7 +148,10 @@ struct Block {
             if (!(x.a > 0)) continue;
             const double phi = phase_per_m * x.r;
             // cos(phi - b pi/2) for b = 0..3: cos, sin, -cos, -sin.
-            sum += x.a * (b == 0 ? std::cos(phi) : b == 1 ? std::sin(phi) : b == 2 ? -std::cos(phi) : -std::sin(phi));
+            sum += x.a * (b == 0   ? std::cos(phi)
+                          : b == 1 ? std::sin(phi)
+                          : b == 2 ? -std::cos(phi)
+                                   : -std::sin(phi));
             ph.a_sum += x.a;
             ph.ar_sum += x.a * x.r;
             ph.acos_sum += x.a * x.cos_theta;
@@ -163,10 +169,13 @@ struct Block {
 /// Per output row, the output columns [x, y) whose sub-pixels may hold a hit in some view, from
 /// the views' hit spans (DepthView::hit_span); outside them every view saw nothing, so no light
 /// returns. Every column where a view has no hit spans.
-std::vector<Eigen::Vector2i> ReachedColumns(const std::vector<const DepthView*>& views, int s, const CameraIntrinsics& K) {
+std::vector<Eigen::Vector2i> ReachedColumns(const std::vector<const DepthView*>& views, int s,
+                                            const CameraIntrinsics& K) {
   std::vector<Eigen::Vector2i> reach(static_cast<size_t>(K.height), Eigen::Vector2i(0, K.width));
   for (const DepthView* view : views)
-    if (view->hit_span.size() != static_cast<size_t>(view->height()) || view->height() != s * K.height) return reach;
+    if (view->hit_span.size() != static_cast<size_t>(view->height()) ||
+        view->height() != s * K.height)
+      return reach;
   for (int v = 0; v < K.height; ++v) {
     int lo = K.width * s, hi = 0;  // sub-pixel columns
     for (const DepthView* view : views)
@@ -177,15 +186,16 @@ std::vector<Eigen::Vector2i> ReachedColumns(const std::vector<const DepthView*>&
         hi = std::max(hi, span.y());
       }
     // Output column u holds sub-columns s u .. s u + s - 1.
-    reach[static_cast<size_t>(v)] = lo < hi ? Eigen::Vector2i(lo / s, (hi + s - 1) / s) : Eigen::Vector2i(0, 0);
+    reach[static_cast<size_t>(v)] =
+        lo < hi ? Eigen::Vector2i(lo / s, (hi + s - 1) / s) : Eigen::Vector2i(0, 0);
   }
   return reach;
 }
 
 }  // namespace
 
-std::vector<float> SimulateTof(const TofParams& p, const CameraIntrinsics& K, const SensorInputs& in,
-                               std::uint64_t seed) {
+std::vector<float> SimulateTof(const TofParams& p, const CameraIntrinsics& K,
+                               const SensorInputs& in, std::uint64_t seed) {
   const int s = in.supersample;
   const DepthView& mid = *in.exposure[in.exposure.size() / 2];
   const PixelRays sub_rays(mid.intrinsics), out_rays(K);
@@ -193,7 +203,8 @@ std::vector<float> SimulateTof(const TofParams& p, const CameraIntrinsics& K, co
   const double half_wavelength = kSpeedOfLight / (2 * p.modulation_frequency_hz);
   const double unambiguous = kSpeedOfLight / (2 * p.unwrap_frequency_hz);
   const std::array<std::vector<size_t>, 4> buckets = BucketViews(in.exposure.size());
-  const std::vector<float> bias = p.multipath_gain > 0 ? MultipathBias(p, mid, s, K) : std::vector<float>{};
+  const std::vector<float> bias =
+      p.multipath_gain > 0 ? MultipathBias(p, mid, s, K) : std::vector<float>{};
 
   const std::vector<Eigen::Vector2i> reach = ReachedColumns(in.exposure, s, K);
 
@@ -203,18 +214,21 @@ std::vector<float> SimulateTof(const TofParams& p, const CameraIntrinsics& K, co
     for (int u = 0; u < K.width; ++u) {
       const size_t i = static_cast<size_t>(v) * K.width + u;
       const double g = axial.Normal();  // drawn for every pixel: the stream stays the same
-      if (u < reach[static_cast<size_t>(v)].x() || u >= reach[static_cast<size_t>(v)].y()) continue;  // no return
+      if (u < reach[static_cast<size_t>(v)].x() || u >= reach[static_cast<size_t>(v)].y())
+        continue;  // no return
       const Block block{s * u, s * v, s};
       // Steps 1-2: the phasor. A pixel whose sub-pixels are the same in every view (static) is
       // the phasor mean of one view; the general case goes through the four buckets.
-      const Phasor ph = block.SameInAllViews(in.exposure) ? block.Mean(*in.exposure[0], sub_rays, phase_per_m)
-                                                          : block.Buckets(in.exposure, buckets, sub_rays, phase_per_m);
+      const Phasor ph = block.SameInAllViews(in.exposure)
+                            ? block.Mean(*in.exposure[0], sub_rays, phase_per_m)
+                            : block.Buckets(in.exposure, buckets, sub_rays, phase_per_m);
       if (!(ph.a_sum > 0)) continue;
       // Step 3: amplitude gates.
       if (ph.amplitude < p.min_amplitude || ph.a_sum / ph.samples > p.max_amplitude) continue;
       // Step 4: phase -> range, unwrapped with the coarse range.
       const double r_coarse = std::fmod(ph.ar_sum / ph.a_sum, unambiguous);
-      double r = ph.r_wrapped + std::round((r_coarse - ph.r_wrapped) / half_wavelength) * half_wavelength;
+      double r =
+          ph.r_wrapped + std::round((r_coarse - ph.r_wrapped) / half_wavelength) * half_wavelength;
       // Step 5: multipath and systematic error.
       if (!bias.empty()) r += bias[i];
       r += p.systematic_offset_m + p.systematic_scale * r;

@@ -13,8 +13,8 @@ namespace armsight::sim::detail {
 constexpr double kSpeedOfLight = 299792458.0;
 
 /// The ToF pipeline (tof.cpp). Inputs already checked.
-std::vector<float> SimulateTof(const TofParams& p, const CameraIntrinsics& K, const SensorInputs& in,
-                               std::uint64_t seed);
+std::vector<float> SimulateTof(const TofParams& p, const CameraIntrinsics& K,
+                               const SensorInputs& in, std::uint64_t seed);
 
 /// Single-bounce multipath range bias per output pixel (m, >= 0 for small extra paths), from the
 /// view's centre sub-pixels (tof_multipath.cpp).

@@ -30,7 +30,8 @@
 
 namespace armsight::sim::detail {
 
-std::vector<float> MultipathBias(const TofParams& p, const DepthView& view, int s, const CameraIntrinsics& K) {
+std::vector<float> MultipathBias(const TofParams& p, const DepthView& view, int s,
+                                 const CameraIntrinsics& K) {
   constexpr double kPi = 3.14159265358979323846;
   const int W = K.width, H = K.height;
   const size_t n = static_cast<size_t>(W) * H;
@@ -49,13 +50,15 @@ std::vector<float> MultipathBias(const TofParams& p, const DepthView& view, int 
       if (!(z > 0)) continue;
       const Eigen::Vector3d P = sub_rays.Ray(U, V) * z;
       const Eigen::Vector3f& N = view.normal[idx];
-      px[i] = static_cast<float>(P.x()), py[i] = static_cast<float>(P.y()), pz[i] = static_cast<float>(P.z());
+      px[i] = static_cast<float>(P.x()), py[i] = static_cast<float>(P.y()),
+      pz[i] = static_cast<float>(P.z());
       nx[i] = N.x(), ny[i] = N.y(), nz[i] = N.z();
       c[i] = static_cast<float>(N.cast<double>().dot(P));
       albedo[i] = view.albedo[idx];
       range[i] = static_cast<float>(P.norm());
       const double ray_norm = out_rays.Ray(u, v).norm();  // 1 / cos(off-axis angle)
-      omega[i] = static_cast<float>(1.0 / (K.fx * K.fy * ray_norm * ray_norm * ray_norm));  // cos^3 / (fx fy)
+      omega[i] = static_cast<float>(
+          1.0 / (K.fx * K.fy * ray_norm * ray_norm * ray_norm));  // cos^3 / (fx fy)
     }
 
   const double phase_per_m = 4 * kPi * p.modulation_frequency_hz / kSpeedOfLight;
@@ -72,8 +75,10 @@ std::vector<float> MultipathBias(const TofParams& p, const DepthView& view, int 
       const double rp = range[i];
       const double cos_p = std::max(1e-3, -static_cast<double>(ci) / rp);
       // Window samples inside the image: k0..k1 with x = u - Rs + k step.
-      const int kx0 = std::max(0, (Rs - u + step - 1) / step), kx1 = std::min(steps, (W - 1 - u + Rs) / step);
-      const int ky0 = std::max(0, (Rs - v + step - 1) / step), ky1 = std::min(steps, (H - 1 - v + Rs) / step);
+      const int kx0 = std::max(0, (Rs - u + step - 1) / step),
+                kx1 = std::min(steps, (W - 1 - u + Rs) / step);
+      const int ky0 = std::max(0, (Rs - v + step - 1) / step),
+                ky1 = std::min(steps, (H - 1 - v + Rs) / step);
       std::complex<double> sum(1.0, 0.0);
       for (int ky = ky0; ky <= ky1; ++ky) {
         const size_t row = static_cast<size_t>(v - Rs + ky * step) * W;
@@ -86,10 +91,13 @@ std::vector<float> MultipathBias(const TofParams& p, const DepthView& view, int 
           if (!(sp > 0 && sq > 0) || j == i) continue;
           const double Dx = px[j] - Px, Dy = py[j] - Py, Dz = pz[j] - Pz;
           const double d2 = Dx * Dx + Dy * Dy + Dz * Dz;
-          if (static_cast<double>(sp) * sp <= 1e-8 * d2 || static_cast<double>(sq) * sq <= 1e-8 * d2) continue;  // cos <= 1e-4: float noise on a plane
+          if (static_cast<double>(sp) * sp <= 1e-8 * d2 ||
+              static_cast<double>(sq) * sq <= 1e-8 * d2)
+            continue;  // cos <= 1e-4: float noise on a plane
           const double d = std::sqrt(d2);
           const double cp = sp / d, cq = sq / d;
-          const double w = p.multipath_gain * albedo[j] * cp * cq * omega[j] * patch * rp * rp / (kPi * d2 * cos_p);
+          const double w = p.multipath_gain * albedo[j] * cp * cq * omega[j] * patch * rp * rp /
+                           (kPi * d2 * cos_p);
           const double extra = 0.5 * (range[j] + d - rp);
           sum += std::polar(w, phase_per_m * extra);
         }

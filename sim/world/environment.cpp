@@ -15,10 +15,13 @@ namespace {
 
 const config::Check kCheck;
 
-void CheckPositive(const std::string& field, double v) { kCheck.InRange(field, v, config::Range::Above(0)); }
+void CheckPositive(const std::string& field, double v) {
+  kCheck.InRange(field, v, config::Range::Above(0));
+}
 
 void CheckFinite(const std::string& field, const Eigen::Vector3d& v) {
-  for (int i = 0; i < 3; ++i) kCheck.InRange(field + "[" + std::to_string(i) + "]", v[i], config::Range::Finite());
+  for (int i = 0; i < 3; ++i)
+    kCheck.InRange(field + "[" + std::to_string(i) + "]", v[i], config::Range::Finite());
 }
 
 void CheckRigid(const std::string& field, const Eigen::Isometry3d& T) {
@@ -39,10 +42,14 @@ std::string Index(const std::string& list, size_t i) {
 
 const char* ToString(ShapeType type) {
   switch (type) {
-    case ShapeType::kBox: return "box";
-    case ShapeType::kCylinder: return "cylinder";
-    case ShapeType::kCapsule: return "capsule";
-    case ShapeType::kSphere: return "sphere";
+    case ShapeType::kBox:
+      return "box";
+    case ShapeType::kCylinder:
+      return "cylinder";
+    case ShapeType::kCapsule:
+      return "capsule";
+    case ShapeType::kSphere:
+      return "sphere";
   }
   return "?";
 }
@@ -80,7 +87,8 @@ Shape Shape::Sphere(double radius) {
 void Shape::ValidateOrThrow(const std::string& field) const {
   switch (type) {
     case ShapeType::kBox:
-      for (int i = 0; i < 3; ++i) CheckPositive(field + ".size[" + std::to_string(i) + "]", box_size[i]);
+      for (int i = 0; i < 3; ++i)
+        CheckPositive(field + ".size[" + std::to_string(i) + "]", box_size[i]);
       break;
     case ShapeType::kCylinder:
       CheckPositive(field + ".radius", radius);
@@ -98,10 +106,14 @@ void Shape::ValidateOrThrow(const std::string& field) const {
 
 Mesh ShapeMesh(const Shape& shape) {
   switch (shape.type) {
-    case ShapeType::kBox: return MakeBox(shape.box_size);
-    case ShapeType::kCylinder: return MakeCylinder(shape.radius, shape.length);
-    case ShapeType::kCapsule: return MakeCapsule(shape.radius, shape.length);
-    case ShapeType::kSphere: return MakeSphere(shape.radius);
+    case ShapeType::kBox:
+      return MakeBox(shape.box_size);
+    case ShapeType::kCylinder:
+      return MakeCylinder(shape.radius, shape.length);
+    case ShapeType::kCapsule:
+      return MakeCapsule(shape.radius, shape.length);
+    case ShapeType::kSphere:
+      return MakeSphere(shape.radius);
   }
   return {};
 }
@@ -134,17 +146,20 @@ Eigen::Isometry3d PathPose(const std::vector<Keyframe>& path, double t) {
 
 void Environment::ValidateOrThrow() const {
   if (table.enabled) {
-    for (int i = 0; i < 3; ++i) CheckPositive("environment.table.size[" + std::to_string(i) + "]", table.size[i]);
+    for (int i = 0; i < 3; ++i)
+      CheckPositive("environment.table.size[" + std::to_string(i) + "]", table.size[i]);
     for (int i = 0; i < 2; ++i) {
-      kCheck.InRange("environment.table.offset_xy[" + std::to_string(i) + "]", table.offset_xy[i], config::Range::Finite());
+      kCheck.InRange("environment.table.offset_xy[" + std::to_string(i) + "]", table.offset_xy[i],
+                     config::Range::Finite());
     }
   }
   std::set<std::string> names{kTableName};
   const auto check_name = [&](const std::string& field, const std::string& name) {
     if (name.empty()) kCheck.Fail(field + ".name", "a non-empty name", "\"\"");
     if (!names.insert(name).second) {
-      kCheck.Fail(field + ".name", "a unique name (\"" + std::string(kTableName) + "\" is the table's)",
-           "\"" + name + "\"");
+      kCheck.Fail(field + ".name",
+                  "a unique name (\"" + std::string(kTableName) + "\" is the table's)",
+                  "\"" + name + "\"");
     }
   };
   for (size_t i = 0; i < obstacles.size(); ++i) {
@@ -164,7 +179,9 @@ void Environment::ValidateOrThrow() const {
       const std::string kf = field + ".path[" + std::to_string(j) + "]";
       kCheck.InRange(kf + ".t", k.time, config::Range::Finite());
       if (j > 0 && !(k.time > o.path[j - 1].time)) {
-        kCheck.Fail(kf + ".t", "> " + config::FormatNumber(o.path[j - 1].time) + " (the previous keyframe)", k.time);
+        kCheck.Fail(kf + ".t",
+                    "> " + config::FormatNumber(o.path[j - 1].time) + " (the previous keyframe)",
+                    k.time);
       }
       CheckFinite(kf + ".xyz", k.position);
       const double norm = k.orientation.norm();

@@ -23,7 +23,7 @@ const char* ToString(ShapeType type);
 struct Shape {
   ShapeType type = ShapeType::kBox;
   Eigen::Vector3d box_size{0.1, 0.1, 0.1};  ///< m, box edge lengths along x, y, z (kBox)
-  double radius = 0.05;  ///< m (kCylinder, kCapsule, kSphere)
+  double radius = 0.05;                     ///< m (kCylinder, kCapsule, kSphere)
   /// m: cylinder height (kCylinder); distance between the two cap centres (kCapsule, >= 0, so
   /// the capsule's total length is length + 2 radius).
   double length = 0.1;
@@ -44,7 +44,7 @@ Mesh ShapeMesh(const Shape& shape);
 struct TableConfig {
   bool enabled = true;
   Eigen::Vector3d size{1.2, 0.8, 0.75};  ///< m, along world x, y, z
-  Eigen::Vector2d offset_xy{0, 0};        ///< m, the table centre's (x, y) in the world frame
+  Eigen::Vector2d offset_xy{0, 0};       ///< m, the table centre's (x, y) in the world frame
 
   /// Pose of the box centre in the world: (offset_xy, -size.z / 2), axis-aligned.
   Eigen::Isometry3d T_world_table() const;
@@ -60,8 +60,8 @@ struct Obstacle {
 
 /// One waypoint of a moving object's path.
 struct Keyframe {
-  double time = 0;                                                ///< s, sim time
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();             ///< m, world
+  double time = 0;                                                  ///< s, sim time
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();               ///< m, world
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  ///< world, unit
 };
 

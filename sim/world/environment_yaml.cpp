@@ -9,7 +9,8 @@ namespace armsight::sim {
 
 Eigen::Quaterniond FromRpyDeg(const Eigen::Vector3d& rpy_deg) {
   const Eigen::Vector3d r = rpy_deg * M_PI / 180.0;
-  return Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *
+  return Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) *
+         Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *
          Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX());
 }
 
@@ -25,12 +26,14 @@ Shape ShapeFromYaml(const YAML::Node& n, const config::YamlReader& r, const std:
   } else if (type == "sphere") {
     s = Shape::Sphere(r.Number(n, "radius", path));
   } else {
-    r.Fail(n["shape"], path + ".shape", "expected box, cylinder, capsule or sphere, got '" + type + "'");
+    r.Fail(n["shape"], path + ".shape",
+           "expected box, cylinder, capsule or sphere, got '" + type + "'");
   }
   return s;  // validated with the environment
 }
 
-Environment EnvironmentFromYaml(const YAML::Node& node, const config::YamlReader& r, const std::string& key_path) {
+Environment EnvironmentFromYaml(const YAML::Node& node, const config::YamlReader& r,
+                                const std::string& key_path) {
   Environment env;
   if (!node) return env;
   r.CheckKeys(node, key_path, {"table", "obstacles", "occluders"});
@@ -52,7 +55,8 @@ Environment EnvironmentFromYaml(const YAML::Node& node, const config::YamlReader
       ob.shape = ShapeFromYaml(o, r, path);
       ob.T_world_object = Eigen::Isometry3d::Identity();
       ob.T_world_object.translation() = r.Vector3(o, "xyz", path);
-      if (o["rpy_deg"]) ob.T_world_object.linear() = FromRpyDeg(r.Vector3(o, "rpy_deg", path)).toRotationMatrix();
+      if (o["rpy_deg"])
+        ob.T_world_object.linear() = FromRpyDeg(r.Vector3(o, "rpy_deg", path)).toRotationMatrix();
       env.obstacles.push_back(ob);
     }
   }
@@ -66,7 +70,8 @@ Environment EnvironmentFromYaml(const YAML::Node& node, const config::YamlReader
       oc.name = r.Text(o, "name", path, "occluder_" + std::to_string(i));
       oc.shape = ShapeFromYaml(o, r, path);
       const YAML::Node keys = o["path"];
-      if (!keys || !keys.IsSequence() || keys.size() == 0) r.Fail(keys ? keys : o, path + ".path", "expected a non-empty list of keyframes");
+      if (!keys || !keys.IsSequence() || keys.size() == 0)
+        r.Fail(keys ? keys : o, path + ".path", "expected a non-empty list of keyframes");
       for (size_t k = 0; k < keys.size(); ++k) {
         const std::string kp = path + ".path[" + std::to_string(k) + "]";
         r.CheckKeys(keys[k], kp, {"t", "xyz", "rpy_deg"});
@@ -79,7 +84,8 @@ Environment EnvironmentFromYaml(const YAML::Node& node, const config::YamlReader
       env.occluders.push_back(oc);
     }
   }
-  config::ValidateAt(r, node, key_path, [&] { env.ValidateOrThrow(); }, "environment.");
+  config::ValidateAt(
+      r, node, key_path, [&] { env.ValidateOrThrow(); }, "environment.");
   return env;
 }
 

@@ -100,21 +100,22 @@ void Envelope(double tau, double duration, double ramp, double* e, double* de, d
 
 const char* SegmentTypeName(const Segment& segment) {
   switch (segment.index()) {
-    case 0: return "move";
-    case 1: return "sine";
-    default: return "hold";
+    case 0:
+      return "move";
+    case 1:
+      return "sine";
+    default:
+      return "hold";
   }
 }
 
 TrajectoryError::TrajectoryError(int segment, const std::string& type, const std::string& field,
                                  const std::string& detail)
-    : std::invalid_argument((segment < 0 ? std::string("trajectory start: ")
-                                         : "trajectory segment " + std::to_string(segment) +
-                                               " (" + type + "): ") +
-                            detail),
-      segment_(segment),
-      field_(field),
-      detail_(detail) {}
+    : std::invalid_argument(
+          (segment < 0 ? std::string("trajectory start: ")
+                       : "trajectory segment " + std::to_string(segment) + " (" + type + "): ") +
+          detail),
+      segment_(segment), field_(field), detail_(detail) {}
 
 Trajectory::Trajectory(const RobotModel& robot, const Eigen::VectorXd& q0,
                        std::vector<Segment> segments)

@@ -51,9 +51,9 @@ struct MoveSegment {
 /// velocity limit there is an error. A negative amplitude starts the joint moving downwards;
 /// joints with zero amplitude stay still.
 struct SineSegment {
-  Eigen::VectorXd amplitude;   ///< A, rad, one per joint
-  Eigen::VectorXd peak_speed;  ///< rad/s, one per joint, >= 0 (> 0 where A != 0)
-  double duration = 0;         ///< s, > 0
+  Eigen::VectorXd amplitude;       ///< A, rad, one per joint
+  Eigen::VectorXd peak_speed;      ///< rad/s, one per joint, >= 0 (> 0 where A != 0)
+  double duration = 0;             ///< s, > 0
   double ramp = kDefaultSineRamp;  ///< s, > 0; clamped to a quarter of each joint's window
 };
 
@@ -106,7 +106,7 @@ class Trajectory {
   /// moves and for the steady part of sines, sampled (1000 samples a period) in the sine ramps.
   const Eigen::VectorXd& PeakSpeed() const { return peak_speed_; }
 
-  const Eigen::VectorXd& Start() const { return q0_; }  ///< rad
+  const Eigen::VectorXd& Start() const { return q0_; }   ///< rad
   const Eigen::VectorXd& End() const { return q_end_; }  ///< rad
   /// The segments as given (caps not filled in).
   const std::vector<Segment>& Segments() const { return segments_; }
@@ -119,15 +119,15 @@ class Trajectory {
   /// A segment resolved to numbers, on the trajectory time line.
   struct Piece {
     Kind kind = Kind::kHold;
-    double t0 = 0;        ///< s, start on the trajectory time line
-    double duration = 0;  ///< s
+    double t0 = 0;            ///< s, start on the trajectory time line
+    double duration = 0;      ///< s
     Eigen::VectorXd q_start;  ///< rad
     Eigen::VectorXd q_end;    ///< rad
     // Move: q = q_start + delta · s(t) with one normalised profile s: 0 -> 1 for all joints.
-    Eigen::VectorXd delta;    ///< rad, q_end - q_start
-    double accel_time = 0;    ///< s, length of the accel (and decel) phase
-    double peak_rate = 0;     ///< 1/s, cruise ds/dt
-    double accel_rate = 0;    ///< 1/s², |d²s/dt²| in the accel and decel phases
+    Eigen::VectorXd delta;  ///< rad, q_end - q_start
+    double accel_time = 0;  ///< s, length of the accel (and decel) phase
+    double peak_rate = 0;   ///< 1/s, cruise ds/dt
+    double accel_rate = 0;  ///< 1/s², |d²s/dt²| in the accel and decel phases
     // Sine.
     Eigen::VectorXd amplitude;  ///< rad
     Eigen::VectorXd omega;      ///< rad/s (0 where the amplitude is 0)

@@ -13,7 +13,8 @@ namespace {
 constexpr double kDegToRad = M_PI / 180.0;
 
 /// A cap: a number for every joint (one-entry vector) or a list of `dof`.
-Eigen::VectorXd Cap(const config::YamlReader& r, const YAML::Node& n, const std::string& path, int dof) {
+Eigen::VectorXd Cap(const config::YamlReader& r, const YAML::Node& n, const std::string& path,
+                    int dof) {
   if (n.IsSequence()) return r.VectorAt(n, path, dof, kDegToRad);
   return Eigen::VectorXd::Constant(1, r.NumberAt(n, path) * kDegToRad);
 }
@@ -46,16 +47,18 @@ void PutCap(YAML::Node& map, const std::string& key, const Eigen::VectorXd& rad)
 
 }  // namespace
 
-Trajectory TrajectoryFromYaml(const YAML::Node& node, const RobotModel& robot, const std::string& file) {
+Trajectory TrajectoryFromYaml(const YAML::Node& node, const RobotModel& robot,
+                              const std::string& file) {
   return TrajectoryFromYaml(node, robot, config::YamlReader(file), "trajectory");
 }
 
-Trajectory TrajectoryFromYaml(const YAML::Node& node, const RobotModel& robot, const config::YamlReader& p,
-                              const std::string& root) {
+Trajectory TrajectoryFromYaml(const YAML::Node& node, const RobotModel& robot,
+                              const config::YamlReader& p, const std::string& root) {
   const int n = robot.dof();
   if (!node.IsMap()) p.Fail(node, root, "expected a map with keys start_deg, segments");
   p.CheckKeys(node, root, {"start_deg", "segments"});
-  const Eigen::VectorXd q0 = p.VectorAt(p.Required(node, "start_deg", root), root + ".start_deg", n, kDegToRad);
+  const Eigen::VectorXd q0 =
+      p.VectorAt(p.Required(node, "start_deg", root), root + ".start_deg", n, kDegToRad);
   const YAML::Node list = p.Required(node, "segments", root);
   if (!list.IsSequence() || list.size() == 0) {
     p.Fail(list, root + ".segments", "expected a non-empty list of segments");
@@ -78,8 +81,10 @@ Trajectory TrajectoryFromYaml(const YAML::Node& node, const RobotModel& robot, c
     } else if (type == "sine") {
       p.CheckKeys(s, path, {"type", "amplitude_deg", "peak_speed_deg_s", "duration_s", "ramp_s"});
       SineSegment sine;
-      sine.amplitude = p.VectorAt(p.Required(s, "amplitude_deg", path), path + ".amplitude_deg", n, kDegToRad);
-      sine.peak_speed = p.VectorAt(p.Required(s, "peak_speed_deg_s", path), path + ".peak_speed_deg_s", n, kDegToRad);
+      sine.amplitude =
+          p.VectorAt(p.Required(s, "amplitude_deg", path), path + ".amplitude_deg", n, kDegToRad);
+      sine.peak_speed = p.VectorAt(p.Required(s, "peak_speed_deg_s", path),
+                                   path + ".peak_speed_deg_s", n, kDegToRad);
       sine.duration = p.Number(s, "duration_s", path);
       if (s["ramp_s"]) sine.ramp = p.Number(s, "ramp_s", path);
       segments.emplace_back(std::move(sine));

@@ -42,7 +42,8 @@ Trajectory TrajectoryFromYaml(const YAML::Node& node, const RobotModel& robot,
                               const std::string& file);
 /// The same, with `reader` naming each node's file (a scenario merged from several) and the
 /// section at `key_path`.
-Trajectory TrajectoryFromYaml(const YAML::Node& node, const RobotModel& robot, const config::YamlReader& reader,
+Trajectory TrajectoryFromYaml(const YAML::Node& node, const RobotModel& robot,
+                              const config::YamlReader& reader,
                               const std::string& key_path = "trajectory");
 
 /// The YAML form of a trajectory (its start and segments as given, in degrees), such that

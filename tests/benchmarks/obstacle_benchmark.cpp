@@ -21,7 +21,8 @@ const Eigen::VectorXd& Pose() {
 tracker::test::RenderedWorld& World() { return tracker::bench::PaperRigWorld(); }
 
 /// The frame pair with an 8 cm ball 35 cm in +x of the forearm's origin (towards the front
-/// camera, seen by both; its surface about 5 cm from the wrist); the shared world is left as it was.
+/// camera, seen by both; its surface about 5 cm from the wrist); the shared world is left as it
+/// was.
 const tracker::FrameSet& Frames() {
   static const tracker::FrameSet frames = [] {
     tracker::test::RenderedWorld& w = World();
@@ -30,7 +31,8 @@ const tracker::FrameSet& Frames() {
     sim::Obstacle ball;
     ball.name = "ball";
     ball.shape = sim::Shape::Sphere(0.08);
-    ball.T_world_object = Eigen::Translation3d(from + Eigen::Vector3d(0.35, 0, 0)) * Eigen::Isometry3d::Identity();
+    ball.T_world_object =
+        Eigen::Translation3d(from + Eigen::Vector3d(0.35, 0, 0)) * Eigen::Isometry3d::Identity();
     w.environment().obstacles = {ball};
     w.RebuildScene();
     tracker::FrameSet f = w.Render(Pose(), 0, 7);

@@ -13,7 +13,8 @@ namespace armsight::tracker {
 namespace {
 
 const Eigen::VectorXd& Pose() {
-  static const Eigen::VectorXd q = (Eigen::VectorXd(6) << 0.3, 0.25, -0.2, 0.4, 0.5, 0.3).finished();
+  static const Eigen::VectorXd q =
+      (Eigen::VectorXd(6) << 0.3, 0.25, -0.2, 0.4, 0.5, 0.3).finished();
   return q;
 }
 
@@ -56,10 +57,12 @@ void BM_PaperTrackerPreprocessing(benchmark::State& state) {
   const PaperIcpConfig config;
   size_t k = 0;
   for (auto _ : state) {
-    const FilteredCloud c = FilterCloud(BackProject(frames[k++ % frames.size()], config.back_projection), config.filter);
+    const FilteredCloud c = FilterCloud(
+        BackProject(frames[k++ % frames.size()], config.back_projection), config.filter);
     benchmark::DoNotOptimize(c.points.data());
   }
-  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 BENCHMARK(BM_PaperTrackerPreprocessing)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);

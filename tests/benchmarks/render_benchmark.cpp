@@ -43,7 +43,8 @@ void Render640x480(benchmark::State& state, bool distorted) {
     for (float d : v.depth) valid += d > 0;
     benchmark::DoNotOptimize(valid);
   }
-  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["valid_px"] = static_cast<double>(valid);
   state.counters["triangles"] = static_cast<double>(f.scene.TriangleCount());
 }

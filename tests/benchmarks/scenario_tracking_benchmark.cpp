@@ -10,7 +10,8 @@
 //   taskset -c 0 build/bin/armsight run scenarios/paper_2xr200.yaml --set duration_s=1 --out M
 // threads:2 gives the tracker two threads (tracker.articulated.threads; not pinned to a core):
 //   build/bin/armsight_benchmarks --benchmark_filter='ScenarioTracking.*simulating:1'
-//   build/bin/armsight run scenarios/paper_2xr200.yaml --set duration_s=1 --set tracker.articulated.threads=2 --out M
+//   build/bin/armsight run scenarios/paper_2xr200.yaml --set duration_s=1 --set
+//   tracker.articulated.threads=2 --out M
 #include "harness/scenario/scenario.hpp"
 #include "harness/pipeline/sim_frame_source.hpp"
 #include "tracker/tracker_factory.hpp"
@@ -26,7 +27,8 @@ namespace armsight::harness {
 namespace {
 
 void ScenarioTracking(benchmark::State& state, const std::string& scenario) {
-  const Scenario s = LoadScenario(std::string(ARMSIGHT_SOURCE_DIR) + "/scenarios/" + scenario, {"duration_s=1"});
+  const Scenario s =
+      LoadScenario(std::string(ARMSIGHT_SOURCE_DIR) + "/scenarios/" + scenario, {"duration_s=1"});
   std::vector<tracker::FrameSet> frames;
   Eigen::VectorXd q0;
   {
@@ -41,8 +43,10 @@ void ScenarioTracking(benchmark::State& state, const std::string& scenario) {
   // With range(0) = 1, a second simulator of the scenario (which never runs out of frames)
   // captures a frame set before each update, untimed: its views pass through the caches, as in
   // run, and evict part of what the tracker keeps there.
-  const Scenario endless = LoadScenario(std::string(ARMSIGHT_SOURCE_DIR) + "/scenarios/" + scenario, {"duration_s=100000"});
-  const std::unique_ptr<SimFrameSource> simulator = state.range(0) > 0 ? std::make_unique<SimFrameSource>(endless) : nullptr;
+  const Scenario endless = LoadScenario(std::string(ARMSIGHT_SOURCE_DIR) + "/scenarios/" + scenario,
+                                        {"duration_s=100000"});
+  const std::unique_ptr<SimFrameSource> simulator =
+      state.range(0) > 0 ? std::make_unique<SimFrameSource>(endless) : nullptr;
   size_t k = 0;
   for (auto _ : state) {
     if (k % frames.size() == 0) {  // the run's start again: its start pose, a fresh filter
@@ -61,7 +65,8 @@ void ScenarioTracking(benchmark::State& state, const std::string& scenario) {
   }
   std::nth_element(ms.begin(), ms.begin() + static_cast<long>(ms.size() / 2), ms.end());
   state.counters["median_ms"] = ms.empty() ? 0 : ms[ms.size() / 2];
-  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.SetLabel(scenario + ", first second, " + std::to_string(frames.size()) + " frame sets");
 }
 

@@ -78,10 +78,22 @@ void BM_ArticulatedTracker(benchmark::State& state, int variant, bool moving) {
   state.counters["iterations"] = iterations / n;
 }
 
-BENCHMARK_CAPTURE(BM_ArticulatedTracker, still, kDefault, false)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
-BENCHMARK_CAPTURE(BM_ArticulatedTracker, moving_90dps, kDefault, true)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
-BENCHMARK_CAPTURE(BM_ArticulatedTracker, still_kdtree, kKdTree, false)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
-BENCHMARK_CAPTURE(BM_ArticulatedTracker, still_obs_to_model_only, kObservationToModelOnly, false)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK_CAPTURE(BM_ArticulatedTracker, still, kDefault, false)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
+BENCHMARK_CAPTURE(BM_ArticulatedTracker, moving_90dps, kDefault, true)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
+BENCHMARK_CAPTURE(BM_ArticulatedTracker, still_kdtree, kKdTree, false)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
+BENCHMARK_CAPTURE(BM_ArticulatedTracker, still_obs_to_model_only, kObservationToModelOnly, false)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
 
 /// Updates of the tracker `config` makes, over the ten frame pairs in turn, from the true pose.
 void TrackFrames(benchmark::State& state, const TrackerConfig& config) {
@@ -93,7 +105,8 @@ void TrackFrames(benchmark::State& state, const TrackerConfig& config) {
     const TrackResult r = tracker->Update(frames[k++ % frames.size()]);
     benchmark::DoNotOptimize(r.q.data());
   }
-  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 // Both trackers through the one interface (MakeTracker by name) on the same ten still R200 frame
@@ -105,8 +118,14 @@ void BM_TrackerByName(benchmark::State& state, const char* method) {
   TrackFrames(state, config);
 }
 
-BENCHMARK_CAPTURE(BM_TrackerByName, paper, "paper")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
-BENCHMARK_CAPTURE(BM_TrackerByName, articulated, "articulated")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK_CAPTURE(BM_TrackerByName, paper, "paper")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
+BENCHMARK_CAPTURE(BM_TrackerByName, articulated, "articulated")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
 
 // The articulated tracker as the bundled R200 scenarios configure it (paper_2xr200.yaml): the
 // depth smoothed over each pixel's four neighbours (back_projection.smooth_depth). In the same
@@ -128,7 +147,13 @@ void BM_ArticulatedThreads(benchmark::State& state) {
   config.articulated.threads = static_cast<int>(state.range(0));
   TrackFrames(state, config);
 }
-BENCHMARK(BM_ArticulatedThreads)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_ArticulatedThreads)
+    ->Arg(1)
+    ->Arg(2)
+    ->Arg(4)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
 
 // The articulated tracker on the same frames without its confirmation probes and profile std
 // (confirm_step_deg = 0): against BM_TrackerByName/articulated, what they cost.
@@ -149,7 +174,10 @@ void BM_ArticulatedAbsoluteStopsAllPointProbes(benchmark::State& state) {
   config.articulated.probe_observed_points = 0;
   TrackFrames(state, config);
 }
-BENCHMARK(BM_ArticulatedAbsoluteStopsAllPointProbes)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_ArticulatedAbsoluteStopsAllPointProbes)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
 
 // The articulated tracker on the same frames with every residual's gradient at its nearest
 // model point (ray_partner_max_shift_m = 0), as until 2026-12-17: against
@@ -159,7 +187,10 @@ void BM_ArticulatedNearestPointGradient(benchmark::State& state) {
   config.articulated.ray_partner_max_shift_m = 0;
   TrackFrames(state, config);
 }
-BENCHMARK(BM_ArticulatedNearestPointGradient)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_ArticulatedNearestPointGradient)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
 
 // One observation→model association pass (every observed point against every link's search
 // structure, posed at the true q), per search structure: the choice the tracker makes.
@@ -180,17 +211,24 @@ void BM_ArticulatedCorrespondences(benchmark::State& state, CorrespondenceSearch
   for (auto _ : state) {
     found = 0;
     for (const Eigen::Vector3f& p : obs.points()) {
-      for (size_t m = 0; m < R.size(); ++m) found += models.Nearest(static_cast<int>(m), R[m].transpose() * (p - t[m])) >= 0;
+      for (size_t m = 0; m < R.size(); ++m)
+        found += models.Nearest(static_cast<int>(m), R[m].transpose() * (p - t[m])) >= 0;
     }
     benchmark::DoNotOptimize(found);
   }
   state.counters["points"] = static_cast<double>(obs.size());
-  state.counters["us_per_pass"] = benchmark::Counter(static_cast<double>(state.iterations()) * 1e-6,
-                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["us_per_pass"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * 1e-6,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-BENCHMARK_CAPTURE(BM_ArticulatedCorrespondences, distance_field, CorrespondenceSearch::kDistanceField)->Unit(benchmark::kMicrosecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_ArticulatedCorrespondences, kdtree, CorrespondenceSearch::kKdTree)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_ArticulatedCorrespondences, distance_field,
+                  CorrespondenceSearch::kDistanceField)
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_ArticulatedCorrespondences, kdtree, CorrespondenceSearch::kKdTree)
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace armsight::tracker

@@ -75,17 +75,21 @@ void CheckPlane(const std::string& sensor, double tol_m, double tol_rad) {
   for (size_t c = 0; c < frames.frames.size(); ++c) {
     const Eigen::Isometry3d truth = world.cameras()[c].T_world_camera;
     const Eigen::Vector3d rpy = CameraRollPitchYaw(truth);
-    const Eigen::Isometry3d nominal = CameraPoseFromXyzRpy(
-        truth.translation() + Eigen::Vector3d(0.03, -0.02, 0.04), rpy + Eigen::Vector3d(2, -3, 2.5) * kDeg);
+    const Eigen::Isometry3d nominal =
+        CameraPoseFromXyzRpy(truth.translation() + Eigen::Vector3d(0.03, -0.02, 0.04),
+                             rpy + Eigen::Vector3d(2, -3, 2.5) * kDeg);
     const PlaneCalibrationResult r = CalibrateFromTablePlane(frames.frames[c], nominal, {});
     ASSERT_TRUE(r.converged) << r.reason;
     EXPECT_EQ(r.determined.ToString(), "z roll pitch");
     const PoseError vs_truth = ComparePoses(r.T_world_camera, truth);
     const PoseError vs_nominal = ComparePoses(r.T_world_camera, nominal);
-    std::printf("[plane %s %s] dz %.3f mm, droll %.4f deg, dpitch %.4f deg, inliers %d/%d, rms %.2f mm, Eq.(7) angle %.3f deg\n",
-                sensor.empty() ? "r200" : sensor.c_str(), frames.frames[c].camera.c_str(),
-                vs_truth.translation_xyz_m.z() * 1e3, vs_truth.rpy_rad.x() / kDeg, vs_truth.rpy_rad.y() / kDeg,
-                r.inliers, r.points, r.rms_residual_m * 1e3, r.dihedral_angle_rad / kDeg);
+    std::printf(
+        "[plane %s %s] dz %.3f mm, droll %.4f deg, dpitch %.4f deg, inliers %d/%d, rms %.2f mm, "
+        "Eq.(7) angle %.3f deg\n",
+        sensor.empty() ? "r200" : sensor.c_str(), frames.frames[c].camera.c_str(),
+        vs_truth.translation_xyz_m.z() * 1e3, vs_truth.rpy_rad.x() / kDeg,
+        vs_truth.rpy_rad.y() / kDeg, r.inliers, r.points, r.rms_residual_m * 1e3,
+        r.dihedral_angle_rad / kDeg);
     EXPECT_NEAR(vs_truth.translation_xyz_m.z(), 0, tol_m);
     EXPECT_NEAR(vs_truth.rpy_rad.x(), 0, tol_rad);
     EXPECT_NEAR(vs_truth.rpy_rad.y(), 0, tol_rad);
@@ -99,16 +103,20 @@ void CheckPlane(const std::string& sensor, double tol_m, double tol_rad) {
 // Measured: ideal < 0.001 mm / 0.0001 deg. R200 (seed 11): front dz -0.43 mm, roll 0.002 deg,
 // pitch -0.014 deg; left +0.29 mm, -0.004, +0.015 deg (8 other frames: |dz| <= 0.61 mm, roll and
 // pitch <= 0.042 deg; PCL's RANSAC fit alone: up to 7.6 mm / 0.40 deg).
-TEST(PlaneCalibration, IdealFramesGiveRollPitchAndHeight) { CheckPlane("ideal", 1e-5, 0.001 * kDeg); }
+TEST(PlaneCalibration, IdealFramesGiveRollPitchAndHeight) {
+  CheckPlane("ideal", 1e-5, 0.001 * kDeg);
+}
 TEST(PlaneCalibration, R200FramesGiveRollPitchAndHeight) { CheckPlane("", 1e-3, 0.1 * kDeg); }
 
 /// Calibrates both cameras from n_poses poses x frames_per_pose frames (still robot, fresh noise
 /// per frame), starting 4.7 cm and 4 deg off; checks and prints the error.
-void CheckRobot(const std::string& sensor, int n_poses, int frames_per_pose, double tol_m, double tol_rad) {
+void CheckRobot(const std::string& sensor, int n_poses, int frames_per_pose, double tol_m,
+                double tol_rad) {
   tracker::test::RenderedWorld& world = World(sensor);
   std::vector<std::pair<FrameSet, int>> sets;
   for (int k = 0; k < n_poses; ++k) {
-    for (int f = 0; f < frames_per_pose; ++f) sets.emplace_back(world.Render(Poses()[k], 0, 21 + 10 * k + f), k);
+    for (int f = 0; f < frames_per_pose; ++f)
+      sets.emplace_back(world.Render(Poses()[k], 0, 21 + 10 * k + f), k);
   }
   for (size_t c = 0; c < world.cameras().size(); ++c) {
     std::vector<RobotTargetView> views;
@@ -117,11 +125,14 @@ void CheckRobot(const std::string& sensor, int n_poses, int frames_per_pose, dou
     const Eigen::Isometry3d start = Perturbed(truth, {0.03, -0.03, 0.02}, {1, -2, 0.5}, 4 * kDeg);
     const RobotTargetResult r = CalibrateFromRobot(world.robot(), LinkClouds(), views, start, {});
     const PoseError e = ComparePoses(r.T_world_camera, truth);
-    std::printf("[robot %s %s %d poses x %d frames] start %s -> %s (predicted std %.2f mm, %.3f deg), %d it, "
-                "%d inliers, rms %.2f mm\n",
-                sensor.empty() ? "r200" : sensor.c_str(), world.cameras()[c].name.c_str(), n_poses, frames_per_pose,
-                ComparePoses(start, truth).ToString().c_str(), e.ToString().c_str(), r.position_std_m * 1e3,
-                r.rotation_std_rad / kDeg, r.iterations, r.inliers, r.rms_residual_m * 1e3);
+    std::printf(
+        "[robot %s %s %d poses x %d frames] start %s -> %s (predicted std %.2f mm, %.3f deg), %d "
+        "it, "
+        "%d inliers, rms %.2f mm\n",
+        sensor.empty() ? "r200" : sensor.c_str(), world.cameras()[c].name.c_str(), n_poses,
+        frames_per_pose, ComparePoses(start, truth).ToString().c_str(), e.ToString().c_str(),
+        r.position_std_m * 1e3, r.rotation_std_rad / kDeg, r.iterations, r.inliers,
+        r.rms_residual_m * 1e3);
     EXPECT_TRUE(r.converged) << r.reason;
     EXPECT_EQ(r.determined, DofMask::All());
     EXPECT_LT(e.translation_m, tol_m);
@@ -149,7 +160,8 @@ TEST(RobotTargetCalibration, AWrongLocalMinimumIsNotConvergedAndThePlaneFixesThe
   const Eigen::Isometry3d truth = world.cameras()[0].T_world_camera;
   const Eigen::Isometry3d start = Perturbed(truth, {-0.03, 0.03, -0.02}, {1, -2, 0.5}, -4 * kDeg);
   const std::vector<RobotTargetView> views = {{a.frames[0], Poses()[0]}, {b.frames[0], Poses()[1]}};
-  const RobotTargetResult wrong = CalibrateFromRobot(world.robot(), LinkClouds(), {views[0]}, start, {});
+  const RobotTargetResult wrong =
+      CalibrateFromRobot(world.robot(), LinkClouds(), {views[0]}, start, {});
   EXPECT_FALSE(wrong.converged);
   EXPECT_LT(wrong.inlier_fraction, 0.8);
   EXPECT_NE(wrong.reason.find("a wrong local minimum"), std::string::npos) << wrong.reason;
@@ -157,11 +169,15 @@ TEST(RobotTargetCalibration, AWrongLocalMinimumIsNotConvergedAndThePlaneFixesThe
 
   const PlaneCalibrationResult plane = CalibrateFromTablePlane(a.frames[0], start, {});
   ASSERT_TRUE(plane.converged) << plane.reason;
-  const RobotTargetResult r = CalibrateFromRobot(world.robot(), LinkClouds(), views, plane.T_world_camera, {});
+  const RobotTargetResult r =
+      CalibrateFromRobot(world.robot(), LinkClouds(), views, plane.T_world_camera, {});
   const PoseError e = ComparePoses(r.T_world_camera, truth);
-  std::printf("[plane then robot r200_front 2 poses] start %s -> plane %s -> robot %s, inlier fraction %.3f\n",
-              ComparePoses(start, truth).ToString().c_str(), ComparePoses(plane.T_world_camera, truth).ToString().c_str(),
-              e.ToString().c_str(), r.inlier_fraction);
+  std::printf(
+      "[plane then robot r200_front 2 poses] start %s -> plane %s -> robot %s, inlier fraction "
+      "%.3f\n",
+      ComparePoses(start, truth).ToString().c_str(),
+      ComparePoses(plane.T_world_camera, truth).ToString().c_str(), e.ToString().c_str(),
+      r.inlier_fraction);
   EXPECT_TRUE(r.converged) << r.reason;
   EXPECT_LT(e.translation_m, 2e-3);
   EXPECT_LT(e.rotation_rad, 0.2 * kDeg);
@@ -183,9 +199,11 @@ TEST(PlaneCalibration, NoTableOrBadFramesAreNotConvergedNotThrown) {
 
   DepthFrame bad = frames.frames[0];
   bad.depth.resize(10);
-  EXPECT_EQ(CalibrateFromTablePlane(bad, nominal, {}).reason, "frame 'r200_front': 10 depth values for a 480 x 360 image");
+  EXPECT_EQ(CalibrateFromTablePlane(bad, nominal, {}).reason,
+            "frame 'r200_front': 10 depth values for a 480 x 360 image");
   bad.depth.assign(480 * 360, std::numeric_limits<float>::quiet_NaN());
-  EXPECT_EQ(CalibrateFromTablePlane(bad, nominal, {}).reason, "only 0 valid depth points (min_inliers = 1000)");
+  EXPECT_EQ(CalibrateFromTablePlane(bad, nominal, {}).reason,
+            "only 0 valid depth points (min_inliers = 1000)");
 }
 
 TEST(RobotTargetCalibration, RobotOutOfViewIsNotConvergedNotThrown) {
@@ -193,8 +211,9 @@ TEST(RobotTargetCalibration, RobotOutOfViewIsNotConvergedNotThrown) {
   // The front camera turned away from the robot: it sees the far end of the table at most.
   world.cameras()[0].T_world_camera = LookAt({1.3, 0, 1.28}, {2.5, 0.0, 0.0});
   const FrameSet frames = world.Render(Poses()[0]);
-  const RobotTargetResult r = CalibrateFromRobot(world.robot(), LinkClouds(), {{frames.frames[0], Poses()[0]}},
-                                                 world.cameras()[0].T_world_camera, {});
+  const RobotTargetResult r =
+      CalibrateFromRobot(world.robot(), LinkClouds(), {{frames.frames[0], Poses()[0]}},
+                         world.cameras()[0].T_world_camera, {});
   EXPECT_FALSE(r.converged);
   EXPECT_EQ(r.determined, DofMask::None());
   EXPECT_EQ(r.reason.rfind("only 0 of ", 0), 0u) << r.reason;
@@ -203,16 +222,16 @@ TEST(RobotTargetCalibration, RobotOutOfViewIsNotConvergedNotThrown) {
   const RobotTargetResult e = CalibrateFromRobot(world.robot(), LinkClouds(), {{empty, Poses()[0]}},
                                                  world.cameras()[0].T_world_camera, {});
   EXPECT_FALSE(e.converged);
-  EXPECT_EQ(e.reason, "only 0 of 0 points matched the robot model within 0.150000 m (min_correspondences = 300)");
+  EXPECT_EQ(
+      e.reason,
+      "only 0 of 0 points matched the robot model within 0.150000 m (min_correspondences = 300)");
 }
 
 template <typename Config>
 std::string Message(const Config& c) {
   try {
     c.ValidateOrThrow();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
+  } catch (const std::invalid_argument& e) { return e.what(); }
   return "";
 }
 
@@ -234,11 +253,14 @@ TEST(CalibrationConfig, ValidationNamesTheField) {
   p = {};
   p.max_planes = 0;
   EXPECT_EQ(Message(p), "plane_calibration.max_planes: expected >= 1, got 0");
-  EXPECT_THROW(CalibrateFromTablePlane(DepthFrame{}, Eigen::Isometry3d::Identity(), p), std::invalid_argument);
+  EXPECT_THROW(CalibrateFromTablePlane(DepthFrame{}, Eigen::Isometry3d::Identity(), p),
+               std::invalid_argument);
 
   RobotTargetConfig r;
   r.max_correspondence_start_m = 0.01;
-  EXPECT_EQ(Message(r), "robot_target.max_correspondence_start_m: expected >= max_correspondence_end_m, got 0.01");
+  EXPECT_EQ(
+      Message(r),
+      "robot_target.max_correspondence_start_m: expected >= max_correspondence_end_m, got 0.01");
   r = {};
   r.gate_shrink = 1.5;
   EXPECT_EQ(Message(r), "robot_target.gate_shrink: expected in (0, 1], got 1.5");
@@ -262,4 +284,3 @@ TEST(CalibrationConfig, ValidationNamesTheField) {
 
 }  // namespace
 }  // namespace armsight::calibration
-

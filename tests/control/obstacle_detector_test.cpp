@@ -44,13 +44,17 @@ TEST(KnownObject, BoxDistances) {
   const Eigen::Isometry3d T = SomePose();
   KnownObject box = Object(KnownObject::Shape::kBox, T);
   box.size = {0.4, 0.2, 0.1};  // half-edges 0.2, 0.1, 0.05
-  EXPECT_NEAR(box.SignedDistance(T * Eigen::Vector3d(0, 0, 0)), -0.05, 1e-12);      // centre: nearest face z
-  EXPECT_NEAR(box.SignedDistance(T * Eigen::Vector3d(0.12, 0, 0)), -0.05, 1e-12);   // z still nearer
-  EXPECT_NEAR(box.SignedDistance(T * Eigen::Vector3d(0.18, 0, 0)), -0.02, 1e-12);   // x face nearer
-  EXPECT_NEAR(box.SignedDistance(T * Eigen::Vector3d(0.2, 0.03, -0.01)), 0, 1e-12);  // on the x face
-  EXPECT_NEAR(box.SignedDistance(T * Eigen::Vector3d(0.5, 0, 0)), 0.3, 1e-12);      // off a face
-  EXPECT_NEAR(box.SignedDistance(T * Eigen::Vector3d(0.5, 0.5, 0.05)), std::hypot(0.3, 0.4), 1e-12);  // off an edge
-  EXPECT_NEAR(box.SignedDistance(T * Eigen::Vector3d(-0.3, 0.2, -0.15)), std::sqrt(3 * 0.01), 1e-12);  // off a corner
+  EXPECT_NEAR(box.SignedDistance(T * Eigen::Vector3d(0, 0, 0)), -0.05,
+              1e-12);  // centre: nearest face z
+  EXPECT_NEAR(box.SignedDistance(T * Eigen::Vector3d(0.12, 0, 0)), -0.05, 1e-12);  // z still nearer
+  EXPECT_NEAR(box.SignedDistance(T * Eigen::Vector3d(0.18, 0, 0)), -0.02, 1e-12);  // x face nearer
+  EXPECT_NEAR(box.SignedDistance(T * Eigen::Vector3d(0.2, 0.03, -0.01)), 0,
+              1e-12);                                                           // on the x face
+  EXPECT_NEAR(box.SignedDistance(T * Eigen::Vector3d(0.5, 0, 0)), 0.3, 1e-12);  // off a face
+  EXPECT_NEAR(box.SignedDistance(T * Eigen::Vector3d(0.5, 0.5, 0.05)), std::hypot(0.3, 0.4),
+              1e-12);  // off an edge
+  EXPECT_NEAR(box.SignedDistance(T * Eigen::Vector3d(-0.3, 0.2, -0.15)), std::sqrt(3 * 0.01),
+              1e-12);  // off a corner
 }
 
 TEST(KnownObject, CylinderDistances) {
@@ -59,11 +63,12 @@ TEST(KnownObject, CylinderDistances) {
   c.radius = 0.1;
   c.length = 0.4;  // z in [-0.2, 0.2]
   EXPECT_NEAR(c.SignedDistance(T * Eigen::Vector3d(0, 0, 0)), -0.1, 1e-12);
-  EXPECT_NEAR(c.SignedDistance(T * Eigen::Vector3d(0, 0, 0.15)), -0.05, 1e-12);  // cap nearer
+  EXPECT_NEAR(c.SignedDistance(T * Eigen::Vector3d(0, 0, 0.15)), -0.05, 1e-12);   // cap nearer
   EXPECT_NEAR(c.SignedDistance(T * Eigen::Vector3d(0.06, 0.08, 0.1)), 0, 1e-12);  // on the side
   EXPECT_NEAR(c.SignedDistance(T * Eigen::Vector3d(0.3, 0.4, 0.1)), 0.4, 1e-12);  // off the side
   EXPECT_NEAR(c.SignedDistance(T * Eigen::Vector3d(0.05, 0, -0.5)), 0.3, 1e-12);  // off a cap
-  EXPECT_NEAR(c.SignedDistance(T * Eigen::Vector3d(0.4, 0, 0.6)), 0.5, 1e-12);   // off the rim (0.3, 0.4)
+  EXPECT_NEAR(c.SignedDistance(T * Eigen::Vector3d(0.4, 0, 0.6)), 0.5,
+              1e-12);  // off the rim (0.3, 0.4)
 }
 
 TEST(KnownObject, SphereAndCapsuleDistances) {
@@ -77,9 +82,10 @@ TEST(KnownObject, SphereAndCapsuleDistances) {
   c.radius = 0.1;
   c.length = 0.4;  // axis segment z in [-0.2, 0.2], caps to +-0.3
   EXPECT_NEAR(c.SignedDistance(T * Eigen::Vector3d(0, 0, 0.1)), -0.1, 1e-12);
-  EXPECT_NEAR(c.SignedDistance(T * Eigen::Vector3d(0, 0, 0.3)), 0, 1e-12);      // cap tip
+  EXPECT_NEAR(c.SignedDistance(T * Eigen::Vector3d(0, 0, 0.3)), 0, 1e-12);         // cap tip
   EXPECT_NEAR(c.SignedDistance(T * Eigen::Vector3d(0.3, 0.4, -0.1)), 0.4, 1e-12);  // off the side
-  EXPECT_NEAR(c.SignedDistance(T * Eigen::Vector3d(0.3, 0, 0.6)), 0.5 - 0.1, 1e-12);  // off a cap: (0.3, 0.4)
+  EXPECT_NEAR(c.SignedDistance(T * Eigen::Vector3d(0.3, 0, 0.6)), 0.5 - 0.1,
+              1e-12);  // off a cap: (0.3, 0.4)
 }
 
 TEST(ObstacleDetectorConfig, BadValuesNameTheField) {
@@ -101,7 +107,9 @@ TEST(ObstacleDetectorConfig, BadValuesNameTheField) {
     ObstacleDetector d(robot, {}, c);
     FAIL() << "no error";
   } catch (const config::ConfigError& e) {
-    EXPECT_STREQ(e.what(), "safety.workspace_max: expected finite and > safety.workspace_min on every axis, got an empty box");
+    EXPECT_STREQ(e.what(),
+                 "safety.workspace_max: expected finite and > safety.workspace_min on every axis, "
+                 "got an empty box");
   }
   KnownObject bad = Object(KnownObject::Shape::kSphere, Eigen::Isometry3d::Identity());
   bad.name = "ball";
@@ -116,10 +124,9 @@ TEST(ObstacleDetectorConfig, BadValuesNameTheField) {
 
 // ---- Rendered worlds --------------------------------------------------------------------
 
-
-
 TEST_F(Rendered, NoObstacleLeavesNothingAtTheTruePose) {
-  const std::vector<Eigen::VectorXd> poses = {Q({0, 0, 0, 0, 0, 0}), Q({0.5, -0.3, 0.4, 0.8, 0.6, -1.0}),
+  const std::vector<Eigen::VectorXd> poses = {Q({0, 0, 0, 0, 0, 0}),
+                                              Q({0.5, -0.3, 0.4, 0.8, 0.6, -1.0}),
                                               Q({-0.6, 0.4, -0.3, -0.5, -0.9, 1.2})};
   for (size_t i = 0; i < poses.size(); ++i) {
     for (auto* world : {ideal_.get(), noisy_.get()}) {
@@ -145,12 +152,15 @@ TEST_F(Rendered, FindsASphereAtItsDistance) {
   const struct {
     const char* from;
     Eigen::Vector3d dir;
-  } placements[] = {{"link_3", Eigen::Vector3d(0, -1, 0)}, {"link_5", Eigen::Vector3d(0.5, -1, 0.3)}};
+  } placements[] = {{"link_3", Eigen::Vector3d(0, -1, 0)},
+                    {"link_5", Eigen::Vector3d(0.5, -1, 0.3)}};
   for (const auto& placement : placements) {
     SCOPED_TRACE(placement.from);
-    const Eigen::Vector3d from = T[robot().LinkIndex(placement.from)].translation(), dir = placement.dir.normalized();
+    const Eigen::Vector3d from = T[robot().LinkIndex(placement.from)].translation(),
+                          dir = placement.dir.normalized();
     double lo = 0, hi = 1;
-    for (int i = 0; i < 40; ++i) ((MeshDistance(q, from + 0.5 * (lo + hi) * dir).first < 0.35) ? lo : hi) = 0.5 * (lo + hi);
+    for (int i = 0; i < 40; ++i)
+      ((MeshDistance(q, from + 0.5 * (lo + hi) * dir).first < 0.35) ? lo : hi) = 0.5 * (lo + hi);
     const Eigen::Vector3d centre = from + 0.5 * (lo + hi) * dir;
     const auto [centre_distance, nearest_link] = MeshDistance(q, centre);
     ASSERT_NEAR(centre_distance, 0.35, 1e-6);
@@ -169,14 +179,16 @@ TEST_F(Rendered, FindsASphereAtItsDistance) {
     const ObstacleCloud out = detector_->Detect(frames, q);
     EXPECT_EQ(out.clusters, 1);
     ASSERT_GE(out.points.size(), 4u);
-    for (const Eigen::Vector3d& p : out.points) EXPECT_LT((p - centre).norm(), 0.05 + 0.03);  // only the ball
+    for (const Eigen::Vector3d& p : out.points)
+      EXPECT_LT((p - centre).norm(), 0.05 + 0.03);  // only the ball
     const Separation s = detector_->Separate(out, q, Eigen::VectorXd::Zero(6));
     EXPECT_NEAR(s.distance_m, centre_distance - 0.05, 0.02);
     EXPECT_EQ(s.link, nearest_link);
     EXPECT_EQ(s.per_link_m[s.link], s.distance_m);
     for (double d : s.per_link_m) EXPECT_GE(d, s.distance_m);
     EXPECT_LT(MeshDistance(q, s.robot_point).first, 0.005);  // on the robot's surface
-    EXPECT_NEAR((s.obstacle_point - centre).norm(), 0.05, 0.02);  // on the ball's surface (a voxel mean, noisy)
+    EXPECT_NEAR((s.obstacle_point - centre).norm(), 0.05,
+                0.02);  // on the ball's surface (a voxel mean, noisy)
     EXPECT_EQ(s.robot_speed_m_s, 0);
   }
 }
@@ -199,7 +211,10 @@ TEST_F(Rendered, BadDepthContributesNothing) {
   ASSERT_EQ(frames.frames.size(), 2u);
   tracker::DepthFrame& a = frames.frames[0];
   for (size_t i = 0; i < a.depth.size(); ++i) {
-    a.depth[i] = i % 4 == 0 ? std::nanf("") : i % 4 == 1 ? 0.0f : i % 4 == 2 ? -1.0f : std::numeric_limits<float>::infinity();
+    a.depth[i] = i % 4 == 0   ? std::nanf("")
+                 : i % 4 == 1 ? 0.0f
+                 : i % 4 == 2 ? -1.0f
+                              : std::numeric_limits<float>::infinity();
   }
   frames.frames[1].depth.resize(17);  // wrong size
   tracker::DepthFrame empty;
@@ -219,14 +234,16 @@ tracker::FrameSet LookingDown(const std::vector<Eigen::Vector3d>& points_world, 
   tracker::DepthFrame f;
   f.intrinsics.width = 640;
   f.intrinsics.height = 480;
-  f.T_world_camera = LookAt(Eigen::Vector3d(0, 0, height), Eigen::Vector3d(0, 0, 0), Eigen::Vector3d::UnitY());
+  f.T_world_camera =
+      LookAt(Eigen::Vector3d(0, 0, height), Eigen::Vector3d(0, 0, 0), Eigen::Vector3d::UnitY());
   f.depth.assign(640 * 480, 0.0f);
   const Eigen::Isometry3d T_camera_world = f.T_world_camera.inverse();
   for (const Eigen::Vector3d& p : points_world) {
     const Eigen::Vector3d c = T_camera_world * p;
     const int u = static_cast<int>(std::lround(f.intrinsics.fx * c.x() / c.z() + f.intrinsics.cx));
     const int v = static_cast<int>(std::lround(f.intrinsics.fy * c.y() / c.z() + f.intrinsics.cy));
-    if (u >= 0 && v >= 0 && u < 640 && v < 480) f.depth[static_cast<size_t>(v) * 640 + u] = static_cast<float>(c.z());
+    if (u >= 0 && v >= 0 && u < 640 && v < 480)
+      f.depth[static_cast<size_t>(v) * 640 + u] = static_cast<float>(c.z());
   }
   tracker::FrameSet s;
   s.frames.push_back(f);
@@ -246,7 +263,8 @@ TEST(ObstacleDetector, DropsSmallClustersAndKeepsBigOnes) {
   const std::vector<Eigen::Vector2d> offsets = {{0.008, 0.008}, {0.022, 0.012}, {0.012, 0.022}};
   for (int x = 0; x < 3; ++x) {
     for (int y = 0; y < 3; ++y) {
-      for (const Eigen::Vector2d& o : offsets) pts.emplace_back(0.9 + 0.03 * x + o.x(), 0.6 + 0.03 * y + o.y(), 0.6);
+      for (const Eigen::Vector2d& o : offsets)
+        pts.emplace_back(0.9 + 0.03 * x + o.x(), 0.6 + 0.03 * y + o.y(), 0.6);
     }
   }
   pts.emplace_back(-0.9 + 0.015, 0.6 + 0.015, 0.6);
@@ -282,7 +300,8 @@ TEST(ObstacleDetector, SeparationMatchesBruteForceOverTheLinkSamples) {
   options.resolution = 0.015;
   options.view_subdivisions = 1;
   std::vector<SurfaceCloud> samples;
-  for (const Link& l : robot.links) samples.push_back(l.visual.empty() ? SurfaceCloud{} : SampleLinkCloud(l.visual, options));
+  for (const Link& l : robot.links)
+    samples.push_back(l.visual.empty() ? SurfaceCloud{} : SampleLinkCloud(l.visual, options));
 
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-0.8, 0.8), h(0.0, 1.0);
@@ -296,7 +315,8 @@ TEST(ObstacleDetector, SeparationMatchesBruteForceOverTheLinkSamples) {
     for (size_t l = 0; l < robot.links.size(); ++l) {
       double link_best = kInf;
       for (const Eigen::Vector3d& o : cloud.points) {
-        for (const Eigen::Vector3d& p : samples[l].points) link_best = std::min(link_best, (T[l] * p - o).norm());
+        for (const Eigen::Vector3d& p : samples[l].points)
+          link_best = std::min(link_best, (T[l] * p - o).norm());
       }
       if (std::isinf(link_best)) {
         EXPECT_EQ(s.per_link_m[l], kInf) << "link " << l;  // no geometry
@@ -309,12 +329,15 @@ TEST(ObstacleDetector, SeparationMatchesBruteForceOverTheLinkSamples) {
     EXPECT_NEAR((s.robot_point - s.obstacle_point).norm(), s.distance_m, 1e-9);
   }
   // No obstacle: nothing near.
-  const Separation none = detector.Separate(ObstacleCloud{}, Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6));
+  const Separation none =
+      detector.Separate(ObstacleCloud{}, Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6));
   EXPECT_EQ(none.distance_m, kInf);
   EXPECT_EQ(none.link, -1);
   ASSERT_EQ(none.per_link_m.size(), robot.links.size());
   for (double d : none.per_link_m) EXPECT_EQ(d, kInf);
-  EXPECT_THROW(detector.Separate(ObstacleCloud{}, Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(5)), std::invalid_argument);
+  EXPECT_THROW(
+      detector.Separate(ObstacleCloud{}, Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(5)),
+      std::invalid_argument);
 }
 
 TEST(ObstacleDetector, ClosestPointSpeedIsOmegaCrossR) {
@@ -325,7 +348,8 @@ TEST(ObstacleDetector, ClosestPointSpeedIsOmegaCrossR) {
   const LinkPoses T = ForwardKinematics(robot, q);
   // An obstacle beside the forearm, off in +y of the base: joint 1 turning at +omega swings the
   // arm towards it (the robot points move along z x r).
-  const Eigen::Vector3d target = T[robot.LinkIndex("link_4")].translation() + Eigen::Vector3d(0, 0.25, 0);
+  const Eigen::Vector3d target =
+      T[robot.LinkIndex("link_4")].translation() + Eigen::Vector3d(0, 0.25, 0);
   ObstacleCloud cloud;
   cloud.points.push_back(target);
   const double omega = 0.8;
@@ -343,7 +367,8 @@ TEST(ObstacleDetector, ClosestPointSpeedIsOmegaCrossR) {
   Eigen::VectorXd q2 = q;
   q2[0] += h;
   const Eigen::Vector3d p_link = T[s.link].inverse() * s.robot_point;
-  const Eigen::Vector3d v_fd = (ForwardKinematics(robot, q2)[s.link] * p_link - s.robot_point) / h * omega;
+  const Eigen::Vector3d v_fd =
+      (ForwardKinematics(robot, q2)[s.link] * p_link - s.robot_point) / h * omega;
   EXPECT_NEAR(s.robot_speed_m_s, v_fd.dot(towards), 1e-5);
   // Turning the other way moves it away: 0.
   EXPECT_EQ(detector.Separate(cloud, q, -qd).robot_speed_m_s, 0);

@@ -18,7 +18,6 @@
 namespace armsight::control {
 namespace {
 
-
 // ---- The robot's shadow and what another camera sees through -----------------------------
 
 /// A patch of the left camera's robot pixels at a pose where the forearm's edge is in view
@@ -34,7 +33,8 @@ class RenderedPatch : public Rendered {
     Rendered::SetUpTestSuite();
     ObstacleConfig c;
     c.min_cluster_voxels = 2;
-    small_ = std::make_unique<ObstacleDetector>(robot(), std::vector<KnownObject>{Table(*ideal_)}, c);
+    small_ =
+        std::make_unique<ObstacleDetector>(robot(), std::vector<KnownObject>{Table(*ideal_)}, c);
     q_ = Q({0, 60, -30, 0, 60, 0}) * (M_PI / 180);
     frames_ = std::make_unique<tracker::FrameSet>(ideal_->Render(q_, 0, 5));
     // The patch: the robot's pixels (within 5 mm of its mesh) of a 24 x 16 window.
@@ -42,7 +42,8 @@ class RenderedPatch : public Rendered {
     for (int v = 208; v < 224; ++v) {
       for (int u = 88; u < 112; ++u) {
         const float z = a.depth[Index(a, u, v)];
-        if (z > 0 && MeshDistance(q_, Point(a, u, v, z)).first < 0.005) patch_.push_back(Index(a, u, v));
+        if (z > 0 && MeshDistance(q_, Point(a, u, v, z)).first < 0.005)
+          patch_.push_back(Index(a, u, v));
       }
     }
   }
@@ -52,7 +53,9 @@ class RenderedPatch : public Rendered {
     patch_.clear();
     Rendered::TearDownTestSuite();
   }
-  static size_t Index(const tracker::DepthFrame& f, int u, int v) { return static_cast<size_t>(v) * f.intrinsics.width + u; }
+  static size_t Index(const tracker::DepthFrame& f, int u, int v) {
+    return static_cast<size_t>(v) * f.intrinsics.width + u;
+  }
   /// World point of pixel (u, v) of `f` at depth z (the rig's cameras have no distortion).
   static Eigen::Vector3d Point(const tracker::DepthFrame& f, int u, int v, double z) {
     const CameraIntrinsics& K = f.intrinsics;
@@ -90,18 +93,22 @@ TEST_F(RenderedPatch, TheRobotsShadowExplainsWhatIsBehindItOnly) {
   const tracker::DepthFrame& a = frames_->frames[kA];
   std::set<std::array<int, 3>> voxels;
   for (size_t i : patch_) {
-    const int u = static_cast<int>(i % a.intrinsics.width), v = static_cast<int>(i / a.intrinsics.width);
+    const int u = static_cast<int>(i % a.intrinsics.width),
+              v = static_cast<int>(i / a.intrinsics.width);
     if (u % c.pixel_stride != 0 || v % c.pixel_stride != 0) continue;
     const Eigen::Vector3d p = Point(a, u, v, a.depth[i] + 0.08f);
-    if (MeshDistance(q_, p).first > c.robot_margin_m && table.SignedDistance(p) > c.environment_margin_m && c.workspace.contains(p)) {
-      voxels.insert({static_cast<int>(std::floor(p.x() / c.voxel_m)), static_cast<int>(std::floor(p.y() / c.voxel_m)),
+    if (MeshDistance(q_, p).first > c.robot_margin_m &&
+        table.SignedDistance(p) > c.environment_margin_m && c.workspace.contains(p)) {
+      voxels.insert({static_cast<int>(std::floor(p.x() / c.voxel_m)),
+                     static_cast<int>(std::floor(p.y() / c.voxel_m)),
                      static_cast<int>(std::floor(p.z() / c.voxel_m))});
     }
   }
   bool neighbours = false;
   for (const auto& x : voxels) {
     for (const auto& y : voxels) {
-      neighbours |= x != y && std::abs(x[0] - y[0]) <= 1 && std::abs(x[1] - y[1]) <= 1 && std::abs(x[2] - y[2]) <= 1;
+      neighbours |= x != y && std::abs(x[0] - y[0]) <= 1 && std::abs(x[1] - y[1]) <= 1 &&
+                    std::abs(x[2] - y[2]) <= 1;
     }
   }
   ASSERT_TRUE(neighbours) << voxels.size() << " voxels";
@@ -114,7 +121,8 @@ TEST_F(RenderedPatch, TheRobotsShadowExplainsWhatIsBehindItOnly) {
   const ObstacleCloud in_front = small_->Detect(Moved(-0.15f, false), q_);
   EXPECT_EQ(in_front.clusters, 1);
   ASSERT_GE(in_front.points.size(), 2u);
-  for (const Eigen::Vector3d& p : in_front.points) EXPECT_GT(MeshDistance(q_, p).first, c.robot_margin_m);
+  for (const Eigen::Vector3d& p : in_front.points)
+    EXPECT_GT(MeshDistance(q_, p).first, c.robot_margin_m);
 }
 
 TEST_F(RenderedPatch, WhatAnotherCameraSeesThroughIsNotThere) {
@@ -139,7 +147,8 @@ TEST_F(RenderedPatch, WhatAnotherCameraSeesThroughIsNotThere) {
     const tracker::DepthFrame& a = frames_->frames[kA];
     const CameraIntrinsics& K = a.intrinsics;
     const Eigen::Vector3d x = a.T_world_camera.inverse() * centre;
-    const int u = static_cast<int>(std::lround(K.fx * x.x() / x.z() + K.cx)), v = static_cast<int>(std::lround(K.fy * x.y() / x.z() + K.cy));
+    const int u = static_cast<int>(std::lround(K.fx * x.x() / x.z() + K.cx)),
+              v = static_cast<int>(std::lround(K.fy * x.y() / x.z() + K.cy));
     const float z = a.depth.at(Index(a, u, v));
     ASSERT_GT(z, x.z() + radius);
     ASSERT_LT(MeshDistance(q_, Point(a, u, v, z)).first, 0.005);
@@ -162,7 +171,8 @@ TEST_F(RenderedPatch, WhatAnotherCameraSeesThroughIsNotThere) {
   const ObstacleCloud both = small_->Detect(frames, q_);
   EXPECT_EQ(both.clusters, 1);
   ASSERT_GE(both.points.size(), 4u);
-  for (const Eigen::Vector3d& p : both.points) EXPECT_LT((p - centre).norm(), radius + 0.03);  // only the ball
+  for (const Eigen::Vector3d& p : both.points)
+    EXPECT_LT((p - centre).norm(), radius + 0.03);  // only the ball
 }
 
 // ---- Time-of-Flight: no false obstacles at the true pose -----------------------------------
@@ -175,13 +185,15 @@ class RenderedTof : public ::testing::Test {
   static void SetUpTestSuite() {
     sim::KeepFrameMemory();  // as armsight's main(): a ToF frame set renders ~5x faster
     world_ = std::make_unique<tracker::test::RenderedWorld>("tof_2x.yaml");
-    detector_ = std::make_unique<ObstacleDetector>(world_->robot(), std::vector<KnownObject>{Rendered::Table(*world_)}, ObstacleConfig{});
+    detector_ = std::make_unique<ObstacleDetector>(
+        world_->robot(), std::vector<KnownObject>{Rendered::Table(*world_)}, ObstacleConfig{});
   }
   static void TearDownTestSuite() {
     detector_.reset();
     world_.reset();
   }
-  static void ExpectNothing(std::initializer_list<double> q_deg, std::initializer_list<std::uint64_t> seeds) {
+  static void ExpectNothing(std::initializer_list<double> q_deg,
+                            std::initializer_list<std::uint64_t> seeds) {
     Eigen::VectorXd q(6);
     int i = 0;
     for (double x : q_deg) q[i++] = x * M_PI / 180;
@@ -200,8 +212,12 @@ std::unique_ptr<tracker::test::RenderedWorld> RenderedTof::world_;
 std::unique_ptr<ObstacleDetector> RenderedTof::detector_;
 
 TEST_F(RenderedTof, NothingAtTheWorkingPose) { ExpectNothing({20, 25, -15, 0, 40, 0}, {1, 2, 3}); }
-TEST_F(RenderedTof, NothingWithTheWristTurnedUp) { ExpectNothing({20, 25, -15, 30, 55, 0}, {4, 5, 6}); }
-TEST_F(RenderedTof, NothingWithTheWristTurnedDown) { ExpectNothing({20, 25, -15, -30, 25, 0}, {7, 8, 9}); }
+TEST_F(RenderedTof, NothingWithTheWristTurnedUp) {
+  ExpectNothing({20, 25, -15, 30, 55, 0}, {4, 5, 6});
+}
+TEST_F(RenderedTof, NothingWithTheWristTurnedDown) {
+  ExpectNothing({20, 25, -15, -30, 25, 0}, {7, 8, 9});
+}
 
 }  // namespace
 }  // namespace armsight::control

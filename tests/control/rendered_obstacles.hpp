@@ -33,7 +33,8 @@ class Rendered : public ::testing::Test {
   static void SetUpTestSuite() {
     noisy_ = std::make_unique<tracker::test::RenderedWorld>();  // the rig's structured-light model
     ideal_ = std::make_unique<tracker::test::RenderedWorld>("paper_2xr200.yaml", "ideal");
-    detector_ = std::make_unique<ObstacleDetector>(noisy_->robot(), std::vector<KnownObject>{Table(*noisy_)}, ObstacleConfig{});
+    detector_ = std::make_unique<ObstacleDetector>(
+        noisy_->robot(), std::vector<KnownObject>{Table(*noisy_)}, ObstacleConfig{});
   }
   static void TearDownTestSuite() {
     detector_.reset();

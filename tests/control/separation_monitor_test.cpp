@@ -39,14 +39,19 @@ TEST(SeparationMonitor, ProtectiveDistanceByHand) {
 TEST(SeparationMonitor, SlowsLinearlyWithinTheSlowMargin) {
   SeparationConfig c;
   c.confirm_frames = 1;
-  const double S_p = SeparationMonitor(c).ProtectiveDistance(0, 0);  // 0.63 (v_r = 0); slow_margin 0.25
+  const double S_p =
+      SeparationMonitor(c).ProtectiveDistance(0, 0);  // 0.63 (v_r = 0); slow_margin 0.25
   const struct {
     double d;
     SafetyState state;
     double scale;
-  } cases[] = {{kInf, SafetyState::kClear, 1}, {2.0, SafetyState::kClear, 1}, {S_p + 0.25, SafetyState::kClear, 1},
-               {S_p + 0.2, SafetyState::kSlow, 0.8}, {S_p + 0.125, SafetyState::kSlow, 0.5},
-               {S_p + 0.025, SafetyState::kSlow, 0.1}, {S_p, SafetyState::kSlow, 0}};
+  } cases[] = {{kInf, SafetyState::kClear, 1},
+               {2.0, SafetyState::kClear, 1},
+               {S_p + 0.25, SafetyState::kClear, 1},
+               {S_p + 0.2, SafetyState::kSlow, 0.8},
+               {S_p + 0.125, SafetyState::kSlow, 0.5},
+               {S_p + 0.025, SafetyState::kSlow, 0.1},
+               {S_p, SafetyState::kSlow, 0}};
   for (const auto& k : cases) {
     SeparationMonitor m(c);  // fresh: no latch from the previous case
     const SafetyDecision d = m.Update(At(0, k.d));
@@ -65,23 +70,27 @@ TEST(SeparationMonitor, StopLatchesUntilClearForResumeTime) {
   SeparationConfig c;
   c.confirm_frames = 1;  // resume_margin 0.05, resume_clear_s 0.5
   SeparationMonitor m(c);
-  const double S_p = m.ProtectiveDistance(0, 0), dt = 0.0625;  // dt: binary, so that the times add exactly
+  const double S_p = m.ProtectiveDistance(0, 0),
+               dt = 0.0625;  // dt: binary, so that the times add exactly
   double t = 0;
   EXPECT_EQ(m.Update(At(t, 1.0)).state, SafetyState::kClear);
   const SafetyDecision stop = m.Update(At(t += dt, S_p - 0.01));
   EXPECT_EQ(stop.state, SafetyState::kStop);
   EXPECT_EQ(stop.speed_scale, 0);
   // Back in the slow band but within the resume margin: stays stopped however long.
-  for (int i = 0; i < 20; ++i) EXPECT_EQ(m.Update(At(t += dt, S_p + 0.04)).state, SafetyState::kStop);
+  for (int i = 0; i < 20; ++i)
+    EXPECT_EQ(m.Update(At(t += dt, S_p + 0.04)).state, SafetyState::kStop);
   // Beyond it: stopped for 0.5 s more (clear from t0), then slow by the ramp.
   const double t0 = t += dt;
   EXPECT_EQ(m.Update(At(t0, S_p + 0.2)).state, SafetyState::kStop);
-  while (t + dt < t0 + 0.5 - 1e-9) EXPECT_EQ(m.Update(At(t += dt, S_p + 0.2)).state, SafetyState::kStop) << t - t0;
+  while (t + dt < t0 + 0.5 - 1e-9)
+    EXPECT_EQ(m.Update(At(t += dt, S_p + 0.2)).state, SafetyState::kStop) << t - t0;
   // One frame back inside the margin restarts the clock.
   EXPECT_EQ(m.Update(At(t += dt, S_p + 0.01)).state, SafetyState::kStop);
   const double t1 = t += dt;
   EXPECT_EQ(m.Update(At(t1, S_p + 0.2)).state, SafetyState::kStop);
-  while (t + dt < t1 + 0.5 - 1e-9) EXPECT_EQ(m.Update(At(t += dt, S_p + 0.2)).state, SafetyState::kStop) << t - t1;
+  while (t + dt < t1 + 0.5 - 1e-9)
+    EXPECT_EQ(m.Update(At(t += dt, S_p + 0.2)).state, SafetyState::kStop) << t - t1;
   const SafetyDecision resumed = m.Update(At(t1 + 0.5, S_p + 0.2));
   EXPECT_EQ(resumed.state, SafetyState::kSlow);
   EXPECT_NEAR(resumed.speed_scale, 0.8, 1e-9);
@@ -148,7 +157,8 @@ TEST(SeparationMonitor, TimeGoingBackIsAnError) {
     m.Update(At(2.0, std::nan("")));
     FAIL() << "no error";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "SeparationMonitor::Update: expected a distance (+inf: no obstacle), got nan");
+    EXPECT_STREQ(e.what(),
+                 "SeparationMonitor::Update: expected a distance (+inf: no obstacle), got nan");
   }
   EXPECT_THROW(m.Update(At(2.0, 1.0, -0.1)), std::invalid_argument);
 }

@@ -36,7 +36,8 @@ TEST_F(ServoControllerTest, ClosedLoopRemovesEncoderOffset) {
   // Over the last second: the true joints on target within 0.05°, on average and at the end.
   Eigen::VectorXd mean_abs = Eigen::VectorXd::Zero(6);
   int n = 0;
-  for (size_t k = log.size() - 250; k < log.size(); ++k, ++n) mean_abs += (log[k].q_true - target).cwiseAbs();
+  for (size_t k = log.size() - 250; k < log.size(); ++k, ++n)
+    mean_abs += (log[k].q_true - target).cwiseAbs();
   mean_abs /= n;
   for (int j = 0; j < 6; ++j) {
     EXPECT_LT(mean_abs[j], 0.05 * kDeg) << "joint " << j;
@@ -84,18 +85,24 @@ TEST_F(ServoControllerTest, VelocityAndAccelerationLimitsHoldEveryCycleWithoutOv
     Plant plant;
     FakeTracker tracker;
     const auto log = Run(ctrl, plant, tracker, 1500);
-    Eigen::VectorXd v_prev = Eigen::VectorXd::Zero(6), r_prev = Start(), v_peak = Eigen::VectorXd::Zero(6);
+    Eigen::VectorXd v_prev = Eigen::VectorXd::Zero(6), r_prev = Start(),
+                    v_peak = Eigen::VectorXd::Zero(6);
     Eigen::VectorXd brake_peak = Eigen::VectorXd::Zero(6);  // the largest deceleration, rad/s²
     for (const Cycle& k : log) {
       const Eigen::VectorXd& v = k.cmd.reference.qd;
       for (int j = 0; j < 6; ++j) {
-        ASSERT_LE(std::fabs(v[j]), c.max_velocity[j] * (1 + 1e-12)) << "t " << k.t << " joint " << j;
-        ASSERT_LE(std::fabs(v[j] - v_prev[j]), c.max_acceleration[j] * kDt * (1 + 1e-9)) << "t " << k.t << " joint " << j;
-        ASSERT_NEAR(k.cmd.reference.q[j] - r_prev[j], v[j] * kDt, 1e-15) << "t " << k.t << " joint " << j;
+        ASSERT_LE(std::fabs(v[j]), c.max_velocity[j] * (1 + 1e-12))
+            << "t " << k.t << " joint " << j;
+        ASSERT_LE(std::fabs(v[j] - v_prev[j]), c.max_acceleration[j] * kDt * (1 + 1e-9))
+            << "t " << k.t << " joint " << j;
+        ASSERT_NEAR(k.cmd.reference.q[j] - r_prev[j], v[j] * kDt, 1e-15)
+            << "t " << k.t << " joint " << j;
         // No overshoot: the reference never passes its goal, the true joints never the target.
         const double dir = target[j] > 0 ? 1 : -1;
-        ASSERT_LE(dir * (k.cmd.reference.q[j] - k.cmd.goal[j]), 1e-12) << "t " << k.t << " joint " << j;
-        ASSERT_LE(dir * (k.q_true[j] - c.target_q[j]), c.dead_band) << "t " << k.t << " joint " << j;
+        ASSERT_LE(dir * (k.cmd.reference.q[j] - k.cmd.goal[j]), 1e-12)
+            << "t " << k.t << " joint " << j;
+        ASSERT_LE(dir * (k.q_true[j] - c.target_q[j]), c.dead_band)
+            << "t " << k.t << " joint " << j;
         v_peak[j] = std::max(v_peak[j], std::fabs(v[j]));
         brake_peak[j] = std::max(brake_peak[j], dir * (v_prev[j] - v[j]) / kDt);
       }
@@ -104,9 +111,7 @@ TEST_F(ServoControllerTest, VelocityAndAccelerationLimitsHoldEveryCycleWithoutOv
     }
     for (int j = 0; j < 6; ++j) {
       EXPECT_GT(v_peak[j], 0.999 * c.max_velocity[j]) << "joint " << j;  // it did saturate
-      if (gain > 10) {
-        EXPECT_NEAR(brake_peak[j], c.max_acceleration[j], 1e-9) << "joint " << j;
-      }
+      if (gain > 10) { EXPECT_NEAR(brake_peak[j], c.max_acceleration[j], 1e-9) << "joint " << j; }
     }
     EXPECT_EQ(log.back().cmd.state, ServoState::kSettled);
     EXPECT_LT((log.back().q_true - c.target_q).cwiseAbs().maxCoeff(), c.dead_band);
@@ -133,10 +138,12 @@ TEST_F(ServoControllerTest, DefaultLimitsAndTheUrdfVelocityCap) {
 }
 
 /// The largest excursion of the true joints past the target, against the direction of the step.
-double Overshoot(const std::vector<Cycle>& log, const Eigen::VectorXd& target, const Eigen::VectorXd& step) {
+double Overshoot(const std::vector<Cycle>& log, const Eigen::VectorXd& target,
+                 const Eigen::VectorXd& step) {
   double worst = 0;
   for (const Cycle& k : log)
-    for (int j = 0; j < 6; ++j) worst = std::max(worst, (step[j] > 0 ? 1 : -1) * (k.q_true[j] - target[j]));
+    for (int j = 0; j < 6; ++j)
+      worst = std::max(worst, (step[j] > 0 ? 1 : -1) * (k.q_true[j] - target[j]));
   return worst;
 }
 
@@ -162,7 +169,6 @@ TEST_F(ServoControllerTest, LatencyCompensationPreventsOvershoot) {
   // Uncompensated, the 150 ms old estimate reads as now: gain x latency = 0.6 overshoots.
   EXPECT_GT(overshoot[0], 0.5 * kDeg);
 }
-
 
 }  // namespace
 }  // namespace armsight::control

@@ -26,7 +26,8 @@ TEST_F(ServoControllerTest, LostStopsWithinBrakingDistanceHoldsAndResumes) {
   double last_time = -1;
   const auto log = Run(ctrl, plant, tracker, 1250, [&](int k, ServoInput& in) {
     in.lost = k >= lost_from && k < lost_to;
-    if (k >= lost_to && in.estimate_time != last_time && ++new_after_loss == c.resume_frames) resumed_at = k;
+    if (k >= lost_to && in.estimate_time != last_time && ++new_after_loss == c.resume_frames)
+      resumed_at = k;
     last_time = in.estimate_time;
   });
   const double v0 = log[lost_from - 2].cmd.reference.qd[0];
@@ -37,15 +38,14 @@ TEST_F(ServoControllerTest, LostStopsWithinBrakingDistanceHoldsAndResumes) {
   for (int k = lost_from; k < lost_to; ++k) {
     const Cycle& cy = log[k - 1];
     ASSERT_EQ(cy.cmd.state, ServoState::kStoppingLost) << "cycle " << k;
-    if (k - lost_from + 1 >= stop_cycles) {
-      ASSERT_EQ(cy.cmd.reference.qd[0], 0) << "cycle " << k;
-    }
+    if (k - lost_from + 1 >= stop_cycles) { ASSERT_EQ(cy.cmd.reference.qd[0], 0) << "cycle " << k; }
     ASSERT_LE(cy.cmd.reference.q[0] - r_lost, v0 * v0 / (2 * a) + v0 * kDt) << "cycle " << k;
   }
   const double r_held = log[lost_to - 2].cmd.reference.q[0];
   // Held: not moving while lost, nor after until resume_frames new good estimates have come.
   ASSERT_GT(resumed_at, lost_to);
-  for (int k = lost_from + stop_cycles; k < resumed_at; ++k) ASSERT_EQ(log[k - 1].cmd.reference.q[0], r_held);
+  for (int k = lost_from + stop_cycles; k < resumed_at; ++k)
+    ASSERT_EQ(log[k - 1].cmd.reference.q[0], r_held);
   EXPECT_EQ(log[resumed_at - 2].cmd.state, ServoState::kStoppingLost);
   EXPECT_EQ(log[resumed_at - 1].cmd.state, ServoState::kMoving);
   EXPECT_GT(log[resumed_at - 1].cmd.reference.qd[0], 0);
@@ -62,8 +62,10 @@ TEST_F(ServoControllerTest, NeededJointUnobservableStops) {
   // unobservable_frames (3) new estimates (one every 8 cycles) above max_std stop it: by cycle
   // 400 + 3 x 8, and not before the second of them.
   EXPECT_EQ(ctrl.config().unobservable_frames, 3);
-  for (int k = 400; k < 400 + 8; ++k) ASSERT_NE(log[k - 1].cmd.state, ServoState::kStoppingUnobservable) << k;
-  for (int k = 400 + 3 * 8; k <= 750; ++k) ASSERT_EQ(log[k - 1].cmd.state, ServoState::kStoppingUnobservable) << k;
+  for (int k = 400; k < 400 + 8; ++k)
+    ASSERT_NE(log[k - 1].cmd.state, ServoState::kStoppingUnobservable) << k;
+  for (int k = 400 + 3 * 8; k <= 750; ++k)
+    ASSERT_EQ(log[k - 1].cmd.state, ServoState::kStoppingUnobservable) << k;
   EXPECT_EQ(log.back().cmd.reference.qd.cwiseAbs().maxCoeff(), 0);
   EXPECT_GT((log.back().q_true - ctrl.target()).cwiseAbs().maxCoeff(), 1 * kDeg);  // stopped short
 }
@@ -74,7 +76,8 @@ TEST_F(ServoControllerTest, AOneFrameStdSpikeOnANeededJointDoesNotStop) {
   Plant plant;
   FakeTracker tracker;
   const auto log = Run(ctrl, plant, tracker, 2000, [](int, ServoInput& in) {
-    if (in.has_estimate && std::fmod(in.estimate_time, 0.32) < 0.016) in.q_std[1] = 10 * kDeg;  // every 10th frame
+    if (in.has_estimate && std::fmod(in.estimate_time, 0.32) < 0.016)
+      in.q_std[1] = 10 * kDeg;  // every 10th frame
   });
   int moving = 0;
   for (int k = 300; k <= 400; ++k) moving += log[k - 1].cmd.state == ServoState::kMoving;
@@ -97,14 +100,13 @@ TEST_F(ServoControllerTest, UnneededJointUnobservableDoesNotStop) {
   bool started = false;
   for (const Cycle& k : log) {
     started = started || k.cmd.state != ServoState::kStoppingUnobservable;
-    if (started) {
-      ASSERT_NE(k.cmd.state, ServoState::kStoppingUnobservable) << "t " << k.t;
-    }
+    if (started) { ASSERT_NE(k.cmd.state, ServoState::kStoppingUnobservable) << "t " << k.t; }
     ASSERT_EQ(k.cmd.reference.q[5], Start()[5]);
   }
   EXPECT_TRUE(started);
   EXPECT_EQ(log.back().cmd.state, ServoState::kSettled);
-  for (int j = 0; j < 5; ++j) EXPECT_NEAR(log.back().q_true[j], ctrl.target()[j], 0.05 * kDeg) << "joint " << j;
+  for (int j = 0; j < 5; ++j)
+    EXPECT_NEAR(log.back().q_true[j], ctrl.target()[j], 0.05 * kDeg) << "joint " << j;
   // With required_joints naming joint 5, the same input stops it.
   ServoConfig c = Config(Start() + Deg({10, -10, 5, 0, 5, 0}));
   c.required_joints = {0, 5};
@@ -163,7 +165,8 @@ TEST_F(ServoControllerTest, SpeedScaleZeroIsAProtectiveStopAndHalfIsHalfSpeed) {
     ServoController ctrl(*robot_, c);
     Plant plant;
     FakeTracker tracker;
-    const auto log = Run(ctrl, plant, tracker, 2000, [](int, ServoInput& in) { in.speed_scale = 0.5; });
+    const auto log =
+        Run(ctrl, plant, tracker, 2000, [](int, ServoInput& in) { in.speed_scale = 0.5; });
     double v_peak = 0;
     for (const Cycle& k : log) {
       v_peak = std::max(v_peak, k.cmd.reference.qd.cwiseAbs().maxCoeff());
@@ -200,7 +203,8 @@ TEST_F(ServoControllerTest, TcpTargetIsSolvedAtReset) {
   ctrl.Reset({0, Start(), Eigen::VectorXd::Zero(6)});
   const Eigen::Isometry3d T = ForwardKinematics(*robot_, ctrl.target())[tool0];
   EXPECT_LT((T.translation() - c.T_base_tcp_target.translation()).norm(), 1e-4);
-  EXPECT_LT(Eigen::AngleAxisd(T.linear().transpose() * c.T_base_tcp_target.linear()).angle(), 0.01 * kDeg);
+  EXPECT_LT(Eigen::AngleAxisd(T.linear().transpose() * c.T_base_tcp_target.linear()).angle(),
+            0.01 * kDeg);
 
   c.T_base_tcp_target.translation() += Eigen::Vector3d(2, 0, 0);  // 2 m further: out of reach
   ServoController far(*robot_, c);
@@ -209,8 +213,12 @@ TEST_F(ServoControllerTest, TcpTargetIsSolvedAtReset) {
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
     const std::string m = e.what();
-    EXPECT_EQ(m.rfind("servo.target_tcp: cannot be reached from the start configuration: the closest pose of tool0 "
-                      "found is ", 0), 0u) << m;
+    EXPECT_EQ(m.rfind("servo.target_tcp: cannot be reached from the start configuration: the "
+                      "closest pose of tool0 "
+                      "found is ",
+                      0),
+              0u)
+        << m;
     EXPECT_NE(m.find(" mm and "), std::string::npos) << m;
   }
 
@@ -227,9 +235,7 @@ template <typename E, typename F>
 std::string ErrorOf(F&& f) {
   try {
     f();
-  } catch (const E& e) {
-    return e.what();
-  }
+  } catch (const E& e) { return e.what(); }
   return "(no exception)";
 }
 
@@ -246,7 +252,8 @@ TEST_F(ServoControllerTest, BadConfigAndInputThrowWithTheirMessages) {
   ServoInput in;
   in.time = 1;
   in.feedback = {1, Start(), {}};
-  EXPECT_EQ(ErrorOf<std::logic_error>([&] { ctrl.Update(in); }), "ServoController::Update: called before Reset()");
+  EXPECT_EQ(ErrorOf<std::logic_error>([&] { ctrl.Update(in); }),
+            "ServoController::Update: called before Reset()");
   ctrl.Reset({0, Start(), {}});
   ctrl.Update(in);
 
@@ -257,8 +264,9 @@ TEST_F(ServoControllerTest, BadConfigAndInputThrowWithTheirMessages) {
   ServoInput old_feedback = in;
   old_feedback.time = 1.1;
   old_feedback.feedback.time = 0.9;
-  EXPECT_EQ(ErrorOf<std::invalid_argument>([&] { ctrl.Update(old_feedback); }),
-            "ServoController::Update: feedback.time: expected >= 1 s (the last feedback's), got 0.9 s");
+  EXPECT_EQ(
+      ErrorOf<std::invalid_argument>([&] { ctrl.Update(old_feedback); }),
+      "ServoController::Update: feedback.time: expected >= 1 s (the last feedback's), got 0.9 s");
   ServoInput short_q = in;
   short_q.feedback.q = Deg({1, 2, 3, 4, 5});
   EXPECT_EQ(ErrorOf<std::invalid_argument>([&] { ctrl.Update(short_q); }),
@@ -277,10 +285,11 @@ TEST_F(ServoControllerTest, BadConfigAndInputThrowWithTheirMessages) {
   nan_scale.speed_scale = NAN;
   EXPECT_EQ(ErrorOf<std::invalid_argument>([&] { ctrl.Update(nan_scale); }),
             "ServoController::Update: speed_scale: expected a number in [0, 1], got nan");
-  EXPECT_EQ(ErrorOf<std::invalid_argument>([&] { ctrl.Reset({0, Deg({1, 2}), {}}); }),
+  EXPECT_EQ(ErrorOf<std::invalid_argument>([&] {
+              ctrl.Reset({0, Deg({1, 2}), {}});
+            }),
             "ServoController::Reset: start.q: expected 6 values, got 2");
 }
-
 
 }  // namespace
 }  // namespace armsight::control

@@ -42,7 +42,8 @@ TEST_F(ServoTargetTest, RecoversPosesOfRandomConfigurationsFromNearbyStarts) {
                               << ik.orientation_error_rad / kDeg << " deg";
     const Eigen::Isometry3d T = ForwardKinematics(r, ik.q)[tool0];
     EXPECT_LT((T.translation() - T_base_tcp.translation()).norm(), 1e-4) << "trial " << trial;
-    EXPECT_LT(Eigen::AngleAxisd(T.linear().transpose() * T_base_tcp.linear()).angle(), 0.01 * kDeg) << trial;
+    EXPECT_LT(Eigen::AngleAxisd(T.linear().transpose() * T_base_tcp.linear()).angle(), 0.01 * kDeg)
+        << trial;
     // The reported errors are the pose's.
     EXPECT_NEAR(ik.position_error_m, (T.translation() - T_base_tcp.translation()).norm(), 1e-12);
     EXPECT_TRUE((ik.q.array() >= lower.array()).all() && (ik.q.array() <= upper.array()).all());
@@ -74,7 +75,8 @@ TEST_F(ServoTargetTest, UnreachablePoseIsNotConvergedAndNotAnError) {
   EXPECT_EQ(ik.iterations, 200);
   const Eigen::VectorXd lower = r.LowerLimits(), upper = r.UpperLimits();
   EXPECT_TRUE((ik.q.array() >= lower.array()).all() && (ik.q.array() <= upper.array()).all());
-  EXPECT_NEAR(ik.position_error_m, (ForwardKinematics(r, ik.q)[tool0].translation() - T.translation()).norm(), 1e-12);
+  EXPECT_NEAR(ik.position_error_m,
+              (ForwardKinematics(r, ik.q)[tool0].translation() - T.translation()).norm(), 1e-12);
 }
 
 TEST_F(ServoTargetTest, BadArgumentsThrow) {
@@ -90,8 +92,8 @@ TEST_F(ServoTargetTest, BadArgumentsThrow) {
     SolveTcpTarget(r, 99, T, Eigen::VectorXd::Zero(6));
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "SolveTcpTarget: tcp_link: expected a link index in [0, " + std::to_string(r.links.size()) + "), got 99");
+    EXPECT_EQ(std::string(e.what()), "SolveTcpTarget: tcp_link: expected a link index in [0, " +
+                                         std::to_string(r.links.size()) + "), got 99");
   }
 }
 

@@ -10,7 +10,8 @@
 namespace armsight::test {
 
 /// |d - d_sim| <= 0.5 mm on every valid pixel, the same validity (0 / NaN = invalid).
-inline void ExpectSameDepthWithinQuantisation(const tracker::DepthFrame& got, const tracker::DepthFrame& sim) {
+inline void ExpectSameDepthWithinQuantisation(const tracker::DepthFrame& got,
+                                              const tracker::DepthFrame& sim) {
   ASSERT_EQ(got.depth.size(), sim.depth.size());
   long mismatched = 0, valid = 0;
   double worst = 0;
@@ -26,7 +27,8 @@ inline void ExpectSameDepthWithinQuantisation(const tracker::DepthFrame& got, co
     worst = std::max(worst, std::abs(static_cast<double>(got.depth[i]) - sim.depth[i]));
   }
   EXPECT_EQ(mismatched, 0) << got.camera;
-  EXPECT_GT(valid, static_cast<long>(sim.depth.size() / 20)) << got.camera << ": too few valid pixels to compare";
+  EXPECT_GT(valid, static_cast<long>(sim.depth.size() / 20))
+      << got.camera << ": too few valid pixels to compare";
   EXPECT_LE(worst, 0.5e-3 + 1e-7) << got.camera;
 }
 

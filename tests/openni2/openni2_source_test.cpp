@@ -60,7 +60,9 @@ TEST(OpenNI2Source, DeviceThatStopsDeliveringFailsNamingTheSource) {
   auto source = sources::OpenFrameSource("openni2:any", o);
   for (int k = 0; k < 3; ++k) ASSERT_TRUE(source->Next().has_value());
   const std::string e = ErrorOf([&] { source->Next(); });
-  EXPECT_NE(e.find("openni2:any: no frame for " + test::AllowanceArg(1) + " s after frame 2"), std::string::npos) << e;
+  EXPECT_NE(e.find("openni2:any: no frame for " + test::AllowanceArg(1) + " s after frame 2"),
+            std::string::npos)
+      << e;
   EXPECT_NE(e.find("(the device stopped delivering)"), std::string::npos) << e;
 }
 
@@ -74,7 +76,8 @@ TEST(OpenNI2Source, NoDeviceNamesTheDriversFolderAndTheEnvScript) {
 
 TEST(OpenNI2Source, UnknownDeviceUriListsTheConnectedOnes) {
   test::UseSimDevice();
-  const std::string e = ErrorOf([] { sources::OpenFrameSource("openni2:armsight-sim://nothing#here"); });
+  const std::string e =
+      ErrorOf([] { sources::OpenFrameSource("openni2:armsight-sim://nothing#here"); });
   EXPECT_NE(e.find("no OpenNI2 device 'armsight-sim://nothing#here'"), std::string::npos) << e;
   EXPECT_NE(e.find(test::SimUri("r200_front")), std::string::npos) << e;
   EXPECT_NE(e.find(test::SimUri("r200_left")), std::string::npos) << e;
@@ -93,7 +96,8 @@ TEST(OpenNI2Source, OneDeviceByUriAndAModeItDoesNotHave) {
   source.reset();
   o.width = 1920;
   o.height = 1080;
-  const std::string e = ErrorOf([&] { sources::OpenFrameSource("openni2:" + test::SimUri("r200_left"), o); });
+  const std::string e =
+      ErrorOf([&] { sources::OpenFrameSource("openni2:" + test::SimUri("r200_left"), o); });
   EXPECT_NE(e.find("has no depth mode 1920x1080"), std::string::npos) << e;
   EXPECT_NE(e.find("its modes: "), std::string::npos) << e;
   EXPECT_NE(e.find("@60 DEPTH_1_MM"), std::string::npos) << e;
@@ -102,7 +106,9 @@ TEST(OpenNI2Source, OneDeviceByUriAndAModeItDoesNotHave) {
 TEST(OpenNI2Source, UnknownDepthUnitIsAnError) {
   test::UseSimDevice(nullptr, "shift");
   const std::string e = ErrorOf([] { sources::OpenFrameSource("openni2:"); });
-  EXPECT_NE(e.find("openni2:: camera 'r200_front' delivers SHIFT_9_2, not a depth unit"), std::string::npos) << e;
+  EXPECT_NE(e.find("openni2:: camera 'r200_front' delivers SHIFT_9_2, not a depth unit"),
+            std::string::npos)
+      << e;
 }
 
 // A device reporting depth in 100 um units: read in metres, ten times finer than millimetres.
@@ -149,7 +155,10 @@ TEST(OpenNI2Source, CameraInfoReplacesTheFieldOfViewIntrinsics) {
 
 TEST(SourceUri, UnknownSchemeListsTheValidOnes) {
   const std::string e = ErrorOf([] { sources::OpenFrameSource("usb:0"); });
-  EXPECT_NE(e.find("source 'usb:0': unknown kind; expected openni2:[URI|any], oni:FILE, dir:PATH or bag:FILE"), std::string::npos) << e;
+  EXPECT_NE(e.find("source 'usb:0': unknown kind; expected openni2:[URI|any], oni:FILE, dir:PATH "
+                   "or bag:FILE"),
+            std::string::npos)
+      << e;
 }
 
 }  // namespace

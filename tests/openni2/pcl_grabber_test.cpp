@@ -29,19 +29,21 @@ TEST(PclOpenNI2Grabber, ReceivesTheSimulatedDepth) {
   int width = 0, height = 0;
   {
     pcl::io::OpenNI2Grabber grabber(test::SimUri("r200_front"));
-    std::function<void(const pcl::io::DepthImage::Ptr&)> on_depth = [&](const pcl::io::DepthImage::Ptr& d) {
-      std::vector<std::uint16_t> mm(d->getWidth() * d->getHeight());
-      d->fillDepthImageRaw(d->getWidth(), d->getHeight(), mm.data());
-      std::lock_guard<std::mutex> lock(mu);
-      width = static_cast<int>(d->getWidth());
-      height = static_cast<int>(d->getHeight());
-      got.emplace_back(d->getFrameID(), std::move(mm));
-      cv.notify_all();
-    };
+    std::function<void(const pcl::io::DepthImage::Ptr&)> on_depth =
+        [&](const pcl::io::DepthImage::Ptr& d) {
+          std::vector<std::uint16_t> mm(d->getWidth() * d->getHeight());
+          d->fillDepthImageRaw(d->getWidth(), d->getHeight(), mm.data());
+          std::lock_guard<std::mutex> lock(mu);
+          width = static_cast<int>(d->getWidth());
+          height = static_cast<int>(d->getHeight());
+          got.emplace_back(d->getFrameID(), std::move(mm));
+          cv.notify_all();
+        };
     grabber.registerCallback(on_depth);
     grabber.start();
     std::unique_lock<std::mutex> lock(mu);
-    cv.wait_for(lock, std::chrono::duration<double>(test::Allowance(20)), [&] { return got.size() >= 3; });
+    cv.wait_for(lock, std::chrono::duration<double>(test::Allowance(20)),
+                [&] { return got.size() >= 3; });
     lock.unlock();
     grabber.stop();
   }
@@ -51,7 +53,8 @@ TEST(PclOpenNI2Grabber, ReceivesTheSimulatedDepth) {
   for (const auto& [id, mm] : got) {
     ASSERT_LT(id, want.size());
     long differ = 0;
-    for (size_t i = 0; i < mm.size(); ++i) differ += mm[i] != openni2_driver::DepthToMm(want[id].depth[i]);
+    for (size_t i = 0; i < mm.size(); ++i)
+      differ += mm[i] != openni2_driver::DepthToMm(want[id].depth[i]);
     EXPECT_EQ(differ, 0) << "frame " << id;
   }
 }

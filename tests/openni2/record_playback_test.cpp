@@ -29,20 +29,23 @@ TEST(RecordPlayback, EveryFrameOfBothDevicesIsRecordedAndPlaysBackBitIdentical) 
   test::TempDir tmp;
   const std::string out = tmp / "rec.oni";
   const test::CommandResult r = test::RunCommand(test::SimEnvPrefix() + test::Armsight() +
-                                                 " record --source openni2:any --out " + out + " --speed max --timeout " + test::AllowanceArg(5));
+                                                 " record --source openni2:any --out " + out +
+                                                 " --speed max --timeout " + test::AllowanceArg(5));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("recorded 7 frame set(s) of 2 camera(s)"), std::string::npos) << r.out;
   // Recorded again: byte for byte the same files. (Two OpenNI2 Recorders in one process corrupt
   // each other's frames: the depth compressor's table is static. One process per device.)
-  const test::CommandResult again = test::RunCommand(test::SimEnvPrefix() + test::Armsight() + " record --source openni2:any --out " +
-                                                     tmp / "again.oni" + " --speed max --timeout " + test::AllowanceArg(5));
+  const test::CommandResult again = test::RunCommand(
+      test::SimEnvPrefix() + test::Armsight() + " record --source openni2:any --out " +
+      tmp / "again.oni" + " --speed max --timeout " + test::AllowanceArg(5));
   ASSERT_EQ(again.exit_code, 0) << again.err;
   const harness::Scenario s = test::LoadSimScenario();
   for (int camera = 0; camera < 2; ++camera) {
     const std::string name = s.cameras[static_cast<size_t>(camera)].name;
     const std::string file = tmp / ("rec/" + name + ".oni");
     ASSERT_TRUE(std::filesystem::exists(file)) << r.out;
-    EXPECT_TRUE(test::ReadText(file) == test::ReadText(tmp / ("again/" + name + ".oni"))) << name << ": two recordings differ";
+    EXPECT_TRUE(test::ReadText(file) == test::ReadText(tmp / ("again/" + name + ".oni")))
+        << name << ": two recordings differ";
     const std::vector<tracker::DepthFrame> want = SimFrames(s, camera);
     ASSERT_EQ(static_cast<long>(want.size()), test::kSimFrames);
     sources::SourceOptions o;
@@ -50,7 +53,8 @@ TEST(RecordPlayback, EveryFrameOfBothDevicesIsRecordedAndPlaysBackBitIdentical) 
     auto source = sources::OpenFrameSource("oni:" + file, o);
     ASSERT_EQ(source->Cameras().size(), 1u);
     EXPECT_EQ(source->Cameras()[0].name, name);  // the file's stem: the camera's name
-    EXPECT_EQ(source->Cameras()[0].intrinsics.width, s.cameras[static_cast<size_t>(camera)].intrinsics.width);
+    EXPECT_EQ(source->Cameras()[0].intrinsics.width,
+              s.cameras[static_cast<size_t>(camera)].intrinsics.width);
     for (long k = 0; k < test::kSimFrames; ++k) {
       const auto set = source->Next();
       ASSERT_TRUE(set) << name << " frame " << k;
@@ -102,14 +106,15 @@ TEST(RecordPlayback, EveryFrameOfBothDevicesIsRecordedAndPlaysBackBitIdentical) 
       o.speed = 0;
       o.timeout_s = test::Allowance(2);
       auto source = sources::OpenFrameSource("oni:" + bad, o);
-      while (source->Next()) {
-      }
+      while (source->Next()) {}
     });
     EXPECT_NE(e.find(bad), std::string::npos) << e;
     EXPECT_NE(e.find("oni:" + bad), std::string::npos) << e;
   }
   // `#NAME` names the camera of a recording whatever the file is called.
-  EXPECT_EQ(sources::OpenFrameSource("oni:" + (tmp / "rec/r200_left.oni") + "#left")->Cameras()[0].name, "left");
+  EXPECT_EQ(
+      sources::OpenFrameSource("oni:" + (tmp / "rec/r200_left.oni") + "#left")->Cameras()[0].name,
+      "left");
   const std::string missing = ErrorOf([&] { sources::OpenFrameSource("oni:" + tmp / "none.oni"); });
   EXPECT_NE(missing.find("recording not found: " + tmp / "none.oni"), std::string::npos) << missing;
 }
@@ -128,7 +133,8 @@ TEST(RecordPlayback, SeveralDevicesArePlannedAsOneFileEachAndOneProcessRecordsOn
   EXPECT_EQ(plan[1].file, tmp / "take/r200_left.oni");
   EXPECT_EQ(plan[1].uri, test::SimUri("r200_left"));
   EXPECT_EQ(ErrorOf([&] { sources::RecordOni(o); }),
-            "openni2:any: 2 devices; one process records one (OpenNI2's depth compressor is not thread-safe): name one "
+            "openni2:any: 2 devices; one process records one (OpenNI2's depth compressor is not "
+            "thread-safe): name one "
             "with openni2:URI, or let `armsight record` start one process per device");
   EXPECT_FALSE(std::filesystem::exists(tmp / "take")) << "nothing written";
   o.device = test::SimUri("r200_left");

@@ -28,7 +28,8 @@ TEST(SimDevice, ListsOneDevicePerCameraWithItsModeAndFieldOfView) {
     ASSERT_EQ(d.open(list[i].getUri()), openni::STATUS_OK) << openni::OpenNI::getExtendedError();
     char serial[ONI_MAX_STR] = {};
     int size = sizeof(serial);
-    ASSERT_EQ(d.getProperty(openni::DEVICE_PROPERTY_SERIAL_NUMBER, serial, &size), openni::STATUS_OK);
+    ASSERT_EQ(d.getProperty(openni::DEVICE_PROPERTY_SERIAL_NUMBER, serial, &size),
+              openni::STATUS_OK);
     EXPECT_EQ(std::string(serial), c.name);
     EXPECT_FALSE(d.hasSensor(openni::SENSOR_COLOR));
     const openni::SensorInfo* info = d.getSensorInfo(openni::SENSOR_DEPTH);
@@ -67,10 +68,12 @@ TEST(SimDevice, RealTimeDeliversAtTheCameraRate) {
     ASSERT_EQ(depth.readFrame(&f), openni::STATUS_OK);
     EXPECT_GT(f.getFrameIndex(), last);
     last = f.getFrameIndex();
-    EXPECT_EQ(f.getTimestamp(), static_cast<uint64_t>(std::llround(f.getFrameIndex() / 60.0 * 1e6)));
+    EXPECT_EQ(f.getTimestamp(),
+              static_cast<uint64_t>(std::llround(f.getFrameIndex() / 60.0 * 1e6)));
   }
   // Frame 2 is not due before 2/60 s.
-  EXPECT_GE(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 2 / 60.0 - 0.005);
+  EXPECT_GE(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+            2 / 60.0 - 0.005);
   depth.destroy();
   d.close();
   openni::OpenNI::shutdown();

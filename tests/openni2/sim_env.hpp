@@ -21,21 +21,31 @@ inline void UseSimDevice(const char* fail_after = nullptr, const char* pixel_for
   ::setenv("ARMSIGHT_SIM_SCENARIO", SimScenario().c_str(), 1);
   ::setenv("ARMSIGHT_SIM_SET", kSimSet, 1);
   ::unsetenv("ARMSIGHT_SIM_DIR");
-  if (fail_after) ::setenv("ARMSIGHT_SIM_FAIL_AFTER", fail_after, 1); else ::unsetenv("ARMSIGHT_SIM_FAIL_AFTER");
-  if (pixel_format) ::setenv("ARMSIGHT_SIM_PIXEL_FORMAT", pixel_format, 1); else ::unsetenv("ARMSIGHT_SIM_PIXEL_FORMAT");
+  if (fail_after)
+    ::setenv("ARMSIGHT_SIM_FAIL_AFTER", fail_after, 1);
+  else
+    ::unsetenv("ARMSIGHT_SIM_FAIL_AFTER");
+  if (pixel_format)
+    ::setenv("ARMSIGHT_SIM_PIXEL_FORMAT", pixel_format, 1);
+  else
+    ::unsetenv("ARMSIGHT_SIM_PIXEL_FORMAT");
 }
 
 inline void UseNoSimDevice() {
-  for (const char* v : {"ARMSIGHT_SIM_SCENARIO", "ARMSIGHT_SIM_SET", "ARMSIGHT_SIM_DIR", "ARMSIGHT_SIM_FAIL_AFTER",
-                        "ARMSIGHT_SIM_PIXEL_FORMAT"}) {
+  for (const char* v : {"ARMSIGHT_SIM_SCENARIO", "ARMSIGHT_SIM_SET", "ARMSIGHT_SIM_DIR",
+                        "ARMSIGHT_SIM_FAIL_AFTER", "ARMSIGHT_SIM_PIXEL_FORMAT"}) {
     ::unsetenv(v);
   }
 }
 
-inline harness::Scenario LoadSimScenario() { return harness::LoadScenario(SimScenario(), {kSimSet}); }
+inline harness::Scenario LoadSimScenario() {
+  return harness::LoadScenario(SimScenario(), {kSimSet});
+}
 
 /// The device URI of a scenario camera.
-inline std::string SimUri(const std::string& camera) { return "armsight-sim://" + SimScenario() + "#" + camera; }
+inline std::string SimUri(const std::string& camera) {
+  return "armsight-sim://" + SimScenario() + "#" + camera;
+}
 
 /// Shell prefix for a child process (armsight record) with the same environment.
 inline std::string SimEnvPrefix() {

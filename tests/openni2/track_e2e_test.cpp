@@ -20,11 +20,12 @@ namespace armsight {
 namespace {
 
 /// Largest |a - b| over the joint columns [first, first + n) of two CSVs with the same rows.
-double WorstDifference(const std::vector<std::vector<std::string>>& a, const std::vector<std::vector<std::string>>& b, int first,
-                       int n) {
+double WorstDifference(const std::vector<std::vector<std::string>>& a,
+                       const std::vector<std::vector<std::string>>& b, int first, int n) {
   double worst = 0;
   for (size_t k = 1; k < a.size() && k < b.size(); ++k) {
-    for (int j = first; j < first + n; ++j) worst = std::max(worst, std::abs(std::stod(a[k][j]) - std::stod(b[k][j])));
+    for (int j = first; j < first + n; ++j)
+      worst = std::max(worst, std::abs(std::stod(a[k][j]) - std::stod(b[k][j])));
   }
   return worst;
 }
@@ -42,29 +43,37 @@ TEST(TrackEndToEnd, TheSimulatedDeviceItsRecordingAndTheRenderMatchTheRun) {
 
   const std::string rig = test::SourceDir() + "/scenarios/rigs/paper_2xr200.yaml";
   // Intrinsics from the render's camera_info (the device's float field of view would round fx).
-  const std::string info = " --camera-info r200_front=" + (tmp / "render/r200_front/camera_info.yaml") +
-                           " --camera-info r200_left=" + (tmp / "render/r200_left/camera_info.yaml");
+  const std::string info =
+      " --camera-info r200_front=" + (tmp / "render/r200_front/camera_info.yaml") +
+      " --camera-info r200_left=" + (tmp / "render/r200_left/camera_info.yaml");
   // Generous device timeouts: they bound a stall, not the speed, and the suite's heaviest tests
   // may share the cores (this test failed once in a full -j2 run, after 21 s, and not again).
   auto track = [&](const std::string& sources, const std::string& out) {
-    const test::CommandResult r = test::RunCommand(test::SimEnvPrefix() + test::Armsight() + " track " + sources + " --rig " + rig +
-                                                   " --speed max --timeout " + test::AllowanceArg(30) + info + " --quiet --out " + (tmp / out));
+    const test::CommandResult r =
+        test::RunCommand(test::SimEnvPrefix() + test::Armsight() + " track " + sources + " --rig " +
+                         rig + " --speed max --timeout " + test::AllowanceArg(30) + info +
+                         " --quiet --out " + (tmp / out));
     EXPECT_EQ(r.exit_code, 0) << out << ": " << r.err;
     return test::ReadCsv(tmp / (out + "/estimates.csv"));
   };
   const auto live = track("--source openni2:any", "live");
-  const test::CommandResult rec = test::RunCommand(test::SimEnvPrefix() + test::Armsight() + " record --source openni2:any --out " +
-                                                   (tmp / "rec.oni") + " --speed max --timeout " + test::AllowanceArg(30));
+  const test::CommandResult rec = test::RunCommand(
+      test::SimEnvPrefix() + test::Armsight() + " record --source openni2:any --out " +
+      (tmp / "rec.oni") + " --speed max --timeout " + test::AllowanceArg(30));
   ASSERT_EQ(rec.exit_code, 0) << rec.err;
-  const auto oni = track("--source oni:" + (tmp / "rec/r200_front.oni") + " --source oni:" + (tmp / "rec/r200_left.oni"), "oni");
+  const auto oni = track("--source oni:" + (tmp / "rec/r200_front.oni") +
+                             " --source oni:" + (tmp / "rec/r200_left.oni"),
+                         "oni");
   const auto dir = track("--source dir:" + (tmp / "render"), "dir");
   // The render again with its time stamps in whole microseconds, as OpenNI2 carries them.
-  std::filesystem::copy(tmp / "render", tmp / "render_us", std::filesystem::copy_options::recursive);
+  std::filesystem::copy(tmp / "render", tmp / "render_us",
+                        std::filesystem::copy_options::recursive);
   for (const char* camera : {"r200_front", "r200_left"}) {
     const std::string file = tmp / ("render_us/" + std::string(camera) + "/timestamps.csv");
     std::ostringstream us;
     us << "frame,t\n" << std::setprecision(17);
-    for (long k = 0; k < test::kSimFrames; ++k) us << k << "," << std::round(k / s.cameras[0].rate_hz * 1e6) * 1e-6 << "\n";
+    for (long k = 0; k < test::kSimFrames; ++k)
+      us << k << "," << std::round(k / s.cameras[0].rate_hz * 1e6) * 1e-6 << "\n";
     test::WriteText(file, us.str());
   }
   const auto dir_us = track("--source dir:" + (tmp / "render_us"), "dir_us");
@@ -77,7 +86,9 @@ TEST(TrackEndToEnd, TheSimulatedDeviceItsRecordingAndTheRenderMatchTheRun) {
   // estimates.csv: t, index, q_est_1..6, ...; frames.csv: t, q_true_1..6, q_est_1..6, ...
   // The recording replays the device bit for bit, and the render with the device's time stamps
   // is the device: every column but the measured tracker_ms.
-  auto same = [](const std::vector<std::string>& row) { return std::vector<std::string>(row.begin(), row.end() - 1); };
+  auto same = [](const std::vector<std::string>& row) {
+    return std::vector<std::string>(row.begin(), row.end() - 1);
+  };
   for (size_t k = 0; k < live.size(); ++k) {
     EXPECT_EQ(same(oni[k]), same(live[k])) << "oni: row " << k;
     EXPECT_EQ(same(dir_us[k]), same(live[k])) << "dir: (us time stamps) row " << k;
@@ -86,14 +97,19 @@ TEST(TrackEndToEnd, TheSimulatedDeviceItsRecordingAndTheRenderMatchTheRun) {
   // tracker's result depends on its constant-velocity prediction's start.
   const double live_dir = WorstDifference(live, dir, 2, 6);
   std::vector<std::vector<std::string>> run_est;
-  for (const auto& row : run) run_est.push_back({row[0], "", row[7], row[8], row[9], row[10], row[11], row[12]});
-  const double arm = WorstDifference(live, run_est, 2, 3), wrist = WorstDifference(live, run_est, 5, 2);
-  std::printf("openni2: = oni: = dir: (us time stamps); openni2: vs dir: %.4f deg; vs run: joints 1-3 %.4f deg, joints 4-5 %.4f deg\n",
-              live_dir, arm, wrist);
+  for (const auto& row : run)
+    run_est.push_back({row[0], "", row[7], row[8], row[9], row[10], row[11], row[12]});
+  const double arm = WorstDifference(live, run_est, 2, 3),
+               wrist = WorstDifference(live, run_est, 5, 2);
+  std::printf(
+      "openni2: = oni: = dir: (us time stamps); openni2: vs dir: %.4f deg; vs run: joints 1-3 %.4f "
+      "deg, joints 4-5 %.4f deg\n",
+      live_dir, arm, wrist);
   EXPECT_LT(live_dir, 0.15);
   EXPECT_LT(arm, 0.15);
   EXPECT_LT(wrist, 1.0);
-  for (size_t k = 1; k < live.size(); ++k) EXPECT_NEAR(std::stod(live[k][0]), std::stod(run[k][0]), 1e-6) << "time stamp " << k;
+  for (size_t k = 1; k < live.size(); ++k)
+    EXPECT_NEAR(std::stod(live[k][0]), std::stod(run[k][0]), 1e-6) << "time stamp " << k;
 }
 
 TEST(TrackEndToEnd, ADeviceThatStopsPartWayEndsTheRunWithEveryRowBeforeWritten) {
@@ -101,30 +117,39 @@ TEST(TrackEndToEnd, ADeviceThatStopsPartWayEndsTheRunWithEveryRowBeforeWritten) 
   test::TempDir tmp;
   const std::string rig = test::SourceDir() + "/scenarios/rigs/paper_2xr200.yaml";
   const test::CommandResult r =
-      test::RunCommand("ARMSIGHT_SIM_FAIL_AFTER=3 " + test::SimEnvPrefix() + test::Armsight() + " track --source openni2:any --rig " +
-                       rig + " --speed max --timeout " + test::AllowanceArg(1) + " --quiet --out " + (tmp / "t"));
+      test::RunCommand("ARMSIGHT_SIM_FAIL_AFTER=3 " + test::SimEnvPrefix() + test::Armsight() +
+                       " track --source openni2:any --rig " + rig + " --speed max --timeout " +
+                       test::AllowanceArg(1) + " --quiet --out " + (tmp / "t"));
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.err, "armsight track: error: openni2:any: no frame for " + test::AllowanceArg(1) + " s after frame 2 from camera 'r200_front' (the device stopped "
-                   "delivering) (the 3 frame(s) before are written to " + (tmp / "t.failed") + ")\n");
+  EXPECT_EQ(r.err, "armsight track: error: openni2:any: no frame for " + test::AllowanceArg(1) +
+                       " s after frame 2 from camera 'r200_front' (the device stopped "
+                       "delivering) (the 3 frame(s) before are written to " +
+                       (tmp / "t.failed") + ")\n");
   EXPECT_FALSE(std::filesystem::exists(tmp / "t"));  // a failed run is kept aside, never at --out
   const auto rows = test::ReadCsv(tmp / "t.failed/estimates.csv");
   ASSERT_EQ(rows.size(), 4u);
   for (const auto& row : rows) EXPECT_EQ(row.size(), rows[0].size());
   EXPECT_TRUE(std::filesystem::exists(tmp / "t.failed/report.md"));
-  EXPECT_NE(test::ReadText(tmp / "t.failed/summary.json").find("\"ended\": \"error\""), std::string::npos);
+  EXPECT_NE(test::ReadText(tmp / "t.failed/summary.json").find("\"ended\": \"error\""),
+            std::string::npos);
 }
 
 TEST(TrackEndToEnd, NoDeviceAndABadUriAreErrorsBeforeAnyOutput) {
   test::UseNoSimDevice();
   test::TempDir tmp;
   const std::string rig = test::SourceDir() + "/scenarios/rigs/paper_2xr200.yaml";
-  test::CommandResult r = test::RunCommand("env -u ARMSIGHT_SIM_SCENARIO " + test::Armsight() + " track --source openni2: --rig " + rig +
-                                           " --out " + (tmp / "a"));
+  test::CommandResult r =
+      test::RunCommand("env -u ARMSIGHT_SIM_SCENARIO " + test::Armsight() +
+                       " track --source openni2: --rig " + rig + " --out " + (tmp / "a"));
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("armsight track: error: openni2:: no OpenNI2 device connected"), std::string::npos) << r.err;
-  r = test::RunCommand(test::Armsight() + " track --source oni:" + (tmp / "none.oni") + " --rig " + rig + " --out " + (tmp / "b"));
+  EXPECT_NE(r.err.find("armsight track: error: openni2:: no OpenNI2 device connected"),
+            std::string::npos)
+      << r.err;
+  r = test::RunCommand(test::Armsight() + " track --source oni:" + (tmp / "none.oni") + " --rig " +
+                       rig + " --out " + (tmp / "b"));
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.err, "armsight track: error: oni:" + (tmp / "none.oni") + ": recording not found: " + (tmp / "none.oni") + "\n");
+  EXPECT_EQ(r.err, "armsight track: error: oni:" + (tmp / "none.oni") +
+                       ": recording not found: " + (tmp / "none.oni") + "\n");
   EXPECT_FALSE(std::filesystem::exists(tmp / "b/estimates.csv"));
 }
 

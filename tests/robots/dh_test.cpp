@@ -21,8 +21,8 @@ TEST(Dh, TransformMatchesEquation5) {
   const double th = 0.3, d = 0.2, a = 0.1, al = -0.7;
   Eigen::Matrix4d eq5;
   eq5 << std::cos(th), -std::sin(th) * std::cos(al), std::sin(th) * std::sin(al), a * std::cos(th),
-      std::sin(th), std::cos(th) * std::cos(al), -std::cos(th) * std::sin(al), a * std::sin(th),
-      0, std::sin(al), std::cos(al), d, 0, 0, 0, 1;
+      std::sin(th), std::cos(th) * std::cos(al), -std::cos(th) * std::sin(al), a * std::sin(th), 0,
+      std::sin(al), std::cos(al), d, 0, 0, 0, 1;
   EXPECT_LT((DhTransform(DhConvention::kStandard, th, d, a, al).matrix() - eq5).norm(), 1e-15);
 }
 
@@ -32,7 +32,8 @@ TEST(Dh, BundledTableAgreesWithUrdfOver1000Configurations) {
   const DhCheckResult r = CheckDhAgainstModel(table, robot, 1000, 2024);
   EXPECT_LT(r.tool_position_error, 1e-9);
   EXPECT_LT(r.tool_rotation_error, 1e-9);
-  EXPECT_TRUE(r.Agrees(1e-9, 1e-9)) << r.max_position_error << " m, " << r.max_rotation_error << " rad";
+  EXPECT_TRUE(r.Agrees(1e-9, 1e-9))
+      << r.max_position_error << " m, " << r.max_rotation_error << " rad";
   // And directly: tool0 from both routes.
   std::mt19937 rng(5);
   for (int i = 0; i < 1000; ++i) {
@@ -45,7 +46,8 @@ TEST(Dh, BundledTableAgreesWithUrdfOver1000Configurations) {
 
 TEST(Dh, BundledTableAgreesWithThirdPartyUrdf) {
   const RobotModel robot = Kinematic(test::ThirdPartyUrdf());
-  const DhCheckResult r = CheckDhAgainstModel(LoadDhTable(test::BundledRobot() + "/dh.yaml"), robot, 1000);
+  const DhCheckResult r =
+      CheckDhAgainstModel(LoadDhTable(test::BundledRobot() + "/dh.yaml"), robot, 1000);
   EXPECT_TRUE(r.Agrees(1e-9, 1e-9)) << r.max_position_error;
 }
 
@@ -64,13 +66,15 @@ TEST(Dh, PaperTableIIIDoesNotReproduceTheRobot) {
   // ...but with joint 2 at 30 deg the robot's wrist moves forward and down, the table's sideways.
   Eigen::VectorXd q = Eigen::VectorXd::Zero(6);
   q[1] = M_PI / 6;
-  const Eigen::Vector3d robot_wrist = ForwardKinematics(robot, q)[robot.LinkIndex("link_5")].translation() * 1e3;
+  const Eigen::Vector3d robot_wrist =
+      ForwardKinematics(robot, q)[robot.LinkIndex("link_5")].translation() * 1e3;
   const Eigen::Vector3d paper_wrist = DhForwardKinematics(paper, q)[5].translation() * 1e3;
-  EXPECT_GT((robot_wrist - paper_wrist).norm(), 100.0) << robot_wrist.transpose() << " vs " << paper_wrist.transpose();
+  EXPECT_GT((robot_wrist - paper_wrist).norm(), 100.0)
+      << robot_wrist.transpose() << " vs " << paper_wrist.transpose();
   EXPECT_NEAR(paper_wrist.z(), 630, 1e-9);  // a vertical joint-2 axis cannot lower the wrist
   const DhCheckResult r = CheckDhAgainstModel(paper, robot, 200);
-  EXPECT_GT(r.max_rotation_error, 1.0);     // axes off by more than a radian
-  EXPECT_GT(r.max_position_error, 0.1);     // frames off by more than 10 cm
+  EXPECT_GT(r.max_rotation_error, 1.0);  // axes off by more than a radian
+  EXPECT_GT(r.max_position_error, 0.1);  // frames off by more than 10 cm
   // Nor in the modified (Craig) convention.
   DhTable craig = paper;
   craig.convention = DhConvention::kModified;
@@ -79,26 +83,32 @@ TEST(Dh, PaperTableIIIDoesNotReproduceTheRobot) {
 
 TEST(Dh, BadFilesNameFileLineAndKey) {
   test::TempDir dir;
-  test::WriteText(dir / "a.yaml", "convention: standard\nrows:\n  - {joint: j1, d: 0.1, a: x, alpha: 0}\n");
+  test::WriteText(dir / "a.yaml",
+                  "convention: standard\nrows:\n  - {joint: j1, d: 0.1, a: x, alpha: 0}\n");
   try {
     LoadDhTable(dir / "a.yaml");
     FAIL();
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), (dir / "a.yaml") + ":3: rows[0].a: expected a number, got 'x'");
+    EXPECT_EQ(std::string(e.what()),
+              (dir / "a.yaml") + ":3: rows[0].a: expected a number, got 'x'");
   }
   test::WriteText(dir / "b.yaml", "convention: sideways\nrows: []\n");
   try {
     LoadDhTable(dir / "b.yaml");
     FAIL();
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), (dir / "b.yaml") + ":1: convention: expected standard or modified, got 'sideways'");
+    EXPECT_EQ(std::string(e.what()),
+              (dir / "b.yaml") + ":1: convention: expected standard or modified, got 'sideways'");
   }
   test::WriteText(dir / "c.yaml", "rows:\n  - {joint: j1, d: 0.1, a: 0, alpha: 0, theta: 3}\n");
   try {
     LoadDhTable(dir / "c.yaml");
     FAIL();
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), (dir / "c.yaml") + ":2: rows[0].theta: unknown key; valid keys: joint, link, theta_offset, d, a, alpha");
+    EXPECT_EQ(
+        std::string(e.what()),
+        (dir / "c.yaml") +
+            ":2: rows[0].theta: unknown key; valid keys: joint, link, theta_offset, d, a, alpha");
   }
   try {
     LoadDhTable(dir / "missing.yaml");

@@ -10,25 +10,29 @@
 namespace armsight {
 namespace {
 
-double PotentialEnergy(const RobotModel& robot, const Eigen::VectorXd& q, const Eigen::Vector3d& g) {
+double PotentialEnergy(const RobotModel& robot, const Eigen::VectorXd& q,
+                       const Eigen::Vector3d& g) {
   const LinkPoses poses = ForwardKinematics(robot, q);
   double u = 0;
-  for (size_t l = 0; l < robot.links.size(); ++l) u -= robot.links[l].inertial.mass * g.dot(poses[l] * robot.links[l].inertial.com);
+  for (size_t l = 0; l < robot.links.size(); ++l)
+    u -= robot.links[l].inertial.mass * g.dot(poses[l] * robot.links[l].inertial.com);
   return u;
 }
 
 TEST(Gravity, TorquesAreMinusTheGradientOfThePotentialEnergy) {
   const RobotModel robot = LoadRobot(test::BundledRobot());
   const Eigen::Vector3d g(0, 0, -9.81);
-  for (const Eigen::VectorXd& q : {Eigen::VectorXd(Eigen::VectorXd::Zero(6)),
-                                   Eigen::VectorXd((Eigen::VectorXd(6) << 0.3, 0.6, -0.4, 1.0, 0.8, -0.5).finished())}) {
+  for (const Eigen::VectorXd& q :
+       {Eigen::VectorXd(Eigen::VectorXd::Zero(6)),
+        Eigen::VectorXd((Eigen::VectorXd(6) << 0.3, 0.6, -0.4, 1.0, 0.8, -0.5).finished())}) {
     const Eigen::VectorXd tau = GravityTorques(robot, q, g);
     for (int j = 0; j < 6; ++j) {
       const double h = 1e-6;
       Eigen::VectorXd a = q, b = q;
       a[j] += h;
       b[j] -= h;
-      const double numeric = -(PotentialEnergy(robot, a, g) - PotentialEnergy(robot, b, g)) / (2 * h);
+      const double numeric =
+          -(PotentialEnergy(robot, a, g) - PotentialEnergy(robot, b, g)) / (2 * h);
       EXPECT_NEAR(tau[j], numeric, 1e-5 * (1 + std::abs(numeric))) << "joint " << j + 1;
     }
   }

@@ -21,12 +21,13 @@ TEST_F(Irb120Kinematics, HomePoseToolFrameIsRosIndustrial) {
   const LinkPoses T = ForwardKinematics(r, Eigen::VectorXd::Zero(6));
   const Eigen::Isometry3d& tool0 = T[r.LinkIndex("tool0")];
   EXPECT_LT((tool0.translation() - Eigen::Vector3d(0.374, 0, 0.630)).norm(), 1e-12);
-  EXPECT_LT((tool0.linear().col(2) - Eigen::Vector3d::UnitX()).norm(), 1e-12);   // z along +x
-  EXPECT_LT((tool0.linear().col(0) + Eigen::Vector3d::UnitZ()).norm(), 1e-12);   // x along -z
+  EXPECT_LT((tool0.linear().col(2) - Eigen::Vector3d::UnitX()).norm(), 1e-12);  // z along +x
+  EXPECT_LT((tool0.linear().col(0) + Eigen::Vector3d::UnitZ()).norm(), 1e-12);  // x along -z
   // Manufacturer's geometry: joint 2 at 290 mm, joint 3 at 560, forearm axis 630, wrist at 302.
   EXPECT_NEAR(T[r.LinkIndex("link_2")].translation().z(), 0.290, 1e-12);
   EXPECT_NEAR(T[r.LinkIndex("link_3")].translation().z(), 0.560, 1e-12);
-  EXPECT_LT((T[r.LinkIndex("link_5")].translation() - Eigen::Vector3d(0.302, 0, 0.630)).norm(), 1e-12);
+  EXPECT_LT((T[r.LinkIndex("link_5")].translation() - Eigen::Vector3d(0.302, 0, 0.630)).norm(),
+            1e-12);
 }
 
 TEST_F(Irb120Kinematics, KnownPoses) {
@@ -34,13 +35,19 @@ TEST_F(Irb120Kinematics, KnownPoses) {
   const double d = M_PI / 180;
   Eigen::VectorXd q = Eigen::VectorXd::Zero(6);
   q[0] = 90 * d;  // the whole arm turns to +y
-  EXPECT_LT((ForwardKinematics(r, q)[r.LinkIndex("tool0")].translation() - Eigen::Vector3d(0, 0.374, 0.630)).norm(), 1e-12);
+  EXPECT_LT((ForwardKinematics(r, q)[r.LinkIndex("tool0")].translation() -
+             Eigen::Vector3d(0, 0.374, 0.630))
+                .norm(),
+            1e-12);
   q.setZero();
   q[1] = 90 * d;  // upper arm forward, horizontal: joint 3 at x = 0.27, z = 0.29
   const auto T = ForwardKinematics(r, q);
-  EXPECT_LT((T[r.LinkIndex("link_3")].translation() - Eigen::Vector3d(0.27, 0, 0.29)).norm(), 1e-12);
+  EXPECT_LT((T[r.LinkIndex("link_3")].translation() - Eigen::Vector3d(0.27, 0, 0.29)).norm(),
+            1e-12);
   // Forearm then points down: wrist at 0.27 + 0.07, z = 0.29 - 0.302.
-  EXPECT_LT((T[r.LinkIndex("link_5")].translation() - Eigen::Vector3d(0.34, 0, 0.29 - 0.302)).norm(), 1e-12);
+  EXPECT_LT(
+      (T[r.LinkIndex("link_5")].translation() - Eigen::Vector3d(0.34, 0, 0.29 - 0.302)).norm(),
+      1e-12);
 }
 
 TEST_F(Irb120Kinematics, JacobiansMatchFiniteDifferences) {
@@ -62,7 +69,8 @@ TEST_F(Irb120Kinematics, JacobiansMatchFiniteDifferences) {
         const LinkPoses Tp = ForwardKinematics(r, qp), Tm = ForwardKinematics(r, qm);
         const Eigen::Vector3d dp = (Tp[link] * p_link - Tm[link] * p_link) / (2 * alpha);
         EXPECT_LT((J.col(k) - dp).norm(), 1e-6) << "link " << link << " joint " << k;
-        const Eigen::Vector3d dorigin = (Tp[link].translation() - Tm[link].translation()) / (2 * alpha);
+        const Eigen::Vector3d dorigin =
+            (Tp[link].translation() - Tm[link].translation()) / (2 * alpha);
         EXPECT_LT((Jf.block<3, 1>(0, k) - dorigin).norm(), 1e-6);
         // Angular velocity: (R(q+) R(q-)^T) ≈ exp([w] 2 alpha).
         const Eigen::AngleAxisd aa(Tp[link].linear() * Tm[link].linear().transpose());
@@ -105,7 +113,8 @@ TEST(Kinematics, PrismaticAndMimicJoints) {
   q << 0.25;
   const LinkPoses T = ForwardKinematics(r, q);
   EXPECT_LT((T[r.LinkIndex("c")].translation() - Eigen::Vector3d(1 + 0.6, 0, 0.25)).norm(), 1e-12);
-  const Eigen::Matrix3Xd J = PointJacobian(r, T, r.LinkIndex("c"), T[r.LinkIndex("c")].translation());
+  const Eigen::Matrix3Xd J =
+      PointJacobian(r, T, r.LinkIndex("c"), T[r.LinkIndex("c")].translation());
   EXPECT_LT((J.col(0) - Eigen::Vector3d(2, 0, 1)).norm(), 1e-12);
 }
 

@@ -20,18 +20,21 @@ TEST(LinkCloud, BundledLinksPointsOnSurfaceNoneInside) {
     for (size_t i = 0; i < cloud.size(); i += 3) {
       const Eigen::Vector3d& p = cloud.points[i];
       const Eigen::Vector3d& n = cloud.normals[i];
-      ASSERT_LT((ClosestPointOnMesh(link.visual, p) - p).norm(), 1e-9) << link.name << " point " << i;
+      ASSERT_LT((ClosestPointOnMesh(link.visual, p) - p).norm(), 1e-9)
+          << link.name << " point " << i;
       ASSERT_NEAR(n.norm(), 1.0, 1e-9);
       // Outside the solid just beyond the point; inside just behind it. Links are unions of
       // overlapping closed shells, so faces of one shell inside another would fail the first.
       // (Probes that land on another face -- at edges and corners -- say nothing; skip those.)
       const Eigen::Vector3d out = p + 2e-4 * n, in = p - 2e-4 * n;
       if ((ClosestPointOnMesh(link.visual, out) - out).norm() > 1e-4) {
-        ASSERT_LT(WindingNumber(link.visual, out), 0.5) << link.name << " interior point " << p.transpose();
+        ASSERT_LT(WindingNumber(link.visual, out), 0.5)
+            << link.name << " interior point " << p.transpose();
         ++probed;
       }
       if ((ClosestPointOnMesh(link.visual, in) - in).norm() > 1e-4) {
-        ASSERT_GT(WindingNumber(link.visual, in), 0.5) << link.name << " inward normal at " << p.transpose();
+        ASSERT_GT(WindingNumber(link.visual, in), 0.5)
+            << link.name << " inward normal at " << p.transpose();
       }
     }
     EXPECT_GT(probed, cloud.size() / 3 / 2) << link.name;  // most points are away from edges
@@ -40,14 +43,17 @@ TEST(LinkCloud, BundledLinksPointsOnSurfaceNoneInside) {
 
 TEST(LinkCloud, OverlappingShellsKeepOnlyTheOuterSurface) {
   Mesh m = MakeBox({0.1, 0.1, 0.1});
-  m.Append(MakeBox({0.1, 0.1, 0.1}).Transformed(Eigen::Isometry3d(Eigen::Translation3d(0.05, 0, 0))));
+  m.Append(
+      MakeBox({0.1, 0.1, 0.1}).Transformed(Eigen::Isometry3d(Eigen::Translation3d(0.05, 0, 0))));
   LinkCloudOptions options;
   options.resolution = 0.004;
   const SurfaceCloud cloud = SampleLinkCloud(m, options);
   int interior = 0;
   for (const auto& p : cloud.points) {
     // Faces at x = 0 (right face of the first box... inside the second) and x = 0.05 are interior.
-    if (p.x() > 1e-6 && p.x() < 0.1 - 1e-6 && std::abs(p.y()) < 0.05 - 1e-6 && std::abs(p.z()) < 0.05 - 1e-6) ++interior;
+    if (p.x() > 1e-6 && p.x() < 0.1 - 1e-6 && std::abs(p.y()) < 0.05 - 1e-6 &&
+        std::abs(p.z()) < 0.05 - 1e-6)
+      ++interior;
   }
   EXPECT_EQ(interior, 0);
 }

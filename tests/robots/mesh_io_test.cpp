@@ -113,24 +113,32 @@ TEST(MeshIo, ColladaWithDanglingReferencesOrGarbageIndicesIsRefusedBeforeAssimp)
     return test::ErrorOf([&] { LoadMesh(dir / "m.dae"); });
   };
   EXPECT_EQ(error("source=\"#tri-pos-array\"", "source=\"#tri-pms-array\""),
-            "cannot read mesh " + (dir / "m.dae") + ":10: <accessor source=\"#tri-pms-array\"> names no element of the file");
+            "cannot read mesh " + (dir / "m.dae") +
+                ":10: <accessor source=\"#tri-pms-array\"> names no element of the file");
   EXPECT_EQ(error("<p>0 2 1", "<p>0 2 x1 1"),
             "cannot read mesh " + (dir / "m.dae") + ":18: <p> holds something other than numbers");
   // assimp reads through a null pointer, or allocates gigabytes, on these (fuzz/ mesh_dae).
   const std::string at = "cannot read mesh " + (dir / "m.dae");
   EXPECT_EQ(error("count=\"12\">", ">"), at + ":8: <float_array> has no count attribute");
-  EXPECT_EQ(error("count=\"12\">", "count=\"03\">"), at + ":8: <float_array count=\"03\"> holds 12 values");
-  EXPECT_EQ(error("count=\"12\">", "count=\"-12\">"), at + ":8: <float_array count=\"-12\">: expected a non-negative integer");
-  EXPECT_EQ(error("count=\"4\" stride=\"3\"", "count=\"5\" stride=\"3\""),
-            at + ":10: <accessor> reads 5 x 3 values from offset 0 of <#tri-pos-array>, which holds 12");
+  EXPECT_EQ(error("count=\"12\">", "count=\"03\">"),
+            at + ":8: <float_array count=\"03\"> holds 12 values");
+  EXPECT_EQ(error("count=\"12\">", "count=\"-12\">"),
+            at + ":8: <float_array count=\"-12\">: expected a non-negative integer");
+  EXPECT_EQ(
+      error("count=\"4\" stride=\"3\"", "count=\"5\" stride=\"3\""),
+      at + ":10: <accessor> reads 5 x 3 values from offset 0 of <#tri-pos-array>, which holds 12");
   EXPECT_EQ(error("count=\"4\" stride=\"3\"", "count=\"4\" stride=\"2\""),
             at + ":10: <accessor> has 3 <param>s but a stride of 2");
   EXPECT_EQ(error("count=\"4\" stride=\"3\"", "count=\"4\" stride=\"0\""),
             at + ":10: <accessor stride=\"0\">: expected a positive integer");
-  EXPECT_EQ(error("<p>0 2 1 0 1 3 0 3 2 1 2 3</p>", ""), at + ":16: <triangles count=\"4\"> has no <p> index list");
-  EXPECT_EQ(error("<library_geometries>", "\x11<library_geometries>"), at + ":4: control character 0x11 (XML does not allow it)");
-  EXPECT_EQ(error("name=\"tri\"", "name=\"\xff\""), at + ":5: byte 0xff is not UTF-8 (armsight reads XML as UTF-8)");
-  EXPECT_EQ(error("<COLLADA ", "<x/><COLLADA "), at + ":2: expected root element <COLLADA>, got <x>");
+  EXPECT_EQ(error("<p>0 2 1 0 1 3 0 3 2 1 2 3</p>", ""),
+            at + ":16: <triangles count=\"4\"> has no <p> index list");
+  EXPECT_EQ(error("<library_geometries>", "\x11<library_geometries>"),
+            at + ":4: control character 0x11 (XML does not allow it)");
+  EXPECT_EQ(error("name=\"tri\"", "name=\"\xff\""),
+            at + ":5: byte 0xff is not UTF-8 (armsight reads XML as UTF-8)");
+  EXPECT_EQ(error("<COLLADA ", "<x/><COLLADA "),
+            at + ":2: expected root element <COLLADA>, got <x>");
   test::WriteText(dir / "m.dae", good);
   EXPECT_EQ(LoadMesh(dir / "m.dae").triangles.size(), 4u);
 }

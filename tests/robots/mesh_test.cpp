@@ -40,7 +40,8 @@ TEST(Mesh, ClosestPointMatchesBoxDistance) {
     const Eigen::Vector3d p(u(rng), u(rng), u(rng));
     // For points outside, the closest point is the clamp onto the box.
     if ((p.array().abs() <= 1).all()) continue;
-    const Eigen::Vector3d expected = p.cwiseMax(Eigen::Vector3d::Constant(-1)).cwiseMin(Eigen::Vector3d::Constant(1));
+    const Eigen::Vector3d expected =
+        p.cwiseMax(Eigen::Vector3d::Constant(-1)).cwiseMin(Eigen::Vector3d::Constant(1));
     EXPECT_LT((ClosestPointOnMesh(box, p) - expected).norm(), 1e-12);
   }
 }

@@ -19,7 +19,8 @@ TEST(ResourcePath, PackageAboveTheUrdfAndOnRosPackagePath) {
   test::WriteText(dir / "ws/src/deep/pkg_b/package.xml", "<package/>");
   unsetenv("ROS_PACKAGE_PATH");
   // The URDF inside its own package.
-  EXPECT_EQ(ResolveResourceUri("package://pkg_a/meshes/x.stl", dir / "pkg_a/urdf"), dir / "pkg_a/meshes/x.stl");
+  EXPECT_EQ(ResolveResourceUri("package://pkg_a/meshes/x.stl", dir / "pkg_a/urdf"),
+            dir / "pkg_a/meshes/x.stl");
   // A sibling package next to a parent folder.
   EXPECT_EQ(ResolveResourceUri("package://pkg_a/x.stl", dir / "other/urdf"), dir / "pkg_a/x.stl");
   // Nested in a ROS_PACKAGE_PATH entry.

@@ -40,7 +40,8 @@ TEST_F(BulletWorldContacts, NoContactsAtHomeAndTheBaseIsNotInContactWithItsTable
     ASSERT_EQ(events.size(), kinematic ? 11u : 10u) << "kinematic " << kinematic;
     EXPECT_TRUE(events[0].onset);
     EXPECT_FALSE(events[1].onset);
-    EXPECT_EQ(Pairs(events), (std::set<std::pair<std::string, std::string>>{{"base_link", "crate"}}));
+    EXPECT_EQ(Pairs(events),
+              (std::set<std::pair<std::string, std::string>>{{"base_link", "crate"}}));
     EXPECT_TRUE(w.JointPositions().allFinite());
   }
 }
@@ -57,7 +58,8 @@ TEST_F(BulletWorldContacts, FoldedArmCollidesWithItself) {
   w.TakeContacts();
   w.Step(fold, Zero());
   auto events = w.TakeContacts();
-  EXPECT_EQ(Pairs(events), (std::set<std::pair<std::string, std::string>>{{"link_1", "link_5"}, {"link_1", "link_6"}}));
+  EXPECT_EQ(Pairs(events), (std::set<std::pair<std::string, std::string>>{{"link_1", "link_5"},
+                                                                          {"link_1", "link_6"}}));
   for (const auto& e : events) {
     EXPECT_GT(e.depth_m, 0.005) << e.body_a << "-" << e.body_b;
     EXPECT_EQ(e.link_a, r.LinkIndex(e.body_a));
@@ -66,7 +68,8 @@ TEST_F(BulletWorldContacts, FoldedArmCollidesWithItself) {
   }
   w.Step(back, Zero());
   events = w.TakeContacts();
-  EXPECT_EQ(Pairs(events), (std::set<std::pair<std::string, std::string>>{{"base_link", "link_3"}}));
+  EXPECT_EQ(Pairs(events),
+            (std::set<std::pair<std::string, std::string>>{{"base_link", "link_3"}}));
   ASSERT_EQ(events.size(), 1u);
   EXPECT_GT(events[0].depth_m, 0.02);
 
@@ -95,7 +98,8 @@ TEST_F(BulletWorldContacts, EventsNameTheMergedLinkThatWasHit) {
     return w.TakeContacts();  // Reset checked the home pose
   };
   const auto across = events_with({0.03, 0.06, 0.04});
-  EXPECT_EQ(Pairs(across), (std::set<std::pair<std::string, std::string>>{{"gripper_base", "part"}}));
+  EXPECT_EQ(Pairs(across),
+            (std::set<std::pair<std::string, std::string>>{{"gripper_base", "part"}}));
   ASSERT_EQ(across.size(), 1u);
   EXPECT_EQ(across[0].link_a, r.LinkIndex("gripper_base"));
   EXPECT_TRUE(across[0].onset);
@@ -171,12 +175,13 @@ TEST_F(BulletWorldContacts, BoxInThePathStopsTheArmAndIsReported) {
   }
   // The contact lasts: the motor keeps pushing, the box holds the arm back.
   EXPECT_GT(events.size(), 1000u);
-  const double onset_angle = 0.5 * first.time;  // the commanded joint-1 angle at onset
+  const double onset_angle = 0.5 * first.time;            // the commanded joint-1 angle at onset
   EXPECT_NEAR(w.JointPositions()[0], onset_angle, 0.01);  // loose: the contact solver's penetration
   // Saturated against the box, exactly at the effort limit (measured: 1).
   EXPECT_LE(w.JointTorques().cwiseAbs().cwiseQuotient(Effort(r)).maxCoeff(), 1 + 1e-14);
-  std::printf("[ measured ] box contact: onset t = %.3f s, max depth %.2e m, joint 1 held at %.3f rad\n",
-              first.time, max_depth, w.JointPositions()[0]);
+  std::printf(
+      "[ measured ] box contact: onset t = %.3f s, max depth %.2e m, joint 1 held at %.3f rad\n",
+      first.time, max_depth, w.JointPositions()[0]);
 }
 
 /// Kinematic-mode oracle for the occluder test: the first time the capsule (axis segment
@@ -231,8 +236,9 @@ TEST_F(BulletWorldContacts, MovingCapsuleFollowsItsKeyframesAndHitsTheArm) {
   ASSERT_FALSE(events.empty());
   const double oracle = OracleOnset(r, arm, 0.1, 0.5);
   const ContactEvent& first = events.front();
-  std::printf("[ measured ] capsule onset: Bullet %.3f s, mesh-distance oracle %.4f s, first link %s\n",
-              first.time, oracle, first.body_a.c_str());
+  std::printf(
+      "[ measured ] capsule onset: Bullet %.3f s, mesh-distance oracle %.4f s, first link %s\n",
+      first.time, oracle, first.body_a.c_str());
   EXPECT_TRUE(first.onset);
   EXPECT_EQ(first.body_b, "human_arm");
   // The capsule moves 1 mm per step: onset within two steps of the oracle.

@@ -45,7 +45,8 @@ class BulletWorldTest : public ::testing::Test {
   }
   static double MaxPoseError(const LinkPoses& a, const LinkPoses& b) {
     double e = 0;
-    for (size_t i = 0; i < a.size(); ++i) e = std::max(e, (a[i].matrix() - b[i].matrix()).cwiseAbs().maxCoeff());
+    for (size_t i = 0; i < a.size(); ++i)
+      e = std::max(e, (a[i].matrix() - b[i].matrix()).cwiseAbs().maxCoeff());
     return e;
   }
   inline static RobotModel* robot_ = nullptr;
@@ -64,12 +65,14 @@ inline Obstacle BoxInThePath() {
   Obstacle box;
   box.name = "box";
   box.shape = Shape::Box({0.06, 0.06, 0.06});
-  box.T_world_object.translation() = Eigen::Vector3d(0.2 * std::cos(0.6), 0.2 * std::sin(0.6), 0.63);
+  box.T_world_object.translation() =
+      Eigen::Vector3d(0.2 * std::cos(0.6), 0.2 * std::sin(0.6), 0.63);
   return box;
 }
 
 /// (a, b) names of the events, as a set.
-inline std::set<std::pair<std::string, std::string>> Pairs(const std::vector<ContactEvent>& events) {
+inline std::set<std::pair<std::string, std::string>> Pairs(
+    const std::vector<ContactEvent>& events) {
   std::set<std::pair<std::string, std::string>> s;
   for (const auto& e : events) s.insert({e.body_a, e.body_b});
   return s;

@@ -42,20 +42,24 @@ TEST_F(BulletWorldTest, LayoutMergesFixedFramesAndKeepsMassProperties) {
       const Inertial& in = r.links[l].inertial;
       const Eigen::Vector3d c = T_body_link * in.com;
       const Eigen::Matrix3d R = T_body_link.linear();
-      I_origin += R * in.inertia * R.transpose() + in.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+      I_origin += R * in.inertia * R.transpose() +
+                  in.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
       mass += in.mass;
     }
     const Eigen::Matrix3d R = b.T_body_principal.linear();
     const Eigen::Vector3d C = b.T_body_principal.translation();
     EXPECT_NEAR(R.determinant(), 1, 1e-12);
-    const Eigen::Matrix3d I_check = R * b.principal_inertia.asDiagonal() * R.transpose() +
-                                    mass * (C.squaredNorm() * Eigen::Matrix3d::Identity() - C * C.transpose());
+    const Eigen::Matrix3d I_check =
+        R * b.principal_inertia.asDiagonal() * R.transpose() +
+        mass * (C.squaredNorm() * Eigen::Matrix3d::Identity() - C * C.transpose());
     EXPECT_LT((I_check - I_origin).norm(), 1e-12) << r.links[b.link].name;
   }
   // The gripper's shells belong to the link_6 body and are labelled with the gripper link.
   int gripper_shells = 0;
-  for (const CollisionShell& s : L.bodies[b6].shells) gripper_shells += s.link == r.LinkIndex("gripper_base");
-  EXPECT_EQ(gripper_shells, static_cast<int>(SplitShells(r.links[r.LinkIndex("gripper_base")].collision).size()));
+  for (const CollisionShell& s : L.bodies[b6].shells)
+    gripper_shells += s.link == r.LinkIndex("gripper_base");
+  EXPECT_EQ(gripper_shells,
+            static_cast<int>(SplitShells(r.links[r.LinkIndex("gripper_base")].collision).size()));
   EXPECT_GT(gripper_shells, 0);
 }
 
@@ -128,12 +132,14 @@ TEST_F(BulletWorldTest, PositionControlTracksUnderGravity) {
   target << 0.4, 1.0, -0.8, 0.3, 0.9, -0.5;
   for (int i = 0; i < 1500; ++i) w.Step(target, Zero());
   const double steady_error = (w.JointPositions() - target).cwiseAbs().maxCoeff();
-  std::printf("[ measured ] tracking: sine max |e| %.2e rad, step steady state %.2e rad, "
-              "holding torque joint 2 %.1f N m\n", ramp_error, steady_error, w.JointTorques()[1]);
+  std::printf(
+      "[ measured ] tracking: sine max |e| %.2e rad, step steady state %.2e rad, "
+      "holding torque joint 2 %.1f N m\n",
+      ramp_error, steady_error, w.JointTorques()[1]);
   // Physics, not rounding: the motors' tracking lag and what is left of the step after 1.5 s.
-  EXPECT_LT(ramp_error, 2.5e-5);   // measured 2.25e-6 rad
-  EXPECT_LT(steady_error, 6e-9);   // measured 5.6e-10 rad
-  EXPECT_GT(std::abs(w.JointTorques()[1]), 10);  // gravity is really being held
+  EXPECT_LT(ramp_error, 2.5e-5);                                // measured 2.25e-6 rad
+  EXPECT_LT(steady_error, 6e-9);                                // measured 5.6e-10 rad
+  EXPECT_GT(std::abs(w.JointTorques()[1]), 10);                 // gravity is really being held
   EXPECT_LT(w.JointVelocities().cwiseAbs().maxCoeff(), 6e-13);  // measured 5.5e-14 rad/s
   // The reported link poses are FK of the reported joint positions (measured: exactly), and
   // Bullet's own link frames agree to rounding (measured 7.8e-16).
@@ -181,15 +187,18 @@ TEST_F(BulletWorldTest, SpeedAndTorqueStayWithinTheLimits) {
   for (int i = 0; i < 2500; ++i) {
     // A far target with a feed-forward three times the limit, then the target alone.
     w.Step(to, i < 1500 ? Eigen::VectorXd(3 * vmax) : Zero());
-    speed_ratio = std::max(speed_ratio, w.JointVelocities().cwiseAbs().cwiseQuotient(vmax).maxCoeff());
-    torque_ratio = std::max(torque_ratio, w.JointTorques().cwiseAbs().cwiseQuotient(effort).maxCoeff());
+    speed_ratio =
+        std::max(speed_ratio, w.JointVelocities().cwiseAbs().cwiseQuotient(vmax).maxCoeff());
+    torque_ratio =
+        std::max(torque_ratio, w.JointTorques().cwiseAbs().cwiseQuotient(effort).maxCoeff());
   }
-  std::printf("[ measured ] max |qd|/limit %.6f, max |tau|/effort %.9f\n", speed_ratio, torque_ratio);
+  std::printf("[ measured ] max |qd|/limit %.6f, max |tau|/effort %.9f\n", speed_ratio,
+              torque_ratio);
   // The clamps hold to rounding (measured: speed 1 + 1.5e-12, torque exactly 1).
   EXPECT_LE(speed_ratio, 1 + 1.5e-11);
   EXPECT_GE(speed_ratio, 0.999);  // the clamp was reached
   EXPECT_LE(torque_ratio, 1 + 1e-14);
-  EXPECT_GE(torque_ratio, 0.999);  // and the torque saturated
+  EXPECT_GE(torque_ratio, 0.999);                                     // and the torque saturated
   EXPECT_LT((w.JointPositions() - to).cwiseAbs().maxCoeff(), 5e-12);  // measured 5.3e-13 rad
 }
 
@@ -204,7 +213,8 @@ TEST_F(BulletWorldTest, VelocityControlStopsAtTheJointLimits) {
   for (int i = 0; i < 2000; ++i) {
     w.StepVelocity(qd);
     overshoot = std::max(overshoot, (w.JointPositions() - r.UpperLimits()).maxCoeff());
-    speed_ratio = std::max(speed_ratio, w.JointVelocities().cwiseAbs().cwiseQuotient(Speed(r)).maxCoeff());
+    speed_ratio =
+        std::max(speed_ratio, w.JointVelocities().cwiseAbs().cwiseQuotient(Speed(r)).maxCoeff());
   }
   std::printf("[ measured ] joint limit overshoot %.2e rad\n", overshoot);
   // The motor stops at the limit when its torque can brake in one step; joint 1 (whole arm,
@@ -250,13 +260,21 @@ TEST_F(BulletWorldTest, StepTime) {
   BulletWorld w(WithGripper(), Environment{}, WorldConfig{});
   const int n = 2000;
   const auto t0 = std::chrono::steady_clock::now();
-  for (int i = 1; i <= n; ++i) w.Step(Eigen::VectorXd::Constant(6, 0.3 * std::sin(i * 0.001)), Eigen::VectorXd::Constant(6, 0.3 * std::cos(i * 0.001)));
-  const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() / n;
+  for (int i = 1; i <= n; ++i)
+    w.Step(Eigen::VectorXd::Constant(6, 0.3 * std::sin(i * 0.001)),
+           Eigen::VectorXd::Constant(6, 0.3 * std::cos(i * 0.001)));
+  const double us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() / n;
   BulletWorld k(WithGripper(), Environment{}, Kinematic());
   const auto t1 = std::chrono::steady_clock::now();
-  for (int i = 1; i <= n; ++i) k.Step(Eigen::VectorXd::Constant(6, 0.3 * std::sin(i * 0.001)), Zero());
-  const double us_k = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t1).count() / n;
-  std::printf("[ measured ] IRB 120 + gripper, table: %.1f us per dynamic step, %.1f us per kinematic step\n", us, us_k);
+  for (int i = 1; i <= n; ++i)
+    k.Step(Eigen::VectorXd::Constant(6, 0.3 * std::sin(i * 0.001)), Zero());
+  const double us_k =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t1).count() / n;
+  std::printf(
+      "[ measured ] IRB 120 + gripper, table: %.1f us per dynamic step, %.1f us per kinematic "
+      "step\n",
+      us, us_k);
   RecordProperty("dynamic_step_us", std::to_string(us));
   EXPECT_LT(us, 1000);  // real time at 1 kHz with room to spare (loose: shared CI cores)
 }
@@ -266,9 +284,7 @@ TEST_F(BulletWorldTest, StepTime) {
 std::string ErrorOf(const std::function<void()>& f) {
   try {
     f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
+  } catch (const std::invalid_argument& e) { return e.what(); }
   return "";
 }
 
@@ -278,24 +294,32 @@ TEST_F(BulletWorldTest, ConfigValidationMessages) {
     edit(c);
     return ErrorOf([&] { c.ValidateOrThrow(); });
   };
-  EXPECT_EQ(message([](WorldConfig& c) { c.physics_dt = 0; }), "physics.dt_s: expected in [1e-06, 1], got 0");
+  EXPECT_EQ(message([](WorldConfig& c) { c.physics_dt = 0; }),
+            "physics.dt_s: expected in [1e-06, 1], got 0");
   EXPECT_EQ(message([](WorldConfig& c) { c.position_gain = 2500; }),
             "physics.position_gain: expected < 2 / dt_s = 2000 1/s, got 2500");
-  EXPECT_EQ(message([](WorldConfig& c) { c.position_gain = -1; }), "physics.position_gain: expected >= 0, got -1");
-  EXPECT_EQ(message([](WorldConfig& c) { c.solver_iterations = 0; }), "physics.solver_iterations: expected in [1, 10000], got 0");
-  EXPECT_EQ(message([](WorldConfig& c) { c.collision_margin = 0; }), "physics.collision_margin: expected > 0, got 0");
-  EXPECT_EQ(message([](WorldConfig& c) { c.gravity.z() = NAN; }), "physics.gravity[2]: expected a finite number, got nan");
-  EXPECT_EQ(message([](WorldConfig& c) { c.default_max_effort = 0; }), "physics.default_max_effort: expected > 0, got 0");
+  EXPECT_EQ(message([](WorldConfig& c) { c.position_gain = -1; }),
+            "physics.position_gain: expected >= 0, got -1");
+  EXPECT_EQ(message([](WorldConfig& c) { c.solver_iterations = 0; }),
+            "physics.solver_iterations: expected in [1, 10000], got 0");
+  EXPECT_EQ(message([](WorldConfig& c) { c.collision_margin = 0; }),
+            "physics.collision_margin: expected > 0, got 0");
+  EXPECT_EQ(message([](WorldConfig& c) { c.gravity.z() = NAN; }),
+            "physics.gravity[2]: expected a finite number, got nan");
+  EXPECT_EQ(message([](WorldConfig& c) { c.default_max_effort = 0; }),
+            "physics.default_max_effort: expected > 0, got 0");
   EXPECT_EQ(message([](WorldConfig&) {}), "");
 
   // The constructor validates config and environment.
   WorldConfig bad;
   bad.physics_dt = -0.001;
-  EXPECT_EQ(ErrorOf([&] { BulletWorld(Robot(), Environment{}, bad); }), "physics.dt_s: expected in [1e-06, 1], got -0.001");
+  EXPECT_EQ(ErrorOf([&] { BulletWorld(Robot(), Environment{}, bad); }),
+            "physics.dt_s: expected in [1e-06, 1], got -0.001");
   Environment env;
   env.occluders.push_back({"link_2", Shape::Sphere(0.1), {Keyframe{}}});
-  EXPECT_EQ(ErrorOf([&] { BulletWorld(Robot(), env, WorldConfig{}); }),
-            "environment.occluders[0].name: expected a name that is not a robot link, got \"link_2\"");
+  EXPECT_EQ(
+      ErrorOf([&] { BulletWorld(Robot(), env, WorldConfig{}); }),
+      "environment.occluders[0].name: expected a name that is not a robot link, got \"link_2\"");
   env.occluders[0].name = "ball";
   env.occluders[0].shape.radius = 0;
   EXPECT_EQ(ErrorOf([&] { BulletWorld(Robot(), env, WorldConfig{}); }),
@@ -304,8 +328,10 @@ TEST_F(BulletWorldTest, ConfigValidationMessages) {
 
 TEST_F(BulletWorldTest, CommandValidationNamesTheJoint) {
   BulletWorld w(Robot(), Environment{}, WorldConfig{});
-  EXPECT_EQ(ErrorOf([&] { w.Step(Eigen::VectorXd::Zero(5), Zero()); }), "q_cmd: expected 6 values, got 5");
-  EXPECT_EQ(ErrorOf([&] { w.Step(Zero(), Eigen::VectorXd::Zero(7)); }), "qd_cmd: expected 6 values, got 7");
+  EXPECT_EQ(ErrorOf([&] { w.Step(Eigen::VectorXd::Zero(5), Zero()); }),
+            "q_cmd: expected 6 values, got 5");
+  EXPECT_EQ(ErrorOf([&] { w.Step(Zero(), Eigen::VectorXd::Zero(7)); }),
+            "qd_cmd: expected 6 values, got 7");
   Eigen::VectorXd q = Zero();
   q[2] = 1.5;
   EXPECT_EQ(ErrorOf([&] { w.Step(q, Zero()); }),
@@ -314,8 +340,9 @@ TEST_F(BulletWorldTest, CommandValidationNamesTheJoint) {
             "q0[2] (joint_3): expected a value within the limits [-1.91986, 1.22173], got 1.5");
   Eigen::VectorXd qd = Zero();
   qd[4] = INFINITY;
-  EXPECT_EQ(ErrorOf([&] { w.StepVelocity(qd); }), "qd_cmd[4] (joint_5): expected a finite value, got inf");
-  EXPECT_EQ(w.steps(), 0);  // nothing was stepped
+  EXPECT_EQ(ErrorOf([&] { w.StepVelocity(qd); }),
+            "qd_cmd[4] (joint_5): expected a finite value, got inf");
+  EXPECT_EQ(w.steps(), 0);          // nothing was stepped
   q[2] = Robot().UpperLimits()[2];  // exactly at the limit is fine
   EXPECT_EQ(ErrorOf([&] { w.Step(q, Zero()); }), "");
 }

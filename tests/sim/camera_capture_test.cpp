@@ -17,7 +17,8 @@ struct World {
   RobotModel robot = LoadRobot(armsight::test::BundledRobot());
   Environment env;
   Scene scene;
-  std::vector<CameraConfig> rig = LoadRig(armsight::test::SourceDir() + "/scenarios/rigs/paper_2xr200.yaml");
+  std::vector<CameraConfig> rig =
+      LoadRig(armsight::test::SourceDir() + "/scenarios/rigs/paper_2xr200.yaml");
   Eigen::VectorXd q = (Eigen::VectorXd(6) << 0.3, 0.4, -0.2, 0.5, 0.7, 0.0).finished();
   World() { scene = BuildScene(robot, env); }
   ScenePoser Poser(double speed = 0) {
@@ -38,7 +39,8 @@ TEST(CameraCapture, IdealSensorReportsTheExactView) {
   ASSERT_EQ(f.depth.size(), f.truth.depth.size());
   EXPECT_TRUE(f.depth == f.truth.depth);
   std::set<std::uint16_t> labels(f.truth.label.begin(), f.truth.label.end());
-  for (int link = 1; link <= 5; ++link) EXPECT_TRUE(labels.count(kFirstLinkLabel + link)) << "link_" << link << " not seen";
+  for (int link = 1; link <= 5; ++link)
+    EXPECT_TRUE(labels.count(kFirstLinkLabel + link)) << "link_" << link << " not seen";
   EXPECT_TRUE(labels.count(kTableLabel));
 }
 
@@ -89,8 +91,8 @@ TEST(CameraCapture, MotionSmearsOnlyWhenMoving) {
 }
 
 // Two routes to one ToF frame: from the renderer's views, whose hit spans let the model skip the
-// pixels no view saw (sim/sensors/tof.cpp, ReachedColumns), and from the same views without them. The
-// robot turns, so the four phase views differ and both the static and the moving pixels count.
+// pixels no view saw (sim/sensors/tof.cpp, ReachedColumns), and from the same views without them.
+// The robot turns, so the four phase views differ and both the static and the moving pixels count.
 // A second frame from recycled views (Renderer::Recycle) is the fresh renderer's too.
 TEST(CameraCapture, AToFFrameFromTheViewsHitSpansIsTheFrameWithoutThem) {
   World w;
@@ -118,7 +120,8 @@ TEST(CameraCapture, AToFFrameFromTheViewsHitSpansIsTheFrameWithoutThem) {
   EXPECT_GT(std::count_if(a.begin(), a.end(), [](float z) { return z > 0; }), 5000);
   EXPECT_TRUE(a == b);
   Renderer fresh;
-  const CapturedFrame once = CaptureFrame(r, w.scene, w.Poser(3.0), cam, 0.4, 9);  // r's views were handed back
+  const CapturedFrame once =
+      CaptureFrame(r, w.scene, w.Poser(3.0), cam, 0.4, 9);  // r's views were handed back
   const CapturedFrame again = CaptureFrame(r, w.scene, w.Poser(3.0), cam, 0.4, 9);
   const CapturedFrame first = CaptureFrame(fresh, w.scene, w.Poser(3.0), cam, 0.4, 9);
   EXPECT_TRUE(once.depth == first.depth);

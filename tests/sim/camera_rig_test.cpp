@@ -11,8 +11,12 @@ const std::string kRigs = armsight::test::SourceDir() + "/scenarios/rigs/";
 
 double Deg(double rad) { return rad * 180.0 / M_PI; }
 // Horizontal direction of a camera's optical axis, and its pitch below the horizon.
-Eigen::Vector2d Heading(const CameraConfig& c) { return c.T_world_camera.linear().col(2).head<2>().normalized(); }
-double PitchDownDeg(const CameraConfig& c) { return Deg(std::asin(-c.T_world_camera.linear().col(2).z())); }
+Eigen::Vector2d Heading(const CameraConfig& c) {
+  return c.T_world_camera.linear().col(2).head<2>().normalized();
+}
+double PitchDownDeg(const CameraConfig& c) {
+  return Deg(std::asin(-c.T_world_camera.linear().col(2).z()));
+}
 
 TEST(CameraRig, PaperRigTwoR200At90DegreesPitched30Down) {
   const auto rig = LoadRig(kRigs + "paper_2xr200.yaml");
@@ -97,30 +101,51 @@ std::string ErrorOf(const std::string& yaml) {
 }
 
 TEST(CameraRig, ErrorsNameLineKeyAndSuggest) {
-  EXPECT_EQ(ErrorOf("cameras:\n  - name: a\n    preset: realsense_r200\n    position: [1, 0, 1]\n    lookat: [0, 0, 0]\n"),
-            ":5: cameras[0].lookat: unknown key (did you mean 'look_at'?); valid keys: name, preset, position, look_at, "
+  EXPECT_EQ(ErrorOf("cameras:\n  - name: a\n    preset: realsense_r200\n    position: [1, 0, 1]\n  "
+                    "  lookat: [0, 0, 0]\n"),
+            ":5: cameras[0].lookat: unknown key (did you mean 'look_at'?); valid keys: name, "
+            "preset, position, look_at, "
             "up, xyz, rpy_deg, rate_hz, time_offset_s, intrinsics, sensor, T_world_camera");
-  EXPECT_EQ(ErrorOf("cameras:\n  - {name: a, preset: r300, xyz: [0, 0, 1], rpy_deg: [0, 0, 0]}\n"),
-            ":2: cameras[0].preset: camera preset: expected one of realsense_r200, kinect_v1, kinect_v2, "
-            "azure_kinect_nfov, ideal_vga, got 'r300'");
+  EXPECT_EQ(
+      ErrorOf("cameras:\n  - {name: a, preset: r300, xyz: [0, 0, 1], rpy_deg: [0, 0, 0]}\n"),
+      ":2: cameras[0].preset: camera preset: expected one of realsense_r200, kinect_v1, kinect_v2, "
+      "azure_kinect_nfov, ideal_vga, got 'r300'");
   EXPECT_EQ(ErrorOf("cameras:\n  - {name: a, preset: kinect_v2, xyz: [0, 0, 1]}\n"),
             ":2: cameras[0]: missing key 'rpy_deg'");
-  EXPECT_EQ(ErrorOf("cameras:\n  - {name: a, preset: kinect_v2, xyz: [0, 0, 1], rpy_deg: [0, 0, 0], position: [1, 1, 1]}\n"),
-            ":2: cameras[0]: give the pose as one of position + look_at, xyz + rpy_deg, or T_world_camera {xyz, quaternion_wxyz}");
-  EXPECT_EQ(ErrorOf("cameras:\n  - {name: a, preset: kinect_v2, T_world_camera: {xyz: [0, 0, 1], quaternion_wxyz: [0, 0, 0, 0]}}\n"),
+  EXPECT_EQ(ErrorOf("cameras:\n  - {name: a, preset: kinect_v2, xyz: [0, 0, 1], rpy_deg: [0, 0, "
+                    "0], position: [1, 1, 1]}\n"),
+            ":2: cameras[0]: give the pose as one of position + look_at, xyz + rpy_deg, or "
+            "T_world_camera {xyz, quaternion_wxyz}");
+  EXPECT_EQ(ErrorOf("cameras:\n  - {name: a, preset: kinect_v2, T_world_camera: {xyz: [0, 0, 1], "
+                    "quaternion_wxyz: [0, 0, 0, 0]}}\n"),
             ":2: cameras[0].T_world_camera.quaternion_wxyz: expected a non-zero quaternion");
-  EXPECT_EQ(ErrorOf("cameras:\n  - {name: a, preset: kinect_v2, sensor: kinect_v3, xyz: [0, 0, 1], rpy_deg: [0, 0, 0]}\n").substr(0, 30),
+  EXPECT_EQ(ErrorOf("cameras:\n  - {name: a, preset: kinect_v2, sensor: kinect_v3, xyz: [0, 0, 1], "
+                    "rpy_deg: [0, 0, 0]}\n")
+                .substr(0, 30),
             ":2: cameras[0].sensor: sensor ");
-  EXPECT_EQ(ErrorOf("cameras:\n  - {name: a, preset: kinect_v2, xyz: [0, 0, 1], rpy_deg: [0, 0, 0], sensor: {tof: {multipath_gian: 1}}}\n"),
-            ":2: cameras[0].sensor.tof.multipath_gian: unknown key (did you mean 'multipath_gain'?); valid keys: modulation_frequency_hz, unwrap_frequency_hz, supersample, exposure_samples, phase_capture_s, min_amplitude, max_amplitude, noise, noise_scale, axial_c0_m, axial_c1, axial_c2_per_m, axial_angle_c3, noise_reference_albedo, amplitude_noise_exponent, max_sigma_m, flying_pixel_filter, flying_close_m, flying_far_m, flying_max_m, multipath_gain, multipath_window_px, multipath_stride_px, systematic_offset_m, systematic_scale, min_range_m, max_range_m");
-  EXPECT_EQ(ErrorOf("cameras:\n  - {name: a, preset: kinect_v2, xyz: [0, 0, 1], rpy_deg: [0, 0, 0], sensor: {structured_light: {noise: true}}}\n"),
-            ":2: cameras[0].sensor.structured_light: the sensor 'kinect_v2' is not structured light");
+  EXPECT_EQ(ErrorOf("cameras:\n  - {name: a, preset: kinect_v2, xyz: [0, 0, 1], rpy_deg: [0, 0, "
+                    "0], sensor: {tof: {multipath_gian: 1}}}\n"),
+            ":2: cameras[0].sensor.tof.multipath_gian: unknown key (did you mean "
+            "'multipath_gain'?); valid keys: modulation_frequency_hz, unwrap_frequency_hz, "
+            "supersample, exposure_samples, phase_capture_s, min_amplitude, max_amplitude, noise, "
+            "noise_scale, axial_c0_m, axial_c1, axial_c2_per_m, axial_angle_c3, "
+            "noise_reference_albedo, amplitude_noise_exponent, max_sigma_m, flying_pixel_filter, "
+            "flying_close_m, flying_far_m, flying_max_m, multipath_gain, multipath_window_px, "
+            "multipath_stride_px, systematic_offset_m, systematic_scale, min_range_m, max_range_m");
+  EXPECT_EQ(
+      ErrorOf("cameras:\n  - {name: a, preset: kinect_v2, xyz: [0, 0, 1], rpy_deg: [0, 0, 0], "
+              "sensor: {structured_light: {noise: true}}}\n"),
+      ":2: cameras[0].sensor.structured_light: the sensor 'kinect_v2' is not structured light");
   EXPECT_EQ(ErrorOf("cameras: []\n"), ":1: cameras: expected a non-empty list of cameras");
-  EXPECT_EQ(ErrorOf("cameras:\n  - {name: a, preset: kinect_v2, xyz: [0, 0, 1], rpy_deg: [0, 0, 0]}\n  - {name: a, preset: kinect_v2, xyz: [0, 0, 1], rpy_deg: [0, 0, 0]}\n"),
+  EXPECT_EQ(ErrorOf("cameras:\n  - {name: a, preset: kinect_v2, xyz: [0, 0, 1], rpy_deg: [0, 0, "
+                    "0]}\n  - {name: a, preset: kinect_v2, xyz: [0, 0, 1], rpy_deg: [0, 0, 0]}\n"),
             ":3: cameras[1].name: duplicate camera name 'a'");
   // A camera name becomes a folder and file names (render, overlays): one safe path component.
-  EXPECT_EQ(ErrorOf("cameras:\n  - {name: ../x, preset: kinect_v2, xyz: [0, 0, 1], rpy_deg: [0, 0, 0]}\n"),
-            ":2: cameras[0].name: expected a name of letters, digits, '_', '-', '.' (at most 100, not '.' or '..'), got '../x'");
+  EXPECT_EQ(
+      ErrorOf(
+          "cameras:\n  - {name: ../x, preset: kinect_v2, xyz: [0, 0, 1], rpy_deg: [0, 0, 0]}\n"),
+      ":2: cameras[0].name: expected a name of letters, digits, '_', '-', '.' (at most 100, not "
+      "'.' or '..'), got '../x'");
 }
 
 }  // namespace

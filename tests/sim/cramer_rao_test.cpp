@@ -1,5 +1,5 @@
-// The joints' Cramér–Rao bound (sim/sensors/cramer_rao.hpp): the analytic depth sensitivities (1) agree
-// with depths rendered at perturbed joints (two routes to one Fisher information), the bound
+// The joints' Cramér–Rao bound (sim/sensors/cramer_rao.hpp): the analytic depth sensitivities (1)
+// agree with depths rendered at perturbed joints (two routes to one Fisher information), the bound
 // scales with the sensor's noise as the formula says, the ideal sensor has none, and a joint
 // that moves no seen surface is unobservable.
 #include "sim/sensors/cramer_rao.hpp"
@@ -63,7 +63,9 @@ TEST(CramerRao, TheInformationOfRenderedDepthDerivativesIsTheAnalyticOne) {
     for (int dv = -2; dv <= 2; ++dv) {
       for (int du = -2; du <= 2; ++du) {
         const int x = u + du, y = v + dv;
-        if (x < 0 || y < 0 || x >= base.width() || y >= base.height() || base.label[base.Index(x, y)] != l) return false;
+        if (x < 0 || y < 0 || x >= base.width() || y >= base.height() ||
+            base.label[base.Index(x, y)] != l)
+          return false;
       }
     }
     for (int j = 0; j < 6; ++j) {
@@ -82,11 +84,13 @@ TEST(CramerRao, TheInformationOfRenderedDepthDerivativesIsTheAnalyticOne) {
       // ... and no crease of the link between the three renderings: the depth moves linearly.
       bool smooth = interior(u, v);
       for (int j = 0; j < 6 && smooth; ++j) {
-        smooth = std::abs(static_cast<double>(plus[j].depth[i]) + minus[j].depth[i] - 2.0 * base.depth[i]) < 2e-6;
+        smooth = std::abs(static_cast<double>(plus[j].depth[i]) + minus[j].depth[i] -
+                          2.0 * base.depth[i]) < 2e-6;
       }
       const Eigen::Vector3d d((u - s.K.cx) / s.K.fx, (v - s.K.cy) / s.K.fy, 1.0);
       const double z = base.depth[i];
-      const double theta = std::acos(std::min(1.0, std::abs(base.normal[i].cast<double>().dot(d)) / d.norm()));
+      const double theta =
+          std::acos(std::min(1.0, std::abs(base.normal[i].cast<double>().dot(d)) / d.norm()));
       const double w = PixelReturnProbability(sensor, theta, base.albedo[i]);
       if (!smooth || !(w > 0)) {
         masked.depth[i] = 0;
@@ -95,19 +99,22 @@ TEST(CramerRao, TheInformationOfRenderedDepthDerivativesIsTheAnalyticOne) {
       ++pixels;
       const double sigma = PixelDepthSigma(sensor, s.K.fx, z, z * d.norm(), theta, base.albedo[i]);
       Eigen::RowVectorXd g(6);
-      for (int j = 0; j < 6; ++j) g(j) = (static_cast<double>(plus[j].depth[i]) - minus[j].depth[i]) / (2 * h);
+      for (int j = 0; j < 6; ++j)
+        g(j) = (static_cast<double>(plus[j].depth[i]) - minus[j].depth[i]) / (2 * h);
       numeric += (w / (sigma * sigma)) * g.transpose() * g;
     }
   }
   ASSERT_GT(pixels, 3000);
-  const JointBound b = JointCramerRao(s.robot, q, Eigen::Isometry3d::Identity(), {{&masked, &sensor}});
+  const JointBound b =
+      JointCramerRao(s.robot, q, Eigen::Isometry3d::Identity(), {{&masked, &sensor}});
   EXPECT_EQ(b.pixels, pixels);
   for (int j = 0; j < 6; ++j) {
     EXPECT_NEAR(b.fisher(j, j), numeric(j, j), 0.03 * numeric(j, j)) << "joint " << j + 1;
     for (int k = 0; k < j; ++k) {
       const double scale = std::sqrt(numeric(j, j) * numeric(k, k));
       if (scale == 0) continue;
-      EXPECT_NEAR(b.fisher(j, k) / scale, numeric(j, k) / scale, 0.03) << "joints " << j + 1 << ", " << k + 1;
+      EXPECT_NEAR(b.fisher(j, k) / scale, numeric(j, k) / scale, 0.03)
+          << "joints " << j + 1 << ", " << k + 1;
     }
   }
   // Joints 1-5 move seen surfaces: a finite bound, below 3 degrees for this one small frame's
@@ -126,16 +133,20 @@ TEST(CramerRao, TheBoundScalesWithTheNoiseAndIsZeroForTheIdealSensor) {
   Renderer renderer;
   const DepthView view = s.Render(renderer, Pose());
   SensorModel r200 = SensorPreset("realsense_r200");
-  const JointBound one = JointCramerRao(s.robot, Pose(), Eigen::Isometry3d::Identity(), {{&view, &r200}});
+  const JointBound one =
+      JointCramerRao(s.robot, Pose(), Eigen::Isometry3d::Identity(), {{&view, &r200}});
   r200.structured_light.noise_scale = 3;  // 0.08 px -> 0.24 px, far above the quantisation's
-  const JointBound three = JointCramerRao(s.robot, Pose(), Eigen::Isometry3d::Identity(), {{&view, &r200}});
+  const JointBound three =
+      JointCramerRao(s.robot, Pose(), Eigen::Isometry3d::Identity(), {{&view, &r200}});
   for (int j = 0; j < 5; ++j) EXPECT_NEAR(three.sigma(j) / one.sigma(j), 3.0, 1e-9) << j;
   // Two cameras with the same view: twice the information, sqrt(2) less sigma.
   r200.structured_light.noise_scale = 1;
-  const JointBound two = JointCramerRao(s.robot, Pose(), Eigen::Isometry3d::Identity(), {{&view, &r200}, {&view, &r200}});
+  const JointBound two = JointCramerRao(s.robot, Pose(), Eigen::Isometry3d::Identity(),
+                                        {{&view, &r200}, {&view, &r200}});
   for (int j = 0; j < 5; ++j) EXPECT_NEAR(one.sigma(j) / two.sigma(j), std::sqrt(2.0), 1e-9) << j;
   const SensorModel ideal = SensorPreset("ideal");
-  const JointBound none = JointCramerRao(s.robot, Pose(), Eigen::Isometry3d::Identity(), {{&view, &ideal}});
+  const JointBound none =
+      JointCramerRao(s.robot, Pose(), Eigen::Isometry3d::Identity(), {{&view, &ideal}});
   EXPECT_TRUE(none.noise_free);
   EXPECT_EQ(none.sigma, Eigen::VectorXd::Zero(6));
 }
@@ -148,7 +159,8 @@ TEST(CramerRao, TheBoundOverTheReturnedPixelsIsTheExpectedOneWhenEveryPixelRetur
   r200.structured_light.oblique_dropout = false;  // w = 1 at every pixel
   r200.structured_light.albedo_dropout = false;
   // Every robot pixel returned (its true depth): the same sums, the same bound, exactly.
-  const JointBound all = JointCramerRao(s.robot, Pose(), Eigen::Isometry3d::Identity(), {{&view, &r200, &view.depth}});
+  const JointBound all =
+      JointCramerRao(s.robot, Pose(), Eigen::Isometry3d::Identity(), {{&view, &r200, &view.depth}});
   ASSERT_EQ(all.sigma_returned.size(), 6);
   EXPECT_EQ(all.pixels_returned, all.pixels);
   EXPECT_EQ(all.sigma_returned, all.sigma);
@@ -163,19 +175,23 @@ TEST(CramerRao, TheBoundOverTheReturnedPixelsIsTheExpectedOneWhenEveryPixelRetur
     }
   }
   ASSERT_GT(dropped, 50);
-  const JointBound cut = JointCramerRao(s.robot, Pose(), Eigen::Isometry3d::Identity(), {{&view, &r200, &returned}});
+  const JointBound cut =
+      JointCramerRao(s.robot, Pose(), Eigen::Isometry3d::Identity(), {{&view, &r200, &returned}});
   EXPECT_EQ(cut.pixels_returned, all.pixels - dropped);
   EXPECT_EQ(cut.sigma, all.sigma);
   for (int j = 0; j < 5; ++j) EXPECT_GE(cut.sigma_returned(j), all.sigma(j)) << j;
   EXPECT_GT(cut.sigma_returned(4) / all.sigma(4), cut.sigma_returned(0) / all.sigma(0));
   // Without `returned`, no such bound; a returned image of another size is refused.
-  EXPECT_EQ(JointCramerRao(s.robot, Pose(), Eigen::Isometry3d::Identity(), {{&view, &r200}}).sigma_returned.size(), 0);
+  EXPECT_EQ(JointCramerRao(s.robot, Pose(), Eigen::Isometry3d::Identity(), {{&view, &r200}})
+                .sigma_returned.size(),
+            0);
   const std::vector<float> small(10, 1.0f);
   try {
     JointCramerRao(s.robot, Pose(), Eigen::Isometry3d::Identity(), {{&view, &r200, &small}});
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()), "JointCramerRao: a view's returned depth has 10 pixels, its truth 76800");
+    EXPECT_EQ(std::string(e.what()),
+              "JointCramerRao: a view's returned depth has 10 pixels, its truth 76800");
   }
 }
 
@@ -196,10 +212,14 @@ TEST(CramerRao, AJointThatMovesNoSeenSurfaceIsUnobservable) {
   }
   ASSERT_GT(kept, 1000);
   const SensorModel r200 = SensorPreset("realsense_r200");
-  const JointBound b = JointCramerRao(s.robot, Pose(), Eigen::Isometry3d::Identity(), {{&view, &r200}});
+  const JointBound b =
+      JointCramerRao(s.robot, Pose(), Eigen::Isometry3d::Identity(), {{&view, &r200}});
   EXPECT_TRUE(std::isfinite(b.sigma(0)));
-  for (int j = 2; j < 6; ++j) EXPECT_TRUE(std::isinf(b.sigma(j))) << "joint " << j + 1 << ": " << b.sigma(j);
-  EXPECT_EQ(armsight::test::ErrorOf([&] { JointCramerRao(s.robot, Eigen::VectorXd::Zero(5), Eigen::Isometry3d::Identity(), {}); }),
+  for (int j = 2; j < 6; ++j)
+    EXPECT_TRUE(std::isinf(b.sigma(j))) << "joint " << j + 1 << ": " << b.sigma(j);
+  EXPECT_EQ(armsight::test::ErrorOf([&] {
+              JointCramerRao(s.robot, Eigen::VectorXd::Zero(5), Eigen::Isometry3d::Identity(), {});
+            }),
             "JointCramerRao: q has 5 values, the robot 6 joints");
 }
 

@@ -1,4 +1,5 @@
-// The structured-light edge dropout (sim/sensors/structured_light_dropout.cpp) against its definition.
+// The structured-light edge dropout (sim/sensors/structured_light_dropout.cpp) against its
+// definition.
 #include "sim/sensors/sensor_model.hpp"
 #include "sim/sensors/sensor_noise_util.hpp"
 #include "sim/sensors/structured_light.hpp"
@@ -22,7 +23,7 @@ TEST(StructuredLight, EdgeDropoutsRunningSumsAreTheWindowDefinition) {
   for (int v = 0; v < H; ++v)
     for (int u = 0; u < W; ++u) {
       double x = u < 40 ? 20.0 + 0.03 * u + 0.02 * v : 31.0 - 0.01 * u;  // two planes and an edge
-      if (v > 45 && u > 60) x = 55.5;                                     // a nearer step
+      if (v > 45 && u > 60) x = 55.5;                                    // a nearer step
       const bool hole = rng.Uniform() < 0.05;
       d[static_cast<size_t>(v) * W + u] = hole ? 0.0f : static_cast<float>(x + 0.05 * rng.Normal());
     }
@@ -39,13 +40,15 @@ TEST(StructuredLight, EdgeDropoutsRunningSumsAreTheWindowDefinition) {
           EXPECT_EQ(fast[c], 0.0f);
           continue;
         }
-        const int y0 = std::max(0, v - h), y1 = std::min(H - 1, v + h), x0 = std::max(0, u - h), x1 = std::min(W - 1, u + h);
+        const int y0 = std::max(0, v - h), y1 = std::min(H - 1, v + h), x0 = std::max(0, u - h),
+                  x1 = std::min(W - 1, u + h);
         const double needed = p.edge_valid_fraction * (y1 - y0 + 1) * (x1 - x0 + 1);
         int valid = 0, inliers = 0;
         double sum = 0;
         for (int y = y0; y <= y1; ++y)
           for (int x = x0; x <= x1; ++x)
-            if (d[static_cast<size_t>(y) * W + x] > 0) ++valid, sum += d[static_cast<size_t>(y) * W + x];
+            if (d[static_cast<size_t>(y) * W + x] > 0)
+              ++valid, sum += d[static_cast<size_t>(y) * W + x];
         for (int y = y0; y <= y1; ++y)
           for (int x = x0; x <= x1; ++x) {
             const float di = d[static_cast<size_t>(y) * W + x];
@@ -58,9 +61,7 @@ TEST(StructuredLight, EdgeDropoutsRunningSumsAreTheWindowDefinition) {
         (keep ? kept : dropped)++;
       }
     EXPECT_GT(kept, 100u) << window;  // both outcomes occur, so the comparison means something
-    if (window > 1) {
-      EXPECT_GT(dropped, 100u) << window;
-    }
+    if (window > 1) { EXPECT_GT(dropped, 100u) << window; }
   }
 }
 

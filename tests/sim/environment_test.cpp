@@ -14,9 +14,7 @@ namespace {
 std::string ErrorOf(const Environment& env) {
   try {
     env.ValidateOrThrow();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
+  } catch (const std::invalid_argument& e) { return e.what(); }
   return "";
 }
 
@@ -53,7 +51,8 @@ TEST(Environment, TableTopIsTheWorldPlaneZ0) {
 TEST(Environment, ShapeMeshesAreClosedWithTheirSize) {
   const Shape shapes[] = {Shape::Box({0.2, 0.1, 0.4}), Shape::Cylinder(0.05, 0.3),
                           Shape::Capsule(0.05, 0.3), Shape::Sphere(0.1)};
-  const Eigen::Vector3d extents[] = {{0.2, 0.1, 0.4}, {0.1, 0.1, 0.3}, {0.1, 0.1, 0.4}, {0.2, 0.2, 0.2}};
+  const Eigen::Vector3d extents[] = {
+      {0.2, 0.1, 0.4}, {0.1, 0.1, 0.3}, {0.1, 0.1, 0.4}, {0.2, 0.2, 0.2}};
   for (int i = 0; i < 4; ++i) {
     SCOPED_TRACE(ToString(shapes[i].type));
     const Mesh m = ShapeMesh(shapes[i]);
@@ -98,7 +97,8 @@ TEST(Environment, ObjectsAreNumberedObstaclesThenOccluders) {
   const auto objects = env.ObjectsAt(1.5);
   EXPECT_EQ(objects[0].name, "box");
   EXPECT_EQ(objects[0].kind, ObjectKind::kObstacle);
-  EXPECT_LT((objects[0].T_world_object.translation() - Eigen::Vector3d(0.3, 0, 0.05)).norm(), 1e-15);
+  EXPECT_LT((objects[0].T_world_object.translation() - Eigen::Vector3d(0.3, 0, 0.05)).norm(),
+            1e-15);
   EXPECT_EQ(objects[1].name, "human_arm");
   EXPECT_EQ(objects[1].kind, ObjectKind::kOccluder);
   EXPECT_EQ(objects[1].shape.type, ShapeType::kCapsule);
@@ -122,14 +122,17 @@ TEST(Environment, ValidationNamesTheField) {
   env.obstacles[0].shape.radius = 0.1;
   env.obstacles[0].T_world_object.linear() *= 2;
   EXPECT_EQ(ErrorOf(env),
-            "environment.obstacles[0].rpy_deg: expected a rigid transform (orthonormal rotation, det +1), got |R^T R - I| = 5.19615");
+            "environment.obstacles[0].rpy_deg: expected a rigid transform (orthonormal rotation, "
+            "det +1), got |R^T R - I| = 5.19615");
   env.obstacles[0].T_world_object.setIdentity();
   env.obstacles.push_back(env.obstacles[0]);
   EXPECT_EQ(ErrorOf(env),
-            "environment.obstacles[1].name: expected a unique name (\"table\" is the table's), got \"post\"");
+            "environment.obstacles[1].name: expected a unique name (\"table\" is the table's), got "
+            "\"post\"");
   env.obstacles[1].name = "table";
   EXPECT_EQ(ErrorOf(env),
-            "environment.obstacles[1].name: expected a unique name (\"table\" is the table's), got \"table\"");
+            "environment.obstacles[1].name: expected a unique name (\"table\" is the table's), got "
+            "\"table\"");
   env.obstacles[1].name = "";
   EXPECT_EQ(ErrorOf(env), "environment.obstacles[1].name: expected a non-empty name, got \"\"");
   env.obstacles.pop_back();
@@ -140,9 +143,11 @@ TEST(Environment, ValidationNamesTheField) {
             "environment.occluders[0].path[2].t: expected > 2 (the previous keyframe), got 2");
   env.occluders[0].path[2].time = 4.0;
   env.occluders[0].path[1].orientation.coeffs() *= 2;
-  EXPECT_EQ(ErrorOf(env), "environment.occluders[0].path[1].rpy_deg: expected a unit quaternion, got norm 2");
+  EXPECT_EQ(ErrorOf(env),
+            "environment.occluders[0].path[1].rpy_deg: expected a unit quaternion, got norm 2");
   env.occluders[0].path.clear();
-  EXPECT_EQ(ErrorOf(env), "environment.occluders[0].path: expected at least one keyframe, got none");
+  EXPECT_EQ(ErrorOf(env),
+            "environment.occluders[0].path: expected at least one keyframe, got none");
   env.occluders[0] = Arm();
   env.occluders[0].shape = Shape::Capsule(0.05, -1);
   EXPECT_EQ(ErrorOf(env), "environment.occluders[0].length: expected >= 0, got -1");

@@ -9,8 +9,9 @@
 namespace armsight::sim::test {
 
 /// Möller–Trumbore ray/triangle intersection; returns t (>0) or +inf.
-inline double IntersectTriangle(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eigen::Vector3d& a,
-                                const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+inline double IntersectTriangle(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                                const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                const Eigen::Vector3d& c) {
   const Eigen::Vector3d e1 = b - a, e2 = c - a, p = d.cross(e2);
   const double det = e1.dot(p);
   if (std::abs(det) < 1e-15) return INFINITY;
@@ -26,8 +27,9 @@ inline double IntersectTriangle(const Eigen::Vector3d& o, const Eigen::Vector3d&
 }
 
 /// Depth (z) and label per pixel, by casting each pixel's ray against every triangle.
-inline DepthView RayCast(const Scene& scene, const CameraIntrinsics& K, const Eigen::Isometry3d& T_world_camera,
-                         double near_m = 0.05, double far_m = 20.0) {
+inline DepthView RayCast(const Scene& scene, const CameraIntrinsics& K,
+                         const Eigen::Isometry3d& T_world_camera, double near_m = 0.05,
+                         double far_m = 20.0) {
   DepthView view;
   view.Resize(K);
   view.T_world_camera = T_world_camera;
@@ -58,7 +60,8 @@ inline DepthView RayCast(const Scene& scene, const CameraIntrinsics& K, const Ei
         if (t0 > t1 || t0 > best) continue;
         const Mesh& m = in_camera[i];
         for (const auto& tri : m.triangles) {
-          const double t = IntersectTriangle(Eigen::Vector3d::Zero(), d, m.vertices[tri[0]], m.vertices[tri[1]], m.vertices[tri[2]]);
+          const double t = IntersectTriangle(Eigen::Vector3d::Zero(), d, m.vertices[tri[0]],
+                                             m.vertices[tri[1]], m.vertices[tri[2]]);
           if (t < best) {
             best = t;
             label = scene.objects[i].label;

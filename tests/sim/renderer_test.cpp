@@ -29,7 +29,8 @@ Scene RobotOnTable(const RobotModel& robot, const Eigen::VectorXd& q) {
 
 struct Comparison {
   double mean_abs_diff_m = 0, max_abs_diff_m = 0;
-  int both = 0, over_1um = 0, validity_mismatch = 0, mismatch_off_silhouette = 0, label_mismatch_off_silhouette = 0;
+  int both = 0, over_1um = 0, validity_mismatch = 0, mismatch_off_silhouette = 0,
+      label_mismatch_off_silhouette = 0;
 };
 
 // Silhouette pixel: the oracle sees a different label (or nothing) somewhere in the 3x3 around it.
@@ -72,7 +73,8 @@ Comparison Compare(const DepthView& a, const DepthView& ref) {
   return c;
 }
 
-// 160x120 pinhole, the robot and table filling a fair part of it from LookAt({1.3, -0.9, 0.9}, ...).
+// 160x120 pinhole, the robot and table filling a fair part of it from LookAt({1.3, -0.9, 0.9},
+// ...).
 CameraIntrinsics SmallCamera() {
   CameraIntrinsics K;
   K.width = 160;
@@ -124,8 +126,10 @@ Mesh Subdivided(const Mesh& mesh, int levels) {
     for (const Eigen::Vector3i& t : out.triangles) {
       const Eigen::Vector3d a = out.vertices[t[0]], b = out.vertices[t[1]], c = out.vertices[t[2]];
       const Eigen::Vector3d ab = (a + b) / 2, bc = (b + c) / 2, ca = (c + a) / 2;
-      for (const auto& f : {std::array<Eigen::Vector3d, 3>{a, ab, ca}, std::array<Eigen::Vector3d, 3>{ab, b, bc},
-                            std::array<Eigen::Vector3d, 3>{ca, bc, c}, std::array<Eigen::Vector3d, 3>{ab, bc, ca}}) {
+      for (const auto& f :
+           {std::array<Eigen::Vector3d, 3>{a, ab, ca}, std::array<Eigen::Vector3d, 3>{ab, b, bc},
+            std::array<Eigen::Vector3d, 3>{ca, bc, c},
+            std::array<Eigen::Vector3d, 3>{ab, bc, ca}}) {
         const int i = static_cast<int>(next.vertices.size());
         for (const Eigen::Vector3d& v : f) next.vertices.push_back(v);
         next.triangles.emplace_back(i, i + 1, i + 2);
@@ -157,7 +161,8 @@ TEST(RendererVsRayCast, FacetsSmallerThanAPixelAgreeToo) {
   EXPECT_GT(c.both, K.width * K.height / 5);
   // As RobotAndTableAgree with distortion: looked up in a 2x pinhole render.
   EXPECT_LT(c.mean_abs_diff_m, 1e-4);
-  EXPECT_LT(c.over_1um, c.both / 50) << c.over_1um << " of " << c.both << ", max " << c.max_abs_diff_m;
+  EXPECT_LT(c.over_1um, c.both / 50)
+      << c.over_1um << " of " << c.both << ", max " << c.max_abs_diff_m;
   EXPECT_EQ(c.mismatch_off_silhouette, 0) << c.validity_mismatch << " mismatches in all";
   EXPECT_EQ(c.label_mismatch_off_silhouette, 0);
 }
@@ -193,7 +198,8 @@ TEST(Renderer, PixelConventionMatchesProject) {
     }
   }
   EXPECT_GT(covered, 50);
-  EXPECT_EQ(wrong, 0) << "projected face spans u " << lo.x() << ".." << hi.x() << ", v " << lo.y() << ".." << hi.y();
+  EXPECT_EQ(wrong, 0) << "projected face spans u " << lo.x() << ".." << hi.x() << ", v " << lo.y()
+                      << ".." << hi.y();
 }
 
 // Two routes to one view: a view handed back (Recycle) and filled again must be exactly the view
@@ -213,13 +219,15 @@ TEST(Renderer, ARecycledViewIsTheFreshViewExactly) {
     DepthView near = renderer.Render(scene, K, T_near, 0.5);
     const DepthView fresh_near = fresh.Render(scene, K, T_near, 0.5);
     ASSERT_EQ(near.depth, fresh_near.depth);
-    const size_t hit_near = static_cast<size_t>(std::count_if(near.depth.begin(), near.depth.end(), [](float z) { return z > 0; }));
+    const size_t hit_near = static_cast<size_t>(
+        std::count_if(near.depth.begin(), near.depth.end(), [](float z) { return z > 0; }));
     const float* storage = near.depth.data();
     renderer.Recycle(std::move(near));
     const DepthView far = renderer.Render(scene, K, T_far, 1.5);
     EXPECT_EQ(far.depth.data(), storage) << "the recycled view was not reused";
     const DepthView expected = Renderer().Render(scene, K, T_far, 1.5);
-    const size_t hit_far = static_cast<size_t>(std::count_if(far.depth.begin(), far.depth.end(), [](float z) { return z > 0; }));
+    const size_t hit_far = static_cast<size_t>(
+        std::count_if(far.depth.begin(), far.depth.end(), [](float z) { return z > 0; }));
     EXPECT_LT(hit_far * 2, hit_near) << "the far view should see much less";
     EXPECT_GT(hit_far, 0u);
     EXPECT_EQ(far.depth, expected.depth);
@@ -241,7 +249,8 @@ TEST(Renderer, ARecycledViewIsTheFreshViewExactly) {
 
 TEST(Renderer, NearAndFarClipAndEmptyScene) {
   Renderer renderer;
-  const DepthView empty = renderer.Render(Scene{}, CameraIntrinsics{}, Eigen::Isometry3d::Identity());
+  const DepthView empty =
+      renderer.Render(Scene{}, CameraIntrinsics{}, Eigen::Isometry3d::Identity());
   for (float d : empty.depth) ASSERT_EQ(d, 0.0f);
   CameraIntrinsics bad;
   bad.fx = -1;

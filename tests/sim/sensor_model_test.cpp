@@ -18,15 +18,13 @@ namespace {
 std::string ErrorOf(const std::function<void()>& f) {
   try {
     f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
+  } catch (const std::invalid_argument& e) { return e.what(); }
   return "(no exception)";
 }
 
 TEST(SensorModel, PresetNamesTypesAndUnknownName) {
-  EXPECT_EQ(SensorPresetNames(),
-            (std::vector<std::string>{"ideal", "realsense_r200", "kinect_v1", "kinect_v2", "azure_kinect_nfov"}));
+  EXPECT_EQ(SensorPresetNames(), (std::vector<std::string>{"ideal", "realsense_r200", "kinect_v1",
+                                                           "kinect_v2", "azure_kinect_nfov"}));
   EXPECT_EQ(SensorPreset("ideal").type, SensorType::kIdeal);
   EXPECT_EQ(SensorPreset("realsense_r200").type, SensorType::kStructuredLight);
   EXPECT_EQ(SensorPreset("kinect_v1").type, SensorType::kStructuredLight);
@@ -37,10 +35,12 @@ TEST(SensorModel, PresetNamesTypesAndUnknownName) {
     EXPECT_NO_THROW(SensorPreset(name).ValidateOrThrow()) << name;
   }
   EXPECT_EQ(ErrorOf([] { SensorPreset("kinect_v3"); }),
-            "sensor preset: expected one of ideal, realsense_r200, kinect_v1, kinect_v2, azure_kinect_nfov, "
+            "sensor preset: expected one of ideal, realsense_r200, kinect_v1, kinect_v2, "
+            "azure_kinect_nfov, "
             "got 'kinect_v3'");
   EXPECT_EQ(ErrorOf([] { PresetIntrinsics(""); }),
-            "sensor preset: expected one of ideal, realsense_r200, kinect_v1, kinect_v2, azure_kinect_nfov, got ''");
+            "sensor preset: expected one of ideal, realsense_r200, kinect_v1, kinect_v2, "
+            "azure_kinect_nfov, got ''");
 }
 
 TEST(SensorModel, PresetsSetTheirPublishedParameters) {
@@ -75,10 +75,12 @@ TEST(SensorModel, PresetsSetTheirPublishedParameters) {
 TEST(SensorModel, ValidationMessagesNameTheField) {
   SensorModel sl = SensorPreset("realsense_r200");
   sl.structured_light.baseline_m = 0;
-  EXPECT_EQ(ErrorOf([&] { sl.ValidateOrThrow(); }), "structured_light.baseline_m: expected > 0, got 0");
+  EXPECT_EQ(ErrorOf([&] { sl.ValidateOrThrow(); }),
+            "structured_light.baseline_m: expected > 0, got 0");
   sl = SensorPreset("realsense_r200");
   sl.structured_light.edge_window_px = 4;
-  EXPECT_EQ(ErrorOf([&] { sl.ValidateOrThrow(); }), "structured_light.edge_window_px: expected an odd number >= 3, got 4");
+  EXPECT_EQ(ErrorOf([&] { sl.ValidateOrThrow(); }),
+            "structured_light.edge_window_px: expected an odd number >= 3, got 4");
   sl = SensorPreset("realsense_r200");
   sl.structured_light.max_range_m = 0.2;
   sl.structured_light.min_range_m = 0.5;
@@ -90,18 +92,22 @@ TEST(SensorModel, ValidationMessagesNameTheField) {
             "structured_light.interference_drop_probability: expected in [0, 1], got 1.5");
   sl = SensorPreset("kinect_v1");
   sl.structured_light.exposure_samples = 0;
-  EXPECT_EQ(ErrorOf([&] { sl.ValidateOrThrow(); }), "structured_light.exposure_samples: expected an integer in [1, 64], got 0");
+  EXPECT_EQ(ErrorOf([&] { sl.ValidateOrThrow(); }),
+            "structured_light.exposure_samples: expected an integer in [1, 64], got 0");
 
   SensorModel tof = SensorPreset("kinect_v2");
   tof.tof.modulation_frequency_hz = -1;
-  EXPECT_EQ(ErrorOf([&] { tof.ValidateOrThrow(); }), "tof.modulation_frequency_hz: expected > 0, got -1");
+  EXPECT_EQ(ErrorOf([&] { tof.ValidateOrThrow(); }),
+            "tof.modulation_frequency_hz: expected > 0, got -1");
   tof = SensorPreset("kinect_v2");
   tof.tof.supersample = 0;
-  EXPECT_EQ(ErrorOf([&] { tof.ValidateOrThrow(); }), "tof.supersample: expected an integer in [1, 16], got 0");
+  EXPECT_EQ(ErrorOf([&] { tof.ValidateOrThrow(); }),
+            "tof.supersample: expected an integer in [1, 16], got 0");
   tof = SensorPreset("kinect_v2");
   tof.tof.unwrap_frequency_hz = 1e9;
   EXPECT_EQ(ErrorOf([&] { tof.ValidateOrThrow(); }),
-            "tof.unwrap_frequency_hz: expected <= tof.modulation_frequency_hz (80000000), got 1000000000");
+            "tof.unwrap_frequency_hz: expected <= tof.modulation_frequency_hz (80000000), got "
+            "1000000000");
   tof = SensorPreset("kinect_v2");
   tof.tof.multipath_gain = std::nan("");
   EXPECT_EQ(ErrorOf([&] { tof.ValidateOrThrow(); }), "tof.multipath_gain: expected >= 0, got nan");
@@ -142,7 +148,8 @@ TEST(SensorModel, InputsOfTheWrongShapeAreRejected) {
   broken.albedo.clear();
   in.exposure[0] = &broken;
   EXPECT_EQ(ErrorOf([&] { SimulateDepth(sl, K, in, 1); }),
-            "SimulateDepth: inputs.exposure[0]: expected images of 48 pixels, got depth 48, normal 48, label 48, "
+            "SimulateDepth: inputs.exposure[0]: expected images of 48 pixels, got depth 48, normal "
+            "48, label 48, "
             "albedo 0");
 }
 
@@ -170,7 +177,8 @@ TEST(SensorModel, RequiredViewsPerSensorType) {
   ASSERT_EQ(t.size(), 4u);
   EXPECT_NEAR(t[0], 1.0 - 0.0075, 1e-12);
   EXPECT_NEAR(t[3], 1.0 + 0.0075, 1e-12);
-  EXPECT_NEAR(ExposureSubTimes(r200, 2.0)[1], 2.0, 1e-12) << "odd counts put the middle view at the frame time";
+  EXPECT_NEAR(ExposureSubTimes(r200, 2.0)[1], 2.0, 1e-12)
+      << "odd counts put the middle view at the frame time";
   EXPECT_EQ(ExposureSubTimes(ideal, 3.0), std::vector<double>{3.0});
 }
 
@@ -187,7 +195,8 @@ TEST(SensorModel, SupersampledIntrinsicsCoverEachOutputPixel) {
     for (int k = 0; k < 50; ++k) {
       const Eigen::Vector3d p(xy(gen), xy(gen), z(gen));
       const Eigen::Vector2d a = Project(K, p), b = Project(S, p);
-      // output coordinate x <-> sub-pixel s x + (s - 1)/2: pixel u spans sub-pixels s u .. s u + s - 1
+      // output coordinate x <-> sub-pixel s x + (s - 1)/2: pixel u spans sub-pixels s u .. s u + s
+      // - 1
       EXPECT_NEAR(b.x(), s * a.x() + (s - 1) / 2.0, 1e-9);
       EXPECT_NEAR(b.y(), s * a.y() + (s - 1) / 2.0, 1e-9);
     }
@@ -207,7 +216,8 @@ TEST(SensorModel, IdealReturnsTheMidExposureCentreSubpixelUnchanged) {
   ASSERT_EQ(out.size(), 32u * 24u);
   for (int v = 0; v < K.height; ++v)
     for (int u = 0; u < K.width; ++u)
-      ASSERT_EQ(out[static_cast<size_t>(v) * K.width + u], views[1].depth[views[1].Index(3 * u + 1, 3 * v + 1)]);
+      ASSERT_EQ(out[static_cast<size_t>(v) * K.width + u],
+                views[1].depth[views[1].Index(3 * u + 1, 3 * v + 1)]);
   // Without super-sampling: the view itself.
   const DepthView plain = synth::RayCast(synth::StepEdge(1.0, 2.0), K);
   SensorInputs one;
@@ -245,8 +255,10 @@ TEST(SensorModel, TheStreamsMersenneTwisterIsStdMt19937x64) {
 // between neighbours or between two streams, and the normal tail at 3 sigma.
 TEST(SensorModel, RandomStreamsHaveTheirDistributionsMoments) {
   const int n = 1000000;
-  detail::Rng a(42, detail::Stream::kSlAxial), b(42, detail::Stream::kSlLateral), u(42, detail::Stream::kSlOblique);
-  double m1 = 0, m2 = 0, m3 = 0, m4 = 0, lag = 0, cross = 0, prev = 0, u1 = 0, u2 = 0, lo = 1, hi = 0;
+  detail::Rng a(42, detail::Stream::kSlAxial), b(42, detail::Stream::kSlLateral),
+      u(42, detail::Stream::kSlOblique);
+  double m1 = 0, m2 = 0, m3 = 0, m4 = 0, lag = 0, cross = 0, prev = 0, u1 = 0, u2 = 0, lo = 1,
+         hi = 0;
   int tail = 0;
   for (int i = 0; i < n; ++i) {
     const double x = a.Normal(), y = b.Normal(), w = u.Uniform();
@@ -258,11 +270,11 @@ TEST(SensorModel, RandomStreamsHaveTheirDistributionsMoments) {
   const double se = 1 / std::sqrt(static_cast<double>(n));
   EXPECT_NEAR(m1 / n, 0.0, 5 * se);
   EXPECT_NEAR(m2 / n, 1.0, 5 * std::sqrt(2.0) * se);
-  EXPECT_NEAR(m3 / n, 0.0, 5 * std::sqrt(15.0) * se);       // var(x^3) = 15
-  EXPECT_NEAR(m4 / n, 3.0, 5 * std::sqrt(96.0) * se);       // var(x^4) = 105 - 9
+  EXPECT_NEAR(m3 / n, 0.0, 5 * std::sqrt(15.0) * se);  // var(x^3) = 15
+  EXPECT_NEAR(m4 / n, 3.0, 5 * std::sqrt(96.0) * se);  // var(x^4) = 105 - 9
   EXPECT_NEAR(lag / n, 0.0, 5 * se);
   EXPECT_NEAR(cross / n, 0.0, 5 * se);
-  const double p3 = std::erfc(3 / std::sqrt(2.0));          // 0.0027
+  const double p3 = std::erfc(3 / std::sqrt(2.0));  // 0.0027
   EXPECT_NEAR(static_cast<double>(tail) / n, p3, 5 * std::sqrt(p3 * (1 - p3)) * se);
   EXPECT_NEAR(u1 / n, 0.5, 5 * std::sqrt(1.0 / 12) * se);
   EXPECT_NEAR(u2 / n, 1.0 / 3, 5 * std::sqrt(4.0 / 45) * se);  // var(w^2) = 1/5 - 1/9
@@ -289,7 +301,8 @@ TEST(SensorModel, PublishedFormulasAtKnownValues) {
   EXPECT_NEAR(TofAxialSigma(k2, 1.0, 0), 1.3e-3, 1e-12);  // Fankhauser 2015: 1.5 - 0.5 + 0.3 mm
   EXPECT_NEAR(TofAxialSigma(k2, 2.0, 0), 1.7e-3, 1e-12);
   EXPECT_NEAR(TofAxialSigma(k2, 4.0, M_PI / 4), 1e-3 * (1.5 - 2 + 4.8 + 0.1 * 8 * 1.0), 1e-9);
-  EXPECT_NEAR(ObliqueDropProbability(SensorPreset("realsense_r200").structured_light, 0.5), 0.0, 1e-12);
+  EXPECT_NEAR(ObliqueDropProbability(SensorPreset("realsense_r200").structured_light, 0.5), 0.0,
+              1e-12);
 }
 
 }  // namespace

@@ -17,8 +17,10 @@ namespace {
 using synth::Crop;
 using synth::Render;
 
-CameraIntrinsics R200Small() { return Crop(PresetIntrinsics("realsense_r200"), 160, 120); }   // f 424
-CameraIntrinsics KinectSmall() { return Crop(PresetIntrinsics("kinect_v1"), 160, 120); }     // f 580
+CameraIntrinsics R200Small() {
+  return Crop(PresetIntrinsics("realsense_r200"), 160, 120);
+}  // f 424
+CameraIntrinsics KinectSmall() { return Crop(PresetIntrinsics("kinect_v1"), 160, 120); }  // f 580
 
 /// A preset with every effect off, so a test can switch on the one it measures.
 SensorModel Bare(const std::string& preset) {
@@ -71,8 +73,8 @@ TEST(StructuredLight, R200AxialSigmaMatchesKeselmanAt1mAnd2m) {
     const std::vector<float> out = SimulateDepth(m, K, c.Inputs(), 42);
     const Residuals r = Measure(out, c.exposure[1]);
     const double model = StereoDepthSigma(z, K.fx, m.structured_light.baseline_m, 0.08);
-    std::printf("[ measured ] R200 z=%.0f m: sigma_z %.3f mm (model %.3f mm), n=%zu\n", z, r.sd * 1e3,
-                model * 1e3, r.n);
+    std::printf("[ measured ] R200 z=%.0f m: sigma_z %.3f mm (model %.3f mm), n=%zu\n", z,
+                r.sd * 1e3, model * 1e3, r.n);
     EXPECT_GT(r.n, 10000u);
     EXPECT_NEAR(r.sd, model, 0.10 * model) << "z = " << z;
     EXPECT_LT(std::abs(r.mean), 0.2 * model);
@@ -84,13 +86,15 @@ TEST(StructuredLight, R200AxialSigmaMatchesKeselmanAt1mAnd2m) {
 TEST(StructuredLight, NoiseScaleMultipliesTheAxialSigma) {
   const CameraIntrinsics K = R200Small();
   const synth::Capture c = Render(SensorPreset("realsense_r200"), K, synth::FrontoPlane(1.5));
-  const double model = StereoDepthSigma(1.5, K.fx, SensorPreset("realsense_r200").structured_light.baseline_m, 0.08);
+  const double model =
+      StereoDepthSigma(1.5, K.fx, SensorPreset("realsense_r200").structured_light.baseline_m, 0.08);
   for (double scale : {0.0, 2.0, 4.0}) {
     SensorModel m = SensorPreset("realsense_r200");
     m.structured_light.noise_scale = scale;
     const Residuals r = Measure(SimulateDepth(m, K, c.Inputs(), 43), c.exposure[1]);
-    std::printf("[ measured ] R200 z=1.5 m noise_scale %.0f: sigma_z %.3f mm (model x scale %.3f mm)\n", scale, r.sd * 1e3,
-                scale * model * 1e3);
+    std::printf(
+        "[ measured ] R200 z=1.5 m noise_scale %.0f: sigma_z %.3f mm (model x scale %.3f mm)\n",
+        scale, r.sd * 1e3, scale * model * 1e3);
     if (scale == 0) {
       EXPECT_LT(r.sd, 0.5 * model);  // quantisation only (1/32 px steps)
     } else {
@@ -111,14 +115,15 @@ TEST(StructuredLight, KinectV1AxialSigmaMatchesNguyenAt1mAnd2m) {
     for (int v = 0; v < K.height; ++v)
       for (int u = 0; u < K.width; ++u)
         if (out[truth.Index(u, v)] > 0) {
-          const double s = NguyenAxialSigma(m.structured_light, z, synth::IncidenceAngle(truth, u, v));
+          const double s =
+              NguyenAxialSigma(m.structured_light, z, synth::IncidenceAngle(truth, u, v));
           model2 += s * s;
           ++n;
         }
     const double model = std::sqrt(model2 / n);
     const Residuals r = Measure(out, truth);
-    std::printf("[ measured ] Kinect v1 z=%.0f m: sigma_z %.3f mm (Nguyen %.3f mm), n=%zu\n", z, r.sd * 1e3,
-                model * 1e3, r.n);
+    std::printf("[ measured ] Kinect v1 z=%.0f m: sigma_z %.3f mm (Nguyen %.3f mm), n=%zu\n", z,
+                r.sd * 1e3, model * 1e3, r.n);
     EXPECT_GT(r.n, 10000u);
     EXPECT_NEAR(r.sd, model, 0.10 * model) << "z = " << z;
   }
@@ -128,8 +133,8 @@ TEST(StructuredLight, KinectV1AxialSigmaMatchesNguyenAt1mAnd2m) {
 
 /// Distinct reported depths of a fronto plane, and how their gaps compare with one disparity
 /// quantum's depth step z^2 q / (f B).
-void ExpectQuantisationLevels(const std::string& preset, const CameraIntrinsics& K, double z, double step_px,
-                              int max_levels) {
+void ExpectQuantisationLevels(const std::string& preset, const CameraIntrinsics& K, double z,
+                              double step_px, int max_levels) {
   SensorModel m = SensorPreset(preset);
   m.structured_light.lateral_noise = false;
   const synth::Capture c = Render(m, K, synth::FrontoPlane(z));
@@ -143,7 +148,8 @@ void ExpectQuantisationLevels(const std::string& preset, const CameraIntrinsics&
   double worst = 0;
   for (auto it = levels.begin(), next = std::next(it); next != levels.end(); ++it, ++next) {
     const double mid = 0.5 * (it->first + next->first);
-    const double expected = DisparityQuantumDepth(mid, K.fx, m.structured_light.baseline_m, step_px);
+    const double expected =
+        DisparityQuantumDepth(mid, K.fx, m.structured_light.baseline_m, step_px);
     const double ratio = (next->first - it->first) / expected;
     const double k = std::round(ratio);
     EXPECT_NEAR(ratio, k, 0.02 * k) << "every gap is a whole number of quanta";
@@ -153,9 +159,11 @@ void ExpectQuantisationLevels(const std::string& preset, const CameraIntrinsics&
     }
     ++total;
   }
-  std::printf("[ measured ] %s z=%.0f m: %zu levels, %d/%d gaps of one quantum (%.3f mm, worst dev %.2f %%)\n",
-              preset.c_str(), z, levels.size(), single, total,
-              DisparityQuantumDepth(z, K.fx, m.structured_light.baseline_m, step_px) * 1e3, worst * 100);
+  std::printf(
+      "[ measured ] %s z=%.0f m: %zu levels, %d/%d gaps of one quantum (%.3f mm, worst dev %.2f "
+      "%%)\n",
+      preset.c_str(), z, levels.size(), single, total,
+      DisparityQuantumDepth(z, K.fx, m.structured_light.baseline_m, step_px) * 1e3, worst * 100);
   EXPECT_GE(single, 0.8 * total);
 }
 
@@ -187,11 +195,13 @@ TEST(StructuredLight, ShadowFallsOnTheSideAwayFromTheProjector) {
     const std::vector<float> out = SimulateDepth(m, K, c.Inputs(), 1);
     int shadow = 0;
     for (int u = edge - 30; u < edge; ++u) shadow += out[c.exposure[0].Index(u, v)] > 0 ? 0 : 1;
-    std::printf("[ measured ] R200 shadow %d px left of the edge (model %.2f px)\n", shadow, width_px);
+    std::printf("[ measured ] R200 shadow %d px left of the edge (model %.2f px)\n", shadow,
+                width_px);
     EXPECT_NEAR(shadow, width_px, 1.0);
     for (int u = edge - static_cast<int>(width_px) + 1; u < edge; ++u)
       EXPECT_EQ(out[c.exposure[0].Index(u, v)], 0.0f) << "u = " << u;
-    for (int u = edge; u < edge + 20; ++u) EXPECT_GT(out[c.exposure[0].Index(u, v)], 0.0f) << "near surface, u = " << u;
+    for (int u = edge; u < edge + 20; ++u)
+      EXPECT_GT(out[c.exposure[0].Index(u, v)], 0.0f) << "near surface, u = " << u;
   }
   // Near surface on the left: the projector sees round its right edge, no shadow there.
   {
@@ -244,7 +254,8 @@ TEST(StructuredLight, EdgeDropoutWithinHalfAWindowOfDepthEdges) {
   const synth::Capture t = Render(m, K, synth::TiltedPlane(1.0, 45 * M_PI / 180));
   const std::vector<float> tilted = SimulateDepth(m, K, t.Inputs(), 1);
   for (int v = h; v < K.height - h; ++v)
-    for (int u = h; u < K.width - h; ++u) EXPECT_GT(tilted[t.exposure[0].Index(u, v)], 0.0f) << u << "," << v;
+    for (int u = h; u < K.width - h; ++u)
+      EXPECT_GT(tilted[t.exposure[0].Index(u, v)], 0.0f) << u << "," << v;
 }
 
 // ---- oblique and dark surfaces ----
@@ -262,7 +273,8 @@ TEST(StructuredLight, ObliqueDropoutFollowsItsCosineRamp) {
       const size_t i = c.exposure[0].Index(u, v);
       if (!(c.exposure[0].depth[i] > 0)) continue;
       ++seen;
-      expected += ObliqueDropProbability(m.structured_light, synth::IncidenceAngle(c.exposure[0], u, v));
+      expected +=
+          ObliqueDropProbability(m.structured_light, synth::IncidenceAngle(c.exposure[0], u, v));
       dropped += out[i] > 0 ? 0 : 1;
     }
   expected /= seen;
@@ -326,13 +338,14 @@ TEST(StructuredLight, InterferenceDropsPerOverlappingProjector) {
   std::vector<Eigen::Isometry3d> others;
   for (int k = 0; k < 5; ++k) {
     const double a = 2 * M_PI * k / 5;
-    others.push_back(LookAt(Eigen::Vector3d(0.4 * std::cos(a), 0.4 * std::sin(a), 0), Eigen::Vector3d(0, 0, 1.5),
-                            Eigen::Vector3d(0, -1, 0)));
+    others.push_back(LookAt(Eigen::Vector3d(0.4 * std::cos(a), 0.4 * std::sin(a), 0),
+                            Eigen::Vector3d(0, 0, 1.5), Eigen::Vector3d(0, -1, 0)));
   }
   const synth::Capture alone = Render(m, K, world);
   const std::vector<float> base = SimulateDepth(m, K, alone.Inputs(), 11);
   for (int n : {1, 5}) {
-    const synth::Capture c = Render(m, K, world, std::vector<Eigen::Isometry3d>(others.begin(), others.begin() + n), wide);
+    const synth::Capture c = Render(
+        m, K, world, std::vector<Eigen::Isometry3d>(others.begin(), others.begin() + n), wide);
     const std::vector<float> out = SimulateDepth(m, K, c.Inputs(), 11);
     size_t valid_before = 0, lost = 0;
     for (size_t i = 0; i < out.size(); ++i) {
@@ -342,8 +355,8 @@ TEST(StructuredLight, InterferenceDropsPerOverlappingProjector) {
     }
     const double measured = static_cast<double>(lost) / valid_before;
     const double expected = 1 - std::pow(1 - m.structured_light.interference_drop_probability, n);
-    std::printf("[ measured ] Kinect v1 with %d other projector(s): %.4f missing (model %.4f)\n", n, measured,
-                expected);
+    std::printf("[ measured ] Kinect v1 with %d other projector(s): %.4f missing (model %.4f)\n", n,
+                measured, expected);
     EXPECT_NEAR(measured, expected, n == 1 ? 0.006 : 0.012);
   }
   EXPECT_NEAR(1 - std::pow(1 - m.structured_light.interference_drop_probability, 5), 0.166, 0.002)
@@ -362,7 +375,8 @@ TEST(StructuredLight, LateralNoiseJittersEdgesByNguyenSigma) {
   SensorModel m = Bare("kinect_v1");
   m.structured_light.lateral_noise = true;
   const CameraIntrinsics K = Crop(PresetIntrinsics("kinect_v1"), 40, 1000);
-  const synth::Capture c = Render(m, K, synth::StepEdge(1.0, 1.5, 0.0, true));  // edge between u = 19, 20
+  const synth::Capture c =
+      Render(m, K, synth::StepEdge(1.0, 1.5, 0.0, true));  // edge between u = 19, 20
   const std::vector<float> out = SimulateDepth(m, K, c.Inputs(), 13);
   const DepthView& truth = c.exposure[0];
   for (int k = 0; k < 2; ++k) {
@@ -370,15 +384,16 @@ TEST(StructuredLight, LateralNoiseJittersEdgesByNguyenSigma) {
     for (int v = 0; v < K.height; ++v)
       for (int u : {20 + k, 19 - k}) {  // k pixels in from the edge, either side
         const size_t i = truth.Index(u, v);
-        const double sigma = NguyenLateralSigmaPx(m.structured_light, synth::IncidenceAngle(truth, u, v));
+        const double sigma =
+            NguyenLateralSigmaPx(m.structured_light, synth::IncidenceAngle(truth, u, v));
         // The pixel reads the other surface when its shift rounds across the edge, i.e. by more
         // than k + 1/2 towards it: P = Phi(-(k + 0.5) / sigma).
         expected += 0.5 * std::erfc((k + 0.5) / sigma / std::sqrt(2.0));
         crossed += std::abs(out[i] - truth.depth[i]) > 0.1 ? 1 : 0;
         ++n;
       }
-    std::printf("[ measured ] lateral: %d px from the edge, %.4f read across (model %.4f)\n", k, crossed / n,
-                expected / n);
+    std::printf("[ measured ] lateral: %d px from the edge, %.4f read across (model %.4f)\n", k,
+                crossed / n, expected / n);
     EXPECT_NEAR(crossed / n, expected / n, k == 0 ? 0.03 : 0.012);
   }
 }
@@ -391,7 +406,8 @@ TEST(StructuredLight, MotionSmearsMovingEdgesIntoHoles) {
   m.structured_light.exposure_s = 0.010;
   const CameraIntrinsics K = R200Small();
   auto holes_per_row = [&](double speed) {
-    const synth::Capture c = Render(m, K, [speed](double t) { return synth::StepEdge(1.0, 2.0, speed * t, true); });
+    const synth::Capture c =
+        Render(m, K, [speed](double t) { return synth::StepEdge(1.0, 2.0, speed * t, true); });
     const std::vector<float> out = SimulateDepth(m, K, c.Inputs(), 4);
     return static_cast<double>(K.width * K.height - CountValid(out)) / K.height;
   };
@@ -399,7 +415,8 @@ TEST(StructuredLight, MotionSmearsMovingEdgesIntoHoles) {
   const double speed = 3.0;
   const double band = 2.0 / 3.0 * speed * m.structured_light.exposure_s * K.fx / 1.0;
   const double moving = holes_per_row(speed), still = holes_per_row(0);
-  std::printf("[ measured ] SL motion: %.2f holes/row moving (model %.2f), %.2f still\n", moving, band, still);
+  std::printf("[ measured ] SL motion: %.2f holes/row moving (model %.2f), %.2f still\n", moving,
+              band, still);
   EXPECT_EQ(still, 0.0);
   EXPECT_NEAR(moving, band, 1.0);
 }
@@ -409,7 +426,8 @@ TEST(StructuredLight, MotionInDepthAveragesDisparity) {
   m.structured_light.exposure_samples = 3;
   const CameraIntrinsics K = R200Small();
   const double speed = 2.0;  // m/s towards the far side
-  const synth::Capture c = Render(m, K, [speed](double t) { return synth::FrontoPlane(1.0 + speed * t); });
+  const synth::Capture c =
+      Render(m, K, [speed](double t) { return synth::FrontoPlane(1.0 + speed * t); });
   const std::vector<float> out = SimulateDepth(m, K, c.Inputs(), 4);
   double inv = 0;
   for (const DepthView& v : c.exposure) inv += 1.0 / v.depth[0];

@@ -142,8 +142,8 @@ struct Capture {
 /// Renders the views `model` requires for one frame at `frame_time` of a world that may move;
 /// `other_projectors` are other cameras' projector poses (views at the frame time, intrinsics
 /// `other_K`).
-inline Capture Render(const SensorModel& model, const CameraIntrinsics& output, const WorldAt& world_at,
-                      double frame_time = 0,
+inline Capture Render(const SensorModel& model, const CameraIntrinsics& output,
+                      const WorldAt& world_at, double frame_time = 0,
                       const Eigen::Isometry3d& T_world_camera = Eigen::Isometry3d::Identity(),
                       const std::vector<Eigen::Isometry3d>& other_projectors = {},
                       const CameraIntrinsics& other_K = CameraIntrinsics{}) {
@@ -165,8 +165,9 @@ inline Capture Render(const SensorModel& model, const CameraIntrinsics& output, 
 inline Capture Render(const SensorModel& model, const CameraIntrinsics& output, const World& world,
                       const std::vector<Eigen::Isometry3d>& other_projectors = {},
                       const CameraIntrinsics& other_K = CameraIntrinsics{}) {
-  return Render(model, output, [world](double) { return world; }, 0, Eigen::Isometry3d::Identity(),
-                other_projectors, other_K);
+  return Render(
+      model, output, [world](double) { return world; }, 0, Eigen::Isometry3d::Identity(),
+      other_projectors, other_K);
 }
 
 /// A w x h window of K around its principal point, same focal length: small test images with

@@ -67,7 +67,8 @@ NoiseCheck MeasureNoise(const SensorModel& m, const CameraIntrinsics& K, const s
       const size_t idx = mid.Index(s * u + s / 2, s * v + s / 2);
       const double theta = synth::IncidenceAngle(mid, s * u + s / 2, s * v + s / 2);
       const double range = zt * RayNorm(K, u, v);
-      const double sigma = TofSigma(m.tof, zt, range, theta, mid.albedo[idx] * std::cos(theta) / (range * range));
+      const double sigma =
+          TofSigma(m.tof, zt, range, theta, mid.albedo[idx] * std::cos(theta) / (range * range));
       s1 += z - zt;
       s2 += (z - zt) * (z - zt);
       m2 += sigma * sigma;
@@ -89,8 +90,10 @@ TEST(Tof, KinectV2AxialSigmaMatchesFankhauserAt1mAnd2m) {
     const std::vector<float> out = SimulateDepth(m, K, c.Inputs(), 21);
     const NoiseCheck r = MeasureNoise(m, K, c, out);
     const double published = 1e-3 * (1.5 - 0.5 * z + 0.3 * z * z);  // Fankhauser 2015 at theta = 0
-    std::printf("[ measured ] Kinect v2 z=%.0f m: sigma_z %.3f mm (model %.3f mm, Fankhauser theta=0 %.3f mm), n=%zu\n",
-                z, r.measured * 1e3, r.model * 1e3, published * 1e3, r.n);
+    std::printf(
+        "[ measured ] Kinect v2 z=%.0f m: sigma_z %.3f mm (model %.3f mm, Fankhauser theta=0 %.3f "
+        "mm), n=%zu\n",
+        z, r.measured * 1e3, r.model * 1e3, published * 1e3, r.n);
     EXPECT_EQ(r.n, 160u * 120u);
     EXPECT_NEAR(r.measured, r.model, 0.10 * r.model) << "z = " << z;
     EXPECT_NEAR(r.model, published, 0.02 * published);
@@ -104,7 +107,8 @@ TEST(Tof, NoiseScaleMultipliesTheAxialSigma) {
   const NoiseCheck one = MeasureNoise(m, K, c, SimulateDepth(m, K, c.Inputs(), 22));
   m.tof.noise_scale = 3;
   const NoiseCheck three = MeasureNoise(m, K, c, SimulateDepth(m, K, c.Inputs(), 22));
-  std::printf("[ measured ] Kinect v2 z=1.5 m: sigma_z %.3f mm, x3: %.3f mm\n", one.measured * 1e3, three.measured * 1e3);
+  std::printf("[ measured ] Kinect v2 z=1.5 m: sigma_z %.3f mm, x3: %.3f mm\n", one.measured * 1e3,
+              three.measured * 1e3);
   EXPECT_NEAR(three.model, 3 * one.model, 1e-12);
   EXPECT_NEAR(three.measured, three.model, 0.10 * three.model);
 }
@@ -115,8 +119,8 @@ TEST(Tof, NoiseGrowsAsAmplitudeDropsAndAzureCapsItAt17mm) {
     const SensorModel m = SensorPreset("kinect_v2");
     const synth::Capture c = Render(m, K, synth::FrontoPlane(1.0, 0.15f));
     const NoiseCheck r = MeasureNoise(m, K, c, SimulateDepth(m, K, c.Inputs(), 5));
-    std::printf("[ measured ] Kinect v2 albedo 0.15 at 1 m: sigma %.3f mm (model %.3f mm)\n", r.measured * 1e3,
-                r.model * 1e3);
+    std::printf("[ measured ] Kinect v2 albedo 0.15 at 1 m: sigma %.3f mm (model %.3f mm)\n",
+                r.measured * 1e3, r.model * 1e3);
     EXPECT_NEAR(r.model, 2 * 1.3e-3, 0.05e-3);
     EXPECT_NEAR(r.measured, r.model, 0.10 * r.model);
   }
@@ -126,7 +130,8 @@ TEST(Tof, NoiseGrowsAsAmplitudeDropsAndAzureCapsItAt17mm) {
     m.tof.flying_pixel_filter = false;  // it would remove the noisiest pixels
     const synth::Capture c = Render(m, K, synth::FrontoPlane(2.0, 0.005f));
     const NoiseCheck r = MeasureNoise(m, K, c, SimulateDepth(m, K, c.Inputs(), 5));
-    std::printf("[ measured ] Azure albedo 0.005 at 2 m: sigma %.3f mm (cap 17 mm)\n", r.measured * 1e3);
+    std::printf("[ measured ] Azure albedo 0.005 at 2 m: sigma %.3f mm (cap 17 mm)\n",
+                r.measured * 1e3);
     EXPECT_NEAR(r.model, 0.017, 1e-9);
     EXPECT_NEAR(r.measured, 0.017, 0.0017);
   }
@@ -157,15 +162,16 @@ TEST(Tof, FlyingPixelsOnlyAtDepthEdges) {
         ++flying;
         farthest = std::max(farthest, EdgeDistance(K, u, v, slope));
       }
-  std::printf("[ measured ] flying pixels %d (%.2f per row), farthest %.2f px from the edge\n", flying,
-              static_cast<double>(flying) / K.height, farthest);
+  std::printf("[ measured ] flying pixels %d (%.2f per row), farthest %.2f px from the edge\n",
+              flying, static_cast<double>(flying) / K.height, farthest);
   EXPECT_GT(flying, K.height / 2);
   EXPECT_LE(farthest, 1.0);
   // Flat areas are exact.
   for (int v = 0; v < K.height; ++v)
     for (int u = 0; u < K.width; ++u)
       if (EdgeDistance(K, u, v, slope) > 1.0) {
-        EXPECT_NEAR(out[static_cast<size_t>(v) * K.width + u], TrueDepth(c, u, v), 1e-5) << u << "," << v;
+        EXPECT_NEAR(out[static_cast<size_t>(v) * K.width + u], TrueDepth(c, u, v), 1e-5)
+            << u << "," << v;
       }
 
   // libfreenect2's filter removes most of them.
@@ -198,8 +204,10 @@ TEST(Tof, MixedPixelIsTheAmplitudeWeightedPhasorMean) {
       for (int j = 0; j < s; ++j)
         for (int i = 0; i < s; ++i) {
           const int U = s * u + i, V = s * v + j;
-          const double r = view.depth[view.Index(U, V)] * Unproject(view.intrinsics, U, V, 1.0).norm();
-          const double a = view.albedo[view.Index(U, V)] * std::cos(synth::IncidenceAngle(view, U, V)) / (r * r);
+          const double r =
+              view.depth[view.Index(U, V)] * Unproject(view.intrinsics, U, V, 1.0).norm();
+          const double a =
+              view.albedo[view.Index(U, V)] * std::cos(synth::IncidenceAngle(view, U, V)) / (r * r);
           sum += std::polar(a, k * r);
           a_sum += a;
           ar_sum += a * r;
@@ -306,12 +314,11 @@ TEST(Tof, MultipathBiasPositiveInConcaveCornerZeroOnOpenPlane) {
         near_max = std::max(near_max, bias);
         ++near_n;
       }
-      if (dist > m.tof.multipath_window_px + 2) {
-        EXPECT_NEAR(bias, 0.0, 1e-5) << u << "," << v;
-      }
+      if (dist > m.tof.multipath_window_px + 2) { EXPECT_NEAR(bias, 0.0, 1e-5) << u << "," << v; }
     }
-  std::printf("[ measured ] multipath 2-10 px from a 90 deg corner at 1.5 m: mean %.2f mm, max %.2f mm\n",
-              1e3 * near_sum / near_n, 1e3 * near_max);
+  std::printf(
+      "[ measured ] multipath 2-10 px from a 90 deg corner at 1.5 m: mean %.2f mm, max %.2f mm\n",
+      1e3 * near_sum / near_n, 1e3 * near_max);
   EXPECT_GT(near_sum / near_n, 0.5e-3);
   EXPECT_LT(near_max, 0.05);
 }
@@ -340,7 +347,8 @@ TEST(Tof, MotionSmearsMovingEdges) {
   m.tof.exposure_samples = 4;  // one view per phase bucket
   const CameraIntrinsics K = K2Small();
   auto flying_per_row = [&](double speed) {
-    const synth::Capture c = Render(m, K, [speed](double t) { return synth::StepEdge(1.0, 1.5, speed * t, true); });
+    const synth::Capture c =
+        Render(m, K, [speed](double t) { return synth::StepEdge(1.0, 1.5, speed * t, true); });
     const std::vector<float> out = SimulateDepth(m, K, c.Inputs(), 1);
     int n = 0;
     for (float z : out) n += Flying(z, 1.0, 1.5) ? 1 : 0;

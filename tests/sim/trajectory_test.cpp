@@ -7,7 +7,6 @@
 #include "robots/urdf_loader.hpp"
 #include "test_util.hpp"
 
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -103,7 +102,7 @@ TEST(TrajectoryMove, ShortMoveIsATriangle) {
     const double t = T * k / 100.0;
     const double v = traj.Velocity(t)[0] / kDeg;
     EXPECT_NEAR(v, 360 * std::min(t, T - t), 1e-9) << t;  // no flat top
-    if (k == 50) continue;  // the switch itself: either side is right
+    if (k == 50) continue;                                // the switch itself: either side is right
     EXPECT_NEAR(traj.Acceleration(t)[0] / kDeg, t < T / 2 ? 360 : -360, 1e-9) << t;
   }
 }
@@ -218,7 +217,8 @@ TEST(TrajectorySine, SteadyPartIsThePureSinusoidAndTheRampIsClamped) {
   const Eigen::VectorXd c = Deg({0, 10, 0, 0, 0, 0});
   const double A = 10 * kDeg, w = (90 * kDeg) / A;  // period 0.698 s
   // Duration 1 s holds two half periods (window 0.698 s): the 0.5 s ramp is clamped to 0.175 s.
-  const Trajectory traj(Robot(), c, {Sine(Deg({10, 10, 0, 0, 0, 0}), Deg({90, 90, 0, 0, 0, 0}), 1)});
+  const Trajectory traj(Robot(), c,
+                        {Sine(Deg({10, 10, 0, 0, 0, 0}), Deg({90, 90, 0, 0, 0, 0}), 1)});
   const double window = 2 * M_PI / w;
   for (double f : {0.25, 0.3, 0.5, 0.6, 0.75}) {
     const double t = f * window;
@@ -238,16 +238,19 @@ TEST(TrajectorySine, SteadyPartIsThePureSinusoidAndTheRampIsClamped) {
 
 TEST(TrajectorySine, ShortRampsOvershootAndPeakSpeedReportsIt) {
   // 30 deg at 30 deg/s (period 6.28 s) with a 0.2 s ramp: w ramp = 0.2, well below 2.
-  const Trajectory traj(Robot(), Zero(), {Sine(Deg({30, 0, 0, 0, 0, 0}), Deg({30, 0, 0, 0, 0, 0}), 7, 0.2)});
+  const Trajectory traj(Robot(), Zero(),
+                        {Sine(Deg({30, 0, 0, 0, 0, 0}), Deg({30, 0, 0, 0, 0, 0}), 7, 0.2)});
   double measured = 0;
-  for (int k = 0; k <= 70000; ++k) measured = std::max(measured, std::abs(traj.Velocity(k * 1e-4)[0]));
+  for (int k = 0; k <= 70000; ++k)
+    measured = std::max(measured, std::abs(traj.Velocity(k * 1e-4)[0]));
   EXPECT_GT(measured, 1.5 * 30 * kDeg);
   EXPECT_NEAR(traj.PeakSpeed()[0], measured, 1e-5 * measured);
 }
 
 TEST(TrajectoryHold, StaysStill) {
   const Eigen::VectorXd q1 = Deg({30, 20, -10, 0, 45, 0});
-  const Trajectory traj(Robot(), Zero(), {Move(q1, 90, 360), HoldSegment{1.5}, Move(Zero(), 90, 360)});
+  const Trajectory traj(Robot(), Zero(),
+                        {Move(q1, 90, 360), HoldSegment{1.5}, Move(Zero(), 90, 360)});
   EXPECT_NEAR(traj.Duration(), 0.75 + 1.5 + 0.75, 1e-12);
   EXPECT_NEAR(traj.SegmentStart(1), 0.75, 1e-12);
   EXPECT_NEAR(traj.SegmentEnd(1), 2.25, 1e-12);
@@ -267,7 +270,8 @@ TEST(TrajectoryContinuity, PositionAndVelocityAreContinuousAcrossSegments) {
   ASSERT_EQ(traj.SegmentCount(), 6);
   double max_accel = 0;
   for (int k = 0; k <= 100000; ++k) {
-    max_accel = std::max(max_accel, traj.Acceleration(traj.Duration() * k / 1e5).cwiseAbs().maxCoeff());
+    max_accel =
+        std::max(max_accel, traj.Acceleration(traj.Duration() * k / 1e5).cwiseAbs().maxCoeff());
   }
   const double max_speed = traj.PeakSpeed().maxCoeff();
   for (int i = 0; i + 1 < traj.SegmentCount(); ++i) {
@@ -295,7 +299,8 @@ TEST(TrajectoryContinuity, VelocityAndAccelerationAreDerivatives) {
     ASSERT_LT((traj.Velocity(t) - fd).cwiseAbs().maxCoeff(), 2e-5) << t;
     // Acceleration jumps at profile switches: compare where both one-sided differences agree.
     const Eigen::VectorXd v = traj.Velocity(t);
-    const Eigen::VectorXd fwd = (traj.Velocity(t + h) - v) / h, bwd = (v - traj.Velocity(t - h)) / h;
+    const Eigen::VectorXd fwd = (traj.Velocity(t + h) - v) / h,
+                          bwd = (v - traj.Velocity(t - h)) / h;
     ++total;
     // (h × jerk is below 1e-3 rad/s² here; the jumps are ~1-20 rad/s².)
     if ((fwd - bwd).cwiseAbs().maxCoeff() > 1e-2) continue;
@@ -320,8 +325,9 @@ TEST(TrajectoryContinuity, SineRampsStayBelowTheVelocityLimits) {
 
 TEST(TrajectoryValidation, MessagesNameSegmentJointAndDegrees) {
   const Eigen::VectorXd z = Zero();
-  EXPECT_EQ(BuildError(z, {HoldSegment{1}, HoldSegment{1}, Move(Deg({0, 0, 95, 0, 0, 0}))}),
-            "trajectory segment 2 (move): joint_3 target 95 deg is outside the limits [-110, 70] deg");
+  EXPECT_EQ(
+      BuildError(z, {HoldSegment{1}, HoldSegment{1}, Move(Deg({0, 0, 95, 0, 0, 0}))}),
+      "trajectory segment 2 (move): joint_3 target 95 deg is outside the limits [-110, 70] deg");
   EXPECT_EQ(BuildError(Deg({0, 0, 0, 0, 0}), {}), "trajectory start: expected 6 values, got 5");
   EXPECT_EQ(BuildError(Deg({0, 120, 0, 0, 0, 0}), {}),
             "trajectory start: joint_2 at 120 deg is outside the limits [-110, 110] deg");
@@ -346,9 +352,10 @@ TEST(TrajectoryValidation, MessagesNameSegmentJointAndDegrees) {
   EXPECT_EQ(BuildError(c, {Sine(Deg({0, 20, 0, 0, 0, 0}), Deg({0, 45, 0, 0, 0, 0}), 2)}),
             "trajectory segment 0 (sine): joint_2 swings over [80, 120] deg, which leaves the "
             "limits [-110, 110] deg");
-  EXPECT_EQ(BuildError(z, {HoldSegment{1}, Sine(Deg({20, 0, 0, 0, 0, 0}), Deg({300, 0, 0, 0, 0, 0}), 2)}),
-            "trajectory segment 1 (sine): joint_1 peak speed 300 deg/s is above the joint's "
-            "velocity limit 250 deg/s");
+  EXPECT_EQ(
+      BuildError(z, {HoldSegment{1}, Sine(Deg({20, 0, 0, 0, 0, 0}), Deg({300, 0, 0, 0, 0, 0}), 2)}),
+      "trajectory segment 1 (sine): joint_1 peak speed 300 deg/s is above the joint's "
+      "velocity limit 250 deg/s");
   EXPECT_EQ(BuildError(z, {Sine(Deg({20, 0, 0, 0, 0, 0}), Deg({0, 0, 0, 0, 0, 0}), 2)}),
             "trajectory segment 0 (sine): joint_1 has amplitude 20 deg but peak speed 0 deg/s");
   EXPECT_EQ(BuildError(z, {Sine(Deg({20, 0, 0, 0, 0}), Deg({90, 0, 0, 0, 0, 0}), 2)}),
@@ -377,7 +384,8 @@ TEST(TrajectoryValidation, ErrorCarriesSegmentAndField) {
     ASSERT_NE(te, nullptr);
     EXPECT_EQ(te->segment(), 1);
     EXPECT_EQ(te->field(), "max_speed");
-    EXPECT_EQ(te->detail(), "joint_1 speed cap 300 deg/s is above the joint's velocity limit 250 deg/s");
+    EXPECT_EQ(te->detail(),
+              "joint_1 speed cap 300 deg/s is above the joint's velocity limit 250 deg/s");
   }
 }
 

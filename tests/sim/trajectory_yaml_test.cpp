@@ -7,7 +7,6 @@
 #include "robots/urdf_loader.hpp"
 #include "test_util.hpp"
 
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -47,21 +46,22 @@ TEST(TrajectoryYaml, ParsesTheSameMotionAsTheCppApi) {
   MoveSegment last;
   last.target = Deg({-30, 10, 0, 20, 0, 90});
   last.max_speed = Deg({100, 100, 100, 200, 200, 300});
-  const Trajectory cpp(Robot(), Zero(),
-                       {Move(Deg({30, 20, -10, 0, 45, 0}), 90, 360),
-                        Sine(Deg({20, 10, 0, 0, 0, 0}), Deg({90, 45, 0, 0, 0, 0}), 4, 0.5),
-                        HoldSegment{1}, last});
+  const Trajectory cpp(
+      Robot(), Zero(),
+      {Move(Deg({30, 20, -10, 0, 45, 0}), 90, 360),
+       Sine(Deg({20, 10, 0, 0, 0, 0}), Deg({90, 45, 0, 0, 0, 0}), 4, 0.5), HoldSegment{1}, last});
   ExpectSameMotion(from_yaml, cpp);
   EXPECT_NEAR(from_yaml.SegmentStart(3), 0.75 + 4 + 1, 1e-12);
 }
 
 TEST(TrajectoryYaml, ValuesWrittenAtTheLimitsAreAccepted) {
   // 70 deg is 1.2217304763960306 rad; the URDF's limit is 1.22173047639603. Same for 250 deg/s.
-  const Trajectory traj = TrajectoryFromYaml(
-      YAML::Load("start_deg: [-165, -110, -110, -160, -120, -400]\n"
-                 "segments:\n"
-                 "  - {type: move, to_deg: [165, 110, 70, 160, 120, 400], speed_deg_s: [250, 250, 250, 320, 320, 420]}\n"),
-      Robot(), "t.yaml");
+  const Trajectory traj =
+      TrajectoryFromYaml(YAML::Load("start_deg: [-165, -110, -110, -160, -120, -400]\n"
+                                    "segments:\n"
+                                    "  - {type: move, to_deg: [165, 110, 70, 160, 120, 400], "
+                                    "speed_deg_s: [250, 250, 250, 320, 320, 420]}\n"),
+                         Robot(), "t.yaml");
   EXPECT_NEAR(traj.End()[2], 70 * kDeg, 1e-15);
   for (int i = 0; i < 6; ++i) {
     EXPECT_LE(traj.PeakSpeed()[i], Robot().joints[Robot().q_joints[i]].max_velocity) << i;
@@ -82,9 +82,7 @@ TEST(TrajectoryYaml, RoundTripThroughText) {
 std::string YamlError(const std::string& text) {
   try {
     TrajectoryFromYaml(YAML::Load(text), Robot(), "t.yaml");
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
+  } catch (const std::runtime_error& e) { return e.what(); }
   return "";
 }
 
@@ -103,12 +101,14 @@ TEST(TrajectoryYaml, ErrorMessagesNameFileLineAndKey) {
   EXPECT_EQ(YamlError(Doc("  - {type: hold, duration_s: 1, speed: 3}\n")),
             "t.yaml:3: trajectory.segments[0].speed: unknown key; valid keys: type, duration_s");
   EXPECT_EQ(YamlError(Doc("  - {type: move, to_deg: [0, 0, 0, 0, 0, 0], sped_deg_s: 3}\n")),
-            "t.yaml:3: trajectory.segments[0].sped_deg_s: unknown key (did you mean 'speed_deg_s'?); valid keys: type, to_deg, speed_deg_s, accel_deg_s2");
+            "t.yaml:3: trajectory.segments[0].sped_deg_s: unknown key (did you mean "
+            "'speed_deg_s'?); valid keys: type, to_deg, speed_deg_s, accel_deg_s2");
   EXPECT_EQ(YamlError(Doc("  - type: hold\n    duration_s: abc\n")),
             "t.yaml:4: trajectory.segments[0].duration_s: expected a number, got 'abc'");
   EXPECT_EQ(YamlError(Doc("  - {type: move, to_deg: [0, x, 0, 0, 0, 0]}\n")),
             "t.yaml:3: trajectory.segments[0].to_deg[1]: expected a number, got 'x'");
-  EXPECT_EQ(YamlError(Doc("  - {type: sine, amplitude_deg: 5, peak_speed_deg_s: [0, 0, 0, 0, 0, 0], duration_s: 1}\n")),
+  EXPECT_EQ(YamlError(Doc("  - {type: sine, amplitude_deg: 5, peak_speed_deg_s: [0, 0, 0, 0, 0, "
+                          "0], duration_s: 1}\n")),
             "t.yaml:3: trajectory.segments[0].amplitude_deg: expected a list of 6 numbers");
   EXPECT_EQ(YamlError(Doc("  - {type: hold, duration_s: [1]}\n")),
             "t.yaml:3: trajectory.segments[0].duration_s: expected a number, got a list");
@@ -121,7 +121,8 @@ TEST(TrajectoryYaml, ErrorMessagesNameFileLineAndKey) {
             "t.yaml:3: trajectory.segments[0].type: expected move, sine or hold, got 'spin'");
   EXPECT_EQ(YamlError(Doc("  - {duration_s: 1}\n")),
             "t.yaml:3: trajectory.segments[0]: missing key 'type'");
-  EXPECT_EQ(YamlError("start_deg: [0, 0, 0, 0, 0, 0]\n"), "t.yaml:1: trajectory: missing key 'segments'");
+  EXPECT_EQ(YamlError("start_deg: [0, 0, 0, 0, 0, 0]\n"),
+            "t.yaml:1: trajectory: missing key 'segments'");
   EXPECT_EQ(YamlError("start_deg: [0, 0, 0, 0, 0, 0]\nsegments: []\n"),
             "t.yaml:2: trajectory.segments: expected a non-empty list of segments");
   EXPECT_EQ(YamlError("start: [0, 0, 0, 0, 0, 0]\nsegments: []\n"),
@@ -143,8 +144,9 @@ TEST(TrajectoryYaml, ErrorMessagesNameFileLineAndKey) {
   EXPECT_EQ(YamlError(Doc("  - {type: move, to_deg: [0, 0, 0, 0, 0, 0], speed_deg_s: 250.001}\n")),
             "t.yaml:3: trajectory.segments[0].speed_deg_s: joint_1 speed cap 250.001 deg/s is "
             "above the joint's velocity limit 250 deg/s");
-  EXPECT_EQ(YamlError("start_deg: [0, 0, 0, 0, 200, 0]\nsegments: [{type: hold, duration_s: 1}]\n"),
-            "t.yaml:1: trajectory.start_deg: joint_5 at 200 deg is outside the limits [-120, 120] deg");
+  EXPECT_EQ(
+      YamlError("start_deg: [0, 0, 0, 0, 200, 0]\nsegments: [{type: hold, duration_s: 1}]\n"),
+      "t.yaml:1: trajectory.start_deg: joint_5 at 200 deg is outside the limits [-120, 120] deg");
 }
 
 }  // namespace

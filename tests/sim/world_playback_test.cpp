@@ -42,7 +42,7 @@ TEST(WorldPlayback, DynamicFollowsTheTrajectoryClosely) {
   }
   // rad, physics (the motors' tracking lag on a 0.6 rad/s swing): measured 2.6e-5.
   EXPECT_LT(worst, 3e-4);
-  EXPECT_GT(worst, 0.0);   // but it is physics, not playback
+  EXPECT_GT(worst, 0.0);  // but it is physics, not playback
 }
 
 TEST(WorldPlayback, ContactsWithAnObstacleInThePath) {
@@ -51,7 +51,8 @@ TEST(WorldPlayback, ContactsWithAnObstacleInThePath) {
   MoveSegment move;
   move.target = Eigen::VectorXd::Zero(6);
   move.target[0] = M_PI / 2;
-  const auto traj = std::make_shared<Trajectory>(robot, Eigen::VectorXd::Zero(6), std::vector<Segment>{move});
+  const auto traj =
+      std::make_shared<Trajectory>(robot, Eigen::VectorXd::Zero(6), std::vector<Segment>{move});
   Environment env;
   Obstacle post;
   post.name = "post";

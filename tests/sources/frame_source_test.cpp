@@ -23,9 +23,12 @@ using test::ExpectThrow;
 
 void WriteInfo(const std::string& path, int w, int h, double fx = 300, double cx = 159.5) {
   std::ostringstream s;
-  s << "image_width: " << w << "\nimage_height: " << h << "\ncamera_name: cam\ncamera_matrix:\n  rows: 3\n  cols: 3\n"
-    << "  data: [" << fx << ", 0, " << cx << ", 0, 310, 119.5, 0, 0, 1]\ndistortion_model: plumb_bob\n"
-    << "distortion_coefficients:\n  rows: 1\n  cols: 5\n  data: [0.1, -0.02, 0.001, 0.002, 0.003]\n";
+  s << "image_width: " << w << "\nimage_height: " << h
+    << "\ncamera_name: cam\ncamera_matrix:\n  rows: 3\n  cols: 3\n"
+    << "  data: [" << fx << ", 0, " << cx
+    << ", 0, 310, 119.5, 0, 0, 1]\ndistortion_model: plumb_bob\n"
+    << "distortion_coefficients:\n  rows: 1\n  cols: 5\n  data: [0.1, -0.02, 0.001, 0.002, "
+       "0.003]\n";
   WriteText(path, s.str());
 }
 
@@ -33,7 +36,9 @@ void WriteInfo(const std::string& path, int w, int h, double fx = 300, double cx
 void WriteDepth(const std::string& path, int w, int h, int k) {
   cv::Mat img(h, w, CV_16UC1);
   for (int v = 0; v < h; ++v) {
-    for (int u = 0; u < w; ++u) img.at<std::uint16_t>(v, u) = static_cast<std::uint16_t>(u == 0 && v == 0 ? 0 : 1000 + u + 7 * v + 13 * k);
+    for (int u = 0; u < w; ++u)
+      img.at<std::uint16_t>(v, u) =
+          static_cast<std::uint16_t>(u == 0 && v == 0 ? 0 : 1000 + u + 7 * v + 13 * k);
   }
   ASSERT_TRUE(cv::imwrite(path, img));
 }
@@ -49,10 +54,12 @@ void WriteRecording(const std::filesystem::path& root, int frames, bool rig = tr
       WriteDepth(dir(std::string(cam) + name), 32, 24, k);
     }
   }
-  WriteText(dir("a/timestamps.csv"), "frame,t\n0,0.5\n1,0.53333333333333333\n2,0.56666666666666665\n");
+  WriteText(dir("a/timestamps.csv"),
+            "frame,t\n0,0.5\n1,0.53333333333333333\n2,0.56666666666666665\n");
   if (rig) {
     WriteText(dir("cameras.yaml"),
-              "cameras:\n  - name: b\n    rate_hz: 60\n    T_world_camera: {xyz: [1, 2, 3], quaternion_wxyz: [0, 0, 0, 1]}\n"
+              "cameras:\n  - name: b\n    rate_hz: 60\n    T_world_camera: {xyz: [1, 2, 3], "
+              "quaternion_wxyz: [0, 0, 0, 1]}\n"
               "  - name: a\n    rate_hz: 30\n");
   }
 }
@@ -76,8 +83,10 @@ TEST(CameraInfo, ReadsTheRosFormat) {
 
 TEST(CameraInfo, BadFilesAreNamed) {
   TempDir dir;
-  EXPECT_EQ(ExpectThrow([&] { ReadCameraInfo(dir / "none.yaml"); }), "file not found: " + dir / "none.yaml");
-  WriteText(dir / "short.yaml", "image_width: 640\nimage_height: 480\ncamera_matrix:\n  data: [1, 0, 2]\n");
+  EXPECT_EQ(ExpectThrow([&] { ReadCameraInfo(dir / "none.yaml"); }),
+            "file not found: " + dir / "none.yaml");
+  WriteText(dir / "short.yaml",
+            "image_width: 640\nimage_height: 480\ncamera_matrix:\n  data: [1, 0, 2]\n");
   EXPECT_EQ(ExpectThrow([&] { ReadCameraInfo(dir / "short.yaml"); }),
             dir / "short.yaml" + ":4: camera_matrix.data: expected 9 numbers, got 3");
   WriteText(dir / "neg.yaml", "image_width: -640\nimage_height: 480\n");
@@ -85,9 +94,13 @@ TEST(CameraInfo, BadFilesAreNamed) {
             dir / "neg.yaml" + ":1: image_width: expected an integer in (0, 2147483647], got -640");
   // Through the config layer: duplicate keys and values as every armsight config reports them.
   WriteText(dir / "dup.yaml", "image_width: 640\nimage_height: 480\nimage_width: 320\n");
-  EXPECT_EQ(ExpectThrow([&] { ReadCameraInfo(dir / "dup.yaml"); }), dir / "dup.yaml" + ":3: image_width: duplicate key (first at line 1)");
-  WriteText(dir / "nan.yaml", "image_width: 640\nimage_height: 480\ncamera_matrix:\n  data: [1, 0, .nan, 0, 1, 0, 0, 0, 1]\n");
-  EXPECT_EQ(ExpectThrow([&] { ReadCameraInfo(dir / "nan.yaml"); }), dir / "nan.yaml" + ":4: camera_matrix.data: expected a finite number, got '.nan'");
+  EXPECT_EQ(ExpectThrow([&] { ReadCameraInfo(dir / "dup.yaml"); }),
+            dir / "dup.yaml" + ":3: image_width: duplicate key (first at line 1)");
+  WriteText(dir / "nan.yaml",
+            "image_width: 640\nimage_height: 480\ncamera_matrix:\n  data: [1, 0, .nan, 0, 1, 0, 0, "
+            "0, 1]\n");
+  EXPECT_EQ(ExpectThrow([&] { ReadCameraInfo(dir / "nan.yaml"); }),
+            dir / "nan.yaml" + ":4: camera_matrix.data: expected a finite number, got '.nan'");
 }
 
 TEST(DirSource, ReadsFramesBackExactlyInTheRigsOrder) {
@@ -100,7 +113,10 @@ TEST(DirSource, ReadsFramesBackExactlyInTheRigsOrder) {
   EXPECT_TRUE(s->Cameras()[0].has_extrinsics);
   EXPECT_FALSE(s->Cameras()[1].has_extrinsics);
   EXPECT_NEAR(s->Cameras()[0].T_world_camera.translation().y(), 2.0, 1e-15);
-  EXPECT_NEAR((s->Cameras()[0].T_world_camera.linear() - Eigen::Vector3d(-1, -1, 1).asDiagonal().toDenseMatrix()).norm(), 0, 1e-15);
+  EXPECT_NEAR((s->Cameras()[0].T_world_camera.linear() -
+               Eigen::Vector3d(-1, -1, 1).asDiagonal().toDenseMatrix())
+                  .norm(),
+              0, 1e-15);
   EXPECT_DOUBLE_EQ(s->Cameras()[1].intrinsics.fx, 300);
   for (int k = 0; k < 3; ++k) {
     ASSERT_EQ(s->PeekTime().value(), k / 60.0);  // camera b has no timestamps.csv: k / rate_hz
@@ -140,17 +156,23 @@ TEST(DirSource, WithoutARigTheFoldersAreTheCamerasAndStartFrameSeeks) {
 
 TEST(DirSource, BadInputIsNamed) {
   TempDir dir;
-  EXPECT_EQ(ExpectThrow([&] { OpenFrameSource("dir:" + (dir / "nope")); }), "dir:" + (dir / "nope") + ": no such folder");
+  EXPECT_EQ(ExpectThrow([&] { OpenFrameSource("dir:" + (dir / "nope")); }),
+            "dir:" + (dir / "nope") + ": no such folder");
   EXPECT_EQ(ExpectThrow([&] { OpenFrameSource("dir:" + dir.path().string()); }),
-            "dir:" + dir.path().string() + ": no camera (expected cameras.yaml or sub-folders holding camera_info.yaml)");
+            "dir:" + dir.path().string() +
+                ": no camera (expected cameras.yaml or sub-folders holding camera_info.yaml)");
   EXPECT_EQ(ExpectThrow([&] { OpenFrameSource("kinect:0"); }),
-            "source 'kinect:0': unknown kind; expected openni2:[URI|any], oni:FILE, dir:PATH or bag:FILE");
+            "source 'kinect:0': unknown kind; expected openni2:[URI|any], oni:FILE, dir:PATH or "
+            "bag:FILE");
   WriteRecording(dir.path(), 3);
   // cameras.yaml through the config layer: a duplicate key and a bad value name key and line.
   const std::string rig = dir / "cameras.yaml";
   WriteText(rig, "cameras:\n  - name: b\n    rate_hz: 60\n    rate_hz: 30\n");
-  EXPECT_EQ(ExpectThrow([&] { OpenDirSource(dir.path().string()); }), rig + ":4: cameras[0].rate_hz: duplicate key (first at line 3)");
-  WriteText(rig, "cameras:\n  - name: b\n    T_world_camera: {xyz: [1, 2], quaternion_wxyz: [1, 0, 0, 0]}\n");
+  EXPECT_EQ(ExpectThrow([&] { OpenDirSource(dir.path().string()); }),
+            rig + ":4: cameras[0].rate_hz: duplicate key (first at line 3)");
+  WriteText(
+      rig,
+      "cameras:\n  - name: b\n    T_world_camera: {xyz: [1, 2], quaternion_wxyz: [1, 0, 0, 0]}\n");
   EXPECT_EQ(ExpectThrow([&] { OpenDirSource(dir.path().string()); }),
             rig + ":3: cameras[0].T_world_camera.xyz: expected 3 values, got 2");
   WriteRecording(dir.path(), 3);
@@ -159,16 +181,20 @@ TEST(DirSource, BadInputIsNamed) {
   EXPECT_EQ(ExpectThrow([&] { OpenDirSource(dir.path().string(), o); }),
             "dir:" + dir.path().string() + ": start frame 3 is out of range 0..2");
   // Frame 1 of camera a: an 8-bit colour PNG; frame 2 of b: the wrong size.
-  ASSERT_TRUE(cv::imwrite(dir / "a/depth_000001.png", cv::Mat(24, 32, CV_8UC3, cv::Scalar(1, 2, 3))));
+  ASSERT_TRUE(
+      cv::imwrite(dir / "a/depth_000001.png", cv::Mat(24, 32, CV_8UC3, cv::Scalar(1, 2, 3))));
   cv::Mat small(10, 12, CV_16UC1, cv::Scalar(1000));
   ASSERT_TRUE(cv::imwrite(dir / "b/depth_000002.png", small));
   std::unique_ptr<FrameSource> s = OpenDirSource(dir.path().string());
   EXPECT_TRUE(s->Next());
+  EXPECT_EQ(ExpectThrow([&] { s->Next(); }), dir / "a/depth_000001.png" +
+                                                 ": expected a 16-bit single-channel depth PNG "
+                                                 "(millimetres), got 8-bit with 3 channel(s)");
   EXPECT_EQ(ExpectThrow([&] { s->Next(); }),
-            dir / "a/depth_000001.png" + ": expected a 16-bit single-channel depth PNG (millimetres), got 8-bit with 3 channel(s)");
-  EXPECT_EQ(ExpectThrow([&] { s->Next(); }), dir / "b/depth_000002.png" + ": image is 12x10, the camera's camera_info says 32x24");
+            dir / "b/depth_000002.png" + ": image is 12x10, the camera's camera_info says 32x24");
   WriteText(dir / "a/timestamps.csv", "frame,t\n0,0.5\n7,0.6\n");
-  EXPECT_EQ(ExpectThrow([&] { OpenDirSource(dir.path().string()); }), dir / "a/timestamps.csv" + ":3: expected 'frame,t' for frame 1");
+  EXPECT_EQ(ExpectThrow([&] { OpenDirSource(dir.path().string()); }),
+            dir / "a/timestamps.csv" + ":3: expected 'frame,t' for frame 1");
 }
 
 TEST(FrameSources, ExtrinsicsComeFromARigByNameAndAMissingCameraNamesBothSides) {
@@ -176,14 +202,18 @@ TEST(FrameSources, ExtrinsicsComeFromARigByNameAndAMissingCameraNamesBothSides) 
   WriteRecording(dir.path(), 2);
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.translation() = Eigen::Vector3d(0.5, 0, 1);
-  std::unique_ptr<FrameSource> s = ApplyExtrinsics(OpenDirSource(dir.path().string()), {{"a", T}, {"b", T.inverse()}}, "rig r.yaml");
+  std::unique_ptr<FrameSource> s = ApplyExtrinsics(OpenDirSource(dir.path().string()),
+                                                   {{"a", T}, {"b", T.inverse()}}, "rig r.yaml");
   EXPECT_TRUE(s->Cameras()[1].has_extrinsics);
   const FrameSet set = *s->Next();
   EXPECT_EQ(set.frames[1].T_world_camera.translation(), T.translation());
   EXPECT_EQ(set.frames[0].T_world_camera.translation(), T.inverse().translation());
-  EXPECT_EQ(ExpectThrow([&] { ApplyExtrinsics(OpenDirSource(dir.path().string()), {{"a", T}, {"c", T}}, "rig r.yaml"); }),
-            "rig r.yaml has no camera 'b' of the source dir:" + dir.path().string() +
-                " (the source's cameras: b, a; the rig's: a, c)");
+  EXPECT_EQ(
+      ExpectThrow([&] {
+        ApplyExtrinsics(OpenDirSource(dir.path().string()), {{"a", T}, {"c", T}}, "rig r.yaml");
+      }),
+      "rig r.yaml has no camera 'b' of the source dir:" + dir.path().string() +
+          " (the source's cameras: b, a; the rig's: a, c)");
 }
 
 TEST(FrameSources, CombinedSourcesJoinTheirCamerasAndEndTogether) {
@@ -203,7 +233,10 @@ TEST(FrameSources, CombinedSourcesJoinTheirCamerasAndEndTogether) {
   std::vector<std::unique_ptr<FrameSource>> dup;
   dup.push_back(OpenDirSource(one + "/a"));
   dup.push_back(OpenDirSource(two + "/a"));
-  EXPECT_NE(ExpectThrow([&] { CombineSources(std::move(dup)); }).find("two sources have a camera named 'a'"), std::string::npos);
+  EXPECT_NE(ExpectThrow([&] {
+              CombineSources(std::move(dup));
+            }).find("two sources have a camera named 'a'"),
+            std::string::npos);
 }
 
 }  // namespace

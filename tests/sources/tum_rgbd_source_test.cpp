@@ -22,20 +22,24 @@ constexpr int kW = 32, kH = 24;
 
 void WriteInfo(const std::string& path, int w = kW, int h = kH) {
   std::ostringstream s;
-  s << "image_width: " << w << "\nimage_height: " << h << "\ncamera_name: cam\ncamera_matrix:\n  rows: 3\n  cols: 3\n"
+  s << "image_width: " << w << "\nimage_height: " << h
+    << "\ncamera_name: cam\ncamera_matrix:\n  rows: 3\n  cols: 3\n"
     << "  data: [525, 0, 15.5, 0, 525, 11.5, 0, 0, 1]\ndistortion_model: plumb_bob\n"
     << "distortion_coefficients:\n  rows: 1\n  cols: 5\n  data: [0, 0, 0, 0, 0]\n";
   WriteText(path, s.str());
 }
 
 /// The depth of pixel (u, v) in frame k, m: 0.8 m + 0.2 mm steps (pixel (0, 0) invalid).
-double Metres(int u, int v, int k) { return u == 0 && v == 0 ? 0.0 : 0.8 + 0.0002 * (u + 7 * v + 13 * k); }
+double Metres(int u, int v, int k) {
+  return u == 0 && v == 0 ? 0.0 : 0.8 + 0.0002 * (u + 7 * v + 13 * k);
+}
 
 /// The PNG of frame k: Metres() at 5000 per metre (exact integers: 4000 + u + 7 v + 13 k).
 void WriteTumDepth(const std::string& path, int k) {
   cv::Mat img(kH, kW, CV_16UC1);
   for (int v = 0; v < kH; ++v) {
-    for (int u = 0; u < kW; ++u) img.at<std::uint16_t>(v, u) = static_cast<std::uint16_t>(std::lround(Metres(u, v, k) * 5000));
+    for (int u = 0; u < kW; ++u)
+      img.at<std::uint16_t>(v, u) = static_cast<std::uint16_t>(std::lround(Metres(u, v, k) * 5000));
   }
   ASSERT_TRUE(cv::imwrite(path, img));
 }
@@ -44,9 +48,11 @@ const char* const kStamps[] = {"1305031102.160407", "1305031102.194330", "130503
 
 /// A TUM-layout folder: depth.txt with the benchmark's three comment lines, three PNGs, rgb.txt
 /// and groundtruth.txt (not read), and camera_info.yaml when `info`.
-fs::path WriteTum(const TempDir& dir, const std::string& name = "rgbd_dataset_freiburg1_xyz", bool info = true) {
+fs::path WriteTum(const TempDir& dir, const std::string& name = "rgbd_dataset_freiburg1_xyz",
+                  bool info = true) {
   const fs::path root = dir.path() / name;
-  std::string list = "# depth maps\n# file: 'rgbd_dataset_freiburg1_xyz.bag'\n# timestamp filename\n";
+  std::string list =
+      "# depth maps\n# file: 'rgbd_dataset_freiburg1_xyz.bag'\n# timestamp filename\n";
   for (int k = 0; k < 3; ++k) {
     const std::string file = std::string("depth/") + kStamps[k] + ".png";
     fs::create_directories(root / "depth");
@@ -54,8 +60,11 @@ fs::path WriteTum(const TempDir& dir, const std::string& name = "rgbd_dataset_fr
     list += std::string(kStamps[k]) + " " + file + "\n";
   }
   WriteText((root / "depth.txt").string(), list);
-  WriteText((root / "rgb.txt").string(), "# color images\n1305031102.175304 rgb/1305031102.175304.png\n");
-  WriteText((root / "groundtruth.txt").string(), "# ground truth trajectory\n1305031098.6659 1.3563 0.6305 1.6380 0.6132 0.5962 -0.3311 -0.3986\n");
+  WriteText((root / "rgb.txt").string(),
+            "# color images\n1305031102.175304 rgb/1305031102.175304.png\n");
+  WriteText((root / "groundtruth.txt").string(),
+            "# ground truth trajectory\n1305031098.6659 1.3563 0.6305 1.6380 0.6132 0.5962 -0.3311 "
+            "-0.3986\n");
   if (info) WriteInfo((root / "camera_info.yaml").string());
   return root;
 }
@@ -90,7 +99,8 @@ TEST(TumRgbd, FramesInDepthTxtOrderWithItsTimeStampsAndExactMetres) {
       for (int u = 0; u < kW; ++u) {
         const float z = f.depth[static_cast<size_t>(v * kW + u)];
         const long sample = std::lround(Metres(u, v, k) * 5000);
-        EXPECT_EQ(z, static_cast<float>(sample / 5000.0)) << u << "," << v;  // exactly the sample / 5000
+        EXPECT_EQ(z, static_cast<float>(sample / 5000.0))
+            << u << "," << v;  // exactly the sample / 5000
         EXPECT_NEAR(z, Metres(u, v, k), 1e-6);
       }
     }
@@ -111,8 +121,11 @@ TEST(TumRgbd, IntrinsicsFromCameraInfoYamlOrCameraInfoOptionElseAClearError) {
   // The folder's name, made a safe camera name.
   const std::string name = "fr1_xyz__copy_";
   EXPECT_EQ(ExpectThrow([&] { OpenDirSource(root.string()); }),
-            "dir:" + root.string() + ": a TUM RGB-D sequence (depth.txt) without intrinsics: put a camera_info.yaml (ROS format) "
-            "into the folder or pass --camera-info " + name + "=FILE (the sequences' intrinsics differ: freiburg1, 2, 3)");
+            "dir:" + root.string() +
+                ": a TUM RGB-D sequence (depth.txt) without intrinsics: put a camera_info.yaml "
+                "(ROS format) "
+                "into the folder or pass --camera-info " +
+                name + "=FILE (the sequences' intrinsics differ: freiburg1, 2, 3)");
   WriteInfo(dir / "fr1.yaml");
   SourceOptions o;
   o.camera_info[name] = dir / "fr1.yaml";
@@ -134,25 +147,38 @@ TEST(TumRgbd, BadInputNamesFileAndLine) {
   EXPECT_EQ(error(head + "1305031102.160407 depth/1305031102.160407.png\n1305031102.194330\n"),
             list + ":4: expected 'timestamp filename', got '1305031102.194330'");
   EXPECT_EQ(error(head + "1305031102.160407 depth/1305031102.160407.png extra\n"),
-            list + ":3: expected 'timestamp filename', got '1305031102.160407 depth/1305031102.160407.png extra'");
-  EXPECT_EQ(error(head + "1305031102.16x depth/1305031102.160407.png\n"), list + ":3: time stamp '1305031102.16x' is not a number");
-  EXPECT_EQ(error(head + "nan depth/1305031102.160407.png\n"), list + ":3: time stamp 'nan' is not a number");
-  EXPECT_EQ(error(head + "1305031102.194330 depth/1305031102.194330.png\n\n1305031102.160407 depth/1305031102.160407.png\n"),
+            list +
+                ":3: expected 'timestamp filename', got '1305031102.160407 "
+                "depth/1305031102.160407.png extra'");
+  EXPECT_EQ(error(head + "1305031102.16x depth/1305031102.160407.png\n"),
+            list + ":3: time stamp '1305031102.16x' is not a number");
+  EXPECT_EQ(error(head + "nan depth/1305031102.160407.png\n"),
+            list + ":3: time stamp 'nan' is not a number");
+  EXPECT_EQ(error(head + "1305031102.194330 depth/1305031102.194330.png\n\n1305031102.160407 "
+                         "depth/1305031102.160407.png\n"),
             list + ":5: time stamp 1305031102.160407 is not after the one on line 3");
-  EXPECT_EQ(error(head + "1305031102.160407 depth/1305031102.160407.png\n1305031102.2 depth/gone.png\n"),
-            list + ":4: " + (root / "depth/gone.png").string() + ": no such file");
+  EXPECT_EQ(
+      error(head + "1305031102.160407 depth/1305031102.160407.png\n1305031102.2 depth/gone.png\n"),
+      list + ":4: " + (root / "depth/gone.png").string() + ": no such file");
   EXPECT_EQ(error(head), list + ": no frames (every line is empty or a # comment)");
   // Frame 1 8-bit, frame 2 the wrong size: named when read, with depth.txt's line.
-  WriteText(list, head + "1305031102.160407 depth/1305031102.160407.png\n1305031102.194330 depth/1305031102.194330.png\n"
-                         "1305031102.226738 depth/1305031102.226738.png\n");
-  ASSERT_TRUE(cv::imwrite((root / "depth/1305031102.194330.png").string(), cv::Mat(kH, kW, CV_8UC1, cv::Scalar(9))));
-  ASSERT_TRUE(cv::imwrite((root / "depth/1305031102.226738.png").string(), cv::Mat(10, 12, CV_16UC1, cv::Scalar(5000))));
+  WriteText(list, head +
+                      "1305031102.160407 depth/1305031102.160407.png\n1305031102.194330 "
+                      "depth/1305031102.194330.png\n"
+                      "1305031102.226738 depth/1305031102.226738.png\n");
+  ASSERT_TRUE(cv::imwrite((root / "depth/1305031102.194330.png").string(),
+                          cv::Mat(kH, kW, CV_8UC1, cv::Scalar(9))));
+  ASSERT_TRUE(cv::imwrite((root / "depth/1305031102.226738.png").string(),
+                          cv::Mat(10, 12, CV_16UC1, cv::Scalar(5000))));
   std::unique_ptr<FrameSource> s = OpenDirSource(root.string());
   EXPECT_TRUE(s->Next());
-  EXPECT_EQ(ExpectThrow([&] { s->Next(); }), list + ":4: " + (root / "depth/1305031102.194330.png").string() +
-                                                 ": expected a 16-bit single-channel depth PNG (5000 per metre), got 8-bit with 1 channel(s)");
-  EXPECT_EQ(ExpectThrow([&] { s->Next(); }), list + ":5: " + (root / "depth/1305031102.226738.png").string() +
-                                                 ": image is 12x10, the camera's camera_info says 32x24");
+  EXPECT_EQ(ExpectThrow([&] { s->Next(); }),
+            list + ":4: " + (root / "depth/1305031102.194330.png").string() +
+                ": expected a 16-bit single-channel depth PNG (5000 per metre), got 8-bit with 1 "
+                "channel(s)");
+  EXPECT_EQ(ExpectThrow([&] { s->Next(); }),
+            list + ":5: " + (root / "depth/1305031102.226738.png").string() +
+                ": image is 12x10, the camera's camera_info says 32x24");
 }
 
 }  // namespace

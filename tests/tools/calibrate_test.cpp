@@ -27,7 +27,8 @@ TEST(Calibrate, PaperRigRobotTargetWithinTwoMillimetresAndFifthOfADegree) {
   const auto rig = sim::LoadRig(dir / "rig.yaml");
   ASSERT_EQ(rig.size(), 2u);
   for (size_t i = 0; i < rig.size(); ++i) {
-    EXPECT_LT((rig[i].T_world_camera.matrix() - result[i].T_world_camera_robot.matrix()).norm(), 1e-6);
+    EXPECT_LT((rig[i].T_world_camera.matrix() - result[i].T_world_camera_robot.matrix()).norm(),
+              1e-6);
   }
 }
 

@@ -21,7 +21,10 @@ TEST(Meshgen, CommittedModelsAreUpToDate) {
         << rel << " differs from the generator's output: run build/bin/armsight-make-models .";
     ++files;
   }
-  EXPECT_EQ(files, 7 + 2 + 7 + 2 + 2);  // IRB 120: 7 link meshes, URDF, package.xml; as built: same; gripper mesh + URDF
+  EXPECT_EQ(
+      files,
+      7 + 2 + 7 + 2 +
+          2);  // IRB 120: 7 link meshes, URDF, package.xml; as built: same; gripper mesh + URDF
 }
 
 }  // namespace

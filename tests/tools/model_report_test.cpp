@@ -15,8 +15,8 @@ TEST(ModelReport, WritesCloudsPictureAndReport) {
   o.cloud.resolution = 0.008;
   o.q = Eigen::VectorXd::Zero(r.dof());
   WriteModelReport(r, o, dir / "out");
-  for (const char* f : {"fk.json", "preview.png", "report.md", "robot_cloud.pcd", "link_clouds/link_3.pcd",
-                        "link_clouds/gripper_base.pcd"}) {
+  for (const char* f : {"fk.json", "preview.png", "report.md", "robot_cloud.pcd",
+                        "link_clouds/link_3.pcd", "link_clouds/gripper_base.pcd"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / ("out/" + std::string(f)))) << f;
   }
   // The posed cloud at home: everything above the floor, the gripper tip near x = 0.474.

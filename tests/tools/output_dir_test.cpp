@@ -34,11 +34,13 @@ TEST(OutputDir, ANonEmptyOutIsRefusedWithoutForceAndReplacedOnlyOnCommit) {
   EXPECT_EQ(ErrorOf([&] { harness::OutputDir d(out, false); }),
             "--out '" + out + "' is not empty (it holds 2 files); pass --force to replace it");
   test::WriteText(dir / "file", "x");
-  EXPECT_EQ(ErrorOf([&] { harness::OutputDir d(dir / "file", true); }), "--out '" + dir / "file" + "' is not a folder");
+  EXPECT_EQ(ErrorOf([&] { harness::OutputDir d(dir / "file", true); }),
+            "--out '" + dir / "file" + "' is not a folder");
   {
     harness::OutputDir d(out, true);
     test::WriteText((d.path() / "new.txt").string(), "new run\n");
-    EXPECT_EQ(test::ReadText(out + "/old.txt"), "earlier run\n");  // untouched while the new one runs
+    EXPECT_EQ(test::ReadText(out + "/old.txt"),
+              "earlier run\n");  // untouched while the new one runs
     d.Commit();
   }
   EXPECT_FALSE(fs::exists(out + "/old.txt"));  // no stale file of the earlier run
@@ -63,7 +65,8 @@ TEST(OutputDir, AFailedRunIsKeptAsFailedAndTheEarlierResultIsUntouched) {
     d.Fail("no such device");
   }
   EXPECT_EQ(test::ReadText(out + ".failed/FAILED"), "camera 'front': stopped delivering frames\n");
-  EXPECT_EQ(harness::CountFiles(dir.path()), 3);  // run/summary.json, run.failed/{FAILED, frames.csv}
+  EXPECT_EQ(harness::CountFiles(dir.path()),
+            3);  // run/summary.json, run.failed/{FAILED, frames.csv}
   {
     harness::OutputDir d(out, true);  // neither committed nor failed: an exception went past it
     test::WriteText((d.path() / "timing.csv").string(), "t\n");
@@ -100,11 +103,16 @@ TEST(OutputDir, APartialFolderOfAKilledRunIsRemovedByTheNextRun) {
 TEST(OutputDir, NamesFromAScenarioCannotLeaveTheirFolder) {
   EXPECT_EQ(harness::SafeJoin("/o", "r200_front", "camera name"), fs::path("/o/r200_front"));
   EXPECT_EQ(harness::SafeJoin("/o", "a.b-c_1.png", "x"), fs::path("/o/a.b-c_1.png"));
-  const std::string expected = "camera name: expected a name of letters, digits, '_', '-', '.' (at most 100, not '.' or '..'), got ";
+  const std::string expected =
+      "camera name: expected a name of letters, digits, '_', '-', '.' (at most 100, not '.' or "
+      "'..'), got ";
   for (const std::string bad : {"../x", "/abs", "a/b", "", ".", "..", "a b"}) {
-    EXPECT_EQ(ErrorOf([&] { harness::SafeJoin("/o", bad, "camera name"); }), expected + "'" + bad + "'") << bad;
+    EXPECT_EQ(ErrorOf([&] { harness::SafeJoin("/o", bad, "camera name"); }),
+              expected + "'" + bad + "'")
+        << bad;
   }
-  EXPECT_EQ(ErrorOf([&] { harness::SafeJoin("/o", std::string("a\nb\x01", 4), "camera name"); }), expected + "'a\\x0ab\\x01'");
+  EXPECT_EQ(ErrorOf([&] { harness::SafeJoin("/o", std::string("a\nb\x01", 4), "camera name"); }),
+            expected + "'a\\x0ab\\x01'");
   EXPECT_EQ(ErrorOf([&] { harness::SafeJoin("/o", std::string(101, 'a'), "camera name"); }),
             expected + "'" + std::string(101, 'a') + "'");
 }

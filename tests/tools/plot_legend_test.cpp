@@ -1,5 +1,5 @@
-// Where a plot's legend goes (harness/outputs/plot_legend.hpp): a free inside corner of the plot area,
-// else outside it; and in the drawn PNG no series pixel under the legend.
+// Where a plot's legend goes (harness/outputs/plot_legend.hpp): a free inside corner of the plot
+// area, else outside it; and in the drawn PNG no series pixel under the legend.
 #include "harness/outputs/plot.hpp"
 #include "harness/outputs/plot_legend.hpp"
 #include "test_util.hpp"
@@ -15,20 +15,23 @@ namespace {
 
 const PixelRect kArea{100, 50, 600, 400};  // x 100..699, y 50..449
 
-bool Same(const PixelRect& a, const PixelRect& b) { return a.x == b.x && a.y == b.y && a.width == b.width && a.height == b.height; }
+bool Same(const PixelRect& a, const PixelRect& b) {
+  return a.x == b.x && a.y == b.y && a.width == b.width && a.height == b.height;
+}
 
 TEST(PlotLegend, SegmentTouchesRectAllowsForWidthAndAntialiasing) {
-  const PixelRect r{10, 10, 20, 10};  // pixels 10..29 x 10..19
-  EXPECT_TRUE(SegmentTouchesRect({0, 15, 40, 15, 0}, r));     // straight through
-  EXPECT_TRUE(SegmentTouchesRect({15, 12, 15, 12, 0}, r));    // a point inside
-  EXPECT_TRUE(SegmentTouchesRect({0, 0, 40, 30, 0}, r));      // diagonal through
-  EXPECT_FALSE(SegmentTouchesRect({0, 0, 40, 0, 0}, r));      // 10 px above
-  EXPECT_FALSE(SegmentTouchesRect({0, 7, 40, 7, 1}, r));      // 3 px above, 1 px wide + 1 px: clear
-  EXPECT_TRUE(SegmentTouchesRect({0, 7, 40, 7, 2}, r));       // 2 px wide + 1 px: reaches row 10
-  EXPECT_TRUE(SegmentTouchesRect({34, 15, 34, 15, 4}, r));    // a marker of radius 4, 5 px right of the last column
+  const PixelRect r{10, 10, 20, 10};                        // pixels 10..29 x 10..19
+  EXPECT_TRUE(SegmentTouchesRect({0, 15, 40, 15, 0}, r));   // straight through
+  EXPECT_TRUE(SegmentTouchesRect({15, 12, 15, 12, 0}, r));  // a point inside
+  EXPECT_TRUE(SegmentTouchesRect({0, 0, 40, 30, 0}, r));    // diagonal through
+  EXPECT_FALSE(SegmentTouchesRect({0, 0, 40, 0, 0}, r));    // 10 px above
+  EXPECT_FALSE(SegmentTouchesRect({0, 7, 40, 7, 1}, r));    // 3 px above, 1 px wide + 1 px: clear
+  EXPECT_TRUE(SegmentTouchesRect({0, 7, 40, 7, 2}, r));     // 2 px wide + 1 px: reaches row 10
+  EXPECT_TRUE(SegmentTouchesRect({34, 15, 34, 15, 4},
+                                 r));  // a marker of radius 4, 5 px right of the last column
   EXPECT_FALSE(SegmentTouchesRect({35, 15, 35, 15, 4}, r));
-  EXPECT_FALSE(SegmentTouchesRect({0, 40, 40, 25, 0}, r));    // passes below the corner
-  EXPECT_FALSE(SegmentTouchesRect({35, 0, 50, 30, 0}, r));    // right of it
+  EXPECT_FALSE(SegmentTouchesRect({0, 40, 40, 25, 0}, r));  // passes below the corner
+  EXPECT_FALSE(SegmentTouchesRect({35, 0, 50, 30, 0}, r));  // right of it
 }
 
 TEST(PlotLegend, TheFirstFreeCornerInOrder) {
@@ -88,7 +91,8 @@ LegendPlacement ExpectLegendHidesNothing(const std::vector<PlotSeries>& series, 
   const LegendPlacement p = WriteLinePlot(dir / "with.png", series, o);
   o.legend = false;
   WriteLinePlot(dir / "without.png", series, o);
-  const cv::Mat with = cv::imread(dir / "with.png", cv::IMREAD_COLOR), without = cv::imread(dir / "without.png", cv::IMREAD_COLOR);
+  const cv::Mat with = cv::imread(dir / "with.png", cv::IMREAD_COLOR),
+                without = cv::imread(dir / "without.png", cv::IMREAD_COLOR);
   EXPECT_EQ(without.cols, o.width);
   EXPECT_EQ(with.cols, p.outside ? p.box.x + p.box.width + 8 : o.width);
   int changed = 0, hidden = 0;
@@ -98,7 +102,9 @@ LegendPlacement ExpectLegendHidesNothing(const std::vector<PlotSeries>& series, 
       ++changed;
       hidden += Coloured(without.at<cv::Vec3b>(y, x));
       // Only inside the legend's box.
-      EXPECT_TRUE(x >= p.box.x && x < p.box.x + p.box.width && y >= p.box.y && y < p.box.y + p.box.height) << x << "," << y;
+      EXPECT_TRUE(x >= p.box.x && x < p.box.x + p.box.width && y >= p.box.y &&
+                  y < p.box.y + p.box.height)
+          << x << "," << y;
     }
   }
   EXPECT_GT(changed + (with.cols - without.cols), 0);  // a legend was drawn
@@ -112,7 +118,9 @@ TEST(PlotLegend, DataThroughTheTopRightCornerGetsTheLegendElsewhereAndNothingIsH
   std::vector<PlotSeries> s(3);
   for (int k = 0; k < 3; ++k) {
     s[k].name = "sensor " + std::to_string(k);
-    for (double v : speeds) s[k].x.push_back(v), s[k].y.push_back(0.2 * (k + 1) + 0.01 * v * (k + 1)), s[k].spread.push_back(0.05);
+    for (double v : speeds)
+      s[k].x.push_back(v), s[k].y.push_back(0.2 * (k + 1) + 0.01 * v * (k + 1)),
+          s[k].spread.push_back(0.05);
   }
   PlotOptions o;
   o.title = "joint error vs speed";
@@ -135,7 +143,7 @@ TEST(Plot, LargeXValuesAreLabelledFromABase) {
   o.x_label = "time [s]";
   WriteLinePlot(dir / "a.png", {s}, o);
   o.x_label = "time [s] (+1305031100)";  // what the plot writes itself
-  s.x = {2.16, 12.5};  // the same ticks relative to the base: the same image
+  s.x = {2.16, 12.5};                    // the same ticks relative to the base: the same image
   // (the x positions differ by rounding only at the last digit; compare the label row only)
   WriteLinePlot(dir / "b.png", {s}, o);
   const cv::Mat a = cv::imread(dir / "a.png"), b = cv::imread(dir / "b.png");

@@ -52,7 +52,8 @@ TEST(Plot, WritesPngOfRequestedSizeWithSeriesColours) {
   ASSERT_FALSE(img.empty());
   EXPECT_EQ(img.cols, 640);
   EXPECT_EQ(img.rows, 400);
-  for (int k = 0; k < 3; ++k) EXPECT_GT(CountColor(img, harness::SeriesColor(k)), 100) << "series " << k;
+  for (int k = 0; k < 3; ++k)
+    EXPECT_GT(CountColor(img, harness::SeriesColor(k)), 100) << "series " << k;
   EXPECT_EQ(CountColor(img, harness::SeriesColor(3)), 0);  // no fourth series
 }
 
@@ -90,8 +91,9 @@ TEST(Plot, ManyCategoriesGetVerticalLabelsAndNoLines) {
   ASSERT_FALSE(img.empty());
   const int markers = CountColor(img, harness::SeriesColor(0));
   EXPECT_GT(markers, 20 * 30);
-  EXPECT_LT(markers, 20 * 70);  // a 4 px disc each; a 2 px line through 20 points would add thousands
-  int text_rows = 0;            // rows with dark (text) pixels in the lower third: the vertical labels
+  EXPECT_LT(markers,
+            20 * 70);  // a 4 px disc each; a 2 px line through 20 points would add thousands
+  int text_rows = 0;   // rows with dark (text) pixels in the lower third: the vertical labels
   for (int y = img.rows * 2 / 3; y < img.rows; ++y) {
     bool dark = false;
     for (int x = 0; x < img.cols && !dark; ++x) {
@@ -142,8 +144,10 @@ TEST(Plot, NanPointsAreSkipped) {
   harness::WriteLinePlot(dir / "b.png", {{"s", {0, nan, 2}, {1, 5, 2}, {}}}, o);
   EXPECT_EQ(test::ReadText(dir / "a.png"), test::ReadText(dir / "b.png"));
   harness::WriteLinePlot(dir / "c.png", {{"s", {0, 2}, {1, 2}, {}}}, o);
-  EXPECT_NE(test::ReadText(dir / "a.png"), test::ReadText(dir / "c.png"));  // there the line joins them
-  EXPECT_NO_THROW(harness::WriteLinePlot(dir / "d.png", {{"all nan", {0, 1}, {nan, nan}, {nan, nan}}}, o));
+  EXPECT_NE(test::ReadText(dir / "a.png"),
+            test::ReadText(dir / "c.png"));  // there the line joins them
+  EXPECT_NO_THROW(
+      harness::WriteLinePlot(dir / "d.png", {{"all nan", {0, 1}, {nan, nan}, {nan, nan}}}, o));
 }
 
 TEST(Plot, ErrorsNameTheFileOrSeries) {
@@ -158,7 +162,9 @@ TEST(Plot, ErrorsNameTheFileOrSeries) {
     harness::WriteLinePlot(dir / "p.png", {{"bad", {0, 1}, {1}, {}}}, {});
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()), "plot " + (dir / "p.png") + ": series 'bad': expected x, y (and spread) of equal length, got 2, 1");
+    EXPECT_EQ(std::string(e.what()),
+              "plot " + (dir / "p.png") +
+                  ": series 'bad': expected x, y (and spread) of equal length, got 2, 1");
   }
 }
 

@@ -48,7 +48,7 @@ TEST(ProgressLine, InALogAPlainLineAtMostEveryIntervalAndAlwaysTheLast) {
     line.Show("c");  // 5 s after "a": shown
     EXPECT_DOUBLE_EQ(line.ElapsedSeconds(), 5.0);
     clock.now += std::chrono::milliseconds(10);
-    line.Show("d");  // too soon
+    line.Show("d");        // too soon
     line.Show("e", true);  // the last: always
   }
   EXPECT_EQ(Contents(f), "a\nc\ne\n");
@@ -84,10 +84,13 @@ TEST(ProgressLine, OnATerminalRewrittenInPlaceAndEndedByTheLastOrTheDestructor) 
 }
 
 TEST(ProgressLine, CountProgressSaysWhatHowFarElapsedAndEta) {
-  EXPECT_EQ(CountProgress("run paper_2xr200", "frame", 120, 450, 41.0), "run paper_2xr200: frame 120/450, 41 s elapsed, eta 113 s");
-  EXPECT_EQ(CountProgress("render t", "camera frame", 0, 4, 0.1), "render t: camera frame 0/4, 0 s elapsed");  // no eta yet
-  EXPECT_EQ(CountProgress("render t", "camera frame", 4, 4, 2.6), "render t: camera frame 4/4, 3 s elapsed");  // done: none
-  EXPECT_EQ(CountProgress("x", "frame", 7, -1, 1), "x: frame 7, 1 s elapsed");                                // total unknown
+  EXPECT_EQ(CountProgress("run paper_2xr200", "frame", 120, 450, 41.0),
+            "run paper_2xr200: frame 120/450, 41 s elapsed, eta 113 s");
+  EXPECT_EQ(CountProgress("render t", "camera frame", 0, 4, 0.1),
+            "render t: camera frame 0/4, 0 s elapsed");  // no eta yet
+  EXPECT_EQ(CountProgress("render t", "camera frame", 4, 4, 2.6),
+            "render t: camera frame 4/4, 3 s elapsed");                         // done: none
+  EXPECT_EQ(CountProgress("x", "frame", 7, -1, 1), "x: frame 7, 1 s elapsed");  // total unknown
 }
 
 // The commands, stderr redirected to a file (not a terminal): at least one line before the last,
@@ -113,7 +116,8 @@ std::vector<std::string> Matching(const std::string& err, const std::string& pat
 std::string SmallScenario(const test::TempDir& dir) {
   const std::string path = dir / "small.yaml";
   test::WriteText(path, "name: small\nextends: " + test::PaperScenario() +
-                            "\nrig: ~\ncameras:\n  - {name: front, preset: realsense_r200, xyz: [1.3, 0, 1.28], rpy_deg: [0, 30, 180]}\n"
+                            "\nrig: ~\ncameras:\n  - {name: front, preset: realsense_r200, xyz: "
+                            "[1.3, 0, 1.28], rpy_deg: [0, 30, 180]}\n"
                             "sensor: {preset: ideal}\nduration_s: 0.05\n");
   return path;
 }
@@ -142,14 +146,21 @@ TEST(Progress, RenderAndTrackWriteProgressLinesToALog) {
   auto r = RunCommand(Armsight() + " render " + s + " --frames 3 --out " + dir / "render");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err.find('\r'), std::string::npos);
-  EXPECT_GE(Matching(r.err, "render small: camera frame [12]/3, \\d+ s elapsed, eta \\d+ s").size(), 1u) << r.err;
+  EXPECT_GE(Matching(r.err, "render small: camera frame [12]/3, \\d+ s elapsed, eta \\d+ s").size(),
+            1u)
+      << r.err;
   EXPECT_EQ(Matching(r.err, "render small: camera frame 3/3, \\d+ s elapsed").size(), 1u) << r.err;
   EXPECT_EQ(r.out.rfind("rendered 3 frame(s) x 1 camera(s) of small", 0), 0u) << r.out;
 
-  r = RunCommand(Armsight() + " track --source dir:" + dir / "render" + " --overlays 0 --out " + dir / "track");
+  r = RunCommand(Armsight() + " track --source dir:" + dir / "render" + " --overlays 0 --out " +
+                 dir / "track");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err.find('\r'), std::string::npos);
-  EXPECT_GE(Matching(r.err, "track: frame [01], t = [0-9.]+ s, [12] frames in \\d+ s \\([0-9.]+/s\\), 0 lost, [12] to go, eta \\d+ s").size(), 1u)
+  EXPECT_GE(Matching(r.err,
+                     "track: frame [01], t = [0-9.]+ s, [12] frames in \\d+ s \\([0-9.]+/s\\), 0 "
+                     "lost, [12] to go, eta \\d+ s")
+                .size(),
+            1u)
       << r.err;
   EXPECT_EQ(Lines(r.err).back(), "track: 3 frames, 0 lost event(s), end of source") << r.err;
   EXPECT_EQ(r.out.rfind("3 frames, 3 tracked", 0), 0u) << r.out;
@@ -162,7 +173,8 @@ TEST(Progress, CalibrateWritesProgressLinesToALog) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err.find('\r'), std::string::npos);
   // One camera: its view rendered (step 1), then solved (step 2).
-  EXPECT_EQ(Matching(r.err, "calibrate small: step 1/2, \\d+ s elapsed, eta \\d+ s").size(), 1u) << r.err;
+  EXPECT_EQ(Matching(r.err, "calibrate small: step 1/2, \\d+ s elapsed, eta \\d+ s").size(), 1u)
+      << r.err;
   EXPECT_EQ(Matching(r.err, "calibrate small: step 2/2, \\d+ s elapsed").size(), 1u) << r.err;
   EXPECT_EQ(r.out.rfind("camera ", 0), 0u) << r.out;
 }
@@ -170,16 +182,24 @@ TEST(Progress, CalibrateWritesProgressLinesToALog) {
 TEST(Progress, SweepWritesProgressLinesToALog) {
   test::TempDir dir;
   const std::string sweep = sweep_test::WriteSweep(dir);
-  const auto r = RunCommand(Armsight() + " sweep " + sweep + " --runner " + sweep_test::Stub() + " --jobs 2 --out " + dir / "o");
+  const auto r = RunCommand(Armsight() + " sweep " + sweep + " --runner " + sweep_test::Stub() +
+                            " --jobs 2 --out " + dir / "o");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err.find('\r'), std::string::npos);
-  EXPECT_GE(Matching(r.err, "sweep test_sweep: run \\d+/12 done, [0-2] running, 0 failed, \\d+ s elapsed(, eta \\d+ s)?").size(), 1u)
+  EXPECT_GE(Matching(r.err,
+                     "sweep test_sweep: run \\d+/12 done, [0-2] running, 0 failed, \\d+ s "
+                     "elapsed(, eta \\d+ s)?")
+                .size(),
+            1u)
       << r.err;
   const auto lines = Lines(r.err);
   ASSERT_FALSE(lines.empty());
-  EXPECT_TRUE(std::regex_match(lines.back(), std::regex("sweep test_sweep: run 12/12 done, 0 running, 0 failed, \\d+ s elapsed")))
+  EXPECT_TRUE(std::regex_match(
+      lines.back(),
+      std::regex("sweep test_sweep: run 12/12 done, 0 running, 0 failed, \\d+ s elapsed")))
       << r.err;
-  EXPECT_EQ(r.out.rfind("sweep test_sweep: 12 runs (12 ok, 0 failed, 0 already done)", 0), 0u) << r.out;
+  EXPECT_EQ(r.out.rfind("sweep test_sweep: 12 runs (12 ok, 0 failed, 0 already done)", 0), 0u)
+      << r.out;
 }
 
 }  // namespace

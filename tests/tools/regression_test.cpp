@@ -12,18 +12,21 @@ using Verdict = harness::RegressionItem::Verdict;
 harness::SweepTable Baseline() {
   harness::SweepTable t;
   t.header = {"id", "speed", "seed", "joint_rms_deg_mean", "tcp_rms_mm", "lost_events", "status"};
-  t.rows = {{"000-0-s1", "0", "1", "0.5", "2.0", "0", "ok"}, {"001-5-s1", "5", "1", "1.0", "4.0", "1", "ok"}};
+  t.rows = {{"000-0-s1", "0", "1", "0.5", "2.0", "0", "ok"},
+            {"001-5-s1", "5", "1", "1.0", "4.0", "1", "ok"}};
   return t;
 }
 
 harness::RegressionSpec Spec() {
   harness::RegressionSpec s;
   s.baseline = "baseline.csv";
-  s.tolerances = {{"joint_rms_deg_mean", {0.05, 0.25}}, {"tcp_rms_mm", {0.5, 0.25}}, {"lost_events", {0, 0}}};
+  s.tolerances = {
+      {"joint_rms_deg_mean", {0.05, 0.25}}, {"tcp_rms_mm", {0.5, 0.25}}, {"lost_events", {0, 0}}};
   return s;
 }
 
-const RegressionItem* Find(const harness::RegressionResult& r, const std::string& id, const std::string& metric) {
+const RegressionItem* Find(const harness::RegressionResult& r, const std::string& id,
+                           const std::string& metric) {
   for (const auto& i : r.items) {
     if (i.run_id == id && i.metric == metric) return &i;
   }
@@ -63,7 +66,9 @@ TEST(Regression, BetterPassesAndIsReportedAsImproved) {
   const auto r = harness::CompareToBaseline(cur, Baseline(), Spec());
   EXPECT_TRUE(r.passed());
   EXPECT_EQ(Find(r, "001-5-s1", "joint_rms_deg_mean")->verdict, Verdict::kImproved);
-  EXPECT_NE(r.Table().find("001-5-s1  joint_rms_deg_mean  1         0.5  1.25   improved"), std::string::npos) << r.Table();
+  EXPECT_NE(r.Table().find("001-5-s1  joint_rms_deg_mean  1         0.5  1.25   improved"),
+            std::string::npos)
+      << r.Table();
 }
 
 TEST(Regression, LostWhereNotLostFailsEvenWithoutATolerance) {
@@ -121,7 +126,8 @@ TEST(Regression, UpdatedBaselinePassesAndBadMetricIsAnError) {
     harness::CompareToBaseline(cur, stored, spec);
     FAIL();
   } catch (const std::runtime_error& e) {
-    EXPECT_STREQ(e.what(), "regression.tolerances.tcp_rms: no such column in the baseline baseline.csv");
+    EXPECT_STREQ(e.what(),
+                 "regression.tolerances.tcp_rms: no such column in the baseline baseline.csv");
   }
 }
 

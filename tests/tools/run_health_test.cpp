@@ -1,5 +1,5 @@
-// Whether a run's result can be trusted as a whole (harness/pipeline/run_health.hpp): what each camera
-// saw, and whether the tracker ever held the robot.
+// Whether a run's result can be trusted as a whole (harness/pipeline/run_health.hpp): what each
+// camera saw, and whether the tracker ever held the robot.
 #include "harness/pipeline/run_health.hpp"
 
 #include <gtest/gtest.h>
@@ -41,8 +41,9 @@ TEST(RunHealth, CountsPerCameraAndDegradesOnlyWhenACameraNeverSees) {
   EXPECT_EQ(c.cameras()[1].no_valid_pixel, 10);
   const harness::RunHealth h = harness::AssessRun(c.cameras(), Summary(10, 10, 0, 0));
   EXPECT_EQ(h.status, "degraded");
-  EXPECT_EQ(h.warnings, (std::vector<std::string>{"camera 'front': no robot pixel in 3 of its 10 frames",
-                                                  "camera 'left': no valid depth pixel in any of its 10 frame(s)"}));
+  EXPECT_EQ(h.warnings, (std::vector<std::string>{
+                            "camera 'front': no robot pixel in 3 of its 10 frames",
+                            "camera 'left': no valid depth pixel in any of its 10 frame(s)"}));
   // Only the partial gap: a warning of an ok run.
   harness::CoverageCounter partial;
   for (int k = 0; k < 10; ++k) partial.Add(Set({{"front", 1.0f}}), {k < 7 ? 40L : 0L});
@@ -52,23 +53,32 @@ TEST(RunHealth, CountsPerCameraAndDegradesOnlyWhenACameraNeverSees) {
   // Never the robot: degraded, said so.
   harness::CoverageCounter never;
   for (int k = 0; k < 4; ++k) never.Add(Set({{"down", 1.0f}}), {0L});
-  EXPECT_EQ(harness::AssessRun(never.cameras(), Summary(4, 4, 0, 0)).warnings,
-            (std::vector<std::string>{"camera 'down': no robot pixel in any of its 4 frame(s) (it never sees the robot)"}));
+  EXPECT_EQ(
+      harness::AssessRun(never.cameras(), Summary(4, 4, 0, 0)).warnings,
+      (std::vector<std::string>{
+          "camera 'down': no robot pixel in any of its 4 frame(s) (it never sees the robot)"}));
 }
 
 TEST(RunHealth, ATrackerLostOnEveryFrameIsDegraded) {
   harness::CoverageCounter c;
   for (int k = 0; k < 5; ++k) c.Add(Set({{"front", 1.0f}}), {40L});
-  EXPECT_EQ(harness::AssessRun(c.cameras(), Summary(100, 100, 9, 0)).warnings.size(), 0u);  // < 10 %: the lost events say it
+  EXPECT_EQ(harness::AssessRun(c.cameras(), Summary(100, 100, 9, 0)).warnings.size(),
+            0u);  // < 10 %: the lost events say it
   const harness::RunHealth tenth = harness::AssessRun(c.cameras(), Summary(100, 100, 10, 0));
   EXPECT_EQ(tenth.status, "ok");
-  EXPECT_EQ(tenth.warnings, (std::vector<std::string>{"the track was lost in 10 of the 100 frames (0 lost event(s))"}));
-  EXPECT_EQ(harness::AssessRun(c.cameras(), Summary(100, 100, 50, 0)).status, "degraded");  // half or more
+  EXPECT_EQ(
+      tenth.warnings,
+      (std::vector<std::string>{"the track was lost in 10 of the 100 frames (0 lost event(s))"}));
+  EXPECT_EQ(harness::AssessRun(c.cameras(), Summary(100, 100, 50, 0)).status,
+            "degraded");  // half or more
   const harness::RunHealth lost = harness::AssessRun(c.cameras(), Summary(5, 5, 5, 0));
   EXPECT_EQ(lost.status, "degraded");
-  EXPECT_EQ(lost.warnings, (std::vector<std::string>{"the track was lost in every one of the 5 frame(s)"}));
+  EXPECT_EQ(lost.warnings,
+            (std::vector<std::string>{"the track was lost in every one of the 5 frame(s)"}));
   const harness::RunHealth blind = harness::AssessRun(c.cameras(), Summary(5, 5, 5, 5));
-  EXPECT_EQ(blind.warnings, (std::vector<std::string>{"the tracker had no observation of the robot in any of its 5 tracked frame(s)"}));
+  EXPECT_EQ(blind.warnings,
+            (std::vector<std::string>{
+                "the tracker had no observation of the robot in any of its 5 tracked frame(s)"}));
   // Without the simulator's labels (a recording) nothing is said about robot pixels.
   harness::CoverageCounter rec;
   rec.Add(Set({{"cam", 1.0f}}));

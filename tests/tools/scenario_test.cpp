@@ -15,22 +15,22 @@ using test::WriteText;
 std::string ErrorOf(const std::string& path, const std::vector<std::string>& set = {}) {
   try {
     LoadScenario(path, set);
-  } catch (const std::exception& e) {
-    return e.what();
-  }
+  } catch (const std::exception& e) { return e.what(); }
   return "(no error)";
 }
 
 TEST(Scenario, BundledScenariosLoad) {
-  for (const char* name : {"paper_2xr200", "paper_2xr200_static", "paper_2xr200_static_precise", "tof_2x", "three_cameras_60deg",
-                           "occlusion_human_arm", "occlusion_tcp_negative_y", "fast_motion"}) {
+  for (const char* name :
+       {"paper_2xr200", "paper_2xr200_static", "paper_2xr200_static_precise", "tof_2x",
+        "three_cameras_60deg", "occlusion_human_arm", "occlusion_tcp_negative_y", "fast_motion"}) {
     const Scenario s = LoadScenario(test::SourceDir() + "/scenarios/" + name + ".yaml");
     EXPECT_EQ(s.name, name);
     EXPECT_GE(s.cameras.size(), 2u) << name;
     EXPECT_GT(s.duration_s, 0) << name;
     EXPECT_EQ(s.tracker.config.method, "articulated") << name;
     EXPECT_FALSE(s.timing.realtime) << name;
-    EXPECT_EQ(s.scored_joints, (std::vector<int>{0, 1, 2, 3, 4})) << name;  // bare flange: joint 6 unscored
+    EXPECT_EQ(s.scored_joints, (std::vector<int>{0, 1, 2, 3, 4}))
+        << name;  // bare flange: joint 6 unscored
   }
   const Scenario tof = LoadScenario(test::SourceDir() + "/scenarios/tof_2x.yaml");
   EXPECT_EQ(tof.cameras[0].sensor.type, sim::SensorType::kTof);
@@ -41,19 +41,25 @@ TEST(Scenario, BundledScenariosLoad) {
   EXPECT_TRUE(still.trajectory->Position(2.0).isZero());
   const Scenario arm = LoadScenario(test::SourceDir() + "/scenarios/occlusion_human_arm.yaml");
   ASSERT_EQ(arm.environment.occluders.size(), 1u);
-  EXPECT_TRUE(arm.environment.table.enabled);  // inherited from paper_2xr200.yaml, merged key by key
+  EXPECT_TRUE(
+      arm.environment.table.enabled);  // inherited from paper_2xr200.yaml, merged key by key
 }
 
 TEST(Scenario, ExtendsMergesMapsAndResolvesPathsPerFile) {
   TempDir dir;
   // The base lives elsewhere; its relative robot path and rig must still resolve against it.
   const std::string base = dir / "base/base.yaml";
-  WriteText(dir / "base/rig.yaml", test::ReadText(test::SourceDir() + "/scenarios/rigs/paper_2xr200.yaml"));
-  WriteText(base, "name: base\nrobot: {path: " + test::BundledRobot() + "}\nrig: rig.yaml\n"
-                  "joints_deg: [0, 10, 0, 0, 0, 0]\ntracker: {method: paper, paper: {max_iterations: 50}}\n"
-                  "duration_s: 2\nseed: 4\n");
-  WriteText(dir / "child.yaml", "extends: base/base.yaml\nname: child\ntracker: {paper: {max_iterations: 20}}\n"
-                                "timing: {mode: realtime, slowdown: 3}\n");
+  WriteText(dir / "base/rig.yaml",
+            test::ReadText(test::SourceDir() + "/scenarios/rigs/paper_2xr200.yaml"));
+  WriteText(
+      base,
+      "name: base\nrobot: {path: " + test::BundledRobot() +
+          "}\nrig: rig.yaml\n"
+          "joints_deg: [0, 10, 0, 0, 0, 0]\ntracker: {method: paper, paper: {max_iterations: 50}}\n"
+          "duration_s: 2\nseed: 4\n");
+  WriteText(dir / "child.yaml",
+            "extends: base/base.yaml\nname: child\ntracker: {paper: {max_iterations: 20}}\n"
+            "timing: {mode: realtime, slowdown: 3}\n");
   const Scenario s = LoadScenario(dir / "child.yaml");
   EXPECT_EQ(s.name, "child");
   EXPECT_EQ(s.cameras.size(), 2u);
@@ -64,8 +70,9 @@ TEST(Scenario, ExtendsMergesMapsAndResolvesPathsPerFile) {
   EXPECT_EQ(s.seed, 4u);
   EXPECT_NEAR(s.trajectory->Position(1.0)[1], 10 * M_PI / 180, 1e-12);
   // --set over everything, with list indices and YAML values.
-  const Scenario t = LoadScenario(dir / "child.yaml", {"tracker.method=articulated", "seed=9", "joints_deg.1=20",
-                                                        "tracker.articulated.max_iterations=3", "timing.mode=lockstep"});
+  const Scenario t = LoadScenario(dir / "child.yaml",
+                                  {"tracker.method=articulated", "seed=9", "joints_deg.1=20",
+                                   "tracker.articulated.max_iterations=3", "timing.mode=lockstep"});
   EXPECT_EQ(t.tracker.config.method, "articulated");
   EXPECT_EQ(t.tracker.config.articulated.max_iterations, 3);
   EXPECT_EQ(t.seed, 9u);
@@ -85,48 +92,73 @@ TEST(Scenario, CameraDistanceScaleMovesEachCameraAlongItsAxis) {
     const Eigen::Isometry3d& Tb = b.cameras[i].T_world_camera;
     EXPECT_TRUE(Ta.linear().isApprox(Tb.linear(), 0));
     const Eigen::Vector3d d = Ta.linear().col(2);
-    const Eigen::Vector3d p = Ta.translation() - Ta.translation().dot(d) * d;  // axis point nearest the base
+    const Eigen::Vector3d p =
+        Ta.translation() - Ta.translation().dot(d) * d;  // axis point nearest the base
     EXPECT_NEAR((Tb.translation() - p).norm(), 1.5 * (Ta.translation() - p).norm(), 1e-12);
-    EXPECT_NEAR((Tb.translation() - p).normalized().dot(-d), 1.0, 1e-12);  // still behind p on the axis
+    EXPECT_NEAR((Tb.translation() - p).normalized().dot(-d), 1.0,
+                1e-12);  // still behind p on the axis
   }
-  EXPECT_NE(test::ErrorOf([&] { LoadScenario(path, {"camera_distance_scale=0"}); }).find("camera_distance_scale: expected in [0.1, 10], got 0"),
+  EXPECT_NE(test::ErrorOf([&] {
+              LoadScenario(path, {"camera_distance_scale=0"});
+            }).find("camera_distance_scale: expected in [0.1, 10], got 0"),
             std::string::npos);
 }
 
 TEST(Scenario, ErrorsNameFileLineAndKey) {
   TempDir dir;
   const std::string base = dir / "base.yaml";
-  WriteText(base, "name: base\nrobot: {path: " + test::BundledRobot() + "}\nrig: " + test::SourceDir() +
+  WriteText(base, "name: base\nrobot: {path: " + test::BundledRobot() +
+                      "}\nrig: " + test::SourceDir() +
                       "/scenarios/rigs/paper_2xr200.yaml\njoints_deg: [0, 0, 0, 0, 0, 0]\n"
                       "timing: {mode: lockstep}\n");
   WriteText(dir / "typo.yaml", "extends: base.yaml\n\ntrackr: {method: paper}\n");
   EXPECT_EQ(ErrorOf(dir / "typo.yaml"),
-            dir / "typo.yaml" + ":3: trackr: unknown key (did you mean 'tracker'?); valid keys: name, duration_s, seed, camera_distance_scale, robot, rig, cameras, sensor, environment, trajectory, joints_deg, physics, tracker, timing, scoring, belief, servo, safety");
+            dir / "typo.yaml" +
+                ":3: trackr: unknown key (did you mean 'tracker'?); valid keys: name, duration_s, "
+                "seed, camera_distance_scale, robot, rig, cameras, sensor, environment, "
+                "trajectory, joints_deg, physics, tracker, timing, scoring, belief, servo, safety");
   WriteText(dir / "method.yaml", "extends: base.yaml\ntracker:\n  method: icp\n");
-  EXPECT_EQ(ErrorOf(dir / "method.yaml"), dir / "method.yaml" + ":3: tracker.method: expected articulated or paper, got 'icp'");
-  WriteText(dir / "range.yaml", "extends: base.yaml\ntracker:\n  articulated:\n    max_iterations: 0\n");
-  EXPECT_EQ(ErrorOf(dir / "range.yaml"), dir / "range.yaml" + ":4: tracker.articulated.max_iterations: expected an integer in [1, 10000], got 0");
-  WriteText(dir / "setting.yaml", "extends: base.yaml\ntracker:\n  articulated: {max_iteration: 3}\n");
-  EXPECT_EQ(ErrorOf(dir / "setting.yaml").rfind(dir / "setting.yaml" + ":3: tracker.articulated.max_iteration: unknown key "
-                                                "(did you mean 'max_iterations'?); valid keys: max_observed_points, ", 0), 0u)
+  EXPECT_EQ(ErrorOf(dir / "method.yaml"),
+            dir / "method.yaml" + ":3: tracker.method: expected articulated or paper, got 'icp'");
+  WriteText(dir / "range.yaml",
+            "extends: base.yaml\ntracker:\n  articulated:\n    max_iterations: 0\n");
+  EXPECT_EQ(ErrorOf(dir / "range.yaml"),
+            dir / "range.yaml" +
+                ":4: tracker.articulated.max_iterations: expected an integer in [1, 10000], got 0");
+  WriteText(dir / "setting.yaml",
+            "extends: base.yaml\ntracker:\n  articulated: {max_iteration: 3}\n");
+  EXPECT_EQ(ErrorOf(dir / "setting.yaml")
+                .rfind(dir / "setting.yaml" +
+                           ":3: tracker.articulated.max_iteration: unknown key "
+                           "(did you mean 'max_iterations'?); valid keys: max_observed_points, ",
+                       0),
+            0u)
       << ErrorOf(dir / "setting.yaml");
   WriteText(dir / "missing.yaml", "extends: nope.yaml\n");
-  EXPECT_EQ(ErrorOf(dir / "missing.yaml"), dir / "missing.yaml" + ":1: extends: file not found: " + dir / "nope.yaml");
+  EXPECT_EQ(ErrorOf(dir / "missing.yaml"),
+            dir / "missing.yaml" + ":1: extends: file not found: " + dir / "nope.yaml");
   WriteText(dir / "a.yaml", "extends: b.yaml\n");
   WriteText(dir / "b.yaml", "extends: a.yaml\n");
   EXPECT_NE(ErrorOf(dir / "a.yaml").find("extends: cycle"), std::string::npos);
   // A value inherited from the base is reported in the base file.
-  WriteText(dir / "bad_base.yaml", "name: x\nrobot: {path: " + test::BundledRobot() + "}\nrig: " + test::SourceDir() +
-                                       "/scenarios/rigs/paper_2xr200.yaml\njoints_deg: [0, 0, 0, 0, 0, 0]\ntiming: {slowdown: -2}\n");
+  WriteText(dir / "bad_base.yaml", "name: x\nrobot: {path: " + test::BundledRobot() +
+                                       "}\nrig: " + test::SourceDir() +
+                                       "/scenarios/rigs/paper_2xr200.yaml\njoints_deg: [0, 0, 0, "
+                                       "0, 0, 0]\ntiming: {slowdown: -2}\n");
   WriteText(dir / "inherits.yaml", "extends: bad_base.yaml\nseed: 3\n");
-  EXPECT_EQ(ErrorOf(dir / "inherits.yaml"), dir / "bad_base.yaml" + ":5: timing.slowdown: expected > 0, got -2");
+  EXPECT_EQ(ErrorOf(dir / "inherits.yaml"),
+            dir / "bad_base.yaml" + ":5: timing.slowdown: expected > 0, got -2");
   // --set values: wrong type, out of range, malformed.
-  EXPECT_EQ(ErrorOf(base, {"timing.slowdown=fast"}), "--set timing.slowdown=fast: timing.slowdown: expected a number, got 'fast'");
-  EXPECT_EQ(ErrorOf(base, {"timing.mode=sometimes"}),
-            "--set timing.mode=sometimes: timing.mode: expected lockstep or realtime, got 'sometimes'");
+  EXPECT_EQ(ErrorOf(base, {"timing.slowdown=fast"}),
+            "--set timing.slowdown=fast: timing.slowdown: expected a number, got 'fast'");
+  EXPECT_EQ(
+      ErrorOf(base, {"timing.mode=sometimes"}),
+      "--set timing.mode=sometimes: timing.mode: expected lockstep or realtime, got 'sometimes'");
   EXPECT_EQ(ErrorOf(base, {"seed"}), "--set seed: expected key=value");
-  EXPECT_EQ(ErrorOf(base, {"joints_deg.9=1"}), "--set joints_deg.9=1: index 9 is past the end of the list (6 items)");
-  EXPECT_EQ(ErrorOf(base, {"scoring.joints=[0]"}), "--set scoring.joints=[0]: scoring.joints: expected an integer in [1, 6], got 0");
+  EXPECT_EQ(ErrorOf(base, {"joints_deg.9=1"}),
+            "--set joints_deg.9=1: index 9 is past the end of the list (6 items)");
+  EXPECT_EQ(ErrorOf(base, {"scoring.joints=[0]"}),
+            "--set scoring.joints=[0]: scoring.joints: expected an integer in [1, 6], got 0");
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
-// Scoring records against ground truth (harness/pipeline/scoring.hpp), on its own: RMS and maximum per
-// joint, the TCP error against the geometry of a rotation about the base axis, frame counts,
+// Scoring records against ground truth (harness/pipeline/scoring.hpp), on its own: RMS and maximum
+// per joint, the TCP error against the geometry of a rotation about the base axis, frame counts,
 // lost events, records without truth, percentiles.
 #include "harness/outputs/cramer_rao_outputs.hpp"
 #include "harness/scenario/robot_args.hpp"
@@ -39,7 +39,8 @@ FrameRecord Record(double t, double e1_deg, double e2_deg, bool truth = true) {
 
 TEST(Scoring, JointAndTcpErrorsMatchTheirDefinitions) {
   const RobotModel robot = LoadRobotWithTool(BundledRobotPath(), "", false);
-  std::vector<FrameRecord> records = {Record(0, 1, 0), Record(1, -1, 2), Record(2, 1, 0), Record(3, -1, 0)};
+  std::vector<FrameRecord> records = {Record(0, 1, 0), Record(1, -1, 2), Record(2, 1, 0),
+                                      Record(3, -1, 0)};
   const RunSummary s = ScoreRecords(records, robot, {0, 1});
   EXPECT_EQ(s.frames, 4);
   EXPECT_EQ(s.frames_scored, 4);
@@ -49,12 +50,14 @@ TEST(Scoring, JointAndTcpErrorsMatchTheirDefinitions) {
   EXPECT_NEAR(s.joint_max_deg[1], 2.0, 1e-12);
   EXPECT_EQ(s.joint_rms_deg[2], 0.0);
   EXPECT_NEAR(s.joint_rms_deg_mean, 1.0, 1e-12);
-  // Joint 1 turns the TCP (374 mm from the base axis at home) about z: a chord of 2 r sin(1 deg / 2).
+  // Joint 1 turns the TCP (374 mm from the base axis at home) about z: a chord of 2 r sin(1 deg /
+  // 2).
   const double chord = 2 * 374.0 * std::sin(0.5 * kRad);
   EXPECT_NEAR(s.tcp_err_mm[0], chord, 1e-6);
   EXPECT_NEAR(s.tcp_err_mm[3], chord, 1e-6);
   EXPECT_GT(s.tcp_err_mm[1], chord);  // joint 2 off too
-  EXPECT_NEAR(s.tcp_rms_mm, std::sqrt((3 * chord * chord + s.tcp_err_mm[1] * s.tcp_err_mm[1]) / 4), 1e-9);
+  EXPECT_NEAR(s.tcp_rms_mm, std::sqrt((3 * chord * chord + s.tcp_err_mm[1] * s.tcp_err_mm[1]) / 4),
+              1e-9);
   EXPECT_NEAR(s.tcp_max_mm, s.tcp_err_mm[1], 1e-12);
   EXPECT_NEAR(s.tracker_ms_median, 25, 1e-12);  // 10, 20, 30, 40
   EXPECT_NEAR(s.tracker_ms_p95, 38.5, 1e-12);
@@ -102,7 +105,8 @@ TEST(Scoring, Percentile) {
       Percentile({1, 2}, bad);
       FAIL() << bad;
     } catch (const std::invalid_argument& e) {
-      EXPECT_EQ(std::string(e.what()).rfind("Percentile: expected p in [0, 1], got ", 0), 0u) << e.what();
+      EXPECT_EQ(std::string(e.what()).rfind("Percentile: expected p in [0, 1], got ", 0), 0u)
+          << e.what();
     }
   }
 }
@@ -116,9 +120,11 @@ TEST(Scoring, PercentileMatchesASortedArrayOracle) {
     for (double& x : v) x = trial % 4 == 0 ? std::round(u(rng) / 10) : u(rng);  // ties too
     std::vector<double> sorted = v;
     std::sort(sorted.begin(), sorted.end());
-    for (double p : {0.0, 0.05, 0.25, 0.5, 0.9, 0.95, 0.999, 1.0, std::uniform_real_distribution<double>(0, 1)(rng)}) {
+    for (double p : {0.0, 0.05, 0.25, 0.5, 0.9, 0.95, 0.999, 1.0,
+                     std::uniform_real_distribution<double>(0, 1)(rng)}) {
       const double rank = p * (sorted.size() - 1);
-      const size_t lo = static_cast<size_t>(std::floor(rank)), hi = static_cast<size_t>(std::ceil(rank));
+      const size_t lo = static_cast<size_t>(std::floor(rank)),
+                   hi = static_cast<size_t>(std::ceil(rank));
       const double want = sorted[lo] + (rank - lo) * (sorted[hi] - sorted[lo]);
       EXPECT_NEAR(Percentile(v, p), want, 1e-12) << "n " << v.size() << " p " << p;
       EXPECT_GE(Percentile(v, p), sorted.front());
@@ -158,7 +164,8 @@ TEST(Scoring, TcpErrorIsTheChordOfARotationAboutTheBaseAxis) {
   // Joint 1 turns the TCP about the base's z axis at radius r: the error of an angle a is the
   // chord 2 r sin(a / 2), for small and large a (the radius from FK at home).
   const RobotModel robot = LoadRobotWithTool(BundledRobotPath(), "", false);
-  const Eigen::Vector3d tcp_home = ForwardKinematics(robot, Eigen::VectorXd::Zero(6))[TcpLink(robot)].translation();
+  const Eigen::Vector3d tcp_home =
+      ForwardKinematics(robot, Eigen::VectorXd::Zero(6))[TcpLink(robot)].translation();
   const double radius_mm = tcp_home.head(2).norm() * 1e3;
   ASSERT_NEAR(radius_mm, 374.0, 1.0);
   std::vector<FrameRecord> r;
@@ -204,7 +211,8 @@ TEST(Scoring, ConfidentlyWrongAndTheStdCalibration) {
   EXPECT_NEAR(s.joint_std_z_rms[0], std::sqrt((36 + 2.25 + 4) / 3), 1e-9);
   EXPECT_NEAR(s.joint_std_z_rms[1], 0.0, 1e-12);  // no error
   // No std (a tracker that gives none): not judged.
-  for (auto& f : r) f.q_std = Eigen::VectorXd::Constant(6, std::numeric_limits<double>::quiet_NaN());
+  for (auto& f : r)
+    f.q_std = Eigen::VectorXd::Constant(6, std::numeric_limits<double>::quiet_NaN());
   EXPECT_TRUE(std::isnan(ScoreRecords(r, robot, {0, 1}).joint_std_z_rms[0]));
 }
 
@@ -250,7 +258,8 @@ TEST(Scoring, TheBoundsMedianAndRmsOverTheRunAndTheirRatios) {
   // The bound over the returned pixels: null unless every sampled set has it; its RMS when they do.
   EXPECT_TRUE(b["returned_rms_deg"][0].is_null());
   std::vector<BoundSample> returned = bounds;
-  for (size_t i = 0; i < returned.size(); ++i) returned[i].sigma_returned = Eigen::Vector2d((i + 1) * kRad, inf);
+  for (size_t i = 0; i < returned.size(); ++i)
+    returned[i].sigma_returned = Eigen::Vector2d((i + 1) * kRad, inf);
   const nlohmann::ordered_json r = BoundSummary(returned, sum, {0, 1});
   EXPECT_NEAR(r["returned_rms_deg"][0].get<double>(), 2.160247, 1e-6);  // sqrt((1 + 4 + 9) / 3)
   EXPECT_TRUE(r["returned_rms_deg"][1].is_null());
@@ -260,7 +269,8 @@ TEST(Scoring, TheBoundsMedianAndRmsOverTheRunAndTheirRatios) {
 
 TEST(Scoring, TheBoundCsvHasOneRowPerSampledFrameSetWithTheErrorThere) {
   const RobotModel robot = LoadRobotWithTool(BundledRobotPath(), "", false);
-  std::vector<FrameRecord> records = {Record(0, 1, 0), Record(1, -1, 2), Record(2, 1, 0), Record(3, -1, 0)};
+  std::vector<FrameRecord> records = {Record(0, 1, 0), Record(1, -1, 2), Record(2, 1, 0),
+                                      Record(3, -1, 0)};
   for (size_t i = 0; i < records.size(); ++i) records[i].index = static_cast<long>(i);
   const RunSummary s = ScoreRecords(records, robot, {0, 1});
   Eigen::VectorXd b = Eigen::VectorXd::Constant(6, 0.5 * kRad);
@@ -273,14 +283,19 @@ TEST(Scoring, TheBoundCsvHasOneRowPerSampledFrameSetWithTheErrorThere) {
   std::ifstream f(path);
   std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
   EXPECT_EQ(text,
-            "t,frame,pixels,bound_1,bound_2,bound_3,bound_4,bound_5,bound_6,err_1,err_2,err_3,err_4,err_5,err_6,"
-            "returned_pixels,returned_bound_1,returned_bound_2,returned_bound_3,returned_bound_4,returned_bound_5,returned_bound_6\n"
-            "1.000000,1,5000,0.500000,0.500000,0.500000,0.500000,0.500000,inf,-1.000000,2.000000,0.000000,0.000000,0.000000,0.000000,"
+            "t,frame,pixels,bound_1,bound_2,bound_3,bound_4,bound_5,bound_6,err_1,err_2,err_3,err_"
+            "4,err_5,err_6,"
+            "returned_pixels,returned_bound_1,returned_bound_2,returned_bound_3,returned_bound_4,"
+            "returned_bound_5,returned_bound_6\n"
+            "1.000000,1,5000,0.500000,0.500000,0.500000,0.500000,0.500000,inf,-1.000000,2.000000,0."
+            "000000,0.000000,0.000000,0.000000,"
             "4000,1.000000,1.000000,1.000000,1.000000,inf,inf\n"
-            "3.000000,3,6000,0.500000,0.500000,0.500000,0.500000,0.500000,inf,-1.000000,0.000000,0.000000,0.000000,0.000000,0.000000,"
+            "3.000000,3,6000,0.500000,0.500000,0.500000,0.500000,0.500000,inf,-1.000000,0.000000,0."
+            "000000,0.000000,0.000000,0.000000,"
             ",,,,,,\n");
   std::remove(path.c_str());
-  EXPECT_THROW(WriteBoundCsv("/nonexistent-dir/x.csv", {{1, 1, b, {}, 0}}, records, s), std::runtime_error);
+  EXPECT_THROW(WriteBoundCsv("/nonexistent-dir/x.csv", {{1, 1, b, {}, 0}}, records, s),
+               std::runtime_error);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // Simulated cameras in threads of their own (as the simulated OpenNI2 device serves them, one
-// stream thread per camera; as `run` captures a frame set's cameras, harness/pipeline/parallel_capture.hpp):
-// each gives exactly the frames it gives alone.
+// stream thread per camera; as `run` captures a frame set's cameras,
+// harness/pipeline/parallel_capture.hpp): each gives exactly the frames it gives alone.
 #include "harness/pipeline/parallel_capture.hpp"
 #include "harness/pipeline/sim_frame_source.hpp"
 #include "test_util.hpp"
@@ -21,7 +21,8 @@ std::vector<tracker::DepthFrame> FramesOf(const Scenario& s, int camera) {
   return frames;
 }
 
-long PixelsThatDiffer(const std::vector<tracker::DepthFrame>& a, const std::vector<tracker::DepthFrame>& b) {
+long PixelsThatDiffer(const std::vector<tracker::DepthFrame>& a,
+                      const std::vector<tracker::DepthFrame>& b) {
   if (a.size() != b.size()) return -1;
   long differ = 0;
   for (size_t k = 0; k < a.size(); ++k) {
@@ -50,7 +51,6 @@ TEST(SimThreads, CamerasRenderedInParallelThreadsGiveTheFramesTheyGiveAlone) {
   }
 }
 
-
 TEST(SimThreads, AFrameSetsCamerasCapturedOnTwoThreadsAreTheOneThreadFrames) {
   const Scenario s = LoadScenario(test::PaperScenario(), {"duration_s=0.1"});
   auto sets = [&](int threads) {
@@ -59,7 +59,8 @@ TEST(SimThreads, AFrameSetsCamerasCapturedOnTwoThreadsAreTheOneThreadFrames) {
     std::vector<tracker::DepthFrame> frames[2];
     while (auto set = sim.Next()) {
       EXPECT_EQ(set->frames.size(), 2u);
-      for (size_t c = 0; c < set->frames.size() && c < 2; ++c) frames[c].push_back(std::move(set->frames[c]));
+      for (size_t c = 0; c < set->frames.size() && c < 2; ++c)
+        frames[c].push_back(std::move(set->frames[c]));
     }
     return std::make_pair(frames[0], frames[1]);
   };
@@ -88,9 +89,7 @@ TEST(ParallelCapture, RunsEveryJobOnceOnItsThreadAndRethrowsTheFirstFailure) {
     try {
       capture.Run(jobs);
       ADD_FAILURE() << "no exception";
-    } catch (const std::runtime_error& e) {
-      EXPECT_STREQ(e.what(), "job 1");
-    }
+    } catch (const std::runtime_error& e) { EXPECT_STREQ(e.what(), "job 1"); }
     for (int i = 0; i < 5; ++i) EXPECT_EQ(ran[i].load(), 1) << "job " << i;
     EXPECT_EQ(on[0], std::this_thread::get_id());  // thread 0 is the caller
     EXPECT_EQ(on[2], on[0]);

@@ -40,13 +40,16 @@ double ResidentMbNow() {
 }
 
 double Mean(const std::vector<int>& v, size_t from, size_t to) {
-  return std::accumulate(v.begin() + static_cast<long>(from), v.begin() + static_cast<long>(to), 0.0) / static_cast<double>(to - from);
+  return std::accumulate(v.begin() + static_cast<long>(from), v.begin() + static_cast<long>(to),
+                         0.0) /
+         static_cast<double>(to - from);
 }
 
 TEST(Soak, MemoryAndWorkPerFrameDoNotGrowWithRunLength) {
   constexpr long kN = 50;  // warm-up; then 3N more frames (R200 preset: 60 Hz)
-  const harness::Scenario s = harness::LoadScenario(test::SourceDir() + "/scenarios/paper_2xr200_static.yaml",
-                                                    {"sensor.preset=ideal", "duration_s=" + std::to_string((4 * kN - 1) / 60.0)});
+  const harness::Scenario s = harness::LoadScenario(
+      test::SourceDir() + "/scenarios/paper_2xr200_static.yaml",
+      {"sensor.preset=ideal", "duration_s=" + std::to_string((4 * kN - 1) / 60.0)});
   harness::SimFrameSource source(s);
   ASSERT_EQ(source.frames(), 4 * kN);
   std::unique_ptr<tracker::Tracker> tracker = tracker::MakeTracker(s.robot, s.tracker.config);
@@ -55,7 +58,8 @@ TEST(Soak, MemoryAndWorkPerFrameDoNotGrowWithRunLength) {
   std::vector<double> rss_mb;
   std::vector<int> iterations, points;
   harness::LoopOptions loop;
-  loop.on_record = [&](const harness::FrameRecord& r, const tracker::FrameSet*, const tracker::TrackResult*) {
+  loop.on_record = [&](const harness::FrameRecord& r, const tracker::FrameSet*,
+                       const tracker::TrackResult*) {
     rss_mb.push_back(ResidentMbNow());
     iterations.push_back(r.iterations);
     points.push_back(r.points);
@@ -64,8 +68,8 @@ TEST(Soak, MemoryAndWorkPerFrameDoNotGrowWithRunLength) {
   ASSERT_TRUE(result.error.empty()) << result.error;
   ASSERT_EQ(rss_mb.size(), static_cast<size_t>(4 * kN));
   const double growth_kb_per_frame = (rss_mb.back() - rss_mb[kN - 1]) * 1024.0 / (3 * kN);
-  EXPECT_LT(growth_kb_per_frame, 4.0) << "RSS " << rss_mb[kN - 1] << " MB at frame " << kN - 1 << ", " << rss_mb.back()
-                                      << " MB at frame " << 4 * kN - 1;
+  EXPECT_LT(growth_kb_per_frame, 4.0) << "RSS " << rss_mb[kN - 1] << " MB at frame " << kN - 1
+                                      << ", " << rss_mb.back() << " MB at frame " << 4 * kN - 1;
   // The same scene every frame: the same points; iterations late no more than early.
   EXPECT_GT(points[kN], 1000);
   EXPECT_EQ(points.back(), points[kN]);
@@ -73,7 +77,8 @@ TEST(Soak, MemoryAndWorkPerFrameDoNotGrowWithRunLength) {
 }
 
 TEST(Soak, TheSoakScenarioIsHalfAnHourOfRealtimeOnALoopingTrajectory) {
-  const harness::Scenario s = harness::LoadScenario(test::SourceDir() + "/scenarios/soak_30min.yaml");
+  const harness::Scenario s =
+      harness::LoadScenario(test::SourceDir() + "/scenarios/soak_30min.yaml");
   EXPECT_EQ(s.duration_s, 1800.0);
   EXPECT_TRUE(s.timing.realtime);
   EXPECT_EQ(harness::SimFrameSource::FrameCount(s), 54001);  // 30 Hz
@@ -81,15 +86,17 @@ TEST(Soak, TheSoakScenarioIsHalfAnHourOfRealtimeOnALoopingTrajectory) {
 
 TEST(Soak, ResourcesCsvSamplesEverySecondAndTheSummaryKeysAreMeasuredOnlyInRealtime) {
   test::TempDir dir;
-  const harness::Scenario s = harness::LoadScenario(test::SourceDir() + "/scenarios/paper_2xr200_static.yaml",
-                                                    {"sensor.preset=ideal", "duration_s=1.5"});
+  const harness::Scenario s =
+      harness::LoadScenario(test::SourceDir() + "/scenarios/paper_2xr200_static.yaml",
+                            {"sensor.preset=ideal", "duration_s=1.5"});
   harness::RunOptions options;
   options.overlays = 0;
   harness::RunScenario(s, dir.path().string(), options);
   const auto rows = test::ReadCsv(dir / "resources.csv");
   ASSERT_EQ(rows.size(), 4u);  // header; records 1, 60 (t = 0.983 s) and the last (91, t = 1.5 s)
-  EXPECT_EQ(rows[0], (std::vector<std::string>{"t", "frame", "rss_mb", "wall_ms_per_frame", "tracker_ms_mean",
-                                               "iterations_mean", "points_mean"}));
+  EXPECT_EQ(rows[0],
+            (std::vector<std::string>{"t", "frame", "rss_mb", "wall_ms_per_frame",
+                                      "tracker_ms_mean", "iterations_mean", "points_mean"}));
   EXPECT_EQ(rows[1][0], "0.000");
   EXPECT_EQ(rows[2][0], "0.983");
   EXPECT_EQ(rows[2][1], "59");

@@ -19,7 +19,9 @@
 
 int main(int argc, char** argv) {
   if (argc < 3 || std::string(argv[1]) != "run") {
-    std::fprintf(stderr, "usage: armsight-stub-run run SCENARIO --out DIR [--set key=value ...] [--quiet]\n");
+    std::fprintf(
+        stderr,
+        "usage: armsight-stub-run run SCENARIO --out DIR [--set key=value ...] [--quiet]\n");
     return 1;
   }
   std::string out;
@@ -56,14 +58,16 @@ int main(int argc, char** argv) {
   for (const auto& [k, v] : sets) {
     if (k.rfind("stub.", 0) == 0) continue;
     for (char c : k + "=" + v + "\n") h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
-    if (k.size() >= 16 && k.compare(k.size() - 16, 16, "peak_speed_deg_s") == 0) speed = std::atof(v.c_str());
+    if (k.size() >= 16 && k.compare(k.size() - 16, 16, "peak_speed_deg_s") == 0)
+      speed = std::atof(v.c_str());
   }
   std::mt19937_64 rng(h);
   std::uniform_real_distribution<double> u(0.0, 0.1);
   std::filesystem::create_directories(out);
   std::ofstream f(out + "/summary.json");
   char buf[256];
-  f << "{\"frames\": 100, \"frames_tracked\": " << 100 - static_cast<int>(h % 3) << ", \"frames_dropped\": " << h % 3;
+  f << "{\"frames\": 100, \"frames_tracked\": " << 100 - static_cast<int>(h % 3)
+    << ", \"frames_dropped\": " << h % 3;
   f << ", \"joint_rms_deg\": [";
   for (int j = 0; j < 6; ++j) {
     std::snprintf(buf, sizeof(buf), "%s%.6f", j ? ", " : "", 0.2 + 0.01 * speed + u(rng));
@@ -75,7 +79,8 @@ int main(int argc, char** argv) {
     f << buf;
   }
   std::snprintf(buf, sizeof(buf),
-                "], \"tcp_rms_mm\": %.6f, \"tcp_max_mm\": %.6f, \"tracker_ms_median\": %.6f, \"tracker_ms_p95\": %.6f, "
+                "], \"tcp_rms_mm\": %.6f, \"tcp_max_mm\": %.6f, \"tracker_ms_median\": %.6f, "
+                "\"tracker_ms_p95\": %.6f, "
                 "\"lost_events\": 0, \"mode\": \"stub\"}\n",
                 1.0 + 0.05 * speed + u(rng), 3.0 + u(rng), 10 + u(rng), 12 + u(rng));
   f << buf;

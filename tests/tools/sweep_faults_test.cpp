@@ -54,7 +54,8 @@ void ExpectWholeRowsOnce(const std::string& csv) {
   EXPECT_EQ(text.back(), '\n');
   const auto t = harness::ReadCsv(csv);  // throws on a partial or corrupt row
   std::set<std::string> ids;
-  for (size_t r = 0; r < t.rows.size(); ++r) EXPECT_TRUE(ids.insert(t.Cell(r, "id")).second) << t.Cell(r, "id");
+  for (size_t r = 0; r < t.rows.size(); ++r)
+    EXPECT_TRUE(ids.insert(t.Cell(r, "id")).second) << t.Cell(r, "id");
 }
 
 TEST(SweepFaults, ChildrenKilledAtRandomAreFailedRowsOnceAndResumeRedoesNothing) {
@@ -125,12 +126,16 @@ TEST(SweepFaults, AFullDiskStopsTheSweepWithWholeRowsAndResumeFinishes) {
   test::TempDir dir;
   const std::string sweep = WriteSweep(dir);
   harness::RunSweep(harness::LoadSweep(sweep), Options(dir / "ref"));
-  // A file size limit (RLIMIT_FSIZE, no root needed) as a disk that fills: sweep.csv cannot grow past 1500 bytes.
-  const std::string cmd = test::Armsight() + " sweep " + sweep + " --runner " + Stub() + " --jobs 2 --out " + dir / "d";
+  // A file size limit (RLIMIT_FSIZE, no root needed) as a disk that fills: sweep.csv cannot grow
+  // past 1500 bytes.
+  const std::string cmd =
+      test::Armsight() + " sweep " + sweep + " --runner " + Stub() + " --jobs 2 --out " + dir / "d";
   auto r = test::RunCommand("prlimit --fsize=1500 " + cmd);
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_EQ(WithoutProgress(r.err), "armsight sweep: error: cannot append a row to " + dir / "d/sweep.csv" +
-                       ": File too large (the sweep stopped; sweep.csv holds every finished run: free space and --resume)\n");
+  EXPECT_EQ(WithoutProgress(r.err), "armsight sweep: error: cannot append a row to " +
+                                        dir / "d/sweep.csv" +
+                                        ": File too large (the sweep stopped; sweep.csv holds "
+                                        "every finished run: free space and --resume)\n");
   ExpectWholeRowsOnce(dir / "d/sweep.csv");
   const int rows = DataRows(dir / "d/sweep.csv");
   EXPECT_GE(rows, 1);
@@ -138,7 +143,8 @@ TEST(SweepFaults, AFullDiskStopsTheSweepWithWholeRowsAndResumeFinishes) {
   EXPECT_LE(fs::file_size(dir / "d/sweep.csv"), 1500u);
   r = test::RunCommand(cmd + " --resume");
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("(" + std::to_string(12 - rows) + " ok, 0 failed, " + std::to_string(rows) + " already done)"),
+  EXPECT_NE(r.out.find("(" + std::to_string(12 - rows) + " ok, 0 failed, " + std::to_string(rows) +
+                       " already done)"),
             std::string::npos)
       << r.out;
   EXPECT_EQ(test::ReadText(dir / "d/sweep.csv"), test::ReadText(dir / "ref/sweep.csv"));
@@ -168,7 +174,8 @@ TEST(SweepFaults, AWholeTableRewriteThatFailsLeavesTheOldTable) {
   ::close(fds[1]);
   std::string msg;
   char buf[512];
-  for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) > 0;) msg.append(buf, static_cast<size_t>(n));
+  for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) > 0;)
+    msg.append(buf, static_cast<size_t>(n));
   ::close(fds[0]);
   ::waitpid(pid, nullptr, 0);
   EXPECT_EQ(msg, "cannot write " + csv + ": File too large (it is left as it was)");
@@ -189,7 +196,8 @@ TEST(SweepFaults, ACutLastLineIsDroppedAndSaidAndACorruptRowIsAnErrorNamingItsLi
   o.resume = true;
   const auto r = harness::RunSweep(spec, o);
   EXPECT_EQ(r.notes, (std::vector<std::string>{dir / "c/sweep.csv" +
-                                               ":13: a cut-short last line was dropped (a sweep killed while writing it?); its run is redone"}));
+                                               ":13: a cut-short last line was dropped (a sweep "
+                                               "killed while writing it?); its run is redone"}));
   EXPECT_EQ(r.skipped, 11);
   EXPECT_EQ(r.ok, 1);
   EXPECT_EQ(test::ReadText(dir / "c/sweep.csv"), reference);
@@ -201,7 +209,8 @@ TEST(SweepFaults, ACutLastLineIsDroppedAndSaidAndACorruptRowIsAnErrorNamingItsLi
   test::WriteText(dir / "c/sweep.csv", corrupt);
   const int cells = static_cast<int>(harness::ReadCsv(dir / "ref/sweep.csv").header.size());
   EXPECT_EQ(ErrorOf([&] { harness::RunSweep(spec, o); }),
-            dir / "c/sweep.csv" + ":5: expected " + std::to_string(cells) + " cells, got " + std::to_string(cells - 1));
+            dir / "c/sweep.csv" + ":5: expected " + std::to_string(cells) + " cells, got " +
+                std::to_string(cells - 1));
   EXPECT_EQ(test::ReadText(dir / "c/sweep.csv"), corrupt);
 }
 

@@ -29,10 +29,12 @@ int DataRows(const std::string& csv) {
 TEST(SweepRealRuns, KillNineThenResumeGivesTheUninterruptedRows) {
   test::TempDir dir;
   const std::string sweep = dir / "tiny.yaml";
-  test::WriteText(sweep, "name: tiny\nbase: " + test::SourceDir() + "/scenarios/paper_2xr200.yaml\n"
-                         "set: {duration_s: 0.05, timing.mode: lockstep}\n"
-                         "axes:\n  - {name: tracker, key: tracker.method, values: [articulated]}\n"
-                         "repetitions: 4\n");
+  test::WriteText(sweep,
+                  "name: tiny\nbase: " + test::SourceDir() +
+                      "/scenarios/paper_2xr200.yaml\n"
+                      "set: {duration_s: 0.05, timing.mode: lockstep}\n"
+                      "axes:\n  - {name: tracker, key: tracker.method, values: [articulated]}\n"
+                      "repetitions: 4\n");
   const std::string exe = test::Armsight();
   auto sweep_cmd = [&](const std::string& out, bool resume) {
     return exe + " sweep " + sweep + " --out " + out + " --jobs 1" + (resume ? " --resume" : "");
@@ -46,11 +48,13 @@ TEST(SweepRealRuns, KillNineThenResumeGivesTheUninterruptedRows) {
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
-    ::execl(exe.c_str(), exe.c_str(), "sweep", sweep.c_str(), "--out", out.c_str(), "--jobs", "1", static_cast<char*>(nullptr));
+    ::execl(exe.c_str(), exe.c_str(), "sweep", sweep.c_str(), "--out", out.c_str(), "--jobs", "1",
+            static_cast<char*>(nullptr));
     ::_exit(127);
   }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (DataRows(csv) < 1 && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  while (DataRows(csv) < 1 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   ::kill(pid, SIGKILL);
   int status = 0;
   ::waitpid(pid, &status, 0);
@@ -62,7 +66,8 @@ TEST(SweepRealRuns, KillNineThenResumeGivesTheUninterruptedRows) {
   EXPECT_EQ(partial.back(), '\n');  // whole rows only
   const auto resumed = test::RunCommand(sweep_cmd(out, true));
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-  EXPECT_NE(resumed.out.find(std::to_string(rows) + " already done"), std::string::npos) << resumed.out;
+  EXPECT_NE(resumed.out.find(std::to_string(rows) + " already done"), std::string::npos)
+      << resumed.out;
   EXPECT_EQ(test::ReadText(csv), reference);
 }
 

@@ -29,7 +29,6 @@ namespace fs = std::filesystem;
 
 using namespace sweep_test;
 
-
 using test::ErrorOf;
 
 TEST(SweepGrid, OrderIdsNamedValuesAndSeeds) {
@@ -42,9 +41,10 @@ TEST(SweepGrid, OrderIdsNamedValuesAndSeeds) {
   ASSERT_EQ(grid.size(), 12u);  // 3 speeds x 2 sensors x 2 seeds
   std::vector<std::string> ids;
   for (const auto& r : grid) ids.push_back(r.id);
-  EXPECT_EQ(ids, (std::vector<std::string>{"000-0-sl-s7", "001-0-sl-s8", "002-0-tof-s7", "003-0-tof-s8", "004-5-sl-s7",
-                                           "005-5-sl-s8", "006-5-tof-s7", "007-5-tof-s8", "008-30-sl-s7", "009-30-sl-s8",
-                                           "010-30-tof-s7", "011-30-tof-s8"}));
+  EXPECT_EQ(ids, (std::vector<std::string>{"000-0-sl-s7", "001-0-sl-s8", "002-0-tof-s7",
+                                           "003-0-tof-s8", "004-5-sl-s7", "005-5-sl-s8",
+                                           "006-5-tof-s7", "007-5-tof-s8", "008-30-sl-s7",
+                                           "009-30-sl-s8", "010-30-tof-s7", "011-30-tof-s8"}));
   EXPECT_EQ(grid[7].axis_values, (std::vector<std::string>{"5", "tof"}));
   EXPECT_EQ(grid[7].seed, 8);
   const harness::SetList expected = {{"timing.mode", "lockstep"},
@@ -87,21 +87,29 @@ TEST(SweepErrors, ExactMessages) {
   test::WriteText(dir / "typo.yaml", "name: t\nbase: base.yaml\naxis: []\n");
   EXPECT_EQ(ErrorOf([&] { harness::LoadSweep(dir / "typo.yaml"); }),
             dir / "typo.yaml" +
-                ":3: axis: unknown key (did you mean 'axes'?); valid keys: name, base, repetitions, base_seed, set, axes, curves, regression");
+                ":3: axis: unknown key (did you mean 'axes'?); valid keys: name, base, "
+                "repetitions, base_seed, set, axes, curves, regression");
   test::WriteText(dir / "nobase.yaml", "name: t\nbase: nope.yaml\n");
   EXPECT_EQ(ErrorOf([&] { harness::LoadSweep(dir / "nobase.yaml"); }),
             dir / "nobase.yaml" + ":2: base: scenario not found: " + dir / "nope.yaml");
-  test::WriteText(dir / "nokey.yaml", "base: base.yaml\naxes:\n  - name: speed\n    values: [1, 2]\n");
+  test::WriteText(dir / "nokey.yaml",
+                  "base: base.yaml\naxes:\n  - name: speed\n    values: [1, 2]\n");
   EXPECT_EQ(ErrorOf([&] { harness::LoadSweep(dir / "nokey.yaml"); }),
             dir / "nokey.yaml" +
-                ":3: axes[0]: missing key 'key' (the run key a list of values sets; or give named values as a map)");
-  test::WriteText(dir / "curve.yaml", "base: base.yaml\naxes:\n  - {name: speed, key: s, values: [1]}\n"
-                                      "curves:\n  - {x: sped, y: tcp_rms_mm}\n");
+                ":3: axes[0]: missing key 'key' (the run key a list of values sets; or give named "
+                "values as a map)");
+  test::WriteText(dir / "curve.yaml",
+                  "base: base.yaml\naxes:\n  - {name: speed, key: s, values: [1]}\n"
+                  "curves:\n  - {x: sped, y: tcp_rms_mm}\n");
   EXPECT_EQ(ErrorOf([&] { harness::LoadSweep(dir / "curve.yaml"); }),
-            dir / "curve.yaml" + ":5: curves[0].x: unknown axis 'sped' (did you mean 'speed'?); valid axes: speed");
-  EXPECT_EQ(ErrorOf([] { harness::ParseShard("3/2"); }), "--shard: expected I/N with 1 <= I <= N (e.g. 3/16), got '3/2'");
-  EXPECT_EQ(ErrorOf([] { harness::ParseShard("0/2"); }), "--shard: expected I/N with 1 <= I <= N (e.g. 3/16), got '0/2'");
-  EXPECT_EQ(ErrorOf([] { harness::ParseShard("1-2"); }), "--shard: expected I/N with 1 <= I <= N (e.g. 3/16), got '1-2'");
+            dir / "curve.yaml" +
+                ":5: curves[0].x: unknown axis 'sped' (did you mean 'speed'?); valid axes: speed");
+  EXPECT_EQ(ErrorOf([] { harness::ParseShard("3/2"); }),
+            "--shard: expected I/N with 1 <= I <= N (e.g. 3/16), got '3/2'");
+  EXPECT_EQ(ErrorOf([] { harness::ParseShard("0/2"); }),
+            "--shard: expected I/N with 1 <= I <= N (e.g. 3/16), got '0/2'");
+  EXPECT_EQ(ErrorOf([] { harness::ParseShard("1-2"); }),
+            "--shard: expected I/N with 1 <= I <= N (e.g. 3/16), got '1-2'");
 }
 
 TEST(SweepRun, JobsGiveTheExpectedRowsInGridOrder) {
@@ -116,8 +124,10 @@ TEST(SweepRun, JobsGiveTheExpectedRowsInGridOrder) {
   std::string header;
   for (const auto& h : t.header) header += h + ",";
   EXPECT_EQ(header,
-            "id,speed,sensor,seed,frames,frames_tracked,frames_dropped,joint_rms_deg_1,joint_rms_deg_2,joint_rms_deg_3,"
-            "joint_rms_deg_4,joint_rms_deg_5,joint_rms_deg_6,joint_rms_deg_mean,joint_max_deg_1,joint_max_deg_2,"
+            "id,speed,sensor,seed,frames,frames_tracked,frames_dropped,joint_rms_deg_1,joint_rms_"
+            "deg_2,joint_rms_deg_3,"
+            "joint_rms_deg_4,joint_rms_deg_5,joint_rms_deg_6,joint_rms_deg_mean,joint_max_deg_1,"
+            "joint_max_deg_2,"
             "joint_max_deg_3,joint_max_deg_4,joint_max_deg_5,joint_max_deg_6,tcp_rms_mm,tcp_max_mm,"
             "tracker_ms_median,tracker_ms_p95,lost_events,status,");
   const auto grid = harness::ExpandGrid(spec);
@@ -138,7 +148,8 @@ TEST(SweepRun, JobsGiveTheExpectedRowsInGridOrder) {
       sum += v;
     }
     EXPECT_NEAR(harness::CellNumber(t.Cell(i, "joint_rms_deg_mean")), sum / 6, 1e-6);
-    EXPECT_NE(test::ReadText(dir / ("a/runs/" + grid[i].id + "/log.txt")).find("stub run: wrote"), std::string::npos);
+    EXPECT_NE(test::ReadText(dir / ("a/runs/" + grid[i].id + "/log.txt")).find("stub run: wrote"),
+              std::string::npos);
   }
   // One job at a time: the same bytes.
   harness::RunSweep(spec, Options(dir / "b", 1));
@@ -151,7 +162,9 @@ TEST(SweepRun, ExistingCsvNeedsResumeAndResumeSkipsDoneRuns) {
   harness::RunSweep(spec, Options(dir / "a"));
   const std::string before = test::ReadText(dir / "a/sweep.csv");
   EXPECT_EQ(ErrorOf([&] { harness::RunSweep(spec, Options(dir / "a")); }),
-            "--out '" + dir / "a" + "' is not empty (it holds 25 files); pass --resume to continue the sweep in it, or --force to replace it");
+            "--out '" + dir / "a" +
+                "' is not empty (it holds 25 files); pass --resume to continue the sweep in it, or "
+                "--force to replace it");
   auto o = Options(dir / "a");
   o.resume = true;
   const auto r = harness::RunSweep(spec, o);
@@ -161,9 +174,10 @@ TEST(SweepRun, ExistingCsvNeedsResumeAndResumeSkipsDoneRuns) {
   // A sweep.csv of another sweep is refused.
   test::WriteText(dir / "c/sweep.csv", "id,speed,seed,status\n");
   o.out_dir = dir / "c";
-  EXPECT_EQ(ErrorOf([&] { harness::RunSweep(spec, o); }),
-            dir / "c/sweep.csv" + ": not a sweep.csv of " + dir / "sweep.yaml" +
-                " (expected the columns id,speed,sensor,seed,...,status; was the sweep file changed?)");
+  EXPECT_EQ(
+      ErrorOf([&] { harness::RunSweep(spec, o); }),
+      dir / "c/sweep.csv" + ": not a sweep.csv of " + dir / "sweep.yaml" +
+          " (expected the columns id,speed,sensor,seed,...,status; was the sweep file changed?)");
 }
 
 TEST(SweepRun, KillNineThenResumeIsByteIdenticalToUninterrupted) {
@@ -182,9 +196,7 @@ TEST(SweepRun, KillNineThenResumeIsByteIdenticalToUninterrupted) {
     if (pid == 0) {
       try {
         harness::RunSweep(spec, o);
-      } catch (...) {
-        ::_exit(2);
-      }
+      } catch (...) { ::_exit(2); }
       ::_exit(0);
     }
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
@@ -201,11 +213,13 @@ TEST(SweepRun, KillNineThenResumeIsByteIdenticalToUninterrupted) {
     EXPECT_EQ(text.back(), '\n');
     const auto t = harness::ReadCsv(csv);
     std::set<std::string> ids;
-    for (size_t r = 0; r < t.rows.size(); ++r) EXPECT_TRUE(ids.insert(t.Cell(r, "id")).second) << t.Cell(r, "id");
+    for (size_t r = 0; r < t.rows.size(); ++r)
+      EXPECT_TRUE(ids.insert(t.Cell(r, "id")).second) << t.Cell(r, "id");
     EXPECT_LT(t.rows.size(), 12u);
     EXPECT_GE(t.rows.size(), static_cast<size_t>(rows_before + 3));
   }
-  // A row cut short by a crash mid-write (not possible with one write(), but a disk may fill): dropped.
+  // A row cut short by a crash mid-write (not possible with one write(), but a disk may fill):
+  // dropped.
   { std::ofstream(csv, std::ios::app) << "011-30-tof-s8,30,tof,8,100,99"; }
   auto o = Options(dir / "k");
   o.resume = true;
@@ -233,14 +247,16 @@ TEST(SweepRun, ShardsMergedEqualTheUnshardedSweep) {
   EXPECT_TRUE(missing.empty());
   EXPECT_EQ(test::ReadText(dir / "merged/sweep.csv"), test::ReadText(dir / "all/sweep.csv"));
   harness::MergeSweeps(spec, {shards[0], shards[2]}, dir / "part", &missing);
-  EXPECT_EQ(missing, (std::vector<std::string>{"001-0-sl-s8", "004-5-sl-s7", "007-5-tof-s8", "010-30-tof-s7"}));
+  EXPECT_EQ(missing, (std::vector<std::string>{"001-0-sl-s8", "004-5-sl-s7", "007-5-tof-s8",
+                                               "010-30-tof-s7"}));
 }
 
 TEST(SweepRun, FailedRunsAreRowsAndNotRedoneOnResume) {
   test::TempDir dir;
   WriteSweep(dir);  // base.yaml
-  test::WriteText(dir / "fail.yaml", "base: base.yaml\naxes:\n  - name: mode\n    values:\n      good: {stub.x: 1}\n"
-                                     "      bad: {stub.fail: 5}\n      poor: {stub.degraded: 1}\n");
+  test::WriteText(dir / "fail.yaml",
+                  "base: base.yaml\naxes:\n  - name: mode\n    values:\n      good: {stub.x: 1}\n"
+                  "      bad: {stub.fail: 5}\n      poor: {stub.degraded: 1}\n");
   const auto fail_spec = harness::LoadSweep(dir / "fail.yaml");
   const auto r = harness::RunSweep(fail_spec, Options(dir / "f"));
   EXPECT_EQ(r.ok, 2);
@@ -252,9 +268,11 @@ TEST(SweepRun, FailedRunsAreRowsAndNotRedoneOnResume) {
   ASSERT_EQ(t.rows.size(), 3u);
   EXPECT_EQ(t.Cell(1, "status"), "failed (exit 5)");
   EXPECT_EQ(t.Cell(1, "tcp_rms_mm"), "");
-  EXPECT_EQ(t.Cell(2, "status"), "degraded");  // exit 4: a complete run whose result is degraded, with its figures
+  EXPECT_EQ(t.Cell(2, "status"),
+            "degraded");  // exit 4: a complete run whose result is degraded, with its figures
   EXPECT_NE(t.Cell(2, "tcp_rms_mm"), "");
-  EXPECT_NE(test::ReadText(dir / "f/runs/001-bad-s7/log.txt").find("failing on purpose"), std::string::npos);
+  EXPECT_NE(test::ReadText(dir / "f/runs/001-bad-s7/log.txt").find("failing on purpose"),
+            std::string::npos);
   auto o = Options(dir / "f");
   o.resume = true;
   EXPECT_EQ(harness::RunSweep(fail_spec, o).skipped, 3);
@@ -275,9 +293,7 @@ TEST(SweepRun, SigtermStopsCleanlyAndResumeFinishes) {
   if (pid == 0) {
     try {
       ::_exit(harness::RunSweep(spec, Options(dir / "t")).interrupted ? 5 : 0);
-    } catch (...) {
-      ::_exit(2);
-    }
+    } catch (...) { ::_exit(2); }
   }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (DataRows(csv) < 2 && std::chrono::steady_clock::now() < deadline) {
@@ -304,15 +320,19 @@ TEST(SweepReport, TableAndCurves) {
   harness::RunSweep(spec, Options(dir / "a"));
   const auto table = harness::ReadCsv(dir / "a/sweep.csv");
   const auto pngs = harness::WriteSweepReport(spec, table, dir / "a");
-  EXPECT_EQ(pngs, (std::vector<std::string>{dir / "a/joint_rms_deg_mean_vs_speed.png", dir / "a/tcp.png"}));
+  EXPECT_EQ(pngs, (std::vector<std::string>{dir / "a/joint_rms_deg_mean_vs_speed.png",
+                                            dir / "a/tcp.png"}));
   for (const auto& p : pngs) EXPECT_TRUE(fs::exists(p)) << p;
   const std::string md = test::ReadText(dir / "a/report.md");
-  EXPECT_NE(md.find("| speed | sensor | runs ok | joint_rms_deg_mean | tcp_rms_mm | tracker_ms_median | frames_dropped | "
+  EXPECT_NE(md.find("| speed | sensor | runs ok | joint_rms_deg_mean | tcp_rms_mm | "
+                    "tracker_ms_median | frames_dropped | "
                     "lost_events |\n|---|---|---:|"),
             std::string::npos)
       << md;
   EXPECT_NE(md.find("\n| 30 | tof | 2/2 | "), std::string::npos) << md;
-  EXPECT_NE(md.find("![joint_rms_deg_mean vs speed](joint_rms_deg_mean_vs_speed.png)"), std::string::npos) << md;
+  EXPECT_NE(md.find("![joint_rms_deg_mean vs speed](joint_rms_deg_mean_vs_speed.png)"),
+            std::string::npos)
+      << md;
   // The curve's points: the mean over the two seeds of each (speed, sensor).
   harness::PlotOptions po;
   const auto series = harness::CurveSeries(spec, spec.curves[0], table, &po);
@@ -333,23 +353,28 @@ TEST(SweepReport, TableAndCurves) {
 
 TEST(SweepCli, RunsResumesRefusesAndChecksRegression) {
   test::TempDir dir;
-  const std::string sweep = WriteSweep(dir, 10, "regression:\n  baseline: baselines/b.csv\n"
-                                                "  tolerances: {joint_rms_deg_mean: {abs: 0.01}}\n");
-  const std::string cmd = test::Armsight() + " sweep " + sweep + " --runner " + Stub() + " --jobs 2";
+  const std::string sweep = WriteSweep(dir, 10,
+                                       "regression:\n  baseline: baselines/b.csv\n"
+                                       "  tolerances: {joint_rms_deg_mean: {abs: 0.01}}\n");
+  const std::string cmd =
+      test::Armsight() + " sweep " + sweep + " --runner " + Stub() + " --jobs 2";
   auto r = test::RunCommand(cmd + " --out " + dir / "o");
   // No baseline yet: the sweep ran, the check says how to make one.
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.out.find("sweep test_sweep: 12 runs (12 ok, 0 failed, 0 already done) in " + dir / "o/sweep.csv"),
+  EXPECT_NE(r.out.find("sweep test_sweep: 12 runs (12 ok, 0 failed, 0 already done) in " +
+                       dir / "o/sweep.csv"),
             std::string::npos)
       << r.out;
-  EXPECT_EQ(WithoutProgress(r.err), "armsight sweep: error: baseline not found: " + dir / "baselines/b.csv" +
-                       " (write it on purpose with --update-baseline)\n");
+  EXPECT_EQ(WithoutProgress(r.err),
+            "armsight sweep: error: baseline not found: " + dir / "baselines/b.csv" +
+                " (write it on purpose with --update-baseline)\n");
   EXPECT_TRUE(fs::exists(dir / "o/report.md"));
   r = test::RunCommand(cmd + " --out " + dir / "o");
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.err, "armsight sweep: error: --out '" + dir / "o" + "' is not empty (it holds " +
-                       std::to_string(harness::CountFiles(dir / "o")) +
-                       " files); pass --resume to continue the sweep in it, or --force to replace it\n");
+  EXPECT_EQ(r.err,
+            "armsight sweep: error: --out '" + dir / "o" + "' is not empty (it holds " +
+                std::to_string(harness::CountFiles(dir / "o")) +
+                " files); pass --resume to continue the sweep in it, or --force to replace it\n");
   // --force replaces it: a fresh sweep, no file of the earlier one left.
   test::WriteText(dir / "o/stale.txt", "x");
   r = test::RunCommand(cmd + " --out " + dir / "o" + " --force");
@@ -358,7 +383,9 @@ TEST(SweepCli, RunsResumesRefusesAndChecksRegression) {
   EXPECT_NE(r.out.find("(12 ok, 0 failed, 0 already done)"), std::string::npos) << r.out;
   r = test::RunCommand(cmd + " --out " + dir / "o" + " --resume --update-baseline");
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("baseline written: " + dir / "baselines/b.csv" + " (12 runs)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("baseline written: " + dir / "baselines/b.csv" + " (12 runs)"),
+            std::string::npos)
+      << r.out;
   r = test::RunCommand(cmd + " --out " + dir / "o" + " --resume");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("regression check passed (0 improved)"), std::string::npos) << r.out;
@@ -374,15 +401,18 @@ TEST(SweepCli, RunsResumesRefusesAndChecksRegression) {
   EXPECT_NE(r.out.find("WORSE"), std::string::npos) << r.out;
   r = test::RunCommand(cmd + " --out " + dir / "x --shard 3/2");
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.err, "armsight sweep: error: --shard: expected I/N with 1 <= I <= N (e.g. 3/16), got '3/2'\n");
+  EXPECT_EQ(
+      r.err,
+      "armsight sweep: error: --shard: expected I/N with 1 <= I <= N (e.g. 3/16), got '3/2'\n");
   // Shards through the CLI, then --merge.
   for (int i = 1; i <= 2; ++i) {
-    r = test::RunCommand(cmd + " --out " + dir / ("sh" + std::to_string(i)) + " --shard " + std::to_string(i) + "/2");
+    r = test::RunCommand(cmd + " --out " + dir / ("sh" + std::to_string(i)) + " --shard " +
+                         std::to_string(i) + "/2");
     EXPECT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.err.find("regression check skipped for a shard"), std::string::npos) << r.err;
   }
-  r = test::RunCommand(test::Armsight() + " sweep " + sweep + " --merge " + dir / "sh1" + " " + dir / "sh2" + " --out " +
-                       dir / "m");
+  r = test::RunCommand(test::Armsight() + " sweep " + sweep + " --merge " + dir / "sh1" + " " +
+                       dir / "sh2" + " --out " + dir / "m");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(test::ReadText(dir / "m/sweep.csv"), test::ReadText(dir / "o/sweep.csv"));
   EXPECT_TRUE(fs::exists(dir / "m/tcp.png"));

@@ -31,7 +31,8 @@ curves:
 )";
 
 /// Writes base.yaml (seed 7) and sweep.yaml into `dir`; returns the sweep file's path.
-inline std::string WriteSweep(const test::TempDir& dir, int sleep_ms = 20, const std::string& extra = "") {
+inline std::string WriteSweep(const test::TempDir& dir, int sleep_ms = 20,
+                              const std::string& extra = "") {
   test::WriteText(dir / "base.yaml", "name: base\nseed: 7\n");
   std::string text = kSweep;
   text.replace(text.find("SLEEP"), 5, std::to_string(sleep_ms));

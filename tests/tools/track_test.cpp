@@ -1,6 +1,6 @@
-// `armsight track` (harness/jobs/track_job.hpp) on a `dir:` render of a scenario: the rig round trip
-// (cameras.yaml read back as a rig), the estimates matching `armsight run` of the same scenario
-// to the depth quantisation, scoring against the render's truth.csv, and bad input: a rig
+// `armsight track` (harness/jobs/track_job.hpp) on a `dir:` render of a scenario: the rig round
+// trip (cameras.yaml read back as a rig), the estimates matching `armsight run` of the same
+// scenario to the depth quantisation, scoring against the render's truth.csv, and bad input: a rig
 // without a camera, a corrupt frame part-way (everything before it written), Ctrl-C.
 #include "harness/outputs/camera_frame_files.hpp"
 #include "harness/jobs/render_job.hpp"
@@ -102,7 +102,8 @@ TEST_F(TrackDir, MatchesTheRunOfTheSameScenarioToTheDepthQuantisation) {
   // Frame by frame against the run: the same estimates but for the 1 mm quantisation of the
   // 16-bit PNGs (R200 noise at 1.5 m is about 6 mm, its own depth steps about 2.6 mm).
   Run();
-  const auto run = test::ReadCsv(*dir_ / "run/frames.csv"), track = test::ReadCsv(*dir_ / "track/frames.csv");
+  const auto run = test::ReadCsv(*dir_ / "run/frames.csv"),
+             track = test::ReadCsv(*dir_ / "track/frames.csv");
   ASSERT_EQ(run.size(), 17u);
   ASSERT_EQ(track.size(), 17u);
   EXPECT_EQ(run[0], track[0]);  // the same columns
@@ -112,17 +113,22 @@ TEST_F(TrackDir, MatchesTheRunOfTheSameScenarioToTheDepthQuantisation) {
     for (int j = 0; j < 6; ++j) {
       EXPECT_EQ(run[k][1 + j], track[k][1 + j]) << "truth, frame " << k - 1 << " joint " << j + 1;
       const double d = std::abs(std::stod(run[k][7 + j]) - std::stod(track[k][7 + j]));
-      (j < 3 ? worst_arm : worst_wrist) = std::max(j < 3 ? worst_arm : worst_wrist, j < 5 ? d : 0.0);
+      (j < 3 ? worst_arm : worst_wrist) =
+          std::max(j < 3 ? worst_arm : worst_wrist, j < 5 ? d : 0.0);
     }
   }
-  std::printf("track dir: vs run, worst per-frame difference: joints 1-3 %.4f deg, joints 4-5 %.4f deg\n", worst_arm, worst_wrist);
+  std::printf(
+      "track dir: vs run, worst per-frame difference: joints 1-3 %.4f deg, joints 4-5 %.4f deg\n",
+      worst_arm, worst_wrist);
   // The 1 mm rounding moves single estimates by a fraction of the tracker's own per-frame std
   // (joints 1-3 about 0.05 deg, the wrist 0.3-0.5 deg); that the rounding is the only
   // difference is shown exactly by the next test.
   EXPECT_LT(worst_arm, 0.15);
   EXPECT_LT(worst_wrist, 1.0);
-  for (int j = 0; j < 3; ++j) EXPECT_NEAR(t.scores.joint_rms_deg[j], Run().joint_rms_deg[j], 0.05) << "joint " << j + 1;
-  for (int j = 3; j < 5; ++j) EXPECT_NEAR(t.scores.joint_rms_deg[j], Run().joint_rms_deg[j], 0.25) << "joint " << j + 1;
+  for (int j = 0; j < 3; ++j)
+    EXPECT_NEAR(t.scores.joint_rms_deg[j], Run().joint_rms_deg[j], 0.05) << "joint " << j + 1;
+  for (int j = 3; j < 5; ++j)
+    EXPECT_NEAR(t.scores.joint_rms_deg[j], Run().joint_rms_deg[j], 0.25) << "joint " << j + 1;
   EXPECT_NEAR(t.scores.tcp_rms_mm, Run().tcp_rms_mm, 0.5);
   // estimates.csv: every frame, the tracker's std per joint, the outputs a person looks at.
   const auto est = test::ReadCsv(*dir_ / "track/estimates.csv");
@@ -141,13 +147,16 @@ TEST_F(TrackDir, MatchesTheRunOfTheSameScenarioToTheDepthQuantisation) {
   for (size_t k = 1; k < est.size(); ++k) {
     EXPECT_GT(std::stod(est[k][column(est[0], "residual_mm")]), 0) << k;
     EXPECT_GT(std::stoi(est[k][column(est[0], "inliers")]), 100) << k;
-    // frames.csv's std_1 / residual_mm / inliers are estimates.csv's q_std_1 / residual_mm / inliers.
+    // frames.csv's std_1 / residual_mm / inliers are estimates.csv's q_std_1 / residual_mm /
+    // inliers.
     EXPECT_EQ(frames[k][column(frames[0], "std_1")], est[k][column(est[0], "q_std_1")]) << k;
-    EXPECT_EQ(frames[k][column(frames[0], "residual_mm")], est[k][column(est[0], "residual_mm")]) << k;
+    EXPECT_EQ(frames[k][column(frames[0], "residual_mm")], est[k][column(est[0], "residual_mm")])
+        << k;
     EXPECT_EQ(frames[k][column(frames[0], "inliers")], est[k][column(est[0], "inliers")]) << k;
   }
-  for (const char* f : {"summary.json", "report.md", "plots/joint_estimates.png", "plots/joint_std.png", "plots/tracker_ms.png",
-                        "plots/joint_error.png", "plots/tcp_error.png", "overlays/overlay_000000_r200_front.png"}) {
+  for (const char* f : {"summary.json", "report.md", "plots/joint_estimates.png",
+                        "plots/joint_std.png", "plots/tracker_ms.png", "plots/joint_error.png",
+                        "plots/tcp_error.png", "overlays/overlay_000000_r200_front.png"}) {
     EXPECT_TRUE(std::filesystem::exists(*dir_ / ("track/" + std::string(f)))) << f;
   }
   const nlohmann::json j = nlohmann::json::parse(ReadText(*dir_ / "track/summary.json"));
@@ -158,9 +167,11 @@ TEST_F(TrackDir, MatchesTheRunOfTheSameScenarioToTheDepthQuantisation) {
 
 using test::ReadTum;
 
-TEST_F(TrackDir, WritesTheTcpTrajectoriesJointsInRadiansAndItsSettingsAsProvenanceWithAndWithoutTruth) {
+TEST_F(TrackDir,
+       WritesTheTcpTrajectoriesJointsInRadiansAndItsSettingsAsProvenanceWithAndWithoutTruth) {
   // Without truth: a copy of the render without its truth.csv.
-  std::filesystem::copy(*dir_ / "render", *dir_ / "no_truth", std::filesystem::copy_options::recursive);
+  std::filesystem::copy(*dir_ / "render", *dir_ / "no_truth",
+                        std::filesystem::copy_options::recursive);
   std::filesystem::remove(*dir_ / "no_truth/truth.csv");
   for (const bool with_truth : {true, false}) {
     SCOPED_TRACE(with_truth ? "with truth" : "without truth");
@@ -189,8 +200,10 @@ TEST_F(TrackDir, WritesTheTcpTrajectoriesJointsInRadiansAndItsSettingsAsProvenan
     // The last estimate's TCP by the robot model from joints_rad.csv's radians (tool0: no tool).
     Eigen::VectorXd q(6);
     for (int j = 0; j < 6; ++j) q[j] = std::stod(rad[16][q_est + j]);
-    const Eigen::Isometry3d T = ForwardKinematics(scenario_->robot, q)[scenario_->robot.LinkIndex("tool0")];
-    EXPECT_NEAR((Eigen::Vector3d(est[15][1], est[15][2], est[15][3]) - T.translation()).norm(), 0, 2e-9);
+    const Eigen::Isometry3d T =
+        ForwardKinematics(scenario_->robot, q)[scenario_->robot.LinkIndex("tool0")];
+    EXPECT_NEAR((Eigen::Vector3d(est[15][1], est[15][2], est[15][3]) - T.translation()).norm(), 0,
+                2e-9);
     const Eigen::Quaterniond qt(est[15][7], est[15][4], est[15][5], est[15][6]);
     EXPECT_NEAR((qt.toRotationMatrix() - T.rotation()).norm(), 0, 1e-8);
     if (with_truth) {
@@ -200,18 +213,22 @@ TEST_F(TrackDir, WritesTheTcpTrajectoriesJointsInRadiansAndItsSettingsAsProvenan
       ASSERT_EQ(a.size(), 16u);
       ASSERT_EQ(b.size(), 16u);
       for (size_t k = 0; k < a.size(); ++k) {
-        for (size_t c = 0; c < 8; ++c) EXPECT_NEAR(a[k][c], b[k][c], 1e-7) << "line " << k << " column " << c;
+        for (size_t c = 0; c < 8; ++c)
+          EXPECT_NEAR(a[k][c], b[k][c], 1e-7) << "line " << k << " column " << c;
       }
     }
     const nlohmann::ordered_json j = nlohmann::ordered_json::parse(ReadText(out + "/summary.json"));
-    for (const char* moved : {"host", "cpu", "render_threads"}) EXPECT_FALSE(j.contains(moved)) << moved;
+    for (const char* moved : {"host", "cpu", "render_threads"})
+      EXPECT_FALSE(j.contains(moved)) << moved;
     const nlohmann::ordered_json& p = j.at("provenance");
     std::vector<std::string> keys;
     for (const auto& kv : p.items()) keys.push_back(kv.key());
-    EXPECT_EQ(keys, (std::vector<std::string>{"command_line", "armsight_version", "git_commit", "host", "cpu", "threads", "tracker_threads",
+    EXPECT_EQ(keys, (std::vector<std::string>{"command_line", "armsight_version", "git_commit",
+                                              "host", "cpu", "threads", "tracker_threads",
                                               "settings_resolved", "sources"}));
     EXPECT_EQ(p["settings_resolved"]["tracker"]["method"], "articulated");
-    EXPECT_EQ(p["settings_resolved"]["scoring"]["joints"], nlohmann::ordered_json({1, 2, 3}));  // --set
+    EXPECT_EQ(p["settings_resolved"]["scoring"]["joints"],
+              nlohmann::ordered_json({1, 2, 3}));  // --set
     EXPECT_EQ(p["sources"], nlohmann::ordered_json({source}));
   }
 }
@@ -227,7 +244,8 @@ class MillimetreSource : public sources::FrameSource {
     if (!set) return set;
     for (auto& f : set->frames) {
       for (float& d : f.depth) {
-        const double mm = std::isfinite(d) && d > 0 ? std::round(d * 1000.0) : 0.0;  // as WriteDepthPng
+        const double mm =
+            std::isfinite(d) && d > 0 ? std::round(d * 1000.0) : 0.0;  // as WriteDepthPng
         d = mm > 65535 ? 0.0f : tracker::DepthSampleToMetres(static_cast<std::uint16_t>(mm), 1e-3);
       }
     }
@@ -243,7 +261,8 @@ TEST_F(TrackDir, TheRenderTrackedIsTheRunsFramesRoundedToMillimetres) {
   // Two routes to one result: the dir: source reading the render, and the simulator's own frames
   // rounded to mm in memory, tracked by the same tracker from the same start.
   auto track = [&](sources::FrameSource& source) {
-    std::unique_ptr<tracker::Tracker> t = tracker::MakeTracker(scenario_->robot, scenario_->tracker.config);
+    std::unique_ptr<tracker::Tracker> t =
+        tracker::MakeTracker(scenario_->robot, scenario_->tracker.config);
     const Eigen::VectorXd q0 = scenario_->trajectory->Position(0);
     t->Reset(q0);
     return RunTrackingLoop(source, *t, q0, {});
@@ -279,14 +298,17 @@ TEST_F(TrackDir, AScenarioRigGivesTheSameExtrinsicsAsCamerasYaml) {
 /// the render's cameras.yaml is its rig): millimetres x 5 = 5000 per metre (exact), depth.txt
 /// with comment lines and the time stamps `offset` + the render's t (written as `digits`
 /// decimals). Returns the stamps as written.
-std::vector<std::string> WriteTumConversion(const std::filesystem::path& render, const std::filesystem::path& root, double offset,
+std::vector<std::string> WriteTumConversion(const std::filesystem::path& render,
+                                            const std::filesystem::path& root, double offset,
                                             int digits) {
   namespace fs = std::filesystem;
   const fs::path front = render / "r200_front", tum = root / "r200_front";
   fs::create_directories(tum / "depth");
-  fs::copy_file(front / "camera_info.yaml", tum / "camera_info.yaml", fs::copy_options::overwrite_existing);
+  fs::copy_file(front / "camera_info.yaml", tum / "camera_info.yaml",
+                fs::copy_options::overwrite_existing);
   const auto times = test::ReadCsv((front / "timestamps.csv").string());
-  std::string list = "# depth maps\n# file: 'converted from armsight render'\n# timestamp filename\n";
+  std::string list =
+      "# depth maps\n# file: 'converted from armsight render'\n# timestamp filename\n";
   std::vector<std::string> stamps;
   for (size_t k = 0; k + 1 < times.size(); ++k) {
     char name[32], stamp[64];
@@ -298,7 +320,8 @@ std::vector<std::string> WriteTumConversion(const std::filesystem::path& render,
     cv::minMaxLoc(mm, nullptr, &max_mm);
     EXPECT_LE(max_mm * 5, 65535);
     const cv::Mat tum_depth = mm * 5;
-    EXPECT_TRUE(cv::imwrite((tum / "depth" / ("d" + std::to_string(k) + ".png")).string(), tum_depth));
+    EXPECT_TRUE(
+        cv::imwrite((tum / "depth" / ("d" + std::to_string(k) + ".png")).string(), tum_depth));
     list += std::string(stamp) + " depth/d" + std::to_string(k) + ".png\n";
     stamps.push_back(stamp);
   }
@@ -310,14 +333,18 @@ TEST_F(TrackDir, ATumRgbdConversionOfOneCameraTracksAsItsRenderFolderDoes) {
   namespace fs = std::filesystem;
   const fs::path render = *dir_ / "render";
   WriteTumConversion(render, *dir_ / "tum_same", 0, 17);  // the render's own times
-  const std::vector<std::string> stamps = WriteTumConversion(render, *dir_ / "tum_abs", 1305031102.0, 6);  // as TUM's
+  const std::vector<std::string> stamps =
+      WriteTumConversion(render, *dir_ / "tum_abs", 1305031102.0, 6);  // as TUM's
   ASSERT_EQ(stamps.size(), 16u);
-  const std::string common = " --rig " + (render / "cameras.yaml").string() + " --truth " + (render / "truth.csv").string() +
+  const std::string common = " --rig " + (render / "cameras.yaml").string() + " --truth " +
+                             (render / "truth.csv").string() +
                              " --overlays 0 --quiet --force --out ";
-  for (const auto& [source, out] : {std::pair<std::string, std::string>{(render / "r200_front").string(), "front_mm"},
-                                    {(*dir_ / "tum_same/r200_front"), "front_tum_same"},
-                                    {(*dir_ / "tum_abs/r200_front"), "front_tum_abs"}}) {
-    const auto r = test::RunCommand(test::Armsight() + " track --source dir:" + source + common + (*dir_ / out));
+  for (const auto& [source, out] :
+       {std::pair<std::string, std::string>{(render / "r200_front").string(), "front_mm"},
+        {(*dir_ / "tum_same/r200_front"), "front_tum_same"},
+        {(*dir_ / "tum_abs/r200_front"), "front_tum_abs"}}) {
+    const auto r = test::RunCommand(test::Armsight() + " track --source dir:" + source + common +
+                                    (*dir_ / out));
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   const auto mm = test::ReadCsv(*dir_ / "front_mm/estimates.csv");
@@ -330,33 +357,45 @@ TEST_F(TrackDir, ATumRgbdConversionOfOneCameraTracksAsItsRenderFolderDoes) {
   // estimates, to the last digit written (tracker_ms, the last column, is measured).
   double worst = 0;
   for (size_t k = 0; k < mm.size(); ++k) {
-    EXPECT_EQ(std::vector<std::string>(same[k].begin(), same[k].end() - 1), std::vector<std::string>(mm[k].begin(), mm[k].end() - 1)) << k;
+    EXPECT_EQ(std::vector<std::string>(same[k].begin(), same[k].end() - 1),
+              std::vector<std::string>(mm[k].begin(), mm[k].end() - 1))
+        << k;
     if (k == 0) continue;
     EXPECT_EQ(abs[k][0], stamps[k - 1]);  // the TUM time stamps, absolute, as depth.txt has them
     EXPECT_EQ(abs[k][1], mm[k][1]);       // index
-    for (size_t c = 2; c < 8; ++c) worst = std::max(worst, std::abs(std::stod(abs[k][c]) - std::stod(mm[k][c])));  // q_est, deg
+    for (size_t c = 2; c < 8; ++c)
+      worst = std::max(worst, std::abs(std::stod(abs[k][c]) - std::stod(mm[k][c])));  // q_est, deg
   }
   // Absolute stamps: the time steps differ from the render's by the stamps' rounding (1 us, a
   // few 1e-5 of a step). That alone moves these estimates by up to about 0.1 deg (measured: the
   // render's times rounded to 1 us without the offset, 0.12 deg; with the offset at full double
   // precision, 0.06 deg): the tracker's discrete decisions are that sensitive to the time step,
   // not the large t. The track is as good.
-  const auto summary = [&](const std::string& out) { return nlohmann::json::parse(ReadText(*dir_ / (out + "/summary.json"))); };
-  const double rms_mm = summary("front_mm")["joint_rms_deg_mean"].get<double>(), rms_abs = summary("front_tum_abs")["joint_rms_deg_mean"].get<double>();
-  std::printf("TUM conversion, absolute stamps, vs the render folder: largest estimate difference %.3g deg; joint RMS %.3f vs %.3f deg\n",
-              worst, rms_abs, rms_mm);
+  const auto summary = [&](const std::string& out) {
+    return nlohmann::json::parse(ReadText(*dir_ / (out + "/summary.json")));
+  };
+  const double rms_mm = summary("front_mm")["joint_rms_deg_mean"].get<double>(),
+               rms_abs = summary("front_tum_abs")["joint_rms_deg_mean"].get<double>();
+  std::printf(
+      "TUM conversion, absolute stamps, vs the render folder: largest estimate difference %.3g "
+      "deg; joint RMS %.3f vs %.3f deg\n",
+      worst, rms_abs, rms_mm);
   EXPECT_EQ(summary("front_tum_abs")["status"], "ok");
   EXPECT_LT(worst, 0.3);
   EXPECT_LT(rms_abs, rms_mm + 0.05);
 }
 
 TEST_F(TrackDir, ARigWithoutOneOfTheCamerasIsAnErrorNamingBothSides) {
-  test::WriteText(*dir_ / "one_camera.yaml", "cameras:\n  - name: r200_front\n    preset: realsense_r200\n    xyz: [1.3, 0, 1.28]\n    rpy_deg: [0, 30, 180]\n");
-  const auto r = test::RunCommand(test::Armsight() + " track --source dir:" + (*dir_ / "render") + " --rig " + (*dir_ / "one_camera.yaml") +
-                                  " --out " + (*dir_ / "x"));
+  test::WriteText(*dir_ / "one_camera.yaml",
+                  "cameras:\n  - name: r200_front\n    preset: realsense_r200\n    xyz: [1.3, 0, "
+                  "1.28]\n    rpy_deg: [0, 30, 180]\n");
+  const auto r =
+      test::RunCommand(test::Armsight() + " track --source dir:" + (*dir_ / "render") + " --rig " +
+                       (*dir_ / "one_camera.yaml") + " --out " + (*dir_ / "x"));
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.err, "armsight track: error: rig " + (*dir_ / "one_camera.yaml") + " has no camera 'r200_left' of the source dir:" +
-                       (*dir_ / "render") + " (the source's cameras: r200_front, r200_left; the rig's: r200_front)\n");
+  EXPECT_EQ(r.err, "armsight track: error: rig " + (*dir_ / "one_camera.yaml") +
+                       " has no camera 'r200_left' of the source dir:" + (*dir_ / "render") +
+                       " (the source's cameras: r200_front, r200_left; the rig's: r200_front)\n");
 }
 
 TEST_F(TrackDir, CameraInfoOverridesAndMustNameACameraOfTheSource) {
@@ -366,27 +405,34 @@ TEST_F(TrackDir, CameraInfoOverridesAndMustNameACameraOfTheSource) {
   WriteCameraInfo(*dir_ / "front_info.yaml", "r200_front", K);
   sources::SourceOptions so;
   so.camera_info["r200_front"] = *dir_ / "front_info.yaml";
-  std::unique_ptr<sources::FrameSource> s = sources::OpenFrameSource("dir:" + (*dir_ / "render"), so);
+  std::unique_ptr<sources::FrameSource> s =
+      sources::OpenFrameSource("dir:" + (*dir_ / "render"), so);
   EXPECT_DOUBLE_EQ(s->Next()->frames[0].intrinsics.fx, K.fx);
   EXPECT_DOUBLE_EQ(s->Cameras()[1].intrinsics.fx, scenario_->cameras[1].intrinsics.fx);
-  const auto r = test::RunCommand(test::Armsight() + " track --source dir:" + (*dir_ / "render") + " --camera-info r200_back=" +
-                                  (*dir_ / "front_info.yaml") + " --out " + (*dir_ / "ci"));
+  const auto r = test::RunCommand(test::Armsight() + " track --source dir:" + (*dir_ / "render") +
+                                  " --camera-info r200_back=" + (*dir_ / "front_info.yaml") +
+                                  " --out " + (*dir_ / "ci"));
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.err, "armsight track: error: --camera-info r200_back=" + (*dir_ / "front_info.yaml") + ": the source dir:" +
-                       (*dir_ / "render") + " has no camera 'r200_back' (its cameras: r200_front, r200_left)\n");
+  EXPECT_EQ(r.err, "armsight track: error: --camera-info r200_back=" + (*dir_ / "front_info.yaml") +
+                       ": the source dir:" + (*dir_ / "render") +
+                       " has no camera 'r200_back' (its cameras: r200_front, r200_left)\n");
 }
 
 TEST_F(TrackDir, ACorruptFramePartWayKeepsEveryRowBeforeAsAFailedRunBesideTheEarlierOne) {
-  std::filesystem::copy(*dir_ / "render", *dir_ / "corrupt", std::filesystem::copy_options::recursive);
-  ASSERT_TRUE(cv::imwrite(*dir_ / "corrupt/r200_left/depth_000005.png", cv::Mat(4, 4, CV_8UC1, cv::Scalar(9))));
+  std::filesystem::copy(*dir_ / "render", *dir_ / "corrupt",
+                        std::filesystem::copy_options::recursive);
+  ASSERT_TRUE(cv::imwrite(*dir_ / "corrupt/r200_left/depth_000005.png",
+                          cv::Mat(4, 4, CV_8UC1, cv::Scalar(9))));
   test::WriteText(*dir_ / "c/summary.json", "{\"status\": \"ok\"}\n");  // an earlier run's result
-  const auto r = test::RunCommand(test::Armsight() + " track --source dir:" + (*dir_ / "corrupt") + " --out " + (*dir_ / "c") +
-                                  " --quiet --force");
+  const auto r = test::RunCommand(test::Armsight() + " track --source dir:" + (*dir_ / "corrupt") +
+                                  " --out " + (*dir_ / "c") + " --quiet --force");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err, "armsight track: error: " + (*dir_ / "corrupt/r200_left/depth_000005.png") +
-                       ": expected a 16-bit single-channel depth PNG (millimetres), got 8-bit with 1 channel(s) (the 5 frame(s) before are written to " +
+                       ": expected a 16-bit single-channel depth PNG (millimetres), got 8-bit with "
+                       "1 channel(s) (the 5 frame(s) before are written to " +
                        (*dir_ / "c.failed") + ")\n");
-  EXPECT_EQ(ReadText(*dir_ / "c/summary.json"), "{\"status\": \"ok\"}\n");  // left as it was: the failure does not replace it
+  EXPECT_EQ(ReadText(*dir_ / "c/summary.json"),
+            "{\"status\": \"ok\"}\n");  // left as it was: the failure does not replace it
   const auto est = test::ReadCsv(*dir_ / "c.failed/estimates.csv");
   ASSERT_EQ(est.size(), 6u);
   for (const auto& row : est) EXPECT_EQ(row.size(), est[0].size());
@@ -395,7 +441,9 @@ TEST_F(TrackDir, ACorruptFramePartWayKeepsEveryRowBeforeAsAFailedRunBesideTheEar
   EXPECT_EQ(j["status"], "failed");
   EXPECT_EQ(j["frames"], 5);
   EXPECT_TRUE(std::filesystem::exists(*dir_ / "c.failed/report.md"));
-  EXPECT_EQ(ReadText(*dir_ / "c.failed/FAILED").rfind(*dir_ / "corrupt/r200_left/depth_000005.png: expected a 16-bit", 0), 0u);
+  EXPECT_EQ(ReadText(*dir_ / "c.failed/FAILED")
+                .rfind(*dir_ / "corrupt/r200_left/depth_000005.png: expected a 16-bit", 0),
+            0u);
 }
 
 TEST_F(TrackDir, CtrlCStopsCleanlyWithEveryFinishedRowWritten) {
@@ -404,15 +452,16 @@ TEST_F(TrackDir, CtrlCStopsCleanlyWithEveryFinishedRowWritten) {
   ASSERT_GE(pid, 0);
   if (pid == 0) {
     const std::string src = "dir:" + (*dir_ / "render");
-    execl(test::Armsight().c_str(), "armsight", "track", "--source", src.c_str(), "--tracker", "paper", "--out", out.c_str(),
-          "--quiet", static_cast<char*>(nullptr));
+    execl(test::Armsight().c_str(), "armsight", "track", "--source", src.c_str(), "--tracker",
+          "paper", "--out", out.c_str(), "--quiet", static_cast<char*>(nullptr));
     _exit(127);
   }
   // The paper tracker takes ~0.2 s a frame: stop after the second row (streamed, row by row,
   // into the run's partial folder; renamed onto --out when it ends).
   const std::string partial = out + ".partial-" + std::to_string(pid);
   const auto t0 = std::chrono::steady_clock::now();
-  while (test::ReadCsv(partial + "/estimates.csv").size() < 3 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60)) {
+  while (test::ReadCsv(partial + "/estimates.csv").size() < 3 &&
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60)) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   kill(pid, SIGINT);

@@ -62,20 +62,24 @@ TEST(ArticulatedSolver, ACostAlongOneJointIsExactlyTheCostOfAFullAssociation) {
         }
         const ProbeBase base = solver.Probe(obs, in, stride, joints);
         EXPECT_EQ(base.cost, solver.Cost(obs, in, stride));
-        for (double d : {-60.0, -6.0, -1.0, -0.2, 0.0, 0.3, 2.0, 10.0, 60.0}) {  // ±60: beyond the box
+        for (double d :
+             {-60.0, -6.0, -1.0, -0.2, 0.0, 0.3, 2.0, 10.0, 60.0}) {  // ±60: beyond the box
           const double x = base.q[j] + d * kDeg;
           SolveInput at = in;
           at.q_start = base.q;
           at.q_start[j] = x;
           const double along = solver.CostAlong(obs, in, base, j, x);
-          EXPECT_EQ(along, solver.Cost(obs, at, stride)) << "stride " << stride << ", joint " << j + 1 << ", " << d << " deg";
+          EXPECT_EQ(along, solver.Cost(obs, at, stride))
+              << "stride " << stride << ", joint " << j + 1 << ", " << d << " deg";
           changed += along != base.cost;
         }
       }
-      EXPECT_GE(changed, 6 * 8 - 2) << "stride " << stride;  // the probes do move the cost (joint 6's small ones may not)
+      EXPECT_GE(changed, 6 * 8 - 2)
+          << "stride " << stride;  // the probes do move the cost (joint 6's small ones may not)
     }
   }
-  // Every 4th point weighted by 4 is the whole set's cost, roughly (the data term keeps its weight).
+  // Every 4th point weighted by 4 is the whole set's cost, roughly (the data term keeps its
+  // weight).
   EXPECT_NEAR(solver.Cost(obs, in, 4) / solver.Cost(obs, in), 1.0, 0.05);
 }
 
@@ -105,7 +109,8 @@ TEST(ArticulatedSolver, TheRayGradientLeavesTheCostAsTheNearestPointGivesIt) {
   ArticulatedConfig ray = rig.config;
   ray.ray_partner_max_shift_m = 0.01;
   ray.ray_partner_gradient_only = true;
-  const ArticulatedSolver a(rig.world.robot(), rig.models, nearest), b(rig.world.robot(), rig.models, ray);
+  const ArticulatedSolver a(rig.world.robot(), rig.models, nearest),
+      b(rig.world.robot(), rig.models, ray);
   SolveInput in;
   in.q_prediction = rig.q_true;
   for (const double d : {0.0, 0.5, 2.0}) {
@@ -151,7 +156,8 @@ TEST(ArticulatedSolver, TheRayGradientRemovesMostOfTheNoiseBiasOfTheRoundForearm
   test::RenderedWorld ideal_world("paper_2xr200.yaml", "ideal");
   const FrameSet ideal_frames = ideal_world.Render(q_true);
   const Observation ideal(ideal_frames, nearest);
-  const double floor_a = a.Solve(ideal, in).q[3] - q_true[3], floor_b = b.Solve(ideal, in).q[3] - q_true[3];
+  const double floor_a = a.Solve(ideal, in).q[3] - q_true[3],
+               floor_b = b.Solve(ideal, in).q[3] - q_true[3];
   EXPECT_LT(std::abs(floor_a), 0.2 * kDeg);
   EXPECT_LT(std::abs(floor_b), 0.2 * kDeg);
   // The nearest point's noise bias is real (about -0.3 deg, many standard errors); the ray
@@ -159,8 +165,8 @@ TEST(ArticulatedSolver, TheRayGradientRemovesMostOfTheNoiseBiasOfTheRoundForearm
   EXPECT_LT(bias_a - floor_a, -0.15 * kDeg);
   EXPECT_GT(std::abs(bias_a - floor_a), 3 * se_a);
   EXPECT_LT(std::abs(bias_b - floor_b), 0.5 * std::abs(bias_a - floor_a))
-      << "bias " << bias_a / kDeg << " vs " << bias_b / kDeg << " deg, noise-free " << floor_a / kDeg << " vs "
-      << floor_b / kDeg << " deg";
+      << "bias " << bias_a / kDeg << " vs " << bias_b / kDeg << " deg, noise-free "
+      << floor_a / kDeg << " vs " << floor_b / kDeg << " deg";
 }
 
 }  // namespace

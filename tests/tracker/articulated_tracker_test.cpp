@@ -24,7 +24,9 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-Eigen::VectorXd PaperPose() { return (Eigen::VectorXd(6) << 0.3, 0.4, -0.3, 0.5, 0.8, 0.2).finished(); }
+Eigen::VectorXd PaperPose() {
+  return (Eigen::VectorXd(6) << 0.3, 0.4, -0.3, 0.5, 0.8, 0.2).finished();
+}
 
 /// A start away from the truth: every joint off by 3 to 8 deg, signs and sizes seeded. A
 /// tracker that returned its start would fail every bound below (all well under 3 deg).
@@ -54,7 +56,8 @@ Fixture& Shared(const std::string& sensor, const std::string& tool) {
 
 /// Position of the TCP: the gripper's tcp link when mounted, else tool0.
 Eigen::Vector3d Tcp(const RobotModel& robot, const Eigen::VectorXd& q) {
-  const int l = robot.FindLink("gripper_tcp") >= 0 ? robot.FindLink("gripper_tcp") : robot.LinkIndex("tool0");
+  const int l =
+      robot.FindLink("gripper_tcp") >= 0 ? robot.FindLink("gripper_tcp") : robot.LinkIndex("tool0");
   return ForwardKinematics(robot, q)[l].translation();
 }
 
@@ -96,7 +99,8 @@ TEST(ArticulatedJacobian, MatchesFiniteDifferences) {
         qp[j] += h;
         qm[j] -= h;
         const double fd = (PointToPlaneResidual(ForwardKinematics(robot, qp)[m.link], c) -
-                           PointToPlaneResidual(ForwardKinematics(robot, qm)[m.link], c)) / (2 * h);
+                           PointToPlaneResidual(ForwardKinematics(robot, qm)[m.link], c)) /
+                          (2 * h);
         EXPECT_NEAR(J[j], fd, 1e-8) << "link " << robot.links[m.link].name << " joint " << j;
       }
     }
@@ -144,7 +148,8 @@ TEST(ArticulatedTracker, NoiseFreeRecoversKnownAnglesFromPerturbations) {
     for (double magnitude_deg : {0.5, 3.0, 8.0}) {
       Eigen::VectorXd q0 = q_true;
       q0[j] += (rng() % 2 ? 1 : -1) * magnitude_deg * kDeg;
-      check(q0, "joint " + std::to_string(j + 1) + " perturbed " + std::to_string(magnitude_deg) + " deg");
+      check(q0, "joint " + std::to_string(j + 1) + " perturbed " + std::to_string(magnitude_deg) +
+                    " deg");
     }
   }
   std::normal_distribution<double> n(0.0, 3.0 * kDeg);  // all joints at once
@@ -153,7 +158,8 @@ TEST(ArticulatedTracker, NoiseFreeRecoversKnownAnglesFromPerturbations) {
     for (int j = 0; j < 6; ++j) q0[j] += n(rng);
     check(q0, "all joints, draw " + std::to_string(k));
   }
-  std::printf("noise-free: worst joint error %.5f deg (default tracker alone: %.4f deg)\n", worst, worst_coarse);
+  std::printf("noise-free: worst joint error %.5f deg (default tracker alone: %.4f deg)\n", worst,
+              worst_coarse);
 }
 
 /// Per-joint and TCP RMS over a sequence (after `skip` frames), and the first frame's error.
@@ -167,7 +173,8 @@ struct SequenceStats {
 
 /// Tracks `frames` frames from a Reset at q_of_t(0) + `start_offset`.
 template <typename QofT>
-SequenceStats Track(Fixture& f, ArticulatedTracker& tracker, QofT q_of_t, int frames, double fps, bool moving, std::uint64_t seed,
+SequenceStats Track(Fixture& f, ArticulatedTracker& tracker, QofT q_of_t, int frames, double fps,
+                    bool moving, std::uint64_t seed,
                     const Eigen::VectorXd& start_offset = Eigen::VectorXd::Zero(6), int skip = 0) {
   const RobotModel& robot = f.world->robot();
   tracker.Reset(q_of_t(0.0) + start_offset);
@@ -177,7 +184,8 @@ SequenceStats Track(Fixture& f, ArticulatedTracker& tracker, QofT q_of_t, int fr
   SequenceStats s;
   for (int k = 0; k < frames; ++k) {
     const double t = k / fps;
-    const FrameSet set = moving ? f.world->RenderMoving(q_of_t, t, seed) : f.world->Render(q_of_t(t), t, seed + k);
+    const FrameSet set =
+        moving ? f.world->RenderMoving(q_of_t, t, seed) : f.world->Render(q_of_t(t), t, seed + k);
     const TrackResult r = tracker.Update(set);
     s.lost += r.lost || r.no_observation;
     const Eigen::VectorXd e = r.q - q_of_t(t);
@@ -197,7 +205,10 @@ SequenceStats Track(Fixture& f, ArticulatedTracker& tracker, QofT q_of_t, int fr
 std::string Row(const Eigen::VectorXd& v) {
   std::string s;
   char b[32];
-  for (int j = 0; j < v.size(); ++j) { std::snprintf(b, sizeof b, "%.3f ", v[j]); s += b; }
+  for (int j = 0; j < v.size(); ++j) {
+    std::snprintf(b, sizeof b, "%.3f ", v[j]);
+    s += b;
+  }
   return s;
 }
 
@@ -210,14 +221,19 @@ TEST(ArticulatedTracker, R200StaticAndMovingWithinTargets) {
   // 0.253 0.243 deg (joints 1-5; joint 6 of the bare flange is held where it started), TCP
   // 0.70 mm.
   const Eigen::VectorXd offset = StartOffset(9);
-  const SequenceStats st = Track(f, tracker, [&](double) { return q0; }, 10, 30.0, false, 100, offset, 2);
-  std::printf("R200 static from %s deg off: joint RMS deg %s| first frame %s| TCP %.2f mm | median %.2f ms\n",
-              Row(offset / kDeg).c_str(), Row(st.joint_rms_deg).c_str(), Row(st.first_error_deg).c_str(), st.tcp_rms_mm, st.median_ms);
+  const SequenceStats st = Track(
+      f, tracker, [&](double) { return q0; }, 10, 30.0, false, 100, offset, 2);
+  std::printf(
+      "R200 static from %s deg off: joint RMS deg %s| first frame %s| TCP %.2f mm | median %.2f "
+      "ms\n",
+      Row(offset / kDeg).c_str(), Row(st.joint_rms_deg).c_str(), Row(st.first_error_deg).c_str(),
+      st.tcp_rms_mm, st.median_ms);
   // Every joint at 90 deg/s (alternating directions), rendered with motion; from a Reset at rest.
   const Eigen::VectorXd dir = (Eigen::VectorXd(6) << 1, -1, 1, -1, 1, -1).finished();
   auto q_of_t = [&](double t) -> Eigen::VectorXd { return q0 + dir * (90 * kDeg * t); };
   const SequenceStats mv = Track(f, tracker, q_of_t, 12, 30.0, true, 200);
-  std::printf("R200 moving 90 deg/s: joint RMS deg %s| TCP %.2f mm | median %.2f ms\n", Row(mv.joint_rms_deg).c_str(), mv.tcp_rms_mm, mv.median_ms);
+  std::printf("R200 moving 90 deg/s: joint RMS deg %s| TCP %.2f mm | median %.2f ms\n",
+              Row(mv.joint_rms_deg).c_str(), mv.tcp_rms_mm, mv.median_ms);
   for (int j = 0; j < 3; ++j) {  // the targets
     EXPECT_LT(st.joint_rms_deg[j], 0.2) << "static joint " << j + 1;
     EXPECT_LT(mv.joint_rms_deg[j], 0.5) << "moving joint " << j + 1;
@@ -235,7 +251,8 @@ TEST(ArticulatedTracker, R200StaticAndMovingWithinTargets) {
   EXPECT_LT(mv.tcp_rms_mm, 5.0);
   EXPECT_EQ(st.lost + mv.lost, 0);
   // Converged in the first update: joints 1-3 measured 0.035 / 0.070 / 0.072 deg off after it.
-  for (int j = 0; j < 3; ++j) EXPECT_LT(st.first_error_deg[j], 0.3) << "first frame, joint " << j + 1;
+  for (int j = 0; j < 3; ++j)
+    EXPECT_LT(st.first_error_deg[j], 0.3) << "first frame, joint " << j + 1;
   // The start fails every static bound: a tracker that returned it would not pass.
   EXPECT_GT(offset.head(5).cwiseAbs().minCoeff() / kDeg, 1.0);
   EXPECT_GT((Tcp(f.world->robot(), q0 + offset) - Tcp(f.world->robot(), q0)).norm() * 1e3, 3.0);
@@ -268,8 +285,10 @@ TEST(ArticulatedTracker, Joint6IsUnobservableWithoutToolAndObservableWithGripper
   }
   std::nth_element(std6.begin(), std6.begin() + std6.size() / 2, std6.end());
   const double median_std6 = std6[std6.size() / 2];
-  std::printf("joint 6 std: %.3g deg bare flange, median %.3f deg with gripper (RMS %.3f deg); joints 1-5 with gripper %s\n",
-              ra.q_std[5] / kDeg, median_std6, std::sqrt(rms6), Row(rb.q_std.head(5) / kDeg).c_str());
+  std::printf(
+      "joint 6 std: %.3g deg bare flange, median %.3f deg with gripper (RMS %.3f deg); joints 1-5 "
+      "with gripper %s\n",
+      ra.q_std[5] / kDeg, median_std6, std::sqrt(rms6), Row(rb.q_std.head(5) / kDeg).c_str());
   EXPECT_GT(ra.q_std[5], 10 * kDeg);  // the flange is a symmetric disc
   EXPECT_LT(ra.q_std.head(5).maxCoeff(), 2 * kDeg);
   // Measured a median of 2.1 deg: the information matrix alone says 0.8 deg, but the cost rises
@@ -293,7 +312,8 @@ TEST(ArticulatedTracker, HoldsWhileUnseenAndResumesWhenTheRobotReappears) {
   const Eigen::VectorXd q0 = PaperPose();
   tracker.Reset(q0);
   double t = 0;
-  for (int k = 0; k < 2; ++k, t += 1 / 30.0) ASSERT_FALSE(tracker.Update(f.world->Render(q0, t, 300 + k)).lost);
+  for (int k = 0; k < 2; ++k, t += 1 / 30.0)
+    ASSERT_FALSE(tracker.Update(f.world->Render(q0, t, 300 + k)).lost);
   // Fully occluded for 12 frames (0.4 s: every depth zero) while the robot moves 2 deg in joints
   // 1-3 (5 deg/s; about 2 cm at the wrist, inside the 3 cm correspondence reach): no
   // observation, the estimate held, and `lost` once unseen for longer than max_extrapolation_s.
@@ -313,7 +333,8 @@ TEST(ArticulatedTracker, HoldsWhileUnseenAndResumesWhenTheRobotReappears) {
   int resumed_after = -1;
   for (int k = 0; k < 4 && resumed_after < 0; ++k, t += 1 / 30.0) {
     const TrackResult r = tracker.Update(f.world->Render(q1, t, 320 + k));
-    if (!r.lost && !r.no_observation && (r.q - q1).head(3).cwiseAbs().maxCoeff() < 0.3 * kDeg) resumed_after = k + 1;
+    if (!r.lost && !r.no_observation && (r.q - q1).head(3).cwiseAbs().maxCoeff() < 0.3 * kDeg)
+      resumed_after = k + 1;
   }
   std::printf("resumed %d frame(s) after the robot reappeared\n", resumed_after);
   EXPECT_GE(resumed_after, 1);
@@ -363,11 +384,13 @@ TEST(ArticulatedTracker, FlagsLostAndRecoversFromThePrior) {
   EXPECT_TRUE(lost.lost);
   EXPECT_TRUE(lost.q.isApprox(wrong));  // held at the last good estimate
   // Encoders (1 deg std) bring it back.
-  Prior prior{q_true + Eigen::VectorXd::Constant(6, 0.5 * kDeg), Eigen::VectorXd::Constant(6, 1.0 * kDeg)};
+  Prior prior{q_true + Eigen::VectorXd::Constant(6, 0.5 * kDeg),
+              Eigen::VectorXd::Constant(6, 1.0 * kDeg)};
   int recovered_after = -1;
   for (int k = 0; k < 3 && recovered_after < 0; ++k) {
     const TrackResult r = tracker.Update(f.world->Render(q_true, (k + 1) / 30.0, 401 + k), &prior);
-    if (!r.lost && (r.q - q_true).head(3).cwiseAbs().maxCoeff() < 0.3 * kDeg) recovered_after = k + 1;
+    if (!r.lost && (r.q - q_true).head(3).cwiseAbs().maxCoeff() < 0.3 * kDeg)
+      recovered_after = k + 1;
   }
   EXPECT_EQ(recovered_after, 1);
 }

@@ -47,7 +47,8 @@ TEST(PredictEstimate, StaysWithinTheJointLimits) {
 
 TEST(PredictEstimate, WithoutAVelocityOrATimeStepTheEstimateIsAsItIs) {
   TrackResult r = Moving();
-  for (const double dt : {0.0, -0.1, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+  for (const double dt : {0.0, -0.1, std::numeric_limits<double>::quiet_NaN(),
+                          std::numeric_limits<double>::infinity()}) {
     const PredictedEstimate p = PredictEstimate(r, dt);
     EXPECT_EQ(p.q, r.q) << dt;
     EXPECT_EQ(p.q_std, r.q_std) << dt;

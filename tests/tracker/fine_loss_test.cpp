@@ -34,7 +34,8 @@ TEST(FineLoss, KinectV2MovingWristIsFitBetterWithTheNarrowLoss) {
   // Joints 1-5 swinging as the speed sweep's base does (one 2 s period, 90 deg/s peak), over
   // 0.8-1.3 s: the wrist passes q5 49 -> 14 deg at 60-90 deg/s.
   const Eigen::VectorXd start = (Eigen::VectorXd(6) << 20, 25, -15, 0, 40, 0).finished() * kDeg;
-  const Eigen::VectorXd amp = (Eigen::VectorXd(6) << 1, 1, 1, 1, 1, 0).finished() * (90.0 / M_PI) * kDeg;
+  const Eigen::VectorXd amp =
+      (Eigen::VectorXd(6) << 1, 1, 1, 1, 1, 0).finished() * (90.0 / M_PI) * kDeg;
   auto q_of_t = [&](double t) -> Eigen::VectorXd { return start + amp * std::sin(M_PI * t); };
   const double fps = 30, t0 = 0.8;
   const int frames = 16;
@@ -57,8 +58,10 @@ TEST(FineLoss, KinectV2MovingWristIsFitBetterWithTheNarrowLoss) {
     return Eigen::VectorXd((sum2 / frames).cwiseSqrt() / kDeg);
   };
   const Eigen::VectorXd wide = track(0), fine = track(0.01);
-  std::printf("joint RMS deg, wide loss: %.3f %.3f %.3f %.3f %.3f | continued at 1 cm: %.3f %.3f %.3f %.3f %.3f\n", wide[0], wide[1],
-              wide[2], wide[3], wide[4], fine[0], fine[1], fine[2], fine[3], fine[4]);
+  std::printf(
+      "joint RMS deg, wide loss: %.3f %.3f %.3f %.3f %.3f | continued at 1 cm: %.3f %.3f %.3f %.3f "
+      "%.3f\n",
+      wide[0], wide[1], wide[2], wide[3], wide[4], fine[0], fine[1], fine[2], fine[3], fine[4]);
   // Measured: joint 5 6.40 -> 4.36 deg, joint 4 1.28 -> 0.45 deg, joints 1-3 a little better.
   EXPECT_LT(fine[4], 0.75 * wide[4]);
   EXPECT_LT(fine[3], 0.6 * wide[3]);

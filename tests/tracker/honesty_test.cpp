@@ -20,19 +20,21 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-Eigen::VectorXd PaperPose() { return (Eigen::VectorXd(6) << 0.3, 0.4, -0.3, 0.5, 0.8, 0.2).finished(); }
+Eigen::VectorXd PaperPose() {
+  return (Eigen::VectorXd(6) << 0.3, 0.4, -0.3, 0.5, 0.8, 0.2).finished();
+}
 
 /// Frames of a sequence where some joint 1-5 is more than 5 deg off while the result carries no
 /// flag (lost, unconfirmed, no observation) and that joint's std is below 2.5 deg: confidently
 /// wrong (the definition of harness::ScoreRecords' frames_wrong_unflagged).
 struct Honesty {
-  int wrong = 0;       ///< frames with a joint 1-5 more than 5 deg off
-  int unflagged = 0;   ///< of them confidently wrong
+  int wrong = 0;      ///< frames with a joint 1-5 more than 5 deg off
+  int unflagged = 0;  ///< of them confidently wrong
   double worst_deg = 0;
 };
 template <typename QofT>
-Honesty CountConfidentlyWrong(test::RenderedWorld& world, ArticulatedTracker& tracker, QofT q_of_t, int frames, double fps,
-                              std::uint64_t seed) {
+Honesty CountConfidentlyWrong(test::RenderedWorld& world, ArticulatedTracker& tracker, QofT q_of_t,
+                              int frames, double fps, std::uint64_t seed) {
   tracker.Reset(q_of_t(0.0));
   Honesty h;
   for (int k = 0; k < frames; ++k) {
@@ -74,13 +76,17 @@ TEST(ArticulatedTracker, NeverConfidentlyWrongOnAFastWristOrAHiddenOne) {
   lagging_off.process_acceleration_std = lagging.process_acceleration_std;
   lagging_off.still_acceleration_std = 0;
   // The sequence tracked by a tracker with `on` and by one with `measures_off`.
-  auto OnAndOff = [&](const char* what, const ArticulatedConfig& on, const ArticulatedConfig& measures_off, auto q_of_t, int frames,
+  auto OnAndOff = [&](const char* what, const ArticulatedConfig& on,
+                      const ArticulatedConfig& measures_off, auto q_of_t, int frames,
                       std::uint64_t seed) {
-    ArticulatedTracker honest(world.robot(), models, on), plain(world.robot(), models, measures_off);
+    ArticulatedTracker honest(world.robot(), models, on),
+        plain(world.robot(), models, measures_off);
     const Honesty a = CountConfidentlyWrong(world, honest, q_of_t, frames, 60.0, seed);
     const Honesty b = CountConfidentlyWrong(world, plain, q_of_t, frames, 60.0, seed);
-    std::printf("%s, %d frames: measures on %d wrong, %d confidently (worst %.1f deg); measures off %d wrong, %d confidently (worst %.1f deg)\n",
-                what, frames, a.wrong, a.unflagged, a.worst_deg, b.wrong, b.unflagged, b.worst_deg);
+    std::printf(
+        "%s, %d frames: measures on %d wrong, %d confidently (worst %.1f deg); measures off %d "
+        "wrong, %d confidently (worst %.1f deg)\n",
+        what, frames, a.wrong, a.unflagged, a.worst_deg, b.wrong, b.unflagged, b.worst_deg);
     return std::pair<Honesty, Honesty>(a, b);
   };
   {
@@ -94,16 +100,18 @@ TEST(ArticulatedTracker, NeverConfidentlyWrongOnAFastWristOrAHiddenOne) {
       for (int j = 0; j < 5; ++j) q[j] += amp[j] * std::sin(peak[j] / amp[j] * t);
       return q;
     };
-    const auto [a, b] = OnAndOff("fast wrist, default filter", ArticulatedConfig{}, off, q_of_t, 36, 700);
+    const auto [a, b] =
+        OnAndOff("fast wrist, default filter", ArticulatedConfig{}, off, q_of_t, 36, 700);
     // Measured: the default 0 of 36 frames more than 5 deg off (worst 2.8 deg); without the
     // measures also 0 (worst 2.9 deg).
     EXPECT_EQ(a.unflagged, 0);
     EXPECT_LE(a.wrong, 2);
     EXPECT_EQ(b.unflagged, 0);
-    const auto [c, d] = OnAndOff("fast wrist, the old filter", lagging, lagging_off, q_of_t, 36, 700);
-    // Measured with that filter (as before session 32): 1 of 36 frames more than 5 deg off (5.2 deg,
-    // flagged); without the probes and the gate 18 (worst 12.5 deg), all but one of them carrying
-    // a large std (the filter's lag behind the fit is part of the reported std).
+    const auto [c, d] =
+        OnAndOff("fast wrist, the old filter", lagging, lagging_off, q_of_t, 36, 700);
+    // Measured with that filter (as before session 32): 1 of 36 frames more than 5 deg off (5.2
+    // deg, flagged); without the probes and the gate 18 (worst 12.5 deg), all but one of them
+    // carrying a large std (the filter's lag behind the fit is part of the reported std).
     EXPECT_EQ(c.unflagged, 0);
     EXPECT_LE(c.wrong, 2);
     EXPECT_GE(d.wrong, 10);
@@ -156,7 +164,8 @@ TEST(ArticulatedTracker, FindsAgainAWristThatTurnedOutOfReach) {
     double t = 0;
     // Seen well: within 1 deg (one frame's joint 5 error is 0.44 deg RMS at this pose, a full fit
     // from the truth).
-    for (int k = 0; k < 3; ++k, t += 1 / 60.0) ASSERT_LT(std::abs(tracker.Update(world.Render(q0, t, 700 + k)).q[4] - q0[4]), 1.0 * kDeg);
+    for (int k = 0; k < 3; ++k, t += 1 / 60.0)
+      ASSERT_LT(std::abs(tracker.Update(world.Render(q0, t, 700 + k)).q[4] - q0[4]), 1.0 * kDeg);
     int found_after = -1;
     double found_error = 0, last_error = 0;
     t = 0.2;  // 60 deg in 0.2 s is within joint 5's speed limit (320 deg/s), which bounds the scan
@@ -169,11 +178,14 @@ TEST(ArticulatedTracker, FindsAgainAWristThatTurnedOutOfReach) {
       }
     }
     std::printf("%s: joint 5 found after %d frame(s) (%.2f deg off), %.2f deg off at the end\n",
-                run == kScan ? "scan on" : run == kNoScan ? "scan off" : "default fit, scan on", found_after, found_error,
-                last_error);
+                run == kScan     ? "scan on"
+                : run == kNoScan ? "scan off"
+                                 : "default fit, scan on",
+                found_after, found_error, last_error);
     if (run == kScan) {
       EXPECT_GE(found_after, 1);
-      EXPECT_LE(found_after, 2 * c.search_every);  // measured: 2 frames, the first scan, 1.2 deg off
+      EXPECT_LE(found_after,
+                2 * c.search_every);  // measured: 2 frames, the first scan, 1.2 deg off
     } else if (run == kNoScan) {
       EXPECT_GT(last_error, 50);
     } else {

@@ -68,7 +68,8 @@ TEST(JointFilter, ResetStartsAtRestWithTheGivenStd) {
   // At rest: the prediction does not move; its std grows with the velocity std 0.7 rad/s and
   // the acceleration noise: sqrt(σq² + dt² σv² + σa² dt⁴ / 4).
   EXPECT_EQ(f.PredictedQ(4.5), f.q());
-  EXPECT_NEAR(f.PredictedStd(4.5)[0], std::sqrt(1e-4 + 0.25 * 0.49 + 4.0 * std::pow(0.5, 4) / 4), 1e-15);
+  EXPECT_NEAR(f.PredictedStd(4.5)[0], std::sqrt(1e-4 + 0.25 * 0.49 + 4.0 * std::pow(0.5, 4) / 4),
+              1e-15);
   // A second Reset forgets everything of the first (velocity included).
   f.Update(V({0.2, -0.1}), V({0.01, 0.01}), 4.1);
   ASSERT_NE(f.velocity()[0], 0.0);
@@ -121,7 +122,8 @@ TEST(JointFilter, MatchesAMatrixKalmanFilterOnRandomSequences) {
     for (int j = 0; j < n; ++j) {
       q0[j] = u(rng);
       s0[j] = std_of(rng);
-      oracle.push_back({accel, Eigen::Vector2d(q0[j], 0), Eigen::Vector2d(s0[j] * s0[j], v0 * v0).asDiagonal(), 1.0});
+      oracle.push_back({accel, Eigen::Vector2d(q0[j], 0),
+                        Eigen::Vector2d(s0[j] * s0[j], v0 * v0).asDiagonal(), 1.0});
     }
     f.Reset(q0, s0, 1.0);
     double t = 1.0;
@@ -143,9 +145,12 @@ TEST(JointFilter, MatchesAMatrixKalmanFilterOnRandomSequences) {
       for (int j = 0; j < n; ++j) {
         oracle[j].Update(z[j], zs[j], t);
         // Relative to the size of each quantity (velocities reach ~10 rad/s here).
-        const auto rel = [](double a, double b) { return std::abs(a - b) / std::max(1.0, std::abs(b)); };
-        worst = std::max({worst, rel(f.q()[j], oracle[j].x[0]), rel(f.velocity()[j], oracle[j].x[1]),
-                          rel(f.q_std()[j], std::sqrt(oracle[j].P(0, 0)))});
+        const auto rel = [](double a, double b) {
+          return std::abs(a - b) / std::max(1.0, std::abs(b));
+        };
+        worst =
+            std::max({worst, rel(f.q()[j], oracle[j].x[0]), rel(f.velocity()[j], oracle[j].x[1]),
+                      rel(f.q_std()[j], std::sqrt(oracle[j].P(0, 0)))});
       }
     }
   }
@@ -160,7 +165,8 @@ TEST(JointFilter, ConstantVelocityIsPredictedExactly) {
   JointFilter f(3.0, 3.0);
   f.Reset(V({0.3}), V({1e-3}), 0.0);
   for (int k = 1; k <= 60; ++k) f.Update(V({0.3 + 1.5 * k / 30.0}), V({1e-5}), k / 30.0);
-  EXPECT_NEAR(f.velocity()[0], 1.5, 2.5e-5);  // measured 2.4e-6 rad/s off (the start at rest decays)
+  EXPECT_NEAR(f.velocity()[0], 1.5,
+              2.5e-5);  // measured 2.4e-6 rad/s off (the start at rest decays)
   EXPECT_NEAR(f.q()[0], 0.3 + 1.5 * 2.0, 3e-11);  // measured 2.9e-12 rad
   for (double dt : {0.01, 0.1, 1.0}) {
     EXPECT_NEAR(f.PredictedQ(2.0 + dt)[0], f.q()[0] + f.velocity()[0] * dt, 1e-15) << dt;
@@ -193,7 +199,8 @@ TEST(JointFilter, AJointWithoutInformationComesToRestWithTheDecayTime) {
   JointFilter f(3.0, 1.0);
   f.set_unobserved_velocity_decay(tau);
   f.Reset(V({0.0, 0.0}), V({0.01, 0.01}), 0.0);
-  for (int k = 1; k <= 20; ++k) f.Update(V({0.05 * k, 0.05 * k}), V({0.001, 0.001}), 0.05 * k);  // 1 rad/s
+  for (int k = 1; k <= 20; ++k)
+    f.Update(V({0.05 * k, 0.05 * k}), V({0.001, 0.001}), 0.05 * k);  // 1 rad/s
   const double q0 = f.q()[0], v0 = f.velocity()[0];
   ASSERT_NEAR(v0, 1.0, 0.01);
   const Eigen::VectorXd std_cv = f.PredictedStd(1.0 + dt);
@@ -266,13 +273,15 @@ TEST(JointFilter, TwoAlikeModelsAreTheOneModelFilter) {
   two.Reset(V({0.1, -0.2}), sd, 0.0);
   for (int k = 1; k <= 200; ++k) {
     const double t = k / 30.0;
-    const Eigen::VectorXd z = V({0.1 + 0.3 * t + 0.01 * noise(rng), -0.2 + 0.5 * std::sin(t) + 0.02 * noise(rng)});
+    const Eigen::VectorXd z =
+        V({0.1 + 0.3 * t + 0.01 * noise(rng), -0.2 + 0.5 * std::sin(t) + 0.02 * noise(rng)});
     one.Update(z, sd, t);
     two.Update(z, sd, t);
     ASSERT_LT((one.q() - two.q()).cwiseAbs().maxCoeff(), 1e-12) << "frame " << k;
     ASSERT_LT((one.q_std() - two.q_std()).cwiseAbs().maxCoeff(), 1e-12) << "frame " << k;
     ASSERT_LT((one.velocity() - two.velocity()).cwiseAbs().maxCoeff(), 1e-10) << "frame " << k;
-    ASSERT_LT((one.PredictedStd(t + 0.05) - two.PredictedStd(t + 0.05)).cwiseAbs().maxCoeff(), 1e-12);
+    ASSERT_LT((one.PredictedStd(t + 0.05) - two.PredictedStd(t + 0.05)).cwiseAbs().maxCoeff(),
+              1e-12);
   }
   EXPECT_NEAR(two.still_probability()[0], 0.5, 1e-12);  // alike models: the likelihoods are equal
   EXPECT_DOUBLE_EQ(one.still_probability()[0], 0.0);
@@ -308,15 +317,18 @@ TEST(JointFilter, TheStillModelAveragesAJointAtRestAndHandsOverWhenItMoves) {
   double p_still = 0;
   const double rest_one = FilteredRms(one, still, sd, 30, 120, 5);
   const double rest_two = FilteredRms(two, still, sd, 30, 120, 5, &p_still);
-  std::printf("at rest: %.4f vs %.4f rad RMS (one vs two models), still model %.3f\n", rest_one, rest_two, p_still);
+  std::printf("at rest: %.4f vs %.4f rad RMS (one vs two models), still model %.3f\n", rest_one,
+              rest_two, p_still);
   EXPECT_LT(rest_two, 0.5 * rest_one);  // measured: 0.41x
   EXPECT_GT(p_still, 0.9);
   // The first 0.3 s of the swing, and the next 1.7 s.
-  const double onset_one = FilteredRms(one, starts, sd, 60, 69, 6), onset_two = FilteredRms(two, starts, sd, 60, 69, 6);
+  const double onset_one = FilteredRms(one, starts, sd, 60, 69, 6),
+               onset_two = FilteredRms(two, starts, sd, 60, 69, 6);
   const double moving_one = FilteredRms(one, starts, sd, 69, 120, 6);
   const double moving_two = FilteredRms(two, starts, sd, 69, 120, 6, &p_still);
-  std::printf("swing: %.4f vs %.4f rad RMS over its first 0.3 s, then %.4f vs %.4f (still model %.3f)\n", onset_one,
-              onset_two, moving_one, moving_two, p_still);
+  std::printf(
+      "swing: %.4f vs %.4f rad RMS over its first 0.3 s, then %.4f vs %.4f (still model %.3f)\n",
+      onset_one, onset_two, moving_one, moving_two, p_still);
   EXPECT_LT(onset_two, 1.5 * onset_one);    // measured: 1.23x (the hand-over)
   EXPECT_LT(moving_two, 1.1 * moving_one);  // measured: 1.00x
 }
@@ -328,7 +340,8 @@ TEST(JointFilter, TheStillModelAveragesAJointAtRestAndHandsOverWhenItMoves) {
 // at the fit, with the finite-difference velocity clamped to the speed limit; one inside the
 // gate is fused as a plain Kalman update.
 TEST(JointFilter, AManoeuvreRestartsTheJointWithinItsSpeedLimit) {
-  armsight::tracker::JointFilter f(/*acceleration_std=*/3.0, /*initial_velocity_std=*/3.0, /*gate_sigma=*/4.0);
+  armsight::tracker::JointFilter f(/*acceleration_std=*/3.0, /*initial_velocity_std=*/3.0,
+                                   /*gate_sigma=*/4.0);
   f.set_max_velocity(Eigen::VectorXd::Constant(2, 2.0));
   const Eigen::VectorXd sd = Eigen::VectorXd::Constant(2, 1e-3);
   f.Reset(Eigen::VectorXd::Zero(2), sd, 0.0);
@@ -339,9 +352,9 @@ TEST(JointFilter, AManoeuvreRestartsTheJointWithinItsSpeedLimit) {
   const double s1 = f.PredictedStd(0.02)[1];
   const double pred1 = f.PredictedQ(0.02)[1];
   f.Update(z, sd, 0.02);
-  EXPECT_DOUBLE_EQ(f.q()[0], 0.1);                 // restarted at the fit
-  EXPECT_DOUBLE_EQ(f.velocity()[0], 2.0);          // 0.1 / 0.01 = 10 rad/s, clamped to 2
-  EXPECT_NEAR(f.q_std()[0], 1e-3, 1e-15);          // the fit's own std
-  const double k = s1 * s1 / (s1 * s1 + 1e-6);     // Kalman gain of the fused joint
+  EXPECT_DOUBLE_EQ(f.q()[0], 0.1);              // restarted at the fit
+  EXPECT_DOUBLE_EQ(f.velocity()[0], 2.0);       // 0.1 / 0.01 = 10 rad/s, clamped to 2
+  EXPECT_NEAR(f.q_std()[0], 1e-3, 1e-15);       // the fit's own std
+  const double k = s1 * s1 / (s1 * s1 + 1e-6);  // Kalman gain of the fused joint
   EXPECT_NEAR(f.q()[1], pred1 + k * (1e-4 - pred1), 1e-15);
 }

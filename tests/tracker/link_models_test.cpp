@@ -40,10 +40,13 @@ std::vector<Eigen::Vector3f> Queries(const LinkModel& m, float margin, std::mt19
   for (int k = 0; k < n; ++k) {
     const Eigen::Vector3f dir = Eigen::Vector3f(s(rng), s(rng), s(rng)).normalized();
     q.push_back(m.points[pick(rng)] + 1.5f * margin * u(rng) * dir);
-    q.push_back(m.bounds.min() + m.bounds.sizes().cwiseProduct(Eigen::Vector3f(u(rng), u(rng), u(rng))));
-    Eigen::Vector3f out = m.bounds.min() + m.bounds.sizes().cwiseProduct(Eigen::Vector3f(u(rng), u(rng), u(rng)));
+    q.push_back(m.bounds.min() +
+                m.bounds.sizes().cwiseProduct(Eigen::Vector3f(u(rng), u(rng), u(rng))));
+    Eigen::Vector3f out =
+        m.bounds.min() + m.bounds.sizes().cwiseProduct(Eigen::Vector3f(u(rng), u(rng), u(rng)));
     const int axis = k % 3;
-    out[axis] = k % 2 ? m.bounds.max()[axis] + 1e-4f + 0.05f * u(rng) : m.bounds.min()[axis] - 1e-4f - 0.05f * u(rng);
+    out[axis] = k % 2 ? m.bounds.max()[axis] + 1e-4f + 0.05f * u(rng)
+                      : m.bounds.min()[axis] - 1e-4f - 0.05f * u(rng);
     q.push_back(out);
   }
   return q;
@@ -51,7 +54,9 @@ std::vector<Eigen::Vector3f> Queries(const LinkModel& m, float margin, std::mt19
 
 class LinkModelsSearch : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { robot_ = new RobotModel(LoadRobot(armsight::test::BundledRobot())); }
+  static void SetUpTestSuite() {
+    robot_ = new RobotModel(LoadRobot(armsight::test::BundledRobot()));
+  }
   static void TearDownTestSuite() { delete robot_; }
   static RobotModel* robot_;
 };
@@ -71,7 +76,8 @@ TEST_F(LinkModelsSearch, KdTreeIsTheExactNearestPointWithinTheMargin) {
       const Oracle o = BruteForceNearest(lm.points, p);
       const int i = models.Nearest(static_cast<int>(m), p);
       if (o.distance > margin * (1 + 1e-6f)) {
-        EXPECT_EQ(i, -1) << "link " << m << ": nearest at " << o.distance << " m, beyond the margin";
+        EXPECT_EQ(i, -1) << "link " << m << ": nearest at " << o.distance
+                         << " m, beyond the margin";
         ++none;
       } else if (o.distance < margin * (1 - 1e-6f)) {
         ASSERT_GE(i, 0) << "link " << m << ": a point at " << o.distance << " m missed";
@@ -103,13 +109,15 @@ TEST_F(LinkModelsSearch, DistanceFieldIsWithinAVoxelDiagonalOfTheNearestPoint) {
       const int i = models.Nearest(static_cast<int>(m), p);
       if (!lm.bounds.contains(p)) {
         EXPECT_EQ(i, -1) << "link " << m << ": outside the bounds";
-        EXPECT_GT(o.distance, margin);  // and rightly so: the bounds are the points' grown by the margin
+        EXPECT_GT(o.distance,
+                  margin);  // and rightly so: the bounds are the points' grown by the margin
         ++outside;
         continue;
       }
       if (i < 0) {
         // No answer only where no point is within the margin.
-        EXPECT_GT(o.distance, margin * (1 - 1e-6f)) << "link " << m << ": a point at " << o.distance << " m missed";
+        EXPECT_GT(o.distance, margin * (1 - 1e-6f))
+            << "link " << m << ": a point at " << o.distance << " m missed";
         ++none;
         continue;
       }

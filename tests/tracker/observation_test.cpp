@@ -25,14 +25,17 @@ constexpr double kPlaneC = 0.05;
 /// Where the centre ray of pixel (u, v) meets the plane (world), or NaN when it does not ahead.
 Eigen::Vector3d RayPlane(const DepthFrame& f, double u, double v) {
   const Eigen::Vector3d o = f.T_world_camera.translation();
-  const Eigen::Vector3d ray = f.T_world_camera.linear() * Unproject(f.intrinsics, u, v, 1.0);  // z_camera = 1
+  const Eigen::Vector3d ray =
+      f.T_world_camera.linear() * Unproject(f.intrinsics, u, v, 1.0);  // z_camera = 1
   const double t = (kPlaneC - kPlaneN.dot(o)) / kPlaneN.dot(ray);
-  return t > 0 ? Eigen::Vector3d(o + t * ray) : Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  return t > 0 ? Eigen::Vector3d(o + t * ray)
+               : Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
 }
 
 /// A small camera looking down at the plane from `eye`; its depth image is the plane, with a
 /// block of zeros and a block of NaNs.
-DepthFrame PlaneCamera(const std::string& name, const Eigen::Vector3d& eye, const Distortion& dist) {
+DepthFrame PlaneCamera(const std::string& name, const Eigen::Vector3d& eye,
+                       const Distortion& dist) {
   DepthFrame f;
   f.camera = name;
   f.intrinsics.width = 80;
@@ -59,8 +62,8 @@ using Match = Observation::Match;
 
 /// The oracle for one camera: the pixel nearest p's projection by exhaustive search; its
 /// partner on the plane; the same rules as documented in observation.hpp.
-Match OracleOneCamera(const DepthFrame& f, const Eigen::Vector3d& p, const Eigen::Vector3d& n, double margin,
-                      double max_distance, Eigen::Vector3d& partner) {
+Match OracleOneCamera(const DepthFrame& f, const Eigen::Vector3d& p, const Eigen::Vector3d& n,
+                      double margin, double max_distance, Eigen::Vector3d& partner) {
   const Eigen::Vector3d centre = f.T_world_camera.translation();
   if (n.dot(centre - p) <= 0) return Match::kUnknown;  // back-facing
   const Eigen::Vector3d pc = f.T_world_camera.inverse() * p;
@@ -83,8 +86,8 @@ Match OracleOneCamera(const DepthFrame& f, const Eigen::Vector3d& p, const Eigen
   return (q - p).norm() <= max_distance ? Match::kMatched : Match::kMissed;
 }
 
-Match Oracle(const FrameSet& set, const Eigen::Vector3d& p, const Eigen::Vector3d& n, double margin, double max_distance,
-             Eigen::Vector3d& partner) {
+Match Oracle(const FrameSet& set, const Eigen::Vector3d& p, const Eigen::Vector3d& n, double margin,
+             double max_distance, Eigen::Vector3d& partner) {
   Match result = Match::kUnknown;
   for (const DepthFrame& f : set.frames) {
     Eigen::Vector3d q;
@@ -123,10 +126,12 @@ TEST(ProjectiveMatch, AgreesWithABruteForceReprojectionOracle) {
     if (k % 10 == 1) p = Eigen::Vector3d(3 * u(rng), 3 * u(rng), 0.2);  // mostly outside the images
     const Eigen::Vector3d n = Eigen::Vector3d(u(rng), u(rng), u(rng) + 0.3).normalized();
     Eigen::Vector3f partner(0, 0, 0);
-    const Match got = obs.ProjectiveMatch(p.cast<float>(), n.cast<float>(), margin, max_distance, partner);
+    const Match got =
+        obs.ProjectiveMatch(p.cast<float>(), n.cast<float>(), margin, max_distance, partner);
     Eigen::Vector3d expected_partner = Eigen::Vector3d::Zero();
     const Match want = Oracle(set, p, n, margin, max_distance, expected_partner);
-    ASSERT_EQ(static_cast<int>(got), static_cast<int>(want)) << "point " << k << " (" << p.transpose() << ")";
+    ASSERT_EQ(static_cast<int>(got), static_cast<int>(want))
+        << "point " << k << " (" << p.transpose() << ")";
     ++counts[static_cast<int>(got)];
     if (got == Match::kMatched) {
       worst_partner = std::max(worst_partner, (partner.cast<double>() - expected_partner).norm());
@@ -134,13 +139,25 @@ TEST(ProjectiveMatch, AgreesWithABruteForceReprojectionOracle) {
     // Tally which rule decided, per camera (the oracle's view), to show each case is exercised.
     for (const DepthFrame& f : set.frames) {
       const Eigen::Vector3d pc = f.T_world_camera.inverse() * p;
-      if (n.dot(f.T_world_camera.translation() - p) <= 0) { ++back_facing; continue; }
-      if (pc.z() <= 0) { ++behind; continue; }
+      if (n.dot(f.T_world_camera.translation() - p) <= 0) {
+        ++back_facing;
+        continue;
+      }
+      if (pc.z() <= 0) {
+        ++behind;
+        continue;
+      }
       const Eigen::Vector2d uv = Project(f.intrinsics, pc);
       const long iu = std::lround(uv.x()), iv = std::lround(uv.y());
-      if (iu < 0 || iv < 0 || iu >= f.intrinsics.width || iv >= f.intrinsics.height) { ++outside; continue; }
+      if (iu < 0 || iv < 0 || iu >= f.intrinsics.width || iv >= f.intrinsics.height) {
+        ++outside;
+        continue;
+      }
       const float z = f.depth[static_cast<size_t>(iv) * f.intrinsics.width + iu];
-      if (!(z > 0) || !std::isfinite(z)) { ++no_depth; continue; }
+      if (!(z > 0) || !std::isfinite(z)) {
+        ++no_depth;
+        continue;
+      }
       if (z < pc.z() - margin) ++hidden;
     }
   }
@@ -177,7 +194,8 @@ TEST(Observation, ThinBalancedGivesEveryGroupAnEqualShareByWaterFilling) {
   int count[3] = {0, 0, 0};
   size_t last = 0;
   for (size_t i = 0; i < obs.size(); ++i) {
-    const auto it = std::find(before.begin() + static_cast<long>(last), before.end(), obs.points()[i]);
+    const auto it =
+        std::find(before.begin() + static_cast<long>(last), before.end(), obs.points()[i]);
     ASSERT_NE(it, before.end()) << "point " << i << " is not an original point, or out of order";
     last = static_cast<size_t>(it - before.begin());
     ++count[group[last]];
@@ -190,7 +208,8 @@ TEST(Observation, ThinBalancedGivesEveryGroupAnEqualShareByWaterFilling) {
   Observation again(set, ArticulatedConfig{});
   again.ThinBalanced(160, group, 2);
   const size_t share = (n - 110) * 160 / n, rest = 160 - share;
-  EXPECT_EQ(again.size(), share + std::min<size_t>(10, rest / 2) + std::min<size_t>(100, rest - std::min<size_t>(10, rest / 2)));
+  EXPECT_EQ(again.size(), share + std::min<size_t>(10, rest / 2) +
+                              std::min<size_t>(100, rest - std::min<size_t>(10, rest / 2)));
   // A budget at or above the size keeps everything; a wrong group list is refused.
   obs.ThinBalanced(1000, std::vector<int>(obs.size(), 0));
   EXPECT_EQ(obs.size(), 160u);
@@ -213,7 +232,8 @@ TEST(ProjectiveMatch, WithSmoothDepthThePartnerTakesTheSmoothedDepth) {
   f.depth[i] = z0 + 0.005f;
   const Eigen::Vector3d x = RayPlane(f, 40, 30);
   const Eigen::Vector3f n = (f.T_world_camera.translation() - x).normalized().cast<float>();
-  const double to_z = (x - f.T_world_camera.translation()).norm() / z0;  // m along the ray per m of depth
+  const double to_z =
+      (x - f.T_world_camera.translation()).norm() / z0;  // m along the ray per m of depth
   Eigen::Vector3f partner;
   const Observation raw(set, ArticulatedConfig{});
   ASSERT_EQ(raw.ProjectiveMatch(x.cast<float>(), n, 0.02f, 0.03f, partner), Match::kMatched);
@@ -232,7 +252,8 @@ TEST(ProjectiveMatch, CamerasOfTheWrongSizeAreIgnored) {
   const Observation good(set, ArticulatedConfig{});
   const Eigen::Vector3d x = RayPlane(set.frames[0], 40, 30);
   Eigen::Vector3f partner;
-  const Eigen::Vector3f n = (set.frames[0].T_world_camera.translation() - x).normalized().cast<float>();
+  const Eigen::Vector3f n =
+      (set.frames[0].T_world_camera.translation() - x).normalized().cast<float>();
   ASSERT_EQ(good.ProjectiveMatch(x.cast<float>(), n, 0.02f, 0.03f, partner), Match::kMatched);
   EXPECT_LT((partner.cast<double>() - x).norm(), 2.5e-6);
   set.frames[0].depth.resize(100);

@@ -38,10 +38,16 @@ TEST(PaperJointRotation, SwingTwistRecoversAKnownTwist) {
     EXPECT_NEAR(st.swing.vec().dot(axis), 0.0, 1e-12);  // the swing axis is perpendicular
   }
   // A pure twist about a principal axis (the IRB 120's joints turn about x, y or z).
-  EXPECT_NEAR(TwistAngle(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()).toRotationMatrix(), Eigen::Vector3d::UnitY()), 0.3, 1e-12);
-  EXPECT_NEAR(TwistAngle(Eigen::AngleAxisd(-0.3, Eigen::Vector3d::UnitY()).toRotationMatrix(), -Eigen::Vector3d::UnitY()), 0.3, 1e-12);
+  EXPECT_NEAR(TwistAngle(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()).toRotationMatrix(),
+                         Eigen::Vector3d::UnitY()),
+              0.3, 1e-12);
+  EXPECT_NEAR(TwistAngle(Eigen::AngleAxisd(-0.3, Eigen::Vector3d::UnitY()).toRotationMatrix(),
+                         -Eigen::Vector3d::UnitY()),
+              0.3, 1e-12);
   // Half-turn swing: the twist is undefined, reported as 0.
-  EXPECT_EQ(TwistAngle(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix(), Eigen::Vector3d::UnitZ()), 0.0);
+  EXPECT_EQ(TwistAngle(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix(),
+                       Eigen::Vector3d::UnitZ()),
+            0.0);
 }
 
 TEST(PaperIcpConfig, DefaultsAreTableIvAndErrorsNameTheField) {
@@ -76,7 +82,8 @@ struct Scenes {
 };
 
 const Eigen::VectorXd& Pose() {
-  static const Eigen::VectorXd q = (Eigen::VectorXd(6) << 0.3, 0.25, -0.2, 0.4, 0.5, 0.3).finished();
+  static const Eigen::VectorXd q =
+      (Eigen::VectorXd(6) << 0.3, 0.25, -0.2, 0.4, 0.5, 0.3).finished();
   return q;
 }
 
@@ -137,13 +144,18 @@ TEST(PaperIcpTracker, NoiseFreeRecoveryFromPerturbations) {
   // smaller; joint 2 does not recover from 2 deg and more (link 2's ICP hardly turns it, and
   // joint 3, matched next, absorbs the error). Joint 6 turns a rotationally symmetric flange:
   // not observable, reported only.
-  const double one_bound[3][5] = {{0.33, 0.17, 0.17, 0.75, 0.75}, {0.33, 3.0, 0.1, 1.2, 1.8}, {0.5, 7.5, 0.1, 1.3, 2.0}};
+  const double one_bound[3][5] = {
+      {0.33, 0.17, 0.17, 0.75, 0.75}, {0.33, 3.0, 0.1, 1.2, 1.8}, {0.5, 7.5, 0.1, 1.3, 2.0}};
   for (int m = 0; m < 3; ++m) {
-    for (int j = 0; j < 5; ++j) EXPECT_LE(rec.one_joint_deg(m, j), one_bound[m][j]) << kMagnitudesDeg[m] << " deg, joint " << j + 1;
+    for (int j = 0; j < 5; ++j)
+      EXPECT_LE(rec.one_joint_deg(m, j), one_bound[m][j])
+          << kMagnitudesDeg[m] << " deg, joint " << j + 1;
     // All joints at once: joint 1 is recovered (0.033 deg measured); the rest no worse than 2x
     // the start (joints 2 and 3 keep their error beyond 0.5 deg, joint 5 grows to 6.4 at 5 deg).
     EXPECT_LE(rec.all_joints_deg(m, 0), 0.33);
-    for (int j = 1; j < 5; ++j) EXPECT_LE(rec.all_joints_deg(m, j), 2.0 * kMagnitudesDeg[m] + 0.5) << kMagnitudesDeg[m] << " deg, joint " << j + 1;
+    for (int j = 1; j < 5; ++j)
+      EXPECT_LE(rec.all_joints_deg(m, j), 2.0 * kMagnitudesDeg[m] + 0.5)
+          << kMagnitudesDeg[m] << " deg, joint " << j + 1;
   }
 }
 
@@ -199,7 +211,8 @@ DepthFrame TableOnly(const sim::CameraConfig& c) {
   f.depth.assign(static_cast<size_t>(c.intrinsics.width) * c.intrinsics.height, 0.0f);
   for (int v = 0; v < c.intrinsics.height; ++v) {
     for (int u = 0; u < c.intrinsics.width; ++u) {
-      const Eigen::Vector3d ray = c.T_world_camera.linear() * Unproject(c.intrinsics, u, v, 1.0);  // z_camera = 1
+      const Eigen::Vector3d ray =
+          c.T_world_camera.linear() * Unproject(c.intrinsics, u, v, 1.0);  // z_camera = 1
       const double t = -c.T_world_camera.translation().z() / ray.z();
       if (t > 0) f.depth[static_cast<size_t>(v) * c.intrinsics.width + u] = static_cast<float>(t);
     }
@@ -214,7 +227,8 @@ TEST(PaperIcpTracker, BadFramesGiveNoObservationAndHoldTheEstimate) {
   const FrameSet good = world.Render(Pose(), 0, 3);
   std::vector<FrameSet> bad(4);  // empty; all NaN; only the table; cameras with no valid pixel
   bad[1] = good;
-  for (auto& f : bad[1].frames) std::fill(f.depth.begin(), f.depth.end(), std::numeric_limits<float>::quiet_NaN());
+  for (auto& f : bad[1].frames)
+    std::fill(f.depth.begin(), f.depth.end(), std::numeric_limits<float>::quiet_NaN());
   for (const auto& c : world.cameras()) bad[2].frames.push_back(TableOnly(c));
   bad[3] = good;
   for (auto& f : bad[3].frames) std::fill(f.depth.begin(), f.depth.end(), 0.0f);

@@ -98,11 +98,14 @@ TEST(BackProjection, TheCropDecidesAsTheDoubleBoundsDo) {
     for (const float zf : depths) {
       const double zd = zf;
       const bool in_range = zd > config.min_depth_m && zd < config.max_depth_m;
-      const bool on_table = config.table_clearance_m >= 0 && zd < config.table_z_m + config.table_clearance_m;
-      if (in_range && !on_table && config.workspace.contains(Eigen::Vector3d(0, 0, zd))) expected.push_back(zf);
+      const bool on_table =
+          config.table_clearance_m >= 0 && zd < config.table_z_m + config.table_clearance_m;
+      if (in_range && !on_table && config.workspace.contains(Eigen::Vector3d(0, 0, zd)))
+        expected.push_back(zf);
     }
     EXPECT_EQ(kept, expected) << "bound " << bound;
-    EXPECT_TRUE(!expected.empty() && expected.size() < depths.size()) << "bound " << bound << " does not cut the depths";
+    EXPECT_TRUE(!expected.empty() && expected.size() < depths.size())
+        << "bound " << bound << " does not cut the depths";
   }
 }
 
@@ -110,8 +113,8 @@ TEST(BackProjection, SmoothedDepthAveragesTheFourNeighboursWithinTheBand) {
   // 4 x 3, row-major. Column 3 is another surface (5 cm and more behind); (1, 2) has no depth,
   // (2, 2) is NaN.
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  const std::vector<float> z = {1.000f, 1.010f, 1.000f, 1.050f,   //
-                                1.010f, 1.000f, 1.015f, 1.080f,   //
+  const std::vector<float> z = {1.000f, 1.010f, 1.000f, 1.050f,  //
+                                1.010f, 1.000f, 1.015f, 1.080f,  //
                                 0.980f, 0.000f, nan,    1.100f};
   const float band = 0.02f;
   // (1, 1): left, right and above within 2 cm; below has no depth.
@@ -148,7 +151,8 @@ TEST(BackProjection, SmoothingAPlaneKeepsItsDepthAndCutsTheNoiseVarianceFivefold
     }
   ASSERT_GT(n, 3000);
   const double mean = sum / n, var = sum2 / n - mean * mean;
-  // The mean within 4 standard errors of 0; the variance within 10 % (4 standard errors, sqrt(2/n) each).
+  // The mean within 4 standard errors of 0; the variance within 10 % (4 standard errors, sqrt(2/n)
+  // each).
   EXPECT_LT(std::abs(mean), 4 * std::sqrt(sigma * sigma / 5 / n));
   EXPECT_NEAR(var / (sigma * sigma / 5), 1.0, 0.10);
 }
@@ -170,7 +174,8 @@ TEST(BackProjection, SmoothDepthIsTheBackProjectionOfTheSmoothedImage) {
     for (int v = 0; v < f.intrinsics.height; ++v)
       for (int u = 0; u < f.intrinsics.width; ++u)
         pre.frames[k].depth[static_cast<size_t>(v) * f.intrinsics.width + u] =
-            SmoothedDepth(f.depth, f.intrinsics.width, f.intrinsics.height, u, v, static_cast<float>(c.smooth_depth_band_m));
+            SmoothedDepth(f.depth, f.intrinsics.width, f.intrinsics.height, u, v,
+                          static_cast<float>(c.smooth_depth_band_m));
   }
   const WorldCloud raw = BackProject(frames, c), b = BackProject(pre, c);
   c.smooth_depth = true;
@@ -207,7 +212,7 @@ TEST(CloudFilters, NormalsFaceTheCameraAndOutliersGo) {
   ASSERT_GT(out.size(), 500u);
   for (size_t i = 0; i < out.size(); ++i) {
     EXPECT_NEAR(out.points[i].z(), 0.3f, 1e-5f);  // outliers removed
-    EXPECT_GT(out.normals[i].z(), 0.999f);         // towards the camera above
+    EXPECT_GT(out.normals[i].z(), 0.999f);        // towards the camera above
   }
 }
 

@@ -17,11 +17,12 @@ namespace armsight::tracker::test {
 class RenderedWorld {
  public:
   /// `rig`: a file in scenarios/rigs/; `sensor`: a SensorPreset name, or "" for the rig's own.
-  explicit RenderedWorld(const std::string& rig = "paper_2xr200.yaml", const std::string& sensor = "",
-                         const std::string& tool = "")
+  explicit RenderedWorld(const std::string& rig = "paper_2xr200.yaml",
+                         const std::string& sensor = "", const std::string& tool = "")
       : robot_(LoadRobot(armsight::test::BundledRobot())) {
     if (!tool.empty()) {
-      robot_ = MountTool(robot_, LoadRobot(armsight::test::SourceDir() + "/robots/end_effectors/two_finger_gripper"));
+      robot_ = MountTool(robot_, LoadRobot(armsight::test::SourceDir() +
+                                           "/robots/end_effectors/two_finger_gripper"));
     }
     cameras_ = sim::LoadRig(armsight::test::SourceDir() + "/scenarios/rigs/" + rig);
     if (!sensor.empty()) {
@@ -49,7 +50,9 @@ class RenderedWorld {
     std::vector<const sim::CameraConfig*> all;
     for (const auto& c : cameras_) all.push_back(&c);
     for (size_t i = 0; i < cameras_.size(); ++i) {
-      const sim::CapturedFrame f = sim::CaptureFrame(renderer_, scene_, pose, cameras_[i], t, sim::FrameSeed(seed, static_cast<int>(i), static_cast<std::int64_t>(t * 1000)), all);
+      const sim::CapturedFrame f = sim::CaptureFrame(
+          renderer_, scene_, pose, cameras_[i], t,
+          sim::FrameSeed(seed, static_cast<int>(i), static_cast<std::int64_t>(t * 1000)), all);
       DepthFrame d;
       d.camera = cameras_[i].name;
       d.time = t;

@@ -29,7 +29,8 @@ constexpr double kDeg = M_PI / 180.0;
 
 /// Same bits (NaN equal to NaN).
 bool SameBits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<size_t>(a.size())) == 0;
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<size_t>(a.size())) == 0;
 }
 
 TEST(WorkerPool, EveryTaskRunsExactlyOnceOnEveryThreadCount) {
@@ -38,8 +39,11 @@ TEST(WorkerPool, EveryTaskRunsExactlyOnceOnEveryThreadCount) {
     EXPECT_EQ(pool.threads(), threads);
     for (const int tasks : {0, 1, 2, 7, 64, 1000}) {
       std::vector<std::atomic<int>> ran(static_cast<size_t>(tasks));
-      for (int rep = 0; rep < 20; ++rep) pool.Run(tasks, [&](int t) { ran[static_cast<size_t>(t)].fetch_add(1); });
-      for (int t = 0; t < tasks; ++t) ASSERT_EQ(ran[static_cast<size_t>(t)].load(), 20) << threads << " threads, task " << t << " of " << tasks;
+      for (int rep = 0; rep < 20; ++rep)
+        pool.Run(tasks, [&](int t) { ran[static_cast<size_t>(t)].fetch_add(1); });
+      for (int t = 0; t < tasks; ++t)
+        ASSERT_EQ(ran[static_cast<size_t>(t)].load(), 20)
+            << threads << " threads, task " << t << " of " << tasks;
     }
   }
 }
@@ -53,9 +57,7 @@ TEST(WorkerPool, TheFirstFailedTaskByIndexIsRethrownAndThePoolGoesOn) {
       if (t == 17 || t == 31) throw std::runtime_error("task " + std::to_string(t));
     });
     FAIL() << "no exception";
-  } catch (const std::runtime_error& e) {
-    EXPECT_STREQ(e.what(), "task 17");
-  }
+  } catch (const std::runtime_error& e) { EXPECT_STREQ(e.what(), "task 17"); }
   EXPECT_EQ(ran.load(), 50);  // the other tasks still ran
   std::atomic<int> again{0};
   pool.Run(10, [&](int) { again.fetch_add(1); });
@@ -110,17 +112,25 @@ TEST(WorkerPool, TheLinkModelsAreTheSameOnSeveralThreads) {
     const LinkModel &a = one.models()[m], &b = many.models()[m];
     EXPECT_EQ(a.link, b.link);
     ASSERT_EQ(a.points.size(), b.points.size()) << m;
-    EXPECT_EQ(std::memcmp(a.points.data(), b.points.data(), a.points.size() * sizeof(Eigen::Vector3f)), 0) << m;
-    EXPECT_EQ(std::memcmp(a.normals.data(), b.normals.data(), a.normals.size() * sizeof(Eigen::Vector3f)), 0) << m;
+    EXPECT_EQ(
+        std::memcmp(a.points.data(), b.points.data(), a.points.size() * sizeof(Eigen::Vector3f)), 0)
+        << m;
+    EXPECT_EQ(
+        std::memcmp(a.normals.data(), b.normals.data(), a.normals.size() * sizeof(Eigen::Vector3f)),
+        0)
+        << m;
     EXPECT_EQ(a.sparse, b.sparse) << m;
     // The fields answer alike everywhere in and around the link's box.
-    std::uniform_real_distribution<float> ux(a.bounds.min().x() - 0.01f, a.bounds.max().x() + 0.01f),
-        uy(a.bounds.min().y() - 0.01f, a.bounds.max().y() + 0.01f), uz(a.bounds.min().z() - 0.01f, a.bounds.max().z() + 0.01f);
+    std::uniform_real_distribution<float> ux(a.bounds.min().x() - 0.01f,
+                                             a.bounds.max().x() + 0.01f),
+        uy(a.bounds.min().y() - 0.01f, a.bounds.max().y() + 0.01f),
+        uz(a.bounds.min().z() - 0.01f, a.bounds.max().z() + 0.01f);
     int found = 0;
     for (int k = 0; k < 5000; ++k) {
       const Eigen::Vector3f p(ux(rng), uy(rng), uz(rng));
       const int i = one.Nearest(static_cast<int>(m), p);
-      ASSERT_EQ(i, many.Nearest(static_cast<int>(m), p)) << "link model " << m << " at " << p.transpose();
+      ASSERT_EQ(i, many.Nearest(static_cast<int>(m), p))
+          << "link model " << m << " at " << p.transpose();
       found += i >= 0;
     }
     EXPECT_GT(found, 100) << m;
@@ -136,7 +146,9 @@ TEST(WorkerPool, TheBackProjectionIsTheSameCloudOnSeveralThreads) {
     const WorldCloud many = BackProject(rig.frames, rig.config.back_projection, &pool);
     ASSERT_EQ(many.size(), one.size()) << threads;
     EXPECT_EQ(many.camera, one.camera);
-    EXPECT_EQ(std::memcmp(many.points.data(), one.points.data(), one.size() * sizeof(Eigen::Vector3f)), 0) << threads;
+    EXPECT_EQ(
+        std::memcmp(many.points.data(), one.points.data(), one.size() * sizeof(Eigen::Vector3f)), 0)
+        << threads;
   }
 }
 
@@ -171,7 +183,8 @@ TEST(WorkerPool, TheSolverGivesTheSameBitsOnSeveralThreads) {
     EXPECT_EQ(base_one.cost, base_many.cost);
     for (int j = 0; j < 6; ++j) {
       for (const double d : {-5.0, 1.0, 10.0}) {
-        EXPECT_EQ(one.CostAlong(obs, at, base_one, j, a.q[j] + d * kDeg), many.CostAlong(obs, at, base_many, j, a.q[j] + d * kDeg))
+        EXPECT_EQ(one.CostAlong(obs, at, base_one, j, a.q[j] + d * kDeg),
+                  many.CostAlong(obs, at, base_many, j, a.q[j] + d * kDeg))
             << threads << " threads, joint " << j + 1 << ", " << d << " deg";
       }
     }
@@ -182,13 +195,13 @@ TEST(WorkerPool, TheTrackerGivesTheSameEstimatesOnTwoThreads) {
   // Moving at 60 deg/s on every joint: the fits, probes, searches and the filter over 8 frames.
   test::RenderedWorld world{"paper_2xr200.yaml", "realsense_r200"};
   const Eigen::VectorXd q0 = (Eigen::VectorXd(6) << 0.3, 0.4, -0.3, 0.5, 0.8, 0.2).finished();
-  auto q_at = [&](double t) { return Eigen::VectorXd(q0 + Eigen::VectorXd::Constant(6, 60 * kDeg * t)); };
+  auto q_at = [&](double t) {
+    return Eigen::VectorXd(q0 + Eigen::VectorXd::Constant(6, 60 * kDeg * t));
+  };
   ArticulatedConfig two_threads;
   two_threads.threads = 2;
   ArticulatedTracker one(world.robot()), two(world.robot(), two_threads);
-  if (std::thread::hardware_concurrency() >= 2) {
-    EXPECT_EQ(two.threads(), 2);
-  }
+  if (std::thread::hardware_concurrency() >= 2) { EXPECT_EQ(two.threads(), 2); }
   EXPECT_EQ(one.threads(), 1);
   one.Reset(q0);
   two.Reset(q0);
@@ -198,7 +211,8 @@ TEST(WorkerPool, TheTrackerGivesTheSameEstimatesOnTwoThreads) {
     EXPECT_TRUE(SameBits(a.q, b.q)) << "frame " << i << ": " << (a.q - b.q).transpose();
     EXPECT_TRUE(SameBits(a.q_std, b.q_std)) << "frame " << i;
     EXPECT_EQ(a.iterations, b.iterations) << "frame " << i;
-    EXPECT_LT((a.q - q_at(i / 30.0)).cwiseAbs().head(3).maxCoeff(), 1 * kDeg) << "frame " << i;  // and it tracks
+    EXPECT_LT((a.q - q_at(i / 30.0)).cwiseAbs().head(3).maxCoeff(), 1 * kDeg)
+        << "frame " << i;  // and it tracks
   }
 }
 

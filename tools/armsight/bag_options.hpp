@@ -19,9 +19,12 @@ struct BagArgs {
 inline void AddBagOptions(CLI::App* cmd, BagArgs& a, const std::string& what) {
   cmd->add_option("--bag", a.path,
                   "also write a ROS 1 bag: " + what +
-                      ", with CameraInfo and /tf_static; written as FILE.partial-PID, renamed onto FILE when complete "
+                      ", with CameraInfo and /tf_static; written as FILE.partial-PID, renamed onto "
+                      "FILE when complete "
                       "(an existing FILE needs --force)");
-  cmd->add_option("--bag-depth", a.depth, "the bag's depth encoding: 16UC1 (mm, as real drivers) or 32FC1 (m, the exact float depth)")
+  cmd->add_option("--bag-depth", a.depth,
+                  "the bag's depth encoding: 16UC1 (mm, as real drivers) or 32FC1 (m, the exact "
+                  "float depth)")
       ->capture_default_str()
       ->check(CLI::IsMember({"16UC1", "32FC1"}));
 }

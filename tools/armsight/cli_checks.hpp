@@ -38,7 +38,8 @@ inline CLI::Validator Positive() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
         double v = 0;
-        if (!detail::ParseNumber(text, v) || !(v > 0) || !std::isfinite(v)) return "expected a number > 0, got " + text;
+        if (!detail::ParseNumber(text, v) || !(v > 0) || !std::isfinite(v))
+          return "expected a number > 0, got " + text;
         return "";
       },
       "> 0", "POSITIVE");
@@ -49,7 +50,8 @@ inline CLI::Validator NonNegative() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
         double v = 0;
-        if (!detail::ParseNumber(text, v) || !(v >= 0) || !std::isfinite(v)) return "expected a number >= 0, got " + text;
+        if (!detail::ParseNumber(text, v) || !(v >= 0) || !std::isfinite(v))
+          return "expected a number >= 0, got " + text;
         return "";
       },
       ">= 0", "NONNEGATIVE");
@@ -61,7 +63,8 @@ inline CLI::Validator Between(double lo, double hi) {
   return CLI::Validator(
       [lo, hi, range](std::string& text) -> std::string {
         double v = 0;
-        if (!detail::ParseNumber(text, v) || !(v >= lo && v <= hi)) return "expected a number in " + range + ", got " + text;
+        if (!detail::ParseNumber(text, v) || !(v >= lo && v <= hi))
+          return "expected a number in " + range + ", got " + text;
         return "";
       },
       range, "RANGE");
@@ -88,7 +91,8 @@ inline CLI::Validator InputFile() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
         std::error_code ec;
-        if (std::filesystem::is_directory(text, ec)) return "expected a file, got the folder '" + text + "'";
+        if (std::filesystem::is_directory(text, ec))
+          return "expected a file, got the folder '" + text + "'";
         return "";
       },
       "FILE", "INPUT_FILE");

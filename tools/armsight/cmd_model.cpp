@@ -22,8 +22,9 @@ void AddModel(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
-      "model", "Load a robot, sample its link point-cloud models, and write a report with "
-               "fk.json, PCD clouds and a preview picture.");
+      "model",
+      "Load a robot, sample its link point-cloud models, and write a report with "
+      "fk.json, PCD clouds and a preview picture.");
   cmd->add_option("--robot", args->robot, "robot folder (holding one URDF) or URDF file")
       ->capture_default_str();
   cmd->add_option("--tool", args->tool, "tool to mount on tool0: a folder/URDF, or 'gripper'");
@@ -44,9 +45,12 @@ void AddModel(CLI::App& app) {
     options.cloud.view_subdivisions = args->view_subdivisions;
     options.q = args->q.empty() ? Eigen::VectorXd::Zero(model.dof())
                                 : harness::ParseJointValues(args->q, model);
-    for (const auto& w : harness::LimitWarnings(model, options.q)) std::cerr << "warning: " << w << "\n";
+    for (const auto& w : harness::LimitWarnings(model, options.q))
+      std::cerr << "warning: " << w << "\n";
     harness::OutputDir dir(args->out, args->force);
-    InOutputDir(dir, [&](const std::string& folder) { return harness::WriteModelReport(model, options, folder); });
+    InOutputDir(dir, [&](const std::string& folder) {
+      return harness::WriteModelReport(model, options, folder);
+    });
     std::cout << "wrote " << (std::filesystem::path(args->out) / "report.md").string() << "\n";
   });
 }

@@ -34,7 +34,9 @@ std::function<void(long)> RecordProgress(const std::string& name, long total) {
   auto line = std::make_shared<ProgressLine>(name.empty() && isatty(STDERR_FILENO));
   const std::string who = name.empty() ? "record" : "record " + name;
   return [line, who, total](long n) {
-    line->Show(who + ": " + std::to_string(n) + (total > 0 ? "/" + std::to_string(total) : "") + " frames", n == total);
+    line->Show(
+        who + ": " + std::to_string(n) + (total > 0 ? "/" + std::to_string(total) : "") + " frames",
+        n == total);
   };
 }
 
@@ -46,11 +48,14 @@ struct Child {
 };
 
 Child StartChild(const sources::RecordTarget& t, const Args& a) {
-  std::vector<std::string> args = {"/proc/self/exe", "record", "--source", "openni2:" + t.uri, "--out", t.file,
-                                   "--frames", std::to_string(a.frames), "--speed", a.speed,
-                                   "--timeout", std::to_string(a.timeout_s), "--progress-name", t.camera};
+  std::vector<std::string> args = {
+      "/proc/self/exe",  "record", "--source",  "openni2:" + t.uri,
+      "--out",           t.file,   "--frames",  std::to_string(a.frames),
+      "--speed",         a.speed,  "--timeout", std::to_string(a.timeout_s),
+      "--progress-name", t.camera};
   int fds[2];
-  if (::pipe(fds) != 0) throw std::runtime_error("record: cannot make a pipe for the process of '" + t.camera + "'");
+  if (::pipe(fds) != 0)
+    throw std::runtime_error("record: cannot make a pipe for the process of '" + t.camera + "'");
   std::fflush(stdout);
   std::fflush(stderr);
   const pid_t pid = ::fork();
@@ -71,7 +76,8 @@ Child StartChild(const sources::RecordTarget& t, const Args& a) {
 }
 
 // Several devices: one process each (sources/openni2_recorder.hpp says why), in parallel.
-sources::RecordSummary RecordInProcesses(const std::vector<sources::RecordTarget>& targets, const Args& a) {
+sources::RecordSummary RecordInProcesses(const std::vector<sources::RecordTarget>& targets,
+                                         const Args& a) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::filesystem::path dir = std::filesystem::path(targets.front().file).parent_path();
   std::filesystem::create_directories(dir);
@@ -89,7 +95,8 @@ sources::RecordSummary RecordInProcesses(const std::vector<sources::RecordTarget
     int status = 0;
     ::waitpid(c.pid, &status, 0);
     long frames = -1;
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) std::sscanf(text.c_str(), "recorded %ld", &frames);
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0)
+      std::sscanf(text.c_str(), "recorded %ld", &frames);
     if (frames < 0) {
       failed += (failed.empty() ? "'" : ", '") + c.target.camera + "'";
       continue;
@@ -111,25 +118,33 @@ sources::RecordSummary RecordInProcesses(const std::vector<sources::RecordTarget
 void AddRecord(CLI::App& app) {
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
-      "record", "Record OpenNI2 devices' depth streams into .oni files (OpenNI2's lossless recorder); "
-                "several devices: one file per device, OUT_STEM/<camera>.oni, each recorded by a process of its own.");
-  cmd->add_option("--source", args->source, "openni2:, openni2:any or openni2:DEVICE_URI")->required();
+      "record",
+      "Record OpenNI2 devices' depth streams into .oni files (OpenNI2's lossless recorder); "
+      "several devices: one file per device, OUT_STEM/<camera>.oni, each recorded by a process of "
+      "its own.");
+  cmd->add_option("--source", args->source, "openni2:, openni2:any or openni2:DEVICE_URI")
+      ->required();
   cmd->add_option("--out", args->out, "the .oni file")->required();
-  cmd->add_option("--frames", args->frames, "frames per device to record (0: until the devices stop delivering)")
+  cmd->add_option("--frames", args->frames,
+                  "frames per device to record (0: until the devices stop delivering)")
       ->capture_default_str()
       ->check(IntegerBetween(0, 1000000000));
   cmd->add_option("--speed", args->speed,
-                  "devices with a playback speed (the simulated device): 1 real time, S > 0, or max: every frame, "
+                  "devices with a playback speed (the simulated device): 1 real time, S > 0, or "
+                  "max: every frame, "
                   "as fast as they are made")
       ->capture_default_str();
-  cmd->add_option("--timeout", args->timeout_s, "s without a frame after which the devices have stopped")
+  cmd->add_option("--timeout", args->timeout_s,
+                  "s without a frame after which the devices have stopped")
       ->capture_default_str()
       ->check(Between(0.001, 86400));
-  cmd->add_option("--progress-name", args->progress_name)->group("");  // a child of a several-device recording
+  cmd->add_option("--progress-name", args->progress_name)
+      ->group("");  // a child of a several-device recording
   cmd->callback([args] {
     const std::string scheme = "openni2:";
     if (args->source.compare(0, scheme.size(), scheme) != 0) {
-      throw std::invalid_argument("--source: expected openni2:[URI|any], got '" + args->source + "'");
+      throw std::invalid_argument("--source: expected openni2:[URI|any], got '" + args->source +
+                                  "'");
     }
     sources::RecordOptions o;
     o.device = args->source.substr(scheme.size());
@@ -142,9 +157,12 @@ void AddRecord(CLI::App& app) {
       try {
         o.speed = std::stod(args->speed);
       } catch (const std::exception&) {
-        throw std::invalid_argument("--speed: expected a number > 0 or max, got '" + args->speed + "'");
+        throw std::invalid_argument("--speed: expected a number > 0 or max, got '" + args->speed +
+                                    "'");
       }
-      if (!(o.speed > 0) || !std::isfinite(o.speed)) throw std::invalid_argument("--speed: expected a number > 0 or max, got '" + args->speed + "'");
+      if (!(o.speed > 0) || !std::isfinite(o.speed))
+        throw std::invalid_argument("--speed: expected a number > 0 or max, got '" + args->speed +
+                                    "'");
     }
     sources::RecordSummary s;
     if (args->progress_name.empty()) {
@@ -158,9 +176,10 @@ void AddRecord(CLI::App& app) {
     } else {
       s = sources::RecordOni(o, RecordProgress(args->progress_name, o.frames));
     }
-    std::printf("recorded %ld frame set(s) of %zu camera(s) in %.1f s (%.1f sets/s)\n", s.frames, s.cameras.size(), s.seconds,
-                s.seconds > 0 ? s.frames / s.seconds : 0.0);
-    for (size_t i = 0; i < s.files.size(); ++i) std::printf("  %s: %s\n", s.cameras[i].c_str(), s.files[i].c_str());
+    std::printf("recorded %ld frame set(s) of %zu camera(s) in %.1f s (%.1f sets/s)\n", s.frames,
+                s.cameras.size(), s.seconds, s.seconds > 0 ? s.frames / s.seconds : 0.0);
+    for (size_t i = 0; i < s.files.size(); ++i)
+      std::printf("  %s: %s\n", s.cameras[i].c_str(), s.files[i].c_str());
   });
 }
 

@@ -21,14 +21,19 @@ void AddRender(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
-      "render", "Render a scenario's cameras: per camera and frame a 16-bit depth PNG (mm), a label PNG, "
-                "a colourised preview and camera_info YAML; per frame a fused world-frame PCD.");
-  cmd->add_option("scenario", args->scenario, "scenario YAML (e.g. scenarios/paper_2xr200.yaml)")->required()->check(InputFile());
+      "render",
+      "Render a scenario's cameras: per camera and frame a 16-bit depth PNG (mm), a label PNG, "
+      "a colourised preview and camera_info YAML; per frame a fused world-frame PCD.");
+  cmd->add_option("scenario", args->scenario, "scenario YAML (e.g. scenarios/paper_2xr200.yaml)")
+      ->required()
+      ->check(InputFile());
   cmd->add_option("--out", args->out, "output folder")->required();
   cmd->add_option("--frames", args->frames, "frames per camera, at each camera's rate from t = 0")
       ->capture_default_str()
       ->check(IntegerBetween(1, 100000));
-  AddBagOptions(cmd, args->bag, "every camera frame, the true joints (/joint_states) and the fused cloud (/armsight/cloud)");
+  AddBagOptions(
+      cmd, args->bag,
+      "every camera frame, the true joints (/joint_states) and the fused cloud (/armsight/cloud)");
   AddForce(cmd, args->force);
   cmd->callback([args] {
     const harness::Scenario s = harness::LoadScenario(args->scenario);
@@ -40,12 +45,15 @@ void AddRender(CLI::App& app) {
     const std::string what = "render " + s.name;
     const harness::RenderSummary r = InOutputDir(dir, [&](const std::string& folder) {
       return harness::RenderScenario(s, options, folder, [&](int done, int total) {
-        line.Show(CountProgress(what, "camera frame", done, total, line.ElapsedSeconds()), done == total);
+        line.Show(CountProgress(what, "camera frame", done, total, line.ElapsedSeconds()),
+                  done == total);
       });
     });
-    std::printf("rendered %d frame(s) x %d camera(s) of %s into %s (%.1f %% of pixels valid)\npreview: %s\n", r.frames,
-                r.cameras, s.name.c_str(), args->out.c_str(), 100.0 * r.valid_fraction,
-                (std::filesystem::path(args->out) / "preview.png").c_str());
+    std::printf(
+        "rendered %d frame(s) x %d camera(s) of %s into %s (%.1f %% of pixels valid)\npreview: "
+        "%s\n",
+        r.frames, r.cameras, s.name.c_str(), args->out.c_str(), 100.0 * r.valid_fraction,
+        (std::filesystem::path(args->out) / "preview.png").c_str());
     if (!args->bag.path.empty()) std::printf("bag: %s\n", args->bag.path.c_str());
   });
 }

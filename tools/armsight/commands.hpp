@@ -19,8 +19,9 @@ void AddTrack(CLI::App& app);
 
 /// `--force` for a command that owns its --out (harness::OutputDir).
 inline CLI::Option* AddForce(CLI::App* cmd, bool& force) {
-  return cmd->add_flag("--force", force,
-                       "replace a non-empty --out (the earlier result is replaced only when this run completes)");
+  return cmd->add_flag(
+      "--force", force,
+      "replace a non-empty --out (the earlier result is replaced only when this run completes)");
 }
 
 /// Runs `job(folder)` with `folder` the fresh partial folder of `dir`: committed onto --out when

@@ -31,9 +31,11 @@ int main(int argc, char** argv) {
   };
   try {
     app.parse(argc, argv);
-  } catch (const CLI::RuntimeError& e) {  // a clean stop with its own exit code (track: Ctrl-C = 130)
+  } catch (
+      const CLI::RuntimeError& e) {  // a clean stop with its own exit code (track: Ctrl-C = 130)
     const auto subs = app.get_subcommands();
-    std::cerr << "armsight" << (subs.empty() ? "" : " " + subs.front()->get_name()) << ": " << e.what() << "\n";
+    std::cerr << "armsight" << (subs.empty() ? "" : " " + subs.front()->get_name()) << ": "
+              << e.what() << "\n";
     return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
@@ -41,7 +43,8 @@ int main(int argc, char** argv) {
     std::cerr << command() << ": error: " << e.what() << " (see " << command() << " --help)\n";
     return 1;
   } catch (const std::bad_alloc&) {
-    std::cerr << command() << ": error: out of memory (a size or count too large for this machine?)\n";
+    std::cerr << command()
+              << ": error: out of memory (a size or count too large for this machine?)\n";
     return 1;
   } catch (const std::exception& e) {
     const auto subs = app.get_subcommands();

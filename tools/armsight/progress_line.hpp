@@ -20,8 +20,9 @@ class ProgressLine {
 
   /// `interval`: the least time between two plain lines (not on a terminal); `out` and `now`
   /// are the stream and the clock (tests give their own).
-  explicit ProgressLine(bool tty = isatty(STDERR_FILENO), Clock::duration interval = std::chrono::seconds(5),
-                        std::FILE* out = stderr, std::function<Clock::time_point()> now = &Clock::now)
+  explicit ProgressLine(bool tty = isatty(STDERR_FILENO),
+                        Clock::duration interval = std::chrono::seconds(5), std::FILE* out = stderr,
+                        std::function<Clock::time_point()> now = &Clock::now)
       : tty_(tty), interval_(interval), out_(out), now_(std::move(now)), start_(now_()) {}
   ProgressLine(const ProgressLine&) = delete;
   ProgressLine& operator=(const ProgressLine&) = delete;
@@ -61,14 +62,17 @@ class ProgressLine {
 
 /// "WHAT: UNIT DONE/TOTAL, E s elapsed, eta R s": the eta from the mean time per unit so far;
 /// none before the first unit, at the end, or with TOTAL unknown (<= 0: "UNIT DONE").
-inline std::string CountProgress(const std::string& what, const std::string& unit, long done, long total, double elapsed_s) {
+inline std::string CountProgress(const std::string& what, const std::string& unit, long done,
+                                 long total, double elapsed_s) {
   char buf[96];
   std::string s = what + ": " + unit + " " + std::to_string(done);
   if (total > 0) s += "/" + std::to_string(total);
   std::snprintf(buf, sizeof buf, ", %.0f s elapsed", elapsed_s);
   s += buf;
   if (total > 0 && done > 0 && done < total) {
-    std::snprintf(buf, sizeof buf, ", eta %.0f s", std::ceil(elapsed_s * static_cast<double>(total - done) / static_cast<double>(done)));
+    std::snprintf(
+        buf, sizeof buf, ", eta %.0f s",
+        std::ceil(elapsed_s * static_cast<double>(total - done) / static_cast<double>(done)));
     s += buf;
   }
   return s;

@@ -14,7 +14,8 @@ std::vector<Solid> FilletedBoxZ(const V& lo, const V& hi, double r) {
   std::vector<Solid> out = {Box({lo.x() + r, lo.y(), lo.z()}, {hi.x() - r, hi.y(), hi.z()}),
                             Box({lo.x(), lo.y() + r, lo.z()}, {hi.x(), hi.y() - r, hi.z()})};
   for (const double x : {lo.x() + r, hi.x() - r}) {
-    for (const double y : {lo.y() + r, hi.y() - r}) out.push_back(Cylinder({x, y, 0}, Z, r, lo.z(), hi.z(), 16));
+    for (const double y : {lo.y() + r, hi.y() - r})
+      out.push_back(Cylinder({x, y, 0}, Z, r, lo.z(), hi.z(), 16));
   }
   return out;
 }
@@ -66,18 +67,18 @@ std::vector<NamedPart> Irb120Parts() {
 
   // Link 4 (forearm, rotates about x at the forearm axis): tube, a cable box on top that breaks
   // its symmetry, and the fork that carries the wrist.
-  parts.push_back({"link_4",
-                   {{Cylinder({0, 0, 0}, X, 0.042, 0.10, 0.23),
-                     Box({0.12, -0.02, 0.03}, {0.20, 0.02, 0.056}),
-                     Box({0.22, -0.05, -0.035}, {0.26, 0.05, 0.035}),
-                     Box({0.26, 0.03, -0.03}, {0.33, 0.05, 0.03}),
-                     Box({0.26, -0.05, -0.03}, {0.33, -0.03, 0.03})}}});
+  parts.push_back(
+      {"link_4",
+       {{Cylinder({0, 0, 0}, X, 0.042, 0.10, 0.23), Box({0.12, -0.02, 0.03}, {0.20, 0.02, 0.056}),
+         Box({0.22, -0.05, -0.035}, {0.26, 0.05, 0.035}),
+         Box({0.26, 0.03, -0.03}, {0.33, 0.05, 0.03}),
+         Box({0.26, -0.05, -0.03}, {0.33, -0.03, 0.03})}}});
 
   // Link 5 (wrist, rotates about y at the wrist centre): hub between the fork plates and the
   // neck towards the flange.
-  parts.push_back({"link_5",
-                   {{Cylinder({0, 0, 0}, Y, 0.032, -0.03, 0.03),
-                     Cylinder({0, 0, 0}, X, 0.030, 0.0, 0.062)}}});
+  parts.push_back(
+      {"link_5",
+       {{Cylinder({0, 0, 0}, Y, 0.032, -0.03, 0.03), Cylinder({0, 0, 0}, X, 0.030, 0.0, 0.062)}}});
 
   // Link 6 (flange, rotates about x; origin on the flange face): a disc, symmetric about its
   // axis, as on the real robot: joint 6 is invisible to a depth camera without a tool.
@@ -92,7 +93,8 @@ std::vector<NamedPart> Irb120AsBuiltParts() {
   Part& base = Find(parts, "base_link");
   base.solids[2] = Cylinder({0, 0, 0}, Z, 0.084, 0.08, 0.17);
   for (const double x : {-0.072, 0.072}) {
-    for (const double y : {-0.072, 0.072}) base.solids.push_back(Cylinder({x, y, 0}, Z, 0.009, 0.08, 0.088, 12));
+    for (const double y : {-0.072, 0.072})
+      base.solids.push_back(Cylinder({x, y, 0}, Z, 0.009, 0.08, 0.088, 12));
   }
 
   // Link 1: the shoulder housing with filleted vertical edges, and four bolt heads on the
@@ -102,7 +104,8 @@ std::vector<NamedPart> Irb120AsBuiltParts() {
   Add(l1, FilletedBoxZ({-0.065, -0.075, 0.20}, {0.065, 0.055, 0.29}, 0.018));
   for (int k = 0; k < 4; ++k) {
     const double a = M_PI / 4 + k * M_PI / 2;
-    l1.solids.push_back(Cylinder({0.045 * std::cos(a), 0, 0.29 + 0.045 * std::sin(a)}, Y, 0.006, -0.102, -0.094, 12));
+    l1.solids.push_back(Cylinder({0.045 * std::cos(a), 0, 0.29 + 0.045 * std::sin(a)}, Y, 0.006,
+                                 -0.102, -0.094, 12));
   }
 
   // Link 2: the upper-arm beam 4 mm wider with rounded edges, and a cable hose (26 mm) along

@@ -53,7 +53,8 @@ void ForEachInsideCell(const Part& part, double cell, F&& f) {
   for (int i = 0; i < n.x(); ++i) {
     for (int j = 0; j < n.y(); ++j) {
       for (int k = 0; k < n.z(); ++k) {
-        const Eigen::Vector3d p = box.min() + cell * (Eigen::Vector3d(i, j, k).array() + 0.5).matrix();
+        const Eigen::Vector3d p =
+            box.min() + cell * (Eigen::Vector3d(i, j, k).array() + 0.5).matrix();
         if (part.Inside(p)) f(p);
       }
     }

@@ -11,7 +11,7 @@
 namespace armsight::meshgen {
 
 struct Solid {
-  Mesh mesh;                                         ///< closed, outward; in the part frame
+  Mesh mesh;                                           ///< closed, outward; in the part frame
   std::function<bool(const Eigen::Vector3d&)> inside;  ///< exact membership, part frame
 };
 

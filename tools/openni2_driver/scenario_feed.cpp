@@ -3,7 +3,8 @@
 namespace armsight::openni2_driver {
 
 ScenarioFeed::ScenarioFeed(std::shared_ptr<const harness::Scenario> scenario, int camera)
-    : scenario_(std::move(scenario)), camera_(camera), source_(std::make_unique<harness::SimFrameSource>(*scenario_, std::vector<int>{camera})) {}
+    : scenario_(std::move(scenario)), camera_(camera),
+      source_(std::make_unique<harness::SimFrameSource>(*scenario_, std::vector<int>{camera})) {}
 
 std::string ScenarioFeed::UriOf(const harness::Scenario& s, int camera) {
   return "armsight-sim://" + s.file + "#" + s.cameras.at(static_cast<size_t>(camera)).name;

@@ -19,7 +19,8 @@ OniStatus Put(void* data, int* size, const T& value) {
 
 }  // namespace
 
-OniVideoMode SimDepthStream::ModeOf(const sources::SourceCamera& camera, const SimDriverConfig& config) {
+OniVideoMode SimDepthStream::ModeOf(const sources::SourceCamera& camera,
+                                    const SimDriverConfig& config) {
   OniVideoMode m{};
   m.pixelFormat = config.shift_format   ? ONI_PIXEL_FORMAT_SHIFT_9_2
                   : config.format_100um ? ONI_PIXEL_FORMAT_DEPTH_100_UM
@@ -30,8 +31,9 @@ OniVideoMode SimDepthStream::ModeOf(const sources::SourceCamera& camera, const S
   return m;
 }
 
-SimDepthStream::SimDepthStream(const sources::SourceCamera& camera, FeedFactory make_feed, const SimDriverConfig& config,
-                               oni::driver::DriverServices& services, double speed)
+SimDepthStream::SimDepthStream(const sources::SourceCamera& camera, FeedFactory make_feed,
+                               const SimDriverConfig& config, oni::driver::DriverServices& services,
+                               double speed)
     : camera_(camera), make_feed_(std::move(make_feed)), config_(config), services_(services),
       mode_(ModeOf(camera, config)), speed_(speed) {}
 
@@ -109,8 +111,10 @@ bool SimDepthStream::WaitForDeliveryTime() {
     } else if (speed_ == 0) {
       return true;
     } else {
-      const auto due = origin_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                     std::chrono::duration<double>((next_ - origin_frame_) / camera_.rate_hz / speed_));
+      const auto due =
+          origin_ +
+          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+              std::chrono::duration<double>((next_ - origin_frame_) / camera_.rate_hz / speed_));
       if (std::chrono::steady_clock::now() >= due) return true;
       cv_.wait_until(lock, due);
     }
@@ -122,7 +126,8 @@ void SimDepthStream::Run() {
     if (!feed_) feed_ = make_feed_();
     for (;;) {
       if (config_.fail_after >= 0 && next_ >= config_.fail_after) {
-        Log("stopped delivering after " + std::to_string(next_) + " frames (ARMSIGHT_SIM_FAIL_AFTER)");
+        Log("stopped delivering after " + std::to_string(next_) +
+            " frames (ARMSIGHT_SIM_FAIL_AFTER)");
         return;
       }
       {
@@ -138,15 +143,14 @@ void SimDepthStream::Run() {
     }
   } catch (const std::exception& e) {
     Log(std::string("stopped delivering: ") + e.what());
-  } catch (...) {
-    Log("stopped delivering: unknown error");
-  }
+  } catch (...) { Log("stopped delivering: unknown error"); }
 }
 
 void SimDepthStream::Deliver(const tracker::DepthFrame& f) {
   const int w = mode_.resolutionX, h = mode_.resolutionY;
   if (static_cast<long>(f.depth.size()) != static_cast<long>(w) * h) {
-    throw std::runtime_error("frame " + std::to_string(next_) + " has " + std::to_string(f.depth.size()) + " pixels, the mode " +
+    throw std::runtime_error("frame " + std::to_string(next_) + " has " +
+                             std::to_string(f.depth.size()) + " pixels, the mode " +
                              std::to_string(w) + "x" + std::to_string(h));
   }
   OniFrame* frame = getServices().acquireFrame();
@@ -176,7 +180,9 @@ void SimDepthStream::Deliver(const tracker::DepthFrame& f) {
   getServices().releaseFrame(frame);
 }
 
-int SimDepthStream::getRequiredFrameSize() { return mode_.resolutionX * mode_.resolutionY * static_cast<int>(sizeof(uint16_t)); }
+int SimDepthStream::getRequiredFrameSize() {
+  return mode_.resolutionX * mode_.resolutionY * static_cast<int>(sizeof(uint16_t));
+}
 
 OniBool SimDepthStream::isPropertySupported(int id) {
   switch (id) {
@@ -233,12 +239,13 @@ OniStatus SimDepthStream::setProperty(int id, const void* data, int size) {
       if (size != static_cast<int>(sizeof(OniVideoMode))) return ONI_STATUS_BAD_PARAMETER;
       OniVideoMode m;
       std::memcpy(&m, data, sizeof(m));
-      if (m.resolutionX == mode_.resolutionX && m.resolutionY == mode_.resolutionY && m.fps == mode_.fps &&
-          m.pixelFormat == mode_.pixelFormat) {
+      if (m.resolutionX == mode_.resolutionX && m.resolutionY == mode_.resolutionY &&
+          m.fps == mode_.fps && m.pixelFormat == mode_.pixelFormat) {
         return ONI_STATUS_OK;
       }
-      services_.errorLoggerAppend("ArmsightSim %s: the only video mode is %dx%d at %d fps", camera_.name.c_str(),
-                                  mode_.resolutionX, mode_.resolutionY, mode_.fps);
+      services_.errorLoggerAppend("ArmsightSim %s: the only video mode is %dx%d at %d fps",
+                                  camera_.name.c_str(), mode_.resolutionX, mode_.resolutionY,
+                                  mode_.fps);
       return ONI_STATUS_NOT_SUPPORTED;
     }
     case ONI_STREAM_PROPERTY_MIRRORING: {

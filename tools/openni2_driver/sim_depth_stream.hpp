@@ -33,8 +33,9 @@ class SimDepthStream : public oni::driver::StreamBase {
   using FeedFactory = std::function<std::unique_ptr<CameraFeed>()>;
   /// `camera`: what the feed will serve (for the video mode and field of view before the first
   /// frame); `make_feed` is called on the stream's thread when it first starts.
-  SimDepthStream(const sources::SourceCamera& camera, FeedFactory make_feed, const SimDriverConfig& config,
-                 oni::driver::DriverServices& services, double speed);
+  SimDepthStream(const sources::SourceCamera& camera, FeedFactory make_feed,
+                 const SimDriverConfig& config, oni::driver::DriverServices& services,
+                 double speed);
   ~SimDepthStream() override;
 
   OniStatus start() override;

@@ -5,8 +5,8 @@
 
 namespace armsight::openni2_driver {
 
-SimDevice::SimDevice(const sources::SourceCamera& camera, SimDepthStream::FeedFactory make_feed, const SimDriverConfig& config,
-                     oni::driver::DriverServices& services)
+SimDevice::SimDevice(const sources::SourceCamera& camera, SimDepthStream::FeedFactory make_feed,
+                     const SimDriverConfig& config, oni::driver::DriverServices& services)
     : camera_(camera), make_feed_(std::move(make_feed)), config_(config), services_(services),
       mode_(SimDepthStream::ModeOf(camera, config)) {
   sensor_.sensorType = ONI_SENSOR_DEPTH;
@@ -30,7 +30,8 @@ oni::driver::StreamBase* SimDevice::createStream(OniSensorType type) {
       return nullptr;
     }
     if (stream_ != nullptr) {
-      services_.errorLoggerAppend("ArmsightSim %s: the depth stream is already open", camera_.name.c_str());
+      services_.errorLoggerAppend("ArmsightSim %s: the depth stream is already open",
+                                  camera_.name.c_str());
       return nullptr;
     }
     stream_ = new SimDepthStream(camera_, make_feed_, config_, services_, speed_);
@@ -48,7 +49,9 @@ void SimDevice::destroyStream(oni::driver::StreamBase* stream) {
 }
 
 OniBool SimDevice::isPropertySupported(int id) {
-  return id == ONI_DEVICE_PROPERTY_SERIAL_NUMBER || id == ONI_DEVICE_PROPERTY_PLAYBACK_SPEED ? TRUE : FALSE;
+  return id == ONI_DEVICE_PROPERTY_SERIAL_NUMBER || id == ONI_DEVICE_PROPERTY_PLAYBACK_SPEED
+             ? TRUE
+             : FALSE;
 }
 
 OniStatus SimDevice::getProperty(int id, void* data, int* size) {

@@ -13,8 +13,8 @@ namespace armsight::openni2_driver {
 
 class SimDevice : public oni::driver::DeviceBase {
  public:
-  SimDevice(const sources::SourceCamera& camera, SimDepthStream::FeedFactory make_feed, const SimDriverConfig& config,
-            oni::driver::DriverServices& services);
+  SimDevice(const sources::SourceCamera& camera, SimDepthStream::FeedFactory make_feed,
+            const SimDriverConfig& config, oni::driver::DriverServices& services);
   ~SimDevice() override;
 
   OniStatus getSensorInfoList(OniSensorInfo** sensors, int* count) override;

@@ -27,13 +27,15 @@ class SimDriver : public oni::driver::DriverBase {
  public:
   explicit SimDriver(OniDriverServices* services) : DriverBase(services) {}
 
-  OniStatus initialize(oni::driver::DeviceConnectedCallback connected, oni::driver::DeviceDisconnectedCallback disconnected,
+  OniStatus initialize(oni::driver::DeviceConnectedCallback connected,
+                       oni::driver::DeviceDisconnectedCallback disconnected,
                        oni::driver::DeviceStateChangedCallback changed, void* cookie) override {
     DriverBase::initialize(connected, disconnected, changed, cookie);
     try {
       config_ = ConfigFromEnvironment();
       if (!config_.scenario.empty()) {
-        auto scenario = std::make_shared<const harness::Scenario>(harness::LoadScenario(config_.scenario, config_.overrides));
+        auto scenario = std::make_shared<const harness::Scenario>(
+            harness::LoadScenario(config_.scenario, config_.overrides));
         for (size_t i = 0; i < scenario->cameras.size(); ++i) {
           const int index = static_cast<int>(i);
           sources::SourceCamera c;
@@ -64,7 +66,8 @@ class SimDriver : public oni::driver::DriverBase {
   oni::driver::DeviceBase* deviceOpen(const char* uri, const char* /*mode*/) override {
     try {
       for (const auto& c : cameras_) {
-        if (std::string(c->info.uri) == uri) return new SimDevice(c->camera, c->make_feed, config_, getServices());
+        if (std::string(c->info.uri) == uri)
+          return new SimDevice(c->camera, c->make_feed, config_, getServices());
       }
       getServices().errorLoggerAppend("ArmsightSim: no device %s", uri);
     } catch (const std::exception& e) {
@@ -85,7 +88,8 @@ class SimDriver : public oni::driver::DriverBase {
   void shutdown() override { cameras_.clear(); }
 
  private:
-  void Add(const sources::SourceCamera& camera, const std::string& uri, SimDepthStream::FeedFactory make_feed) {
+  void Add(const sources::SourceCamera& camera, const std::string& uri,
+           SimDepthStream::FeedFactory make_feed) {
     auto c = std::make_unique<Camera>();
     std::snprintf(c->info.uri, sizeof(c->info.uri), "%s", uri.c_str());
     std::snprintf(c->info.name, sizeof(c->info.name), "%s", camera.name.c_str());

@@ -17,7 +17,8 @@ std::string Env(const char* name) {
 std::string Absolute(const std::string& path) {
   if (path.empty() || std::filesystem::path(path).is_absolute()) return path;
   const char* pwd = std::getenv("PWD");
-  const std::filesystem::path base = pwd && *pwd ? std::filesystem::path(pwd) : std::filesystem::current_path();
+  const std::filesystem::path base =
+      pwd && *pwd ? std::filesystem::path(pwd) : std::filesystem::current_path();
   return (base / path).lexically_normal().string();
 }
 
@@ -31,7 +32,8 @@ SimDriverConfig ConfigFromEnvironment() {
   size_t begin = 0;
   while (begin <= set.size()) {
     const size_t end = set.find(';', begin);
-    const std::string item = set.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+    const std::string item =
+        set.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
     if (!item.empty()) {
       if (item.find('=') == std::string::npos) {
         throw std::invalid_argument("ARMSIGHT_SIM_SET: expected key=value, got '" + item + "'");
@@ -47,11 +49,10 @@ SimDriverConfig ConfigFromEnvironment() {
     long n = -1;
     try {
       n = std::stol(fail, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
+    } catch (const std::exception&) { used = 0; }
     if (used != fail.size() || n < 0) {
-      throw std::invalid_argument("ARMSIGHT_SIM_FAIL_AFTER: expected a non-negative integer, got '" + fail + "'");
+      throw std::invalid_argument(
+          "ARMSIGHT_SIM_FAIL_AFTER: expected a non-negative integer, got '" + fail + "'");
     }
     c.fail_after = n;
   }
@@ -61,7 +62,9 @@ SimDriverConfig ConfigFromEnvironment() {
   } else if (format == "depth_100_um") {
     c.format_100um = true;
   } else if (!format.empty() && format != "depth_1_mm") {
-    throw std::invalid_argument("ARMSIGHT_SIM_PIXEL_FORMAT: expected depth_1_mm, depth_100_um or shift, got '" + format + "'");
+    throw std::invalid_argument(
+        "ARMSIGHT_SIM_PIXEL_FORMAT: expected depth_1_mm, depth_100_um or shift, got '" + format +
+        "'");
   }
   return c;
 }

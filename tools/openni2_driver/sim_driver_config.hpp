@@ -4,14 +4,15 @@
 ///
 ///   ARMSIGHT_SIM_SCENARIO=path.yaml   serve a scenario: one device per camera, frame k of camera i
 ///                                     exactly what `armsight run` tracks (in 1 mm steps)
-///   ARMSIGHT_SIM_SET='k=v;k=v'        overrides of the scenario's keys, as `armsight run --set k=v`
-///   ARMSIGHT_SIM_DIR=path             serve a folder written by `armsight render` instead
+///   ARMSIGHT_SIM_SET='k=v;k=v'        overrides of the scenario's keys, as `armsight run --set
+///   k=v` ARMSIGHT_SIM_DIR=path             serve a folder written by `armsight render` instead
 ///                                     (<dir>/<camera>/depth_NNNNNN.png, camera_info.yaml,
 ///                                     <dir>/cameras.yaml); ignored when a scenario is given
 ///   ARMSIGHT_SIM_FAIL_AFTER=N         every device stops delivering after N frames (tests)
 ///   ARMSIGHT_SIM_PIXEL_FORMAT=F       the depth stream's unit: depth_1_mm (default), depth_100_um
-///                                     (as some PrimeSense modes; 0 beyond 6.55 m), or shift (claims
-///                                     PIXEL_FORMAT_SHIFT_9_2: tests of a reader's unknown-unit error)
+///                                     (as some PrimeSense modes; 0 beyond 6.55 m), or shift
+///                                     (claims PIXEL_FORMAT_SHIFT_9_2: tests of a reader's
+///                                     unknown-unit error)
 ///
 /// Relative paths are resolved against $PWD (OpenNI2 changes the working directory while it loads
 /// drivers); give absolute paths where $PWD is not the program's directory (tools/openni2-env.sh

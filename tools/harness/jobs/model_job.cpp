@@ -32,7 +32,10 @@ std::string WriteModelReport(const RobotModel& model, const ModelReportOptions& 
      << "Joints: " << model.dof() << " moving, " << model.joints.size() << " in all; total mass "
      << std::setprecision(2) << model.TotalMass() << " kg  \n"
      << "Link clouds: resolution " << std::setprecision(1) << options.cloud.resolution * 1e3
-     << " mm, " << (options.cloud.view_subdivisions == 0 ? 12 : options.cloud.view_subdivisions == 1 ? 42 : 162)
+     << " mm, "
+     << (options.cloud.view_subdivisions == 0   ? 12
+         : options.cloud.view_subdivisions == 1 ? 42
+                                                : 162)
      << "+ views\n\n"
      << "![preview](preview.png)\n\n"
      << "| link | triangles | closed, outward | mesh volume (l) | mass (kg) | cloud points |\n"
@@ -43,7 +46,9 @@ std::string WriteModelReport(const RobotModel& model, const ModelReportOptions& 
     const Link& link = model.links[i];
     const SurfaceCloud cloud = SampleLinkCloud(link.visual, options.cloud);
     if (!link.visual.empty()) {
-      WritePcd(cloud, SafeJoin(out / "link_clouds", link.name + ".pcd", "link '" + link.name + "' cloud").string());
+      WritePcd(cloud,
+               SafeJoin(out / "link_clouds", link.name + ".pcd", "link '" + link.name + "' cloud")
+                   .string());
       ColouredCloud posed{link.name, {}, PartColour(parts.size())};
       for (size_t k = 0; k < cloud.size(); ++k) {
         posed.cloud.points.push_back(poses[i] * cloud.points[k]);
@@ -54,7 +59,10 @@ std::string WriteModelReport(const RobotModel& model, const ModelReportOptions& 
       parts.push_back(std::move(posed));
     }
     md << "| " << link.name << " | " << link.visual.triangles.size() << " | "
-       << (link.visual.empty() ? "-" : (IsClosedAndConsistent(link.visual) && SignedVolume(link.visual) > 0 ? "yes" : "**no**"))
+       << (link.visual.empty()
+               ? "-"
+               : (IsClosedAndConsistent(link.visual) && SignedVolume(link.visual) > 0 ? "yes"
+                                                                                      : "**no**"))
        << " | " << std::setprecision(3) << SignedVolume(link.visual) * 1e3 << " | "
        << link.inertial.mass << " | " << cloud.size() << " |\n";
   }

@@ -33,17 +33,21 @@ std::string Frame(const std::string& stem, int f, const char* ext) {
 
 void WriteRigYaml(const fs::path& path, const std::vector<sim::CameraConfig>& cameras) {
   std::ofstream f(path);
-  f << std::setprecision(17) << "# The rig as rendered: intrinsics and T_world_camera (optical frame) per camera.\ncameras:\n";
+  f << std::setprecision(17)
+    << "# The rig as rendered: intrinsics and T_world_camera (optical frame) per "
+       "camera.\ncameras:\n";
   for (const auto& c : cameras) {
     const Eigen::Quaterniond q(c.T_world_camera.linear());
     const Eigen::Vector3d p = c.T_world_camera.translation();
     const auto& K = c.intrinsics;
-    f << "  - name: " << c.name << "\n    preset: " << c.preset << "\n    sensor: " << c.sensor.preset
-      << "\n    rate_hz: " << c.rate_hz << "\n    intrinsics: {width: " << K.width << ", height: " << K.height
-      << ", fx: " << K.fx << ", fy: " << K.fy << ", cx: " << K.cx << ", cy: " << K.cy << ", distortion: ["
-      << K.distortion.k1 << ", " << K.distortion.k2 << ", " << K.distortion.p1 << ", " << K.distortion.p2 << ", "
-      << K.distortion.k3 << "]}\n    T_world_camera: {xyz: [" << p.x() << ", " << p.y() << ", " << p.z()
-      << "], quaternion_wxyz: [" << q.w() << ", " << q.x() << ", " << q.y() << ", " << q.z() << "]}\n";
+    f << "  - name: " << c.name << "\n    preset: " << c.preset
+      << "\n    sensor: " << c.sensor.preset << "\n    rate_hz: " << c.rate_hz
+      << "\n    intrinsics: {width: " << K.width << ", height: " << K.height << ", fx: " << K.fx
+      << ", fy: " << K.fy << ", cx: " << K.cx << ", cy: " << K.cy << ", distortion: ["
+      << K.distortion.k1 << ", " << K.distortion.k2 << ", " << K.distortion.p1 << ", "
+      << K.distortion.p2 << ", " << K.distortion.k3 << "]}\n    T_world_camera: {xyz: [" << p.x()
+      << ", " << p.y() << ", " << p.z() << "], quaternion_wxyz: [" << q.w() << ", " << q.x() << ", "
+      << q.y() << ", " << q.z() << "]}\n";
   }
   if (!f) throw std::runtime_error("cannot write " + path.string());
 }
@@ -52,9 +56,11 @@ void WriteRigYaml(const fs::path& path, const std::vector<sim::CameraConfig>& ca
 
 // Long (over ~80 lines) on purpose: one loop over frames and cameras writing each file kind in
 // turn; the files share the frame's capture.
-RenderSummary RenderScenario(const Scenario& s, const RenderOptions& options, const std::string& out_dir,
+RenderSummary RenderScenario(const Scenario& s, const RenderOptions& options,
+                             const std::string& out_dir,
                              const std::function<void(int, int)>& progress) {
-  if (options.frames < 1) throw std::invalid_argument("--frames: expected >= 1, got " + std::to_string(options.frames));
+  if (options.frames < 1)
+    throw std::invalid_argument("--frames: expected >= 1, got " + std::to_string(options.frames));
   const fs::path out(out_dir);
   fs::create_directories(out);
   sim::Scene scene = sim::BuildScene(s.robot, s.environment);
@@ -79,7 +85,8 @@ RenderSummary RenderScenario(const Scenario& s, const RenderOptions& options, co
   std::vector<std::ofstream> stamps;  // per camera: frame,t (what `dir:` sources read back)
   for (const auto& c : s.cameras) {
     fs::create_directories(SafeJoin(out, c.name, "camera name"));
-    WriteCameraInfo((SafeJoin(out, c.name, "camera name") / "camera_info.yaml").string(), c.name, c.intrinsics);
+    WriteCameraInfo((SafeJoin(out, c.name, "camera name") / "camera_info.yaml").string(), c.name,
+                    c.intrinsics);
     stamps.emplace_back(SafeJoin(out, c.name, "camera name") / "timestamps.csv");
     stamps.back() << "frame,t\n" << std::setprecision(17);
   }
@@ -96,7 +103,8 @@ RenderSummary RenderScenario(const Scenario& s, const RenderOptions& options, co
   std::vector<std::tuple<double, int, int>> events;  // t, camera, frame
   for (int f = 0; f < options.frames; ++f) {
     for (size_t ci = 0; ci < s.cameras.size(); ++ci) {
-      events.emplace_back(s.cameras[ci].time_offset_s + f / s.cameras[ci].rate_hz, static_cast<int>(ci), f);
+      events.emplace_back(s.cameras[ci].time_offset_s + f / s.cameras[ci].rate_hz,
+                          static_cast<int>(ci), f);
     }
   }
   std::sort(events.begin(), events.end());
@@ -113,23 +121,27 @@ RenderSummary RenderScenario(const Scenario& s, const RenderOptions& options, co
     const sim::CameraConfig& c = s.cameras[ci];
     state = playback.AdvanceTo(t);
     for (const auto& e : playback.TakeContacts()) {
-      contacts << e.time << "," << e.body_a << "," << e.body_b << "," << e.depth_m * 1e3 << "," << e.position_world.x()
-               << "," << e.position_world.y() << "," << e.position_world.z() << "," << (e.onset ? 1 : 0) << "\n";
+      contacts << e.time << "," << e.body_a << "," << e.body_b << "," << e.depth_m * 1e3 << ","
+               << e.position_world.x() << "," << e.position_world.y() << "," << e.position_world.z()
+               << "," << (e.onset ? 1 : 0) << "\n";
     }
-    const sim::CapturedFrame frame = sim::CaptureFrame(renderer, scene, pose, c, t, sim::FrameSeed(s.seed, ci, f), all);
+    const sim::CapturedFrame frame =
+        sim::CaptureFrame(renderer, scene, pose, c, t, sim::FrameSeed(s.seed, ci, f), all);
     const int w = c.intrinsics.width, h = c.intrinsics.height;
     const fs::path dir = SafeJoin(out, c.name, "camera name");
     WriteDepthPng((dir / Frame("depth", f, "png")).string(), frame.depth, w, h);
     WriteLabelPng((dir / Frame("label", f, "png")).string(), frame.truth.label, w, h);
     std::ostringstream title;
-    title << c.name << " (" << c.sensor.preset << ")  t = " << std::fixed << std::setprecision(3) << t << " s";
+    title << c.name << " (" << c.sensor.preset << ")  t = " << std::fixed << std::setprecision(3)
+          << t << " s";
     const std::string preview = (dir / Frame("preview", f, "png")).string();
     WriteDepthPreview(preview, frame.depth, frame.truth.label, w, h, title.str(), 0.5, 2.5);
     if (f == 0) first_previews.push_back(cv::imread(preview));
     stamps[ci] << f << "," << frame.time << "\n";
     if (bag) {
       bag->writer().WriteDepth(c.name, frame.time, c.intrinsics, frame.depth, bag->encoding());
-      if (t != last_joint_stamp) bag->writer().WriteJointState(bags::kJointStatesTopic, t, bag->joint_names(), state.q);
+      if (t != last_joint_stamp)
+        bag->writer().WriteJointState(bags::kJointStatesTopic, t, bag->joint_names(), state.q);
       last_joint_stamp = t;
       if (!cloud_time.count(f)) cloud_time[f] = frame.time;
     }
@@ -179,10 +191,13 @@ RenderSummary RenderScenario(const Scenario& s, const RenderOptions& options, co
     y += m.rows;
   }
   summary.preview_path = (out / "preview.png").string();
-  if (!cv::imwrite(summary.preview_path, sheet)) throw std::runtime_error("cannot write " + summary.preview_path);
+  if (!cv::imwrite(summary.preview_path, sheet))
+    throw std::runtime_error("cannot write " + summary.preview_path);
   if (!truth) throw std::runtime_error("cannot write " + (out / "truth.csv").string());
   for (size_t ci = 0; ci < stamps.size(); ++ci) {
-    if (!stamps[ci]) throw std::runtime_error("cannot write " + (out / s.cameras[ci].name / "timestamps.csv").string());
+    if (!stamps[ci])
+      throw std::runtime_error("cannot write " +
+                               (out / s.cameras[ci].name / "timestamps.csv").string());
   }
   if (!contacts) throw std::runtime_error("cannot write " + (out / "contacts.csv").string());
   if (bag) bag->Commit();

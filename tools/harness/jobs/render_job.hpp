@@ -30,7 +30,8 @@ struct RenderSummary {
 ///   preview_NNNNNN.png; cloud_NNNNNN.pcd (all cameras fused, world frame, with labels);
 ///   preview.png (frame 0 of every camera, stacked); with options.bag also the bag.
 /// `progress(done, total)` is called after each camera frame.
-RenderSummary RenderScenario(const Scenario& scenario, const RenderOptions& options, const std::string& out_dir,
+RenderSummary RenderScenario(const Scenario& scenario, const RenderOptions& options,
+                             const std::string& out_dir,
                              const std::function<void(int, int)>& progress = {});
 
 }  // namespace armsight::harness

@@ -28,14 +28,16 @@ namespace fs = std::filesystem;
 namespace {
 
 /// The report's opening: what ran, and how many frames were tracked, dropped, lost or wrong.
-void ReportHeader(std::ostream& f, const Scenario& s, const RunSummary& sum, const std::string& tracker, double rate) {
-  f << "# " << s.name << " — " << tracker << " tracker, " << (s.timing.realtime ? "realtime" : "lockstep") << " (seed "
-    << s.seed << ")\n\n";
+void ReportHeader(std::ostream& f, const Scenario& s, const RunSummary& sum,
+                  const std::string& tracker, double rate) {
+  f << "# " << s.name << " — " << tracker << " tracker, "
+    << (s.timing.realtime ? "realtime" : "lockstep") << " (seed " << s.seed << ")\n\n";
   f << "Scenario: `" << s.file << "`. " << s.cameras.size() << " camera(s):";
   for (const auto& c : s.cameras) f << " " << c.name << " (" << c.sensor.preset << ")";
-  f << ". " << sum.frames << " frames at " << rate << " Hz, " << sum.frames_tracked << " tracked, " << sum.frames_dropped
-    << " dropped, " << sum.frames_lost << " with the track lost (" << sum.lost_events << " lost event(s)), "
-    << sum.frames_unconfirmed << " with a joint the data did not confirm; " << sum.frames_wrong_unflagged
+  f << ". " << sum.frames << " frames at " << rate << " Hz, " << sum.frames_tracked << " tracked, "
+    << sum.frames_dropped << " dropped, " << sum.frames_lost << " with the track lost ("
+    << sum.lost_events << " lost event(s)), " << sum.frames_unconfirmed
+    << " with a joint the data did not confirm; " << sum.frames_wrong_unflagged
     << " confidently wrong (a scored joint more than " << kWrongDeg << "° off without a flag).\n\n";
 }
 
@@ -45,76 +47,105 @@ void ReportBelief(std::ostream& f, const Scenario& s, const std::vector<CameraBe
   f << "The tracker was not told the truth (`belief:`):";
   for (size_t i = 0; i < resolved.size(); ++i) {
     const CameraIntrinsics& K = s.cameras[i].intrinsics;
-    f << (i ? ";" : "") << " " << s.cameras[i].name << " pose " << FixedOrNan(resolved[i].pose_error_m * 1e3, 2) << " mm / "
-      << FixedOrNan(resolved[i].pose_error_rad * 180 / M_PI, 3) << "° off, fx " << FixedOrNan((resolved[i].intrinsics.fx / K.fx - 1) * 100, 2)
-      << " %, principal point " << FixedOrNan(std::hypot(resolved[i].intrinsics.cx - K.cx, resolved[i].intrinsics.cy - K.cy), 2)
+    f << (i ? ";" : "") << " " << s.cameras[i].name << " pose "
+      << FixedOrNan(resolved[i].pose_error_m * 1e3, 2) << " mm / "
+      << FixedOrNan(resolved[i].pose_error_rad * 180 / M_PI, 3) << "° off, fx "
+      << FixedOrNan((resolved[i].intrinsics.fx / K.fx - 1) * 100, 2) << " %, principal point "
+      << FixedOrNan(std::hypot(resolved[i].intrinsics.cx - K.cx, resolved[i].intrinsics.cy - K.cy),
+                    2)
       << " px, captures " << FixedOrNan(resolved[i].capture_delay_s * 1e3, 1) << " ms late";
     if (!resolved[i].calibration.empty()) f << " (pose from " << resolved[i].calibration << ")";
   }
-  f << "; capture jitter " << FixedOrNan(s.belief.jitter_s * 1e3, 1) << " ms, latency " << FixedOrNan(s.belief.latency_s * 1e3, 1)
-    << " ms, stamp jitter " << FixedOrNan(s.belief.stamp_jitter_s * 1e3, 1) << " ms.\n\n";
+  f << "; capture jitter " << FixedOrNan(s.belief.jitter_s * 1e3, 1) << " ms, latency "
+    << FixedOrNan(s.belief.latency_s * 1e3, 1) << " ms, stamp jitter "
+    << FixedOrNan(s.belief.stamp_jitter_s * 1e3, 1) << " ms.\n\n";
   if (const RobotBelief& rb = s.belief.robot; !rb.IsTruth()) {
-    f << "The tracker's robot model: `" << (rb.model_path.empty() ? s.robot.source : rb.model_path) << "`, every joint origin "
-      << FixedOrNan(rb.link_error_m * 1e3, 2) << " mm and every revolute joint's zero " << FixedOrNan(rb.joint_zero_error_rad * 180 / M_PI, 3)
-      << "° off the true robot's";
-    if (rb.joint_stiffness > 0) f << "; its joints compliant (" << FixedOrNan(rb.joint_stiffness, 0) << " N m/rad): the links sag under gravity";
+    f << "The tracker's robot model: `" << (rb.model_path.empty() ? s.robot.source : rb.model_path)
+      << "`, every joint origin " << FixedOrNan(rb.link_error_m * 1e3, 2)
+      << " mm and every revolute joint's zero "
+      << FixedOrNan(rb.joint_zero_error_rad * 180 / M_PI, 3) << "° off the true robot's";
+    if (rb.joint_stiffness > 0)
+      f << "; its joints compliant (" << FixedOrNan(rb.joint_stiffness, 0)
+        << " N m/rad): the links sag under gravity";
     for (size_t i = 0; i < rb.unmodelled.size(); ++i) {
-      f << (i ? ", " : "; not in it: ") << rb.unmodelled[i].name << " (on " << rb.unmodelled[i].link << ")";
+      f << (i ? ", " : "; not in it: ") << rb.unmodelled[i].name << " (on " << rb.unmodelled[i].link
+        << ")";
     }
     f << ".\n\n";
   }
 }
 
 /// Per joint: the error against the Cramér–Rao bound, and what the bound is.
-void ReportBoundTable(std::ostream& f, const fs::path& out, const Scenario& s, const RunSummary& sum,
-                      const nlohmann::ordered_json& bound) {
-  f << "| joint | RMS error [deg] | max error [deg] | Cramér–Rao bound, one frame set [deg] | RMS / bound | the bound's RMS over the run [deg] | RMS / that | "
+void ReportBoundTable(std::ostream& f, const fs::path& out, const Scenario& s,
+                      const RunSummary& sum, const nlohmann::ordered_json& bound) {
+  f << "| joint | RMS error [deg] | max error [deg] | Cramér–Rao bound, one frame set [deg] | RMS "
+       "/ bound | the bound's RMS over the run [deg] | RMS / that | "
        "that RMS over the pixels returned [deg] | scored |\n"
        "|---|---|---|---|---|---|---|---|---|\n";
   const auto cell = [](const nlohmann::ordered_json& v, int digits) {
     return v.is_null() ? std::string("unobservable") : FixedOrNan(v.get<double>(), digits);
   };
   for (size_t j = 0; j < sum.joint_rms_deg.size(); ++j) {
-    const bool sc = std::find(s.scored_joints.begin(), s.scored_joints.end(), static_cast<int>(j)) != s.scored_joints.end();
-    f << "| " << j + 1 << " | " << FixedOrNan(sum.joint_rms_deg[j], 3) << " | " << FixedOrNan(sum.joint_max_deg[j], 3) << " | "
-      << cell(bound["per_frame_set_deg"][j], 4) << " | " << (bound["rms_over_bound"][j].is_null() ? std::string("-") : cell(bound["rms_over_bound"][j], 2))
+    const bool sc = std::find(s.scored_joints.begin(), s.scored_joints.end(),
+                              static_cast<int>(j)) != s.scored_joints.end();
+    f << "| " << j + 1 << " | " << FixedOrNan(sum.joint_rms_deg[j], 3) << " | "
+      << FixedOrNan(sum.joint_max_deg[j], 3) << " | " << cell(bound["per_frame_set_deg"][j], 4)
+      << " | "
+      << (bound["rms_over_bound"][j].is_null() ? std::string("-")
+                                               : cell(bound["rms_over_bound"][j], 2))
       << " | " << cell(bound["rms_deg"][j], 4) << " | "
-      << (bound["rms_over_rms_bound"][j].is_null() ? std::string("-") : cell(bound["rms_over_rms_bound"][j], 2)) << " | "
-      << cell(bound["returned_rms_deg"][j], 4) << " | " << (sc ? "yes" : "no (not observable in this scenario)") << " |\n";
+      << (bound["rms_over_rms_bound"][j].is_null() ? std::string("-")
+                                                   : cell(bound["rms_over_rms_bound"][j], 2))
+      << " | " << cell(bound["returned_rms_deg"][j], 4) << " | "
+      << (sc ? "yes" : "no (not observable in this scenario)") << " |\n";
   }
-  f << "\nThe bound (`sim/sensors/cramer_rao.hpp`, median over " << bound["frame_sets_sampled"].get<size_t>()
-    << " sampled frame sets): the smallest standard deviation any unbiased estimate from one frame set can have, from the "
-       "visible geometry and the sensor's per-pixel depth noise. A still scene averaged over N frames can reach bound / sqrt(N). "
-       "Its RMS over the sampled frame sets is the RMS error the best estimate from each frame set alone would have over the run: "
-       "on a moving robot it shows the poses where a joint is hardly seen, which the median hides (per frame set: `cramer_rao.csv`). "
-       "The bound models the random dropouts by their probability; over the pixels that returned a depth (the next column) it "
-       "is what the frames as captured allowed, with the exposure's smear and the depth edges' dropout as they fell.\n\n";
-  if (fs::exists(out / "plots" / "cramer_rao.png")) f << "![Cramér–Rao bound](plots/cramer_rao.png)\n\n";
+  f << "\nThe bound (`sim/sensors/cramer_rao.hpp`, median over "
+    << bound["frame_sets_sampled"].get<size_t>()
+    << " sampled frame sets): the smallest standard deviation any unbiased estimate from one frame "
+       "set can have, from the "
+       "visible geometry and the sensor's per-pixel depth noise. A still scene averaged over N "
+       "frames can reach bound / sqrt(N). "
+       "Its RMS over the sampled frame sets is the RMS error the best estimate from each frame set "
+       "alone would have over the run: "
+       "on a moving robot it shows the poses where a joint is hardly seen, which the median hides "
+       "(per frame set: `cramer_rao.csv`). "
+       "The bound models the random dropouts by their probability; over the pixels that returned a "
+       "depth (the next column) it "
+       "is what the frames as captured allowed, with the exposure's smear and the depth edges' "
+       "dropout as they fell.\n\n";
+  if (fs::exists(out / "plots" / "cramer_rao.png"))
+    f << "![Cramér–Rao bound](plots/cramer_rao.png)\n\n";
 }
 
 /// The headline scores, and how old the estimates were when they were used.
-void ReportScores(std::ostream& f, const RunSummary& sum, const nlohmann::ordered_json& stale, int tracker_threads) {
-  f << "\nMean joint RMS over scored joints: **" << FixedOrNan(sum.joint_rms_deg_mean, 3) << " deg**; TCP RMS **"
-    << FixedOrNan(sum.tcp_rms_mm, 2) << " mm** (max " << FixedOrNan(sum.tcp_max_mm, 2) << " mm); tracker median "
+void ReportScores(std::ostream& f, const RunSummary& sum, const nlohmann::ordered_json& stale,
+                  int tracker_threads) {
+  f << "\nMean joint RMS over scored joints: **" << FixedOrNan(sum.joint_rms_deg_mean, 3)
+    << " deg**; TCP RMS **" << FixedOrNan(sum.tcp_rms_mm, 2) << " mm** (max "
+    << FixedOrNan(sum.tcp_max_mm, 2) << " mm); tracker median "
     << FixedOrNan(sum.tracker_ms_median, 2) << " ms, p95 " << FixedOrNan(sum.tracker_ms_p95, 2)
     << " ms per update on this machine" << ThreadsNote(tracker_threads) << ".\n\n";
   if (stale["age_ms_mean"].get<double>() > 0) {
     // Realtime (or a latency): the estimate is used later than its frame was captured.
-    f << "Estimates are used on average " << FixedOrNan(stale["age_ms_mean"].get<double>(), 1) << " ms after their frames; ";
+    f << "Estimates are used on average " << FixedOrNan(stale["age_ms_mean"].get<double>(), 1)
+      << " ms after their frames; ";
     if (stale["predicted"].get<bool>()) {
-      f << "scored predicted to that time by the tracker's motion model. As they finished (`stale_estimate`): mean joint RMS "
-        << FixedOrNan(stale["joint_rms_deg_mean"].get<double>(), 3) << " deg, TCP RMS " << FixedOrNan(stale["tcp_rms_mm"].get<double>(), 2)
-        << " mm.\n\n";
+      f << "scored predicted to that time by the tracker's motion model. As they finished "
+           "(`stale_estimate`): mean joint RMS "
+        << FixedOrNan(stale["joint_rms_deg_mean"].get<double>(), 3) << " deg, TCP RMS "
+        << FixedOrNan(stale["tcp_rms_mm"].get<double>(), 2) << " mm.\n\n";
     } else {
       f << "scored as they finished (`timing.predict: false`).\n\n";
     }
   }
 }
 
-void WriteRunReport(const fs::path& out, const Scenario& s, const std::vector<CameraBelief>& resolved, const RunSummary& sum,
-                    const std::string& tracker, double rate, const std::vector<std::string>& overlay_files, const RunHealth& health,
-                    const nlohmann::ordered_json& bound, const nlohmann::ordered_json& stale, const std::string& closed_loop,
-                    int tracker_threads) {
+void WriteRunReport(const fs::path& out, const Scenario& s,
+                    const std::vector<CameraBelief>& resolved, const RunSummary& sum,
+                    const std::string& tracker, double rate,
+                    const std::vector<std::string>& overlay_files, const RunHealth& health,
+                    const nlohmann::ordered_json& bound, const nlohmann::ordered_json& stale,
+                    const std::string& closed_loop, int tracker_threads) {
   std::ofstream f(out / "report.md");
   ReportHeader(f, s, sum, tracker, rate);
   ReportBelief(f, s, resolved);
@@ -124,7 +155,8 @@ void WriteRunReport(const fs::path& out, const Scenario& s, const std::vector<Ca
   ReportBoundTable(f, out, s, sum, bound);
   ReportScores(f, sum, stale, tracker_threads);
   f << "![joint error](plots/joint_error.png)\n\n![TCP error](plots/tcp_error.png)\n\n";
-  if (fs::exists(out / "plots" / "tracker_ms.png")) f << "![tracker time](plots/tracker_ms.png)\n\n";
+  if (fs::exists(out / "plots" / "tracker_ms.png"))
+    f << "![tracker time](plots/tracker_ms.png)\n\n";
   f << closed_loop;
   f << "## Overlays (model at the estimate over the captured depth, as the paper's Fig. 1)\n\n";
   for (const auto& o : overlay_files) f << "![" << o << "](" << o << ")\n";
@@ -133,17 +165,20 @@ void WriteRunReport(const fs::path& out, const Scenario& s, const std::vector<Ca
 
 // One record into the bag: the frames as the cameras delivered them (with the true intrinsics:
 // the belief's are what the tracker was told), the truth it is scored against, the estimate.
-void WriteToBag(BagExport& bag, const Scenario& s, const FrameRecord& r, const tracker::FrameSet* set) {
+void WriteToBag(BagExport& bag, const Scenario& s, const FrameRecord& r,
+                const tracker::FrameSet* set) {
   if (set) {
     for (const tracker::DepthFrame& d : set->frames) {
-      const auto c = std::find_if(s.cameras.begin(), s.cameras.end(), [&](const sim::CameraConfig& k) { return k.name == d.camera; });
-      bag.writer().WriteDepth(d.camera, d.time, c != s.cameras.end() ? c->intrinsics : d.intrinsics, d.depth, bag.encoding());
+      const auto c = std::find_if(s.cameras.begin(), s.cameras.end(),
+                                  [&](const sim::CameraConfig& k) { return k.name == d.camera; });
+      bag.writer().WriteDepth(d.camera, d.time, c != s.cameras.end() ? c->intrinsics : d.intrinsics,
+                              d.depth, bag.encoding());
     }
   }
-  if (r.q_true) bag.writer().WriteJointState(bags::kJointStatesTopic, r.t, bag.joint_names(), *r.q_true);
+  if (r.q_true)
+    bag.writer().WriteJointState(bags::kJointStatesTopic, r.t, bag.joint_names(), *r.q_true);
   bag.writer().WriteJointState(bags::kEstimateTopic, r.t, bag.joint_names(), r.q_est);
 }
-
 
 /// The joint encoders' seeded noise (one stream over the run).
 struct EncoderNoise {
@@ -168,8 +203,9 @@ LoopOptions SimulatedLoopOptions(const Scenario& s, SimFrameSource& source, cons
   loop.lower = robot.LowerLimits();
   loop.upper = robot.UpperLimits();
   loop.truth = [&s, &source, score_delay](long index, double) {
-    return std::optional<Eigen::VectorXd>(score_delay > 0 ? source.TruthAt(source.FrameTime(index) + score_delay)
-                                                          : WithSag(s, source.truth().q));
+    return std::optional<Eigen::VectorXd>(
+        score_delay > 0 ? source.TruthAt(source.FrameTime(index) + score_delay)
+                        : WithSag(s, source.truth().q));
   };
   if (s.tracker.prior.enabled) {
     const int dof = robot.dof();
@@ -177,7 +213,9 @@ LoopOptions SimulatedLoopOptions(const Scenario& s, SimFrameSource& source, cons
       tracker::Prior prior;
       prior.q = WithoutSag(s, *q_true);  // encoders read the motors, not the sagged links
       if (s.belief.robot.HasEncoderOffset()) prior.q += s.belief.robot.encoder_offset;
-      for (int j = 0; j < dof; ++j) prior.q[j] += s.tracker.prior.bias_rad + s.tracker.prior.std_rad * encoders.normal(encoders.rng);
+      for (int j = 0; j < dof; ++j)
+        prior.q[j] +=
+            s.tracker.prior.bias_rad + s.tracker.prior.std_rad * encoders.normal(encoders.rng);
       prior.std = Eigen::VectorXd::Constant(dof, s.tracker.prior.std_rad);
       return std::optional<tracker::Prior>(prior);
     };
@@ -189,10 +227,13 @@ LoopOptions SimulatedLoopOptions(const Scenario& s, SimFrameSource& source, cons
 /// coverage, timing.csv, the overlays, the closed loop's cycle, resources.csv and the progress.
 class RunRecorder {
  public:
-  RunRecorder(const fs::path& out, const Scenario& s, const RobotModel& robot, const RunOptions& options,
-              const SimFrameSource& source, const std::string& tracker_name, BagExport* bag, ClosedLoop* closed)
-      : out_(out), s_(s), robot_(robot), options_(options), source_(source), tracker_name_(tracker_name), bag_(bag),
-        closed_(closed), resources_((out / "resources.csv").string(), std::max(1L, std::lround(s.cameras.front().rate_hz))),
+  RunRecorder(const fs::path& out, const Scenario& s, const RobotModel& robot,
+              const RunOptions& options, const SimFrameSource& source,
+              const std::string& tracker_name, BagExport* bag, ClosedLoop* closed)
+      : out_(out), s_(s), robot_(robot), options_(options), source_(source),
+        tracker_name_(tracker_name), bag_(bag), closed_(closed),
+        resources_((out / "resources.csv").string(),
+                   std::max(1L, std::lround(s.cameras.front().rate_hz))),
         timing_(out / "timing.csv"), frames_(source.frames()) {
     if (options.overlays > 0) overlay_models_ = OverlayModels(robot);
     // Frame indices wanted (the first tracked frame at or after each).
@@ -202,19 +243,23 @@ class RunRecorder {
     timing_ << "t,tracker_ms,iterations,points\n";
   }
 
-  void Record(const FrameRecord& r, const tracker::FrameSet* set, const tracker::TrackResult* result) {
+  void Record(const FrameRecord& r, const tracker::FrameSet* set,
+              const tracker::TrackResult* result) {
     if (bag_) WriteToBag(*bag_, s_, r, set);
     if (set) {
       coverage_.Add(*set, source_.robot_pixels());
-      timing_ << FixedOrNan(r.t, 6) << "," << FixedOrNan(*r.tracker_ms, 3) << "," << r.iterations << "," << r.points << "\n";
+      timing_ << FixedOrNan(r.t, 6) << "," << FixedOrNan(*r.tracker_ms, 3) << "," << r.iterations
+              << "," << r.points << "\n";
       if (next_overlay_ < overlay_at_.size() && r.index >= overlay_at_[next_overlay_]) {
-        while (next_overlay_ < overlay_at_.size() && r.index >= overlay_at_[next_overlay_]) ++next_overlay_;
+        while (next_overlay_ < overlay_at_.size() && r.index >= overlay_at_[next_overlay_])
+          ++next_overlay_;
         WriteOverlays(r, *set, *result);
       }
     }
     if (closed_) closed_->Cycle(r, set, result);
     resources_.Add(r);
-    if (options_.progress) options_.progress(static_cast<int>(r.index + 1), static_cast<int>(frames_));
+    if (options_.progress)
+      options_.progress(static_cast<int>(r.index + 1), static_cast<int>(frames_));
   }
 
   /// After the loop: timing.csv and resources.csv complete.
@@ -228,15 +273,17 @@ class RunRecorder {
   const std::vector<std::string>& overlay_files() const { return overlay_files_; }
 
  private:
-  void WriteOverlays(const FrameRecord& r, const tracker::FrameSet& set, const tracker::TrackResult& result) {
+  void WriteOverlays(const FrameRecord& r, const tracker::FrameSet& set,
+                     const tracker::TrackResult& result) {
     for (const auto& d : set.frames) {
       char index[32];
       std::snprintf(index, sizeof index, "overlay_%06ld_", r.index);
       const std::string name = index + d.camera + ".png";
       std::ostringstream title;
-      title << d.camera << "  t=" << FixedOrNan(r.t, 2) << " s  " << tracker_name_ << " estimate" << (result.lost ? "  LOST" : "");
-      WriteOverlay(SafeJoin(out_ / "overlays", name, "camera '" + d.camera + "' overlay").string(), d, robot_, overlay_models_,
-                   result.q, title.str());
+      title << d.camera << "  t=" << FixedOrNan(r.t, 2) << " s  " << tracker_name_ << " estimate"
+            << (result.lost ? "  LOST" : "");
+      WriteOverlay(SafeJoin(out_ / "overlays", name, "camera '" + d.camera + "' overlay").string(),
+                   d, robot_, overlay_models_, result.q, title.str());
       overlay_files_.push_back(std::string("overlays/") + name);
     }
   }
@@ -261,7 +308,8 @@ class RunRecorder {
 
 /// summary.json's `belief` object: how the tracker's world differed from the truth, with the
 /// robot part and, for compliant joints, the largest sag of each joint over the scored frames.
-nlohmann::ordered_json RunBeliefJson(const Scenario& s, const std::vector<CameraBelief>& resolved, const RobotModel& robot,
+nlohmann::ordered_json RunBeliefJson(const Scenario& s, const std::vector<CameraBelief>& resolved,
+                                     const RobotModel& robot,
                                      const std::vector<FrameRecord>& records) {
   nlohmann::ordered_json b = BeliefSummary(s.belief, s.cameras, resolved);
   if (s.belief.robot.IsTruth()) return b;
@@ -273,7 +321,9 @@ nlohmann::ordered_json RunBeliefJson(const Scenario& s, const std::vector<Camera
     for (const FrameRecord& r : records) {
       if (!r.q_true) continue;
       const Eigen::VectorXd sag = *r.q_true - WithoutSag(s, *r.q_true);
-      for (int k = 0; k < dof; ++k) sag_max[static_cast<size_t>(k)] = std::max(sag_max[static_cast<size_t>(k)], std::abs(sag[k]) * 180 / M_PI);
+      for (int k = 0; k < dof; ++k)
+        sag_max[static_cast<size_t>(k)] =
+            std::max(sag_max[static_cast<size_t>(k)], std::abs(sag[k]) * 180 / M_PI);
     }
     b["robot"]["sag_max_deg"] = sag_max;
   }
@@ -282,9 +332,9 @@ nlohmann::ordered_json RunBeliefJson(const Scenario& s, const std::vector<Camera
 
 /// summary.json's `servo` and `safety` objects, with flat copies of their headline numbers
 /// (sweep.csv takes top-level numbers only).
-void AddClosedLoopJson(nlohmann::ordered_json& j, const Scenario& s, const ClosedLoop& closed, const SimFrameSource& source,
-                       std::vector<ClosedLoopRow>& open_loop, nlohmann::ordered_json& servo_j,
-                       nlohmann::ordered_json& safety_j) {
+void AddClosedLoopJson(nlohmann::ordered_json& j, const Scenario& s, const ClosedLoop& closed,
+                       const SimFrameSource& source, std::vector<ClosedLoopRow>& open_loop,
+                       nlohmann::ordered_json& servo_j, nlohmann::ordered_json& safety_j) {
   if (closed.servo()) {
     open_loop = OpenLoopBaseline(s);
     servo_j = ServoSummary(s, closed, open_loop);
@@ -306,8 +356,8 @@ void AddClosedLoopJson(nlohmann::ordered_json& j, const Scenario& s, const Close
 
 /// frames.csv, joints_rad.csv and the TCP trajectories; the TCP as scoring takes it: the true
 /// robot's at the truth, the tracker's model's at the estimate.
-void WriteRecordFiles(const fs::path& out, const Scenario& s, const RobotModel& robot, const LoopResult& result,
-                      const RunSummary& sum, const RunSummary& stale) {
+void WriteRecordFiles(const fs::path& out, const Scenario& s, const RobotModel& robot,
+                      const LoopResult& result, const RunSummary& sum, const RunSummary& stale) {
   WriteFramesCsv((out / "frames.csv").string(), result.records, sum, s.timing.realtime, &stale);
   WriteJointsRadCsv((out / "joints_rad.csv").string(), result.records, robot, true);
   const std::string tcp = s.robot.links[TcpLink(s.robot)].name;
@@ -324,7 +374,8 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   const RobotModel& robot = s.tracker_robot;  // what the tracker believes (the truth is s.robot)
 
   tracker::TrackerConfig tracker_config = s.tracker.config;
-  tracker_config.articulated.threads = TrackerThreadsPerRun(tracker_config.articulated.threads);  // a sweep's share
+  tracker_config.articulated.threads =
+      TrackerThreadsPerRun(tracker_config.articulated.threads);  // a sweep's share
   std::unique_ptr<tracker::Tracker> tracker = tracker::MakeTracker(robot, tracker_config);
   // servo: / safety: close a loop through the tracker: the world follows what it streams.
   std::unique_ptr<ClosedLoop> closed = s.ClosedLoop() ? std::make_unique<ClosedLoop>(s) : nullptr;
@@ -335,7 +386,8 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
 
   // The known start pose, as in the paper; a servoed robot starts the tracker where its
   // encoders say it is (as on a real cell: the offset is what the cameras must find).
-  const Eigen::VectorXd q0 = closed && closed->servo() ? closed->StartEncoders() : Eigen::VectorXd(source.truth().q);
+  const Eigen::VectorXd q0 =
+      closed && closed->servo() ? closed->StartEncoders() : Eigen::VectorXd(source.truth().q);
   tracker->Reset(q0);
 
   std::unique_ptr<BagExport> bag;
@@ -345,7 +397,8 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   RunRecorder recorder(out, s, robot, options, source, tracker->name(), bag.get(), closed.get());
   EncoderNoise encoders(s.seed);
   LoopOptions loop = SimulatedLoopOptions(s, source, robot, encoders);
-  loop.on_record = [&recorder](const FrameRecord& r, const tracker::FrameSet* set, const tracker::TrackResult* result) {
+  loop.on_record = [&recorder](const FrameRecord& r, const tracker::FrameSet* set,
+                               const tracker::TrackResult* result) {
     recorder.Record(r, set, result);
   };
   const LoopResult result = RunTrackingLoop(source, *tracker, q0, loop);
@@ -353,7 +406,8 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   recorder.Finish();
 
   RunSummary sum = ScoreRecords(result.records, s.robot, robot, s.scored_joints);
-  const RunSummary stale = ScoreRecords(StaleRecords(result.records), s.robot, robot, s.scored_joints);
+  const RunSummary stale =
+      ScoreRecords(StaleRecords(result.records), s.robot, robot, s.scored_joints);
   WriteRecordFiles(out, s, robot, result, sum, stale);
   nlohmann::ordered_json j;
   j["scenario"] = s.name;
@@ -365,8 +419,11 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   if (!s.belief.IsTruth()) j["belief"] = RunBeliefJson(s, resolved, robot, result.records);
   AppendScores(j, sum, s.scored_joints, true, s.timing.realtime);
   j["stale_estimate"] = StaleSummary(result.records, stale, s.timing.predict);
-  // Measured, so only in realtime mode (lockstep summaries are byte-identical); resources.csv has them always.
-  const auto measured = [&](double v) { return s.timing.realtime ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); };
+  // Measured, so only in realtime mode (lockstep summaries are byte-identical); resources.csv has
+  // them always.
+  const auto measured = [&](double v) {
+    return s.timing.realtime ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+  };
   j["rss_growth_mb"] = measured(recorder.resources().RssGrowthMb());
   j["frame_ms_slope_per_min"] = measured(recorder.resources().FrameMsSlopePerMin());
   j["cramer_rao"] = BoundSummary(source.bounds(), sum, s.scored_joints);
@@ -387,10 +444,12 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   WriteErrorPlots((out / "plots").string(), result.records, sum, s.scored_joints, labels);
   WriteTimingPlot((out / "plots").string(), result.records, labels);
   WriteBoundCsv((out / "cramer_rao.csv").string(), source.bounds(), result.records, sum);
-  WriteBoundPlot((out / "plots").string(), source.bounds(), result.records, s.scored_joints, labels);
+  WriteBoundPlot((out / "plots").string(), source.bounds(), result.records, s.scored_joints,
+                 labels);
   if (closed) WriteClosedLoopFiles(out.string(), s, *closed, open_loop);
-  WriteRunReport(out, s, resolved, sum, tracker->name(), s.cameras.front().rate_hz, recorder.overlay_files(), health,
-                 j["cramer_rao"], j["stale_estimate"], closed ? ClosedLoopReport(s, servo_j, safety_j) : std::string(),
+  WriteRunReport(out, s, resolved, sum, tracker->name(), s.cameras.front().rate_hz,
+                 recorder.overlay_files(), health, j["cramer_rao"], j["stale_estimate"],
+                 closed ? ClosedLoopReport(s, servo_j, safety_j) : std::string(),
                  tracker->threads());
   if (options.health) *options.health = health;
   if (bag) bag->Commit();

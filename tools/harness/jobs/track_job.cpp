@@ -35,17 +35,20 @@ namespace {
 std::unique_ptr<sources::FrameSource> OpenSources(const TrackOptions& o, const RobotModel& robot) {
   if (o.sources.empty()) throw std::runtime_error("no --source given");
   sources::SourceOptions options = o.source;
-  options.world_frame = robot.links.front().name;  // a bag's /tf_static: the robot's base frame is the world
+  options.world_frame =
+      robot.links.front().name;  // a bag's /tf_static: the robot's base frame is the world
   std::vector<std::unique_ptr<sources::FrameSource>> sources;
   for (const auto& uri : o.sources) sources.push_back(sources::OpenFrameSource(uri, options));
   std::unique_ptr<sources::FrameSource> source = sources::CombineSources(std::move(sources));
   for (const auto& [name, file] : o.source.camera_info) {
     const auto& cams = source->Cameras();
-    if (std::none_of(cams.begin(), cams.end(), [&n = name](const sources::SourceCamera& c) { return c.name == n; })) {
+    if (std::none_of(cams.begin(), cams.end(),
+                     [&n = name](const sources::SourceCamera& c) { return c.name == n; })) {
       std::string names;
       for (const auto& c : cams) names += (names.empty() ? "" : ", ") + c.name;
-      throw std::runtime_error("--camera-info " + name + "=" + file + ": the source " + source->Describe() + " has no camera '" +
-                               name + "' (its cameras: " + names + ")");
+      throw std::runtime_error("--camera-info " + name + "=" + file + ": the source " +
+                               source->Describe() + " has no camera '" + name +
+                               "' (its cameras: " + names + ")");
     }
   }
   if (!o.rig_path.empty()) {
@@ -55,8 +58,9 @@ std::unique_ptr<sources::FrameSource> OpenSources(const TrackOptions& o, const R
   }
   for (const auto& c : source->Cameras()) {
     if (!c.has_extrinsics) {
-      throw std::runtime_error(source->Describe() + ": camera '" + c.name +
-                               "' has no extrinsics: give --rig FILE (a rig file, as `armsight calibrate` writes it)");
+      throw std::runtime_error(
+          source->Describe() + ": camera '" + c.name +
+          "' has no extrinsics: give --rig FILE (a rig file, as `armsight calibrate` writes it)");
     }
   }
   return source;
@@ -75,7 +79,8 @@ BagExtras ReadBagExtras(const TrackOptions& o, const RobotModel& robot, bool wit
     if (uri.rfind("bag:", 0) != 0) continue;
     const bags::BagReader reader(uri.substr(4));
     if (!x.scored) x.scored = BagScoredJoints(reader, robot.dof());
-    if (with_truth && !o.joint_topic.empty() && !x.truth) x.truth = BagJointTruth::Load(reader, o.joint_topic, robot);
+    if (with_truth && !o.joint_topic.empty() && !x.truth)
+      x.truth = BagJointTruth::Load(reader, o.joint_topic, robot);
   }
   return x;
 }
@@ -83,24 +88,28 @@ BagExtras ReadBagExtras(const TrackOptions& o, const RobotModel& robot, bool wit
 /// The truth file that comes with the first `dir:` source, if any.
 std::string DefaultTruth(const TrackOptions& o) {
   for (const auto& uri : o.sources) {
-    if (uri.rfind("dir:", 0) == 0 && fs::exists(fs::path(uri.substr(4)) / "truth.csv")) return (fs::path(uri.substr(4)) / "truth.csv").string();
+    if (uri.rfind("dir:", 0) == 0 && fs::exists(fs::path(uri.substr(4)) / "truth.csv"))
+      return (fs::path(uri.substr(4)) / "truth.csv").string();
   }
   return "";
 }
 
-void WriteTrackReport(const fs::path& out, const TrackOptions& o, const sources::FrameSource& source, const TrackSummary& t,
-                      const std::string& tracker, const std::vector<int>& scored, const std::vector<std::string>& overlays,
-                      int tracker_threads) {
+void WriteTrackReport(const fs::path& out, const TrackOptions& o,
+                      const sources::FrameSource& source, const TrackSummary& t,
+                      const std::string& tracker, const std::vector<int>& scored,
+                      const std::vector<std::string>& overlays, int tracker_threads) {
   const RunSummary& s = t.scores;
   std::ofstream f(out / "report.md");
   f << "# " << source.Describe() << " — " << tracker << " tracker\n\n";
   f << source.Cameras().size() << " camera(s):";
-  for (const auto& c : source.Cameras()) f << " " << c.name << " (" << c.intrinsics.width << "x" << c.intrinsics.height << ")";
-  f << "; extrinsics from " << (o.rig_path.empty() ? "the source" : "`" + o.rig_path + "`") << "; start pose from "
-    << t.start_from << ".\n\n";
-  f << s.frames << " frames, " << s.frames_tracked << " tracked, " << s.frames_no_observation << " without observation, "
-    << s.frames_lost << " with the track lost (" << s.lost_events << " lost event(s)); tracker median "
-    << FixedOrNan(s.tracker_ms_median, 2) << " ms, p95 " << FixedOrNan(s.tracker_ms_p95, 2) << " ms per update on this machine"
+  for (const auto& c : source.Cameras())
+    f << " " << c.name << " (" << c.intrinsics.width << "x" << c.intrinsics.height << ")";
+  f << "; extrinsics from " << (o.rig_path.empty() ? "the source" : "`" + o.rig_path + "`")
+    << "; start pose from " << t.start_from << ".\n\n";
+  f << s.frames << " frames, " << s.frames_tracked << " tracked, " << s.frames_no_observation
+    << " without observation, " << s.frames_lost << " with the track lost (" << s.lost_events
+    << " lost event(s)); tracker median " << FixedOrNan(s.tracker_ms_median, 2) << " ms, p95 "
+    << FixedOrNan(s.tracker_ms_p95, 2) << " ms per update on this machine"
     << ThreadsNote(tracker_threads) << ".\n\n";
   for (const auto& n : source.Notes()) f << "Source: " << n << ".\n\n";
   if (!t.error.empty()) f << "**The run failed part-way:** " << t.error << "\n\n";
@@ -113,17 +122,19 @@ void WriteTrackReport(const fs::path& out, const TrackOptions& o, const sources:
       << " frames):\n\n| joint | RMS error [deg] | max error [deg] | scored |\n|---|---|---|---|\n";
     for (size_t j = 0; j < s.joint_rms_deg.size(); ++j) {
       const bool sc = std::find(scored.begin(), scored.end(), static_cast<int>(j)) != scored.end();
-      f << "| " << j + 1 << " | " << FixedOrNan(s.joint_rms_deg[j], 3) << " | " << FixedOrNan(s.joint_max_deg[j], 3) << " | "
-        << (sc ? "yes" : "no") << " |\n";
+      f << "| " << j + 1 << " | " << FixedOrNan(s.joint_rms_deg[j], 3) << " | "
+        << FixedOrNan(s.joint_max_deg[j], 3) << " | " << (sc ? "yes" : "no") << " |\n";
     }
-    f << "\nMean joint RMS over scored joints: **" << FixedOrNan(s.joint_rms_deg_mean, 3) << " deg**; TCP RMS **"
-      << FixedOrNan(s.tcp_rms_mm, 2) << " mm** (max " << FixedOrNan(s.tcp_max_mm, 2) << " mm).\n\n";
+    f << "\nMean joint RMS over scored joints: **" << FixedOrNan(s.joint_rms_deg_mean, 3)
+      << " deg**; TCP RMS **" << FixedOrNan(s.tcp_rms_mm, 2) << " mm** (max "
+      << FixedOrNan(s.tcp_max_mm, 2) << " mm).\n\n";
     f << "![joint error](plots/joint_error.png)\n\n![TCP error](plots/tcp_error.png)\n\n";
   } else {
     f << "No ground truth: the figures below are the tracker's own.\n\n";
   }
   f << "![joint estimates](plots/joint_estimates.png)\n\n![per-joint std](plots/joint_std.png)\n\n";
-  if (fs::exists(out / "plots" / "tracker_ms.png")) f << "![tracker time](plots/tracker_ms.png)\n\n";
+  if (fs::exists(out / "plots" / "tracker_ms.png"))
+    f << "![tracker time](plots/tracker_ms.png)\n\n";
   if (!overlays.empty()) {
     f << "## Overlays (model at the estimate over the captured depth)\n\n";
     for (const auto& p : overlays) f << "![" << p << "](" << p << ")\n";
@@ -144,8 +155,11 @@ TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
   for (const auto& a : o.set) ApplyOverride(root, a, reader);
   reader.CheckKeys(root, "", {"tracker", "scoring"});
   const TrackerSection section = TrackerFromYaml(root["tracker"], reader);
-  if (section.prior.enabled) throw std::runtime_error("tracker.prior: simulated encoders need the simulator's truth; not available in track");
-  const RobotModel robot = LoadRobotWithTool(o.robot_path.empty() ? BundledRobotPath() : o.robot_path, o.tool_path, true);
+  if (section.prior.enabled)
+    throw std::runtime_error(
+        "tracker.prior: simulated encoders need the simulator's truth; not available in track");
+  const RobotModel robot = LoadRobotWithTool(
+      o.robot_path.empty() ? BundledRobotPath() : o.robot_path, o.tool_path, true);
   const int dof = robot.dof();
   std::vector<int> scored = ScoredJointsFromYaml(root["scoring"], reader, dof);
   const std::string truth_path = o.truth_path.empty() ? DefaultTruth(o) : o.truth_path;
@@ -156,7 +170,9 @@ TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
 
   std::unique_ptr<sources::FrameSource> source = OpenSources(o, robot);
   for (const auto& c : source->Cameras()) {  // names become file names (overlays)
-    if (!config::IsSafeName(c.name)) throw std::runtime_error(source->Describe() + ": camera name: " + config::UnsafeNameMessage(c.name));
+    if (!config::IsSafeName(c.name))
+      throw std::runtime_error(source->Describe() +
+                               ": camera name: " + config::UnsafeNameMessage(c.name));
   }
   std::optional<TruthCsv> truth;
   if (!truth_path.empty()) truth = TruthCsv::Load(truth_path, dof, source->Cameras().front().name);
@@ -182,14 +198,16 @@ TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
     }
   }
   tracker::TrackerConfig tracker_config = section.config;
-  tracker_config.articulated.threads = TrackerThreadsPerRun(tracker_config.articulated.threads);  // a sweep's share
+  tracker_config.articulated.threads =
+      TrackerThreadsPerRun(tracker_config.articulated.threads);  // a sweep's share
   std::unique_ptr<tracker::Tracker> tracker = tracker::MakeTracker(robot, tracker_config);
   tracker->Reset(q0);
 
   fs::create_directories(out / "plots");
   fs::create_directories(out / "overlays");
   EstimatesCsv estimates((out / "estimates.csv").string(), dof);
-  const std::vector<SurfaceCloud> overlay_models = o.overlays > 0 ? OverlayModels(robot) : std::vector<SurfaceCloud>{};
+  const std::vector<SurfaceCloud> overlay_models =
+      o.overlays > 0 ? OverlayModels(robot) : std::vector<SurfaceCloud>{};
   std::vector<std::string> overlay_files;
   std::optional<tracker::FrameSet> last_set;
   tracker::TrackResult last_result;
@@ -200,14 +218,17 @@ TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
       std::snprintf(prefix, sizeof prefix, "overlay_%06ld_", index);
       const std::string name = prefix + d.camera + ".png";
       std::ostringstream title;
-      title << d.camera << "  t=" << FixedOrNan(set.time, 2) << " s  " << tracker->name() << " estimate" << (r.lost ? "  LOST" : "");
-      WriteOverlay(SafeJoin(out / "overlays", name, "camera '" + d.camera + "' overlay").string(), d, robot, overlay_models, r.q, title.str());
+      title << d.camera << "  t=" << FixedOrNan(set.time, 2) << " s  " << tracker->name()
+            << " estimate" << (r.lost ? "  LOST" : "");
+      WriteOverlay(SafeJoin(out / "overlays", name, "camera '" + d.camera + "' overlay").string(),
+                   d, robot, overlay_models, r.q, title.str());
       overlay_files.push_back(std::string("overlays/") + name);
     }
   };
 
   const auto start = std::chrono::steady_clock::now();
-  const long total = source->Cameras().empty() ? -1 : source->Cameras().front().frames;  // -1: unknown (live)
+  const long total =
+      source->Cameras().empty() ? -1 : source->Cameras().front().frames;  // -1: unknown (live)
   double last_line = -1;
   long n = 0, lost = 0;
   CoverageCounter coverage;
@@ -217,23 +238,30 @@ TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
   loop.stop = o.stop;
   loop.lower = robot.LowerLimits();
   loop.upper = robot.UpperLimits();
-  loop.on_record = [&](const FrameRecord& r, const tracker::FrameSet* set, const tracker::TrackResult* result) {
+  loop.on_record = [&](const FrameRecord& r, const tracker::FrameSet* set,
+                       const tracker::TrackResult* result) {
     estimates.Write(r);
     if (set) coverage.Add(*set);
     ++n;
     lost += r.lost;
     if (set && o.overlays > 0) {
-      if (overlay_files.empty()) overlay(*set, *result, r.index);
-      else if (o.overlays > 1) last_set = *set, last_result = *result, last_index = r.index;
+      if (overlay_files.empty())
+        overlay(*set, *result, r.index);
+      else if (o.overlays > 1)
+        last_set = *set, last_result = *result, last_index = r.index;
     }
     if (o.progress) {
-      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double el =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (el - last_line >= 0.25 || last_line < 0) {
         last_line = el;
         std::ostringstream line;
-        line << "track: frame " << r.index << ", t = " << FixedOrNan(r.t, 2) << " s, " << n << " frames in "
-             << FixedOrNan(el, 0) << " s (" << FixedOrNan(n / std::max(el, 1e-9), 1) << "/s), " << lost << " lost";
-        if (total > n) line << ", " << total - n << " to go, eta " << FixedOrNan(std::ceil(el * (total - n) / n), 0) << " s";
+        line << "track: frame " << r.index << ", t = " << FixedOrNan(r.t, 2) << " s, " << n
+             << " frames in " << FixedOrNan(el, 0) << " s ("
+             << FixedOrNan(n / std::max(el, 1e-9), 1) << "/s), " << lost << " lost";
+        if (total > n)
+          line << ", " << total - n << " to go, eta "
+               << FixedOrNan(std::ceil(el * (total - n) / n), 0) << " s";
         o.progress(line.str(), false);
       }
     }
@@ -243,21 +271,28 @@ TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
   summary.stopped = result.stopped;
   if (last_set && last_index >= 0) overlay(*last_set, last_result, last_index);
 
-  summary.has_truth = (truth.has_value() || bag_truth.has_value()) && std::any_of(result.records.begin(), result.records.end(), [](const FrameRecord& r) { return r.q_true.has_value(); });
+  summary.has_truth = (truth.has_value() || bag_truth.has_value()) &&
+                      std::any_of(result.records.begin(), result.records.end(),
+                                  [](const FrameRecord& r) { return r.q_true.has_value(); });
   if (summary.has_truth) summary.truth_path = truth_name;
   summary.scores = ScoreRecords(result.records, robot, scored);
   summary.health = AssessRun(coverage.cameras(), summary.scores);
   nlohmann::ordered_json j;
   j["source"] = source->Describe();
   j["tracker"] = tracker->name();
-  j["rig"] = o.rig_path.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(o.rig_path);
-  j["truth"] = summary.has_truth ? nlohmann::ordered_json(truth_name) : nlohmann::ordered_json(nullptr);
+  j["rig"] =
+      o.rig_path.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(o.rig_path);
+  j["truth"] =
+      summary.has_truth ? nlohmann::ordered_json(truth_name) : nlohmann::ordered_json(nullptr);
   j["source_notes"] = source->Notes();
   j["start"] = summary.start_from;
   j["ended"] = summary.stopped ? "stopped" : summary.error.empty() ? "end of source" : "error";
-  j["error"] = summary.error.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(summary.error);
+  j["error"] = summary.error.empty() ? nlohmann::ordered_json(nullptr)
+                                     : nlohmann::ordered_json(summary.error);
   AppendScores(j, summary.scores, scored, summary.has_truth, true);
-  j["status"] = !summary.error.empty() ? "failed" : summary.stopped ? "interrupted" : summary.health.status;
+  j["status"] = !summary.error.empty() ? "failed"
+                : summary.stopped      ? "interrupted"
+                                       : summary.health.status;
   j["warnings"] = summary.health.warnings;
   // Where and how it ran: the settings after --set, and the sources as given.
   j["provenance"] = BaseProvenance();
@@ -268,7 +303,8 @@ TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
   const PlotLabels labels{source->Describe(), tracker->name(), "live"};
   WriteJointsRadCsv((out / "joints_rad.csv").string(), result.records, robot, summary.has_truth);
   const std::string tcp = robot.links[TcpLink(robot)].name;
-  if (summary.has_truth) WriteTcpTum((out / "tcp_true.tum").string(), result.records, robot, tcp, TcpPoses::kTruth);
+  if (summary.has_truth)
+    WriteTcpTum((out / "tcp_true.tum").string(), result.records, robot, tcp, TcpPoses::kTruth);
   WriteTcpTum((out / "tcp_est.tum").string(), result.records, robot, tcp, TcpPoses::kEstimate);
   if (!result.records.empty()) {
     if (summary.has_truth) {
@@ -279,11 +315,15 @@ TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
     WriteEstimatePlots((out / "plots").string(), result.records, labels);
     WriteTimingPlot((out / "plots").string(), result.records, labels);
   }
-  WriteTrackReport(out, o, *source, summary, tracker->name(), scored, overlay_files, tracker->threads());
+  WriteTrackReport(out, o, *source, summary, tracker->name(), scored, overlay_files,
+                   tracker->threads());
   summary.report_path = (out / "report.md").string();
   if (o.progress) {
     std::ostringstream line;
-    line << "track: " << n << " frames, " << summary.scores.lost_events << " lost event(s), " << (summary.stopped ? "stopped" : summary.error.empty() ? "end of source" : "source failed");
+    line << "track: " << n << " frames, " << summary.scores.lost_events << " lost event(s), "
+         << (summary.stopped         ? "stopped"
+             : summary.error.empty() ? "end of source"
+                                     : "source failed");
     o.progress(line.str(), true);
   }
   return summary;

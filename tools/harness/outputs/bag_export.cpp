@@ -12,8 +12,11 @@ namespace fs = std::filesystem;
 void CheckBagPath(const std::string& path, bool force) {
   if (path.empty()) return;
   const fs::path p(path);
-  if (fs::is_directory(p)) throw std::runtime_error("--bag '" + path + "' is a folder; expected a file name (e.g. out/run.bag)");
-  if (fs::exists(p) && !force) throw std::runtime_error("--bag '" + path + "' exists; pass --force to replace it");
+  if (fs::is_directory(p))
+    throw std::runtime_error("--bag '" + path +
+                             "' is a folder; expected a file name (e.g. out/run.bag)");
+  if (fs::exists(p) && !force)
+    throw std::runtime_error("--bag '" + path + "' exists; pass --force to replace it");
   const fs::path parent = p.parent_path();
   if (!parent.empty() && !fs::is_directory(parent)) {
     throw std::runtime_error("--bag '" + path + "': no such folder '" + parent.string() + "'");
@@ -31,13 +34,15 @@ std::string BagInfo(const std::string& command, const Scenario& s) {
   return info.dump();
 }
 
-BagExport::BagExport(const BagExportOptions& o, const RobotModel& robot, const std::vector<sim::CameraConfig>& cameras, double t0,
+BagExport::BagExport(const BagExportOptions& o, const RobotModel& robot,
+                     const std::vector<sim::CameraConfig>& cameras, double t0,
                      const std::string& info)
     : options_(o), partial_(o.path + ".partial-" + std::to_string(getpid())) {
   for (int i = 0; i < robot.dof(); ++i) joint_names_.push_back(robot.JointName(i));
   writer_ = std::make_unique<bags::BagWriter>(partial_);
   std::vector<bags::FrameTransform> tf;
-  for (const sim::CameraConfig& c : cameras) tf.push_back({robot.links.front().name, bags::OpticalFrame(c.name), c.T_world_camera});
+  for (const sim::CameraConfig& c : cameras)
+    tf.push_back({robot.links.front().name, bags::OpticalFrame(c.name), c.T_world_camera});
   writer_->WriteStaticTransforms(t0, tf);
   writer_->WriteString(bags::kInfoTopic, t0, info);
 }

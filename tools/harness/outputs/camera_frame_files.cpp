@@ -31,21 +31,25 @@ cv::Vec3b LabelColour(std::uint16_t label) {
 
 }  // namespace
 
-void WriteDepthPng(const std::string& path, const std::vector<float>& depth_m, int width, int height) {
+void WriteDepthPng(const std::string& path, const std::vector<float>& depth_m, int width,
+                   int height) {
   cv::Mat img(height, width, CV_16UC1);
   for (int v = 0; v < height; ++v) {
     for (int u = 0; u < width; ++u) {
       // The one rounding of every 16-bit millimetre image armsight writes (PNGs, bags).
-      img.at<std::uint16_t>(v, u) = bags::DepthToMillimetres(depth_m[static_cast<size_t>(v) * width + u]);
+      img.at<std::uint16_t>(v, u) =
+          bags::DepthToMillimetres(depth_m[static_cast<size_t>(v) * width + u]);
     }
   }
   Write(path, img);
 }
 
-void WriteLabelPng(const std::string& path, const std::vector<std::uint16_t>& labels, int width, int height) {
+void WriteLabelPng(const std::string& path, const std::vector<std::uint16_t>& labels, int width,
+                   int height) {
   cv::Mat img(height, width, CV_16UC1);
   for (int v = 0; v < height; ++v) {
-    for (int u = 0; u < width; ++u) img.at<std::uint16_t>(v, u) = labels[static_cast<size_t>(v) * width + u];
+    for (int u = 0; u < width; ++u)
+      img.at<std::uint16_t>(v, u) = labels[static_cast<size_t>(v) * width + u];
   }
   Write(path, img);
 }
@@ -68,12 +72,14 @@ void WriteDepthPreview(const std::string& path, const std::vector<float>& depth_
   for (int v = 0; v < height; ++v) {
     for (int u = 0; u < width; ++u) {
       const size_t k = static_cast<size_t>(v) * width + u;
-      out.at<cv::Vec3b>(header + v, u) = depth_m[k] > 0 ? colour.at<cv::Vec3b>(v, u) : cv::Vec3b(0, 0, 0);
+      out.at<cv::Vec3b>(header + v, u) =
+          depth_m[k] > 0 ? colour.at<cv::Vec3b>(v, u) : cv::Vec3b(0, 0, 0);
       out.at<cv::Vec3b>(header + v, width + 8 + u) = LabelColour(labels[k]);
     }
   }
   cv::putText(out, title, {6, 18}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1, cv::LINE_AA);
-  cv::putText(out, "labels (truth)", {width + 14, 18}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0}, 1, cv::LINE_AA);
+  cv::putText(out, "labels (truth)", {width + 14, 18}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0}, 1,
+              cv::LINE_AA);
   // Scale bar.
   const int y0 = header + height + 6, bar_w = std::max(60, width - 120);
   for (int x = 0; x < bar_w; ++x) {
@@ -85,23 +91,28 @@ void WriteDepthPreview(const std::string& path, const std::vector<float>& depth_
   std::ostringstream lo, hi;
   lo << std::fixed << std::setprecision(1) << near_m << " m";
   hi << std::fixed << std::setprecision(1) << far_m << " m";
-  cv::putText(out, lo.str(), {4, y0 + 10}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0}, 1, cv::LINE_AA);
-  cv::putText(out, hi.str(), {64 + bar_w, y0 + 10}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0}, 1, cv::LINE_AA);
+  cv::putText(out, lo.str(), {4, y0 + 10}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0}, 1,
+              cv::LINE_AA);
+  cv::putText(out, hi.str(), {64 + bar_w, y0 + 10}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0}, 1,
+              cv::LINE_AA);
   Write(path, out);
 }
 
-void WriteCameraInfo(const std::string& path, const std::string& camera_name, const CameraIntrinsics& K) {
+void WriteCameraInfo(const std::string& path, const std::string& camera_name,
+                     const CameraIntrinsics& K) {
   std::ofstream f(path);
   if (!f) throw std::runtime_error("cannot write " + path);
   f << std::setprecision(12);
   const Distortion& d = K.distortion;
-  f << "image_width: " << K.width << "\nimage_height: " << K.height << "\ncamera_name: " << camera_name
-    << "\ncamera_matrix:\n  rows: 3\n  cols: 3\n  data: [" << K.fx << ", 0, " << K.cx << ", 0, " << K.fy << ", "
-    << K.cy << ", 0, 0, 1]\ndistortion_model: plumb_bob\ndistortion_coefficients:\n  rows: 1\n  cols: 5\n  data: ["
+  f << "image_width: " << K.width << "\nimage_height: " << K.height
+    << "\ncamera_name: " << camera_name << "\ncamera_matrix:\n  rows: 3\n  cols: 3\n  data: ["
+    << K.fx << ", 0, " << K.cx << ", 0, " << K.fy << ", " << K.cy
+    << ", 0, 0, 1]\ndistortion_model: plumb_bob\ndistortion_coefficients:\n  rows: 1\n  cols: 5\n  "
+       "data: ["
     << d.k1 << ", " << d.k2 << ", " << d.p1 << ", " << d.p2 << ", " << d.k3 << "]\n"
     << "rectification_matrix:\n  rows: 3\n  cols: 3\n  data: [1, 0, 0, 0, 1, 0, 0, 0, 1]\n"
-    << "projection_matrix:\n  rows: 3\n  cols: 4\n  data: [" << K.fx << ", 0, " << K.cx << ", 0, 0, " << K.fy << ", "
-    << K.cy << ", 0, 0, 0, 1, 0]\n";
+    << "projection_matrix:\n  rows: 3\n  cols: 4\n  data: [" << K.fx << ", 0, " << K.cx
+    << ", 0, 0, " << K.fy << ", " << K.cy << ", 0, 0, 0, 1, 0]\n";
   if (!f) throw std::runtime_error("error writing " + path);
 }
 
@@ -110,7 +121,8 @@ void WriteLabelledPcd(const std::string& path, const std::vector<LabelledPoint>&
   if (!f) throw std::runtime_error("cannot write " + path);
   f << "# .PCD v0.7 - Point Cloud Data file format (written by armsight)\nVERSION 0.7\n"
     << "FIELDS x y z label camera\nSIZE 4 4 4 4 4\nTYPE F F F U U\nCOUNT 1 1 1 1 1\n"
-    << "WIDTH " << points.size() << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << points.size() << "\nDATA binary\n";
+    << "WIDTH " << points.size() << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << points.size()
+    << "\nDATA binary\n";
   for (const auto& p : points) {
     const std::uint32_t label = p.label, camera = p.camera;
     f.write(reinterpret_cast<const char*>(p.p.data()), 12);

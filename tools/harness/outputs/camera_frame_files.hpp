@@ -12,9 +12,11 @@
 namespace armsight::harness {
 
 /// 16-bit PNG, depth in millimetres (rounded), 0 = invalid (and for depth beyond 65.535 m).
-void WriteDepthPng(const std::string& path, const std::vector<float>& depth_m, int width, int height);
+void WriteDepthPng(const std::string& path, const std::vector<float>& depth_m, int width,
+                   int height);
 /// 16-bit PNG of labels.
-void WriteLabelPng(const std::string& path, const std::vector<std::uint16_t>& labels, int width, int height);
+void WriteLabelPng(const std::string& path, const std::vector<std::uint16_t>& labels, int width,
+                   int height);
 /// (Read back with sources::ReadDepthPngMm, sources/dir_frame_source.hpp.)
 
 /// Colourised depth (turbo colour map over [near_m, far_m], invalid black) beside the labels
@@ -24,7 +26,8 @@ void WriteDepthPreview(const std::string& path, const std::vector<float>& depth_
                        const std::string& title, double near_m, double far_m);
 
 /// camera_info in the ROS camera_calibration YAML format (plumb_bob distortion).
-void WriteCameraInfo(const std::string& path, const std::string& camera_name, const CameraIntrinsics& K);
+void WriteCameraInfo(const std::string& path, const std::string& camera_name,
+                     const CameraIntrinsics& K);
 
 struct LabelledPoint {
   Eigen::Vector3f p;        ///< m, world frame

@@ -23,7 +23,8 @@ nlohmann::ordered_json Num(double v, int digits) {
   return std::round(v * p) / p;
 }
 
-nlohmann::ordered_json RunFigures(const Scenario& s, const std::vector<ClosedLoopRow>& rows, const Eigen::VectorXd& target) {
+nlohmann::ordered_json RunFigures(const Scenario& s, const std::vector<ClosedLoopRow>& rows,
+                                  const Eigen::VectorXd& target) {
   nlohmann::ordered_json j;
   if (rows.empty()) return j;
   double sum = 0;
@@ -31,7 +32,8 @@ nlohmann::ordered_json RunFigures(const Scenario& s, const std::vector<ClosedLoo
   j["final_tcp_error_mm"] = Num(rows.back().tcp_error_m * 1e3, 3);
   j["rms_tcp_error_mm"] = Num(std::sqrt(sum / rows.size()) * 1e3, 3);
   std::vector<nlohmann::ordered_json> joints;
-  for (Eigen::Index k = 0; k < target.size(); ++k) joints.push_back(Num((rows.back().q_true[k] - target[k]) * kDeg, 4));
+  for (Eigen::Index k = 0; k < target.size(); ++k)
+    joints.push_back(Num((rows.back().q_true[k] - target[k]) * kDeg, 4));
   j["final_joint_error_deg"] = joints;
   j["settling_time_s"] = Num(SettlingTime(rows, s.settle_band_m), 3);
   std::map<std::string, int> states;
@@ -46,13 +48,16 @@ double Finite(double v) { return std::isfinite(v) ? v : std::numeric_limits<doub
 
 }  // namespace
 
-nlohmann::ordered_json ServoSummary(const Scenario& s, const ClosedLoop& loop, const std::vector<ClosedLoopRow>& open_loop) {
+nlohmann::ordered_json ServoSummary(const Scenario& s, const ClosedLoop& loop,
+                                    const std::vector<ClosedLoopRow>& open_loop) {
   nlohmann::ordered_json j;
   const Eigen::VectorXd& target = loop.target();
   std::vector<double> deg;
-  for (Eigen::Index k = 0; k < target.size(); ++k) deg.push_back(std::round(target[k] * kDeg * 1e6) / 1e6);
+  for (Eigen::Index k = 0; k < target.size(); ++k)
+    deg.push_back(std::round(target[k] * kDeg * 1e6) / 1e6);
   j["target_deg"] = deg;
-  j["target_tcp_m"] = {Num(loop.tcp_target().x(), 6), Num(loop.tcp_target().y(), 6), Num(loop.tcp_target().z(), 6)};
+  j["target_tcp_m"] = {Num(loop.tcp_target().x(), 6), Num(loop.tcp_target().y(), 6),
+                       Num(loop.tcp_target().z(), 6)};
   j["tcp_link"] = s.robot.links[static_cast<size_t>(loop.tcp_link())].name;
   j["enabled"] = s.servo->enabled;
   j["settle_band_mm"] = s.settle_band_m * 1e3;
@@ -61,7 +66,8 @@ nlohmann::ordered_json ServoSummary(const Scenario& s, const ClosedLoop& loop, c
   return j;
 }
 
-nlohmann::ordered_json SafetySummary(const Scenario& s, const ClosedLoop& loop, const std::vector<sim::ContactEvent>& onsets) {
+nlohmann::ordered_json SafetySummary(const Scenario& s, const ClosedLoop& loop,
+                                     const std::vector<sim::ContactEvent>& onsets) {
   nlohmann::ordered_json j;
   j["enabled"] = s.safety.enabled;
   const auto& rows = loop.rows();
@@ -86,7 +92,9 @@ nlohmann::ordered_json SafetySummary(const Scenario& s, const ClosedLoop& loop, 
       min_true_t = r.t;
     }
     if (std::isnan(detected) && std::isfinite(r.distance_m)) detected = r.t;
-    if (std::isnan(zone) && r.true_distance_m < r.protective_distance_m + s.safety.separation.slow_margin_m) zone = r.t;
+    if (std::isnan(zone) &&
+        r.true_distance_m < r.protective_distance_m + s.safety.separation.slow_margin_m)
+      zone = r.t;
     if (!std::isnan(stop_cmd) && std::isnan(stopped) && r.max_joint_speed < kAtRest) stopped = r.t;
   }
   // The person (a moving occluder) reaching into the monitored workspace: the point of the box
@@ -96,7 +104,8 @@ nlohmann::ordered_json SafetySummary(const Scenario& s, const ClosedLoop& loop, 
     for (int k = first_occluder; k < s.environment.ObjectCount() && std::isnan(entry); ++k) {
       const sim::PlacedObject o = s.environment.ObjectAt(k, r.t);
       const Eigen::Vector3d c = o.T_world_object.translation();
-      if (KnownObjectOf(o).SignedDistance(c.cwiseMax(box.min()).cwiseMin(box.max())) <= 0) entry = r.t;
+      if (KnownObjectOf(o).SignedDistance(c.cwiseMax(box.min()).cwiseMin(box.max())) <= 0)
+        entry = r.t;
     }
     if (!std::isnan(entry)) break;
   }
@@ -106,7 +115,9 @@ nlohmann::ordered_json SafetySummary(const Scenario& s, const ClosedLoop& loop, 
   j["false_stops"] = people ? 0 : stops;  // without a person every stop is a false one
   j["stop_cycles"] = stop_cycles;
   j["slow_cycles"] = slow_cycles;
-  j["min_separation_m"] = {{"measured", Num(min_measured, 4)}, {"true", Num(min_true, 4)}, {"true_at_s", Num(min_true_t, 3)}};
+  j["min_separation_m"] = {{"measured", Num(min_measured, 4)},
+                           {"true", Num(min_true, 4)},
+                           {"true_at_s", Num(min_true_t, 3)}};
   j["person_enters_workspace_s"] = Num(entry, 3);
   j["person_enters_protective_zone_s"] = Num(zone, 3);
   j["first_detection_s"] = Num(detected, 3);
@@ -120,14 +131,19 @@ nlohmann::ordered_json SafetySummary(const Scenario& s, const ClosedLoop& loop, 
   for (const sim::ContactEvent& e : onsets) {
     bool occluder = false;
     for (const auto& o : s.environment.occluders) occluder = occluder || o.name == e.body_b;
-    if (occluder) contacts.push_back({{"t", Num(e.time, 4)}, {"link", e.body_a}, {"with", e.body_b}, {"depth_mm", Num(e.depth_m * 1e3, 2)}});
+    if (occluder)
+      contacts.push_back({{"t", Num(e.time, 4)},
+                          {"link", e.body_a},
+                          {"with", e.body_b},
+                          {"depth_mm", Num(e.depth_m * 1e3, 2)}});
   }
   j["contacts_with_people"] = contacts.size();
   j["contacts"] = contacts;
   return j;
 }
 
-void WriteClosedLoopFiles(const std::string& out_dir, const Scenario& s, const ClosedLoop& loop, const std::vector<ClosedLoopRow>& open_loop) {
+void WriteClosedLoopFiles(const std::string& out_dir, const Scenario& s, const ClosedLoop& loop,
+                          const std::vector<ClosedLoopRow>& open_loop) {
   const std::string plots = out_dir + "/plots";
   const int dof = s.robot.dof();
   if (loop.servo() || !loop.rows().empty()) {
@@ -139,16 +155,21 @@ void WriteClosedLoopFiles(const std::string& out_dir, const Scenario& s, const C
     f << "\n";
     for (size_t i = 0; i < loop.rows().size(); ++i) {
       const ClosedLoopRow& r = loop.rows()[i];
-      f << FixedOrNan(r.t, 4) << "," << r.servo_state << "," << FixedOrNan(r.speed_scale, 4) << "," << FixedOrNan(r.tcp_error_m * 1e3, 4);
+      f << FixedOrNan(r.t, 4) << "," << r.servo_state << "," << FixedOrNan(r.speed_scale, 4) << ","
+        << FixedOrNan(r.tcp_error_m * 1e3, 4);
       for (int k = 0; k < dof; ++k) f << "," << FixedOrNan(r.q_reference[k] * kDeg, 5);
       for (int k = 0; k < dof; ++k) f << "," << FixedOrNan(r.q_true[k] * kDeg, 5);
-      if (!open_loop.empty()) f << "," << (i < open_loop.size() ? FixedOrNan(open_loop[i].tcp_error_m * 1e3, 4) : std::string("nan"));
+      if (!open_loop.empty())
+        f << ","
+          << (i < open_loop.size() ? FixedOrNan(open_loop[i].tcp_error_m * 1e3, 4)
+                                   : std::string("nan"));
       f << "\n";
     }
     if (!f) throw std::runtime_error("cannot write " + out_dir + "/servo.csv");
   }
   if (loop.servo()) {
-    PlotSeries closed{"servoed (cameras in the loop)", {}, {}, {}}, open{"open loop (encoders only)", {}, {}, {}};
+    PlotSeries closed{"servoed (cameras in the loop)", {}, {}, {}},
+        open{"open loop (encoders only)", {}, {}, {}};
     for (const ClosedLoopRow& r : loop.rows()) {
       closed.x.push_back(r.t);
       closed.y.push_back(r.tcp_error_m * 1e3);
@@ -166,13 +187,15 @@ void WriteClosedLoopFiles(const std::string& out_dir, const Scenario& s, const C
   }
   if (loop.safety()) {
     std::ofstream f(out_dir + "/safety.csv");
-    f << "t,state,speed_scale,distance_m,raw_distance_m,true_distance_m,protective_distance_m,time_to_contact_s,robot_speed_m_s,"
+    f << "t,state,speed_scale,distance_m,raw_distance_m,true_distance_m,protective_distance_m,time_"
+         "to_contact_s,robot_speed_m_s,"
          "obstacle_points,closest_link\n";
     for (const ClosedLoopRow& r : loop.rows()) {
-      f << FixedOrNan(r.t, 4) << "," << r.safety_state << "," << FixedOrNan(r.speed_scale, 4) << "," << FixedOrNan(r.distance_m, 4) << ","
-        << FixedOrNan(r.raw_distance_m, 4) << "," << FixedOrNan(r.true_distance_m, 4) << "," << FixedOrNan(r.protective_distance_m, 4)
-        << "," << FixedOrNan(r.time_to_contact_s, 3) << "," << FixedOrNan(r.robot_speed_m_s, 4) << "," << r.obstacle_points << ","
-        << r.closest_link << "\n";
+      f << FixedOrNan(r.t, 4) << "," << r.safety_state << "," << FixedOrNan(r.speed_scale, 4) << ","
+        << FixedOrNan(r.distance_m, 4) << "," << FixedOrNan(r.raw_distance_m, 4) << ","
+        << FixedOrNan(r.true_distance_m, 4) << "," << FixedOrNan(r.protective_distance_m, 4) << ","
+        << FixedOrNan(r.time_to_contact_s, 3) << "," << FixedOrNan(r.robot_speed_m_s, 4) << ","
+        << r.obstacle_points << "," << r.closest_link << "\n";
     }
     if (!f) throw std::runtime_error("cannot write " + out_dir + "/safety.csv");
     PlotSeries measured{"separation, measured", {}, {}, {}}, truth{"separation, true", {}, {}, {}},
@@ -192,53 +215,70 @@ void WriteClosedLoopFiles(const std::string& out_dir, const Scenario& s, const C
   }
 }
 
-std::string ClosedLoopReport(const Scenario& s, const nlohmann::ordered_json& servo, const nlohmann::ordered_json& safety) {
+std::string ClosedLoopReport(const Scenario& s, const nlohmann::ordered_json& servo,
+                             const nlohmann::ordered_json& safety) {
   std::ostringstream f;
-  const auto text = [](const nlohmann::ordered_json& v, int digits, const std::string& none = "never") {
+  const auto text = [](const nlohmann::ordered_json& v, int digits,
+                       const std::string& none = "never") {
     return v.is_null() ? none : FixedOrNan(v.get<double>(), digits);
   };
   if (!servo.is_null()) {
     f << "## Visual servoing\n\n";
     f << "Target: joints [";
-    for (size_t k = 0; k < servo["target_deg"].size(); ++k) f << (k ? ", " : "") << FixedOrNan(servo["target_deg"][k].get<double>(), 2);
-    f << "]°, the TCP (`" << servo["tcp_link"].get<std::string>() << "`) at " << text(servo["target_tcp_m"][0], 4) << ", "
-      << text(servo["target_tcp_m"][1], 4) << ", " << text(servo["target_tcp_m"][2], 4) << " m.";
+    for (size_t k = 0; k < servo["target_deg"].size(); ++k)
+      f << (k ? ", " : "") << FixedOrNan(servo["target_deg"][k].get<double>(), 2);
+    f << "]°, the TCP (`" << servo["tcp_link"].get<std::string>() << "`) at "
+      << text(servo["target_tcp_m"][0], 4) << ", " << text(servo["target_tcp_m"][1], 4) << ", "
+      << text(servo["target_tcp_m"][2], 4) << " m.";
     if (s.belief.robot.HasEncoderOffset()) {
       f << " The robot's encoders are off by [";
-      for (Eigen::Index k = 0; k < s.belief.robot.encoder_offset.size(); ++k) f << (k ? ", " : "") << FixedOrNan(s.belief.robot.encoder_offset[k] * kDeg, 2);
+      for (Eigen::Index k = 0; k < s.belief.robot.encoder_offset.size(); ++k)
+        f << (k ? ", " : "") << FixedOrNan(s.belief.robot.encoder_offset[k] * kDeg, 2);
       f << "]° (its controller does not know).";
     }
     if (s.belief.robot.joint_stiffness > 0) f << " Its joints sag under gravity.";
-    f << "\n\n| | final TCP error [mm] | RMS TCP error [mm] | settling time (within " << FixedOrNan(s.settle_band_m * 1e3, 1)
-      << " mm) [s] |\n|---|---|---|---|\n";
+    f << "\n\n| | final TCP error [mm] | RMS TCP error [mm] | settling time (within "
+      << FixedOrNan(s.settle_band_m * 1e3, 1) << " mm) [s] |\n|---|---|---|---|\n";
     for (const char* k : {"servoed", "open_loop"}) {
       const auto& r = servo[k];
-      f << "| " << (std::string(k) == "servoed" ? "servoed" : "open loop") << " | " << text(r["final_tcp_error_mm"], 2) << " | "
-        << text(r["rms_tcp_error_mm"], 2) << " | " << text(r["settling_time_s"], 2) << " |\n";
+      f << "| " << (std::string(k) == "servoed" ? "servoed" : "open loop") << " | "
+        << text(r["final_tcp_error_mm"], 2) << " | " << text(r["rms_tcp_error_mm"], 2) << " | "
+        << text(r["settling_time_s"], 2) << " |\n";
     }
     f << "\n![TCP error to the target](plots/servo_tcp_error.png)\n\n";
   }
   if (!safety.is_null()) {
     f << "## Collision awareness (speed and separation monitoring)\n\n";
     const bool on = safety["enabled"].get<bool>();
-    f << (on ? "Safety on" : "Safety monitored only (`safety.enabled: false`): the robot is never slowed, the decisions are what the monitor would have done")
-      << ". Protective stops: " << safety["protective_stops"].get<int>() << " (" << safety["stop_cycles"].get<int>() << " cycles "
-      << (on ? "stopped, " : "it would have stopped, ") << safety["slow_cycles"].get<int>() << " slowed)";
-    if (!safety["people"].get<bool>()) f << "; no person in this scenario, so every stop is a false one";
-    f << ". Minimum separation: measured " << text(safety["min_separation_m"]["measured"], 3, "none") << " m, true "
+    f << (on ? "Safety on"
+             : "Safety monitored only (`safety.enabled: false`): the robot is never slowed, the "
+               "decisions are what the monitor would have done")
+      << ". Protective stops: " << safety["protective_stops"].get<int>() << " ("
+      << safety["stop_cycles"].get<int>() << " cycles "
+      << (on ? "stopped, " : "it would have stopped, ") << safety["slow_cycles"].get<int>()
+      << " slowed)";
+    if (!safety["people"].get<bool>())
+      f << "; no person in this scenario, so every stop is a false one";
+    f << ". Minimum separation: measured "
+      << text(safety["min_separation_m"]["measured"], 3, "none") << " m, true "
       << text(safety["min_separation_m"]["true"], 3, "none") << " m.\n\n";
     if (safety["people"].get<bool>()) {
-      f << "The person enters the workspace at " << text(safety["person_enters_workspace_s"], 2) << " s and the protective zone at "
-        << text(safety["person_enters_protective_zone_s"], 2) << " s; first detected at " << text(safety["first_detection_s"], 2)
-        << " s; stop " << (on ? "commanded" : "due (not acted on)") << " at " << text(safety["stop_command_s"], 2) << " s";
+      f << "The person enters the workspace at " << text(safety["person_enters_workspace_s"], 2)
+        << " s and the protective zone at " << text(safety["person_enters_protective_zone_s"], 2)
+        << " s; first detected at " << text(safety["first_detection_s"], 2) << " s; stop "
+        << (on ? "commanded" : "due (not acted on)") << " at " << text(safety["stop_command_s"], 2)
+        << " s";
       if (on) {
-        f << "; robot at rest at " << text(safety["robot_at_rest_s"], 2) << " s (reaction time from entering the zone to rest: "
+        f << "; robot at rest at " << text(safety["robot_at_rest_s"], 2)
+          << " s (reaction time from entering the zone to rest: "
           << text(safety["reaction_time_s"], 2, "-") << " s)";
       }
       f << ".\n\n";
-      f << "Contacts Bullet registered between the robot and a person: **" << safety["contacts_with_people"].get<size_t>() << "**";
+      f << "Contacts Bullet registered between the robot and a person: **"
+        << safety["contacts_with_people"].get<size_t>() << "**";
       if (!safety["contacts"].empty()) {
-        f << " (first at " << text(safety["contacts"][0]["t"], 3) << " s, " << safety["contacts"][0]["link"].get<std::string>() << " with "
+        f << " (first at " << text(safety["contacts"][0]["t"], 3) << " s, "
+          << safety["contacts"][0]["link"].get<std::string>() << " with "
           << safety["contacts"][0]["with"].get<std::string>() << ")";
       }
       f << ".\n\n";

@@ -17,15 +17,19 @@ namespace armsight::harness {
 
 /// summary.json's "servo": target, both runs' final and RMS TCP error, final joint errors,
 /// settling time (within `s.settle_band_m`), and how many cycles each state had.
-nlohmann::ordered_json ServoSummary(const Scenario& s, const ClosedLoop& loop, const std::vector<ClosedLoopRow>& open_loop);
+nlohmann::ordered_json ServoSummary(const Scenario& s, const ClosedLoop& loop,
+                                    const std::vector<ClosedLoopRow>& open_loop);
 /// summary.json's "safety": stops, minimum separation (measured, true), the instants of the
 /// person's entry, its detection, the stop command and the robot at rest, the reaction time,
 /// and the contacts Bullet registered with the moving occluders (people).
-nlohmann::ordered_json SafetySummary(const Scenario& s, const ClosedLoop& loop, const std::vector<sim::ContactEvent>& onsets);
+nlohmann::ordered_json SafetySummary(const Scenario& s, const ClosedLoop& loop,
+                                     const std::vector<sim::ContactEvent>& onsets);
 
 /// servo.csv / safety.csv and the plots, into `out` (a run's folder; plots/ exists).
-void WriteClosedLoopFiles(const std::string& out, const Scenario& s, const ClosedLoop& loop, const std::vector<ClosedLoopRow>& open_loop);
+void WriteClosedLoopFiles(const std::string& out, const Scenario& s, const ClosedLoop& loop,
+                          const std::vector<ClosedLoopRow>& open_loop);
 /// The report.md section (markdown, with the plots) from the two summaries.
-std::string ClosedLoopReport(const Scenario& s, const nlohmann::ordered_json& servo, const nlohmann::ordered_json& safety);
+std::string ClosedLoopReport(const Scenario& s, const nlohmann::ordered_json& servo,
+                             const nlohmann::ordered_json& safety);
 
 }  // namespace armsight::harness

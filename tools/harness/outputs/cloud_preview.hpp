@@ -12,7 +12,7 @@ namespace armsight::harness {
 
 struct ColouredCloud {
   std::string label;
-  SurfaceCloud cloud;           ///< in the picture's world frame
+  SurfaceCloud cloud;  ///< in the picture's world frame
   std::array<unsigned char, 3> rgb;
 };
 

@@ -13,12 +13,14 @@ namespace {
 constexpr double kDeg = 180 / M_PI;
 
 nlohmann::ordered_json Rounded(double v, double scale) {
-  return std::isfinite(v) ? nlohmann::ordered_json(std::round(v * scale) / scale) : nlohmann::ordered_json(nullptr);
+  return std::isfinite(v) ? nlohmann::ordered_json(std::round(v * scale) / scale)
+                          : nlohmann::ordered_json(nullptr);
 }
 
 /// The record of frame set `frame` (records are in frame order, one per frame set), or null.
 const FrameRecord* RecordOf(const std::vector<FrameRecord>& records, long frame, size_t& at) {
-  const auto it = std::lower_bound(records.begin(), records.end(), frame, [](const FrameRecord& r, long f) { return r.index < f; });
+  const auto it = std::lower_bound(records.begin(), records.end(), frame,
+                                   [](const FrameRecord& r, long f) { return r.index < f; });
   if (it == records.end() || it->index != frame) return nullptr;
   at = static_cast<size_t>(it - records.begin());
   return &*it;
@@ -35,17 +37,23 @@ nlohmann::ordered_json BoundSummary(const std::vector<BoundSample>& bounds, cons
   for (size_t k = 0; k < dof; ++k) {
     std::vector<double> v;
     for (const BoundSample& sample : bounds) {
-      if (static_cast<size_t>(sample.sigma.size()) == dof) v.push_back(sample.sigma[static_cast<Eigen::Index>(k)] * kDeg);
+      if (static_cast<size_t>(sample.sigma.size()) == dof)
+        v.push_back(sample.sigma[static_cast<Eigen::Index>(k)] * kDeg);
     }
     double sum2 = 0;  // Σ σ² (+inf once a sampled set leaves the joint unobservable)
     for (double x : v) sum2 += x * x;
-    const double rms_bound = v.empty() ? std::numeric_limits<double>::infinity() : std::sqrt(sum2 / static_cast<double>(v.size()));
+    const double rms_bound = v.empty() ? std::numeric_limits<double>::infinity()
+                                       : std::sqrt(sum2 / static_cast<double>(v.size()));
     std::sort(v.begin(), v.end());
-    const double median = v.empty() ? std::numeric_limits<double>::infinity() : v[(v.size() - 1) / 2];
-    const bool scored = std::find(scored_joints.begin(), scored_joints.end(), static_cast<int>(k)) != scored_joints.end();
+    const double median =
+        v.empty() ? std::numeric_limits<double>::infinity() : v[(v.size() - 1) / 2];
+    const bool scored = std::find(scored_joints.begin(), scored_joints.end(),
+                                  static_cast<int>(k)) != scored_joints.end();
     const double nan = std::numeric_limits<double>::quiet_NaN();
     per_joint.push_back(Rounded(median, 1e6));
-    auto over = [&](double bound) { return scored && std::isfinite(bound) && bound > 0 ? sum.joint_rms_deg[k] / bound : nan; };
+    auto over = [&](double bound) {
+      return scored && std::isfinite(bound) && bound > 0 ? sum.joint_rms_deg[k] / bound : nan;
+    };
     ratio.push_back(Rounded(over(median), 1e3));
     rms.push_back(Rounded(rms_bound, 1e6));
     rms_ratio.push_back(Rounded(over(rms_bound), 1e3));
@@ -58,8 +66,9 @@ nlohmann::ordered_json BoundSummary(const std::vector<BoundSample>& bounds, cons
       returned2 += x * x;
       ++n_returned;
     }
-    returned_rms.push_back(Rounded(n_returned > 0 && n_returned == bounds.size() ? std::sqrt(returned2 / static_cast<double>(n_returned))
-                                                                                 : std::numeric_limits<double>::infinity(),
+    returned_rms.push_back(Rounded(n_returned > 0 && n_returned == bounds.size()
+                                       ? std::sqrt(returned2 / static_cast<double>(n_returned))
+                                       : std::numeric_limits<double>::infinity(),
                                    1e6));
   }
   b["per_frame_set_deg"] = per_joint;
@@ -70,10 +79,11 @@ nlohmann::ordered_json BoundSummary(const std::vector<BoundSample>& bounds, cons
   return b;
 }
 
-void WriteBoundCsv(const std::string& path, const std::vector<BoundSample>& bounds, const std::vector<FrameRecord>& records,
-                   const RunSummary& scores) {
-  const size_t dof = records.empty() ? (bounds.empty() ? 0 : static_cast<size_t>(bounds.front().sigma.size()))
-                                     : static_cast<size_t>(records.front().q_est.size());
+void WriteBoundCsv(const std::string& path, const std::vector<BoundSample>& bounds,
+                   const std::vector<FrameRecord>& records, const RunSummary& scores) {
+  const size_t dof = records.empty()
+                         ? (bounds.empty() ? 0 : static_cast<size_t>(bounds.front().sigma.size()))
+                         : static_cast<size_t>(records.front().q_est.size());
   std::ofstream f(path);
   f << "t,frame,pixels";
   for (size_t j = 0; j < dof; ++j) f << ",bound_" << j + 1;
@@ -94,8 +104,11 @@ void WriteBoundCsv(const std::string& path, const std::vector<BoundSample>& boun
     if (!r || static_cast<size_t>(b.sigma.size()) != dof) continue;
     f << FixedOrNan(r->t, 6) << "," << b.frame << "," << b.pixels;
     bound_cells(b.sigma);
-    const bool truth = at < scores.joint_err.size() && static_cast<size_t>(scores.joint_err[at].size()) == dof;
-    for (size_t j = 0; j < dof; ++j) f << "," << (truth ? FixedOrNan(scores.joint_err[at][static_cast<Eigen::Index>(j)] * kDeg, 6) : "");
+    const bool truth =
+        at < scores.joint_err.size() && static_cast<size_t>(scores.joint_err[at].size()) == dof;
+    for (size_t j = 0; j < dof; ++j)
+      f << ","
+        << (truth ? FixedOrNan(scores.joint_err[at][static_cast<Eigen::Index>(j)] * kDeg, 6) : "");
     if (static_cast<size_t>(b.sigma_returned.size()) == dof) {
       f << "," << b.pixels_returned;
       bound_cells(b.sigma_returned);
@@ -107,8 +120,9 @@ void WriteBoundCsv(const std::string& path, const std::vector<BoundSample>& boun
   if (!f) throw std::runtime_error("cannot write " + path);
 }
 
-bool WriteBoundPlot(const std::string& dir, const std::vector<BoundSample>& bounds, const std::vector<FrameRecord>& records,
-                    const std::vector<int>& scored_joints, const PlotLabels& l) {
+bool WriteBoundPlot(const std::string& dir, const std::vector<BoundSample>& bounds,
+                    const std::vector<FrameRecord>& records, const std::vector<int>& scored_joints,
+                    const PlotLabels& l) {
   std::vector<PlotSeries> series;
   for (int j : scored_joints) {
     PlotSeries s{"joint " + std::to_string(j + 1), {}, {}, {}};

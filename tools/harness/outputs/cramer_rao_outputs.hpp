@@ -1,6 +1,6 @@
 #pragma once
-/// @file The joints' Cramér–Rao bound over a run (sim/sensors/cramer_rao.hpp, sampled on about 20 frame
-/// sets; SimFrameSource::SampleBoundEvery): summary.json's "cramer_rao", cramer_rao.csv and
+/// @file The joints' Cramér–Rao bound over a run (sim/sensors/cramer_rao.hpp, sampled on about 20
+/// frame sets; SimFrameSource::SampleBoundEvery): summary.json's "cramer_rao", cramer_rao.csv and
 /// plots/cramer_rao.png.
 
 #include "harness/pipeline/bound_sample.hpp"
@@ -42,13 +42,14 @@ nlohmann::ordered_json BoundSummary(const std::vector<BoundSample>& bounds, cons
 /// the robot pixels that returned a depth in that frame set (BoundSample::sigma_returned: every
 /// dropout as it fell, the exposure's smear and depth edges included; empty where not computed).
 /// Throws std::runtime_error naming the file when it cannot be written.
-void WriteBoundCsv(const std::string& path, const std::vector<BoundSample>& bounds, const std::vector<FrameRecord>& records,
-                   const RunSummary& scores);
+void WriteBoundCsv(const std::string& path, const std::vector<BoundSample>& bounds,
+                   const std::vector<FrameRecord>& records, const RunSummary& scores);
 
 /// plots/cramer_rao.png: the bound of the scored joints over the sampled frame sets, log scale
 /// (beside plots/joint_error.png: what the data allowed, where the tracker's error is). Writes
 /// nothing (returns false) with fewer than two samples.
-bool WriteBoundPlot(const std::string& dir, const std::vector<BoundSample>& bounds, const std::vector<FrameRecord>& records,
-                    const std::vector<int>& scored_joints, const PlotLabels& labels);
+bool WriteBoundPlot(const std::string& dir, const std::vector<BoundSample>& bounds,
+                    const std::vector<FrameRecord>& records, const std::vector<int>& scored_joints,
+                    const PlotLabels& labels);
 
 }  // namespace armsight::harness

@@ -19,13 +19,17 @@ fs::path Normalised(const std::string& out) {
   if (out.empty()) throw std::runtime_error("--out: expected a folder, got ''");
   fs::path p = fs::path(out).lexically_normal();
   if (p.filename().empty()) p = p.parent_path();  // "x/" -> "x"
-  if (p.empty() || p == "." || p == ".." || p == p.root_path()) p = fs::absolute(p).lexically_normal();
+  if (p.empty() || p == "." || p == ".." || p == p.root_path())
+    p = fs::absolute(p).lexically_normal();
   if (p.filename().empty()) p = p.parent_path();
-  if (p == p.root_path()) throw std::runtime_error("--out '" + out + "': cannot write into the root folder");
+  if (p == p.root_path())
+    throw std::runtime_error("--out '" + out + "': cannot write into the root folder");
   return p;
 }
 
-bool ProcessAlive(long pid) { return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM); }
+bool ProcessAlive(long pid) {
+  return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM);
+}
 
 /// Removes `<out>.partial-<pid>` folders of processes that are gone.
 void RemoveStalePartials(const fs::path& out) {
@@ -36,7 +40,8 @@ void RemoveStalePartials(const fs::path& out) {
     const std::string name = it->path().filename().string();
     if (name.rfind(prefix, 0) != 0) continue;
     const std::string pid = name.substr(prefix.size());
-    if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos || pid.size() > 9) continue;
+    if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos || pid.size() > 9)
+      continue;
     if (!ProcessAlive(std::stol(pid))) fs::remove_all(it->path(), ec);
   }
 }
@@ -61,7 +66,8 @@ bool IsMissingOrEmpty(const fs::path& dir) {
 OutputDir::OutputDir(const std::string& out, bool force) : out_given_(out), out_(Normalised(out)) {
   std::error_code ec;
   const auto st = fs::status(out_, ec);
-  if (fs::exists(st) && !fs::is_directory(st)) throw std::runtime_error("--out '" + out + "' is not a folder");
+  if (fs::exists(st) && !fs::is_directory(st))
+    throw std::runtime_error("--out '" + out + "' is not a folder");
   if (fs::is_directory(st) && !fs::is_empty(out_, ec) && !force) {
     const long files = CountFiles(out_);
     throw std::runtime_error("--out '" + out + "' is not empty (it holds " + std::to_string(files) +
@@ -69,7 +75,9 @@ OutputDir::OutputDir(const std::string& out, bool force) : out_given_(out), out_
   }
   const fs::path parent = out_.parent_path().empty() ? fs::path(".") : out_.parent_path();
   fs::create_directories(parent, ec);
-  if (ec) throw std::runtime_error("--out '" + out + "': cannot create " + parent.string() + ": " + ec.message());
+  if (ec)
+    throw std::runtime_error("--out '" + out + "': cannot create " + parent.string() + ": " +
+                             ec.message());
   RemoveStalePartials(out_);
   partial_ = out_.string() + ".partial-" + std::to_string(::getpid());
   fs::remove_all(partial_, ec);
@@ -91,13 +99,16 @@ void OutputDir::Commit() {
   if (had_old) {
     fs::remove_all(old, ec);
     fs::rename(out_, old, ec);
-    if (ec) throw std::runtime_error("cannot replace " + out_given_ + ": rename to " + old.string() + ": " + ec.message());
+    if (ec)
+      throw std::runtime_error("cannot replace " + out_given_ + ": rename to " + old.string() +
+                               ": " + ec.message());
   }
   fs::rename(partial_, out_, ec);
   if (ec) {
     std::error_code ec2;
     if (had_old) fs::rename(old, out_, ec2);  // put the earlier result back
-    throw std::runtime_error("cannot rename " + partial_.string() + " to " + out_given_ + ": " + ec.message());
+    throw std::runtime_error("cannot rename " + partial_.string() + " to " + out_given_ + ": " +
+                             ec.message());
   }
   done_ = true;
   if (had_old) fs::remove_all(old, ec);
@@ -121,7 +132,8 @@ void OutputDir::Fail(const std::string& error) noexcept {
 }
 
 fs::path SafeJoin(const fs::path& dir, const std::string& name, const std::string& what) {
-  if (!config::IsSafeName(name)) throw std::invalid_argument(what + ": " + config::UnsafeNameMessage(name));
+  if (!config::IsSafeName(name))
+    throw std::invalid_argument(what + ": " + config::UnsafeNameMessage(name));
   return dir / name;
 }
 

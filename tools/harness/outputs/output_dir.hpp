@@ -58,6 +58,7 @@ bool IsMissingOrEmpty(const std::filesystem::path& dir);
 
 /// `dir / name` where `name` is one safe path component (config::IsSafeName: letters, digits,
 /// '_', '-', '.'); else throws std::invalid_argument("<what>: expected a name of ..., got '../x'").
-std::filesystem::path SafeJoin(const std::filesystem::path& dir, const std::string& name, const std::string& what);
+std::filesystem::path SafeJoin(const std::filesystem::path& dir, const std::string& name,
+                               const std::string& what);
 
 }  // namespace armsight::harness

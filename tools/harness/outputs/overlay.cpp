@@ -23,8 +23,9 @@ std::vector<SurfaceCloud> OverlayModels(const RobotModel& robot, double resoluti
   return models;
 }
 
-void WriteOverlay(const std::string& png_path, const tracker::DepthFrame& frame, const RobotModel& robot,
-                  const std::vector<SurfaceCloud>& models, const Eigen::VectorXd& q, const std::string& title) {
+void WriteOverlay(const std::string& png_path, const tracker::DepthFrame& frame,
+                  const RobotModel& robot, const std::vector<SurfaceCloud>& models,
+                  const Eigen::VectorXd& q, const std::string& title) {
   const CameraIntrinsics& K = frame.intrinsics;
   const int w = K.width, h = K.height;
   cv::Mat img(h, w, CV_8UC3, cv::Scalar(40, 40, 40));
@@ -39,7 +40,8 @@ void WriteOverlay(const std::string& png_path, const tracker::DepthFrame& frame,
         const float d = frame.depth[static_cast<size_t>(v) * w + u];
         if (!(d > 0) || !std::isfinite(d)) continue;
         const double g = 230 - 170 * (hi > lo ? (d - lo) / (hi - lo) : 0);
-        img.at<cv::Vec3b>(v, u) = cv::Vec3b(static_cast<uchar>(g), static_cast<uchar>(g), static_cast<uchar>(g));
+        img.at<cv::Vec3b>(v, u) =
+            cv::Vec3b(static_cast<uchar>(g), static_cast<uchar>(g), static_cast<uchar>(g));
       }
     }
   }
@@ -59,7 +61,8 @@ void WriteOverlay(const std::string& png_path, const tracker::DepthFrame& frame,
       const Eigen::Vector3d pc = T_camera_world * p;
       if (pc.z() <= 0.05) continue;
       const Eigen::Vector2d uv = Project(K, pc);
-      const int u = static_cast<int>(std::lround(uv.x())), v = static_cast<int>(std::lround(uv.y()));
+      const int u = static_cast<int>(std::lround(uv.x())),
+                v = static_cast<int>(std::lround(uv.y()));
       if (u < 0 || v < 0 || u >= w || v >= h) continue;
       if (frame.depth.size() == static_cast<size_t>(w) * h) {
         const float d = frame.depth[static_cast<size_t>(v) * w + u];
@@ -69,7 +72,8 @@ void WriteOverlay(const std::string& png_path, const tracker::DepthFrame& frame,
     }
   }
   cv::rectangle(img, cv::Rect(0, 0, w, 22), cv::Scalar(255, 255, 255), cv::FILLED);
-  cv::putText(img, title, cv::Point(6, 16), cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  cv::putText(img, title, cv::Point(6, 16), cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1,
+              cv::LINE_AA);
   if (!cv::imwrite(png_path, img)) throw std::runtime_error("cannot write " + png_path);
 }
 

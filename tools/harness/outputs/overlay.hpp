@@ -17,7 +17,8 @@ std::vector<SurfaceCloud> OverlayModels(const RobotModel& robot, double resoluti
 
 /// Writes the overlay PNG for `frame` with the robot at `q`. Throws std::runtime_error naming
 /// the file when it cannot be written.
-void WriteOverlay(const std::string& png_path, const tracker::DepthFrame& frame, const RobotModel& robot,
-                  const std::vector<SurfaceCloud>& models, const Eigen::VectorXd& q, const std::string& title);
+void WriteOverlay(const std::string& png_path, const tracker::DepthFrame& frame,
+                  const RobotModel& robot, const std::vector<SurfaceCloud>& models,
+                  const Eigen::VectorXd& q, const std::string& title);
 
 }  // namespace armsight::harness

@@ -49,7 +49,8 @@ std::string FormatTick(double v, double step) {
   return buf;
 }
 
-/// Symlog ticks: 0 and ±{1, 2, 5}·10^k inside [lo, hi] (only the powers of ten when that is too many).
+/// Symlog ticks: 0 and ±{1, 2, 5}·10^k inside [lo, hi] (only the powers of ten when that is too
+/// many).
 std::vector<double> SymlogTicks(double lo, double hi) {
   std::vector<double> all, decades;
   if (lo <= 0 && hi >= 0) {
@@ -61,7 +62,8 @@ std::vector<double> SymlogTicks(double lo, double hi) {
       for (double m : {1.0, 2.0, 5.0}) {
         const double v = sign * m * std::pow(10.0, k);
         if (v < lo || v > hi) continue;
-        if (std::abs(v) < 1 && lo <= 0 && hi >= 1) continue;  // no 0.x ticks when the range spans decades
+        if (std::abs(v) < 1 && lo <= 0 && hi >= 1)
+          continue;  // no 0.x ticks when the range spans decades
         all.push_back(v);
         if (m == 1.0) decades.push_back(v);
       }
@@ -85,9 +87,9 @@ cv::Size TextSize(const std::string& text, double scale, int thickness = 1) {
 
 PlotColor SeriesColor(int i) {
   // Tableau 10.
-  static const PlotColor kPalette[] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44},  {214, 39, 40},
-                                       {148, 103, 189}, {140, 86, 75},  {227, 119, 194}, {127, 127, 127},
-                                       {188, 189, 34},  {23, 190, 207}};
+  static const PlotColor kPalette[] = {
+      {31, 119, 180}, {255, 127, 14},  {44, 160, 44},   {214, 39, 40},  {148, 103, 189},
+      {140, 86, 75},  {227, 119, 194}, {127, 127, 127}, {188, 189, 34}, {23, 190, 207}};
   return kPalette[((i % 10) + 10) % 10];
 }
 
@@ -109,14 +111,16 @@ std::vector<double> NiceTicks(double lo, double hi, int target) {
 
 namespace {
 
-void CheckPlotInput(const std::string& png_path, const std::vector<PlotSeries>& series, const PlotOptions& o) {
+void CheckPlotInput(const std::string& png_path, const std::vector<PlotSeries>& series,
+                    const PlotOptions& o) {
   if (o.width < 200 || o.height < 150) {
     throw std::invalid_argument("plot " + png_path + ": expected a size of at least 200x150, got " +
                                 std::to_string(o.width) + "x" + std::to_string(o.height));
   }
   for (const auto& s : series) {
     if (s.x.size() != s.y.size() || (!s.spread.empty() && s.spread.size() != s.y.size())) {
-      throw std::invalid_argument("plot " + png_path + ": series '" + s.name + "': expected x, y (and spread) of equal length, got " +
+      throw std::invalid_argument("plot " + png_path + ": series '" + s.name +
+                                  "': expected x, y (and spread) of equal length, got " +
                                   std::to_string(s.x.size()) + ", " + std::to_string(s.y.size()) +
                                   (s.spread.empty() ? "" : ", " + std::to_string(s.spread.size())));
     }
@@ -147,13 +151,15 @@ YTransform MakeYTransform(const std::vector<PlotSeries>& series, const PlotOptio
   return {o.y_log, floor_y};
 }
 
-DataRange MeasureData(const std::vector<PlotSeries>& series, const PlotOptions& o, const YTransform& ty) {
+DataRange MeasureData(const std::vector<PlotSeries>& series, const PlotOptions& o,
+                      const YTransform& ty) {
   const double inf = std::numeric_limits<double>::infinity();
   double x_lo = inf, x_hi = -inf, y_lo = inf, y_hi = -inf;
   for (const auto& s : series) {
     for (size_t i = 0; i < s.x.size(); ++i) {
       if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
-      const double e = !s.spread.empty() && std::isfinite(s.spread[i]) ? std::abs(s.spread[i]) : 0.0;
+      const double e =
+          !s.spread.empty() && std::isfinite(s.spread[i]) ? std::abs(s.spread[i]) : 0.0;
       x_lo = std::min(x_lo, s.x[i]);
       x_hi = std::max(x_hi, s.x[i]);
       y_lo = std::min(y_lo, ty(s.y[i] - e));
@@ -212,7 +218,8 @@ Axis MakeYAxis(double y_lo, double y_hi, const PlotOptions& o) {
 
 /// The x axis in plot coordinates (after the transform), padded a little: categories, symlog
 /// ticks (the data's own x values when there are few), or nice linear ticks.
-Axis MakeXAxis(const std::vector<PlotSeries>& series, const PlotOptions& o, double x_lo, double x_hi) {
+Axis MakeXAxis(const std::vector<PlotSeries>& series, const PlotOptions& o, double x_lo,
+               double x_hi) {
   Axis a;
   a.label = o.x_label;
   a.lo = TransformX(x_lo, o.x_scale), a.hi = TransformX(x_hi, o.x_scale);
@@ -224,7 +231,8 @@ Axis MakeXAxis(const std::vector<PlotSeries>& series, const PlotOptions& o, doub
     a.lo -= pad, a.hi += pad;
   }
   if (o.x_scale == XScale::kCategorical) {
-    for (size_t i = 0; i < o.x_categories.size(); ++i) a.ticks.emplace_back(static_cast<double>(i), o.x_categories[i]);
+    for (size_t i = 0; i < o.x_categories.size(); ++i)
+      a.ticks.emplace_back(static_cast<double>(i), o.x_categories[i]);
   } else if (o.x_scale == XScale::kSymlog) {
     // The data's own x values when there are few (speeds 0, 1, 2, 5, 10, 30, 90, 180), else 1-2-5.
     std::vector<double> xs;
@@ -265,23 +273,35 @@ struct Frame {
   cv::Rect area;
   bool vertical_x = false;  ///< category labels written vertically (they would overlap)
   double u_lo, u_hi, y_lo, y_hi;
-  int px(double u) const { return area.x + static_cast<int>(std::lround((u - u_lo) / (u_hi - u_lo) * area.width)); }
+  int px(double u) const {
+    return area.x + static_cast<int>(std::lround((u - u_lo) / (u_hi - u_lo) * area.width));
+  }
   int py(double y) const {
-    return area.y + area.height - static_cast<int>(std::lround((y - y_lo) / (y_hi - y_lo) * area.height));
+    return area.y + area.height -
+           static_cast<int>(std::lround((y - y_lo) / (y_hi - y_lo) * area.height));
   }
 };
 
 Frame LayOut(const Axis& x, const Axis& y, const PlotOptions& o) {
   int y_label_w = 0;
-  for (const auto& t : y.ticks) y_label_w = std::max(y_label_w, TextSize(t.second, kTickFont).width);
+  for (const auto& t : y.ticks)
+    y_label_w = std::max(y_label_w, TextSize(t.second, kTickFont).width);
   // Categories whose labels would overlap are written vertically, below the axis.
   int x_label_w = 0;
-  for (const auto& t : x.ticks) x_label_w = std::max(x_label_w, TextSize(t.second, kTickFont).width);
+  for (const auto& t : x.ticks)
+    x_label_w = std::max(x_label_w, TextSize(t.second, kTickFont).width);
   const int left = 22 + y_label_w + 10, right = 20, top = o.title.empty() ? 20 : 44;
-  const double spacing = x.ticks.size() > 1 ? static_cast<double>(o.width - left - right) / static_cast<double>(x.ticks.size()) : 1e9;
+  const double spacing = x.ticks.size() > 1 ? static_cast<double>(o.width - left - right) /
+                                                  static_cast<double>(x.ticks.size())
+                                            : 1e9;
   const bool vertical_x = o.x_scale == XScale::kCategorical && x_label_w + 6 > spacing;
   const int bottom = vertical_x ? std::min(o.height / 2, 40 + x_label_w) : 56;
-  return {cv::Rect(left, top, o.width - left - right, o.height - top - bottom), vertical_x, x.lo, x.hi, y.lo, y.hi};
+  return {cv::Rect(left, top, o.width - left - right, o.height - top - bottom),
+          vertical_x,
+          x.lo,
+          x.hi,
+          y.lo,
+          y.hi};
 }
 
 /// Grid, ticks, tick labels, the frame, the title and the axis labels.
@@ -306,7 +326,8 @@ void DrawAxes(cv::Mat& img, const Frame& f, const Axis& x, const Axis& y, const 
       const int x0 = std::clamp(px - turned.cols / 2, 0, o.width - turned.cols);
       const int y0 = area.y + area.height + 6;
       const int rows = std::min(turned.rows, o.height - y0);
-      if (rows > 0) turned(cv::Rect(0, 0, turned.cols, rows)).copyTo(img(cv::Rect(x0, y0, turned.cols, rows)));
+      if (rows > 0)
+        turned(cv::Rect(0, 0, turned.cols, rows)).copyTo(img(cv::Rect(x0, y0, turned.cols, rows)));
     } else {
       PutText(img, label, {px - sz.width / 2, area.y + area.height + 8 + sz.height}, kTickFont);
     }
@@ -334,13 +355,15 @@ void DrawAxes(cv::Mat& img, const Frame& f, const Axis& x, const Axis& y, const 
 
 /// The series, clipped to the plot area: lines between valid points (not for categories), error
 /// bars and markers. Returns what they drew, in image pixels, for the legend.
-std::vector<PixelSegment> DrawSeries(cv::Mat& img, const Frame& f, const std::vector<PlotSeries>& series,
-                                     const PlotOptions& o, const YTransform& ty) {
+std::vector<PixelSegment> DrawSeries(cv::Mat& img, const Frame& f,
+                                     const std::vector<PlotSeries>& series, const PlotOptions& o,
+                                     const YTransform& ty) {
   cv::Mat plot = img(f.area);
   const cv::Point origin(f.area.x, f.area.y);
   std::vector<PixelSegment> drawn;
   const auto keep = [&](cv::Point a, cv::Point b, double radius) {
-    drawn.push_back({double(a.x + origin.x), double(a.y + origin.y), double(b.x + origin.x), double(b.y + origin.y), radius});
+    drawn.push_back({double(a.x + origin.x), double(a.y + origin.y), double(b.x + origin.x),
+                     double(b.y + origin.y), radius});
   };
   constexpr int kMarker = 4;
   for (size_t k = 0; k < series.size(); ++k) {
@@ -394,7 +417,8 @@ LegendPlacement DrawLegend(cv::Mat& img, const std::vector<PixelSegment>& drawn,
   const int row_h = 18, w = text_w + 44, h = row_h * static_cast<int>(series.size()) + 8;
   legend = PlaceLegend(drawn, {f.area.x, f.area.y, f.area.width, f.area.height}, w, h);
   if (legend.outside) {
-    cv::Mat wide(std::max(o.height, legend.box.y + h + 8), legend.box.x + w + 8, CV_8UC3, cv::Scalar(255, 255, 255));
+    cv::Mat wide(std::max(o.height, legend.box.y + h + 8), legend.box.x + w + 8, CV_8UC3,
+                 cv::Scalar(255, 255, 255));
     img.copyTo(wide(cv::Rect(0, 0, img.cols, img.rows)));
     img = wide;
   }
@@ -415,13 +439,15 @@ void WritePng(const cv::Mat& img, const std::string& png_path) {
   std::vector<unsigned char> png;
   cv::imencode(".png", img, png);
   std::ofstream out(png_path, std::ios::binary | std::ios::trunc);
-  if (out) out.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
+  if (out)
+    out.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
   if (!out) throw std::runtime_error("cannot write plot " + png_path);
 }
 
 }  // namespace
 
-LegendPlacement WriteLinePlot(const std::string& png_path, const std::vector<PlotSeries>& series, const PlotOptions& o) {
+LegendPlacement WriteLinePlot(const std::string& png_path, const std::vector<PlotSeries>& series,
+                              const PlotOptions& o) {
   CheckPlotInput(png_path, series, o);
   const YTransform ty = MakeYTransform(series, o);
   const DataRange data = MeasureData(series, o, ty);

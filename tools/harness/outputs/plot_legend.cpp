@@ -25,17 +25,20 @@ bool SegmentTouchesRect(const PixelSegment& s, const PixelRect& r) {
     }
     return true;
   };
-  return clip(-dx, s.x0 - x_min) && clip(dx, x_max - s.x0) && clip(-dy, s.y0 - y_min) && clip(dy, y_max - s.y0) && t0 <= t1;
+  return clip(-dx, s.x0 - x_min) && clip(dx, x_max - s.x0) && clip(-dy, s.y0 - y_min) &&
+         clip(dy, y_max - s.y0) && t0 <= t1;
 }
 
-LegendPlacement PlaceLegend(const std::vector<PixelSegment>& drawn, const PixelRect& area, int width, int height, int margin) {
+LegendPlacement PlaceLegend(const std::vector<PixelSegment>& drawn, const PixelRect& area,
+                            int width, int height, int margin) {
   const int left = area.x + margin, right = area.x + area.width - margin - width;
   const int top = area.y + margin, bottom = area.y + area.height - margin - height;
   if (left <= right && top <= bottom) {
     const int corners[4][2] = {{right, top}, {left, top}, {right, bottom}, {left, bottom}};
     for (const auto& c : corners) {
       const PixelRect box{c[0], c[1], width, height};
-      if (std::none_of(drawn.begin(), drawn.end(), [&](const PixelSegment& s) { return SegmentTouchesRect(s, box); })) {
+      if (std::none_of(drawn.begin(), drawn.end(),
+                       [&](const PixelSegment& s) { return SegmentTouchesRect(s, box); })) {
         return {box, false};
       }
     }

@@ -1,6 +1,6 @@
 #pragma once
-/// @file Where a plot's legend goes (harness/outputs/plot.hpp): inside a corner of the plot area that
-/// covers no drawn data, else outside the plot area. Pure geometry in image pixels (x right,
+/// @file Where a plot's legend goes (harness/outputs/plot.hpp): inside a corner of the plot area
+/// that covers no drawn data, else outside the plot area. Pure geometry in image pixels (x right,
 /// y down), so that it can be tested without drawing.
 
 #include <vector>
@@ -35,6 +35,7 @@ bool SegmentTouchesRect(const PixelSegment& s, const PixelRect& r);
 /// (top right, top left, bottom right, bottom left; `margin` pixels in from the area's edges)
 /// whose box no drawn segment touches. When none is free (or the box does not fit inside the
 /// area), outside: `margin` pixels right of the area, level with its top.
-LegendPlacement PlaceLegend(const std::vector<PixelSegment>& drawn, const PixelRect& area, int width, int height, int margin = 8);
+LegendPlacement PlaceLegend(const std::vector<PixelSegment>& drawn, const PixelRect& area,
+                            int width, int height, int margin = 8);
 
 }  // namespace armsight::harness

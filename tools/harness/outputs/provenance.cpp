@@ -2,7 +2,6 @@
 
 #include "harness/pipeline/host_info.hpp"
 
-
 namespace armsight::harness {
 namespace {
 
@@ -13,13 +12,12 @@ std::vector<std::string>& Argv() {
 
 }  // namespace
 
-void SetCommandLine(int argc, const char* const* argv) {
-  Argv().assign(argv, argv + argc);
-}
+void SetCommandLine(int argc, const char* const* argv) { Argv().assign(argv, argv + argc); }
 
 std::string ShellQuote(const std::string& arg) {
-  const bool safe = !arg.empty() && arg.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                                          "0123456789_-+=./:,@%") == std::string::npos;
+  const bool safe = !arg.empty() && arg.find_first_not_of(
+                                        "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                        "0123456789_-+=./:,@%") == std::string::npos;
   if (safe) return arg;
   std::string q = "'";
   for (const char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);

@@ -17,7 +17,8 @@ double ResidentMb() {
   const int n = std::fscanf(f, "%ld %ld", &size, &resident);
   std::fclose(f);
   if (n != 2) return std::nan("");
-  return static_cast<double>(resident) * static_cast<double>(::sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+  return static_cast<double>(resident) * static_cast<double>(::sysconf(_SC_PAGESIZE)) /
+         (1024.0 * 1024.0);
 }
 
 ResourceLog::ResourceLog(const std::string& path, long every)
@@ -52,16 +53,17 @@ void ResourceLog::Row(const FrameRecord& r) {
   row.t = r.t;
   row.frame = r.index;
   row.rss_mb = ResidentMb();
-  row.wall_ms_per_frame = std::chrono::duration<double, std::milli>(now - since_time_).count() / static_cast<double>(since_);
+  row.wall_ms_per_frame = std::chrono::duration<double, std::milli>(now - since_time_).count() /
+                          static_cast<double>(since_);
   const double nan = std::nan("");
   row.tracker_ms_mean = tracked_ ? tracker_ms_ / tracked_ : nan;
   row.iterations_mean = tracked_ ? iterations_ / tracked_ : nan;
   row.points_mean = tracked_ ? points_ / tracked_ : nan;
   rows_.push_back(row);
   if (f_.is_open()) {
-    f_ << FixedOrNan(row.t, 3) << "," << row.frame << "," << FixedOrNan(row.rss_mb, 3) << "," << FixedOrNan(row.wall_ms_per_frame, 3)
-       << "," << FixedOrNan(row.tracker_ms_mean, 3) << "," << FixedOrNan(row.iterations_mean, 2) << ","
-       << FixedOrNan(row.points_mean, 1) << "\n";
+    f_ << FixedOrNan(row.t, 3) << "," << row.frame << "," << FixedOrNan(row.rss_mb, 3) << ","
+       << FixedOrNan(row.wall_ms_per_frame, 3) << "," << FixedOrNan(row.tracker_ms_mean, 3) << ","
+       << FixedOrNan(row.iterations_mean, 2) << "," << FixedOrNan(row.points_mean, 1) << "\n";
     f_.flush();
     if (!f_) throw std::runtime_error("cannot write " + path_);
   }

@@ -29,7 +29,8 @@ struct ResourceRow {
 
 class ResourceLog {
  public:
-  /// `path` "" = keep the rows in memory only. Throws std::runtime_error naming a file it cannot write.
+  /// `path` "" = keep the rows in memory only. Throws std::runtime_error naming a file it cannot
+  /// write.
   ResourceLog(const std::string& path, long every);
   void Add(const FrameRecord& r);
   /// Writes the row of the last record (if not written yet).

@@ -45,7 +45,8 @@ std::vector<FrameRecord> StaleRecords(std::vector<FrameRecord> records) {
   return records;
 }
 
-nlohmann::ordered_json StaleSummary(const std::vector<FrameRecord>& records, const RunSummary& stale, bool predicted) {
+nlohmann::ordered_json StaleSummary(const std::vector<FrameRecord>& records,
+                                    const RunSummary& stale, bool predicted) {
   double age = 0;
   int n = 0;
   for (const FrameRecord& r : records) {
@@ -64,8 +65,8 @@ nlohmann::ordered_json StaleSummary(const std::vector<FrameRecord>& records, con
   return j;
 }
 
-void WriteFramesCsv(const std::string& path, const std::vector<FrameRecord>& records, const RunSummary& scores,
-                    bool with_times, const RunSummary* stale) {
+void WriteFramesCsv(const std::string& path, const std::vector<FrameRecord>& records,
+                    const RunSummary& scores, bool with_times, const RunSummary* stale) {
   std::ofstream f(path);
   const int dof = records.empty() ? 0 : static_cast<int>(records.front().q_est.size());
   f << "t";
@@ -85,11 +86,12 @@ void WriteFramesCsv(const std::string& path, const std::vector<FrameRecord>& rec
     f << FixedOrNan(r.t, 6);
     for (int j = 0; j < dof; ++j) f << "," << FixedOrNan((*r.q_true)[j] * kDeg);
     for (int j = 0; j < dof; ++j) f << "," << FixedOrNan(r.q_est[j] * kDeg);
-    for (int j = 0; j < dof; ++j) f << "," << FixedOrNan(scores.joint_err[i][j] * kDeg);  // the shorter way round
+    for (int j = 0; j < dof; ++j)
+      f << "," << FixedOrNan(scores.joint_err[i][j] * kDeg);  // the shorter way round
     f << "," << FixedOrNan(scores.tcp_err_mm[i], 4) << ",";
     if (r.tracker_ms && with_times) f << FixedOrNan(*r.tracker_ms, 3);
-    f << "," << r.iterations << "," << r.converged << "," << r.dropped << "," << r.lost << "," << r.no_observation << ","
-      << r.unconfirmed;
+    f << "," << r.iterations << "," << r.converged << "," << r.dropped << "," << r.lost << ","
+      << r.no_observation << "," << r.unconfirmed;
     if (stale) {
       f << "," << FixedOrNan(r.age_s * 1e3, 3);
       for (int j = 0; j < dof; ++j) f << "," << FixedOrNan(stale->joint_err[i][j] * kDeg);
@@ -100,8 +102,8 @@ void WriteFramesCsv(const std::string& path, const std::vector<FrameRecord>& rec
   if (!f) throw std::runtime_error("cannot write " + path);
 }
 
-void WriteJointsRadCsv(const std::string& path, const std::vector<FrameRecord>& records, const RobotModel& robot,
-                       bool with_truth) {
+void WriteJointsRadCsv(const std::string& path, const std::vector<FrameRecord>& records,
+                       const RobotModel& robot, bool with_truth) {
   const int dof = robot.dof();
   std::ofstream f(path);
   f << "t,index";
@@ -111,7 +113,8 @@ void WriteJointsRadCsv(const std::string& path, const std::vector<FrameRecord>& 
     for (int j = 0; j < dof; ++j) {
       const std::string& name = robot.JointName(j);
       if (name.empty() || name.find_first_of(",\"\r\n") != std::string::npos) {
-        throw std::runtime_error(path + ": joint " + std::to_string(j + 1) + " name '" + name + "' cannot be a CSV column");
+        throw std::runtime_error(path + ": joint " + std::to_string(j + 1) + " name '" + name +
+                                 "' cannot be a CSV column");
       }
       f << "," << c << name;
     }
@@ -120,22 +123,25 @@ void WriteJointsRadCsv(const std::string& path, const std::vector<FrameRecord>& 
   for (const FrameRecord& r : records) {
     f << FixedOrNan(r.t, 6) << "," << r.index;
     if (with_truth) {
-      for (int j = 0; j < dof; ++j) f << "," << (r.q_true ? FixedOrNan((*r.q_true)[j], 9) : std::string("nan"));
+      for (int j = 0; j < dof; ++j)
+        f << "," << (r.q_true ? FixedOrNan((*r.q_true)[j], 9) : std::string("nan"));
     }
     for (int j = 0; j < dof; ++j) f << "," << FixedOrNan(r.q_est[j], 9);
-    for (int j = 0; j < dof; ++j) f << "," << (std::isinf(r.q_std[j]) ? std::string("inf") : FixedOrNan(r.q_std[j], 9));
+    for (int j = 0; j < dof; ++j)
+      f << "," << (std::isinf(r.q_std[j]) ? std::string("inf") : FixedOrNan(r.q_std[j], 9));
     f << "\n";
   }
   if (!f) throw std::runtime_error("cannot write " + path);
 }
 
-void WriteTcpTum(const std::string& path, const std::vector<FrameRecord>& records, const RobotModel& robot,
-                 const std::string& tcp_link, TcpPoses which) {
+void WriteTcpTum(const std::string& path, const std::vector<FrameRecord>& records,
+                 const RobotModel& robot, const std::string& tcp_link, TcpPoses which) {
   const int link = robot.LinkIndex(tcp_link);
   std::ofstream f(path);
   for (const FrameRecord& r : records) {
     if (which == TcpPoses::kTruth && !r.q_true) continue;
-    const Eigen::Isometry3d T = ForwardKinematics(robot, which == TcpPoses::kTruth ? *r.q_true : r.q_est)[link];
+    const Eigen::Isometry3d T =
+        ForwardKinematics(robot, which == TcpPoses::kTruth ? *r.q_true : r.q_est)[link];
     Eigen::Quaterniond q(T.rotation());
     q.normalize();
     if (q.w() < 0) q.coeffs() = -q.coeffs();  // q and -q are one rotation: the one with qw >= 0
@@ -147,8 +153,8 @@ void WriteTcpTum(const std::string& path, const std::vector<FrameRecord>& record
   if (!f) throw std::runtime_error("cannot write " + path);
 }
 
-void AppendScores(nlohmann::ordered_json& j, const RunSummary& s, const std::vector<int>& scored_joints, bool with_truth,
-                  bool with_times) {
+void AppendScores(nlohmann::ordered_json& j, const RunSummary& s,
+                  const std::vector<int>& scored_joints, bool with_truth, bool with_times) {
   j["frames"] = s.frames;
   j["frames_tracked"] = s.frames_tracked;
   j["frames_dropped"] = s.frames_dropped;
@@ -157,7 +163,8 @@ void AppendScores(nlohmann::ordered_json& j, const RunSummary& s, const std::vec
   j["frames_unconfirmed"] = s.frames_unconfirmed;
   if (with_truth) {
     std::vector<double> rms, mx;
-    for (size_t k = 0; k < s.joint_rms_deg.size(); ++k) rms.push_back(Round(s.joint_rms_deg[k], 6)), mx.push_back(Round(s.joint_max_deg[k], 6));
+    for (size_t k = 0; k < s.joint_rms_deg.size(); ++k)
+      rms.push_back(Round(s.joint_rms_deg[k], 6)), mx.push_back(Round(s.joint_max_deg[k], 6));
     std::vector<int> scored;
     for (int k : scored_joints) scored.push_back(k + 1);
     j["joint_rms_deg"] = rms;
@@ -169,8 +176,10 @@ void AppendScores(nlohmann::ordered_json& j, const RunSummary& s, const std::vec
     j["frames_wrong_unflagged"] = s.frames_wrong_unflagged;
     nlohmann::ordered_json z = nlohmann::ordered_json::array();
     for (double v : s.joint_std_z_rms) {
-      if (std::isfinite(v)) z.push_back(Round(v, 3));
-      else z.push_back(nullptr);  // no std to judge (the paper tracker, a joint never tracked)
+      if (std::isfinite(v))
+        z.push_back(Round(v, 3));
+      else
+        z.push_back(nullptr);  // no std to judge (the paper tracker, a joint never tracked)
     }
     j["joint_std_z_rms"] = z;
   }
@@ -196,7 +205,8 @@ EstimatesCsv::EstimatesCsv(const std::string& path, int dof) : path_(path), f_(p
   for (const char* c : {"q_est_", "q_std_"}) {
     for (int j = 0; j < dof; ++j) f_ << "," << c << j + 1;
   }
-  f_ << ",iterations,residual_mm,inliers,points,converged,dropped,lost,no_observation,unconfirmed,tracker_ms\n";
+  f_ << ",iterations,residual_mm,inliers,points,converged,dropped,lost,no_observation,unconfirmed,"
+        "tracker_ms\n";
   f_.flush();
 }
 
@@ -205,16 +215,18 @@ void EstimatesCsv::Write(const FrameRecord& r) {
   for (int j = 0; j < dof_; ++j) f_ << "," << FixedOrNan(r.q_est[j] * kDeg);
   // A joint the data cannot fix reports a huge or infinite std: written as given ("inf").
   for (int j = 0; j < dof_; ++j) f_ << "," << StdCell(r.q_std[j], kDeg);
-  f_ << "," << r.iterations << "," << FixedOrNan(r.residual_m * 1e3, 4) << "," << r.inliers << "," << r.points << ","
-     << r.converged << "," << r.dropped << "," << r.lost << "," << r.no_observation << "," << r.unconfirmed << ",";
+  f_ << "," << r.iterations << "," << FixedOrNan(r.residual_m * 1e3, 4) << "," << r.inliers << ","
+     << r.points << "," << r.converged << "," << r.dropped << "," << r.lost << ","
+     << r.no_observation << "," << r.unconfirmed << ",";
   if (r.tracker_ms) f_ << FixedOrNan(*r.tracker_ms, 3);
   f_ << "\n";
   f_.flush();
   if (!f_) throw std::runtime_error("cannot write " + path_);
 }
 
-void WriteErrorPlots(const std::string& dir, const std::vector<FrameRecord>& records, const RunSummary& scores,
-                     const std::vector<int>& scored_joints, const PlotLabels& l) {
+void WriteErrorPlots(const std::string& dir, const std::vector<FrameRecord>& records,
+                     const RunSummary& scores, const std::vector<int>& scored_joints,
+                     const PlotLabels& l) {
   const int dof = records.empty() ? 0 : static_cast<int>(records.front().q_est.size());
   std::vector<PlotSeries> joints(dof);
   PlotSeries tcp{"TCP", {}, {}, {}};
@@ -241,7 +253,8 @@ void WriteErrorPlots(const std::string& dir, const std::vector<FrameRecord>& rec
   WriteLinePlot(dir + "/tcp_error.png", {tcp}, o);
 }
 
-bool WriteTimingPlot(const std::string& dir, const std::vector<FrameRecord>& records, const PlotLabels& l) {
+bool WriteTimingPlot(const std::string& dir, const std::vector<FrameRecord>& records,
+                     const PlotLabels& l) {
   PlotSeries ms{l.tracker, {}, {}, {}};
   for (const FrameRecord& r : records) {
     if (r.tracker_ms) ms.x.push_back(r.t), ms.y.push_back(*r.tracker_ms);
@@ -255,7 +268,8 @@ bool WriteTimingPlot(const std::string& dir, const std::vector<FrameRecord>& rec
   return true;
 }
 
-void WriteEstimatePlots(const std::string& dir, const std::vector<FrameRecord>& records, const PlotLabels& l) {
+void WriteEstimatePlots(const std::string& dir, const std::vector<FrameRecord>& records,
+                        const PlotLabels& l) {
   const int dof = records.empty() ? 0 : static_cast<int>(records.front().q_est.size());
   std::vector<PlotSeries> q(dof), sd(dof);
   for (int j = 0; j < dof; ++j) q[j].name = sd[j].name = "joint " + std::to_string(j + 1);

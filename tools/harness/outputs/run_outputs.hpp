@@ -27,17 +27,18 @@ std::string ThreadsNote(int threads);
 /// keep working): std_* (deg, the tracker's own per-joint std of the estimate in force; "inf"
 /// for a joint the data cannot fix), residual_mm and inliers of the update run on the frame (0
 /// when dropped).
-void WriteFramesCsv(const std::string& path, const std::vector<FrameRecord>& records, const RunSummary& scores,
-                    bool with_times, const RunSummary* stale = nullptr);
+void WriteFramesCsv(const std::string& path, const std::vector<FrameRecord>& records,
+                    const RunSummary& scores, bool with_times, const RunSummary* stale = nullptr);
 
 /// joints_rad.csv: t, index, then per joint by its URDF name q_true_<name> (only `with_truth`;
 /// "nan" for a record without truth), q_est_<name>, q_std_<name> ("inf": unobservable), in rad
 /// (m for a prismatic joint), every record. frames.csv has the same in degrees. Throws
 /// std::runtime_error naming the file for a joint name that cannot be a CSV column.
-void WriteJointsRadCsv(const std::string& path, const std::vector<FrameRecord>& records, const RobotModel& robot,
-                       bool with_truth);
+void WriteJointsRadCsv(const std::string& path, const std::vector<FrameRecord>& records,
+                       const RobotModel& robot, bool with_truth);
 
-/// Which joint values a TUM trajectory poses: the truth (records without one are skipped) or the estimate.
+/// Which joint values a TUM trajectory poses: the truth (records without one are skipped) or the
+/// estimate.
 enum class TcpPoses { kTruth, kEstimate };
 
 /// A TUM trajectory file (as evo's `evo_ape tum` reads it): per record one line
@@ -45,8 +46,8 @@ enum class TcpPoses { kTruth, kEstimate };
 /// ForwardKinematics(robot, q), t in s, position in m, the unit quaternion with qw >= 0.
 /// Throws std::runtime_error naming the file when it cannot write it, std::out_of_range for a
 /// link `robot` does not have.
-void WriteTcpTum(const std::string& path, const std::vector<FrameRecord>& records, const RobotModel& robot,
-                 const std::string& tcp_link, TcpPoses which);
+void WriteTcpTum(const std::string& path, const std::vector<FrameRecord>& records,
+                 const RobotModel& robot, const std::string& tcp_link, TcpPoses which);
 
 /// The records with q_est replaced by q_stale (the estimate as its update finished).
 std::vector<FrameRecord> StaleRecords(std::vector<FrameRecord> records);
@@ -54,14 +55,15 @@ std::vector<FrameRecord> StaleRecords(std::vector<FrameRecord> records);
 /// summary.json's stale_estimate: whether the scored estimate was predicted to its time of use
 /// (`predicted`), the mean age of the estimates when used (age_ms_mean, over records with
 /// truth), and the stale estimate's joint_rms_deg, joint_rms_deg_mean and tcp_rms_mm.
-nlohmann::ordered_json StaleSummary(const std::vector<FrameRecord>& records, const RunSummary& stale, bool predicted);
+nlohmann::ordered_json StaleSummary(const std::vector<FrameRecord>& records,
+                                    const RunSummary& stale, bool predicted);
 
 /// The score keys of summary.json, appended to `j` in the contract's order: frames,
 /// frames_tracked, frames_dropped, frames_no_observation, frames_lost, and, when
 /// `with_truth`, joint_rms_deg, joint_max_deg, scored_joints (1-based), joint_rms_deg_mean,
 /// tcp_rms_mm, tcp_max_mm; then tracker_ms_median/p95 (null unless `with_times`), lost_events.
-void AppendScores(nlohmann::ordered_json& j, const RunSummary& scores, const std::vector<int>& scored_joints,
-                  bool with_truth, bool with_times);
+void AppendScores(nlohmann::ordered_json& j, const RunSummary& scores,
+                  const std::vector<int>& scored_joints, bool with_truth, bool with_times);
 
 /// Writes `j` pretty-printed; throws std::runtime_error naming the file.
 void WriteJson(const std::string& path, const nlohmann::ordered_json& j);
@@ -74,6 +76,7 @@ class EstimatesCsv {
  public:
   EstimatesCsv(const std::string& path, int dof);  ///< throws std::runtime_error naming the file
   void Write(const FrameRecord& r);
+
  private:
   std::string path_;
   std::ofstream f_;
@@ -87,12 +90,15 @@ struct PlotLabels {
 };
 
 /// plots/joint_error.png (scored joints) and plots/tcp_error.png, from records with truth.
-void WriteErrorPlots(const std::string& dir, const std::vector<FrameRecord>& records, const RunSummary& scores,
-                     const std::vector<int>& scored_joints, const PlotLabels& labels);
+void WriteErrorPlots(const std::string& dir, const std::vector<FrameRecord>& records,
+                     const RunSummary& scores, const std::vector<int>& scored_joints,
+                     const PlotLabels& labels);
 /// plots/tracker_ms.png, when any frame was tracked (returns whether it wrote it).
-bool WriteTimingPlot(const std::string& dir, const std::vector<FrameRecord>& records, const PlotLabels& labels);
+bool WriteTimingPlot(const std::string& dir, const std::vector<FrameRecord>& records,
+                     const PlotLabels& labels);
 /// plots/joint_estimates.png (deg over time) and plots/joint_std.png (the tracker's per-joint
 /// std, log scale; unobservable joints at the top).
-void WriteEstimatePlots(const std::string& dir, const std::vector<FrameRecord>& records, const PlotLabels& labels);
+void WriteEstimatePlots(const std::string& dir, const std::vector<FrameRecord>& records,
+                        const PlotLabels& labels);
 
 }  // namespace armsight::harness

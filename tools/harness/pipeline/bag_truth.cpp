@@ -11,7 +11,9 @@
 
 namespace armsight::harness {
 
-std::optional<BagJointTruth> BagJointTruth::Load(const bags::BagReader& reader, const std::string& topic, const RobotModel& robot) {
+std::optional<BagJointTruth> BagJointTruth::Load(const bags::BagReader& reader,
+                                                 const std::string& topic,
+                                                 const RobotModel& robot) {
   if (!reader.Find(topic)) return std::nullopt;
   const std::string& bag = reader.path();
   const std::vector<bags::JointStateSample> samples = reader.JointStates(topic);
@@ -29,17 +31,21 @@ std::optional<BagJointTruth> BagJointTruth::Load(const bags::BagReader& reader, 
       if (it == by_name.end()) {
         std::string names;
         for (const auto& n : s.names) names += (names.empty() ? "" : ", ") + n;
-        throw std::runtime_error("bag " + bag + ": " + topic + " message " + std::to_string(m) + " has no joint '" +
-                                 robot.JointName(i) + "' of the robot (its joints: " + (names.empty() ? "none" : names) + ")");
+        throw std::runtime_error("bag " + bag + ": " + topic + " message " + std::to_string(m) +
+                                 " has no joint '" + robot.JointName(i) +
+                                 "' of the robot (its joints: " + (names.empty() ? "none" : names) +
+                                 ")");
       }
       if (!std::isfinite(it->second)) {
-        throw std::runtime_error("bag " + bag + ": " + topic + " message " + std::to_string(m) + ": joint '" + it->first + "' is not finite");
+        throw std::runtime_error("bag " + bag + ": " + topic + " message " + std::to_string(m) +
+                                 ": joint '" + it->first + "' is not finite");
       }
       q[i] = it->second;
     }
     rows.emplace_back(s.stamp, q);
   }
-  std::stable_sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::stable_sort(rows.begin(), rows.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
   for (auto& [stamp, q] : rows) {
     t.stamps_.push_back(stamp);
     t.q_.push_back(std::move(q));
@@ -72,12 +78,15 @@ std::optional<std::vector<int>> BagScoredJoints(const bags::BagReader& reader, i
     std::vector<int> scored;
     for (const auto& v : j.at("scored_joints")) {
       const int k = v.get<int>();
-      if (k < 1 || k > dof) throw std::runtime_error("joint " + std::to_string(k) + " is not in 1.." + std::to_string(dof));
+      if (k < 1 || k > dof)
+        throw std::runtime_error("joint " + std::to_string(k) + " is not in 1.." +
+                                 std::to_string(dof));
       scored.push_back(k - 1);
     }
     return scored;
   } catch (const std::exception& e) {
-    throw std::runtime_error("bag " + bag + ": " + bags::kInfoTopic + ": scored_joints: " + e.what());
+    throw std::runtime_error("bag " + bag + ": " + bags::kInfoTopic +
+                             ": scored_joints: " + e.what());
   }
 }
 

@@ -20,7 +20,8 @@ class BagJointTruth {
   /// the bag, a gripper's say, are ignored). Returns nullopt when the bag has no such topic.
   /// Throws std::runtime_error naming the bag and topic for a robot joint missing from the
   /// messages ("bag B: /joint_states has no joint 'joint_5' of the robot (its joints: ...)").
-  static std::optional<BagJointTruth> Load(const bags::BagReader& bag, const std::string& topic, const RobotModel& robot);
+  static std::optional<BagJointTruth> Load(const bags::BagReader& bag, const std::string& topic,
+                                           const RobotModel& robot);
 
   /// rad, the joints at `t`: a message stamped within 1 µs of t as it is, else linear between the
   /// messages before and after t when both are within `max_gap_s` of t; nullopt otherwise.
@@ -30,8 +31,8 @@ class BagJointTruth {
 
  private:
   std::string bag_, topic_;
-  std::vector<double> stamps_;        ///< sorted
-  std::vector<Eigen::VectorXd> q_;    ///< per stamp, in robot q order
+  std::vector<double> stamps_;      ///< sorted
+  std::vector<Eigen::VectorXd> q_;  ///< per stamp, in robot q order
 };
 
 /// The scored joints (0-based) that the armsight command that wrote `bag` scored (its

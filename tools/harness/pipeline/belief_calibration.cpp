@@ -23,12 +23,14 @@ std::vector<CameraBelief> ResolveCameraBeliefs(const Scenario& s) {
       b.calibration = "robot as target";
     } else if (c.plane_converged) {
       b.T_world_camera = c.T_world_camera_plane;
-      b.calibration = s.belief.calibrate == "robot" ? "table plane (robot as target did not converge: " + c.reason + ")"
-                                                    : "table plane (" + c.plane_dofs + ")";
+      b.calibration = s.belief.calibrate == "robot"
+                          ? "table plane (robot as target did not converge: " + c.reason + ")"
+                          : "table plane (" + c.plane_dofs + ")";
     } else {
       b.calibration = "start guess (no method converged: " + c.reason + ")";
     }
-    const Eigen::Isometry3d T_true_believed = s.cameras[i].T_world_camera.inverse() * b.T_world_camera;
+    const Eigen::Isometry3d T_true_believed =
+        s.cameras[i].T_world_camera.inverse() * b.T_world_camera;
     b.pose_error_m = T_true_believed.translation().norm();
     b.pose_error_rad = Eigen::AngleAxisd(T_true_believed.linear()).angle();
   }

@@ -1,6 +1,6 @@
 #pragma once
-/// @file The joints' Cramér–Rao bound of one sampled frame set of a run (sim/sensors/cramer_rao.hpp;
-/// SimFrameSource::bounds, harness/outputs/cramer_rao_outputs.hpp).
+/// @file The joints' Cramér–Rao bound of one sampled frame set of a run
+/// (sim/sensors/cramer_rao.hpp; SimFrameSource::bounds, harness/outputs/cramer_rao_outputs.hpp).
 
 #include <Eigen/Core>
 

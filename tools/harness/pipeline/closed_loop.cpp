@@ -11,7 +11,8 @@ namespace armsight::harness {
 
 namespace {
 
-control::KnownObject ToKnown(const std::string& name, const sim::Shape& shape, const Eigen::Isometry3d& T_base_object) {
+control::KnownObject ToKnown(const std::string& name, const sim::Shape& shape,
+                             const Eigen::Isometry3d& T_base_object) {
   control::KnownObject k;
   k.name = name;
   k.T_base_object = T_base_object;
@@ -22,27 +23,36 @@ control::KnownObject ToKnown(const std::string& name, const sim::Shape& shape, c
       k.shape = control::KnownObject::Shape::kBox;
       k.size = shape.box_size;
       break;
-    case sim::ShapeType::kCylinder: k.shape = control::KnownObject::Shape::kCylinder; break;
-    case sim::ShapeType::kCapsule: k.shape = control::KnownObject::Shape::kCapsule; break;
-    case sim::ShapeType::kSphere: k.shape = control::KnownObject::Shape::kSphere; break;
+    case sim::ShapeType::kCylinder:
+      k.shape = control::KnownObject::Shape::kCylinder;
+      break;
+    case sim::ShapeType::kCapsule:
+      k.shape = control::KnownObject::Shape::kCapsule;
+      break;
+    case sim::ShapeType::kSphere:
+      k.shape = control::KnownObject::Shape::kSphere;
+      break;
   }
   return k;
 }
 
 Eigen::VectorXd Offset(const Scenario& s) {
-  return s.belief.robot.HasEncoderOffset() ? s.belief.robot.encoder_offset : Eigen::VectorXd::Zero(s.robot.dof());
+  return s.belief.robot.HasEncoderOffset() ? s.belief.robot.encoder_offset
+                                           : Eigen::VectorXd::Zero(s.robot.dof());
 }
 
 Eigen::Vector3d TcpTarget(const Scenario& s, const control::ServoController& c, int tcp_link) {
-  if (s.servo->target_kind == control::ServoConfig::TargetKind::kTcp) return s.servo->T_base_tcp_target.translation();
-  return ForwardKinematics(s.robot, c.target())[tcp_link].translation();  // where the true tool is at the target
+  if (s.servo->target_kind == control::ServoConfig::TargetKind::kTcp)
+    return s.servo->T_base_tcp_target.translation();
+  return ForwardKinematics(s.robot, c.target())[tcp_link]
+      .translation();  // where the true tool is at the target
 }
 
 // m: one standard deviation of the robot point's position from the joints' stds (rad), each
 // joint's std clamped to 5 deg (an unobservable joint that barely moves the point must not make
 // the distance unknowable): sqrt(sum_j |J_j|^2 std_j^2).
-double PointUncertainty(const RobotModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& std, int link,
-                        const Eigen::Vector3d& p_base) {
+double PointUncertainty(const RobotModel& model, const Eigen::VectorXd& q,
+                        const Eigen::VectorXd& std, int link, const Eigen::Vector3d& p_base) {
   if (link < 0 || std.size() != q.size()) return 0;
   const LinkPoses poses = ForwardKinematics(model, q);
   const Eigen::Matrix3Xd J = PointJacobian(model, poses, link, p_base);
@@ -56,12 +66,17 @@ double PointUncertainty(const RobotModel& model, const Eigen::VectorXd& q, const
 
 }  // namespace
 
-control::KnownObject KnownObjectOf(const sim::PlacedObject& o) { return ToKnown(o.name, o.shape, o.T_world_object); }
+control::KnownObject KnownObjectOf(const sim::PlacedObject& o) {
+  return ToKnown(o.name, o.shape, o.T_world_object);
+}
 
 std::vector<control::KnownObject> KnownEnvironment(const sim::Environment& env) {
   std::vector<control::KnownObject> known;
-  if (env.table.enabled) known.push_back(ToKnown(sim::Environment::kTableName, env.table.shape(), env.table.T_world_table()));
-  for (const sim::Obstacle& o : env.obstacles) known.push_back(ToKnown(o.name, o.shape, o.T_world_object));
+  if (env.table.enabled)
+    known.push_back(
+        ToKnown(sim::Environment::kTableName, env.table.shape(), env.table.T_world_table()));
+  for (const sim::Obstacle& o : env.obstacles)
+    known.push_back(ToKnown(o.name, o.shape, o.T_world_object));
   return known;
 }
 
@@ -73,10 +88,13 @@ ClosedLoop::ClosedLoop(const Scenario& s)
     tcp_target_ = TcpTarget(s, *controller_, tcp_link_);
   }
   if (s.safety_monitored) {
-    detector_ = std::make_unique<control::ObstacleDetector>(s.tracker_robot, KnownEnvironment(s.environment), s.safety.obstacles);
-    truth_surface_ = std::make_unique<control::ObstacleDetector>(s.robot, std::vector<control::KnownObject>{}, s.safety.obstacles);
+    detector_ = std::make_unique<control::ObstacleDetector>(
+        s.tracker_robot, KnownEnvironment(s.environment), s.safety.obstacles);
+    truth_surface_ = std::make_unique<control::ObstacleDetector>(
+        s.robot, std::vector<control::KnownObject>{}, s.safety.obstacles);
     control::SeparationConfig sep = s.safety.separation;
-    sep.reaction_time_s += 1.0 / s.cameras.front().rate_hz;  // an obstacle is seen at the next frame at the latest
+    sep.reaction_time_s +=
+        1.0 / s.cameras.front().rate_hz;  // an obstacle is seen at the next frame at the latest
     monitor_ = std::make_unique<control::SeparationMonitor>(sep);
   }
 }
@@ -93,7 +111,8 @@ Eigen::VectorXd ClosedLoop::StartEncoders() const { return s_.trajectory->Positi
 sim::JointTarget ClosedLoop::PlaybackReference(double t) const {
   const double tau = tau_ + scale_ * std::max(0.0, t - t_);
   const Eigen::VectorXd q = s_.trajectory->Position(tau) - robot_.encoder_offset();
-  return {q.cwiseMax(s_.robot.LowerLimits()).cwiseMin(s_.robot.UpperLimits()), s_.trajectory->Velocity(tau) * scale_};
+  return {q.cwiseMax(s_.robot.LowerLimits()).cwiseMin(s_.robot.UpperLimits()),
+          s_.trajectory->Velocity(tau) * scale_};
 }
 
 sim::ReferenceFn ClosedLoop::Reference() {
@@ -101,7 +120,8 @@ sim::ReferenceFn ClosedLoop::Reference() {
   return [this](double t) { return PlaybackReference(t); };
 }
 
-void ClosedLoop::Cycle(const FrameRecord& r, const tracker::FrameSet* set, const tracker::TrackResult* result) {
+void ClosedLoop::Cycle(const FrameRecord& r, const tracker::FrameSet* set,
+                       const tracker::TrackResult* result) {
   const control::JointFeedback fb = robot_.Read();
   ClosedLoopRow row;
   row.t = r.t;
@@ -120,7 +140,8 @@ void ClosedLoop::Cycle(const FrameRecord& r, const tracker::FrameSet* set, const
     in.time = r.t;
     in.distance_m = sep.distance_m;
     in.robot_speed_m_s = sep.robot_speed_m_s;
-    in.tracking_uncertainty_m = 3 * PointUncertainty(s_.tracker_robot, r.q_est, r.q_std, sep.link, sep.robot_point);
+    in.tracking_uncertainty_m =
+        3 * PointUncertainty(s_.tracker_robot, r.q_est, r.q_std, sep.link, sep.robot_point);
     in.extra_reaction_time_s = r.age_s;
     decision = monitor_->Update(in);
     row.safety_state = control::SafetyStateName(decision.state);
@@ -129,7 +150,8 @@ void ClosedLoop::Cycle(const FrameRecord& r, const tracker::FrameSet* set, const
     row.protective_distance_m = decision.protective_distance_m;
     row.time_to_contact_s = decision.time_to_contact_s;
     row.robot_speed_m_s = sep.robot_speed_m_s;
-    if (sep.link >= 0) row.closest_link = s_.tracker_robot.links[static_cast<size_t>(sep.link)].name;
+    if (sep.link >= 0)
+      row.closest_link = s_.tracker_robot.links[static_cast<size_t>(sep.link)].name;
     // The truth: the true robot's surface to every moving occluder (a person), at t.
     const LinkPoses poses = ForwardKinematics(s_.robot, row.q_true);
     const int first_occluder = static_cast<int>(s_.environment.obstacles.size());
@@ -160,12 +182,17 @@ void ClosedLoop::Cycle(const FrameRecord& r, const tracker::FrameSet* set, const
     row.servo_state = control::ServoStateName(cmd.state);
     row.speed_scale = cmd.speed_scale;
     row.q_reference = cmd.reference.q;
-    row.tcp_error_m = (ForwardKinematics(s_.robot, row.q_true)[static_cast<size_t>(tcp_link_)].translation() - tcp_target_).norm();
+    row.tcp_error_m =
+        (ForwardKinematics(s_.robot, row.q_true)[static_cast<size_t>(tcp_link_)].translation() -
+         tcp_target_)
+            .norm();
   } else {
-    // The trajectory's clock at the speed scale, braking from full speed to rest in stopping_time_s.
+    // The trajectory's clock at the speed scale, braking from full speed to rest in
+    // stopping_time_s.
     tau_ += scale_ * (r.t - t_);
     t_ = r.t;
-    const double step = (1.0 / s_.cameras.front().rate_hz) / std::max(1e-3, s_.safety.separation.stopping_time_s);
+    const double step =
+        (1.0 / s_.cameras.front().rate_hz) / std::max(1e-3, s_.safety.separation.stopping_time_s);
     scale_ = std::clamp(applied, scale_ - step, scale_ + step);
     row.servo_state = "trajectory";
     row.speed_scale = scale_;
@@ -203,7 +230,9 @@ std::vector<ClosedLoopRow> OpenLoopBaseline(const Scenario& s) {
     row.q_reference = cmd.reference.q;
     row.q_true = WithSag(s, state.q);
     row.max_joint_speed = state.qd.cwiseAbs().maxCoeff();
-    row.tcp_error_m = (ForwardKinematics(s.robot, row.q_true)[static_cast<size_t>(tcp)].translation() - target).norm();
+    row.tcp_error_m =
+        (ForwardKinematics(s.robot, row.q_true)[static_cast<size_t>(tcp)].translation() - target)
+            .norm();
     rows.push_back(std::move(row));
   }
   return rows;

@@ -7,8 +7,8 @@
 ///     separation monitor (control/separation_monitor.hpp), which gives a speed scale;
 ///  2. servo: the estimate in force (its age is the loop's latency) and the robot's encoders
 ///     go into the controller (control/servo_controller.hpp), whose reference is streamed to
-///     the simulated robot (harness/pipeline/sim_robot.hpp) — or, without `servo:`, the trajectory is
-///     played at the speed scale (its clock slowed, braking within stopping_time_s);
+///     the simulated robot (harness/pipeline/sim_robot.hpp) — or, without `servo:`, the trajectory
+///     is played at the speed scale (its clock slowed, braking within stopping_time_s);
 ///  3. the world then runs to t_{k+1} under that reference.
 /// In lockstep the estimate of frame k commands from t_k (sim time waits for the tracker); in
 /// realtime it commands from when it finished (compute time x slowdown, + belief latency).
@@ -34,17 +34,20 @@ namespace armsight::harness {
 struct ClosedLoopRow {
   double t = 0;
   // servo (or the trajectory's playback)
-  std::string servo_state;  ///< ServoStateName, or "trajectory"
-  double speed_scale = 1;   ///< applied
+  std::string servo_state;      ///< ServoStateName, or "trajectory"
+  double speed_scale = 1;       ///< applied
   Eigen::VectorXd q_reference;  ///< rad, encoder terms, as sent
   Eigen::VectorXd q_true;       ///< rad, the true (link) joints at t
-  double tcp_error_m = std::numeric_limits<double>::quiet_NaN();  ///< servo: |true TCP - target TCP|
-  double max_joint_speed = 0;   ///< rad/s, the true motors' fastest joint
+  double tcp_error_m =
+      std::numeric_limits<double>::quiet_NaN();  ///< servo: |true TCP - target TCP|
+  double max_joint_speed = 0;                    ///< rad/s, the true motors' fastest joint
   // safety
   std::string safety_state;  ///< SafetyStateName; "" without safety
-  double distance_m = std::numeric_limits<double>::infinity();       ///< measured, as acted on
-  double raw_distance_m = std::numeric_limits<double>::infinity();   ///< this frame's, before confirm_frames
-  double true_distance_m = std::numeric_limits<double>::infinity();  ///< true robot to the nearest moving occluder
+  double distance_m = std::numeric_limits<double>::infinity();  ///< measured, as acted on
+  double raw_distance_m =
+      std::numeric_limits<double>::infinity();  ///< this frame's, before confirm_frames
+  double true_distance_m =
+      std::numeric_limits<double>::infinity();  ///< true robot to the nearest moving occluder
   double protective_distance_m = 0;
   double time_to_contact_s = std::numeric_limits<double>::infinity();
   double robot_speed_m_s = 0;  ///< of the closest point towards the obstacle
@@ -68,7 +71,8 @@ class ClosedLoop {
   Eigen::VectorXd StartEncoders() const;
   /// One cycle at record `r`'s frame time; `set`, `result`: the frame set tracked at it (null
   /// when the tracker passed it over).
-  void Cycle(const FrameRecord& r, const tracker::FrameSet* set, const tracker::TrackResult* result);
+  void Cycle(const FrameRecord& r, const tracker::FrameSet* set,
+             const tracker::TrackResult* result);
 
   const std::vector<ClosedLoopRow>& rows() const { return rows_; }
   bool servo() const { return controller_ != nullptr; }
@@ -85,8 +89,9 @@ class ClosedLoop {
   const Scenario& s_;
   SimRobot robot_;
   std::unique_ptr<control::ServoController> controller_;
-  std::unique_ptr<control::ObstacleDetector> detector_;      ///< the tracker's model
-  std::unique_ptr<control::ObstacleDetector> truth_surface_;  ///< the true robot, for true distances
+  std::unique_ptr<control::ObstacleDetector> detector_;  ///< the tracker's model
+  std::unique_ptr<control::ObstacleDetector>
+      truth_surface_;  ///< the true robot, for true distances
   std::unique_ptr<control::SeparationMonitor> monitor_;
   control::Separation last_separation_;
   int tcp_link_ = -1;

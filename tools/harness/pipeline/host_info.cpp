@@ -27,7 +27,8 @@ std::string CpuModel() {
   }
   if (model.empty()) return "unknown";
   const unsigned cores = std::thread::hardware_concurrency();
-  return cores > 0 ? model + " (" + std::to_string(cores) + (cores == 1 ? " core)" : " cores)") : model;
+  return cores > 0 ? model + " (" + std::to_string(cores) + (cores == 1 ? " core)" : " cores)")
+                   : model;
 }
 
 std::string RenderThreads() {

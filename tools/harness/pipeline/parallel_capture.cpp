@@ -7,7 +7,8 @@
 
 namespace armsight::harness {
 
-ParallelCapture::ParallelCapture(const sim::Scene& scene, int threads) : slots_(static_cast<size_t>(std::max(1, threads))) {
+ParallelCapture::ParallelCapture(const sim::Scene& scene, int threads)
+    : slots_(static_cast<size_t>(std::max(1, threads))) {
   for (Slot& s : slots_) s.scene = scene;
   for (size_t k = 1; k < slots_.size(); ++k) workers_.emplace_back([this, k] { Worker(k); });
 }

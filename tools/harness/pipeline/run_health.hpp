@@ -23,9 +23,9 @@ constexpr int kDegradedExitCode = 4;
 struct CameraCoverage {
   std::string camera;
   long frames = 0;
-  long no_valid_pixel = 0;  ///< frames with no valid depth pixel at all
-  long no_robot_pixel = 0;  ///< frames with no valid pixel on the robot (only when robot_known)
-  bool robot_known = false; ///< the source knows which pixels are the robot's (the simulator)
+  long no_valid_pixel = 0;   ///< frames with no valid depth pixel at all
+  long no_robot_pixel = 0;   ///< frames with no valid pixel on the robot (only when robot_known)
+  bool robot_known = false;  ///< the source knows which pixels are the robot's (the simulator)
 };
 
 class CoverageCounter {
@@ -40,7 +40,7 @@ class CoverageCounter {
 };
 
 struct RunHealth {
-  std::string status = "ok";  ///< "ok" or "degraded"
+  std::string status = "ok";          ///< "ok" or "degraded"
   std::vector<std::string> warnings;  ///< one line each, naming the camera and the frame counts
   bool degraded() const { return status == "degraded"; }
 };

@@ -28,17 +28,20 @@ Eigen::Isometry3d Perturb(const Eigen::Isometry3d& T, double mm, double deg, std
 }  // namespace
 
 std::vector<CameraCalibration> CalibrateScenario(const Scenario& s, const CalibrateOptions& o) {
-  if (o.robot_poses < 1) throw std::invalid_argument("--poses: expected >= 1, got " + std::to_string(o.robot_poses));
+  if (o.robot_poses < 1)
+    throw std::invalid_argument("--poses: expected >= 1, got " + std::to_string(o.robot_poses));
   sim::Scene scene = sim::BuildScene(s.robot, s.environment);
   sim::Renderer renderer;
   std::vector<Eigen::VectorXd> poses;
   for (int k = 0; k < o.robot_poses; ++k) {
-    poses.push_back(s.trajectory->Position(o.robot_poses == 1 ? 0.0 : s.duration_s * k / (o.robot_poses - 1)));
+    poses.push_back(
+        s.trajectory->Position(o.robot_poses == 1 ? 0.0 : s.duration_s * k / (o.robot_poses - 1)));
   }
   std::vector<SurfaceCloud> link_clouds;
   LinkCloudOptions cloud_options;
   cloud_options.resolution = 0.003;
-  for (const auto& l : s.tracker_robot.links) link_clouds.push_back(SampleLinkCloud(l.visual, cloud_options));
+  for (const auto& l : s.tracker_robot.links)
+    link_clouds.push_back(SampleLinkCloud(l.visual, cloud_options));
 
   std::mt19937_64 rng(s.seed);
   std::vector<CameraCalibration> out;
@@ -58,7 +61,8 @@ std::vector<CameraCalibration> CalibrateScenario(const Scenario& s, const Calibr
       throw std::invalid_argument("CalibrateScenario: one set of intrinsics per camera expected");
     }
     const Eigen::Isometry3d nominal =
-        o.start_poses.empty() ? Perturb(cam.T_world_camera, o.perturb_mm, o.perturb_deg, rng) : o.start_poses[ci];
+        o.start_poses.empty() ? Perturb(cam.T_world_camera, o.perturb_mm, o.perturb_deg, rng)
+                              : o.start_poses[ci];
     r.T_world_camera_start = nominal;
     r.nominal_error = calibration::ComparePoses(nominal, cam.T_world_camera);
     std::vector<calibration::RobotTargetView> views;
@@ -67,23 +71,25 @@ std::vector<CameraCalibration> CalibrateScenario(const Scenario& s, const Calibr
       const sim::ScenePoser pose = [&](sim::Scene& sc, double t) {
         sim::PoseScene(sc, s.robot, ForwardKinematics(s.robot, q), s.environment, t);
       };
-      const sim::CapturedFrame f = sim::CaptureFrame(renderer, scene, pose, cam, 0.0,
-                                                     sim::FrameSeed(s.seed ^ o.seed_salt, static_cast<int>(ci), static_cast<std::int64_t>(k)));
+      const sim::CapturedFrame f = sim::CaptureFrame(
+          renderer, scene, pose, cam, 0.0,
+          sim::FrameSeed(s.seed ^ o.seed_salt, static_cast<int>(ci), static_cast<std::int64_t>(k)));
       tracker::DepthFrame frame = ToDepthFrame(cam, f);
       frame.T_world_camera = nominal;  // the calibration does not know the truth
       if (!o.intrinsics.empty()) frame.intrinsics = o.intrinsics[ci];
       views.emplace_back(frame, q);
       step();
     }
-    const calibration::PlaneCalibrationResult plane = calibration::CalibrateFromTablePlane(views.front().first, nominal);
+    const calibration::PlaneCalibrationResult plane =
+        calibration::CalibrateFromTablePlane(views.front().first, nominal);
     r.plane_converged = plane.converged;
     r.plane_dofs = plane.determined.ToString();
     r.plane_error = calibration::ComparePoses(plane.T_world_camera, cam.T_world_camera);
     r.T_world_camera_plane = plane.T_world_camera;
     // The robot method starts from the plane result when there is one: it has roll, pitch and
     // height right, which keeps the solver out of the mirrored local minimum.
-    const calibration::RobotTargetResult robot =
-        calibration::CalibrateFromRobot(s.tracker_robot, link_clouds, views, plane.converged ? plane.T_world_camera : nominal);
+    const calibration::RobotTargetResult robot = calibration::CalibrateFromRobot(
+        s.tracker_robot, link_clouds, views, plane.converged ? plane.T_world_camera : nominal);
     r.robot_converged = robot.converged;
     r.robot_error = calibration::ComparePoses(robot.T_world_camera, cam.T_world_camera);
     r.T_world_camera_robot = robot.T_world_camera;

@@ -11,7 +11,8 @@
 namespace armsight::harness {
 
 double Percentile(std::vector<double> v, double p) {
-  if (!(p >= 0 && p <= 1)) throw std::invalid_argument("Percentile: expected p in [0, 1], got " + std::to_string(p));
+  if (!(p >= 0 && p <= 1))
+    throw std::invalid_argument("Percentile: expected p in [0, 1], got " + std::to_string(p));
   if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
   std::sort(v.begin(), v.end());
   const double x = p * (v.size() - 1);
@@ -22,11 +23,13 @@ double Percentile(std::vector<double> v, double p) {
 double JointError(const RobotModel& robot, int j, double q_est, double q_true) {
   // A turn of 360 deg is the same pose: the error is the shorter way round (359 vs 1: -2).
   const double d = q_est - q_true;
-  return robot.joints[robot.q_joints[j]].type == JointType::kPrismatic ? d : std::remainder(d, 2 * M_PI);
+  return robot.joints[robot.q_joints[j]].type == JointType::kPrismatic
+             ? d
+             : std::remainder(d, 2 * M_PI);
 }
 
-RunSummary ScoreRecords(const std::vector<FrameRecord>& records, const RobotModel& robot, const RobotModel& believed,
-                        const std::vector<int>& scored) {
+RunSummary ScoreRecords(const std::vector<FrameRecord>& records, const RobotModel& robot,
+                        const RobotModel& believed, const std::vector<int>& scored) {
   constexpr double kDeg = 180.0 / M_PI;
   const int dof = robot.dof();
   const int tcp = TcpLink(robot);
@@ -69,7 +72,9 @@ RunSummary ScoreRecords(const std::vector<FrameRecord>& records, const RobotMode
     for (int j : scored) {
       // A joint whose own std admits the error (kWrongDeg within 2σ) is not confidently wrong.
       const bool admits = r.q_std.size() > j && !(r.q_std[j] * kDeg < kWrongDeg / 2);
-      wrong = wrong || (std::abs(JointError(robot, j, r.q_est[j], (*r.q_true)[j])) * kDeg > kWrongDeg && !admits);
+      wrong =
+          wrong || (std::abs(JointError(robot, j, r.q_est[j], (*r.q_true)[j])) * kDeg > kWrongDeg &&
+                    !admits);
     }
     for (int j = 0; j < dof && !flagged && !r.dropped && r.q_std.size() == dof; ++j) {
       if (!(r.q_std[j] > 0) || !std::isfinite(r.q_std[j])) continue;
@@ -78,7 +83,8 @@ RunSummary ScoreRecords(const std::vector<FrameRecord>& records, const RobotMode
       ++z_n[j];
     }
     s.frames_wrong_unflagged += wrong && !flagged;
-    const LinkPoses Tt = ForwardKinematics(robot, *r.q_true), Te = ForwardKinematics(believed, r.q_est);
+    const LinkPoses Tt = ForwardKinematics(robot, *r.q_true),
+                    Te = ForwardKinematics(believed, r.q_est);
     const double e = (Tt[tcp].translation() - Te[tcp_believed].translation()).norm() * 1e3;
     s.tcp_err_mm.push_back(e);
     tcp_se += e * e;

@@ -46,7 +46,6 @@ struct RunSummary {
 /// The error beyond which an unflagged estimate counts as confidently wrong, degrees.
 constexpr double kWrongDeg = 5.0;
 
-
 /// Signed error of joint j (0-based), rad: a revolute joint's the shorter way round, in
 /// [-pi, pi] (359 deg estimated for 1 deg true: -2 deg); a prismatic joint's as it is.
 double JointError(const RobotModel& robot, int j, double q_est, double q_true);
@@ -54,8 +53,8 @@ double JointError(const RobotModel& robot, int j, double q_est, double q_true);
 /// `scored_joints`: 0-based joints in joint_rms_deg_mean. The TCP error is between the true
 /// robot's TCP at the true q and the tracker's model's (`believed`) at the estimate: where the
 /// tool is and where the tracker says it is (the same model for both, without belief.robot).
-RunSummary ScoreRecords(const std::vector<FrameRecord>& records, const RobotModel& truth, const RobotModel& believed,
-                        const std::vector<int>& scored_joints);
+RunSummary ScoreRecords(const std::vector<FrameRecord>& records, const RobotModel& truth,
+                        const RobotModel& believed, const std::vector<int>& scored_joints);
 inline RunSummary ScoreRecords(const std::vector<FrameRecord>& records, const RobotModel& robot,
                                const std::vector<int>& scored_joints) {
   return ScoreRecords(records, robot, robot, scored_joints);

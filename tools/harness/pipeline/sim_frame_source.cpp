@@ -14,8 +14,10 @@
 
 namespace armsight::harness {
 
-SimFrameSource::SimFrameSource(const Scenario& s, std::vector<int> cameras, sim::ReferenceFn reference)
-    : s_(s), served_(std::move(cameras)), reference_(reference ? std::move(reference) : TrajectoryReference(s)) {
+SimFrameSource::SimFrameSource(const Scenario& s, std::vector<int> cameras,
+                               sim::ReferenceFn reference)
+    : s_(s), served_(std::move(cameras)),
+      reference_(reference ? std::move(reference) : TrajectoryReference(s)) {
   if (s.cameras.empty()) throw std::invalid_argument("scenario '" + s.name + "' has no camera");
   if (served_.empty()) {
     for (size_t i = 0; i < s.cameras.size(); ++i) served_.push_back(static_cast<int>(i));
@@ -46,14 +48,18 @@ SimFrameSource::SimFrameSource(const Scenario& s, std::vector<int> cameras, sim:
 
 SimFrameSource::~SimFrameSource() = default;
 
-Eigen::VectorXd SimFrameSource::TruthAt(double t) const { return harness::TruthAt(s_, reference_, state_, t); }
+Eigen::VectorXd SimFrameSource::TruthAt(double t) const {
+  return harness::TruthAt(s_, reference_, state_, t);
+}
 
 long SimFrameSource::FrameCount(const Scenario& s) {
   const double frames = std::floor(s.duration_s * s.cameras.front().rate_hz + 1e-9) + 1;
   if (!(frames <= kMaxFrames)) {  // also NaN; a run keeps a record per frame
     char buf[200];
-    std::snprintf(buf, sizeof buf, "scenario '%s': duration_s = %g s at %g Hz is %.3g frames; at most %.0f", s.name.c_str(),
-                  s.duration_s, s.cameras.front().rate_hz, frames, static_cast<double>(kMaxFrames));
+    std::snprintf(buf, sizeof buf,
+                  "scenario '%s': duration_s = %g s at %g Hz is %.3g frames; at most %.0f",
+                  s.name.c_str(), s.duration_s, s.cameras.front().rate_hz, frames,
+                  static_cast<double>(kMaxFrames));
     throw std::invalid_argument(buf);
   }
   return static_cast<long>(frames);
@@ -69,8 +75,9 @@ std::optional<double> SimFrameSource::PeekTime() const {
 bool SimFrameSource::Advance() {
   if (next_ >= frames_) return false;
   if (fail_after_ >= 0 && next_ >= fail_after_) {
-    throw std::runtime_error(Describe() + ": stopped delivering frames after frame " + std::to_string(next_ - 1) +
-                             " (fail_after " + std::to_string(fail_after_) + ")");
+    throw std::runtime_error(Describe() + ": stopped delivering frames after frame " +
+                             std::to_string(next_ - 1) + " (fail_after " +
+                             std::to_string(fail_after_) + ")");
   }
   state_ = playback_->AdvanceTo(next_ / rate_);
   for (sim::ContactEvent& e : playback_->TakeContacts()) {
@@ -90,8 +97,10 @@ std::optional<tracker::FrameSet> SimFrameSource::Next() {
   if (!Advance()) return std::nullopt;
   // Created on the thread that renders (its renderers' OSMesa contexts live there).
   if (!capture_) {
-    const int threads = capture_threads_ > 0 ? capture_threads_ : CaptureThreads(static_cast<int>(served_.size()));
-    capture_ = std::make_unique<ParallelCapture>(scene_, std::min(threads, static_cast<int>(served_.size())));
+    const int threads =
+        capture_threads_ > 0 ? capture_threads_ : CaptureThreads(static_cast<int>(served_.size()));
+    capture_ = std::make_unique<ParallelCapture>(
+        scene_, std::min(threads, static_cast<int>(served_.size())));
   }
   const long k = next_++;
   tracker::FrameSet set;
@@ -103,8 +112,10 @@ std::optional<tracker::FrameSet> SimFrameSource::Next() {
   for (size_t j = 0; j < served_.size(); ++j) {
     jobs.push_back([this, j, k, t_k, &captured](sim::Renderer& renderer, sim::Scene& scene) {
       const int ci = served_[j];
-      const double t_capture = t_k + beliefs_[ci].capture_delay_s + CaptureJitter(s_.belief, s_.seed, ci, k);
-      captured[j] = sim::CaptureFrame(renderer, scene, pose_, s_.cameras[ci], t_capture, sim::FrameSeed(s_.seed, ci, k), all_);
+      const double t_capture =
+          t_k + beliefs_[ci].capture_delay_s + CaptureJitter(s_.belief, s_.seed, ci, k);
+      captured[j] = sim::CaptureFrame(renderer, scene, pose_, s_.cameras[ci], t_capture,
+                                      sim::FrameSeed(s_.seed, ci, k), all_);
     });
   }
   capture_->Run(jobs);
@@ -117,7 +128,8 @@ std::optional<tracker::FrameSet> SimFrameSource::Next() {
     sim::CapturedFrame& f = captured[j];
     long robot = 0;
     for (size_t i = 0; i < f.depth.size() && i < f.truth.label.size(); ++i) {
-      robot += f.depth[i] > 0 && f.truth.label[i] >= sim::kFirstLinkLabel && f.truth.label[i] < sim::kFirstObstacleLabel;
+      robot += f.depth[i] > 0 && f.truth.label[i] >= sim::kFirstLinkLabel &&
+               f.truth.label[i] < sim::kFirstObstacleLabel;
     }
     robot_pixels_.push_back(robot);
     set.frames.push_back(ToDepthFrame(c, f, beliefs_[ci], set.time));
@@ -125,9 +137,12 @@ std::optional<tracker::FrameSet> SimFrameSource::Next() {
   }
   if (bound) {
     std::vector<sim::BoundView> views;
-    for (size_t i = 0; i < truths.size(); ++i) views.push_back({&truths[i], &s_.cameras[served_[i]].sensor, &captured[i].depth});
-    sim::JointBound b = sim::JointCramerRao(s_.robot, state_.q, Eigen::Isometry3d::Identity(), views);
-    bounds_.push_back({k, b.pixels, std::move(b.sigma), std::move(b.sigma_returned), b.pixels_returned});
+    for (size_t i = 0; i < truths.size(); ++i)
+      views.push_back({&truths[i], &s_.cameras[served_[i]].sensor, &captured[i].depth});
+    sim::JointBound b =
+        sim::JointCramerRao(s_.robot, state_.q, Eigen::Isometry3d::Identity(), views);
+    bounds_.push_back(
+        {k, b.pixels, std::move(b.sigma), std::move(b.sigma_returned), b.pixels_returned});
   }
   return set;
 }

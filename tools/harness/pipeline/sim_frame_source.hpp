@@ -3,13 +3,13 @@
 /// at the frame clock, the scene posed at the ground truth. `armsight run` tracks it; the
 /// simulated OpenNI2 device (tools/openni2_driver) serves it one camera per device.
 ///
-/// Frame clock: the scenario's first camera's rate, as `armsight run` uses (harness/jobs/run_job.cpp),
-/// whichever cameras are served; every served camera captures at each frame instant
-/// t_k = k / rate, k = 0 .. floor(duration * rate).
-/// Frame k of camera i is seeded by sim::FrameSeed(scenario.seed, i, k), i the camera's index in
-/// the scenario, so a device serving one camera gives the very frames `run` tracks.
-/// The scenario's belief (harness/scenario/belief.hpp): camera i captures at t_k + its delay + jitter,
-/// and the frames carry the believed pose and intrinsics and the stamp t_k + stamp error.
+/// Frame clock: the scenario's first camera's rate, as `armsight run` uses
+/// (harness/jobs/run_job.cpp), whichever cameras are served; every served camera captures at each
+/// frame instant t_k = k / rate, k = 0 .. floor(duration * rate). Frame k of camera i is seeded by
+/// sim::FrameSeed(scenario.seed, i, k), i the camera's index in the scenario, so a device serving
+/// one camera gives the very frames `run` tracks. The scenario's belief
+/// (harness/scenario/belief.hpp): camera i captures at t_k + its delay + jitter, and the frames
+/// carry the believed pose and intrinsics and the stamp t_k + stamp error.
 
 #include "harness/pipeline/bound_sample.hpp"
 #include "harness/pipeline/parallel_capture.hpp"
@@ -30,7 +30,8 @@ class SimFrameSource : public sources::FrameSource {
   /// source. Throws std::invalid_argument for an index out of range. `reference`: what the
   /// world's motors follow (empty: the trajectory, TrajectoryReference); a closed loop streams
   /// it while the source runs (harness/pipeline/sim_robot.hpp).
-  explicit SimFrameSource(const Scenario& scenario, std::vector<int> cameras = {}, sim::ReferenceFn reference = {});
+  explicit SimFrameSource(const Scenario& scenario, std::vector<int> cameras = {},
+                          sim::ReferenceFn reference = {});
   ~SimFrameSource() override;
   SimFrameSource(const SimFrameSource&) = delete;  // the poser holds the address of state_
   SimFrameSource& operator=(const SimFrameSource&) = delete;
@@ -67,8 +68,8 @@ class SimFrameSource : public sources::FrameSource {
   /// Captures the served cameras of a frame set on this many threads (the calling one included;
   /// 0, the default: CaptureThreads). Set before the first Next(); the frames do not change.
   void SetCaptureThreads(int threads) { capture_threads_ = threads; }
-  /// Computes the joints' Cramér–Rao bound (sim/sensors/cramer_rao.hpp) from the served cameras' truth
-  /// views on every `stride`-th frame set Next() makes (frame 0 included); 0 = never.
+  /// Computes the joints' Cramér–Rao bound (sim/sensors/cramer_rao.hpp) from the served cameras'
+  /// truth views on every `stride`-th frame set Next() makes (frame 0 included); 0 = never.
   void SampleBoundEvery(long stride) { bound_stride_ = stride; }
   /// The bound per sampled frame set, in frame order.
   const std::vector<BoundSample>& bounds() const { return bounds_; }

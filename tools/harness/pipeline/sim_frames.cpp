@@ -9,25 +9,34 @@ namespace armsight::harness {
 sim::ReferenceFn TrajectoryReference(const Scenario& s) {
   const Eigen::VectorXd& offset = s.belief.robot.encoder_offset;
   if (!s.belief.robot.HasEncoderOffset()) {
-    return [traj = s.trajectory](double t) { return sim::JointTarget{traj->Position(t), traj->Velocity(t)}; };
+    return [traj = s.trajectory](double t) {
+      return sim::JointTarget{traj->Position(t), traj->Velocity(t)};
+    };
   }
   const Eigen::VectorXd lower = s.robot.LowerLimits(), upper = s.robot.UpperLimits();
   return [traj = s.trajectory, offset, lower, upper](double t) {
     // The robot's own limits stop a motor that the offset would carry past them.
-    return sim::JointTarget{(traj->Position(t) - offset).cwiseMax(lower).cwiseMin(upper), traj->Velocity(t)};
+    return sim::JointTarget{(traj->Position(t) - offset).cwiseMax(lower).cwiseMin(upper),
+                            traj->Velocity(t)};
   };
 }
 
-sim::ScenePoser TruthPoser(const Scenario& s, sim::ReferenceFn reference, const sim::JointState& state) {
+sim::ScenePoser TruthPoser(const Scenario& s, sim::ReferenceFn reference,
+                           const sim::JointState& state) {
   return [&s, reference = std::move(reference), &state](sim::Scene& scene, double t) {
-    sim::PoseScene(scene, s.robot, ForwardKinematics(s.robot, TruthAt(s, reference, state, t)), s.environment, t);
+    sim::PoseScene(scene, s.robot, ForwardKinematics(s.robot, TruthAt(s, reference, state, t)),
+                   s.environment, t);
   };
 }
 
-sim::ScenePoser TruthPoser(const Scenario& s, const sim::JointState& state) { return TruthPoser(s, TrajectoryReference(s), state); }
+sim::ScenePoser TruthPoser(const Scenario& s, const sim::JointState& state) {
+  return TruthPoser(s, TrajectoryReference(s), state);
+}
 
-Eigen::VectorXd TruthAt(const Scenario& s, const sim::ReferenceFn& reference, const sim::JointState& state, double t) {
-  return WithSag(s, s.physics.kinematic ? reference(t).q : Eigen::VectorXd(state.q + state.qd * (t - state.time)));
+Eigen::VectorXd TruthAt(const Scenario& s, const sim::ReferenceFn& reference,
+                        const sim::JointState& state, double t) {
+  return WithSag(s, s.physics.kinematic ? reference(t).q
+                                        : Eigen::VectorXd(state.q + state.qd * (t - state.time)));
 }
 
 Eigen::VectorXd TruthAt(const Scenario& s, const sim::JointState& state, double t) {
@@ -58,8 +67,8 @@ tracker::DepthFrame ToDepthFrame(const sim::CameraConfig& c, const sim::Captured
   return d;
 }
 
-tracker::DepthFrame ToDepthFrame(const sim::CameraConfig& c, const sim::CapturedFrame& f, const CameraBelief& belief,
-                                 double time) {
+tracker::DepthFrame ToDepthFrame(const sim::CameraConfig& c, const sim::CapturedFrame& f,
+                                 const CameraBelief& belief, double time) {
   tracker::DepthFrame d = ToDepthFrame(c, f);
   d.time = time;
   d.intrinsics = belief.intrinsics;

@@ -17,12 +17,16 @@ sim::ReferenceFn TrajectoryReference(const Scenario& scenario);
 /// Poses the scene at sim time t with the robot at the truth: the motors' reference itself in
 /// kinematic mode; in dynamic mode `state` (the world's last joint state, which the caller keeps
 /// current) extrapolated with its joint velocity (sub-exposure instants around a frame).
-sim::ScenePoser TruthPoser(const Scenario& scenario, sim::ReferenceFn reference, const sim::JointState& state);
-sim::ScenePoser TruthPoser(const Scenario& scenario, const sim::JointState& state);  ///< TrajectoryReference
+sim::ScenePoser TruthPoser(const Scenario& scenario, sim::ReferenceFn reference,
+                           const sim::JointState& state);
+sim::ScenePoser TruthPoser(const Scenario& scenario,
+                           const sim::JointState& state);  ///< TrajectoryReference
 /// The true joint positions at sim time t, as TruthPoser poses them (the links' angles: with
 /// compliant joints, belief.robot.joint_stiffness_nm_per_rad, sagged past the motors').
-Eigen::VectorXd TruthAt(const Scenario& scenario, const sim::ReferenceFn& reference, const sim::JointState& state, double t);
-Eigen::VectorXd TruthAt(const Scenario& scenario, const sim::JointState& state, double t);  ///< TrajectoryReference
+Eigen::VectorXd TruthAt(const Scenario& scenario, const sim::ReferenceFn& reference,
+                        const sim::JointState& state, double t);
+Eigen::VectorXd TruthAt(const Scenario& scenario, const sim::JointState& state,
+                        double t);  ///< TrajectoryReference
 
 /// The links' angles for the motors' angles `q_motor`: q_motor + the gravity sag
 /// (robots/gravity.hpp) with compliant joints, else q_motor.
@@ -35,7 +39,7 @@ Eigen::VectorXd WithoutSag(const Scenario& scenario, const Eigen::VectorXd& q_li
 tracker::DepthFrame ToDepthFrame(const sim::CameraConfig& c, const sim::CapturedFrame& f);
 /// The same, with what the tracker is told (`belief`: the camera's believed pose and
 /// intrinsics) and the stamp `time` in place of the capture time.
-tracker::DepthFrame ToDepthFrame(const sim::CameraConfig& c, const sim::CapturedFrame& f, const CameraBelief& belief,
-                                 double time);
+tracker::DepthFrame ToDepthFrame(const sim::CameraConfig& c, const sim::CapturedFrame& f,
+                                 const CameraBelief& belief, double time);
 
 }  // namespace armsight::harness

@@ -7,7 +7,8 @@
 
 namespace armsight::harness {
 
-SimRobot::SimRobot(const RobotModel& robot, Eigen::VectorXd encoder_offset, const Eigen::VectorXd& start_encoder)
+SimRobot::SimRobot(const RobotModel& robot, Eigen::VectorXd encoder_offset,
+                   const Eigen::VectorXd& start_encoder)
     : lower_(robot.LowerLimits()), upper_(robot.UpperLimits()), offset_(std::move(encoder_offset)) {
   if (offset_.size() == 0) offset_ = Eigen::VectorXd::Zero(robot.dof());
   reference_.time = 0;
@@ -36,8 +37,9 @@ control::JointFeedback SimRobot::Read() {
 void SimRobot::Send(const control::JointReference& r) {
   const Eigen::Index n = offset_.size();
   if (r.q.size() != n || r.qd.size() != n) {
-    throw std::invalid_argument("SimRobot::Send: expected " + std::to_string(n) + " joints, got q " + std::to_string(r.q.size()) +
-                                ", qd " + std::to_string(r.qd.size()));
+    throw std::invalid_argument("SimRobot::Send: expected " + std::to_string(n) +
+                                " joints, got q " + std::to_string(r.q.size()) + ", qd " +
+                                std::to_string(r.qd.size()));
   }
   if (!r.q.allFinite() || !r.qd.allFinite() || !std::isfinite(r.time)) {
     throw std::invalid_argument("SimRobot::Send: a non-finite reference");

@@ -20,15 +20,18 @@ class SimRobot : public control::RobotInterface {
 
   /// `robot`: the true robot (its limits); `encoder_offset`: rad per joint (empty: none); the
   /// first reference: at rest at `start_encoder` (encoder terms) at time 0.
-  SimRobot(const RobotModel& robot, Eigen::VectorXd encoder_offset, const Eigen::VectorXd& start_encoder);
+  SimRobot(const RobotModel& robot, Eigen::VectorXd encoder_offset,
+           const Eigen::VectorXd& start_encoder);
 
-  /// What the world's motors follow (sim::WorldPlayback): the last reference at t, minus the offset.
+  /// What the world's motors follow (sim::WorldPlayback): the last reference at t, minus the
+  /// offset.
   sim::JointTarget MotorReference(double t) const;
   /// The reference for the world (holds `this`, which must outlive it).
   sim::ReferenceFn Reference() const {
     return [this](double t) { return MotorReference(t); };
   }
-  /// Where Read() takes the world's joints from (the source's truth(): the state at the last frame).
+  /// Where Read() takes the world's joints from (the source's truth(): the state at the last
+  /// frame).
   void Observe(const sim::JointState* state) { state_ = state; }
 
   control::JointFeedback Read() override;

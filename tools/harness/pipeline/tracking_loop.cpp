@@ -9,8 +9,8 @@ namespace armsight::harness {
 
 // Long (over ~80 lines) on purpose: the timing modes' loop (docs/architecture.md "Timing modes"):
 // its clock, drop and publish rules read best in one place.
-LoopResult RunTrackingLoop(sources::FrameSource& source, tracker::Tracker& tracker, const Eigen::VectorXd& q0,
-                           const LoopOptions& o) {
+LoopResult RunTrackingLoop(sources::FrameSource& source, tracker::Tracker& tracker,
+                           const Eigen::VectorXd& q0, const LoopOptions& o) {
   LoopResult out;
   // The estimate in force and the time of the frame set it was made from.
   tracker::TrackResult in_force;
@@ -29,7 +29,9 @@ LoopResult RunTrackingLoop(sources::FrameSource& source, tracker::Tracker& track
   // The estimate in force as used at `t` (+ use_delay_s in lockstep): predicted, and as it was.
   auto fill = [&](FrameRecord& row, double t_use) {
     const double age = t_use - in_force_time;
-    const tracker::PredictedEstimate p = o.predict ? tracker::PredictEstimate(in_force, age, o.lower, o.upper) : tracker::PredictedEstimate{in_force.q, in_force.q_std};
+    const tracker::PredictedEstimate p =
+        o.predict ? tracker::PredictEstimate(in_force, age, o.lower, o.upper)
+                  : tracker::PredictedEstimate{in_force.q, in_force.q_std};
     row.q_est = p.q;
     row.q_std = p.q_std;
     row.q_stale = in_force.q;
@@ -93,9 +95,7 @@ LoopResult RunTrackingLoop(sources::FrameSource& source, tracker::Tracker& track
       out.records.push_back(row);
       if (o.on_record) o.on_record(out.records.back(), &*set, &r);
     }
-  } catch (const std::exception& e) {
-    out.error = e.what();
-  }
+  } catch (const std::exception& e) { out.error = e.what(); }
   return out;
 }
 

@@ -41,7 +41,9 @@ struct LoopOptions {
   std::function<std::optional<tracker::Prior>(const std::optional<Eigen::VectorXd>& q_true)> prior;
   /// Called with every record as soon as it is complete; `set` and `result` when the tracker
   /// ran on it (nullptr when dropped). Writers that stream rows hook in here.
-  std::function<void(const FrameRecord&, const tracker::FrameSet* set, const tracker::TrackResult* result)> on_record;
+  std::function<void(const FrameRecord&, const tracker::FrameSet* set,
+                     const tracker::TrackResult* result)>
+      on_record;
   /// Polled before every set: true stops the loop (Ctrl-C).
   std::function<bool()> stop;
 };
@@ -55,7 +57,7 @@ struct LoopResult {
 };
 
 /// Runs `tracker` (already Reset to the start pose `q0`) over `source` to its end.
-LoopResult RunTrackingLoop(sources::FrameSource& source, tracker::Tracker& tracker, const Eigen::VectorXd& q0,
-                           const LoopOptions& options);
+LoopResult RunTrackingLoop(sources::FrameSource& source, tracker::Tracker& tracker,
+                           const Eigen::VectorXd& q0, const LoopOptions& options);
 
 }  // namespace armsight::harness

@@ -32,14 +32,17 @@ TruthCsv TruthCsv::Load(const std::string& path, int dof, const std::string& cam
   }
   const int joints = static_cast<int>(header.size()) - 3;
   if (joints != dof) {
-    throw std::runtime_error(path + ":1: the ground truth has " + std::to_string(joints) + " joint(s), the robot " + std::to_string(dof));
+    throw std::runtime_error(path + ":1: the ground truth has " + std::to_string(joints) +
+                             " joint(s), the robot " + std::to_string(dof));
   }
   std::string which = camera;
   for (int n = 2; std::getline(f, line); ++n) {
     if (line.empty()) continue;
     const std::vector<std::string> cells = SplitCsv(line);
     if (cells.size() != header.size()) {
-      throw std::runtime_error(path + ":" + std::to_string(n) + ": expected " + std::to_string(header.size()) + " values, got " + std::to_string(cells.size()));
+      throw std::runtime_error(path + ":" + std::to_string(n) + ": expected " +
+                               std::to_string(header.size()) + " values, got " +
+                               std::to_string(cells.size()));
     }
     if (which.empty()) which = cells[1];
     if (cells[1] != which) continue;

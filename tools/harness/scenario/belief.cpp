@@ -10,7 +10,8 @@ namespace armsight::harness {
 
 namespace {
 
-constexpr std::uint64_t kBeliefSalt = 0xBE11EF5EEDull;  // the belief's draws differ from the noise's
+constexpr std::uint64_t kBeliefSalt =
+    0xBE11EF5EEDull;  // the belief's draws differ from the noise's
 
 struct Extrinsics {
   double error_m = 0, error_rad = 0;
@@ -28,16 +29,19 @@ const std::vector<config::Field<Extrinsics>>& ExtrinsicsFields() {
   static const std::vector<config::Field<Extrinsics>> f = {
       config::Number("error_mm", &Extrinsics::error_m, config::Range::AtLeast(0), 1e-3),
       config::Angle("error_deg", &Extrinsics::error_rad, config::Range::Closed(0, 180)),
-      config::Choice("calibrate", &Extrinsics::calibrate,
-                     std::vector<std::pair<std::string, int>>{{"none", 0}, {"plane", 1}, {"robot", 2}}),
+      config::Choice(
+          "calibrate", &Extrinsics::calibrate,
+          std::vector<std::pair<std::string, int>>{{"none", 0}, {"plane", 1}, {"robot", 2}}),
       config::Integer("poses", &Extrinsics::poses, config::Range::Closed(1, 20)),
   };
   return f;
 }
 const std::vector<config::Field<Intrinsics>>& IntrinsicsFields() {
   static const std::vector<config::Field<Intrinsics>> f = {
-      config::Number("focal_error_pct", &Intrinsics::focal_error, config::Range::Closed(0, 50), 1e-2),
-      config::Number("principal_point_error_px", &Intrinsics::pp_error_px, config::Range::AtLeast(0)),
+      config::Number("focal_error_pct", &Intrinsics::focal_error, config::Range::Closed(0, 50),
+                     1e-2),
+      config::Number("principal_point_error_px", &Intrinsics::pp_error_px,
+                     config::Range::AtLeast(0)),
       config::Number("k1_error", &Intrinsics::k1_error, config::Range::AtLeast(0)),
   };
   return f;
@@ -75,31 +79,32 @@ double Gaussian(std::uint64_t seed, double std) {
 Eigen::Vector3d RandomDirection(std::mt19937_64& rng) {
   std::normal_distribution<double> n(0.0, 1.0);
   Eigen::Vector3d v;
-  do {
-    v = Eigen::Vector3d(n(rng), n(rng), n(rng));
-  } while (v.norm() < 1e-9);
+  do { v = Eigen::Vector3d(n(rng), n(rng), n(rng)); } while (v.norm() < 1e-9);
   return v.normalized();
 }
 
 bool Belief::IsTruth() const {
-  if (extrinsic_error_m != 0 || extrinsic_error_rad != 0 || focal_error != 0 || principal_point_error_px != 0 ||
-      k1_error != 0 || !calibrate.empty() || stagger_s != 0 || jitter_s != 0 || latency_s != 0 || stamp_jitter_s != 0 || !robot.IsTruth()) {
+  if (extrinsic_error_m != 0 || extrinsic_error_rad != 0 || focal_error != 0 ||
+      principal_point_error_px != 0 || k1_error != 0 || !calibrate.empty() || stagger_s != 0 ||
+      jitter_s != 0 || latency_s != 0 || stamp_jitter_s != 0 || !robot.IsTruth()) {
     return false;
   }
   for (const auto& [name, o] : cameras) {
-    if (!o.xyz_m.isZero(0) || !o.rpy_rad.isZero(0) || o.fx_scale != 1 || o.fy_scale != 1 || o.cx_px != 0 ||
-        o.cy_px != 0 || o.k1 != 0 || o.time_offset_s != 0) {
+    if (!o.xyz_m.isZero(0) || !o.rpy_rad.isZero(0) || o.fx_scale != 1 || o.fy_scale != 1 ||
+        o.cx_px != 0 || o.cy_px != 0 || o.k1 != 0 || o.time_offset_s != 0) {
       return false;
     }
   }
   return true;
 }
 
-Belief BeliefFromYaml(const YAML::Node& node, const config::YamlReader& r, const std::vector<sim::CameraConfig>& cameras,
-                      const std::string& dir, const RobotModel& robot) {
+Belief BeliefFromYaml(const YAML::Node& node, const config::YamlReader& r,
+                      const std::vector<sim::CameraConfig>& cameras, const std::string& dir,
+                      const RobotModel& robot) {
   Belief b;
   if (!node || node.IsNull()) return b;
-  if (!node.IsMap()) r.Fail(node, "belief", "expected a map with extrinsics, intrinsics, time, cameras or robot");
+  if (!node.IsMap())
+    r.Fail(node, "belief", "expected a map with extrinsics, intrinsics, time, cameras or robot");
   r.CheckKeys(node, "belief", {"extrinsics", "intrinsics", "time", "cameras", "robot"});
   b.robot = RobotBeliefFromYaml(node["robot"], r, dir, robot);
   if (const YAML::Node e = node["extrinsics"]) {
@@ -134,12 +139,16 @@ Belief BeliefFromYaml(const YAML::Node& node, const config::YamlReader& r, const
       const std::string name = kv.first.as<std::string>();
       const std::string path = "belief.cameras." + name;
       const YAML::Node c = kv.second;
-      if (!c.IsMap()) r.Fail(c, path, "expected a map of xyz_mm, rpy_deg, fx_scale, fy_scale, cx_px, cy_px, k1, time_offset_s");
+      if (!c.IsMap())
+        r.Fail(c, path,
+               "expected a map of xyz_mm, rpy_deg, fx_scale, fy_scale, cx_px, cy_px, k1, "
+               "time_offset_s");
       CameraOffset o;
       config::ReadFields(c, r, path, OffsetFields(), o, {"xyz_mm", "rpy_deg"});
       for (const char* k : {"xyz_mm", "rpy_deg"}) {
         if (c[k] && !b.calibrate.empty()) {
-          r.Fail(c[k], path + "." + k, "not with belief.extrinsics.calibrate: the calibration decides the believed pose");
+          r.Fail(c[k], path + "." + k,
+                 "not with belief.extrinsics.calibrate: the calibration decides the believed pose");
         }
       }
       if (c["xyz_mm"]) o.xyz_m = r.Vector3(c, "xyz_mm", path) * 1e-3;
@@ -150,7 +159,9 @@ Belief BeliefFromYaml(const YAML::Node& node, const config::YamlReader& r, const
   return b;
 }
 
-std::vector<CameraBelief> ResolveBelief(const Belief& b, const std::vector<sim::CameraConfig>& cameras, std::uint64_t seed) {
+std::vector<CameraBelief> ResolveBelief(const Belief& b,
+                                        const std::vector<sim::CameraConfig>& cameras,
+                                        std::uint64_t seed) {
   std::vector<CameraBelief> out;
   for (size_t i = 0; i < cameras.size(); ++i) {
     const sim::CameraConfig& c = cameras[i];

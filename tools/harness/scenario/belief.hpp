@@ -38,25 +38,25 @@ struct CameraOffset {
   Eigen::Vector3d rpy_rad = Eigen::Vector3d::Zero();  ///< YAML rpy_deg
   double fx_scale = 1, fy_scale = 1;
   double cx_px = 0, cy_px = 0;
-  double k1 = 0;              ///< added to the radial distortion k1
-  double time_offset_s = 0;   ///< this camera captures this much after the frame instant
+  double k1 = 0;             ///< added to the radial distortion k1
+  double time_offset_s = 0;  ///< this camera captures this much after the frame instant
 };
 
 /// A scenario's `belief:` section.
 struct Belief {
-  double extrinsic_error_m = 0;     ///< YAML extrinsics.error_mm: |translation error| per camera
-  double extrinsic_error_rad = 0;   ///< YAML extrinsics.error_deg: rotation angle per camera
+  double extrinsic_error_m = 0;    ///< YAML extrinsics.error_mm: |translation error| per camera
+  double extrinsic_error_rad = 0;  ///< YAML extrinsics.error_deg: rotation angle per camera
   /// YAML extrinsics.calibrate: "" (none), "plane" or "robot": the believed poses are what
   /// `armsight calibrate`'s method finds on the scenario's own frames, starting from the
   /// truth off by error_mm / error_deg (harness/pipeline/belief_calibration.hpp).
   std::string calibrate;
-  int calibration_poses = 3;        ///< YAML extrinsics.poses: robot configurations it sees
-  double focal_error = 0;           ///< YAML intrinsics.focal_error_pct / 100: fx, fy x (1 +- this)
+  int calibration_poses = 3;  ///< YAML extrinsics.poses: robot configurations it sees
+  double focal_error = 0;     ///< YAML intrinsics.focal_error_pct / 100: fx, fy x (1 +- this)
   double principal_point_error_px = 0;  ///< |(cx, cy) error| per camera
-  double k1_error = 0;              ///< YAML intrinsics.k1_error: k1 +- this
-  double stagger_s = 0;     ///< camera i captures i x this after the frame instant
-  double jitter_s = 0;      ///< std of each capture's extra delay (seeded per frame)
-  double latency_s = 0;     ///< from capture to the tracker's estimate being usable
+  double k1_error = 0;                  ///< YAML intrinsics.k1_error: k1 +- this
+  double stagger_s = 0;                 ///< camera i captures i x this after the frame instant
+  double jitter_s = 0;                  ///< std of each capture's extra delay (seeded per frame)
+  double latency_s = 0;                 ///< from capture to the tracker's estimate being usable
   double stamp_jitter_s = 0;  ///< std of the error of the frame-set stamp the tracker is told
   std::map<std::string, CameraOffset> cameras;
   RobotBelief robot;  ///< belief.robot (harness/scenario/robot_belief.hpp)
@@ -69,7 +69,8 @@ struct Belief {
 /// belief.cameras; `dir` (the scenario's folder) and `robot` are for belief.robot. Errors name
 /// the key, file and line.
 Belief BeliefFromYaml(const YAML::Node& node, const config::YamlReader& reader,
-                      const std::vector<sim::CameraConfig>& cameras, const std::string& dir, const RobotModel& robot);
+                      const std::vector<sim::CameraConfig>& cameras, const std::string& dir,
+                      const RobotModel& robot);
 
 /// One camera's resolved belief: the pose and intrinsics the tracker is told, and its capture
 /// delay after each frame instant (without the per-frame jitter).
@@ -86,7 +87,8 @@ struct CameraBelief {
 /// The belief of each camera of `cameras` (same order), drawn from `seed`: the seeded error of
 /// camera i has exactly the configured sizes, in a direction and axis drawn from
 /// (seed, i); the explicit offsets of belief.cameras are applied after it.
-std::vector<CameraBelief> ResolveBelief(const Belief& belief, const std::vector<sim::CameraConfig>& cameras,
+std::vector<CameraBelief> ResolveBelief(const Belief& belief,
+                                        const std::vector<sim::CameraConfig>& cameras,
                                         std::uint64_t seed);
 
 /// A unit vector in a direction drawn from `rng` (isotropic: a normalised Gaussian 3-vector);
@@ -100,7 +102,8 @@ double StampError(const Belief& belief, std::uint64_t seed, long frame_index);
 
 /// summary.json's "belief": per camera the believed pose's error (mm, deg), the focal length's
 /// error (%), the principal point's (px) and the capture delay (ms); the time errors (ms).
-nlohmann::ordered_json BeliefSummary(const Belief& belief, const std::vector<sim::CameraConfig>& cameras,
+nlohmann::ordered_json BeliefSummary(const Belief& belief,
+                                     const std::vector<sim::CameraConfig>& cameras,
                                      const std::vector<CameraBelief>& resolved);
 
 }  // namespace armsight::harness

@@ -14,7 +14,9 @@ namespace armsight::harness {
 
 /// `servo:` (absent: nullopt, the trajectory is played open loop as always). `robot` is the
 /// tracker's model (joint count, TCP link names).
-std::optional<control::ServoConfig> ServoFromYaml(const YAML::Node& node, const config::YamlReader& reader, const RobotModel& robot);
+std::optional<control::ServoConfig> ServoFromYaml(const YAML::Node& node,
+                                                  const config::YamlReader& reader,
+                                                  const RobotModel& robot);
 
 /// `safety:` (absent: disabled).
 control::SafetyConfig SafetyFromYaml(const YAML::Node& node, const config::YamlReader& reader);

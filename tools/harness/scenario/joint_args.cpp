@@ -33,14 +33,13 @@ Eigen::VectorXd ParseJointValues(const std::string& text, const RobotModel& mode
     double v = NAN;
     try {
       v = std::stod(items[i], &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
+    } catch (const std::exception&) { used = 0; }
     if (used == 0 || used != items[i].size() || !std::isfinite(v)) {
       throw std::invalid_argument(flag + ": value " + std::to_string(i + 1) + " ('" + items[i] +
                                   "') is not a number");
     }
-    if (std::abs(v) > 1e6) {  // degrees or mm: anything larger is a typo (and overflows when converted)
+    if (std::abs(v) >
+        1e6) {  // degrees or mm: anything larger is a typo (and overflows when converted)
       throw std::invalid_argument(flag + ": value " + std::to_string(i + 1) + " ('" + items[i] +
                                   "') is out of range (at most 1000000 in magnitude)");
     }

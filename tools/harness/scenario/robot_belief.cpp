@@ -30,8 +30,10 @@ struct Sizes {
 const std::vector<config::Field<Sizes>>& SizeFields() {
   static const std::vector<config::Field<Sizes>> f = {
       config::Number("link_error_mm", &Sizes::link_error_m, config::Range::Closed(0, 1000), 1e-3),
-      config::Angle("joint_zero_error_deg", &Sizes::joint_zero_error_rad, config::Range::Closed(0, 180)),
-      config::Number("joint_stiffness_nm_per_rad", &Sizes::joint_stiffness, config::Range::AtLeast(0)),
+      config::Angle("joint_zero_error_deg", &Sizes::joint_zero_error_rad,
+                    config::Range::Closed(0, 180)),
+      config::Number("joint_stiffness_nm_per_rad", &Sizes::joint_stiffness,
+                     config::Range::AtLeast(0)),
   };
   return f;
 }
@@ -44,14 +46,17 @@ std::string Names(const RobotModel& robot) {
 
 }  // namespace
 
-RobotBelief RobotBeliefFromYaml(const YAML::Node& node, const config::YamlReader& r, const std::string& dir,
-                                const RobotModel& truth) {
+RobotBelief RobotBeliefFromYaml(const YAML::Node& node, const config::YamlReader& r,
+                                const std::string& dir, const RobotModel& truth) {
   RobotBelief b;
   if (!node || node.IsNull()) return b;
   const std::string key = "belief.robot";
-  if (!node.IsMap()) r.Fail(node, key, "expected a map with model, link_error_mm, joint_zero_error_deg or unmodelled");
+  if (!node.IsMap())
+    r.Fail(node, key,
+           "expected a map with model, link_error_mm, joint_zero_error_deg or unmodelled");
   Sizes sizes;
-  config::ReadFields(node, r, key, SizeFields(), sizes, {"model", "unmodelled", "encoder_offset_deg"});
+  config::ReadFields(node, r, key, SizeFields(), sizes,
+                     {"model", "unmodelled", "encoder_offset_deg"});
   b.link_error_m = sizes.link_error_m;
   b.joint_zero_error_rad = sizes.joint_zero_error_rad;
   b.joint_stiffness = sizes.joint_stiffness;
@@ -59,50 +64,64 @@ RobotBelief RobotBeliefFromYaml(const YAML::Node& node, const config::YamlReader
     b.encoder_offset = r.VectorAt(e, key + ".encoder_offset_deg", truth.dof(), M_PI / 180);
     for (Eigen::Index j = 0; j < b.encoder_offset.size(); ++j) {
       if (std::abs(b.encoder_offset[j]) > M_PI / 2) {
-        r.Fail(e, key + ".encoder_offset_deg", "expected offsets within +-90 deg, got " + std::to_string(b.encoder_offset[j] * 180 / M_PI) +
-                                                   " for joint " + std::to_string(j + 1));
+        r.Fail(e, key + ".encoder_offset_deg",
+               "expected offsets within +-90 deg, got " +
+                   std::to_string(b.encoder_offset[j] * 180 / M_PI) + " for joint " +
+                   std::to_string(j + 1));
       }
     }
   }
   if (node["model"]) {
     const std::string text = r.Text(node, "model", key);
-    b.model_path = std::filesystem::path(text).is_absolute() ? text : (std::filesystem::path(dir) / text).string();
+    b.model_path = std::filesystem::path(text).is_absolute()
+                       ? text
+                       : (std::filesystem::path(dir) / text).string();
   }
   if (const YAML::Node list = node["unmodelled"]) {
     if (!list.IsSequence()) r.Fail(list, key + ".unmodelled", "expected a list of objects");
     for (size_t i = 0; i < list.size(); ++i) {
       const YAML::Node o = list[i];
       const std::string path = key + ".unmodelled[" + std::to_string(i) + "]";
-      if (!o.IsMap()) r.Fail(o, path, "expected a map with name, link, shape, its sizes, xyz and rpy_deg");
-      r.CheckKeys(o, path, {"name", "link", "shape", "size", "radius", "length", "xyz", "rpy_deg", "mass_kg"});
+      if (!o.IsMap())
+        r.Fail(o, path, "expected a map with name, link, shape, its sizes, xyz and rpy_deg");
+      r.CheckKeys(
+          o, path,
+          {"name", "link", "shape", "size", "radius", "length", "xyz", "rpy_deg", "mass_kg"});
       Attachment a;
       a.name = r.Text(o, "name", path, "unmodelled_" + std::to_string(i));
       a.link = r.Text(o, "link", path);
       if (truth.FindLink(a.link) < 0) {
         std::string links;
         for (const Link& l : truth.links) links += (links.empty() ? "" : ", ") + l.name;
-        r.Fail(o["link"], path + ".link", "no link '" + a.link + "' in the robot (links: " + links + ")");
+        r.Fail(o["link"], path + ".link",
+               "no link '" + a.link + "' in the robot (links: " + links + ")");
       }
       a.shape = sim::ShapeFromYaml(o, r, path);
-      config::ValidateAt(r, o, path, [&] { a.shape.ValidateOrThrow(path); }, path + ".");
+      config::ValidateAt(
+          r, o, path, [&] { a.shape.ValidateOrThrow(path); }, path + ".");
       const Eigen::Vector3d xyz = o["xyz"] ? r.Vector3(o, "xyz", path) : Eigen::Vector3d::Zero();
-      const Eigen::Vector3d rpy = o["rpy_deg"] ? r.Vector3(o, "rpy_deg", path) : Eigen::Vector3d::Zero();
+      const Eigen::Vector3d rpy =
+          o["rpy_deg"] ? r.Vector3(o, "rpy_deg", path) : Eigen::Vector3d::Zero();
       a.T_link_object = Eigen::Translation3d(xyz) * sim::FromRpyDeg(rpy);
-      if (o["mass_kg"]) a.mass_kg = r.NumberAt(o["mass_kg"], path + ".mass_kg", config::Range::Closed(0, 1000));
+      if (o["mass_kg"])
+        a.mass_kg = r.NumberAt(o["mass_kg"], path + ".mass_kg", config::Range::Closed(0, 1000));
       b.unmodelled.push_back(a);
     }
   }
   return b;
 }
 
-RobotModel BelievedRobot(const RobotBelief& b, const RobotModel& truth, RobotModel model, std::uint64_t seed) {
+RobotModel BelievedRobot(const RobotBelief& b, const RobotModel& truth, RobotModel model,
+                         std::uint64_t seed) {
   if (model.dof() != truth.dof() || Names(model) != Names(truth)) {
-    throw std::invalid_argument("the tracker's model moves joints [" + Names(model) + "], the scenario's robot [" +
-                                Names(truth) + "]: they must be the same, in the same order");
+    throw std::invalid_argument("the tracker's model moves joints [" + Names(model) +
+                                "], the scenario's robot [" + Names(truth) +
+                                "]: they must be the same, in the same order");
   }
   const std::string tcp = truth.links[TcpLink(truth)].name;
   if (model.FindLink(tcp) < 0) {
-    throw std::invalid_argument("the tracker's model has no link '" + tcp + "' (the scenario's robot's TCP)");
+    throw std::invalid_argument("the tracker's model has no link '" + tcp +
+                                "' (the scenario's robot's TCP)");
   }
   for (int i = 0; i < model.dof(); ++i) {
     Joint& j = model.joints[model.q_joints[i]];
@@ -113,8 +132,9 @@ RobotModel BelievedRobot(const RobotBelief& b, const RobotModel& truth, RobotMod
     j.T_parent_joint.translation() += b.link_error_m * dir;
     if (j.type == JointType::kRevolute || j.type == JointType::kContinuous) {
       // The believed joint frame at q is the true one at q + sign * error: a zero offset.
-      j.T_parent_joint.linear() = j.T_parent_joint.linear() *
-                                  Eigen::AngleAxisd(sign * b.joint_zero_error_rad, j.axis).toRotationMatrix();
+      j.T_parent_joint.linear() =
+          j.T_parent_joint.linear() *
+          Eigen::AngleAxisd(sign * b.joint_zero_error_rad, j.axis).toRotationMatrix();
     }
   }
   return model;
@@ -128,7 +148,8 @@ void AttachUnmodelled(const std::vector<Attachment>& unmodelled, RobotModel& tru
     for (Mesh* target : {&link.visual, &link.collision}) {
       const int offset = static_cast<int>(target->vertices.size());
       target->vertices.insert(target->vertices.end(), m.vertices.begin(), m.vertices.end());
-      for (const auto& t : m.triangles) target->triangles.emplace_back(t[0] + offset, t[1] + offset, t[2] + offset);
+      for (const auto& t : m.triangles)
+        target->triangles.emplace_back(t[0] + offset, t[1] + offset, t[2] + offset);
     }
     if (a.mass_kg > 0) {
       // A point mass at the object's origin joins the link: new centre of mass, and both inertias
@@ -138,7 +159,8 @@ void AttachUnmodelled(const std::vector<Attachment>& unmodelled, RobotModel& tru
       const Eigen::Vector3d p = a.T_link_object.translation();
       const Eigen::Vector3d com = (in.mass * in.com + a.mass_kg * p) / m;
       const auto shift = [](double mass, const Eigen::Vector3d& d) {
-        return Eigen::Matrix3d(mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose()));
+        return Eigen::Matrix3d(mass *
+                               (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose()));
       };
       in.inertia = in.inertia + shift(in.mass, in.com - com) + shift(a.mass_kg, p - com);
       in.mass = m;
@@ -147,7 +169,8 @@ void AttachUnmodelled(const std::vector<Attachment>& unmodelled, RobotModel& tru
   }
 }
 
-nlohmann::ordered_json RobotBeliefSummary(const RobotBelief& b, const RobotModel& truth, const RobotModel& believed) {
+nlohmann::ordered_json RobotBeliefSummary(const RobotBelief& b, const RobotModel& truth,
+                                          const RobotModel& believed) {
   nlohmann::ordered_json j;
   j["model"] = b.model_path.empty() ? truth.source : believed.source;
   j["link_error_mm"] = b.link_error_m * 1e3;
@@ -155,12 +178,14 @@ nlohmann::ordered_json RobotBeliefSummary(const RobotBelief& b, const RobotModel
   if (b.joint_stiffness > 0) j["joint_stiffness_nm_per_rad"] = b.joint_stiffness;
   nlohmann::ordered_json unmodelled = nlohmann::ordered_json::array();
   for (const Attachment& a : b.unmodelled) {
-    unmodelled.push_back(a.name + " on " + a.link + (a.mass_kg > 0 ? " (" + FixedText(a.mass_kg, 2) + " kg)" : std::string()));
+    unmodelled.push_back(a.name + " on " + a.link +
+                         (a.mass_kg > 0 ? " (" + FixedText(a.mass_kg, 2) + " kg)" : std::string()));
   }
   j["unmodelled"] = unmodelled;
   if (b.HasEncoderOffset()) {
     std::vector<double> deg;
-    for (Eigen::Index k = 0; k < b.encoder_offset.size(); ++k) deg.push_back(b.encoder_offset[k] * 180 / M_PI);
+    for (Eigen::Index k = 0; k < b.encoder_offset.size(); ++k)
+      deg.push_back(b.encoder_offset[k] * 180 / M_PI);
     j["encoder_offset_deg"] = deg;
   }
   return j;

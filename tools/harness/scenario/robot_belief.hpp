@@ -8,8 +8,8 @@
 ///       link_error_mm: 1                   # every joint origin moved by exactly this (seeded)
 ///       joint_zero_error_deg: 0.3          # every revolute joint's zero off by exactly this
 ///       joint_stiffness_nm_per_rad: 20000  # compliant joints: the arm sags under gravity
-///       encoder_offset_deg: [1.5, -2, 1, 0, 2, 0]   # what the encoders read minus the true motor angle
-///       unmodelled:                        # on the true robot, not in the tracker's model
+///       encoder_offset_deg: [1.5, -2, 1, 0, 2, 0]   # what the encoders read minus the true motor
+///       angle unmodelled:                        # on the true robot, not in the tracker's model
 ///         - {name: cable_hose, link: link_2, shape: cylinder, radius: 0.015, length: 0.24,
 ///            xyz: [-0.05, 0.13, 0.13], rpy_deg: [0, 0, 0]}
 ///         - {name: payload, link: link_6, shape: box, size: [0.08, 0.1, 0.06], xyz: [0.04, 0, 0],
@@ -42,9 +42,9 @@ struct Attachment {
 
 /// A scenario's `belief.robot`.
 struct RobotBelief {
-  std::string model_path;            ///< "" = the scenario's robot (absolute path otherwise)
-  double link_error_m = 0;           ///< YAML link_error_mm
-  double joint_zero_error_rad = 0;   ///< YAML joint_zero_error_deg
+  std::string model_path;           ///< "" = the scenario's robot (absolute path otherwise)
+  double link_error_m = 0;          ///< YAML link_error_mm
+  double joint_zero_error_rad = 0;  ///< YAML joint_zero_error_deg
   std::vector<Attachment> unmodelled;
   /// YAML joint_stiffness_nm_per_rad: compliant joints (0: rigid). The true links sag under
   /// gravity by tau / stiffness past their motors' angles (robots/gravity.hpp): the robot is
@@ -59,22 +59,23 @@ struct RobotBelief {
 
   bool HasEncoderOffset() const { return encoder_offset.size() > 0 && !encoder_offset.isZero(0); }
   bool IsTruth() const {
-    return model_path.empty() && link_error_m == 0 && joint_zero_error_rad == 0 && unmodelled.empty() && joint_stiffness == 0 &&
-           !HasEncoderOffset();
+    return model_path.empty() && link_error_m == 0 && joint_zero_error_rad == 0 &&
+           unmodelled.empty() && joint_stiffness == 0 && !HasEncoderOffset();
   }
 };
 
 /// Reads `belief.robot` (absent node: the truth); `dir` resolves a relative model path; link
 /// names are checked against `truth`. Errors name the key, file and line.
-RobotBelief RobotBeliefFromYaml(const YAML::Node& node, const config::YamlReader& reader, const std::string& dir,
-                                const RobotModel& truth);
+RobotBelief RobotBeliefFromYaml(const YAML::Node& node, const config::YamlReader& reader,
+                                const std::string& dir, const RobotModel& truth);
 
 /// The tracker's model: `model` (the scenario's robot, or belief.robot.model loaded) with the
 /// seeded kinematic errors: joint i's origin moved by exactly link_error in a direction drawn
 /// from (seed, i), and a revolute joint's zero turned by exactly joint_zero_error about its
 /// axis, with a sign drawn likewise. Throws std::invalid_argument when `model`'s movable joints
 /// are not `truth`'s (names and order), or it lacks truth's TCP link.
-RobotModel BelievedRobot(const RobotBelief& belief, const RobotModel& truth, RobotModel model, std::uint64_t seed);
+RobotModel BelievedRobot(const RobotBelief& belief, const RobotModel& truth, RobotModel model,
+                         std::uint64_t seed);
 
 /// `truth` with each unmodelled object's mesh merged into its link's visual and collision
 /// geometry (so the renderer draws it and labels it as that link), and a payload's mass into the

@@ -29,7 +29,8 @@ std::vector<int> ScoredJointsFromYaml(const YAML::Node& sc, const config::YamlRe
   if (!sc) return joints;
   r.CheckKeys(sc, "scoring", {"joints"});
   if (const YAML::Node js = sc["joints"]) {
-    if (!js.IsSequence() || js.size() == 0) r.Fail(js, "scoring.joints", "expected a non-empty list of joint numbers (1-based)");
+    if (!js.IsSequence() || js.size() == 0)
+      r.Fail(js, "scoring.joints", "expected a non-empty list of joint numbers (1-based)");
     joints.clear();
     for (const auto& v : js) {
       const int j = r.IntegerAt(v, "scoring.joints", config::Range::Closed(1, dof));
@@ -60,9 +61,9 @@ void ScaleCameraDistance(sim::CameraConfig& c, double scale) {
 }
 
 const std::vector<std::string>& SectionKeys() {
-  static const std::vector<std::string> keys = {"robot", "rig", "cameras", "sensor", "environment", "trajectory",
-                                                "joints_deg", "physics", "tracker", "timing", "scoring", "belief",
-                                                "servo", "safety"};
+  static const std::vector<std::string> keys = {
+      "robot",   "rig",     "cameras", "sensor",  "environment", "trajectory", "joints_deg",
+      "physics", "tracker", "timing",  "scoring", "belief",      "servo",      "safety"};
   return keys;
 }
 
@@ -78,7 +79,8 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
       config::Text("name", &TopLevel::name),
       config::Number("duration_s", &TopLevel::duration_s, config::Range::Above(0)),
       config::Integer("seed", &TopLevel::seed, config::Range::Closed(0, 2147483647)),
-      config::Number("camera_distance_scale", &TopLevel::camera_distance_scale, config::Range::Closed(0.1, 10)),
+      config::Number("camera_distance_scale", &TopLevel::camera_distance_scale,
+                     config::Range::Closed(0.1, 10)),
   };
   TopLevel top;
   top.name = fs::path(path).stem().string();
@@ -97,24 +99,22 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   s.tool_path = Relative(dir, r.Text(robot, "tool", "robot", ""));
   try {
     s.robot = LoadRobotWithTool(s.robot_path, s.tool_path, true);
-  } catch (const std::exception& e) {
-    r.Fail(robot["path"], "robot.path", e.what());
-  }
+  } catch (const std::exception& e) { r.Fail(robot["path"], "robot.path", e.what()); }
 
-  if (root["rig"] && root["cameras"]) r.Fail(root["cameras"], "cameras", "give either 'rig' or 'cameras', not both");
+  if (root["rig"] && root["cameras"])
+    r.Fail(root["cameras"], "cameras", "give either 'rig' or 'cameras', not both");
   if (root["rig"]) {
     const std::string rig = Relative(dir, r.Text(root, "rig", ""));
     try {
       s.cameras = sim::LoadRig(rig);
-    } catch (const std::exception& e) {
-      r.Fail(root["rig"], "rig", e.what());
-    }
+    } catch (const std::exception& e) { r.Fail(root["rig"], "rig", e.what()); }
   } else if (root["cameras"]) {
     s.cameras = sim::RigFromYaml(root["cameras"], r, "cameras");
   } else {
     r.Fail(root, "", "no camera: give 'rig' (a rig file) or a 'cameras' list");
   }
-  if (s.cameras.empty()) r.Fail(root["rig"] ? root["rig"] : root["cameras"], "cameras", "no camera in the rig");
+  if (s.cameras.empty())
+    r.Fail(root["rig"] ? root["rig"] : root["cameras"], "cameras", "no camera in the rig");
   if (const YAML::Node sensor = root["sensor"]) {
     for (auto& c : s.cameras) c.sensor = sim::SensorModelFromYaml(sensor, r, "sensor", c.sensor);
   }
@@ -124,18 +124,22 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
 
   s.environment = sim::EnvironmentFromYaml(root["environment"], r, "environment");
 
-  if (root["trajectory"] && root["joints_deg"]) r.Fail(root["joints_deg"], "joints_deg", "give either 'trajectory' or 'joints_deg'");
+  if (root["trajectory"] && root["joints_deg"])
+    r.Fail(root["joints_deg"], "joints_deg", "give either 'trajectory' or 'joints_deg'");
   const double duration = top.duration_s;  // > 0, or -1: absent
   if (root["trajectory"]) {
-    s.trajectory = std::make_shared<sim::Trajectory>(sim::TrajectoryFromYaml(root["trajectory"], s.robot, r, "trajectory"));
+    s.trajectory = std::make_shared<sim::Trajectory>(
+        sim::TrajectoryFromYaml(root["trajectory"], s.robot, r, "trajectory"));
   } else {
-    const Eigen::VectorXd q = root["joints_deg"] ? Eigen::VectorXd(r.VectorAt(root["joints_deg"], "joints_deg", s.robot.dof()) * M_PI / 180.0)
-                                                 : Eigen::VectorXd::Zero(s.robot.dof());
+    const Eigen::VectorXd q =
+        root["joints_deg"]
+            ? Eigen::VectorXd(r.VectorAt(root["joints_deg"], "joints_deg", s.robot.dof()) * M_PI /
+                              180.0)
+            : Eigen::VectorXd::Zero(s.robot.dof());
     try {
-      s.trajectory = std::make_shared<sim::Trajectory>(s.robot, q, std::vector<sim::Segment>{sim::HoldSegment{std::max(duration, 1e-3)}});
-    } catch (const std::invalid_argument& e) {
-      r.Fail(root["joints_deg"], "joints_deg", e.what());
-    }
+      s.trajectory = std::make_shared<sim::Trajectory>(
+          s.robot, q, std::vector<sim::Segment>{sim::HoldSegment{std::max(duration, 1e-3)}});
+    } catch (const std::invalid_argument& e) { r.Fail(root["joints_deg"], "joints_deg", e.what()); }
   }
   s.duration_s = duration > 0 ? duration : s.trajectory->Duration();
   s.physics.kinematic = true;
@@ -148,7 +152,9 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   if (const YAML::Node t = root["timing"]) {
     using T = Scenario::Timing;
     static const std::vector<config::Field<T>> timing_fields = {
-        config::Choice("mode", &T::realtime, std::vector<std::pair<std::string, bool>>{{"lockstep", false}, {"realtime", true}}),
+        config::Choice(
+            "mode", &T::realtime,
+            std::vector<std::pair<std::string, bool>>{{"lockstep", false}, {"realtime", true}}),
         config::Number("slowdown", &T::slowdown, config::Range::Above(0)),
         config::Flag("predict", &T::predict),
     };
@@ -163,9 +169,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   if (!rb.model_path.empty()) {
     try {
       model = LoadRobotWithTool(rb.model_path, s.tool_path, true);
-    } catch (const std::exception& e) {
-      r.Fail(rb_node["model"], "belief.robot.model", e.what());
-    }
+    } catch (const std::exception& e) { r.Fail(rb_node["model"], "belief.robot.model", e.what()); }
   }
   try {
     s.tracker_robot = BelievedRobot(rb, s.robot, std::move(model), s.seed);
@@ -177,7 +181,9 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   s.safety = SafetyFromYaml(root["safety"], r);
   s.safety_monitored = root["safety"] && !root["safety"].IsNull();
   if (s.servo && root["servo"]["settle_band_mm"]) {
-    s.settle_band_m = r.NumberAt(root["servo"]["settle_band_mm"], "servo.settle_band_mm", config::Range::Above(0)) * 1e-3;
+    s.settle_band_m = r.NumberAt(root["servo"]["settle_band_mm"], "servo.settle_band_mm",
+                                 config::Range::Above(0)) *
+                      1e-3;
   }
   return s;
 }

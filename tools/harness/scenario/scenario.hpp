@@ -13,11 +13,11 @@
 ///   tracker: {method: articulated, ...}              # harness/scenario/tracker_yaml.hpp
 ///   timing: {mode: lockstep, slowdown: 1, predict: true}   # or realtime (docs/architecture.md)
 ///   scoring: {joints: [1, 2, 3, 4, 5]}               # joints in the mean error (default: all)
-///   belief: {extrinsics: {error_mm: 2}, ...}          # what the tracker is told differs (harness/scenario/belief.hpp)
-///   servo: {target_deg: [...], gain: 2, ...}         # closed loop to a target (docs/servo.md)
-///   safety: {human_speed_m_s: 1.6, ...}              # speed and separation monitoring (docs/safety.md)
-///   duration_s: 4                                    # default: the trajectory's duration
-///   seed: 1
+///   belief: {extrinsics: {error_mm: 2}, ...}          # what the tracker is told differs
+///   (harness/scenario/belief.hpp) servo: {target_deg: [...], gain: 2, ...}         # closed loop
+///   to a target (docs/servo.md) safety: {human_speed_m_s: 1.6, ...}              # speed and
+///   separation monitoring (docs/safety.md) duration_s: 4                                    #
+///   default: the trajectory's duration seed: 1
 ///
 /// Any key can be overridden from the command line: `--set tracker.method=paper`.
 
@@ -43,15 +43,16 @@ namespace armsight::harness {
 
 struct Scenario {
   std::string file;  ///< where it was loaded from
-  /// The document as read: after `extends:` and `--set` (harness/scenario/scenario_tree.hpp), as JSON
-  /// (YamlToJson); summary.json's provenance.scenario_resolved.
+  /// The document as read: after `extends:` and `--set` (harness/scenario/scenario_tree.hpp), as
+  /// JSON (YamlToJson); summary.json's provenance.scenario_resolved.
   nlohmann::ordered_json resolved;
   std::string name;
   std::string robot_path;
   std::string tool_path;  ///< "" = no tool
   RobotModel robot;       ///< the true robot, rendered: loaded with geometry (and the tool mounted)
   /// The tracker's model of it: `robot` as loaded, or belief.robot.model, with belief.robot's
-  /// kinematic errors (harness/scenario/robot_belief.hpp); `robot` itself gains belief.robot.unmodelled.
+  /// kinematic errors (harness/scenario/robot_belief.hpp); `robot` itself gains
+  /// belief.robot.unmodelled.
   RobotModel tracker_robot;
   std::vector<sim::CameraConfig> cameras;
   sim::Environment environment;
@@ -72,10 +73,11 @@ struct Scenario {
   /// ResolveBelief(belief, cameras, seed) gives each camera's.
   Belief belief;
   /// `servo:`: the robot is driven to a target by the visual-servoing controller from the
-  /// tracker's estimates (harness/pipeline/closed_loop.hpp) instead of playing the trajectory; nullopt:
-  /// the trajectory, open loop.
+  /// tracker's estimates (harness/pipeline/closed_loop.hpp) instead of playing the trajectory;
+  /// nullopt: the trajectory, open loop.
   std::optional<control::ServoConfig> servo;
-  /// The TCP error band (m) a servoed run's settling time is measured against (servo.settle_band_mm).
+  /// The TCP error band (m) a servoed run's settling time is measured against
+  /// (servo.settle_band_mm).
   double settle_band_m = 0.002;
   /// `safety:`: obstacles the tracked robot does not explain slow and stop it. Without the
   /// section: off. With `enabled: false`: monitored and reported, never acted on.
@@ -94,6 +96,7 @@ struct Scenario {
 Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
 
 /// A `scoring:` section's joints (1-based in YAML) as 0-based indices; absent: all `dof` joints.
-std::vector<int> ScoredJointsFromYaml(const YAML::Node& scoring, const config::YamlReader& reader, int dof);
+std::vector<int> ScoredJointsFromYaml(const YAML::Node& scoring, const config::YamlReader& reader,
+                                      int dof);
 
 }  // namespace armsight::harness

@@ -18,7 +18,8 @@ std::string Absolute(const fs::path& dir, const std::string& p) {
 void ResolvePaths(YAML::Node& root, const fs::path& dir) {
   if (!root.IsMap()) return;
   auto fix = [&](YAML::Node map, const char* key) {
-    if (map.IsMap() && map[key] && map[key].IsScalar()) map[key] = Absolute(dir, map[key].as<std::string>());
+    if (map.IsMap() && map[key] && map[key].IsScalar())
+      map[key] = Absolute(dir, map[key].as<std::string>());
   };
   if (root["robot"]) fix(root["robot"], "path"), fix(root["robot"], "tool");
   fix(root, "rig");
@@ -31,7 +32,9 @@ YAML::Node Merge(const YAML::Node& base, const YAML::Node& over) {
   YAML::Node out(YAML::NodeType::Map);
   for (const auto& kv : base) {
     const std::string k = kv.first.as<std::string>();
-    if (!over[k]) out.force_insert(kv.first, kv.second);  // the nodes themselves: messages keep their file and line
+    if (!over[k])
+      out.force_insert(kv.first,
+                       kv.second);  // the nodes themselves: messages keep their file and line
   }
   for (const auto& kv : over) {
     const std::string k = kv.first.as<std::string>();
@@ -41,10 +44,12 @@ YAML::Node Merge(const YAML::Node& base, const YAML::Node& over) {
   return out;
 }
 
-YAML::Node LoadMerged(const std::string& path, config::YamlReader& reader, std::vector<std::string>& chain) {
+YAML::Node LoadMerged(const std::string& path, config::YamlReader& reader,
+                      std::vector<std::string>& chain) {
   const std::string canonical = fs::weakly_canonical(path).string();
   for (const std::string& c : chain) {
-    if (c == canonical) throw std::runtime_error(path + ": extends: cycle (" + chain.front() + " ... " + path + ")");
+    if (c == canonical)
+      throw std::runtime_error(path + ": extends: cycle (" + chain.front() + " ... " + path + ")");
   }
   chain.push_back(canonical);
   YAML::Node root = config::YamlReader::LoadFile(path);
@@ -54,9 +59,11 @@ YAML::Node LoadMerged(const std::string& path, config::YamlReader& reader, std::
   YAML::Node base;
   bool has_base = false;
   if (const YAML::Node ext = root["extends"]) {
-    if (!ext.IsScalar()) config::YamlReader(path).Fail(ext, "extends", "expected the path of a scenario file");
+    if (!ext.IsScalar())
+      config::YamlReader(path).Fail(ext, "extends", "expected the path of a scenario file");
     const std::string base_path = Absolute(dir, ext.as<std::string>());
-    if (!fs::exists(base_path)) config::YamlReader(path).Fail(ext, "extends", "file not found: " + base_path);
+    if (!fs::exists(base_path))
+      config::YamlReader(path).Fail(ext, "extends", "file not found: " + base_path);
     base = LoadMerged(base_path, reader, chain);
     has_base = true;
   }
@@ -77,7 +84,8 @@ bool IsIndex(const std::string& s) {
 
 void ApplyOverride(YAML::Node& root, const std::string& assignment, config::YamlReader& reader) {
   const size_t eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0) throw std::runtime_error("--set " + assignment + ": expected key=value");
+  if (eq == std::string::npos || eq == 0)
+    throw std::runtime_error("--set " + assignment + ": expected key=value");
   const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
   YAML::Node value;
   try {
@@ -104,12 +112,16 @@ void ApplyOverride(YAML::Node& root, const std::string& assignment, config::Yaml
     YAML::Node next;
     if (here.IsSequence() && IsIndex(parts[i])) {
       const size_t k = std::stoul(parts[i]);
-      if (k >= here.size()) throw std::runtime_error("--set " + assignment + ": '" + walked + "' is past the end of the list (" + std::to_string(here.size()) + " items)");
+      if (k >= here.size())
+        throw std::runtime_error("--set " + assignment + ": '" + walked +
+                                 "' is past the end of the list (" + std::to_string(here.size()) +
+                                 " items)");
       next = here[k];
     } else if (here.IsMap() || !here.IsDefined() || here.IsNull()) {
       next = here[parts[i]];
     } else {
-      throw std::runtime_error("--set " + assignment + ": '" + walked.substr(0, walked.rfind('.')) + "' is not a map");
+      throw std::runtime_error("--set " + assignment + ": '" + walked.substr(0, walked.rfind('.')) +
+                               "' is not a map");
     }
     path.push_back(next);
   }
@@ -121,7 +133,10 @@ void ApplyOverride(YAML::Node& root, const std::string& assignment, config::Yaml
     if (here.IsSequence() && IsIndex(parts[i])) {
       copy = YAML::Node(YAML::NodeType::Sequence);
       const size_t k = std::stoul(parts[i]);
-      if (k >= here.size()) throw std::runtime_error("--set " + assignment + ": index " + parts[i] + " is past the end of the list (" + std::to_string(here.size()) + " items)");
+      if (k >= here.size())
+        throw std::runtime_error("--set " + assignment + ": index " + parts[i] +
+                                 " is past the end of the list (" + std::to_string(here.size()) +
+                                 " items)");
       for (size_t j = 0; j < here.size(); ++j) copy.push_back(j == k ? child : here[j]);
     } else if (here.IsMap() || !here.IsDefined() || here.IsNull()) {
       copy = YAML::Node(YAML::NodeType::Map);
@@ -132,7 +147,9 @@ void ApplyOverride(YAML::Node& root, const std::string& assignment, config::Yaml
       }
       copy[parts[i]] = child;
     } else {
-      throw std::runtime_error("--set " + assignment + ": '" + parts[i] + "' cannot be set inside a " + (here.IsSequence() ? "list" : "value"));
+      throw std::runtime_error("--set " + assignment + ": '" + parts[i] +
+                               "' cannot be set inside a " +
+                               (here.IsSequence() ? "list" : "value"));
     }
     child.reset(copy);  // reset, not =: yaml-cpp's = would rewrite the node child refers to
   }

@@ -14,15 +14,16 @@
 namespace armsight::harness {
 
 struct ScenarioTree {
-  YAML::Node root;          ///< the merged document
-  config::YamlReader reader;   ///< names, for any node, the file (or --set) it came from
+  YAML::Node root;            ///< the merged document
+  config::YamlReader reader;  ///< names, for any node, the file (or --set) it came from
 };
 
 /// `overrides`: "key.path=value" with dotted keys and numeric list indices
 /// ("trajectory.segments.1.peak_speed_deg_s=[5,5,5,5,5,0]"); the value is parsed as YAML.
 /// Throws std::runtime_error for a missing or malformed file, an `extends` cycle, or an
 /// override without '=' or through a non-map ("--set seed.x=1: 'seed' is not a map").
-ScenarioTree LoadScenarioTree(const std::string& path, const std::vector<std::string>& overrides = {});
+ScenarioTree LoadScenarioTree(const std::string& path,
+                              const std::vector<std::string>& overrides = {});
 
 /// Applies one "key.path=value" override to `root` (as LoadScenarioTree does for each), the
 /// value registered with `reader` as its own source ("--set key=value") for messages.

@@ -1,5 +1,6 @@
 #pragma once
-/// @file A YAML document as JSON, for the resolved scenario summary.json records (Scenario::resolved).
+/// @file A YAML document as JSON, for the resolved scenario summary.json records
+/// (Scenario::resolved).
 
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>

@@ -30,7 +30,8 @@ class Parser {
 
  private:
   [[noreturn]] void Fail(const std::string& what) const {
-    throw std::invalid_argument("formula '" + s_ + "': " + what + " at column " + std::to_string(i_ + 1));
+    throw std::invalid_argument("formula '" + s_ + "': " + what + " at column " +
+                                std::to_string(i_ + 1));
   }
   void Skip() {
     while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_]))) ++i_;
@@ -96,14 +97,16 @@ class Parser {
     }
     if (!std::isalpha(static_cast<unsigned char>(c))) Fail(std::string("unexpected '") + c + "'");
     const size_t start = i_;
-    while (i_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[i_])) || s_[i_] == '_')) ++i_;
+    while (i_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[i_])) || s_[i_] == '_'))
+      ++i_;
     const std::string name = s_.substr(start, i_ - start);
     if (name == "x") return x_;
     if (name == "pi") return M_PI;
     if (name == "e") return M_E;
     if (!Eat('(')) {
       i_ = start;
-      Fail("unknown name '" + name + "' (use x, pi, e, or a function: sqrt, exp, log, log10, sin, cos, tan, abs, min, max)");
+      Fail("unknown name '" + name +
+           "' (use x, pi, e, or a function: sqrt, exp, log, log10, sin, cos, tan, abs, min, max)");
     }
     std::vector<double> args = {Sum()};
     while (Eat(',')) args.push_back(Sum());
@@ -116,7 +119,9 @@ class Parser {
       i_ = start;
       Fail("unknown function '" + name + "' (sqrt, exp, log, log10, sin, cos, tan, abs, min, max)");
     }
-    if (args.size() != want) Fail(name + " takes " + std::to_string(want) + " argument(s), got " + std::to_string(args.size()));
+    if (args.size() != want)
+      Fail(name + " takes " + std::to_string(want) + " argument(s), got " +
+           std::to_string(args.size()));
     const double a = args[0];
     if (name == "min") return std::min(a, args[1]);
     if (name == "max") return std::max(a, args[1]);
@@ -140,7 +145,8 @@ class Parser {
 double EvalFormula(const std::string& formula, double x) {
   const double v = Parser(formula, x).Parse();
   if (!std::isfinite(v)) {
-    throw std::invalid_argument("formula '" + formula + "' is not a finite number at x = " + FormulaNumber(x));
+    throw std::invalid_argument("formula '" + formula +
+                                "' is not a finite number at x = " + FormulaNumber(x));
   }
   return v;
 }
@@ -172,24 +178,31 @@ double Tidy(double v) {
 
 std::vector<double> RangeValues(double from, double to, int steps, double step, bool log_spacing) {
   std::vector<double> out;
-  if (!(std::isfinite(from) && std::isfinite(to))) throw std::invalid_argument("from and to must be finite numbers");
+  if (!(std::isfinite(from) && std::isfinite(to)))
+    throw std::invalid_argument("from and to must be finite numbers");
   if (steps > 0) {
     if (log_spacing && !(from > 0 && to > 0)) {
-      throw std::invalid_argument("spacing: log needs from and to > 0, got from " + FormulaNumber(from) + ", to " + FormulaNumber(to));
+      throw std::invalid_argument("spacing: log needs from and to > 0, got from " +
+                                  FormulaNumber(from) + ", to " + FormulaNumber(to));
     }
     for (int k = 0; k < steps; ++k) {
       const double f = steps == 1 ? 0.0 : static_cast<double>(k) / (steps - 1);
-      out.push_back(Tidy(log_spacing ? std::exp(std::log(from) + f * (std::log(to) - std::log(from))) : from + f * (to - from)));
+      out.push_back(Tidy(log_spacing
+                             ? std::exp(std::log(from) + f * (std::log(to) - std::log(from)))
+                             : from + f * (to - from)));
     }
     if (steps > 1) out.back() = to;  // exactly the end the user wrote
     return out;
   }
   if (log_spacing) throw std::invalid_argument("spacing: log takes steps, not step");
   if (!(step > 0)) throw std::invalid_argument("step must be > 0, got " + FormulaNumber(step));
-  if (to < from) throw std::invalid_argument("to (" + FormulaNumber(to) + ") is below from (" + FormulaNumber(from) + ")");
+  if (to < from)
+    throw std::invalid_argument("to (" + FormulaNumber(to) + ") is below from (" +
+                                FormulaNumber(from) + ")");
   const double n = std::floor((to - from) / step + 1e-9);
   if (n > 1e6) throw std::invalid_argument("more than a million values");
-  for (long k = 0; k <= static_cast<long>(n); ++k) out.push_back(Tidy(from + static_cast<double>(k) * step));
+  for (long k = 0; k <= static_cast<long>(n); ++k)
+    out.push_back(Tidy(from + static_cast<double>(k) * step));
   return out;
 }
 

@@ -15,17 +15,19 @@
 namespace armsight::harness {
 
 /// The argument list of one run: RUNNER run BASE --out OUT/runs/ID --set k=v ... --quiet.
-std::vector<std::string> RunArguments(const SweepSpec& spec, const SweepRun& run, const std::string& runner,
-                                      const std::string& out_dir);
+std::vector<std::string> RunArguments(const SweepSpec& spec, const SweepRun& run,
+                                      const std::string& runner, const std::string& out_dir);
 
 /// One shell line per run of `shard`, in grid order: `env LP_NUM_THREADS=N 'RUNNER' run ...`,
 /// every path absolute and every argument quoted for a POSIX shell.
-std::vector<std::string> SweepCommands(const SweepSpec& spec, const std::string& runner, const std::string& out_dir,
-                                       const Shard& shard, int render_threads);
+std::vector<std::string> SweepCommands(const SweepSpec& spec, const std::string& runner,
+                                       const std::string& out_dir, const Shard& shard,
+                                       int render_threads);
 
 /// One sweep.csv row: id, axis values, seed, `summary`'s cells for `summary_columns`, status.
 std::vector<std::string> SweepRow(const SweepRun& run, const nlohmann::json& summary,
-                                  const std::vector<std::string>& summary_columns, const std::string& status);
+                                  const std::vector<std::string>& summary_columns,
+                                  const std::string& status);
 
 struct CollectResult {
   SweepTable table;

@@ -25,7 +25,8 @@ SweepTable SortInGridOrder(const SweepSpec& spec, SweepTable table, const std::s
     const std::string& id = table.Cell(r, "id");
     const auto it = order.find(id);
     if (it == order.end()) {
-      throw std::runtime_error(what + ": run '" + id + "' is not in the grid of " + spec.file + " (was the sweep file changed?)");
+      throw std::runtime_error(what + ": run '" + id + "' is not in the grid of " + spec.file +
+                               " (was the sweep file changed?)");
     }
     by_index.emplace(it->second, table.rows[r]);  // keeps the first row of an id
   }
@@ -36,17 +37,20 @@ SweepTable SortInGridOrder(const SweepSpec& spec, SweepTable table, const std::s
 
 void CheckSweepHeader(const SweepSpec& spec, const SweepTable& t, const std::string& path) {
   const auto fixed = FixedColumns(spec);
-  const bool ok = t.header.size() >= fixed.size() + 1 && std::equal(fixed.begin(), fixed.end(), t.header.begin()) &&
+  const bool ok = t.header.size() >= fixed.size() + 1 &&
+                  std::equal(fixed.begin(), fixed.end(), t.header.begin()) &&
                   t.header.back() == "status";
   if (!ok) {
     std::string expected;
     for (const auto& c : fixed) expected += c + ",";
-    throw std::runtime_error(path + ": not a sweep.csv of " + spec.file + " (expected the columns " + expected +
+    throw std::runtime_error(path + ": not a sweep.csv of " + spec.file +
+                             " (expected the columns " + expected +
                              "...,status; was the sweep file changed?)");
   }
 }
 
-SweepTable WithSummaryColumns(const SweepTable& t, size_t fixed, const std::vector<std::string>& summary) {
+SweepTable WithSummaryColumns(const SweepTable& t, size_t fixed,
+                              const std::vector<std::string>& summary) {
   SweepTable out;
   out.header.assign(t.header.begin(), t.header.begin() + static_cast<long>(fixed));
   out.header.insert(out.header.end(), summary.begin(), summary.end());
@@ -59,8 +63,8 @@ SweepTable WithSummaryColumns(const SweepTable& t, size_t fixed, const std::vect
   return out;
 }
 
-SweepTable MergeSweeps(const SweepSpec& spec, const std::vector<std::string>& shard_dirs, const std::string& out_dir,
-                       std::vector<std::string>* missing) {
+SweepTable MergeSweeps(const SweepSpec& spec, const std::vector<std::string>& shard_dirs,
+                       const std::string& out_dir, std::vector<std::string>* missing) {
   const std::vector<std::string> fixed = FixedColumns(spec);
   SweepTable merged;
   merged.header = fixed;
@@ -73,13 +77,15 @@ SweepTable MergeSweeps(const SweepSpec& spec, const std::vector<std::string>& sh
     if (!fs::exists(path)) throw std::runtime_error(dir + ": no sweep.csv (not a sweep folder?)");
     SweepTable t = ReadCsv(path);
     CheckSweepHeader(spec, t, path);
-    const std::vector<std::string> cols(t.header.begin() + static_cast<long>(fixed.size()), t.header.end() - 1);
+    const std::vector<std::string> cols(t.header.begin() + static_cast<long>(fixed.size()),
+                                        t.header.end() - 1);
     if (!cols.empty()) {
       if (summary_cols.empty()) {
         summary_cols = cols;
         summary_from = path;
       } else if (cols != summary_cols) {
-        throw std::runtime_error(path + ": other summary columns than " + summary_from + "; cannot merge");
+        throw std::runtime_error(path + ": other summary columns than " + summary_from +
+                                 "; cannot merge");
       }
     }
     tables.push_back(std::move(t));

@@ -13,17 +13,25 @@ using Verdict = RegressionItem::Verdict;
 
 const char* VerdictText(Verdict v) {
   switch (v) {
-    case Verdict::kPass: return "ok";
-    case Verdict::kImproved: return "improved";
-    case Verdict::kWorse: return "WORSE";
-    case Verdict::kNewlyLost: return "LOST (was 0)";
-    case Verdict::kMissing: return "MISSING";
-    case Verdict::kNew: return "new run";
+    case Verdict::kPass:
+      return "ok";
+    case Verdict::kImproved:
+      return "improved";
+    case Verdict::kWorse:
+      return "WORSE";
+    case Verdict::kNewlyLost:
+      return "LOST (was 0)";
+    case Verdict::kMissing:
+      return "MISSING";
+    case Verdict::kNew:
+      return "new run";
   }
   return "";
 }
 
-bool Fails(Verdict v) { return v == Verdict::kWorse || v == Verdict::kNewlyLost || v == Verdict::kMissing; }
+bool Fails(Verdict v) {
+  return v == Verdict::kWorse || v == Verdict::kNewlyLost || v == Verdict::kMissing;
+}
 
 std::map<std::string, size_t> RowsById(const SweepTable& t) {
   std::map<std::string, size_t> rows;
@@ -42,18 +50,23 @@ std::string Num(double v) {
 }  // namespace
 
 bool RegressionResult::passed() const {
-  return std::none_of(items.begin(), items.end(), [](const RegressionItem& i) { return Fails(i.verdict); });
+  return std::none_of(items.begin(), items.end(),
+                      [](const RegressionItem& i) { return Fails(i.verdict); });
 }
 
 int RegressionResult::Count(Verdict v) const {
-  return static_cast<int>(std::count_if(items.begin(), items.end(), [v](const RegressionItem& i) { return i.verdict == v; }));
+  return static_cast<int>(std::count_if(items.begin(), items.end(),
+                                        [v](const RegressionItem& i) { return i.verdict == v; }));
 }
 
-RegressionResult CompareToBaseline(const SweepTable& current, const SweepTable& baseline, const RegressionSpec& spec) {
-  if (baseline.Column("id") < 0) throw std::runtime_error("baseline " + spec.baseline + ": no 'id' column");
+RegressionResult CompareToBaseline(const SweepTable& current, const SweepTable& baseline,
+                                   const RegressionSpec& spec) {
+  if (baseline.Column("id") < 0)
+    throw std::runtime_error("baseline " + spec.baseline + ": no 'id' column");
   for (const auto& [metric, tol] : spec.tolerances) {
     if (baseline.Column(metric) < 0) {
-      throw std::runtime_error("regression.tolerances." + metric + ": no such column in the baseline " + spec.baseline);
+      throw std::runtime_error("regression.tolerances." + metric +
+                               ": no such column in the baseline " + spec.baseline);
     }
   }
   const auto cur_rows = RowsById(current);
@@ -61,9 +74,11 @@ RegressionResult CompareToBaseline(const SweepTable& current, const SweepTable& 
   RegressionResult result;
   for (size_t b = 0; b < baseline.rows.size(); ++b) {
     const std::string id = baseline.Cell(b, "id");
-    if (baseline.Cell(b, "status") != "ok" && baseline.Column("status") >= 0) continue;  // failed in the baseline too
+    if (baseline.Cell(b, "status") != "ok" && baseline.Column("status") >= 0)
+      continue;  // failed in the baseline too
     const auto it = cur_rows.find(id);
-    if (it == cur_rows.end() || (current.Column("status") >= 0 && current.Cell(it->second, "status") != "ok")) {
+    if (it == cur_rows.end() ||
+        (current.Column("status") >= 0 && current.Cell(it->second, "status") != "ok")) {
       RegressionItem item;
       item.run_id = id;
       item.verdict = Verdict::kMissing;
@@ -118,13 +133,16 @@ RegressionResult CompareToBaseline(const SweepTable& current, const SweepTable& 
 }
 
 std::string RegressionResult::Table() const {
-  std::vector<std::vector<std::string>> rows = {{"run", "metric", "baseline", "now", "limit", "verdict"}};
+  std::vector<std::vector<std::string>> rows = {
+      {"run", "metric", "baseline", "now", "limit", "verdict"}};
   for (const auto& i : items) {
     if (i.verdict == Verdict::kPass) continue;
     if (i.metric.empty()) {
-      rows.push_back({i.run_id, "-", "-", "-", "-", std::string(VerdictText(i.verdict)) + " (" + i.note + ")"});
+      rows.push_back({i.run_id, "-", "-", "-", "-",
+                      std::string(VerdictText(i.verdict)) + " (" + i.note + ")"});
     } else {
-      rows.push_back({i.run_id, i.metric, Num(i.baseline), Num(i.current), Num(i.limit), VerdictText(i.verdict)});
+      rows.push_back({i.run_id, i.metric, Num(i.baseline), Num(i.current), Num(i.limit),
+                      VerdictText(i.verdict)});
     }
   }
   std::string out;
@@ -141,7 +159,8 @@ std::string RegressionResult::Table() const {
     }
   }
   const int worse = Count(Verdict::kWorse) + Count(Verdict::kNewlyLost) + Count(Verdict::kMissing);
-  out += passed() ? "regression check passed" : "regression check FAILED: " + std::to_string(worse) + " problem(s)";
+  out += passed() ? "regression check passed"
+                  : "regression check FAILED: " + std::to_string(worse) + " problem(s)";
   out += " (" + std::to_string(Count(Verdict::kImproved)) + " improved)\n";
   return out;
 }

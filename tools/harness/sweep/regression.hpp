@@ -20,7 +20,8 @@ struct Tolerance {
 /// The `regression:` section of a sweep file.
 struct RegressionSpec {
   std::string baseline;  ///< baseline CSV path (resolved against the sweep file's folder)
-  std::vector<std::pair<std::string, Tolerance>> tolerances;  ///< metric column -> tolerance, in file order
+  std::vector<std::pair<std::string, Tolerance>>
+      tolerances;  ///< metric column -> tolerance, in file order
 };
 
 struct RegressionItem {
@@ -44,6 +45,7 @@ struct RegressionResult {
 
 /// Compares `current` against `baseline`. Throws std::runtime_error when a tolerance names a
 /// metric that is not a column of the baseline.
-RegressionResult CompareToBaseline(const SweepTable& current, const SweepTable& baseline, const RegressionSpec& spec);
+RegressionResult CompareToBaseline(const SweepTable& current, const SweepTable& baseline,
+                                   const RegressionSpec& spec);
 
 }  // namespace armsight::harness

@@ -44,7 +44,9 @@ int AxisIndex(const SweepSpec& spec, const std::string& name) {
   return -1;
 }
 
-bool IsOk(const SweepTable& t, size_t r) { return t.Column("status") < 0 || t.Cell(r, "status") == "ok"; }
+bool IsOk(const SweepTable& t, size_t r) {
+  return t.Column("status") < 0 || t.Cell(r, "status") == "ok";
+}
 
 std::string Join(const std::vector<std::string>& v, const std::string& sep) {
   std::string s;
@@ -54,13 +56,15 @@ std::string Join(const std::vector<std::string>& v, const std::string& sep) {
 
 }  // namespace
 
-std::vector<PlotSeries> CurveSeries(const SweepSpec& spec, const SweepCurve& curve, const SweepTable& table,
-                                    PlotOptions* options) {
+std::vector<PlotSeries> CurveSeries(const SweepSpec& spec, const SweepCurve& curve,
+                                    const SweepTable& table, PlotOptions* options) {
   if (table.Column(curve.y) < 0) {
-    throw std::runtime_error("curve '" + curve.name + "': y '" + curve.y + "' is not a column of sweep.csv");
+    throw std::runtime_error("curve '" + curve.name + "': y '" + curve.y +
+                             "' is not a column of sweep.csv");
   }
   const int xa = AxisIndex(spec, curve.x);
-  if (xa < 0) throw std::runtime_error("curve '" + curve.name + "': x '" + curve.x + "' is not an axis");
+  if (xa < 0)
+    throw std::runtime_error("curve '" + curve.name + "': x '" + curve.x + "' is not an axis");
   const SweepAxis& x_axis = spec.axes[static_cast<size_t>(xa)];
   std::vector<int> group_axes;
   for (const auto& g : curve.group) group_axes.push_back(AxisIndex(spec, g));
@@ -111,7 +115,8 @@ std::vector<PlotSeries> CurveSeries(const SweepSpec& spec, const SweepCurve& cur
     s.name = series_labels[k].empty() ? curve.y : Join(series_labels[k], ", ");
     for (size_t i = 0; i < x_axis.values.size(); ++i) {
       const Stats st = MeanStd(samples[k][i]);
-      s.x.push_back(scale == XScale::kCategorical ? static_cast<double>(i) : CellNumber(x_axis.values[i].label));
+      s.x.push_back(scale == XScale::kCategorical ? static_cast<double>(i)
+                                                  : CellNumber(x_axis.values[i].label));
       s.y.push_back(st.mean);
       s.spread.push_back(st.std);
     }
@@ -133,13 +138,15 @@ std::vector<PlotSeries> CurveSeries(const SweepSpec& spec, const SweepCurve& cur
 
 // Long (over ~80 lines) on purpose: report.md's sections in the order they are read (table, curves,
 // failed runs).
-std::vector<std::string> WriteSweepReport(const SweepSpec& spec, const SweepTable& table, const std::string& out_dir) {
+std::vector<std::string> WriteSweepReport(const SweepSpec& spec, const SweepTable& table,
+                                          const std::string& out_dir) {
   fs::create_directories(out_dir);
   std::vector<std::string> pngs;
   for (const auto& curve : spec.curves) {
     PlotOptions options;
     const auto series = CurveSeries(spec, curve, table, &options);
-    const std::string png = SafeJoin(out_dir, curve.name + ".png", "curve '" + curve.name + "'").string();
+    const std::string png =
+        SafeJoin(out_dir, curve.name + ".png", "curve '" + curve.name + "'").string();
     WriteLinePlot(png, series, options);
     pngs.push_back(png);
   }
@@ -156,14 +163,16 @@ std::vector<std::string> WriteSweepReport(const SweepSpec& spec, const SweepTabl
     }
   }
   const size_t grid = ExpandGrid(spec).size();
-  md += "Sweep file `" + spec.file + "`, base scenario `" + spec.base_scenario + "`; " + std::to_string(grid) +
-        " runs in the grid, " + std::to_string(table.rows.size()) + " in sweep.csv (" + std::to_string(ok) + " ok, " +
+  md += "Sweep file `" + spec.file + "`, base scenario `" + spec.base_scenario + "`; " +
+        std::to_string(grid) + " runs in the grid, " + std::to_string(table.rows.size()) +
+        " in sweep.csv (" + std::to_string(ok) + " ok, " +
         (degraded > 0 ? std::to_string(degraded) + " degraded, " : std::string()) +
         std::to_string(failed.size() - static_cast<size_t>(degraded)) + " failed).\n\n";
 
   // One table row per axis combination: mean ± std over the seeds' successful runs.
   std::vector<std::string> metrics;
-  for (const char* m : {"joint_rms_deg_mean", "tcp_rms_mm", "tracker_ms_median", "frames_dropped", "lost_events"}) {
+  for (const char* m :
+       {"joint_rms_deg_mean", "tcp_rms_mm", "tracker_ms_median", "frames_dropped", "lost_events"}) {
     if (table.Column(m) >= 0) metrics.push_back(m);
   }
   std::vector<std::string> header;
@@ -208,15 +217,19 @@ std::vector<std::string> WriteSweepReport(const SweepSpec& spec, const SweepTabl
     }
     md += "| " + Join(cells, " | ") + " |\n";
   }
-  md += "\nMean ± sample standard deviation over the successful runs (seeds) of each combination; the "
-        "curves average the same runs. `degraded`: no run of the combination could be trusted (the track "
-        "lost throughout, or a camera never saw the robot); sweep.csv has their figures.\n";
+  md +=
+      "\nMean ± sample standard deviation over the successful runs (seeds) of each combination; "
+      "the "
+      "curves average the same runs. `degraded`: no run of the combination could be trusted (the "
+      "track "
+      "lost throughout, or a camera never saw the robot); sweep.csv has their figures.\n";
   if (!spec.curves.empty()) {
     md += "\n## Curves\n\n";
     for (const auto& c : spec.curves) md += "![" + c.title + "](" + c.name + ".png)\n\n";
   }
   if (!failed.empty()) {
-    md += degraded > 0 ? "\n## Degraded and failed runs\n\nLogs: `runs/<id>/log.txt`; warnings: `runs/<id>/summary.json`.\n\n"
+    md += degraded > 0 ? "\n## Degraded and failed runs\n\nLogs: `runs/<id>/log.txt`; warnings: "
+                         "`runs/<id>/summary.json`.\n\n"
                        : "\n## Failed runs\n\nLogs: `runs/<id>/log.txt`.\n\n";
     for (const auto& f : failed) md += "- " + f + "\n";
   }

@@ -14,10 +14,11 @@ namespace armsight::harness {
 /// The series of one curve: x = the axis values (or their index for a categorical axis), y = mean
 /// and spread = std over the successful runs sharing x and group. Throws std::runtime_error
 /// when `curve.y` is not a column of `table`.
-std::vector<PlotSeries> CurveSeries(const SweepSpec& spec, const SweepCurve& curve, const SweepTable& table,
-                                    PlotOptions* options);
+std::vector<PlotSeries> CurveSeries(const SweepSpec& spec, const SweepCurve& curve,
+                                    const SweepTable& table, PlotOptions* options);
 
 /// Writes DIR/<curve.name>.png for every curve and DIR/report.md; returns the PNG paths.
-std::vector<std::string> WriteSweepReport(const SweepSpec& spec, const SweepTable& table, const std::string& out_dir);
+std::vector<std::string> WriteSweepReport(const SweepSpec& spec, const SweepTable& table,
+                                          const std::string& out_dir);
 
 }  // namespace armsight::harness

@@ -35,7 +35,8 @@ namespace {
 volatile sig_atomic_t g_stop = 0;
 void OnStopSignal(int) { g_stop = 1; }
 
-/// Installs SIGINT/SIGTERM handlers for the sweep's lifetime (no SA_RESTART), restores the old ones.
+/// Installs SIGINT/SIGTERM handlers for the sweep's lifetime (no SA_RESTART), restores the old
+/// ones.
 class StopSignals {
  public:
   StopSignals() {
@@ -83,13 +84,15 @@ pid_t Spawn(const std::vector<std::string>& args, const std::string& log) {
     ::sigaction(SIGINT, &dfl, nullptr);
     ::sigaction(SIGTERM, &dfl, nullptr);
     ::execv(argv[0], argv.data());
-    const std::string msg = std::string("sweep: cannot start ") + argv[0] + ": " + std::strerror(errno) + "\n";
+    const std::string msg =
+        std::string("sweep: cannot start ") + argv[0] + ": " + std::strerror(errno) + "\n";
     (void)!::write(2, msg.data(), msg.size());
     ::_exit(127);
   }
   ::close(log_fd);
   if (null_fd >= 0) ::close(null_fd);
-  if (pid < 0) throw std::runtime_error(std::string("cannot start a run: fork: ") + std::strerror(errno));
+  if (pid < 0)
+    throw std::runtime_error(std::string("cannot start a run: fork: ") + std::strerror(errno));
   return pid;
 }
 
@@ -108,8 +111,9 @@ void AppendLine(const std::string& path, const std::string& line) {
       const int err = n < 0 ? errno : ENOSPC;
       if (old_size >= 0) (void)!::ftruncate(fd, old_size);
       ::close(fd);
-      throw std::runtime_error("cannot append a row to " + path + ": " + std::strerror(err) +
-                               " (the sweep stopped; sweep.csv holds every finished run: free space and --resume)");
+      throw std::runtime_error(
+          "cannot append a row to " + path + ": " + std::strerror(err) +
+          " (the sweep stopped; sweep.csv holds every finished run: free space and --resume)");
     }
     off += static_cast<size_t>(n);
   }
@@ -140,7 +144,8 @@ void ClearRun(const fs::path& runs, const std::string& id) {
 void SettleRun(const fs::path& runs, const std::string& id) {
   std::error_code ec;
   const fs::path dir = runs / id;
-  if (!fs::exists(dir, ec) && fs::exists(runs / (id + ".failed"), ec)) fs::rename(runs / (id + ".failed"), dir, ec);
+  if (!fs::exists(dir, ec) && fs::exists(runs / (id + ".failed"), ec))
+    fs::rename(runs / (id + ".failed"), dir, ec);
   fs::create_directories(dir, ec);
   fs::rename(runs / (id + ".log"), dir / "log.txt", ec);
 }
@@ -151,7 +156,8 @@ std::string StatusText(int wait_status) {
     if (WEXITSTATUS(wait_status) == kDegradedExitCode) return "degraded";
     return "failed (exit " + std::to_string(WEXITSTATUS(wait_status)) + ")";
   }
-  if (WIFSIGNALED(wait_status)) return "failed (signal " + std::to_string(WTERMSIG(wait_status)) + ")";
+  if (WIFSIGNALED(wait_status))
+    return "failed (signal " + std::to_string(WTERMSIG(wait_status)) + ")";
   return "failed";
 }
 
@@ -172,11 +178,14 @@ namespace {
 fs::path PrepareOutDir(const SweepOptions& o) {
   fs::path replaced;
   if (!o.resume && !IsMissingOrEmpty(o.out_dir)) {
-    if (!fs::is_directory(o.out_dir)) throw std::runtime_error("--out '" + o.out_dir + "' is not a folder");
+    if (!fs::is_directory(o.out_dir))
+      throw std::runtime_error("--out '" + o.out_dir + "' is not a folder");
     if (!o.force) {
       const long files = CountFiles(o.out_dir);
-      throw std::runtime_error("--out '" + o.out_dir + "' is not empty (it holds " + std::to_string(files) +
-                               (files == 1 ? " file" : " files") + "); pass --resume to continue the sweep in it, or --force to replace it");
+      throw std::runtime_error(
+          "--out '" + o.out_dir + "' is not empty (it holds " + std::to_string(files) +
+          (files == 1 ? " file" : " files") +
+          "); pass --resume to continue the sweep in it, or --force to replace it");
     }
     fs::path out = fs::path(o.out_dir).lexically_normal();
     if (out.filename().empty()) out = out.parent_path();
@@ -194,14 +203,16 @@ fs::path PrepareOutDir(const SweepOptions& o) {
 
 /// The rows an earlier sweep left in `csv` (resume), put in grid order without duplicates or a
 /// cut-short last line; their ids into `done`. An empty table when there is none.
-SweepTable ReadEarlierRows(const SweepSpec& spec, const std::string& csv, SweepOutcome& outcome, std::set<std::string>& done) {
+SweepTable ReadEarlierRows(const SweepSpec& spec, const std::string& csv, SweepOutcome& outcome,
+                           std::set<std::string>& done) {
   SweepTable table;
   if (!fs::exists(csv)) return table;
   const std::string text = ReadText(csv);
   if (!text.empty() && text.back() != '\n') {
     const long line = std::count(text.begin(), text.end(), '\n') + 1;
     outcome.notes.push_back(csv + ":" + std::to_string(line) +
-                            ": a cut-short last line was dropped (a sweep killed while writing it?); its run is redone");
+                            ": a cut-short last line was dropped (a sweep killed while writing "
+                            "it?); its run is redone");
   }
   table = ReadCsv(csv, /*drop_unterminated_last_line=*/true);
   if (!table.header.empty()) {
@@ -225,10 +236,12 @@ class RowWriter {
     if (table_.header.empty() || !HasSummaryColumns(table_, fixed_.size())) {
       summary_cols = SummaryColumns(summary);
     } else {
-      summary_cols.assign(table_.header.begin() + static_cast<long>(fixed_.size()), table_.header.end() - 1);
+      summary_cols.assign(table_.header.begin() + static_cast<long>(fixed_.size()),
+                          table_.header.end() - 1);
     }
     const std::vector<std::string> row = SweepRow(run, summary, summary_cols, status);
-    if (table_.header.empty() || (!HasSummaryColumns(table_, fixed_.size()) && !summary_cols.empty())) {
+    if (table_.header.empty() ||
+        (!HasSummaryColumns(table_, fixed_.size()) && !summary_cols.empty())) {
       SweepTable t = table_.header.empty() ? SweepTable{} : ReadCsv(csv_, true);
       if (table_.header.empty()) {
         t.header = fixed_;
@@ -253,15 +266,17 @@ class RowWriter {
 /// row written and counted), reported, and killed when the sweep is interrupted or fails.
 class RunPool {
  public:
-  RunPool(const SweepSpec& spec, const SweepOptions& o, const std::vector<const SweepRun*>& todo, RowWriter& rows,
-          SweepOutcome& outcome)
-      : spec_(spec), o_(o), todo_(todo), rows_(rows), outcome_(outcome), runs_(fs::path(o.out_dir) / "runs") {}
+  RunPool(const SweepSpec& spec, const SweepOptions& o, const std::vector<const SweepRun*>& todo,
+          RowWriter& rows, SweepOutcome& outcome)
+      : spec_(spec), o_(o), todo_(todo), rows_(rows), outcome_(outcome),
+        runs_(fs::path(o.out_dir) / "runs") {}
 
   /// Runs every run to the end, or until a stop signal (g_stop).
   void RunAll() {
     Report(true);
     while (true) {
-      while (!g_stop && running_.size() < static_cast<size_t>(o_.jobs) && next_ < todo_.size()) Launch(*todo_[next_++]);
+      while (!g_stop && running_.size() < static_cast<size_t>(o_.jobs) && next_ < todo_.size())
+        Launch(*todo_[next_++]);
       if (running_.empty() || g_stop) break;
       if (!ReapFinished()) {
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -294,8 +309,9 @@ class RunPool {
 
   void Launch(const SweepRun& run) {
     ClearRun(runs_, run.id);
-    running_[Spawn(RunArguments(spec_, run, o_.runner, o_.out_dir), (runs_ / (run.id + ".log")).string())] = {
-        &run, std::chrono::steady_clock::now()};
+    running_[Spawn(RunArguments(spec_, run, o_.runner, o_.out_dir),
+                   (runs_ / (run.id + ".log")).string())] = {&run,
+                                                             std::chrono::steady_clock::now()};
     Report(true);
   }
 
@@ -311,7 +327,9 @@ class RunPool {
       }
       reaped = true;
       const SweepRun& run = *it->second.run;
-      run_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - it->second.start).count();
+      run_seconds_ +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - it->second.start)
+              .count();
       ++runs_timed_;
       it = running_.erase(it);
       if (g_stop) break;  // interrupted: no row, a resume redoes it
@@ -358,7 +376,8 @@ class RunPool {
     p.running = static_cast<int>(running_.size());
     p.failed = failed_now_;
     if (runs_timed_ > 0) {
-      const double left = static_cast<double>(todo_.size() - next_) + 0.5 * static_cast<double>(running_.size());
+      const double left =
+          static_cast<double>(todo_.size() - next_) + 0.5 * static_cast<double>(running_.size());
       p.eta_s = run_seconds_ / runs_timed_ * left / o_.jobs;
     }
     o_.progress(p);
@@ -375,13 +394,15 @@ class RunPool {
   int failed_now_ = 0;
   double run_seconds_ = 0;
   int runs_timed_ = 0;
-  std::chrono::steady_clock::time_point last_report_ = std::chrono::steady_clock::now() - std::chrono::seconds(10);
+  std::chrono::steady_clock::time_point last_report_ =
+      std::chrono::steady_clock::now() - std::chrono::seconds(10);
 };
 
 }  // namespace
 
 SweepOutcome RunSweep(const SweepSpec& spec, const SweepOptions& o) {
-  if (o.jobs < 1) throw std::invalid_argument("--jobs: expected >= 1, got " + std::to_string(o.jobs));
+  if (o.jobs < 1)
+    throw std::invalid_argument("--jobs: expected >= 1, got " + std::to_string(o.jobs));
   const std::vector<SweepRun> grid = ExpandGrid(spec);
   SweepOutcome outcome;
   outcome.grid_runs = static_cast<int>(grid.size());

@@ -8,10 +8,10 @@
 /// drops a cut-short last line (SweepOutcome::notes says so). A failed run is a row too (status
 /// "failed (exit N)", "failed (signal 9)"), so a resumed sweep does not redo it; a run that exits
 /// with 4 (`armsight run`: degraded) is a row with its summary and status "degraded".
-/// Each run writes into DIR/runs/ID (it owns that folder, harness/outputs/output_dir.hpp); its output
-/// goes to DIR/runs/ID.log while it runs and to DIR/runs/ID/log.txt when it ends; a failed run's
-/// DIR/runs/ID.failed becomes DIR/runs/ID. Whatever an earlier attempt left of a run (the folder,
-/// ID.partial-*, ID.failed, ID.log) is removed before it is redone. SIGINT/SIGTERM stop it
+/// Each run writes into DIR/runs/ID (it owns that folder, harness/outputs/output_dir.hpp); its
+/// output goes to DIR/runs/ID.log while it runs and to DIR/runs/ID/log.txt when it ends; a failed
+/// run's DIR/runs/ID.failed becomes DIR/runs/ID. Whatever an earlier attempt left of a run (the
+/// folder, ID.partial-*, ID.failed, ID.log) is removed before it is redone. SIGINT/SIGTERM stop it
 /// cleanly (children killed and waited for, no row for them). At the end sweep.csv is rewritten
 /// in grid order, so an interrupted and resumed sweep ends byte-identical to an uninterrupted one
 /// when the runs are deterministic.
@@ -29,8 +29,8 @@
 namespace armsight::harness {
 
 struct SweepProgress {
-  int done = 0;     ///< runs of this shard with a row (including those found on resume)
-  int total = 0;    ///< runs of this shard
+  int done = 0;   ///< runs of this shard with a row (including those found on resume)
+  int total = 0;  ///< runs of this shard
   int running = 0;
   int failed = 0;
   double eta_s = -1;  ///< estimated seconds left (< 0: not known yet)
@@ -38,8 +38,9 @@ struct SweepProgress {
 
 struct SweepOptions {
   std::string out_dir;
-  std::string runner;  ///< the executable that understands `run SCENARIO --out DIR --set ... --quiet`
-  int jobs = 1;        ///< child processes at once, @pre >= 1
+  std::string
+      runner;    ///< the executable that understands `run SCENARIO --out DIR --set ... --quiet`
+  int jobs = 1;  ///< child processes at once, @pre >= 1
   Shard shard;
   bool resume = false;
   /// Replace a non-empty out_dir (without resume): the earlier folder is renamed to

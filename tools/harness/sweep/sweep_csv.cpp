@@ -17,20 +17,22 @@
 namespace armsight::harness {
 namespace {
 
-const char* const kContractKeys[] = {"frames",        "frames_tracked", "frames_dropped",    "joint_rms_deg",
-                                     "joint_max_deg", "tcp_rms_mm",     "tcp_max_mm",        "tracker_ms_median",
-                                     "tracker_ms_p95", "lost_events"};
+const char* const kContractKeys[] = {
+    "frames",     "frames_tracked", "frames_dropped",    "joint_rms_deg",  "joint_max_deg",
+    "tcp_rms_mm", "tcp_max_mm",     "tracker_ms_median", "tracker_ms_p95", "lost_events"};
 
 bool IsNumericArray(const nlohmann::json& v) {
   if (!v.is_array() || v.empty()) return false;
-  return std::all_of(v.begin(), v.end(), [](const nlohmann::json& e) { return e.is_number() || e.is_null(); });
+  return std::all_of(v.begin(), v.end(),
+                     [](const nlohmann::json& e) { return e.is_number() || e.is_null(); });
 }
 
 // Text columns: where the run ran (harness/pipeline/host_info.hpp).
 const char* const kTextKeys[] = {"host", "cpu", "render_threads"};
 
 bool IsTextKey(const std::string& key) {
-  return std::find_if(std::begin(kTextKeys), std::end(kTextKeys), [&](const char* k) { return key == k; }) != std::end(kTextKeys);
+  return std::find_if(std::begin(kTextKeys), std::end(kTextKeys),
+                      [&](const char* k) { return key == k; }) != std::end(kTextKeys);
 }
 
 // Where the run ran is summary.json's provenance (host, cpu, threads): sweep.csv keeps the
@@ -40,7 +42,9 @@ nlohmann::json WithWhereItRan(const nlohmann::json& summary) {
   if (p == summary.end() || !p->is_object()) return summary;
   nlohmann::json s = summary;
   s.erase("provenance");
-  for (const auto& [from, to] : {std::pair<const char*, const char*>{"host", "host"}, {"cpu", "cpu"}, {"threads", "render_threads"}}) {
+  for (const auto& [from, to] : {std::pair<const char*, const char*>{"host", "host"},
+                                 {"cpu", "cpu"},
+                                 {"threads", "render_threads"}}) {
     if (p->contains(from)) s[to] = p->at(from);
   }
   return s;
@@ -112,8 +116,9 @@ SweepTable ReadCsv(const std::string& path, bool drop_unterminated_last_line) {
     if (t.header.empty()) {
       t.header = row;
     } else if (row.size() != t.header.size()) {
-      throw std::runtime_error(path + ":" + std::to_string(row_line) + ": expected " + std::to_string(t.header.size()) +
-                               " cells, got " + std::to_string(row.size()));
+      throw std::runtime_error(path + ":" + std::to_string(row_line) + ": expected " +
+                               std::to_string(t.header.size()) + " cells, got " +
+                               std::to_string(row.size()));
     } else {
       t.rows.push_back(row);
     }
@@ -145,7 +150,8 @@ SweepTable ReadCsv(const std::string& path, bool drop_unterminated_last_line) {
     }
   }
   if (!cell.empty() || !row.empty() || quoted) {
-    if (!drop_unterminated_last_line) throw std::runtime_error(path + ":" + std::to_string(row_line) + ": unterminated last line");
+    if (!drop_unterminated_last_line)
+      throw std::runtime_error(path + ":" + std::to_string(row_line) + ": unterminated last line");
   }
   return t;
 }
@@ -161,7 +167,8 @@ void WriteCsvAtomic(const std::string& path, const SweepTable& table) {
   const auto fail = [&](int err) {
     ::close(fd);
     ::unlink(tmp.c_str());
-    throw std::runtime_error("cannot write " + path + ": " + std::strerror(err) + " (it is left as it was)");
+    throw std::runtime_error("cannot write " + path + ": " + std::strerror(err) +
+                             " (it is left as it was)");
   };
   size_t off = 0;
   while (off < text.size()) {
@@ -188,19 +195,25 @@ std::vector<std::string> SummaryColumns(const nlohmann::json& raw) {
     if (summary.contains(k)) AddColumns(k, summary.at(k), out);
   }
   // The sweep's own columns (id, seed, status) and run metadata are not summary columns.
-  static const char* const kSkip[] = {"id", "seed", "status", "scored_joints", "slowdown", "joint_rms_deg_mean"};
+  static const char* const kSkip[] = {
+      "id", "seed", "status", "scored_joints", "slowdown", "joint_rms_deg_mean"};
   for (const auto& item : summary.items()) {  // nlohmann::json objects iterate in key order
     // A named copy, not a structured binding: C++17 lambdas cannot capture those (clang refuses).
     const std::string key = item.key();
     const nlohmann::json& v = item.value();
-    if (std::find(std::begin(kContractKeys), std::end(kContractKeys), key) != std::end(kContractKeys)) continue;
-    if (std::find_if(std::begin(kSkip), std::end(kSkip), [&](const char* s) { return key == s; }) != std::end(kSkip)) continue;
+    if (std::find(std::begin(kContractKeys), std::end(kContractKeys), key) !=
+        std::end(kContractKeys))
+      continue;
+    if (std::find_if(std::begin(kSkip), std::end(kSkip), [&](const char* s) { return key == s; }) !=
+        std::end(kSkip))
+      continue;
     AddColumns(key, v, out);
   }
   return out;
 }
 
-std::vector<std::string> SummaryCells(const nlohmann::json& raw, const std::vector<std::string>& columns) {
+std::vector<std::string> SummaryCells(const nlohmann::json& raw,
+                                      const std::vector<std::string>& columns) {
   const nlohmann::json summary = WithWhereItRan(raw);
   std::vector<std::string> cells;
   for (const auto& c : columns) {
@@ -220,7 +233,8 @@ std::vector<std::string> SummaryCells(const nlohmann::json& raw, const std::vect
       if (us != std::string::npos && us + 1 < c.size() && summary.is_object()) {
         const std::string key = c.substr(0, us);
         const std::string idx = c.substr(us + 1);
-        if (std::all_of(idx.begin(), idx.end(), ::isdigit) && summary.contains(key) && IsNumericArray(summary.at(key))) {
+        if (std::all_of(idx.begin(), idx.end(), ::isdigit) && summary.contains(key) &&
+            IsNumericArray(summary.at(key))) {
           const size_t n = std::stoul(idx);
           if (n >= 1 && n <= summary.at(key).size()) cell = JsonCell(summary.at(key)[n - 1]);
         }

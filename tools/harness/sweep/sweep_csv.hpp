@@ -40,7 +40,8 @@ void WriteCsvAtomic(const std::string& path, const SweepTable& table);
 std::vector<std::string> SummaryColumns(const nlohmann::json& summary);
 
 /// The cells of `summary` for `columns` ("" for a column the summary lacks).
-std::vector<std::string> SummaryCells(const nlohmann::json& summary, const std::vector<std::string>& columns);
+std::vector<std::string> SummaryCells(const nlohmann::json& summary,
+                                      const std::vector<std::string>& columns);
 
 /// A number as sweep.csv writes it: integers as integers, others with 9 significant digits.
 std::string FormatNumber(double v);

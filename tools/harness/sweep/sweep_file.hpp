@@ -27,12 +27,13 @@ struct SweepAxis {
 /// A line plot of a sweep.csv column against an axis, one line per combination of `group` axes;
 /// each point is the mean ± std over the runs sharing x and group (seeds and any other axes).
 struct SweepCurve {
-  std::string name;  ///< PNG file stem (default "<y>_vs_<x>")
-  std::string x;     ///< an axis name
-  std::string y;     ///< a sweep.csv column
+  std::string name;                ///< PNG file stem (default "<y>_vs_<x>")
+  std::string x;                   ///< an axis name
+  std::string y;                   ///< a sweep.csv column
   std::vector<std::string> group;  ///< axis names
-  bool y_log = false;               ///< y_scale: log (else linear)
-  std::string x_scale = "auto";    ///< auto (linear when every x is a number, else categorical), linear, symlog, categorical
+  bool y_log = false;              ///< y_scale: log (else linear)
+  std::string x_scale = "auto";    ///< auto (linear when every x is a number, else categorical),
+                                   ///< linear, symlog, categorical
   std::string title;
   /// Only the runs with these axis values (axis name -> value label), e.g. {tracker: articulated}.
   std::vector<std::pair<std::string, std::string>> where;
@@ -54,9 +55,9 @@ struct SweepSpec {
 SweepSpec LoadSweep(const std::string& path);
 
 struct SweepRun {
-  int index = 0;                        ///< position in the grid, 0-based
-  std::string id;                       ///< "<index>-<values>-s<seed>", e.g. "007-5-paper-tof-s2"
-  std::vector<std::string> axis_values; ///< labels, in axis order
+  int index = 0;                         ///< position in the grid, 0-based
+  std::string id;                        ///< "<index>-<values>-s<seed>", e.g. "007-5-paper-tof-s2"
+  std::vector<std::string> axis_values;  ///< labels, in axis order
   int seed = 1;
   SetList sets;  ///< spec.set, then each axis value's sets, then seed
 };
