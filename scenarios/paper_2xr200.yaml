@@ -16,7 +16,7 @@ trajectory:
 tracker:
   method: articulated                    # or paper (the reference paper's per-link ICP)
   # The R200's depth noise (~4.4 mm at 1.5 m) biases the fit as its variance: average each pixel
-  # with its four neighbours first (docs/performance.md, "Session 30"). ToF depth: leave it off.
+  # with its four neighbours first (docs/journal/performance.md, "Session 30"). ToF depth: leave it off.
   articulated: {smooth_depth: true}
 timing: {mode: lockstep, slowdown: 1}    # realtime: the tracker's speed decides which frames it gets
 scoring:

@@ -1,9 +1,9 @@
-# Soak (README "Soak"): 30 minutes of simulated time in realtime mode, the robot swinging all
+# Soak (docs/soak.md): 30 minutes of simulated time in realtime mode, the robot swinging all
 # main axes at 10 deg/s over and over (one sine segment, ~115 periods), to show that memory and
 # the time per frame stay flat. Noise-free cameras at 30 Hz and `slowdown: 4` (the tracker's
 # measured time x 4 decides which frames it gets) keep the whole run under half an hour of wall
 # time on a 2-core machine; resources.csv has the samples. On a loaded machine the tracker is
-# slow enough here to lose the track for long stretches (README "Soak"): a soak of memory and
+# slow enough here to lose the track for long stretches (docs/soak.md): a soak of memory and
 # time per frame, not of accuracy.
 #   nice build/bin/armsight run scenarios/soak_30min.yaml --out out/soak
 name: soak_30min

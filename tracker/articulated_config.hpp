@@ -99,7 +99,7 @@ struct ArticulatedConfig {
       is continued with this scale, and the scan and the confirmation probes use it. The wide
       scale keeps a fast joint in its basin; the narrow one lets the points a depth artefact
       moved more than a centimetre stop pulling (the Kinect v2's phase captures mixed by a
-      moving wrist: docs/performance.md, "Session 33"). @pre >= 0 */
+      moving wrist: docs/journal/performance.md, "Session 33"). @pre >= 0 */
   double fine_loss_scale_m = 0.0;
   /** A model point counts as hidden from a camera whose depth at its pixel is this much nearer
       than the point, m (occluded by another link or an object). @pre >= 0 */

@@ -1,4 +1,4 @@
-// Soak guards (README "Soak"): memory and the work per frame must not grow with the length of a
+// Soak guards (docs/soak.md): memory and the work per frame must not grow with the length of a
 // run. Counter- and RSS-based, no timing: the same still, noise-free scene for 4N frames; the
 // resident set may not grow by more than a few kB per frame after the first N (a leaked depth
 // image is 691 kB per camera and frame, a leaked link cloud ~100 kB), and the tracker's points

@@ -1,7 +1,7 @@
 // The fit continued with a narrower robust loss (ArticulatedConfig::fine_loss_scale_m) on the
 // Kinect v2 rig with the wrist moving: its four phase captures, mixed by the motion, move some
 // of the wrist's depth by more than a centimetre, and the wide loss lets those points pull the
-// fit (docs/performance.md, "Session 33").
+// fit (docs/journal/performance.md, "Session 33").
 #include "tracker/articulated_tracker.hpp"
 
 #include "rendered_frames.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-/// @file resources.csv of `armsight run` (README "Soak"): the process's memory and the time per
+/// @file resources.csv of `armsight run` (docs/soak.md): the process's memory and the time per
 /// frame sampled along the run, so that a leak or a slowdown that grows with run length shows.
 /// One row per `every` records (one second of sim time in `run`) and one for the last record:
 ///   t (s), frame, rss_mb (resident set, /proc/self/statm), wall_ms_per_frame (wall time per

@@ -1,5 +1,5 @@
 #pragma once
-/// @file The files a tracking run writes from its records (README "armsight run" / "armsight
+/// @file The files a tracking run writes from its records (docs/scenarios.md "armsight run" / "armsight
 /// track"): frames.csv (scored against truth), estimates.csv (streamed, one row per finished
 /// frame), the summary's score keys, and the plots.
 

@@ -1,5 +1,5 @@
 #pragma once
-/// @file Whether a finished run's result can be trusted as a whole (README "Honest failure"):
+/// @file Whether a finished run's result can be trusted as a whole (docs/cli.md "Honest failure"):
 /// what every camera saw, and whether the tracker ever held the robot. A run is `degraded`
 /// when a camera never saw the robot (the simulator's labels: no pixel of a robot link with a
 /// valid depth in any of its frames), a camera never delivered a valid depth pixel, the
