@@ -289,8 +289,89 @@ std::vector<int> ArticulatedTracker::LinkGroups(const Observation& obs,
   return group;
 }
 
-// Long (over ~80 lines) on purpose: the update's stages in order (observation, prediction, fit,
-// confirmation, filter, flags), each a call; the length is the flags' bookkeeping between them.
+SolveResult ArticulatedTracker::Fit(const Observation& obs, SolveInput& in, const Prior* prior,
+                                    int& iterations) const {
+  const ArticulatedSolver& fit = coarse_solver_ ? *coarse_solver_ : *solver_;
+  SolveResult best = fit.Solve(obs, in);
+  iterations = best.iterations;
+  if (lost_ || !Passes(best)) {
+    // Recovery (this frame failed, or the track is lost): restart from the prior, the last
+    // good estimate, where the search got to, and their wrist flips; keep the fit that passes
+    // with the lowest truncated cost over all observed points (Score).
+    for (const Eigen::VectorXd& start : Hypotheses(prior)) {
+      in.q_start = in.q_prediction = start;
+      in.max_iterations = config_.recovery_iterations;
+      SolveResult s = fit.Solve(obs, in);
+      iterations += s.iterations;
+      const bool pass_s = Passes(s);
+      const bool better = pass_s != Passes(best) ? pass_s : Score(s) < Score(best);
+      if (better) best = std::move(s);
+    }
+  }
+  if (coarse_solver_) {
+    // The fit continued with the narrow loss (fine_loss_scale_m), from where the wide one got.
+    SolveInput again = in;
+    again.q_start = best.q;
+    again.max_iterations = config_.max_iterations;
+    SolveResult s = solver_->Solve(obs, again);
+    iterations += s.iterations;
+    if (Passes(s) || !Passes(best)) best = std::move(s);
+  }
+  return best;
+}
+
+void ArticulatedTracker::Accept(const SolveResult& best, const Confirmation& confirmation,
+                                const Eigen::Array<bool, Eigen::Dynamic, 1>& found, bool fresh,
+                                double t, TrackResult& result) {
+  const Eigen::Array<bool, Eigen::Dynamic, 1>& unconfirmed = confirmation.unconfirmed;
+  // The fit's std as fused (corrected for correlated noise). A joint the fit held is no
+  // measurement: the filter predicts it.
+  const Eigen::VectorXd z_std = best.q_std * config_.measurement_std_scale;
+  Eigen::VectorXd z_filter = z_std;
+  for (int j = 0; j < robot_.dof() && best.held.size() == robot_.dof(); ++j) {
+    if (best.held[j]) z_filter[j] = std::numeric_limits<double>::infinity();
+  }
+  if (!fresh) {
+    filter_.Update(best.q, z_filter, t);
+  } else if (!started_ && !lost_) {
+    filter_.Reset(last_good_, Eigen::VectorXd::Constant(robot_.dof(), config_.reset_std_rad),
+                  t);  // q0
+    filter_.Update(best.q, z_filter, t);
+  } else {
+    filter_.Reset(best.q, z_std.cwiseMin(1.0), t);  // after a gap or a loss: this fit alone
+  }
+  for (int j = 0; j < robot_.dof(); ++j) {
+    if (found[j]) filter_.RestartJoint(j, best.q[j], z_std[j]);
+  }
+  started_ = true;
+  lost_ = false;
+  for (int j = 0; j < robot_.dof(); ++j) {
+    if (!(best.q_std[j] < 0.5 * config_.search_min_std_rad)) continue;
+    seen_well_[j] = true;
+    well_q_[j] = best.q[j];
+    well_t_[j] = t;
+  }
+  last_good_ = working_ = filter_.q().cwiseMax(robot_.LowerLimits()).cwiseMin(robot_.UpperLimits());
+  result.q = last_good_;
+  // The estimate reported is the filter's, which may sit away from the fit (smoothing, a lag
+  // behind a fast joint): its distance from the data's minimum adds in quadrature. A held
+  // joint reports the filter's own (growing) std, at least the fit's.
+  // The fit's std as fused, never below what the cost's profile supports (Confirm),
+  // corrected alike: the profile sums the same correlated points.
+  const Eigen::VectorXd filter_std = filter_.q_std();
+  result.q_std = z_std.cwiseMax(confirmation.profile_std * config_.measurement_std_scale);
+  result.q_std =
+      (result.q_std.cwiseProduct(result.q_std) + (last_good_ - best.q).cwiseAbs2()).cwiseSqrt();
+  for (int j = 0; j < robot_.dof(); ++j) {
+    if (unconfirmed[j]) result.q_std[j] = std::max(result.q_std[j], config_.confirm_step_rad);
+    if (!std::isfinite(z_filter[j])) result.q_std[j] = std::max(result.q_std[j], filter_std[j]);
+  }
+  result.unconfirmed = unconfirmed.any();
+  result.q_velocity = filter_.velocity();
+  result.q_velocity_std = filter_.velocity_std();
+  result.acceleration_std = filter_.acceleration_std();
+}
+
 TrackResult ArticulatedTracker::Update(const FrameSet& frames, const Prior* prior) {
   const auto t0 = std::chrono::steady_clock::now();
   ++updates_;
@@ -339,88 +420,17 @@ TrackResult ArticulatedTracker::Update(const FrameSet& frames, const Prior* prio
     in.q_prediction = in.q_start;
     in.prior = prior;
     in.max_iterations = fresh ? config_.recovery_iterations : config_.max_iterations;
-    const ArticulatedSolver& fit = coarse_solver_ ? *coarse_solver_ : *solver_;
-    SolveResult best = fit.Solve(obs, in);
-    int iterations = best.iterations;
-    if (lost_ || !Passes(best)) {
-      // Recovery (this frame failed, or the track is lost): restart from the prior, the last
-      // good estimate, where the search got to, and their wrist flips; keep the fit that passes
-      // with the lowest truncated cost over all observed points (Score).
-      for (const Eigen::VectorXd& start : Hypotheses(prior)) {
-        in.q_start = in.q_prediction = start;
-        in.max_iterations = config_.recovery_iterations;
-        SolveResult s = fit.Solve(obs, in);
-        iterations += s.iterations;
-        const bool pass_s = Passes(s);
-        const bool better = pass_s != Passes(best) ? pass_s : Score(s) < Score(best);
-        if (better) best = std::move(s);
-      }
-    }
-    if (coarse_solver_) {
-      // The fit continued with the narrow loss (fine_loss_scale_m), from where the wide one got.
-      SolveInput again = in;
-      again.q_start = best.q;
-      again.max_iterations = config_.max_iterations;
-      SolveResult s = solver_->Solve(obs, again);
-      iterations += s.iterations;
-      if (Passes(s) || !Passes(best)) best = std::move(s);
-    }
+    int iterations = 0;
+    SolveResult best = Fit(obs, in, prior, iterations);
     const Eigen::Array<bool, Eigen::Dynamic, 1> found = Search(obs, in, best, iterations, t);
     const Confirmation confirmation = Confirm(obs, in, best, iterations);
-    const Eigen::Array<bool, Eigen::Dynamic, 1>& unconfirmed = confirmation.unconfirmed;
     result.iterations = iterations;
     result.residual_m = best.residual_m;
     result.inliers = best.inliers;
     result.converged = best.converged;
     working_ = best.q;
     if (Passes(best)) {
-      // The fit's std as fused (corrected for correlated noise). A joint the fit held is no
-      // measurement: the filter predicts it.
-      const Eigen::VectorXd z_std = best.q_std * config_.measurement_std_scale;
-      Eigen::VectorXd z_filter = z_std;
-      for (int j = 0; j < robot_.dof() && best.held.size() == robot_.dof(); ++j) {
-        if (best.held[j]) z_filter[j] = std::numeric_limits<double>::infinity();
-      }
-      if (!fresh) {
-        filter_.Update(best.q, z_filter, t);
-      } else if (!started_ && !lost_) {
-        filter_.Reset(last_good_, Eigen::VectorXd::Constant(robot_.dof(), config_.reset_std_rad),
-                      t);  // q0
-        filter_.Update(best.q, z_filter, t);
-      } else {
-        filter_.Reset(best.q, z_std.cwiseMin(1.0), t);  // after a gap or a loss: this fit alone
-      }
-      for (int j = 0; j < robot_.dof(); ++j) {
-        if (found[j]) filter_.RestartJoint(j, best.q[j], z_std[j]);
-      }
-      started_ = true;
-      lost_ = false;
-      for (int j = 0; j < robot_.dof(); ++j) {
-        if (!(best.q_std[j] < 0.5 * config_.search_min_std_rad)) continue;
-        seen_well_[j] = true;
-        well_q_[j] = best.q[j];
-        well_t_[j] = t;
-      }
-      last_good_ = working_ =
-          filter_.q().cwiseMax(robot_.LowerLimits()).cwiseMin(robot_.UpperLimits());
-      result.q = last_good_;
-      // The estimate reported is the filter's, which may sit away from the fit (smoothing, a lag
-      // behind a fast joint): its distance from the data's minimum adds in quadrature. A held
-      // joint reports the filter's own (growing) std, at least the fit's.
-      // The fit's std as fused, never below what the cost's profile supports (Confirm),
-      // corrected alike: the profile sums the same correlated points.
-      const Eigen::VectorXd filter_std = filter_.q_std();
-      result.q_std = z_std.cwiseMax(confirmation.profile_std * config_.measurement_std_scale);
-      result.q_std =
-          (result.q_std.cwiseProduct(result.q_std) + (last_good_ - best.q).cwiseAbs2()).cwiseSqrt();
-      for (int j = 0; j < robot_.dof(); ++j) {
-        if (unconfirmed[j]) result.q_std[j] = std::max(result.q_std[j], config_.confirm_step_rad);
-        if (!std::isfinite(z_filter[j])) result.q_std[j] = std::max(result.q_std[j], filter_std[j]);
-      }
-      result.unconfirmed = unconfirmed.any();
-      result.q_velocity = filter_.velocity();
-      result.q_velocity_std = filter_.velocity_std();
-      result.acceleration_std = filter_.acceleration_std();
+      Accept(best, confirmation, found, fresh, t, result);
     } else {
       lost_ = true;
     }

@@ -68,6 +68,18 @@ class ArticulatedTracker : public Tracker {
   Eigen::Array<bool, Eigen::Dynamic, 1> Search(const Observation& obs, const SolveInput& in,
                                                SolveResult& best, int& iterations, double t);
 
+  /// The fit of one frame set from `in`: the solve, the recovery from several starts when it
+  /// fails or the track is lost, and the narrow loss's continuation (fine_loss_scale_m).
+  /// Leaves `in` as the last solve started (the confirmation and the search probe from it).
+  SolveResult Fit(const Observation& obs, SolveInput& in, const Prior* prior,
+                  int& iterations) const;
+
+  /// A fit that passes, into the filter (restarted after a gap, a loss or a Reset); the estimate
+  /// reported is the filter's, with the std the fit, the profile and the filter support.
+  void Accept(const SolveResult& best, const Confirmation& confirmation,
+              const Eigen::Array<bool, Eigen::Dynamic, 1>& found, bool fresh, double t,
+              TrackResult& result);
+
   RobotModel robot_;
   ArticulatedConfig config_;
   std::shared_ptr<const LinkModels> models_;

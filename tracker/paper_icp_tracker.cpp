@@ -146,7 +146,104 @@ struct PaperIcpTracker::Impl {
     Eigen::AlignedBox3f box;  // of the model points, link frame
   };
   std::vector<LinkModel> links;
+
+  /// The observed cloud a link is matched against: all of it (the paper), or with a crop margin
+  /// the points in the link's box grown by it, at T_world_link.
+  struct Targets {
+    Cloud::Ptr all;
+    Tree::Ptr all_tree;
+    double crop_margin_m = 0;
+    void For(const LinkModel& m, const Eigen::Isometry3f& T_world_link, Cloud::Ptr& cloud,
+             Tree::Ptr& tree) const;
+  };
+
+  /// One link's step of the sweep down the chain: ICP of its model against the observed cloud
+  /// from its pose at q, and the rotation about its joint axis that ICP's correction holds,
+  /// added to q (Eqs. 2-6). Returns whether ICP converged; `match` says what happened.
+  static bool MatchLink(const RobotModel& robot, const PaperIcpConfig& config, const LinkModel& m,
+                        const Targets& targets, Eigen::VectorXd& q, PaperLinkMatch& match,
+                        int& iterations);
 };
+
+void PaperIcpTracker::Impl::Targets::For(const LinkModel& m, const Eigen::Isometry3f& T_world_link,
+                                         Cloud::Ptr& cloud, Tree::Ptr& tree) const {
+  if (crop_margin_m <= 0) {
+    cloud = all;
+    tree = all_tree;
+    return;
+  }
+  Eigen::AlignedBox3f box = m.box;
+  const Eigen::Vector3f margin = Eigen::Vector3f::Constant(static_cast<float>(crop_margin_m));
+  box.min() -= margin;
+  box.max() += margin;
+  const Eigen::Isometry3f T_link_world = T_world_link.inverse();
+  cloud.reset(new Cloud);
+  for (const pcl::PointXYZ& p : *all) {
+    if (box.contains(T_link_world * p.getVector3fMap())) cloud->push_back(p);
+  }
+  tree.reset(new Tree);
+  if (!cloud->empty()) tree->setInputCloud(cloud);
+}
+
+bool PaperIcpTracker::Impl::MatchLink(const RobotModel& robot, const PaperIcpConfig& config,
+                                      const LinkModel& m, const Targets& targets,
+                                      Eigen::VectorXd& q, PaperLinkMatch& match, int& iterations) {
+  const double gate = config.max_correspondence_distance_m;
+  match = PaperLinkMatch{};
+  match.link = robot.links[m.link].name;
+  match.q_index = m.q_index;
+  match.model_points = static_cast<int>(m.cloud->size());
+  // Eq. (2): the link's pose from the chain at the current estimate, which already holds the
+  // rotations found for the links before it (Eq. 4).
+  const Eigen::Isometry3d T_world_link = ForwardKinematics(robot, q)[m.link];
+  const Eigen::Isometry3f guess = T_world_link.cast<float>();  // for the crop and the gate check
+  Cloud::Ptr target;
+  Tree::Ptr tree;
+  targets.For(m, guess, target, tree);
+  if (static_cast<int>(target->size()) < config.min_correspondences ||
+      Inliers(*m.cloud, guess, *tree, gate).inliers < config.min_correspondences) {
+    return false;  // nothing to match: the joint is held
+  }
+  CountingIcp icp;
+  icp.setMaxCorrespondenceDistance(gate);
+  icp.setMaximumIterations(config.max_iterations);
+  icp.setTransformationEpsilon(config.transformation_epsilon);
+  icp.setEuclideanFitnessEpsilon(config.euclidean_fitness_epsilon);
+  icp.setInputSource(m.cloud);
+  icp.setInputTarget(target);
+  icp.setSearchMethodTarget(tree, /*force_no_recompute=*/true);
+  Cloud aligned;
+  icp.align(aligned, T_world_link.matrix());
+  using Criteria = pcl::registration::DefaultConvergenceCriteria<double>;
+  const auto state = icp.getConvergeCriteria()->getConvergenceState();
+  match.matched = true;
+  match.iterations = icp.iterations();
+  match.converged = icp.hasConverged() && (state == Criteria::CONVERGENCE_CRITERIA_TRANSFORM ||
+                                           state == Criteria::CONVERGENCE_CRITERIA_ABS_MSE ||
+                                           state == Criteria::CONVERGENCE_CRITERIA_REL_MSE);
+  iterations += match.iterations;
+  const Eigen::Matrix4d F = icp.getFinalTransformation();
+  if (!F.allFinite()) {
+    // A non-finite ICP result is no match: the joint is held and the link does not count.
+    match.matched = false;
+    match.converged = false;
+    return false;
+  }
+  // ICP's correction D = F G^-1 (world frame), seen in the joint frame: G^-1 D G = G^-1 F,
+  // i.e. Eq. (3) solved for T_alpha. Eq. (6): keep only its rotation about the joint axis
+  // (the swing and the translation are discarded).
+  const Eigen::Matrix3d R_link_correction =
+      T_world_link.linear().transpose() * F.topLeftCorner<3, 3>();
+  match.alpha_rad = TwistAngle(R_link_correction, m.axis);
+  // Eq. (4): the joint's transform becomes ^{n-1}T_n T_alpha; the children follow through
+  // the chain (Eq. 2) when they are posed.
+  double& qj = q[m.q_index];
+  qj += match.alpha_rad;
+  if (config.clamp_to_limits) {
+    qj = std::clamp(qj, robot.LowerLimits()[m.q_index], robot.UpperLimits()[m.q_index]);
+  }
+  return match.converged;
+}
 
 PaperIcpTracker::PaperIcpTracker(const RobotModel& robot, PaperIcpConfig config)
     : robot_(robot), config_(std::move(config)), q_(Eigen::VectorXd::Zero(robot.dof())),
@@ -193,8 +290,6 @@ std::vector<int> PaperIcpTracker::ModelPointCounts() const {
   return n;
 }
 
-// Long (over ~80 lines) on purpose: the paper's per-frame procedure as the paper lists it
-// (preprocess, then link by link ICP down the chain); kept as one to be read against the paper.
 TrackResult PaperIcpTracker::Update(const FrameSet& frames,
                                     const Prior* /*prior: the paper has none*/) {
   const auto start = std::chrono::steady_clock::now();
@@ -219,96 +314,21 @@ TrackResult PaperIcpTracker::Update(const FrameSet& frames,
 
   QuietPcl quiet;
   const double gate = config_.max_correspondence_distance_m;
-  const Cloud::Ptr all = ToPcl(observed.points);
-  Tree::Ptr all_tree(new Tree);
-  all_tree->setInputCloud(all);
+  Impl::Targets targets;
+  targets.all = ToPcl(observed.points);
+  targets.all_tree.reset(new Tree);
+  targets.all_tree->setInputCloud(targets.all);
+  targets.crop_margin_m = config_.crop_margin_m;
 
-  // The observed cloud a link is matched against: all of it (the paper), or the crop around the
-  // link at T_world_link.
-  const auto target_for = [&](const Impl::LinkModel& m, const Eigen::Isometry3f& T_world_link,
-                              Cloud::Ptr& cloud, Tree::Ptr& tree) {
-    if (config_.crop_margin_m <= 0) {
-      cloud = all;
-      tree = all_tree;
-      return;
-    }
-    Eigen::AlignedBox3f box = m.box;
-    const Eigen::Vector3f margin =
-        Eigen::Vector3f::Constant(static_cast<float>(config_.crop_margin_m));
-    box.min() -= margin;
-    box.max() += margin;
-    const Eigen::Isometry3f T_link_world = T_world_link.inverse();
-    cloud.reset(new Cloud);
-    for (const pcl::PointXYZ& p : *all) {
-      if (box.contains(T_link_world * p.getVector3fMap())) cloud->push_back(p);
-    }
-    tree.reset(new Tree);
-    if (!cloud->empty()) tree->setInputCloud(cloud);
-  };
-
+  // The paper's sweep down the chain, link by link, sweeps_per_update times.
   const Eigen::VectorXd q_before = q_;
-  const Eigen::VectorXd lower = robot_.LowerLimits(), upper = robot_.UpperLimits();
   std::vector<PaperLinkMatch> matches(impl_->links.size());
   bool all_converged = true;
   for (int sweep = 0; sweep < config_.sweeps_per_update; ++sweep) {
     for (size_t i = 0; i < impl_->links.size(); ++i) {
-      const Impl::LinkModel& m = impl_->links[i];
-      PaperLinkMatch& match = matches[i];
-      match = PaperLinkMatch{};
-      match.link = robot_.links[m.link].name;
-      match.q_index = m.q_index;
-      match.model_points = static_cast<int>(m.cloud->size());
-      // Eq. (2): the link's pose from the chain at the current estimate, which already holds the
-      // rotations found for the links before it (Eq. 4).
-      const Eigen::Isometry3d T_world_link = ForwardKinematics(robot_, q_)[m.link];
-      const Eigen::Isometry3f guess =
-          T_world_link.cast<float>();  // for the crop and the gate check
-      Cloud::Ptr target;
-      Tree::Ptr tree;
-      target_for(m, guess, target, tree);
-      if (static_cast<int>(target->size()) < config_.min_correspondences ||
-          Inliers(*m.cloud, guess, *tree, gate).inliers < config_.min_correspondences) {
-        all_converged = false;  // nothing to match: the joint is held
-        continue;
-      }
-      CountingIcp icp;
-      icp.setMaxCorrespondenceDistance(gate);
-      icp.setMaximumIterations(config_.max_iterations);
-      icp.setTransformationEpsilon(config_.transformation_epsilon);
-      icp.setEuclideanFitnessEpsilon(config_.euclidean_fitness_epsilon);
-      icp.setInputSource(m.cloud);
-      icp.setInputTarget(target);
-      icp.setSearchMethodTarget(tree, /*force_no_recompute=*/true);
-      Cloud aligned;
-      icp.align(aligned, T_world_link.matrix());
-      using Criteria = pcl::registration::DefaultConvergenceCriteria<double>;
-      const auto state = icp.getConvergeCriteria()->getConvergenceState();
-      match.matched = true;
-      match.iterations = icp.iterations();
-      match.converged = icp.hasConverged() && (state == Criteria::CONVERGENCE_CRITERIA_TRANSFORM ||
-                                               state == Criteria::CONVERGENCE_CRITERIA_ABS_MSE ||
-                                               state == Criteria::CONVERGENCE_CRITERIA_REL_MSE);
-      r.iterations += match.iterations;
-      all_converged = all_converged && match.converged;
-      const Eigen::Matrix4d F = icp.getFinalTransformation();
-      if (!F.allFinite()) {
-        // A non-finite ICP result is no match: the joint is held and the link does not count.
-        match.matched = false;
-        match.converged = false;
-        all_converged = false;
-        continue;
-      }
-      // ICP's correction D = F G^-1 (world frame), seen in the joint frame: G^-1 D G = G^-1 F,
-      // i.e. Eq. (3) solved for T_alpha. Eq. (6): keep only its rotation about the joint axis
-      // (the swing and the translation are discarded).
-      const Eigen::Matrix3d R_link_correction =
-          T_world_link.linear().transpose() * F.topLeftCorner<3, 3>();
-      match.alpha_rad = TwistAngle(R_link_correction, m.axis);
-      // Eq. (4): the joint's transform becomes ^{n-1}T_n T_alpha; the children follow through
-      // the chain (Eq. 2) when they are posed.
-      double& qj = q_[m.q_index];
-      qj += match.alpha_rad;
-      if (config_.clamp_to_limits) qj = std::clamp(qj, lower[m.q_index], upper[m.q_index]);
+      const bool converged =
+          Impl::MatchLink(robot_, config_, impl_->links[i], targets, q_, matches[i], r.iterations);
+      all_converged = all_converged && converged;
     }
   }
 
@@ -321,7 +341,7 @@ TrackResult PaperIcpTracker::Update(const FrameSet& frames,
     const Eigen::Isometry3f T = T_final[m.link].cast<float>();
     Cloud::Ptr target;
     Tree::Ptr tree;
-    target_for(m, T, target, tree);
+    targets.For(m, T, target, tree);
     const Fit f = target->empty() ? Fit{} : Inliers(*m.cloud, T, *tree, gate);
     matches[i].inliers = f.inliers;
     matches[i].residual_m = f.inliers > 0 ? std::sqrt(f.sum_sq / f.inliers) : 0.0;

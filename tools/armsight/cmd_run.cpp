@@ -12,6 +12,8 @@
 
 namespace armsight::cli {
 
+// Long (over ~80 lines) on purpose: a flat list of the subcommand's flags and its one callback;
+// split, its --help text would be scattered.
 void AddRun(CLI::App& app) {
   struct Args {
     std::string scenario;

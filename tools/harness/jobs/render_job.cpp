@@ -52,10 +52,158 @@ void WriteRigYaml(const fs::path& path, const std::vector<sim::CameraConfig>& ca
   if (!f) throw std::runtime_error("cannot write " + path.string());
 }
 
+void WriteLabelsYaml(const fs::path& path, const sim::Scene& scene) {
+  std::ofstream f(path);
+  f << "# label id: what the pixel sees (label PNGs, cloud PCDs)\n0: nothing\n";
+  for (const auto& o : scene.objects) f << o.label << ": " << o.name << "\n";
+}
+
+/// Every camera frame in sim-time order (cameras may run at different rates and phases):
+/// (t, camera, frame).
+std::vector<std::tuple<double, int, int>> FrameEvents(const Scenario& s, int frames) {
+  std::vector<std::tuple<double, int, int>> events;
+  for (int f = 0; f < frames; ++f) {
+    for (size_t ci = 0; ci < s.cameras.size(); ++ci) {
+      events.emplace_back(s.cameras[ci].time_offset_s + f / s.cameras[ci].rate_hz,
+                          static_cast<int>(ci), f);
+    }
+  }
+  std::sort(events.begin(), events.end());
+  return events;
+}
+
+/// Contact sheet of frame 0: every camera's preview, one below the other.
+void WriteContactSheet(const std::vector<cv::Mat>& previews, const std::string& path) {
+  int width = 0, height = 0;
+  for (const auto& m : previews) {
+    width = std::max(width, m.cols);
+    height += m.rows;
+  }
+  cv::Mat sheet(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
+  int y = 0;
+  for (const auto& m : previews) {
+    m.copyTo(sheet(cv::Rect(0, y, m.cols, m.rows)));
+    y += m.rows;
+  }
+  if (!cv::imwrite(path, sheet)) throw std::runtime_error("cannot write " + path);
+}
+
+/// The files of a render besides each camera's images: truth.csv, each camera's timestamps.csv
+/// and camera_info.yaml, contacts.csv, the fused cloud per frame, and the bag when asked for.
+class RenderFiles {
+ public:
+  RenderFiles(const fs::path& out, const Scenario& s, const RenderOptions& options)
+      : out_(out), s_(s), truth_(out / "truth.csv"), contacts_(out / "contacts.csv") {
+    truth_ << "frame,camera,t";
+    for (int i = 0; i < s.robot.dof(); ++i) truth_ << ",q_true_" << i + 1;
+    truth_ << "\n" << std::setprecision(17);
+    for (const auto& c : s.cameras) {  // per camera: frame,t (what `dir:` sources read back)
+      fs::create_directories(SafeJoin(out, c.name, "camera name"));
+      WriteCameraInfo((SafeJoin(out, c.name, "camera name") / "camera_info.yaml").string(), c.name,
+                      c.intrinsics);
+      stamps_.emplace_back(SafeJoin(out, c.name, "camera name") / "timestamps.csv");
+      stamps_.back() << "frame,t\n" << std::setprecision(17);
+    }
+    contacts_ << "t,body_a,body_b,depth_mm,x,y,z,onset\n" << std::setprecision(10);
+    if (!options.bag.path.empty()) {
+      bag_ =
+          std::make_unique<BagExport>(options.bag, s.robot, s.cameras, 0.0, BagInfo("render", s));
+    }
+  }
+
+  void AddContacts(const std::vector<sim::ContactEvent>& events) {
+    for (const auto& e : events) {
+      contacts_ << e.time << "," << e.body_a << "," << e.body_b << "," << e.depth_m * 1e3 << ","
+                << e.position_world.x() << "," << e.position_world.y() << ","
+                << e.position_world.z() << "," << (e.onset ? 1 : 0) << "\n";
+    }
+  }
+
+  /// Camera `ci`'s frame `f` at sim time t, with the true joints then.
+  void AddFrame(int ci, int f, double t, const sim::CapturedFrame& frame,
+                const Eigen::VectorXd& q) {
+    const sim::CameraConfig& c = s_.cameras[ci];
+    stamps_[ci] << f << "," << frame.time << "\n";
+    if (bag_) {
+      bag_->writer().WriteDepth(c.name, frame.time, c.intrinsics, frame.depth, bag_->encoding());
+      if (t != last_joint_stamp_)
+        bag_->writer().WriteJointState(bags::kJointStatesTopic, t, bag_->joint_names(), q);
+      last_joint_stamp_ = t;
+      if (!cloud_time_.count(f)) cloud_time_[f] = frame.time;
+    }
+    truth_ << f << "," << c.name << "," << t;
+    for (int i = 0; i < q.size(); ++i) truth_ << "," << q[i] * 180.0 / M_PI;
+    truth_ << "\n";
+    AddToCloud(ci, f, frame);
+    if (++cameras_done_[f] == static_cast<int>(s_.cameras.size())) WriteCloud(f);
+  }
+
+  double valid_fraction() const { return pixels_ ? static_cast<double>(valid_) / pixels_ : 0; }
+
+  void Finish() {
+    if (!truth_) throw std::runtime_error("cannot write " + (out_ / "truth.csv").string());
+    for (size_t ci = 0; ci < stamps_.size(); ++ci) {
+      if (!stamps_[ci])
+        throw std::runtime_error("cannot write " +
+                                 (out_ / s_.cameras[ci].name / "timestamps.csv").string());
+    }
+    if (!contacts_) throw std::runtime_error("cannot write " + (out_ / "contacts.csv").string());
+    if (bag_) bag_->Commit();
+  }
+
+ private:
+  /// The frame's valid pixels in the world frame, labelled, into frame f's fused cloud.
+  void AddToCloud(int ci, int f, const sim::CapturedFrame& frame) {
+    const sim::CameraConfig& c = s_.cameras[ci];
+    const int w = c.intrinsics.width, h = c.intrinsics.height;
+    std::vector<LabelledPoint>& cloud = clouds_[f];
+    for (int v = 0; v < h; ++v) {
+      for (int u = 0; u < w; ++u) {
+        const size_t k = static_cast<size_t>(v) * w + u;
+        ++pixels_;
+        const float d = frame.depth[k];
+        if (!(d > 0)) continue;
+        ++valid_;
+        const Eigen::Vector3d p = c.T_world_camera * Unproject(c.intrinsics, u, v, d);
+        cloud.push_back({p.cast<float>(), frame.truth.label[k], static_cast<std::uint8_t>(ci)});
+      }
+    }
+  }
+
+  /// Frame f's fused cloud, once every camera has added to it: a PCD, and into the bag.
+  void WriteCloud(int f) {
+    const std::vector<LabelledPoint>& cloud = clouds_[f];
+    WriteLabelledPcd((out_ / Frame("cloud", f, "pcd")).string(), cloud);
+    if (bag_) {
+      bags::LabelledCloud m;
+      m.stamp = cloud_time_[f];
+      m.frame_id = s_.robot.links.front().name;
+      for (const LabelledPoint& p : cloud) {
+        m.points.push_back(p.p);
+        m.labels.push_back(p.label);
+        m.cameras.push_back(p.camera);
+      }
+      bag_->writer().WriteCloud(bags::kCloudTopic, m);
+    }
+    clouds_.erase(f);
+  }
+
+  const fs::path out_;
+  const Scenario& s_;
+  std::ofstream truth_;
+  std::vector<std::ofstream> stamps_;
+  std::ofstream contacts_;
+  std::unique_ptr<BagExport> bag_;
+  std::map<int, std::vector<LabelledPoint>> clouds_;
+  std::map<int, int> cameras_done_;
+  std::map<int, double>
+      cloud_time_;  // per frame: its first camera frame's time (the cloud's stamp)
+  double last_joint_stamp_ = -1;
+  size_t valid_ = 0, pixels_ = 0;
+};
+
 }  // namespace
 
-// Long (over ~80 lines) on purpose: one loop over frames and cameras writing each file kind in
-// turn; the files share the frame's capture.
 RenderSummary RenderScenario(const Scenario& s, const RenderOptions& options,
                              const std::string& out_dir,
                              const std::function<void(int, int)>& progress) {
@@ -70,61 +218,22 @@ RenderSummary RenderScenario(const Scenario& s, const RenderOptions& options,
   sim::JointState state;
   const sim::ScenePoser pose = TruthPoser(s, state);
   WriteRigYaml(out / "cameras.yaml", s.cameras);
-  {
-    std::ofstream f(out / "labels.yaml");
-    f << "# label id: what the pixel sees (label PNGs, cloud PCDs)\n0: nothing\n";
-    for (const auto& o : scene.objects) f << o.label << ": " << o.name << "\n";
-  }
-  std::ofstream truth(out / "truth.csv");
-  truth << "frame,camera,t";
-  for (int i = 0; i < s.robot.dof(); ++i) truth << ",q_true_" << i + 1;
-  truth << "\n" << std::setprecision(17);
+  WriteLabelsYaml(out / "labels.yaml", scene);
+  RenderFiles files(out, s, options);
 
   std::vector<const sim::CameraConfig*> all;
   for (const auto& c : s.cameras) all.push_back(&c);
-  std::vector<std::ofstream> stamps;  // per camera: frame,t (what `dir:` sources read back)
-  for (const auto& c : s.cameras) {
-    fs::create_directories(SafeJoin(out, c.name, "camera name"));
-    WriteCameraInfo((SafeJoin(out, c.name, "camera name") / "camera_info.yaml").string(), c.name,
-                    c.intrinsics);
-    stamps.emplace_back(SafeJoin(out, c.name, "camera name") / "timestamps.csv");
-    stamps.back() << "frame,t\n" << std::setprecision(17);
-  }
   sim::Renderer renderer;
   RenderSummary summary;
   summary.cameras = static_cast<int>(s.cameras.size());
   summary.frames = options.frames;
-  size_t valid = 0, pixels = 0;
   std::vector<cv::Mat> first_previews;
   const int total = options.frames * summary.cameras;
-  std::ofstream contacts(out / "contacts.csv");
-  contacts << "t,body_a,body_b,depth_mm,x,y,z,onset\n" << std::setprecision(10);
-  // Every camera frame in sim-time order (cameras may run at different rates and phases).
-  std::vector<std::tuple<double, int, int>> events;  // t, camera, frame
-  for (int f = 0; f < options.frames; ++f) {
-    for (size_t ci = 0; ci < s.cameras.size(); ++ci) {
-      events.emplace_back(s.cameras[ci].time_offset_s + f / s.cameras[ci].rate_hz,
-                          static_cast<int>(ci), f);
-    }
-  }
-  std::sort(events.begin(), events.end());
-  std::map<int, std::vector<LabelledPoint>> clouds;
-  std::map<int, int> cameras_done;
-  std::map<int, double> cloud_time;  // per frame: its first camera frame's time (the cloud's stamp)
-  std::unique_ptr<BagExport> bag;
-  if (!options.bag.path.empty()) {
-    bag = std::make_unique<BagExport>(options.bag, s.robot, s.cameras, 0.0, BagInfo("render", s));
-  }
-  double last_joint_stamp = -1;
   int done = 0;
-  for (const auto& [t, ci, f] : events) {
+  for (const auto& [t, ci, f] : FrameEvents(s, options.frames)) {
     const sim::CameraConfig& c = s.cameras[ci];
     state = playback.AdvanceTo(t);
-    for (const auto& e : playback.TakeContacts()) {
-      contacts << e.time << "," << e.body_a << "," << e.body_b << "," << e.depth_m * 1e3 << ","
-               << e.position_world.x() << "," << e.position_world.y() << "," << e.position_world.z()
-               << "," << (e.onset ? 1 : 0) << "\n";
-    }
+    files.AddContacts(playback.TakeContacts());
     const sim::CapturedFrame frame =
         sim::CaptureFrame(renderer, scene, pose, c, t, sim::FrameSeed(s.seed, ci, f), all);
     const int w = c.intrinsics.width, h = c.intrinsics.height;
@@ -137,70 +246,13 @@ RenderSummary RenderScenario(const Scenario& s, const RenderOptions& options,
     const std::string preview = (dir / Frame("preview", f, "png")).string();
     WriteDepthPreview(preview, frame.depth, frame.truth.label, w, h, title.str(), 0.5, 2.5);
     if (f == 0) first_previews.push_back(cv::imread(preview));
-    stamps[ci] << f << "," << frame.time << "\n";
-    if (bag) {
-      bag->writer().WriteDepth(c.name, frame.time, c.intrinsics, frame.depth, bag->encoding());
-      if (t != last_joint_stamp)
-        bag->writer().WriteJointState(bags::kJointStatesTopic, t, bag->joint_names(), state.q);
-      last_joint_stamp = t;
-      if (!cloud_time.count(f)) cloud_time[f] = frame.time;
-    }
-    truth << f << "," << c.name << "," << t;
-    for (int i = 0; i < state.q.size(); ++i) truth << "," << state.q[i] * 180.0 / M_PI;
-    truth << "\n";
-    std::vector<LabelledPoint>& cloud = clouds[f];
-    for (int v = 0; v < h; ++v) {
-      for (int u = 0; u < w; ++u) {
-        const size_t k = static_cast<size_t>(v) * w + u;
-        ++pixels;
-        const float d = frame.depth[k];
-        if (!(d > 0)) continue;
-        ++valid;
-        const Eigen::Vector3d p = c.T_world_camera * Unproject(c.intrinsics, u, v, d);
-        cloud.push_back({p.cast<float>(), frame.truth.label[k], static_cast<std::uint8_t>(ci)});
-      }
-    }
-    if (++cameras_done[f] == summary.cameras) {
-      WriteLabelledPcd((out / Frame("cloud", f, "pcd")).string(), cloud);
-      if (bag) {
-        bags::LabelledCloud m;
-        m.stamp = cloud_time[f];
-        m.frame_id = s.robot.links.front().name;
-        for (const LabelledPoint& p : cloud) {
-          m.points.push_back(p.p);
-          m.labels.push_back(p.label);
-          m.cameras.push_back(p.camera);
-        }
-        bag->writer().WriteCloud(bags::kCloudTopic, m);
-      }
-      clouds.erase(f);
-    }
+    files.AddFrame(ci, f, t, frame, state.q);
     if (progress) progress(++done, total);
   }
-  summary.valid_fraction = pixels ? static_cast<double>(valid) / pixels : 0;
-  // Contact sheet of frame 0: every camera's preview, one below the other.
-  int width = 0, height = 0;
-  for (const auto& m : first_previews) {
-    width = std::max(width, m.cols);
-    height += m.rows;
-  }
-  cv::Mat sheet(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
-  int y = 0;
-  for (const auto& m : first_previews) {
-    m.copyTo(sheet(cv::Rect(0, y, m.cols, m.rows)));
-    y += m.rows;
-  }
+  summary.valid_fraction = files.valid_fraction();
   summary.preview_path = (out / "preview.png").string();
-  if (!cv::imwrite(summary.preview_path, sheet))
-    throw std::runtime_error("cannot write " + summary.preview_path);
-  if (!truth) throw std::runtime_error("cannot write " + (out / "truth.csv").string());
-  for (size_t ci = 0; ci < stamps.size(); ++ci) {
-    if (!stamps[ci])
-      throw std::runtime_error("cannot write " +
-                               (out / s.cameras[ci].name / "timestamps.csv").string());
-  }
-  if (!contacts) throw std::runtime_error("cannot write " + (out / "contacts.csv").string());
-  if (bag) bag->Commit();
+  WriteContactSheet(first_previews, summary.preview_path);
+  files.Finish();
   return summary;
 }
 

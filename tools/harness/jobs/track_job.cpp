@@ -142,53 +142,54 @@ void WriteTrackReport(const fs::path& out, const TrackOptions& o,
   if (!f) throw std::runtime_error("cannot write " + (out / "report.md").string());
 }
 
-}  // namespace
+/// What `track` is told before it opens a source: the `tracker:` and `scoring:` settings after
+/// `--set`, the robot, the truth to score against. Read first: a mistake should not wait for a
+/// device.
+struct TrackSettings {
+  YAML::Node root{YAML::NodeType::Map};
+  TrackerSection section;
+  RobotModel robot;
+  std::vector<int> scored;
+  std::string truth_path;
+  BagExtras bag;
+};
 
-// Long (over ~80 lines) on purpose: the `track` job in the order a user reads its outputs: open and
-// name the sources, rig, tracker, loop, then each file; every step is one or two calls.
-TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
-  const fs::path out(out_dir);
-  // Settings first: a mistake should not wait for a device.
+TrackSettings ReadTrackSettings(const TrackOptions& o) {
+  TrackSettings s;
   config::YamlReader reader("track");
-  YAML::Node root(YAML::NodeType::Map);
-  root["tracker"]["method"] = o.tracker_method;
-  for (const auto& a : o.set) ApplyOverride(root, a, reader);
-  reader.CheckKeys(root, "", {"tracker", "scoring"});
-  const TrackerSection section = TrackerFromYaml(root["tracker"], reader);
-  if (section.prior.enabled)
+  s.root["tracker"]["method"] = o.tracker_method;
+  for (const auto& a : o.set) ApplyOverride(s.root, a, reader);
+  reader.CheckKeys(s.root, "", {"tracker", "scoring"});
+  s.section = TrackerFromYaml(s.root["tracker"], reader);
+  if (s.section.prior.enabled)
     throw std::runtime_error(
         "tracker.prior: simulated encoders need the simulator's truth; not available in track");
-  const RobotModel robot = LoadRobotWithTool(
-      o.robot_path.empty() ? BundledRobotPath() : o.robot_path, o.tool_path, true);
-  const int dof = robot.dof();
-  std::vector<int> scored = ScoredJointsFromYaml(root["scoring"], reader, dof);
-  const std::string truth_path = o.truth_path.empty() ? DefaultTruth(o) : o.truth_path;
+  s.robot = LoadRobotWithTool(o.robot_path.empty() ? BundledRobotPath() : o.robot_path, o.tool_path,
+                              true);
+  s.scored = ScoredJointsFromYaml(s.root["scoring"], reader, s.robot.dof());
+  s.truth_path = o.truth_path.empty() ? DefaultTruth(o) : o.truth_path;
   // A bag's joint states are looked up by time: real cameras and encoders have their own clocks.
-  BagExtras bag = ReadBagExtras(o, robot, truth_path.empty());
+  s.bag = ReadBagExtras(o, s.robot, s.truth_path.empty());
   // A bag armsight wrote says which joints its run scored: tracking it scores the same ones.
-  if (!(root["scoring"] && root["scoring"]["joints"]) && bag.scored) scored = *bag.scored;
+  if (!(s.root["scoring"] && s.root["scoring"]["joints"]) && s.bag.scored) s.scored = *s.bag.scored;
+  return s;
+}
 
-  std::unique_ptr<sources::FrameSource> source = OpenSources(o, robot);
-  for (const auto& c : source->Cameras()) {  // names become file names (overlays)
-    if (!config::IsSafeName(c.name))
-      throw std::runtime_error(source->Describe() +
-                               ": camera name: " + config::UnsafeNameMessage(c.name));
-  }
-  std::optional<TruthCsv> truth;
-  if (!truth_path.empty()) truth = TruthCsv::Load(truth_path, dof, source->Cameras().front().name);
-  const std::optional<BagJointTruth>& bag_truth = bag.truth;
-  const std::string truth_name = bag_truth ? "bag:" + bag_truth->describe() : truth_path;
-
-  TrackSummary summary;
-  Eigen::VectorXd q0 = Eigen::VectorXd::Zero(dof);
+/// Where the tracker starts: --start-q, else the truth at the first frame (a bag's by time, a
+/// truth.csv's by frame), else home; `summary.start_from` says which.
+Eigen::VectorXd StartPose(const TrackOptions& o, const RobotModel& robot,
+                          const sources::FrameSource& source,
+                          const std::optional<BagJointTruth>& bag_truth,
+                          const std::optional<TruthCsv>& truth, TrackSummary& summary) {
+  Eigen::VectorXd q0 = Eigen::VectorXd::Zero(robot.dof());
   summary.start_from = "home";
   if (!o.start_q.empty()) {
     q0 = ParseJointValues(o.start_q, robot, "--start-q");
     summary.start_from = "--start-q";
-  } else if (bag_truth && source->PeekTime()) {
-    if (const auto q = bag_truth->At(*source->PeekTime())) {
+  } else if (bag_truth && source.PeekTime()) {
+    if (const auto q = bag_truth->At(*source.PeekTime())) {
       q0 = *q;
-      summary.start_from = "the truth at t = " + FixedOrNan(*source->PeekTime(), 3) + " s";
+      summary.start_from = "the truth at t = " + FixedOrNan(*source.PeekTime(), 3) + " s";
     }
   } else if (truth && truth->size() > 0) {
     const long first = o.source.start_frame;
@@ -197,7 +198,167 @@ TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
       summary.start_from = "the truth at frame " + std::to_string(first);
     }
   }
-  tracker::TrackerConfig tracker_config = section.config;
+  return q0;
+}
+
+/// What `track` does with each record as the loop makes it: estimates.csv (flushed row by row),
+/// the cameras' coverage, the overlays (the first set's, and the last one's when more are
+/// asked for) and the progress line.
+class TrackRecorder {
+ public:
+  TrackRecorder(const fs::path& out, const TrackOptions& o, const RobotModel& robot,
+                const sources::FrameSource& source, const std::string& tracker_name)
+      : out_(out), o_(o), robot_(robot), tracker_name_(tracker_name),
+        estimates_((out / "estimates.csv").string(), robot.dof()),
+        total_(source.Cameras().empty() ? -1 : source.Cameras().front().frames),  // -1: live
+        start_(std::chrono::steady_clock::now()) {
+    if (o.overlays > 0) overlay_models_ = OverlayModels(robot);
+  }
+
+  void Record(const FrameRecord& r, const tracker::FrameSet* set,
+              const tracker::TrackResult* result) {
+    estimates_.Write(r);
+    if (set) coverage_.Add(*set);
+    ++n_;
+    lost_ += r.lost;
+    if (set && o_.overlays > 0) {
+      if (overlay_files_.empty())
+        WriteOverlays(*set, *result, r.index);
+      else if (o_.overlays > 1)
+        last_set_ = *set, last_result_ = *result, last_index_ = r.index;
+    }
+    if (o_.progress) Progress(r);
+  }
+
+  /// After the loop: the last overlay asked for.
+  void Finish() {
+    if (last_set_ && last_index_ >= 0) WriteOverlays(*last_set_, last_result_, last_index_);
+  }
+
+  long frames() const { return n_; }
+  const CoverageCounter& coverage() const { return coverage_; }
+  const std::vector<std::string>& overlay_files() const { return overlay_files_; }
+
+ private:
+  void WriteOverlays(const tracker::FrameSet& set, const tracker::TrackResult& r, long index) {
+    for (const auto& d : set.frames) {
+      char prefix[32];
+      std::snprintf(prefix, sizeof prefix, "overlay_%06ld_", index);
+      const std::string name = prefix + d.camera + ".png";
+      std::ostringstream title;
+      title << d.camera << "  t=" << FixedOrNan(set.time, 2) << " s  " << tracker_name_
+            << " estimate" << (r.lost ? "  LOST" : "");
+      WriteOverlay(SafeJoin(out_ / "overlays", name, "camera '" + d.camera + "' overlay").string(),
+                   d, robot_, overlay_models_, r.q, title.str());
+      overlay_files_.push_back(std::string("overlays/") + name);
+    }
+  }
+
+  void Progress(const FrameRecord& r) {
+    const double el =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if (!(el - last_line_ >= 0.25 || last_line_ < 0)) return;
+    last_line_ = el;
+    std::ostringstream line;
+    line << "track: frame " << r.index << ", t = " << FixedOrNan(r.t, 2) << " s, " << n_
+         << " frames in " << FixedOrNan(el, 0) << " s (" << FixedOrNan(n_ / std::max(el, 1e-9), 1)
+         << "/s), " << lost_ << " lost";
+    if (total_ > n_)
+      line << ", " << total_ - n_ << " to go, eta "
+           << FixedOrNan(std::ceil(el * (total_ - n_) / n_), 0) << " s";
+    o_.progress(line.str(), false);
+  }
+
+  const fs::path out_;
+  const TrackOptions& o_;
+  const RobotModel& robot_;
+  const std::string tracker_name_;
+  EstimatesCsv estimates_;
+  const long total_;
+  const std::chrono::steady_clock::time_point start_;
+  std::vector<SurfaceCloud> overlay_models_;
+  std::vector<std::string> overlay_files_;
+  std::optional<tracker::FrameSet> last_set_;
+  tracker::TrackResult last_result_;
+  long last_index_ = -1;
+  double last_line_ = -1;
+  long n_ = 0, lost_ = 0;
+  CoverageCounter coverage_;
+};
+
+/// track's summary.json (docs/architecture.md "Outputs").
+nlohmann::ordered_json TrackSummaryJson(const TrackOptions& o, const TrackSettings& settings,
+                                        const sources::FrameSource& source,
+                                        const tracker::Tracker& tracker,
+                                        const TrackSummary& summary,
+                                        const std::string& truth_name) {
+  nlohmann::ordered_json j;
+  j["source"] = source.Describe();
+  j["tracker"] = tracker.name();
+  j["rig"] =
+      o.rig_path.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(o.rig_path);
+  j["truth"] =
+      summary.has_truth ? nlohmann::ordered_json(truth_name) : nlohmann::ordered_json(nullptr);
+  j["source_notes"] = source.Notes();
+  j["start"] = summary.start_from;
+  j["ended"] = summary.stopped ? "stopped" : summary.error.empty() ? "end of source" : "error";
+  j["error"] = summary.error.empty() ? nlohmann::ordered_json(nullptr)
+                                     : nlohmann::ordered_json(summary.error);
+  AppendScores(j, summary.scores, settings.scored, summary.has_truth, true);
+  j["status"] = !summary.error.empty() ? "failed"
+                : summary.stopped      ? "interrupted"
+                                       : summary.health.status;
+  j["warnings"] = summary.health.warnings;
+  // Where and how it ran: the settings after --set, and the sources as given.
+  j["provenance"] = BaseProvenance();
+  j["provenance"]["tracker_threads"] = tracker.threads();
+  j["provenance"]["settings_resolved"] = YamlToJson(settings.root);
+  j["provenance"]["sources"] = o.sources;
+  return j;
+}
+
+/// joints_rad.csv, the TCP trajectories, and with records frames.csv (with truth) and the plots.
+void WriteTrackFiles(const fs::path& out, const RobotModel& robot, const std::vector<int>& scored,
+                     const LoopResult& result, const TrackSummary& summary,
+                     const PlotLabels& labels) {
+  WriteJointsRadCsv((out / "joints_rad.csv").string(), result.records, robot, summary.has_truth);
+  const std::string tcp = robot.links[TcpLink(robot)].name;
+  if (summary.has_truth)
+    WriteTcpTum((out / "tcp_true.tum").string(), result.records, robot, tcp, TcpPoses::kTruth);
+  WriteTcpTum((out / "tcp_est.tum").string(), result.records, robot, tcp, TcpPoses::kEstimate);
+  if (result.records.empty()) return;
+  if (summary.has_truth) {
+    const RunSummary stale = ScoreRecords(StaleRecords(result.records), robot, scored);
+    WriteFramesCsv((out / "frames.csv").string(), result.records, summary.scores, true, &stale);
+    WriteErrorPlots((out / "plots").string(), result.records, summary.scores, scored, labels);
+  }
+  WriteEstimatePlots((out / "plots").string(), result.records, labels);
+  WriteTimingPlot((out / "plots").string(), result.records, labels);
+}
+
+}  // namespace
+
+TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
+  const fs::path out(out_dir);
+  const TrackSettings settings = ReadTrackSettings(o);
+  const RobotModel& robot = settings.robot;
+  const std::vector<int>& scored = settings.scored;
+
+  std::unique_ptr<sources::FrameSource> source = OpenSources(o, robot);
+  for (const auto& c : source->Cameras()) {  // names become file names (overlays)
+    if (!config::IsSafeName(c.name))
+      throw std::runtime_error(source->Describe() +
+                               ": camera name: " + config::UnsafeNameMessage(c.name));
+  }
+  std::optional<TruthCsv> truth;
+  if (!settings.truth_path.empty())
+    truth = TruthCsv::Load(settings.truth_path, robot.dof(), source->Cameras().front().name);
+  const std::optional<BagJointTruth>& bag_truth = settings.bag.truth;
+  const std::string truth_name = bag_truth ? "bag:" + bag_truth->describe() : settings.truth_path;
+
+  TrackSummary summary;
+  const Eigen::VectorXd q0 = StartPose(o, robot, *source, bag_truth, truth, summary);
+  tracker::TrackerConfig tracker_config = settings.section.config;
   tracker_config.articulated.threads =
       TrackerThreadsPerRun(tracker_config.articulated.threads);  // a sweep's share
   std::unique_ptr<tracker::Tracker> tracker = tracker::MakeTracker(robot, tracker_config);
@@ -205,122 +366,39 @@ TrackSummary TrackSources(const TrackOptions& o, const std::string& out_dir) {
 
   fs::create_directories(out / "plots");
   fs::create_directories(out / "overlays");
-  EstimatesCsv estimates((out / "estimates.csv").string(), dof);
-  const std::vector<SurfaceCloud> overlay_models =
-      o.overlays > 0 ? OverlayModels(robot) : std::vector<SurfaceCloud>{};
-  std::vector<std::string> overlay_files;
-  std::optional<tracker::FrameSet> last_set;
-  tracker::TrackResult last_result;
-  long last_index = -1;
-  auto overlay = [&](const tracker::FrameSet& set, const tracker::TrackResult& r, long index) {
-    for (const auto& d : set.frames) {
-      char prefix[32];
-      std::snprintf(prefix, sizeof prefix, "overlay_%06ld_", index);
-      const std::string name = prefix + d.camera + ".png";
-      std::ostringstream title;
-      title << d.camera << "  t=" << FixedOrNan(set.time, 2) << " s  " << tracker->name()
-            << " estimate" << (r.lost ? "  LOST" : "");
-      WriteOverlay(SafeJoin(out / "overlays", name, "camera '" + d.camera + "' overlay").string(),
-                   d, robot, overlay_models, r.q, title.str());
-      overlay_files.push_back(std::string("overlays/") + name);
-    }
-  };
-
-  const auto start = std::chrono::steady_clock::now();
-  const long total =
-      source->Cameras().empty() ? -1 : source->Cameras().front().frames;  // -1: unknown (live)
-  double last_line = -1;
-  long n = 0, lost = 0;
-  CoverageCounter coverage;
+  TrackRecorder recorder(out, o, robot, *source, tracker->name());
   LoopOptions loop;
   if (truth) loop.truth = [&](long index, double) { return truth->At(index); };
   if (bag_truth) loop.truth = [&](long, double t) { return bag_truth->At(t); };
   loop.stop = o.stop;
   loop.lower = robot.LowerLimits();
   loop.upper = robot.UpperLimits();
-  loop.on_record = [&](const FrameRecord& r, const tracker::FrameSet* set,
-                       const tracker::TrackResult* result) {
-    estimates.Write(r);
-    if (set) coverage.Add(*set);
-    ++n;
-    lost += r.lost;
-    if (set && o.overlays > 0) {
-      if (overlay_files.empty())
-        overlay(*set, *result, r.index);
-      else if (o.overlays > 1)
-        last_set = *set, last_result = *result, last_index = r.index;
-    }
-    if (o.progress) {
-      const double el =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (el - last_line >= 0.25 || last_line < 0) {
-        last_line = el;
-        std::ostringstream line;
-        line << "track: frame " << r.index << ", t = " << FixedOrNan(r.t, 2) << " s, " << n
-             << " frames in " << FixedOrNan(el, 0) << " s ("
-             << FixedOrNan(n / std::max(el, 1e-9), 1) << "/s), " << lost << " lost";
-        if (total > n)
-          line << ", " << total - n << " to go, eta "
-               << FixedOrNan(std::ceil(el * (total - n) / n), 0) << " s";
-        o.progress(line.str(), false);
-      }
-    }
+  loop.on_record = [&recorder](const FrameRecord& r, const tracker::FrameSet* set,
+                               const tracker::TrackResult* result) {
+    recorder.Record(r, set, result);
   };
   LoopResult result = RunTrackingLoop(*source, *tracker, q0, loop);
   summary.error = result.error;
   summary.stopped = result.stopped;
-  if (last_set && last_index >= 0) overlay(*last_set, last_result, last_index);
+  recorder.Finish();
 
   summary.has_truth = (truth.has_value() || bag_truth.has_value()) &&
                       std::any_of(result.records.begin(), result.records.end(),
                                   [](const FrameRecord& r) { return r.q_true.has_value(); });
   if (summary.has_truth) summary.truth_path = truth_name;
   summary.scores = ScoreRecords(result.records, robot, scored);
-  summary.health = AssessRun(coverage.cameras(), summary.scores);
-  nlohmann::ordered_json j;
-  j["source"] = source->Describe();
-  j["tracker"] = tracker->name();
-  j["rig"] =
-      o.rig_path.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(o.rig_path);
-  j["truth"] =
-      summary.has_truth ? nlohmann::ordered_json(truth_name) : nlohmann::ordered_json(nullptr);
-  j["source_notes"] = source->Notes();
-  j["start"] = summary.start_from;
-  j["ended"] = summary.stopped ? "stopped" : summary.error.empty() ? "end of source" : "error";
-  j["error"] = summary.error.empty() ? nlohmann::ordered_json(nullptr)
-                                     : nlohmann::ordered_json(summary.error);
-  AppendScores(j, summary.scores, scored, summary.has_truth, true);
-  j["status"] = !summary.error.empty() ? "failed"
-                : summary.stopped      ? "interrupted"
-                                       : summary.health.status;
-  j["warnings"] = summary.health.warnings;
-  // Where and how it ran: the settings after --set, and the sources as given.
-  j["provenance"] = BaseProvenance();
-  j["provenance"]["tracker_threads"] = tracker->threads();
-  j["provenance"]["settings_resolved"] = YamlToJson(root);
-  j["provenance"]["sources"] = o.sources;
-  WriteJson((out / "summary.json").string(), j);
+  summary.health = AssessRun(recorder.coverage().cameras(), summary.scores);
+  WriteJson((out / "summary.json").string(),
+            TrackSummaryJson(o, settings, *source, *tracker, summary, truth_name));
   const PlotLabels labels{source->Describe(), tracker->name(), "live"};
-  WriteJointsRadCsv((out / "joints_rad.csv").string(), result.records, robot, summary.has_truth);
-  const std::string tcp = robot.links[TcpLink(robot)].name;
-  if (summary.has_truth)
-    WriteTcpTum((out / "tcp_true.tum").string(), result.records, robot, tcp, TcpPoses::kTruth);
-  WriteTcpTum((out / "tcp_est.tum").string(), result.records, robot, tcp, TcpPoses::kEstimate);
-  if (!result.records.empty()) {
-    if (summary.has_truth) {
-      const RunSummary stale = ScoreRecords(StaleRecords(result.records), robot, scored);
-      WriteFramesCsv((out / "frames.csv").string(), result.records, summary.scores, true, &stale);
-      WriteErrorPlots((out / "plots").string(), result.records, summary.scores, scored, labels);
-    }
-    WriteEstimatePlots((out / "plots").string(), result.records, labels);
-    WriteTimingPlot((out / "plots").string(), result.records, labels);
-  }
-  WriteTrackReport(out, o, *source, summary, tracker->name(), scored, overlay_files,
+  WriteTrackFiles(out, robot, scored, result, summary, labels);
+  WriteTrackReport(out, o, *source, summary, tracker->name(), scored, recorder.overlay_files(),
                    tracker->threads());
   summary.report_path = (out / "report.md").string();
   if (o.progress) {
     std::ostringstream line;
-    line << "track: " << n << " frames, " << summary.scores.lost_events << " lost event(s), "
+    line << "track: " << recorder.frames() << " frames, " << summary.scores.lost_events
+         << " lost event(s), "
          << (summary.stopped         ? "stopped"
              : summary.error.empty() ? "end of source"
                                      : "source failed");
