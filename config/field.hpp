@@ -10,13 +10,14 @@
 ///     static const std::vector<config::Field<A>> f = {
 ///         config::Integer("max_iterations", &A::max_iterations, config::Range::Closed(1, 10000)),
 ///         config::Angle("max_step_deg", &A::max_step_rad, config::Range::Above(0)),
-///         config::Choice("loss", &A::loss, {{"huber", RobustLoss::kHuber}, {"tukey",
-///         RobustLoss::kTukey}}),
+///         config::Choice("loss", &A::loss,
+///                        {{"huber", RobustLoss::kHuber}, {"tukey", RobustLoss::kTukey}}),
 ///     };
 ///     return f;
 ///   }
-///   void ArticulatedConfig::ValidateOrThrow() const { config::Validate(*this, ArticulatedFields(),
-///   "articulated."); }
+///   void ArticulatedConfig::ValidateOrThrow() const {
+///     config::Validate(*this, ArticulatedFields(), "articulated.");
+///   }
 
 #include "config/check.hpp"
 #include "config/range.hpp"

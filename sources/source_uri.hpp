@@ -7,8 +7,8 @@
 ///   oni:FILE[#NAME]     an OpenNI2 recording, played through OpenNI2's OniFile driver; its
 ///                       camera is named NAME, else by the file's stem
 ///   dir:PATH            a folder as `armsight render` writes it, or a TUM RGB-D sequence
-///   (PATH/depth.txt) bag:FILE            the depth topics of a ROS 1 bag
-///   (sources/bag_frame_source.hpp)
+///                       (PATH/depth.txt)
+///   bag:FILE            the depth topics of a ROS 1 bag (sources/bag_frame_source.hpp)
 ///
 /// Throws std::runtime_error naming the URI for an unknown scheme or a source that cannot be
 /// opened.

@@ -31,8 +31,8 @@ struct BackProjectionConfig {
   /** Average each kept pixel's depth with those of its four neighbours (left, right, above,
       below) that lie within smooth_depth_band_m of it (SmoothedDepth). Off by default (the paper
       tracker stays as published). Depth noise biases the articulated fit as its variance
-      (docs/journal/performance.md, "Session 30"): the five-pixel mean has a fifth of it, at the price
-      of a curvature error of about a pixel's footprint squared over the surface radius. The
+      (docs/journal/performance.md, "Session 30"): the five-pixel mean has a fifth of it, at the
+      price of a curvature error of about a pixel's footprint squared over the surface radius. The
       articulated tracker then also reads its model→observation partners' depth so. */
   bool smooth_depth = false;
   /** Neighbours further than this from the pixel's depth are another surface and are left out,

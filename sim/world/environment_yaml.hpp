@@ -4,8 +4,8 @@
 ///   environment:
 ///     table: {enabled: true, size: [1.2, 0.8, 0.75], offset_xy: [0.1, 0]}
 ///     obstacles:
-///       - {name: box1, shape: box, size: [0.2, 0.2, 0.3], xyz: [0.4, -0.3, 0.15], rpy_deg: [0, 0,
-///       30]}
+///       - {name: box1, shape: box, size: [0.2, 0.2, 0.3], xyz: [0.4, -0.3, 0.15],
+///          rpy_deg: [0, 0, 30]}
 ///       - {name: post, shape: cylinder, radius: 0.03, length: 0.5, xyz: [0.5, 0.3, 0.25]}
 ///     occluders:
 ///       - name: human_arm

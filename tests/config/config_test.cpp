@@ -204,14 +204,9 @@ TEST_F(ScenarioMessages, SensorStructuredLightAndTof) {
             0u);
   EXPECT_EQ(Error("sensor:\n  preset: kinect_v2\n  tof: {supersample: 100}\n"),
             file() + ":4: sensor.tof.supersample: expected an integer in [1, 16], got 100");
-  EXPECT_EQ(
-      Error("sensor:\n  preset: kinect_v2\n  tof:\n    min_range_m: 5\n"),
-      file() +
-          ":5: sensor.tof.max_range_m: expected > sensor.tof.min_range_m (5), got 4.5");  // the
-                                                                                          // preset's
-                                                                                          // value:
-                                                                                          // at the
-                                                                                          // section
+  EXPECT_EQ(Error("sensor:\n  preset: kinect_v2\n  tof:\n    min_range_m: 5\n"),
+            // The preset's value: at the section.
+            file() + ":5: sensor.tof.max_range_m: expected > sensor.tof.min_range_m (5), got 4.5");
 }
 
 TEST_F(ScenarioMessages, PhysicsEnvironmentRigTrajectoryAndTopLevel) {

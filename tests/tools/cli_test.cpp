@@ -109,7 +109,8 @@ TEST(Cli, DhCheckAgreesForBundledTableNotForPaperTable) {
   EXPECT_NE(r.out.find("-> DOES NOT AGREE"), std::string::npos) << r.out;
 }
 
-// --- Bad input, by class (docs/cli.md "The command line"; docs/architecture.md "Output folders"). ---
+// --- Bad input, by class (docs/cli.md "The command line"; docs/architecture.md "Output
+// folders"). ---
 
 /// A one-camera scenario (ideal sensor, 4 frames) with `camera` as its cameras entry.
 std::string OneCameraScenario(const test::TempDir& dir, const std::string& name,

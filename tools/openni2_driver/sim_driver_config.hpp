@@ -4,8 +4,8 @@
 ///
 ///   ARMSIGHT_SIM_SCENARIO=path.yaml   serve a scenario: one device per camera, frame k of camera i
 ///                                     exactly what `armsight run` tracks (in 1 mm steps)
-///   ARMSIGHT_SIM_SET='k=v;k=v'        overrides of the scenario's keys, as `armsight run --set
-///   k=v` ARMSIGHT_SIM_DIR=path             serve a folder written by `armsight render` instead
+///   ARMSIGHT_SIM_SET='k=v;k=v'        overrides of the scenario's keys, as `run --set k=v`
+///   ARMSIGHT_SIM_DIR=path             serve a folder written by `armsight render` instead
 ///                                     (<dir>/<camera>/depth_NNNNNN.png, camera_info.yaml,
 ///                                     <dir>/cameras.yaml); ignored when a scenario is given
 ///   ARMSIGHT_SIM_FAIL_AFTER=N         every device stops delivering after N frames (tests)

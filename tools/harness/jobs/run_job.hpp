@@ -37,9 +37,9 @@ struct RunOptions {
 /// The simulator (SimFrameSource) -> the tracking loop -> records -> scoring -> writers, as
 /// `armsight track` does with other sources. Writes into `out_dir`: frames.csv, joints_rad.csv,
 /// tcp_true.tum, tcp_est.tum, summary.json, timing.csv, report.md, plots/*.png and overlays/*.png
-/// (see docs/scenarios.md "armsight run"). In lockstep mode frames.csv and summary.json hold no measured times
-/// (their tracker_ms fields are empty / null) so that the same scenario and seed give
-/// byte-identical files, but for summary.json's `provenance` (the command line, host, commit);
+/// (see docs/scenarios.md "armsight run"). In lockstep mode frames.csv and summary.json hold no
+/// measured times (their tracker_ms fields are empty / null) so that the same scenario and seed
+/// give byte-identical files, but for summary.json's `provenance` (the command line, host, commit);
 /// timing.csv has the measured times in both modes. Throws for files it cannot write or a scenario
 /// the tracker rejects.
 RunSummary RunScenario(const Scenario& scenario, const std::string& out_dir,

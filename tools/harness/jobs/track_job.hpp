@@ -58,8 +58,8 @@ struct TrackSummary {
   std::string report_path;
 };
 
-/// Tracks, writing into `out_dir` (docs/track.md "armsight track"): estimates.csv (one row per frame,
-/// each flushed when done), joints_rad.csv, tcp_est.tum, summary.json, report.md, plots/ and
+/// Tracks, writing into `out_dir` (docs/track.md "armsight track"): estimates.csv (one row per
+/// frame, each flushed when done), joints_rad.csv, tcp_est.tum, summary.json, report.md, plots/ and
 /// overlays/; with ground truth also frames.csv, tcp_true.tum and the error plots. A source failing
 /// part-way, or a stop, still writes everything (`error`/`stopped` say why it ended). Throws
 /// std::runtime_error before the first frame for what cannot work at all: a source that cannot be

@@ -2,14 +2,15 @@
 /// @file `--bag FILE.bag` of `armsight render` and `armsight run`: the simulation as a ROS 1 bag
 /// (bags/bag_types.hpp has the conventions), written beside the output folder:
 ///
-///   /CAMERA/depth/image_raw     sensor_msgs/Image, 16UC1 mm (or 32FC1 m), frame
-///   CAMERA_depth_optical_frame /CAMERA/depth/camera_info   sensor_msgs/CameraInfo, the true
-///   intrinsics, same stamp /joint_states               sensor_msgs/JointState, the true joints
-///   (rad, URDF joint names) /armsight/estimate/joint_states  the tracker's estimate (`run` only)
+///   /CAMERA/depth/image_raw     sensor_msgs/Image, 16UC1 mm (or 32FC1 m),
+///                               frame CAMERA_depth_optical_frame
+///   /CAMERA/depth/camera_info   sensor_msgs/CameraInfo, the true intrinsics, same stamp
+///   /joint_states               sensor_msgs/JointState, the true joints (rad, URDF joint names)
+///   /armsight/estimate/joint_states  the tracker's estimate (`run` only)
 ///   /tf_static                  ROBOT_ROOT -> CAMERA_depth_optical_frame, the true extrinsics
 ///   /armsight/cloud             sensor_msgs/PointCloud2, every camera fused (`render` only)
 ///   /armsight/info              std_msgs/String, JSON: the command, the scenario, its scored
-///   joints
+///                               joints
 ///
 /// Stamps are the simulation clock (a bag's own record time is at least 1 ns: rosbag refuses 0).
 /// Like the output folder (harness/outputs/output_dir.hpp) the bag is written as FILE.partial-PID

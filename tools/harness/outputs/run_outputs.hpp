@@ -1,7 +1,7 @@
 #pragma once
-/// @file The files a tracking run writes from its records (docs/scenarios.md "armsight run" / "armsight
-/// track"): frames.csv (scored against truth), estimates.csv (streamed, one row per finished
-/// frame), the summary's score keys, and the plots.
+/// @file The files a tracking run writes from its records (docs/scenarios.md "armsight run",
+/// docs/track.md "armsight track"): frames.csv (scored against truth), estimates.csv (streamed,
+/// one row per finished frame), the summary's score keys, and the plots.
 
 #include "harness/pipeline/frame_record.hpp"
 #include "harness/pipeline/scoring.hpp"

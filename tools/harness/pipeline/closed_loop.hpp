@@ -7,8 +7,8 @@
 ///     separation monitor (control/separation_monitor.hpp), which gives a speed scale;
 ///  2. servo: the estimate in force (its age is the loop's latency) and the robot's encoders
 ///     go into the controller (control/servo_controller.hpp), whose reference is streamed to
-///     the simulated robot (harness/pipeline/sim_robot.hpp) — or, without `servo:`, the trajectory
-///     is played at the speed scale (its clock slowed, braking within stopping_time_s);
+///     the simulated robot (harness/pipeline/sim_robot.hpp) — or, without `servo:`, the
+///     trajectory is played at the speed scale (its clock slowed, braking within stopping_time_s);
 ///  3. the world then runs to t_{k+1} under that reference.
 /// In lockstep the estimate of frame k commands from t_k (sim time waits for the tracker); in
 /// realtime it commands from when it finished (compute time x slowdown, + belief latency).

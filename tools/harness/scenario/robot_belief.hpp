@@ -8,8 +8,8 @@
 ///       link_error_mm: 1                   # every joint origin moved by exactly this (seeded)
 ///       joint_zero_error_deg: 0.3          # every revolute joint's zero off by exactly this
 ///       joint_stiffness_nm_per_rad: 20000  # compliant joints: the arm sags under gravity
-///       encoder_offset_deg: [1.5, -2, 1, 0, 2, 0]   # what the encoders read minus the true motor
-///       angle unmodelled:                        # on the true robot, not in the tracker's model
+///       encoder_offset_deg: [1.5, -2, 1, 0, 2, 0]   # the encoders' reading minus the motor's
+///       unmodelled:                        # on the true robot, not in the tracker's model
 ///         - {name: cable_hose, link: link_2, shape: cylinder, radius: 0.015, length: 0.24,
 ///            xyz: [-0.05, 0.13, 0.13], rpy_deg: [0, 0, 0]}
 ///         - {name: payload, link: link_6, shape: box, size: [0.08, 0.1, 0.06], xyz: [0.04, 0, 0],

@@ -13,11 +13,11 @@
 ///   tracker: {method: articulated, ...}              # harness/scenario/tracker_yaml.hpp
 ///   timing: {mode: lockstep, slowdown: 1, predict: true}   # or realtime (docs/architecture.md)
 ///   scoring: {joints: [1, 2, 3, 4, 5]}               # joints in the mean error (default: all)
-///   belief: {extrinsics: {error_mm: 2}, ...}          # what the tracker is told differs
-///   (harness/scenario/belief.hpp) servo: {target_deg: [...], gain: 2, ...}         # closed loop
-///   to a target (docs/servo.md) safety: {human_speed_m_s: 1.6, ...}              # speed and
-///   separation monitoring (docs/safety.md) duration_s: 4                                    #
-///   default: the trajectory's duration seed: 1
+///   belief: {extrinsics: {error_mm: 2}, ...}         # what the tracker is told (belief.hpp)
+///   servo: {target_deg: [...], gain: 2, ...}         # closed loop to a target (docs/servo.md)
+///   safety: {human_speed_m_s: 1.6, ...}              # separation monitoring (docs/safety.md)
+///   duration_s: 4                                    # default: the trajectory's duration
+///   seed: 1
 ///
 /// Any key can be overridden from the command line: `--set tracker.method=paper`.
 
