@@ -20,7 +20,7 @@
 /// time.
 
 #include "sources/frame_source.hpp"
-#include "sources/source_uri.hpp"
+#include "sources/source_options.hpp"
 
 #include <memory>
 #include <string>

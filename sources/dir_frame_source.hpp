@@ -15,7 +15,7 @@
 /// as fast as they are asked for (PeekTime is known, so a realtime emulation can pass over frames).
 
 #include "sources/frame_source.hpp"
-#include "sources/source_uri.hpp"
+#include "sources/source_options.hpp"
 
 #include <memory>
 #include <string>
@@ -24,22 +24,13 @@ namespace armsight::sources {
 
 /// `dir:PATH` where PATH holds a depth.txt is a TUM RGB-D benchmark sequence instead (one
 /// camera, 16-bit PNGs at 5000 per metre, the time stamps of depth.txt, intrinsics from PATH's
-/// camera_info.yaml or SourceOptions::camera_info): sources/tum_rgbd_source.hpp.
+/// camera_info.yaml or SourceOptions::camera_info): sources/tum_rgbd_source.hpp. Depth PNGs:
+/// sources/depth_png.hpp.
 ///
 /// Throws std::runtime_error naming the folder (or the file) for a missing folder, a folder
 /// with no camera, or a malformed camera_info.yaml / cameras.yaml. Next() throws for a PNG that
 /// is not 16-bit single-channel or not the camera's size.
 std::unique_ptr<FrameSource> OpenDirSource(const std::string& path,
                                            const SourceOptions& options = {});
-
-/// Reads a 16-bit depth PNG of `metres_per_unit` (1e-3: millimetres; TUM RGB-D: 1/5000) into
-/// metres (0 = invalid; DepthSampleToMetres). Throws std::runtime_error naming the file for an
-/// unreadable image, another bit depth or channel count ("expected a 16-bit single-channel depth
-/// PNG (UNIT), got ..."), or (when width/height > 0) another size.
-std::vector<float> ReadDepthPng(const std::string& path, double metres_per_unit,
-                                const std::string& unit, int width = 0, int height = 0);
-
-/// ReadDepthPng of a render's millimetres.
-std::vector<float> ReadDepthPngMm(const std::string& path, int width = 0, int height = 0);
 
 }  // namespace armsight::sources

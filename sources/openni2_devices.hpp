@@ -3,7 +3,7 @@
 /// devices and their depth streams. The only tracker header that includes OpenNI.h; no header
 /// outside tracker/ includes it.
 
-#include "sources/source_uri.hpp"
+#include "sources/source_options.hpp"
 
 #include <OpenNI.h>
 

@@ -29,7 +29,8 @@
 /// A source that gets no frame for SourceOptions::timeout_s throws from Next():
 /// "SOURCE: no frame for N s after frame K (the device stopped delivering)".
 
-#include "sources/source_uri.hpp"
+#include "sources/frame_source.hpp"
+#include "sources/source_options.hpp"
 
 #include <memory>
 #include <string>

@@ -1,7 +1,7 @@
 #include "sources/tum_rgbd_source.hpp"
 
 #include "sources/camera_info.hpp"
-#include "sources/dir_frame_source.hpp"
+#include "sources/depth_png.hpp"
 
 #include <cmath>
 #include <filesystem>

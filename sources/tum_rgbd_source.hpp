@@ -17,7 +17,7 @@
 /// other files; set k is line k of the frames (start_frame skips the first ones).
 
 #include "sources/frame_source.hpp"
-#include "sources/source_uri.hpp"
+#include "sources/source_options.hpp"
 
 #include <memory>
 #include <string>

@@ -10,8 +10,8 @@
 //   taskset -c 0 build/bin/armsight run scenarios/paper_2xr200.yaml --set duration_s=1 --out M
 // threads:2 gives the tracker two threads (tracker.articulated.threads; not pinned to a core):
 //   build/bin/armsight_benchmarks --benchmark_filter='ScenarioTracking.*simulating:1'
-//   build/bin/armsight run scenarios/paper_2xr200.yaml --set duration_s=1 \
-//       --set tracker.articulated.threads=2 --out M
+//   build/bin/armsight run scenarios/paper_2xr200.yaml --set duration_s=1 --out M
+//   (for threads:2 add --set tracker.articulated.threads=2)
 #include "harness/scenario/scenario.hpp"
 #include "harness/pipeline/sim_frame_source.hpp"
 #include "tracker/tracker_factory.hpp"

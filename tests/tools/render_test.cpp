@@ -1,4 +1,5 @@
 // `armsight render`: outputs, determinism, scenario errors.
+#include "sources/depth_png.hpp"
 #include "sources/dir_frame_source.hpp"
 #include "test_util.hpp"
 

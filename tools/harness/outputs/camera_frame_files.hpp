@@ -17,7 +17,7 @@ void WriteDepthPng(const std::string& path, const std::vector<float>& depth_m, i
 /// 16-bit PNG of labels.
 void WriteLabelPng(const std::string& path, const std::vector<std::uint16_t>& labels, int width,
                    int height);
-/// (Read back with sources::ReadDepthPngMm, sources/dir_frame_source.hpp.)
+/// (Read back with sources::ReadDepthPngMm, sources/depth_png.hpp.)
 
 /// Colourised depth (turbo colour map over [near_m, far_m], invalid black) beside the labels
 /// (one colour per label), with a title and a depth scale bar. RGB PNG.
