@@ -9,5 +9,6 @@ target_include_directories(calibration PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(calibration SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(calibration
   PUBLIC tracker_frames robots config
-  PRIVATE nanoflann::nanoflann ${PCL_LIBRARIES})
+  PRIVATE nanoflann::nanoflann ${PCL_COMMON_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES}
+          ${PCL_SEGMENTATION_LIBRARIES})  # not ${PCL_LIBRARIES}: no pcl_io, no OpenNI
 armsight_warnings(calibration)

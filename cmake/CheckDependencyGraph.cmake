@@ -49,15 +49,16 @@ endfunction()
 
 
 # ---- by links ----
-set(_device_and_formats "OPENNI" "[Rr]osbag" "^bags$" "opencv" "^sources$")
+set(_openni "[Oo][Pp][Ee][Nn][Nn][Ii]")  # OpenNI, OpenNI2, PkgConfig::OPENNI2, libOpenNI2.so
+set(_device_and_formats ${_openni} "[Rr]osbag" "^bags$" "opencv" "pcl_io" "^sources$")
 set(_simulator "^sim$" "BULLET" "[Bb]ullet" "OSMESA" "OSMesa")
 set(_harness "^harness")
 armsight_forbid_links(config "^robots$" "^tracker" "^sources$" "^calibration$" "^control$" ${_harness}
                       ${_simulator} ${_device_and_formats} "pcl_" "nanoflann" "urdfdom" "assimp")
 armsight_forbid_links(robots "^tracker" "^sources$" "^calibration$" "^control$" ${_harness} ${_simulator}
                       ${_device_and_formats} "pcl_")
-armsight_forbid_links(bags "^tracker" "^sources$" "^calibration$" "^control$" ${_harness} ${_simulator} "pcl_" "OPENNI")
-armsight_forbid_links(sim "^tracker" "^sources$" "^calibration$" "^control$" "^bags$" ${_harness} "pcl_" "OPENNI"
+armsight_forbid_links(bags "^tracker" "^sources$" "^calibration$" "^control$" ${_harness} ${_simulator} "pcl_" ${_openni})
+armsight_forbid_links(sim "^tracker" "^sources$" "^calibration$" "^control$" "^bags$" ${_harness} "pcl_" ${_openni}
                       "nanoflann")
 # The tracker runs on real cameras without the simulator, and links no device or file format.
 armsight_forbid_links(tracker "^sources$" "^calibration$" "^control$" ${_harness} ${_simulator} ${_device_and_formats})

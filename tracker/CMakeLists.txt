@@ -16,5 +16,10 @@ file(GLOB TRACKER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(tracker STATIC ${TRACKER_SOURCES})
 target_include_directories(tracker PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(tracker SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
-target_link_libraries(tracker PUBLIC tracker_frames robots config nanoflann::nanoflann PRIVATE ${PCL_LIBRARIES} yaml-cpp)
+# Only the PCL components the algorithms use: ${PCL_LIBRARIES} would bring pcl_io and, through
+# it, OpenNI and OpenNI2 (a device library) onto the link line of everything above.
+target_link_libraries(tracker PUBLIC tracker_frames robots config nanoflann::nanoflann
+  PRIVATE ${PCL_COMMON_LIBRARIES} ${PCL_KDTREE_LIBRARIES} ${PCL_SEARCH_LIBRARIES}
+          ${PCL_FILTERS_LIBRARIES} ${PCL_FEATURES_LIBRARIES} ${PCL_SURFACE_LIBRARIES}
+          ${PCL_REGISTRATION_LIBRARIES} yaml-cpp)
 armsight_warnings(tracker)
