@@ -117,6 +117,9 @@ TrajectoryError::TrajectoryError(int segment, const std::string& type, const std
           detail),
       segment_(segment), field_(field), detail_(detail) {}
 
+// Long (over ~80 lines) on purpose: one block per segment type (move, sine, hold), each planning
+// its piece with the math and the limit checks beside it; the blocks share the running pose and
+// time. Split per type it would need the private Piece in the header.
 Trajectory::Trajectory(const RobotModel& robot, const Eigen::VectorXd& q0,
                        std::vector<Segment> segments)
     : q0_(q0), segments_(std::move(segments)) {
