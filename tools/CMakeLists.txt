@@ -10,6 +10,7 @@ add_executable(armsight
   armsight/cmd_record.cpp
   armsight/cmd_render.cpp
   armsight/cmd_run.cpp
+  armsight/cmd_sensor.cpp
   armsight/cmd_sweep.cpp
   armsight/cmd_track.cpp
 )

@@ -16,7 +16,7 @@ struct CameraPreset {
   std::string sensor_preset;  ///< the SensorPreset() name of its depth model
 };
 
-/// "realsense_r200", "kinect_v1", "kinect_v2", "azure_kinect_nfov", "ideal_vga".
+/// "realsense_r200", "realsense_d435", "kinect_v1", "kinect_v2", "azure_kinect_nfov", "ideal_vga".
 /// Throws std::invalid_argument listing the names for an unknown one.
 CameraPreset GetCameraPreset(const std::string& name);
 std::vector<std::string> CameraPresetNames();

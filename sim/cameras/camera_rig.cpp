@@ -18,6 +18,7 @@ void CameraConfig::ValidateOrThrow() const {
   intrinsics.ValidateOrThrow();
   try {
     sensor.ValidateOrThrow();
+    CheckSensorFitsImage(sensor, intrinsics);
   } catch (const config::ConfigError& e) { throw e.Prefixed("sensor."); }
   const config::Check c;
   c.InRange("rate_hz", rate_hz, config::Range::Above(0));

@@ -84,4 +84,37 @@ const std::vector<config::Field<TofParams>>& TofFields() {
   return fields;
 }
 
+const std::vector<config::Field<PhysicalParams>>& PhysicalFields() {
+  using P = PhysicalParams;
+  const Range any = Range::Finite(), non_negative = Range::AtLeast(0), positive = Range::Above(0);
+  static const std::vector<config::Field<P>> fields = {
+      config::Integer("dots", &P::dots, Range::Closed(1, 10000000)),
+      config::Angle("emitter_hfov_deg", &P::emitter_hfov_rad, Range::Closed(1, 170)),
+      config::Angle("emitter_vfov_deg", &P::emitter_vfov_rad, Range::Closed(1, 170)),
+      config::Number("dot_sigma_mrad", &P::dot_sigma_rad, positive, 1e-3),
+      config::Integer("pattern_seed", &P::pattern_seed, Range::Closed(0, 1000000000)),
+      config::Number("emitter_e_per_ms", &P::emitter_e_per_ms, positive),
+      config::Number("ambient_e_per_ms", &P::ambient_e_per_ms, non_negative),
+      config::Number("speckle_shape", &P::speckle_shape, non_negative),
+      config::Number("read_noise_e", &P::read_noise_e, non_negative),
+      config::Number("full_well_e", &P::full_well_e, positive),
+      config::Integer("bits", &P::bits, Range::Closed(8, 16)),
+      config::Choice("matcher", &P::matcher,
+                     std::vector<std::pair<std::string, PhysicalMatcher>>{
+                         {"census", PhysicalMatcher::kCensus}, {"sgbm", PhysicalMatcher::kSgbm}}),
+      config::Integer("census_window_px", &P::census_window_px, Range::Closed(3, 7)),
+      config::Integer("aggregation_window_px", &P::aggregation_window_px, Range::Closed(3, 15)),
+      config::Integer("disparities", &P::disparities, Range::Closed(16, 256)),
+      config::Integer("min_disparity_px", &P::min_disparity_px, Range::Closed(-512, 512)),
+      config::Number("uniqueness", &P::uniqueness, non_negative),
+      config::Number("left_right_tolerance_px", &P::left_right_tolerance_px, any),
+      config::Number("min_texture_sigmas", &P::min_texture_sigmas, non_negative),
+      config::Number("reference_distance_m", &P::reference_distance_m, non_negative),
+      config::Number("tof_modulation_contrast", &P::tof_modulation_contrast,
+                     Range::OpenClosed(0, 1)),
+      config::Number("tof_unwrap_max_sigmas", &P::tof_unwrap_max_sigmas, positive),
+  };
+  return fields;
+}
+
 }  // namespace armsight::sim

@@ -12,5 +12,7 @@ namespace armsight::sim {
 
 const std::vector<config::Field<StructuredLightParams>>& StructuredLightFields();
 const std::vector<config::Field<TofParams>>& TofFields();
+/// `physical: {...}` (its emitter_position_m and tof_frequencies_mhz lists are read beside them).
+const std::vector<config::Field<PhysicalParams>>& PhysicalFields();
 
 }  // namespace armsight::sim

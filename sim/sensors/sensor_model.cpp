@@ -3,10 +3,13 @@
 
 #include "sim/sensors/sensor_model.hpp"
 
+#include "sim/sensors/physical.hpp"
 #include "sim/sensors/sensor_noise_util.hpp"
 #include "sim/sensors/structured_light.hpp"
 #include "sim/sensors/tof.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -23,6 +26,13 @@ ViewRequest RequiredViews(const SensorModel& model) {
       r.T_camera_projector.translation() = Eigen::Vector3d(p.baseline_m, 0, 0);
       r.exposure_samples = p.exposure_samples;
       r.exposure_s = p.exposure_s;
+      if (model.physical.enabled) {
+        // Active stereo: the second imager's views; structured light: none (a stored
+        // reference). Both: the emitter's view, for its shadows.
+        r.projector_view = model.physical.reference_distance_m <= 0;
+        r.emitter_view = true;
+        r.T_camera_emitter.translation() = model.physical.emitter_position_m;
+      }
       break;
     }
     case SensorType::kTof:
@@ -39,6 +49,16 @@ std::vector<double> ExposureSubTimes(const ViewRequest& request, double frame_ti
   std::vector<double> t(n);
   for (int k = 0; k < n; ++k) t[k] = frame_time + request.exposure_s * ((k + 0.5) / n - 0.5);
   return t;
+}
+
+CameraIntrinsics EmitterIntrinsics(const PhysicalParams& p, double focal_px) {
+  CameraIntrinsics K;
+  K.fx = K.fy = focal_px;
+  K.width = std::max(2, static_cast<int>(std::ceil(2 * focal_px * std::tan(p.emitter_hfov_rad / 2))));
+  K.height = std::max(2, static_cast<int>(std::ceil(2 * focal_px * std::tan(p.emitter_vfov_rad / 2))));
+  K.cx = (K.width - 1) / 2.0;
+  K.cy = (K.height - 1) / 2.0;
+  return K;
 }
 
 CameraIntrinsics SupersampledIntrinsics(const CameraIntrinsics& K, int s) {
@@ -84,8 +104,28 @@ void CheckInputs(const SensorModel& model, const CameraIntrinsics& output, const
   const int w = output.width * in.supersample, h = output.height * in.supersample;
   for (size_t k = 0; k < in.exposure.size(); ++k)
     CheckView(in.exposure[k], "inputs.exposure[" + std::to_string(k) + "]", w, h);
+  for (size_t k = 0; k < in.emitters.size(); ++k) {
+    const std::string name = "inputs.emitters[" + std::to_string(k) + "]";
+    const EmitterLight& e = in.emitters[k];
+    if (e.view == nullptr || e.params == nullptr)
+      throw std::invalid_argument("SimulateDepth: " + name + ": expected a view and parameters");
+    CheckView(e.view, name, e.view->width(), e.view->height());
+  }
   if (model.type != SensorType::kStructuredLight) return;
   const StructuredLightParams& p = model.structured_light;
+  if (model.physical.enabled) {
+    CheckSensorFitsImage(model, output);
+    if (model.physical.reference_distance_m <= 0) {
+      if (in.projector.size() != in.exposure.size())
+        throw std::invalid_argument(
+            "SimulateDepth: inputs.projector: expected " + std::to_string(in.exposure.size()) +
+            " second-imager views (one per exposure view), got " +
+            std::to_string(in.projector.size()));
+      for (size_t k = 0; k < in.projector.size(); ++k)
+        CheckView(in.projector[k], "inputs.projector[" + std::to_string(k) + "]", w, h);
+    }
+    return;
+  }
   if (p.shadows) {
     if (in.projector.size() != in.exposure.size())
       throw std::invalid_argument(
@@ -115,13 +155,9 @@ std::vector<float> Ideal(const CameraIntrinsics& K, const SensorInputs& in) {
   return out;
 }
 
-}  // namespace
-
-std::vector<float> SimulateDepth(const SensorModel& model, const CameraIntrinsics& output,
-                                 const SensorInputs& in, std::uint64_t seed) {
-  model.ValidateOrThrow();
-  output.ValidateOrThrow();
-  CheckInputs(model, output, in);
+/// The parametric models (inputs checked).
+std::vector<float> Parametric(const SensorModel& model, const CameraIntrinsics& output,
+                              const SensorInputs& in, std::uint64_t seed) {
   switch (model.type) {
     case SensorType::kIdeal:
       return Ideal(output, in);
@@ -131,6 +167,32 @@ std::vector<float> SimulateDepth(const SensorModel& model, const CameraIntrinsic
       return detail::SimulateTof(model.tof, output, in, seed);
   }
   return Ideal(output, in);
+}
+
+}  // namespace
+
+SensorOutput SimulateSensor(const SensorModel& model, const CameraIntrinsics& output,
+                            const SensorInputs& in, std::uint64_t seed) {
+  model.ValidateOrThrow();
+  output.ValidateOrThrow();
+  CheckInputs(model, output, in);
+  if (model.physical.enabled && model.type == SensorType::kStructuredLight) {
+    if (in.supersample != 1)
+      throw std::invalid_argument(
+          "SimulateDepth: inputs.supersample: expected 1 for the physical structured-light path, "
+          "got " + std::to_string(in.supersample));
+    return detail::SimulatePhysicalStereo(model, output, in, seed);
+  }
+  if (model.physical.enabled && model.type == SensorType::kTof)
+    return detail::SimulatePhysicalTof(model, output, in, seed);
+  SensorOutput out;
+  out.depth = Parametric(model, output, in, seed);
+  return out;
+}
+
+std::vector<float> SimulateDepth(const SensorModel& model, const CameraIntrinsics& output,
+                                 const SensorInputs& in, std::uint64_t seed) {
+  return SimulateSensor(model, output, in, seed).depth;
 }
 
 }  // namespace armsight::sim

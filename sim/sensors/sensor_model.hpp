@@ -12,6 +12,7 @@
 
 #include "robots/camera.hpp"
 #include "sim/render/depth_view.hpp"
+#include "sim/sensors/physical_params.hpp"
 
 #include <Eigen/Geometry>
 
@@ -237,9 +238,17 @@ struct SensorModel {
   std::string preset = "ideal";
   StructuredLightParams structured_light;
   TofParams tof;
-  /// Validates the parameters of `type` (the other block is unused and not checked).
+  /// The physical path (physical.enabled): rendered infrared images matched, or ToF correlation
+  /// samples unwrapped, instead of statistics over the exact depth. Ignored by the ideal sensor.
+  PhysicalParams physical;
+  /// Validates the parameters of `type` (the other block is unused and not checked), and the
+  /// physical block when it is enabled.
   void ValidateOrThrow() const;
 };
+
+/// The checks that need the camera's image: the physical matcher's disparity search (and its
+/// window) narrower than the image. Throws std::invalid_argument naming the key.
+void CheckSensorFitsImage(const SensorModel& model, const CameraIntrinsics& K);
 
 /// Presets: "ideal", "realsense_r200" (the default structured-light preset), "kinect_v1",
 /// "kinect_v2", "azure_kinect_nfov". Unknown name: std::invalid_argument listing the valid names.
@@ -260,6 +269,10 @@ struct ViewRequest {
   int supersample = 1;       ///< ToF mixed pixels: views rendered at s x resolution
   int exposure_samples = 1;  ///< views at sub-times across the exposure / phase captures
   double exposure_s = 0;     ///< s, the time those sub-times span (centred on the frame time)
+  /// Physical path: render the camera's own emitter's view at the frame time (which surfaces its
+  /// dots reach: shadows), at T_camera_emitter with EmitterIntrinsics(physical, fx).
+  bool emitter_view = false;
+  Eigen::Isometry3d T_camera_emitter = Eigen::Isometry3d::Identity();
 };
 ViewRequest RequiredViews(const SensorModel& model);
 
@@ -271,6 +284,20 @@ std::vector<double> ExposureSubTimes(const ViewRequest& request, double frame_ti
 /// s x s sub-pixels (s*u + i, s*v + j): fx' = s fx, cx' = s cx + (s - 1)/2, same distortion.
 CameraIntrinsics SupersampledIntrinsics(const CameraIntrinsics& K, int s);
 
+/// The pinhole the emitter's pattern is drawn in (and its shadow view rendered with): focal
+/// `focal_px`, the emitter's field, principal point centred, undistorted.
+CameraIntrinsics EmitterIntrinsics(const PhysicalParams& p, double focal_px);
+
+/// One light source of the physical path: an emitter of the rig (this camera's own, or another
+/// camera's, whose dots or modulated light also land in this camera's images), with the view
+/// rendered from it (which surfaces it reaches).
+struct EmitterLight {
+  const DepthView* view = nullptr;   ///< rendered from the emitter (its pose, K_emitter)
+  const PhysicalParams* params = nullptr;  ///< its pattern and power
+  SensorType type = SensorType::kStructuredLight;  ///< a dot projector or a ToF illuminator
+  bool own = false;                                ///< this camera's own emitter
+};
+
 struct SensorInputs {
   /// >= 1 views (exposure_samples of them, in time order), at SupersampledIntrinsics(output,
   /// supersample).
@@ -280,7 +307,19 @@ struct SensorInputs {
   std::vector<const DepthView*> projector;
   /// SL interference: other cameras' projector views (any intrinsics / poses) at the frame time.
   std::vector<const DepthView*> other_projectors;
+  /// Physical path: every emitter lighting the scene (structured light: the own emitter first;
+  /// ToF: other cameras' illuminators; its own is at the camera).
+  std::vector<EmitterLight> emitters;
   int supersample = 1;
+};
+
+/// What the sensor reports: the depth, and (physical path) the image its depth came from.
+struct SensorOutput {
+  std::vector<float> depth;  ///< m, 0 = invalid, row-major, the output intrinsics' size
+  /// Physical path: the (left) infrared image the matcher saw, or the ToF amplitude at the
+  /// middle modulation frequency, in the imager's digital numbers (physical.bits); empty
+  /// otherwise. Same size as `depth`.
+  std::vector<std::uint16_t> ir;
 };
 
 /// Depth the sensor reports, row-major, output.width x output.height, metres, 0 = invalid.
@@ -289,5 +328,8 @@ struct SensorInputs {
 /// unchanged. Throws std::invalid_argument on bad parameters or inputs of the wrong size.
 std::vector<float> SimulateDepth(const SensorModel& model, const CameraIntrinsics& output,
                                  const SensorInputs& in, std::uint64_t seed);
+/// SimulateDepth, with the physical path's infrared image.
+SensorOutput SimulateSensor(const SensorModel& model, const CameraIntrinsics& output,
+                            const SensorInputs& in, std::uint64_t seed);
 
 }  // namespace armsight::sim

@@ -11,7 +11,9 @@ namespace armsight::sim {
 SensorModel SensorModelFromYaml(const YAML::Node& node, const config::YamlReader& r,
                                 const std::string& key_path, const SensorModel& fallback) {
   if (!node.IsMap()) r.Fail(node, key_path, "expected a map with 'preset' and parameter blocks");
-  r.CheckKeys(node, key_path, {"preset", "structured_light", "tof", "noise_model", "noise_scale"});
+  r.CheckKeys(node, key_path,
+              {"preset", "structured_light", "tof", "noise_model", "noise_scale", "physics",
+               "physical"});
   SensorModel m = fallback;
   if (node["preset"]) {
     try {
@@ -49,8 +51,30 @@ SensorModel SensorModelFromYaml(const YAML::Node& node, const config::YamlReader
     m.structured_light.noise_scale = scale;
     m.tof.noise_scale = scale;
   }
+  if (node["physics"]) m.physical.enabled = r.BoolAt(node["physics"], key_path + ".physics");
+  if (const YAML::Node ph = node["physical"]) {
+    const std::string path = key_path + ".physical";
+    if (m.type == SensorType::kIdeal)
+      r.Fail(ph, path, "the sensor '" + m.preset + "' has no physical path (it is ideal)");
+    config::ReadFields(ph, r, path, PhysicalFields(), m.physical,
+                       {"emitter_position_m", "tof_frequencies_mhz"});
+    if (ph["emitter_position_m"])
+      m.physical.emitter_position_m = r.Vector3(ph, "emitter_position_m", path);
+    if (ph["tof_frequencies_mhz"])
+      m.physical.tof_frequencies_hz =
+          r.VectorAt(ph["tof_frequencies_mhz"], path + ".tof_frequencies_mhz", 3, 1e6);
+  }
+  // `physics: true` on an ideal sensor changes nothing (it reports the exact depth either way),
+  // so a scenario-wide `--set sensor.physics=true` runs on rigs that mix in ideal cameras.
   config::ValidateAt(r, node, key_path, [&] { m.ValidateOrThrow(); });
   return m;
+}
+
+std::vector<std::string> PhysicalParameterNames() {
+  std::vector<std::string> keys = config::Keys(PhysicalFields());
+  keys.push_back("emitter_position_m");
+  keys.push_back("tof_frequencies_mhz");
+  return keys;
 }
 
 std::vector<std::string> SensorParameterNames(SensorType type) {

@@ -4,6 +4,7 @@
 // And what `armsight run` does per frame set (harness::SimFrameSource::Next): every camera of a
 // scenario's rig, moving, captured on 1 or 2 threads.
 //   build/bin/armsight_benchmarks --benchmark_filter=SimulatedFrameSet
+// `_physical`: the same on the physical sensor path (sensor.physics: true).
 #include "harness/scenario/scenario.hpp"
 #include "harness/pipeline/sim_frame_source.hpp"
 #include "robots/kinematics.hpp"
@@ -17,11 +18,14 @@
 namespace armsight::sim {
 namespace {
 
-void SimulatedCamera(benchmark::State& state, const std::string& rig_file) {
+void SimulatedCamera(benchmark::State& state, const std::string& rig_file, bool physics) {
   static const RobotModel robot = LoadRobot(std::string(ARMSIGHT_SOURCE_DIR) + "/robots/irb120");
   const Environment env;
   Scene scene = BuildScene(robot, env);
-  const auto rig = LoadRig(std::string(ARMSIGHT_SOURCE_DIR) + "/scenarios/rigs/" + rig_file);
+  auto rig = LoadRig(std::string(ARMSIGHT_SOURCE_DIR) + "/scenarios/rigs/" + rig_file);
+  for (CameraConfig& c : rig) c.sensor.physical.enabled = physics;
+  std::vector<const CameraConfig*> all;
+  for (const CameraConfig& c : rig) all.push_back(&c);
   Eigen::VectorXd q(6);
   q << 0.3, 0.4, -0.3, 0.5, 0.8, 0.2;
   const ScenePoser pose = [&](Scene& s, double t) {
@@ -32,29 +36,40 @@ void SimulatedCamera(benchmark::State& state, const std::string& rig_file) {
   // One frame untimed first, as `run`'s capture threads are warm: the renderer's contexts, its
   // display lists and the views it hands out again (Renderer::Recycle).
   benchmark::DoNotOptimize(
-      CaptureFrame(renderer, scene, pose, rig[0], 0.0, FrameSeed(1, 0, frame++)).depth.data());
+      CaptureFrame(renderer, scene, pose, rig[0], 0.0, FrameSeed(1, 0, frame++), all).depth.data());
   for (auto _ : state) {
     const CapturedFrame f =
-        CaptureFrame(renderer, scene, pose, rig[0], 0.0, FrameSeed(1, 0, frame++));
+        CaptureFrame(renderer, scene, pose, rig[0], 0.0, FrameSeed(1, 0, frame++), all);
     benchmark::DoNotOptimize(f.depth.data());
   }
   state.counters["frames_per_s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-  state.SetLabel(rig[0].sensor.preset + " " + std::to_string(rig[0].intrinsics.width) + "x" +
+  state.SetLabel(rig[0].sensor.preset + (physics ? " physical " : " ") +
+                 std::to_string(rig[0].intrinsics.width) + "x" +
                  std::to_string(rig[0].intrinsics.height));
 }
 
-BENCHMARK_CAPTURE(SimulatedCamera, r200, std::string("paper_2xr200.yaml"))
+BENCHMARK_CAPTURE(SimulatedCamera, r200, std::string("paper_2xr200.yaml"), false)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
-BENCHMARK_CAPTURE(SimulatedCamera, kinect_v2, std::string("tof_2x.yaml"))
+BENCHMARK_CAPTURE(SimulatedCamera, kinect_v2, std::string("tof_2x.yaml"), false)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+// The physical path (sensor.physics: true): infrared images rendered and matched, or ToF
+// correlation samples unwrapped. The other camera of the rig lights the scene too.
+BENCHMARK_CAPTURE(SimulatedCamera, r200_physical, std::string("paper_2xr200.yaml"), true)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(SimulatedCamera, kinect_v2_physical, std::string("tof_2x.yaml"), true)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
 // frames_per_s: camera frames (a frame set of two cameras is two); sets_per_s: frame sets.
-void SimulatedFrameSet(benchmark::State& state, const std::string& scenario) {
-  const harness::Scenario s = harness::LoadScenario(
-      std::string(ARMSIGHT_SOURCE_DIR) + "/scenarios/" + scenario, {"duration_s=1000"});
+void SimulatedFrameSet(benchmark::State& state, const std::string& scenario, bool physics) {
+  std::vector<std::string> set{"duration_s=1000"};
+  if (physics) set.push_back("sensor.physics=true");
+  const harness::Scenario s =
+      harness::LoadScenario(std::string(ARMSIGHT_SOURCE_DIR) + "/scenarios/" + scenario, set);
   harness::SimFrameSource source(s);
   source.SetCaptureThreads(static_cast<int>(state.range(0)));
   size_t cameras = 0;
@@ -67,17 +82,26 @@ void SimulatedFrameSet(benchmark::State& state, const std::string& scenario) {
       benchmark::Counter(static_cast<double>(cameras), benchmark::Counter::kIsRate);
   state.counters["sets_per_s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-  state.SetLabel(scenario + ", " + std::to_string(state.range(0)) + " thread(s)");
+  state.SetLabel(scenario + (physics ? " physical" : "") + ", " +
+                 std::to_string(state.range(0)) + " thread(s)");
 }
 
-BENCHMARK_CAPTURE(SimulatedFrameSet, paper_2xr200, std::string("paper_2xr200.yaml"))
+BENCHMARK_CAPTURE(SimulatedFrameSet, paper_2xr200, std::string("paper_2xr200.yaml"), false)
     ->ArgName("threads")
     ->Arg(1)
     ->Arg(2)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(3.0);
-BENCHMARK_CAPTURE(SimulatedFrameSet, tof_2x, std::string("tof_2x.yaml"))
+BENCHMARK_CAPTURE(SimulatedFrameSet, tof_2x, std::string("tof_2x.yaml"), false)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(3.0);
+BENCHMARK_CAPTURE(SimulatedFrameSet, paper_2xr200_physical, std::string("paper_2xr200.yaml"),
+                  true)
     ->ArgName("threads")
     ->Arg(1)
     ->Arg(2)

@@ -108,7 +108,8 @@ TEST(CameraRig, ErrorsNameLineKeyAndSuggest) {
             "up, xyz, rpy_deg, rate_hz, time_offset_s, intrinsics, sensor, T_world_camera");
   EXPECT_EQ(
       ErrorOf("cameras:\n  - {name: a, preset: r300, xyz: [0, 0, 1], rpy_deg: [0, 0, 0]}\n"),
-      ":2: cameras[0].preset: camera preset: expected one of realsense_r200, kinect_v1, kinect_v2, "
+      ":2: cameras[0].preset: camera preset: expected one of realsense_r200, realsense_d435, "
+      "kinect_v1, kinect_v2, "
       "azure_kinect_nfov, ideal_vga, got 'r300'");
   EXPECT_EQ(ErrorOf("cameras:\n  - {name: a, preset: kinect_v2, xyz: [0, 0, 1]}\n"),
             ":2: cameras[0]: missing key 'rpy_deg'");

@@ -23,8 +23,9 @@ std::string ErrorOf(const std::function<void()>& f) {
 }
 
 TEST(SensorModel, PresetNamesTypesAndUnknownName) {
-  EXPECT_EQ(SensorPresetNames(), (std::vector<std::string>{"ideal", "realsense_r200", "kinect_v1",
-                                                           "kinect_v2", "azure_kinect_nfov"}));
+  EXPECT_EQ(SensorPresetNames(), (std::vector<std::string>{"ideal", "realsense_r200", "realsense_d435",
+                                                           "kinect_v1", "kinect_v2",
+                                                           "azure_kinect_nfov"}));
   EXPECT_EQ(SensorPreset("ideal").type, SensorType::kIdeal);
   EXPECT_EQ(SensorPreset("realsense_r200").type, SensorType::kStructuredLight);
   EXPECT_EQ(SensorPreset("kinect_v1").type, SensorType::kStructuredLight);
@@ -35,11 +36,13 @@ TEST(SensorModel, PresetNamesTypesAndUnknownName) {
     EXPECT_NO_THROW(SensorPreset(name).ValidateOrThrow()) << name;
   }
   EXPECT_EQ(ErrorOf([] { SensorPreset("kinect_v3"); }),
-            "sensor preset: expected one of ideal, realsense_r200, kinect_v1, kinect_v2, "
+            "sensor preset: expected one of ideal, realsense_r200, realsense_d435, kinect_v1, "
+            "kinect_v2, "
             "azure_kinect_nfov, "
             "got 'kinect_v3'");
   EXPECT_EQ(ErrorOf([] { PresetIntrinsics(""); }),
-            "sensor preset: expected one of ideal, realsense_r200, kinect_v1, kinect_v2, "
+            "sensor preset: expected one of ideal, realsense_r200, realsense_d435, kinect_v1, "
+            "kinect_v2, "
             "azure_kinect_nfov, got ''");
 }
 

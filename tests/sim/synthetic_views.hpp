@@ -128,16 +128,39 @@ inline World ConcaveCorner(double z_corner, float albedo = 0.6f) {
 
 struct Capture {
   std::vector<DepthView> exposure, projector, others;
+  /// Physical path: the emitters' views and parameters (the own emitter first).
+  std::vector<DepthView> emitter_views;
+  std::vector<PhysicalParams> emitter_params;
+  std::vector<SensorType> emitter_types;
   int supersample = 1;
   SensorInputs Inputs() const {
     SensorInputs in;
     for (const DepthView& v : exposure) in.exposure.push_back(&v);
     for (const DepthView& v : projector) in.projector.push_back(&v);
     for (const DepthView& v : others) in.other_projectors.push_back(&v);
+    for (size_t k = 0; k < emitter_views.size(); ++k)
+      in.emitters.push_back({&emitter_views[k], &emitter_params[k], emitter_types[k],
+                             k == 0 && emitter_types[k] == SensorType::kStructuredLight});
     in.supersample = supersample;
     return in;
   }
 };
+
+/// Adds the emitter of a camera with sensor `model` at T_world_camera (intrinsics K) to `c`, as
+/// CaptureFrame renders it: a dot projector's view at its place in the body, or a ToF camera's
+/// own view.
+inline void AddEmitter(Capture& c, const SensorModel& model, const CameraIntrinsics& K,
+                       const World& world, const Eigen::Isometry3d& T_world_camera) {
+  if (model.type == SensorType::kTof) {
+    c.emitter_views.push_back(RayCast(world, K, T_world_camera));
+  } else {
+    c.emitter_views.push_back(RayCast(world, EmitterIntrinsics(model.physical, K.fx),
+                                      T_world_camera *
+                                          Eigen::Translation3d(model.physical.emitter_position_m)));
+  }
+  c.emitter_params.push_back(model.physical);
+  c.emitter_types.push_back(model.type);
+}
 
 /// Renders the views `model` requires for one frame at `frame_time` of a world that may move;
 /// `other_projectors` are other cameras' projector poses (views at the frame time, intrinsics
@@ -159,6 +182,7 @@ inline Capture Render(const SensorModel& model, const CameraIntrinsics& output,
   }
   for (const Eigen::Isometry3d& T : other_projectors)
     c.others.push_back(RayCast(world_at(frame_time), other_K, T, frame_time));
+  if (request.emitter_view) AddEmitter(c, model, output, world_at(frame_time), T_world_camera);
   return c;
 }
 

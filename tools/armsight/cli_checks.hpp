@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace armsight::cli {
 namespace detail {
@@ -96,6 +97,18 @@ inline CLI::Validator InputFile() {
         return "";
       },
       "FILE", "INPUT_FILE");
+}
+
+/// `--set KEY=VALUE` (repeatable): a scenario key overridden, as `run`, `render` and `calibrate`
+/// take it.
+inline CLI::Option* AddSetOption(CLI::App* cmd, std::vector<std::string>& set) {
+  return cmd
+      ->add_option(
+          "--set", set,
+          "override a scenario key, KEY=VALUE with dotted keys and list indices, the value as "
+          "YAML (--set tracker.method=paper --set sensor.physics=true --set "
+          "'joints_deg=[0,10,0,0,0,0]'); repeatable")
+      ->take_all();
 }
 
 }  // namespace armsight::cli

@@ -16,6 +16,7 @@ void AddCalibrate(CLI::App& app) {
     std::string out;
     harness::CalibrateOptions options;
     bool force = false;
+    std::vector<std::string> set;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -40,9 +41,10 @@ void AddCalibrate(CLI::App& app) {
                   "start this far from the true orientation, deg")
       ->capture_default_str()
       ->check(Between(0, 180));
+  AddSetOption(cmd, args->set);
   AddForce(cmd, args->force);
   cmd->callback([args] {
-    const harness::Scenario s = harness::LoadScenario(args->scenario);
+    const harness::Scenario s = harness::LoadScenario(args->scenario, args->set);
     std::optional<harness::OutputDir> dir;  // checked before the work, not after
     if (!args->out.empty()) dir.emplace(args->out, args->force);
     ProgressLine line;

@@ -17,17 +17,20 @@ void AddRender(CLI::App& app) {
     std::string out;
     int frames = 1;
     bool force = false;
+    std::vector<std::string> set;
     BagArgs bag;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
       "render",
       "Render a scenario's cameras: per camera and frame a 16-bit depth PNG (mm), a label PNG, "
-      "a colourised preview and camera_info YAML; per frame a fused world-frame PCD.");
+      "a colourised preview and camera_info YAML (physical sensors: also a 16-bit infrared PNG, "
+      "ir_NNNNNN.png, and ir_preview.png); per frame a fused world-frame PCD.");
   cmd->add_option("scenario", args->scenario, "scenario YAML (e.g. scenarios/paper_2xr200.yaml)")
       ->required()
       ->check(InputFile());
   cmd->add_option("--out", args->out, "output folder")->required();
+  AddSetOption(cmd, args->set);
   cmd->add_option("--frames", args->frames, "frames per camera, at each camera's rate from t = 0")
       ->capture_default_str()
       ->check(IntegerBetween(1, 100000));
@@ -36,7 +39,7 @@ void AddRender(CLI::App& app) {
       "every camera frame, the true joints (/joint_states) and the fused cloud (/armsight/cloud)");
   AddForce(cmd, args->force);
   cmd->callback([args] {
-    const harness::Scenario s = harness::LoadScenario(args->scenario);
+    const harness::Scenario s = harness::LoadScenario(args->scenario, args->set);
     harness::RenderOptions options;
     options.frames = args->frames;
     options.bag = BagOptions(args->bag, args->force);

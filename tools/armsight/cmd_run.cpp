@@ -35,12 +35,7 @@ void AddRun(CLI::App& app) {
       ->required()
       ->check(InputFile());
   cmd->add_option("--out", args->out, "output folder")->required();
-  cmd->add_option(
-         "--set", args->set,
-         "override a scenario key, KEY=VALUE with dotted keys and list indices, the value as YAML "
-         "(--set tracker.method=paper --set timing.mode=realtime --set "
-         "'joints_deg=[0,10,0,0,0,0]'); repeatable")
-      ->take_all();
+  AddSetOption(cmd, args->set);
   cmd->add_option("--overlays", args->overlays, "overlay pictures (first, ..., last tracked frame)")
       ->capture_default_str()
       ->check(IntegerBetween(0, 100));

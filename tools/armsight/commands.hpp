@@ -14,6 +14,7 @@ void AddModel(CLI::App& app);
 void AddRecord(CLI::App& app);
 void AddRender(CLI::App& app);
 void AddRun(CLI::App& app);
+void AddSensor(CLI::App& app);
 void AddSweep(CLI::App& app);
 void AddTrack(CLI::App& app);
 

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   armsight::cli::AddRun(app);
   armsight::cli::AddRecord(app);
   armsight::cli::AddCalibrate(app);
+  armsight::cli::AddSensor(app);
   armsight::cli::AddSweep(app);
   armsight::cli::AddTrack(app);
   // A file-size limit (ulimit -f) or a full disk is a write error with a message, not a signal.

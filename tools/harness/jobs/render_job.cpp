@@ -240,6 +240,12 @@ RenderSummary RenderScenario(const Scenario& s, const RenderOptions& options,
     const fs::path dir = SafeJoin(out, c.name, "camera name");
     WriteDepthPng((dir / Frame("depth", f, "png")).string(), frame.depth, w, h);
     WriteLabelPng((dir / Frame("label", f, "png")).string(), frame.truth.label, w, h);
+    if (!frame.ir.empty()) {  // the physical path: what the imager saw
+      WriteIrPng((dir / Frame("ir", f, "png")).string(), frame.ir, w, h);
+      if (f == 0)
+        WriteIrPreview((dir / "ir_preview.png").string(), frame.ir, w, h,
+                       c.name + " (" + c.sensor.preset + ", physical): infrared, frame 0");
+    }
     std::ostringstream title;
     title << c.name << " (" << c.sensor.preset << ")  t = " << std::fixed << std::setprecision(3)
           << t << " s";

@@ -8,6 +8,7 @@
 #include "harness/outputs/provenance.hpp"
 #include "harness/outputs/resources_csv.hpp"
 #include "harness/outputs/run_outputs.hpp"
+#include "harness/outputs/camera_frame_files.hpp"
 #include "harness/pipeline/sim_frame_source.hpp"
 #include "harness/pipeline/sim_frames.hpp"
 #include "harness/pipeline/tracking_loop.hpp"
@@ -113,6 +114,20 @@ void ReportBoundTable(std::ostream& f, const fs::path& out, const Scenario& s,
        "depth (the next column) it "
        "is what the frames as captured allowed, with the exposure's smear and the depth edges' "
        "dropout as they fell.\n\n";
+  const nlohmann::ordered_json& m = bound["measured_noise"];
+  if (!m["variance_ratio"].is_null() && !m["correlation_area_px"].is_null()) {
+    f << "The depth error as the cameras produced it on the robot (" << m["pixels"].get<long>()
+      << " pixels of the sampled sets, `sim/sensors/error_correlation.hpp`): "
+      << FixedOrNan(m["error_sigma_mm"].get<double>(), 2) << " mm RMS, "
+      << FixedOrNan(m["variance_ratio"].get<double>(), 2)
+      << " times the variance the bound assumes, correlated over "
+      << FixedOrNan(m["correlation_area_px"].get<double>(), 1)
+      << " pixels (1 = independent pixels). The bound from that error covariance, per joint "
+         "[deg]:";
+    for (size_t j = 0; j < bound["measured_rms_deg"].size(); ++j)
+      f << (j ? ", " : " ") << cell(bound["measured_rms_deg"][j], 4);
+    f << ".\n\n";
+  }
   if (fs::exists(out / "plots" / "cramer_rao.png"))
     f << "![Cramér–Rao bound](plots/cramer_rao.png)\n\n";
 }
@@ -158,6 +173,17 @@ void WriteRunReport(const fs::path& out, const Scenario& s,
   if (fs::exists(out / "plots" / "tracker_ms.png"))
     f << "![tracker time](plots/tracker_ms.png)\n\n";
   f << closed_loop;
+  bool ir_heading = false;
+  for (const sim::CameraConfig& c : s.cameras) {
+    const std::string preview = "ir/" + c.name + "_preview.png";
+    if (!fs::exists(out / preview)) continue;
+    if (!ir_heading)
+      f << "## What the physical sensors saw (first frame; 16-bit originals in `ir/`)\n\n"
+           "The infrared image each matcher matched (ToF: the amplitude at the middle modulation "
+           "frequency), as read out: dots, speckle, shot and read noise.\n\n";
+    ir_heading = true;
+    f << "![" << c.name << " infrared](" << preview << ")\n\n";
+  }
   f << "## Overlays (model at the estimate over the captured depth, as the paper's Fig. 1)\n\n";
   for (const auto& o : overlay_files) f << "![" << o << "](" << o << ")\n";
   if (!f) throw std::runtime_error("cannot write " + (out / "report.md").string());
@@ -426,7 +452,15 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   };
   j["rss_growth_mb"] = measured(recorder.resources().RssGrowthMb());
   j["frame_ms_slope_per_min"] = measured(recorder.resources().FrameMsSlopePerMin());
-  j["cramer_rao"] = BoundSummary(source.bounds(), sum, s.scored_joints);
+  j["cramer_rao"] = BoundSummary(source.bounds(), sum, s.scored_joints, &source.depth_errors());
+  // The depth the cameras delivered on the robot, over the bound's sampled frame sets: the share
+  // of the robot's pixels that returned a depth, and its RMS error against the truth.
+  const auto finite_or_null = [](double v, double scale) {
+    return std::isfinite(v) ? nlohmann::ordered_json(std::round(v * scale) / scale)
+                            : nlohmann::ordered_json(nullptr);
+  };
+  j["robot_fill"] = finite_or_null(source.depth_errors().RobotFill(), 1e4);
+  j["robot_depth_rms_mm"] = finite_or_null(source.depth_errors().ErrorSigma() * 1e3, 1e3);
   std::vector<ClosedLoopRow> open_loop;
   nlohmann::ordered_json servo_j, safety_j;
   if (closed) AddClosedLoopJson(j, s, *closed, source, open_loop, servo_j, safety_j);
@@ -447,6 +481,15 @@ RunSummary RunScenario(const Scenario& s, const std::string& out_dir, const RunO
   WriteBoundPlot((out / "plots").string(), source.bounds(), result.records, s.scored_joints,
                  labels);
   if (closed) WriteClosedLoopFiles(out.string(), s, *closed, open_loop);
+  for (const SimFrameSource::IrImage& ir : source.first_ir()) {
+    if (ir.pixels.empty()) continue;
+    fs::create_directories(out / "ir");
+    const fs::path dir = out / "ir";
+    WriteIrPng(SafeJoin(dir, ir.camera + ".png", "camera name").string(), ir.pixels, ir.width,
+               ir.height);
+    WriteIrPreview(SafeJoin(dir, ir.camera + "_preview.png", "camera name").string(), ir.pixels,
+                   ir.width, ir.height, ir.camera + ": what the physical sensor's imager saw");
+  }
   WriteRunReport(out, s, resolved, sum, tracker->name(), s.cameras.front().rate_hz,
                  recorder.overlay_files(), health, j["cramer_rao"], j["stale_estimate"],
                  closed ? ClosedLoopReport(s, servo_j, safety_j) : std::string(),

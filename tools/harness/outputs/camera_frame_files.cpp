@@ -54,6 +54,27 @@ void WriteLabelPng(const std::string& path, const std::vector<std::uint16_t>& la
   Write(path, img);
 }
 
+void WriteIrPng(const std::string& path, const std::vector<std::uint16_t>& ir, int width,
+                int height) {
+  WriteLabelPng(path, ir, width, height);  // the same 16-bit grey image
+}
+
+void WriteIrPreview(const std::string& path, const std::vector<std::uint16_t>& ir, int width,
+                    int height, const std::string& title) {
+  std::vector<std::uint16_t> sorted(ir);
+  const size_t p99 = sorted.size() * 99 / 100;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(p99), sorted.end());
+  const double top = std::max<double>(1.0, sorted.empty() ? 1.0 : sorted[p99]);
+  const int header = 26;
+  cv::Mat out(height + header, width, CV_8UC1, cv::Scalar(255));
+  for (int v = 0; v < height; ++v)
+    for (int u = 0; u < width; ++u)
+      out.at<uchar>(v + header, u) = static_cast<uchar>(
+          std::min(255.0, std::round(ir[static_cast<size_t>(v) * width + u] * 255.0 / top)));
+  cv::putText(out, title, {6, 18}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0), 1, cv::LINE_AA);
+  Write(path, out);
+}
+
 void WriteDepthPreview(const std::string& path, const std::vector<float>& depth_m,
                        const std::vector<std::uint16_t>& labels, int width, int height,
                        const std::string& title, double near_m, double far_m) {

@@ -19,6 +19,14 @@ void WriteLabelPng(const std::string& path, const std::vector<std::uint16_t>& la
                    int height);
 /// (Read back with sources::ReadDepthPngMm, sources/depth_png.hpp.)
 
+/// 16-bit PNG of a physical-path image (infrared or ToF amplitude), in the imager's digital
+/// numbers as it read them out (CapturedFrame::ir).
+void WriteIrPng(const std::string& path, const std::vector<std::uint16_t>& ir, int width,
+                int height);
+/// 8-bit preview of the same for a person: black to the image's 99th percentile, with a title.
+void WriteIrPreview(const std::string& path, const std::vector<std::uint16_t>& ir, int width,
+                    int height, const std::string& title);
+
 /// Colourised depth (turbo colour map over [near_m, far_m], invalid black) beside the labels
 /// (one colour per label), with a title and a depth scale bar. RGB PNG.
 void WriteDepthPreview(const std::string& path, const std::vector<float>& depth_m,

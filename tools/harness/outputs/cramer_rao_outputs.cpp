@@ -29,7 +29,8 @@ const FrameRecord* RecordOf(const std::vector<FrameRecord>& records, long frame,
 }  // namespace
 
 nlohmann::ordered_json BoundSummary(const std::vector<BoundSample>& bounds, const RunSummary& sum,
-                                    const std::vector<int>& scored_joints) {
+                                    const std::vector<int>& scored_joints,
+                                    const sim::DepthErrorStats* errors) {
   nlohmann::ordered_json b;
   b["frame_sets_sampled"] = bounds.size();
   std::vector<nlohmann::ordered_json> per_joint, ratio, rms, rms_ratio, returned_rms;
@@ -76,6 +77,30 @@ nlohmann::ordered_json BoundSummary(const std::vector<BoundSample>& bounds, cons
   b["rms_deg"] = rms;
   b["rms_over_rms_bound"] = rms_ratio;
   b["returned_rms_deg"] = returned_rms;
+  // (3) of error_correlation.hpp: the bound from the errors as produced.
+  const double kappa = errors ? errors->VarianceRatio() : std::numeric_limits<double>::quiet_NaN();
+  const double area = errors ? errors->CorrelationArea() : std::numeric_limits<double>::quiet_NaN();
+  nlohmann::ordered_json m;
+  m["pixels"] = errors ? errors->pixels() : 0;
+  m["error_sigma_mm"] = Rounded(errors ? errors->ErrorSigma() * 1e3 : NAN, 1e4);
+  m["variance_ratio"] = Rounded(kappa, 1e4);
+  m["correlation_area_px"] = Rounded(area, 1e3);
+  m["correlation_1px"] = Rounded(errors ? errors->Correlation(1, 0) : NAN, 1e4);
+  m["correlation_3px"] = Rounded(errors ? errors->Correlation(3, 0) : NAN, 1e4);
+  b["measured_noise"] = m;
+  std::vector<nlohmann::ordered_json> measured, measured_ratio;
+  const double factor = std::sqrt(kappa * area);
+  for (size_t k = 0; k < dof; ++k) {
+    const nlohmann::ordered_json& r = b["rms_deg"][k];
+    const double bound = r.is_null() ? NAN : r.get<double>() * factor;
+    const bool scored = std::find(scored_joints.begin(), scored_joints.end(),
+                                  static_cast<int>(k)) != scored_joints.end();
+    measured.push_back(Rounded(bound, 1e6));
+    measured_ratio.push_back(Rounded(
+        scored && std::isfinite(bound) && bound > 0 ? sum.joint_rms_deg[k] / bound : NAN, 1e3));
+  }
+  b["measured_rms_deg"] = measured;
+  b["rms_over_measured_bound"] = measured_ratio;
   return b;
 }
 

@@ -8,6 +8,7 @@
 #include "harness/outputs/plot.hpp"
 #include "harness/outputs/run_outputs.hpp"
 #include "harness/pipeline/scoring.hpp"
+#include "sim/sensors/error_correlation.hpp"
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
@@ -29,10 +30,18 @@ namespace armsight::harness {
 ///   (BoundSample::sigma_returned; null where some sampled set lacks it or leaves the joint
 ///   unobservable): what the frames as captured allowed, with every dropout (the exposure's
 ///   smear, depth edges) as it fell, which the expected bound does not model.
+/// - measured_noise: the depth error the cameras actually produced on the robot in the sampled
+///   sets (sim/sensors/error_correlation.hpp): pixels, error_sigma_mm, variance_ratio (kappa:
+///   its variance over the bound's model variance), correlation_area_px (A: 1 for independent
+///   pixels), correlation_1px / _3px (horizontal lags); and measured_rms_deg, rms_deg x
+///   sqrt(kappa A): the bound from the error covariance as produced (the physical path's
+///   matcher correlates it over its window), with rms_over_measured_bound (null without pixels
+///   or model noise, e.g. ideal cameras).
 /// The ratios are for the scored joints only (else null); below 1 takes more than one frame, as
 /// the filter does on a still scene.
 nlohmann::ordered_json BoundSummary(const std::vector<BoundSample>& bounds, const RunSummary& sum,
-                                    const std::vector<int>& scored_joints);
+                                    const std::vector<int>& scored_joints,
+                                    const sim::DepthErrorStats* errors = nullptr);
 
 /// cramer_rao.csv: per sampled frame set, its time and index, the robot pixels the bound took
 /// (a tracker that fits n of them can reach at best about bound·sqrt(pixels / n)), each joint's

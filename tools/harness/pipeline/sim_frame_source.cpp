@@ -133,7 +133,13 @@ std::optional<tracker::FrameSet> SimFrameSource::Next() {
     }
     robot_pixels_.push_back(robot);
     set.frames.push_back(ToDepthFrame(c, f, beliefs_[ci], set.time));
-    if (bound) truths.push_back(std::move(f.truth));  // f is done with
+    if (first_ir_.size() < served_.size()) first_ir_.resize(served_.size());
+    if (first_ir_[j].pixels.empty() && !f.ir.empty())
+      first_ir_[j] = {c.name, c.intrinsics.width, c.intrinsics.height, f.ir_bits, f.ir};
+    if (bound) {
+      depth_errors_.Add(f.truth, f.depth, c.sensor);
+      truths.push_back(std::move(f.truth));  // f is done with
+    }
   }
   if (bound) {
     std::vector<sim::BoundView> views;

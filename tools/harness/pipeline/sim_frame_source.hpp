@@ -17,6 +17,7 @@
 #include "sim/cameras/camera_capture.hpp"
 #include "sim/render/scene.hpp"
 #include "sim/physics/world_playback.hpp"
+#include "sim/sensors/error_correlation.hpp"
 #include "sources/frame_source.hpp"
 
 #include <memory>
@@ -73,6 +74,17 @@ class SimFrameSource : public sources::FrameSource {
   void SampleBoundEvery(long stride) { bound_stride_ = stride; }
   /// The bound per sampled frame set, in frame order.
   const std::vector<BoundSample>& bounds() const { return bounds_; }
+  /// The depth error the cameras produced on the robot in those sampled sets: its variance
+  /// against the bound's model and its spatial correlation (sim/sensors/error_correlation.hpp).
+  const sim::DepthErrorStats& depth_errors() const { return depth_errors_; }
+  /// Each served camera's first physical-path image (infrared, or ToF amplitude), in serving
+  /// order: what its matcher saw (empty pixels: a parametric camera).
+  struct IrImage {
+    std::string camera;
+    int width = 0, height = 0, bits = 0;
+    std::vector<std::uint16_t> pixels;
+  };
+  const std::vector<IrImage>& first_ir() const { return first_ir_; }
   /// Makes Next()/Skip() throw after `n` sets, as a camera that stops delivering (tests; the
   /// simulated device's fail_after). -1 = never.
   void FailAfter(long n) { fail_after_ = n; }
@@ -81,6 +93,8 @@ class SimFrameSource : public sources::FrameSource {
   bool Advance();  // steps the world to the next frame instant; false at the end
   long bound_stride_ = 0;
   std::vector<BoundSample> bounds_;
+  sim::DepthErrorStats depth_errors_;
+  std::vector<IrImage> first_ir_;
   const Scenario& s_;
   std::vector<int> served_;
   std::vector<sources::SourceCamera> cameras_;

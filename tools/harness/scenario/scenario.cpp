@@ -4,6 +4,7 @@
 #include "harness/scenario/yaml_json.hpp"
 #include "harness/scenario/robot_args.hpp"
 #include "harness/scenario/scenario_tree.hpp"
+#include "sim/cameras/camera_preset.hpp"
 #include "sim/sensors/sensor_model_yaml.hpp"
 #include "sim/world/environment_yaml.hpp"
 #include "sim/world/trajectory_yaml.hpp"
@@ -48,6 +49,7 @@ struct TopLevel {
   double duration_s = -1;  ///< absent: the trajectory's duration
   int seed = 1;
   double camera_distance_scale = 1;
+  std::string camera_preset;  ///< "" = each camera its own
 };
 
 /// Moves the camera along its optical axis so that its distance to the point where that axis
@@ -81,6 +83,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
       config::Integer("seed", &TopLevel::seed, config::Range::Closed(0, 2147483647)),
       config::Number("camera_distance_scale", &TopLevel::camera_distance_scale,
                      config::Range::Closed(0.1, 10)),
+      config::Text("camera_preset", &TopLevel::camera_preset),
   };
   TopLevel top;
   top.name = fs::path(path).stem().string();
@@ -115,8 +118,28 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   }
   if (s.cameras.empty())
     r.Fail(root["rig"] ? root["rig"] : root["cameras"], "cameras", "no camera in the rig");
+  if (!top.camera_preset.empty()) {
+    // Every camera of the rig becomes this device, where it stands: its intrinsics, rate and
+    // sensor (a placement studied with another camera).
+    sim::CameraPreset preset;
+    try {
+      preset = sim::GetCameraPreset(top.camera_preset);
+    } catch (const std::invalid_argument& e) {
+      r.Fail(root["camera_preset"], "camera_preset", e.what());
+    }
+    for (auto& c : s.cameras) {
+      c.preset = preset.name;
+      c.intrinsics = preset.intrinsics;
+      c.rate_hz = preset.rate_hz;
+      c.sensor = sim::SensorPreset(preset.sensor_preset);
+    }
+  }
   if (const YAML::Node sensor = root["sensor"]) {
-    for (auto& c : s.cameras) c.sensor = sim::SensorModelFromYaml(sensor, r, "sensor", c.sensor);
+    for (auto& c : s.cameras) {
+      c.sensor = sim::SensorModelFromYaml(sensor, r, "sensor", c.sensor);
+      config::ValidateAt(r, sensor, "sensor",
+                         [&] { sim::CheckSensorFitsImage(c.sensor, c.intrinsics); });
+    }
   }
   if (top.camera_distance_scale != 1) {
     for (auto& c : s.cameras) ScaleCameraDistance(c, top.camera_distance_scale);

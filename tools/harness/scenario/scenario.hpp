@@ -5,7 +5,9 @@
 ///   name: paper_2xr200
 ///   robot: {path: ../robots/irb120, tool: gripper}   # paths relative to this file
 ///   rig: rigs/paper_2xr200.yaml                      # or an inline `cameras:` list
+///   camera_preset: kinect_v1                         # optional: every camera becomes this device
 ///   sensor: {preset: kinect_v2, tof: {...}}          # optional: every camera's sensor model
+///                                                    # (sensor.physics: true: the physical path)
 ///   environment: {...}                               # sim/world/environment_yaml.hpp
 ///   trajectory: {...}                                # sim/world/trajectory_yaml.hpp, or:
 ///   joints_deg: [0, 0, 0, 0, 0, 0]                   # a still pose
