@@ -4,6 +4,7 @@
 #include "sim/sensors/cramer_rao.hpp"
 #include "sim/sensors/sensor_noise_util.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -47,8 +48,8 @@ void DepthErrorStats::Add(const DepthView& truth, const std::vector<float>& repo
     const Eigen::Vector3d ray = rays.Ray(u, v);
     const double z = truth.depth[i];
     const double theta = std::acos(detail::IncidenceCos(truth.normal[i], ray));
-    const double s = PixelDepthSigma(sensor, truth.intrinsics.fx, z, z * ray.norm(), theta,
-                                     truth.albedo[i]);
+    const double s =
+        PixelDepthSigma(sensor, truth.intrinsics.fx, z, z * ray.norm(), theta, truth.albedo[i]);
     e2_ += e[i] * e[i];
     if (s > 0) {
       // kappa, weighted by each pixel's information 1 / sigma^2 (what its weight in F is).
@@ -94,12 +95,24 @@ double DepthErrorStats::Correlation(int du, int dv) const {
 
 double DepthErrorStats::CorrelationArea() const {
   if (pixels_ == 0) return std::numeric_limits<double>::quiet_NaN();
-  double area = 0;
-  for (int dv = -max_lag_; dv <= max_lag_; ++dv)
-    for (int du = -max_lag_; du <= max_lag_; ++du) {
-      const double r = Correlation(du, dv);
-      if (std::isfinite(r)) area += r;
-    }
+  // Rings of Chebyshev radius r (8 r lags each), summed while their mean correlation stays
+  // positive (Geyer's initial positive sequence): summing every lag of the window would add up
+  // the estimation noise of hundreds of near-zero correlations.
+  double area = 1;
+  for (int r = 1; r <= max_lag_; ++r) {
+    double sum = 0;
+    int n = 0;
+    for (int dv = -r; dv <= r; ++dv)
+      for (int du = -r; du <= r; ++du) {
+        if (std::max(std::abs(du), std::abs(dv)) != r) continue;
+        const double c = Correlation(du, dv);
+        if (!std::isfinite(c)) continue;
+        sum += c;
+        ++n;
+      }
+    if (n == 0 || !(sum > 0)) break;
+    area += sum * (8.0 * r) / n;
+  }
   return area;
 }
 

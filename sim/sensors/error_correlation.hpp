@@ -40,7 +40,9 @@ class DepthErrorStats {
   double VarianceRatio() const;
   /// rho at lag (du, dv) (1 at 0; NaN where no pair was seen).
   double Correlation(int du, int dv) const;
-  /// A of (3), the sum of rho over the lags (those with pairs); NaN without pixels.
+  /// A of (3): 1 plus the sum of rho over rings of lags around 0 (Chebyshev radius 1, 2, ...)
+  /// while a ring's mean correlation is positive (Geyer's initial positive sequence); NaN
+  /// without pixels.
   double CorrelationArea() const;
   /// The error's RMS about the truth, m (biases included; gross errors over 10 cm left out).
   double ErrorSigma() const;
