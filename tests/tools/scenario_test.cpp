@@ -115,7 +115,7 @@ TEST(Scenario, ErrorsNameFileLineAndKey) {
   EXPECT_EQ(ErrorOf(dir / "typo.yaml"),
             dir / "typo.yaml" +
                 ":3: trackr: unknown key (did you mean 'tracker'?); valid keys: name, duration_s, "
-                "seed, camera_distance_scale, robot, rig, cameras, sensor, environment, "
+                "seed, camera_distance_scale, camera_preset, robot, rig, cameras, sensor, environment, "
                 "trajectory, joints_deg, physics, tracker, timing, scoring, belief, servo, safety");
   WriteText(dir / "method.yaml", "extends: base.yaml\ntracker:\n  method: icp\n");
   EXPECT_EQ(ErrorOf(dir / "method.yaml"),
