@@ -121,6 +121,9 @@ TEST(PhysicalSensor, OverlappingKinectV1LosePixelsToEachOthersDots) {
   }
   const double alone = MeasurePlane(m, K, plane).fill;
   const double six = MeasurePlane(m, K, plane, 1, 1, 0.5, others).fill;
+  // The figures, for docs/physical_sensors.md (--gtest_output=xml shows them).
+  RecordProperty("fill_alone", std::to_string(alone));
+  RecordProperty("fill_six", std::to_string(six));
   EXPECT_GT(alone, 0.99);
   EXPECT_LT(six, alone - 0.05);  // Maimone and Fuchs: 16.6 % missing; docs/physical_sensors.md
   EXPECT_GT(six, 0.2);
@@ -132,8 +135,8 @@ TEST(PhysicalSensor, ASecondR200sDotsDoNotBreakTheStereoMatch) {
   const SensorModel m = Physical("realsense_r200");
   const CameraIntrinsics K = PresetIntrinsics("realsense_r200");
   OtherEmitter o;
-  o.T_camera_other = Eigen::Translation3d(0.8, 0, 0.4) *
-                     Eigen::AngleAxisd(-30 * kDeg, Eigen::Vector3d::UnitY());
+  o.T_camera_other =
+      Eigen::Translation3d(0.8, 0, 0.4) * Eigen::AngleAxisd(-30 * kDeg, Eigen::Vector3d::UnitY());
   o.sensor = Physical("realsense_r200");
   o.sensor.physical.pattern_seed = 7;
   o.intrinsics = K;
@@ -158,7 +161,7 @@ TEST(PhysicalSensor, DimPatternsLeaveHoles) {
 // with enough light every pixel is right.
 TEST(PhysicalSensor, TofUnwrappingFailsAtLowAmplitude) {
   SensorModel m = Physical("kinect_v2");
-  m.tof.min_amplitude = 0;         // no amplitude gate: the unwrapping alone decides
+  m.tof.min_amplitude = 0;  // no amplitude gate: the unwrapping alone decides
   m.tof.flying_pixel_filter = false;
   const CameraIntrinsics K = synth::Crop(PresetIntrinsics("kinect_v2"), 160, 120);
   const PlaneFigures bright = MeasurePlane(m, K, {2.0, 0, 0.6f}, 1, 1, 1.0);

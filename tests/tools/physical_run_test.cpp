@@ -98,3 +98,50 @@ TEST(PhysicalRun, CameraPresetTurnsEveryCameraIntoThatDevice) {
 
 }  // namespace
 }  // namespace armsight::harness
+
+namespace armsight::harness {
+namespace {
+
+// A physical-path setting that cannot work is refused before anything runs, naming the key as
+// the user wrote it; nothing is written.
+TEST(PhysicalRun, TheCommandLineRefusesSettingsThatCannotWork) {
+  TempDir dir;
+  struct Case {
+    std::string args, err;
+  };
+  const std::string paper = Paper(), tof = test::SourceDir() + "/scenarios/tof_2x.yaml";
+  const std::vector<Case> cases = {
+      {"run " + paper + " --out " + dir / "a" +
+           " --set sensor.physics=true --set sensor.physical.dots=0",
+       "armsight run: error: --set sensor.physical.dots=0: sensor.physical.dots: expected an "
+       "integer in [1, 10000000], got 0"},
+      {"render " + paper + " --out " + dir / "b" +
+           " --set sensor.physics=true --set sensor.physical.disparities=256 --set "
+           "sensor.physical.min_disparity_px=230",
+       "armsight render: error: --set sensor.physical.disparities=256: "
+       "sensor.physical.disparities: expected a search (min_disparity_px .. + disparities - 1, "
+       "plus the 7 px window) narrower than the image (480 px), got 256"},
+      {"run " + tof + " --out " + dir / "c" +
+           " --set sensor.physics=true --set sensor.tof.phase_capture_s=0",
+       "armsight run: error: --set sensor.tof.phase_capture_s=0: sensor.tof.phase_capture_s: "
+       "expected > 0 with sensor.physics: true (the captures integrate light over it), got 0"},
+      {"calibrate " + paper +
+           " --set sensor.physics=true --set "
+           "'sensor.physical.emitter_position_m=[0, 0.3, 0]'",
+       "armsight calibrate: error: --set sensor.physical.emitter_position_m=[0, 0.3, 0]: "
+       "sensor.physical.emitter_position_m[1]: expected in [-0.25, 0.25] (inside the camera "
+       "body), got 0.3"},
+      {"sensor ideal --out " + dir / "d",
+       "armsight sensor: error: sensor preset 'ideal': ideal has no noise to measure; expected a "
+       "real device's"},
+  };
+  for (const auto& c : cases) {
+    const auto r = test::RunCommand(test::Armsight() + " " + c.args);
+    EXPECT_EQ(r.exit_code, 1) << c.args;
+    EXPECT_EQ(r.err, c.err + "\n") << c.args;
+  }
+  for (const char* d : {"a", "b", "c", "d"}) EXPECT_FALSE(std::filesystem::exists(dir / d)) << d;
+}
+
+}  // namespace
+}  // namespace armsight::harness
