@@ -170,6 +170,24 @@ TEST(PhysicalSensor, TofUnwrappingFailsAtLowAmplitude) {
   EXPECT_LT(dark.fill, 0.9);
 }
 
+// Another ToF camera's light reaches this one's pixels with another modulation: it adds shot
+// noise to every sample but no phase, so the depth gets noisier and stays unbiased.
+TEST(PhysicalSensor, AnotherTofCamerasLightAddsNoiseNotBias) {
+  const SensorModel m = Physical("kinect_v2");
+  const CameraIntrinsics K = synth::Crop(PresetIntrinsics("kinect_v2"), 120, 100);
+  OtherEmitter o;
+  o.T_camera_other =
+      Eigen::Translation3d(0.3, 0, 0) * Eigen::AngleAxisd(0, Eigen::Vector3d::UnitY());
+  o.sensor = Physical("kinect_v2");
+  o.sensor.physical.emitter_e_per_ms *= 20;  // a much brighter neighbour, to see it clearly
+  o.intrinsics = K;
+  const PlaneFigures alone = MeasurePlane(m, K, {2.0}, 2, 1, 1.0);
+  const PlaneFigures lit = MeasurePlane(m, K, {2.0}, 2, 1, 1.0, {o});
+  EXPECT_GT(lit.rms_m, alone.rms_m * 1.5);
+  EXPECT_LT(std::abs(lit.bias_m), 1e-3);
+  EXPECT_GT(lit.fill, 0.99);
+}
+
 // Radiometry (ir_image.cpp (1)): the light a pixel collects is albedo cos(theta) / r^2 from the
 // emitter; ambient light adds albedo A t.
 TEST(PhysicalSensor, InfraredLightFollowsTheInverseSquareLawAndAlbedo) {
