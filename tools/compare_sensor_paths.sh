@@ -7,7 +7,7 @@
 #
 #   tools/compare_sensor_paths.sh build/bin/armsight /tmp/paths > table.md
 #
-# About 25 minutes on 2 cores (two scenarios at a time). docs/physical_sensors.md has the result.
+# About 13 minutes on 2 cores (two scenarios at a time). docs/physical_sensors.md has the result.
 set -euo pipefail
 bin=$(realpath "$1"); out=$2
 root=$(cd "$(dirname "$0")/.." && pwd)
