@@ -33,6 +33,11 @@ double Median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+/// The lag at which an exponential correlation exp(-lag / l) falls to rho(3 px): l = -3 / ln rho.
+double CorrelationLength(double rho3) {
+  return rho3 > 0 && rho3 < 1 ? -3.0 / std::log(rho3) : std::numeric_limits<double>::quiet_NaN();
+}
+
 std::string Num(double v, int digits) {
   if (!std::isfinite(v)) return "-";
   std::ostringstream s;
@@ -217,7 +222,7 @@ std::string WriteSensorFigures(const SensorFiguresOptions& options, const std::s
     << "`). Published: " << sim::PublishedDepthRmsSource(options.preset) << ".\n\n"
     << "| distance [m] | published [mm] | parametric [mm] | physical [mm] | physical / published "
        "| fitted parametric [mm] | fitted / physical | physical fill | physical rho(1 px) | "
-       "rho(3 px) |\n|---|---|---|---|---|---|---|---|---|---|\n";
+       "rho(3 px) | correlation length [px] |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::vector<double> after;
   for (const Row& r : rows) {
     if (r.kind != "distance") continue;
@@ -227,7 +232,7 @@ std::string WriteSensorFigures(const SensorFiguresOptions& options, const std::s
       << Num(r.physical.rms_m / r.published, 2) << " | " << Num(r.fitted.rms_m * 1e3, 2) << " | "
       << Num(after.back(), 2) << " | " << Num(r.physical.fill, 3) << " | "
       << Num(r.physical.correlation_1px, 2) << " | " << Num(r.physical.correlation_3px, 2)
-      << " |\n";
+      << " | " << Num(CorrelationLength(r.physical.correlation_3px), 1) << " |\n";
   }
   f << "\n![RMS against distance](plots/rms_vs_distance.png)\n\n"
     << "## Holes by angle and albedo\n\n| kind | value | parametric fill | physical fill | fitted "
@@ -242,7 +247,8 @@ std::string WriteSensorFigures(const SensorFiguresOptions& options, const std::s
     << Num(Median(after), 2)
     << " times the physical one (median over the distances). What no parametric setting "
        "reproduces: the physical path's error is correlated over the matching window (rho above; "
-       "the parametric path draws every pixel independently, rho ~ 0), its depth edges fatten, "
+       "the correlation length is -3 px / ln rho(3 px), the reach of an exponential fall; the "
+       "parametric path draws every pixel independently, rho ~ 0), its depth edges fatten, "
        "and a fronto-parallel plane's pixel-locking bias is shared by the whole plane.\n";
   if (!f) throw std::runtime_error("cannot write " + (out / "report.md").string());
   return (out / "report.md").string();
