@@ -6,10 +6,12 @@
 #include "harness/jobs/render_job.hpp"
 #include "harness/jobs/run_job.hpp"
 
+#include "sim/sensors/sensor_model_yaml.hpp"
 #include "test_util.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
 
 #include <filesystem>
 #include <string>
@@ -141,6 +143,40 @@ TEST(PhysicalRun, TheCommandLineRefusesSettingsThatCannotWork) {
     EXPECT_EQ(r.err, c.err + "\n") << c.args;
   }
   for (const char* d : {"a", "b", "c", "d"}) EXPECT_FALSE(std::filesystem::exists(dir / d)) << d;
+}
+
+}  // namespace
+}  // namespace armsight::harness
+
+namespace armsight::harness {
+namespace {
+
+// `armsight sensor`: both paths on planes beside the published curve, and the fast path fitted
+// to the physical one; the same bytes twice (every plane is seeded).
+TEST(PhysicalRun, TheSensorCommandMeasuresBothPathsAndFitsTheFastOne) {
+  TempDir dir;
+  for (const char* d : {"a", "b"}) {
+    const auto r =
+        test::RunCommand(test::Armsight() + " sensor realsense_r200 --frames 1 --out " + dir / d);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  for (const char* f : {"sensor_figures.csv", "fit.yaml", "report.md", "plots/rms_vs_distance.png",
+                        "plots/fill_vs_angle.png"})
+    EXPECT_EQ(ReadText(dir / (std::string("a/") + f)), ReadText(dir / (std::string("b/") + f)))
+        << f;
+  const std::string report = ReadText(dir / "a/report.md");
+  EXPECT_NE(report.find("Intel's depth-RMS relation"), std::string::npos);
+  EXPECT_NE(report.find("| 1.50 | 6.06 |"), std::string::npos);  // z^2 0.08 / (424 x 0.07)
+  const std::string fit = ReadText(dir / "a/fit.yaml");
+  EXPECT_NE(fit.find("disparity_sigma_px:"), std::string::npos);
+  EXPECT_NE(fit.find("preset: realsense_r200"), std::string::npos);
+  // It is a scenario's `sensor:` block as it stands.
+  const config::YamlReader reader(dir / "a/fit.yaml");
+  const sim::SensorModel m = sim::SensorModelFromYaml(YAML::LoadFile(dir / "a/fit.yaml")["sensor"],
+                                                      reader, "sensor", sim::SensorModel{});
+  EXPECT_EQ(m.preset, "realsense_r200");
+  EXPECT_GT(m.structured_light.disparity_sigma_px, 0.08);  // the census matcher's, above Intel's
+  EXPECT_LT(m.structured_light.disparity_sigma_px, 0.16);
 }
 
 }  // namespace
