@@ -22,7 +22,7 @@ armsight_test(robots_test
   SOURCES robots/dh_test.cpp robots/gravity_test.cpp robots/kinematics_test.cpp robots/link_cloud_test.cpp
           robots/mesh_io_test.cpp robots/mesh_test.cpp robots/primitives_test.cpp
           robots/resource_path_test.cpp robots/surface_cloud_test.cpp robots/tool_mount_test.cpp
-          robots/urdf_loader_test.cpp
+          robots/urdf_loader_test.cpp robots/cad_robot_test.cpp
   LIBS robots ${PCL_LIBRARIES})
 # The PCD reader cross-check uses PCL's reader (a second route to the same file).
 target_include_directories(robots_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
