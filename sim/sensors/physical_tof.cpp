@@ -65,21 +65,17 @@ Return Gather(const DepthView& view, const PixelRays& rays, int U0, int V0, int 
   for (int j = 0; j < s; ++j)
     for (int i = 0; i < s; ++i) {
       const int U = U0 + i, V = V0 + j;
-      const size_t idx = view.Index(U, V);
-      const double z = view.depth[idx];
-      if (!(z > 0)) continue;
-      const Eigen::Vector3d ray = rays.Ray(U, V);
-      const double ray_norm = ray.norm();
-      const double r = z * ray_norm;
-      const double cos_theta = IncidenceCos(view.normal[idx], ray, ray_norm);
-      const double a = view.albedo[idx] * cos_theta / (r * r);
-      const double S = power * a * share;
+      const Sample x = Take(view, rays, U, V);
+      if (!(x.a > 0)) continue;
+      const double S = power * x.a * share;
       ret.dc += S;
-      ret.a_sum += a * share;
-      ret.acos_sum += a * share * cos_theta;
-      for (int k = 0; k < 3; ++k) ret.z[k] += std::polar(S, phase_per_m[k] * r);
+      ret.a_sum += x.a * share;
+      ret.acos_sum += x.a * share * x.cos_theta;
+      for (int k = 0; k < 3; ++k) ret.z[k] += std::polar(S, phase_per_m[k] * x.r);
       if (others.empty()) continue;
-      const Eigen::Vector3d p = view.T_world_camera * (ray * z);
+      const size_t idx = view.Index(U, V);
+      const Eigen::Vector3d p =
+          view.T_world_camera * (rays.Ray(U, V) * static_cast<double>(view.depth[idx]));
       const Eigen::Vector3d n = view.T_world_camera.linear() * view.normal[idx].cast<double>();
       for (const OtherLight& o : others) {
         if (SeenFrom(*o.view, o.T_other_world * p, 0.01) != ProjectorSight::kLit) continue;
@@ -89,15 +85,6 @@ Return Gather(const DepthView& view, const PixelRays& rays, int U0, int V0, int 
       }
     }
   return ret;
-}
-
-bool SameBlock(const DepthView& a, const DepthView& b, int U0, int V0, int s) {
-  for (int j = 0; j < s; ++j)
-    for (int i = 0; i < s; ++i) {
-      const size_t idx = a.Index(U0 + i, V0 + j);
-      if (a.depth[idx] != b.depth[idx] || a.albedo[idx] != b.albedo[idx]) return false;
-    }
-  return true;
 }
 
 /// Greatest common divisor of the frequencies (to 1 kHz): the unambiguous range's frequency.
@@ -184,10 +171,12 @@ SensorOutput SimulatePhysicalTof(const SensorModel& model, const CameraIntrinsic
   for (const EmitterLight& e : in.emitters)
     if (e.type == SensorType::kTof && !e.own && e.view != nullptr && e.params != nullptr)
       others.push_back({e.view, e.view->T_world_camera.inverse(),
-                        e.view->T_world_camera.translation(), e.params->emitter_e_per_ms * capture_ms});
+                        e.view->T_world_camera.translation(),
+                        e.params->emitter_e_per_ms * capture_ms});
   // The view each capture reads: captures in time order over the sub-views.
   std::array<size_t, kCaptures> capture_view{};
-  for (int c = 0; c < kCaptures; ++c) capture_view[c] = static_cast<size_t>(c) * n_views / kCaptures;
+  for (int c = 0; c < kCaptures; ++c)
+    capture_view[c] = static_cast<size_t>(c) * n_views / kCaptures;
 
   const double read2 = p.read_noise_e * p.read_noise_e;
   const double m = p.tof_modulation_contrast;
@@ -207,10 +196,10 @@ SensorOutput SimulatePhysicalTof(const SensorModel& model, const CameraIntrinsic
       bool any = false;
       for (size_t k = 0; k < n_views; ++k) {
         // A view that saw the same as the first here (nothing moved) returns the same.
-        per_view[k] = k > 0 && SameBlock(*in.exposure[0], *in.exposure[k], s * u, s * v, s)
-                          ? per_view[0]
-                          : Gather(*in.exposure[k], sub_rays, s * u, s * v, s, phase_per_m, power,
-                                   others);
+        per_view[k] =
+            k > 0 && SameBlock(*in.exposure[0], *in.exposure[k], s * u, s * v, s)
+                ? per_view[0]
+                : Gather(*in.exposure[k], sub_rays, s * u, s * v, s, phase_per_m, power, others);
         any = any || per_view[k].dc > 0;
       }
       if (!any) continue;
@@ -246,8 +235,8 @@ SensorOutput SimulatePhysicalTof(const SensorModel& model, const CameraIntrinsic
       // Amplitude gate, relative to a white surface facing the camera at 1 m.
       if (amplitude[middle] / (m * power) < tp.min_amplitude) continue;
       // Steps 5-6.
-      const Unwrapped uw = Unwrap(wrapped, half_wave, sigma, order, unambiguous,
-                                  p.tof_unwrap_max_sigmas);
+      const Unwrapped uw =
+          Unwrap(wrapped, half_wave, sigma, order, unambiguous, p.tof_unwrap_max_sigmas);
       if (!uw.ok) continue;
       double r = uw.range;
       r += tp.systematic_offset_m + tp.systematic_scale * r;

@@ -31,7 +31,6 @@ ViewRequest RequiredViews(const SensorModel& model) {
         // reference). Both: the emitter's view, for its shadows.
         r.projector_view = model.physical.reference_distance_m <= 0;
         r.emitter_view = true;
-        r.T_camera_emitter.translation() = model.physical.emitter_position_m;
       }
       break;
     }
@@ -54,8 +53,10 @@ std::vector<double> ExposureSubTimes(const ViewRequest& request, double frame_ti
 CameraIntrinsics EmitterIntrinsics(const PhysicalParams& p, double focal_px) {
   CameraIntrinsics K;
   K.fx = K.fy = focal_px;
-  K.width = std::max(2, static_cast<int>(std::ceil(2 * focal_px * std::tan(p.emitter_hfov_rad / 2))));
-  K.height = std::max(2, static_cast<int>(std::ceil(2 * focal_px * std::tan(p.emitter_vfov_rad / 2))));
+  K.width =
+      std::max(2, static_cast<int>(std::ceil(2 * focal_px * std::tan(p.emitter_hfov_rad / 2))));
+  K.height =
+      std::max(2, static_cast<int>(std::ceil(2 * focal_px * std::tan(p.emitter_vfov_rad / 2))));
   K.cx = (K.width - 1) / 2.0;
   K.cy = (K.height - 1) / 2.0;
   return K;
@@ -117,10 +118,10 @@ void CheckInputs(const SensorModel& model, const CameraIntrinsics& output, const
     CheckSensorFitsImage(model, output);
     if (model.physical.reference_distance_m <= 0) {
       if (in.projector.size() != in.exposure.size())
-        throw std::invalid_argument(
-            "SimulateDepth: inputs.projector: expected " + std::to_string(in.exposure.size()) +
-            " second-imager views (one per exposure view), got " +
-            std::to_string(in.projector.size()));
+        throw std::invalid_argument("SimulateDepth: inputs.projector: expected " +
+                                    std::to_string(in.exposure.size()) +
+                                    " second-imager views (one per exposure view), got " +
+                                    std::to_string(in.projector.size()));
       for (size_t k = 0; k < in.projector.size(); ++k)
         CheckView(in.projector[k], "inputs.projector[" + std::to_string(k) + "]", w, h);
     }
@@ -180,7 +181,8 @@ SensorOutput SimulateSensor(const SensorModel& model, const CameraIntrinsics& ou
     if (in.supersample != 1)
       throw std::invalid_argument(
           "SimulateDepth: inputs.supersample: expected 1 for the physical structured-light path, "
-          "got " + std::to_string(in.supersample));
+          "got " +
+          std::to_string(in.supersample));
     return detail::SimulatePhysicalStereo(model, output, in, seed);
   }
   if (model.physical.enabled && model.type == SensorType::kTof)

@@ -270,9 +270,8 @@ struct ViewRequest {
   int exposure_samples = 1;  ///< views at sub-times across the exposure / phase captures
   double exposure_s = 0;     ///< s, the time those sub-times span (centred on the frame time)
   /// Physical path: render the camera's own emitter's view at the frame time (which surfaces its
-  /// dots reach: shadows), at T_camera_emitter with EmitterIntrinsics(physical, fx).
+  /// dots reach: shadows), at physical.emitter_position_m with EmitterIntrinsics(physical, fx).
   bool emitter_view = false;
-  Eigen::Isometry3d T_camera_emitter = Eigen::Isometry3d::Identity();
 };
 ViewRequest RequiredViews(const SensorModel& model);
 
@@ -292,7 +291,7 @@ CameraIntrinsics EmitterIntrinsics(const PhysicalParams& p, double focal_px);
 /// camera's, whose dots or modulated light also land in this camera's images), with the view
 /// rendered from it (which surfaces it reaches).
 struct EmitterLight {
-  const DepthView* view = nullptr;   ///< rendered from the emitter (its pose, K_emitter)
+  const DepthView* view = nullptr;         ///< rendered from the emitter (its pose, K_emitter)
   const PhysicalParams* params = nullptr;  ///< its pattern and power
   SensorType type = SensorType::kStructuredLight;  ///< a dot projector or a ToF illuminator
   bool own = false;                                ///< this camera's own emitter

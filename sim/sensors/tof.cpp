@@ -51,22 +51,6 @@ struct Phasor {
   int samples = 0;                             ///< samples taken, with or without a return
 };
 
-/// One sub-pixel sample: amplitude a = albedo cos(theta) / r^2 and range r (a = 0: no return).
-struct Sample {
-  double a = 0, r = 0, cos_theta = 0;
-};
-
-inline Sample Take(const DepthView& view, const PixelRays& rays, int U, int V) {
-  const size_t idx = view.Index(U, V);
-  const double z = view.depth[idx];
-  if (!(z > 0)) return {};  // nothing hit: no light returns
-  const Eigen::Vector3d ray = rays.Ray(U, V);
-  const double ray_norm = ray.norm();
-  const double r = z * ray_norm;
-  const double cos_theta = IncidenceCos(view.normal[idx], ray, ray_norm);
-  return {view.albedo[idx] * cos_theta / (r * r), r, cos_theta};
-}
-
 double WrappedRange(double I, double Q, double phase_per_m) {
   double phi = std::atan2(Q, I);
   if (phi < 0) phi += 2 * kPi;
@@ -82,15 +66,8 @@ struct Block {
   int U0, V0, s;
 
   bool SameInAllViews(const std::vector<const DepthView*>& views) const {
-    const DepthView& first = *views[0];
     for (size_t k = 1; k < views.size(); ++k)
-      for (int j = 0; j < s; ++j)
-        for (int i = 0; i < s; ++i) {
-          const size_t idx = first.Index(U0 + i, V0 + j);
-          if (views[k]->depth[idx] != first.depth[idx] ||
-              views[k]->albedo[idx] != first.albedo[idx])
-            return false;
-        }
+      if (!SameBlock(*views[0], *views[k], U0, V0, s)) return false;
     return true;
   }
 

@@ -40,10 +40,10 @@ void AddSensor(CLI::App& app) {
     options.progress = [&line, what = "sensor " + options.preset](int done, int total) {
       line.Show(CountProgress(what, "point", done, total, line.ElapsedSeconds()), done == total);
     };
-    const std::string report = InOutputDir(
-        dir, [&](const std::string& folder) { return harness::WriteSensorFigures(options, folder); });
+    InOutputDir(dir, [&](const std::string& folder) {
+      return harness::WriteSensorFigures(options, folder);
+    });
     std::printf("report: %s/report.md\n", args->out.c_str());
-    (void)report;
   });
 }
 
