@@ -66,7 +66,7 @@ armsight_test(tools_test
           tools/run_health_test.cpp tools/belief_test.cpp tools/robot_belief_test.cpp tools/sweep_formula_test.cpp
           tools/sweep_list_test.cpp tools/sim_threads_test.cpp tools/progress_test.cpp
           tools/plot_legend_test.cpp tools/bag_test.cpp tools/provenance_test.cpp tools/closed_loop_test.cpp
-          tools/physical_run_test.cpp
+          tools/physical_run_test.cpp tools/model_error_run_test.cpp
   LIBS harness)
 add_dependencies(tools_test armsight armsight-make-models)
 # A stand-in for `armsight run` in the sweep engine's tests (tests/tools/stub_run.cpp).

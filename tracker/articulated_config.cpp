@@ -2,7 +2,14 @@
 
 #include "tracker/tracker_fields.hpp"
 
+#include <cmath>
+
 namespace armsight::tracker {
+
+double ArticulatedConfig::MaxResidual() const {
+  return max_residual_m > 0 ? max_residual_m
+                            : max_residual_sigmas * std::hypot(residual_sigma_m, model_accuracy_m);
+}
 
 void ArticulatedConfig::ValidateOrThrow() const {
   const std::string prefix = "articulated.";

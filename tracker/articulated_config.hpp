@@ -18,6 +18,39 @@ enum class RobustLoss {
   kTukey,  ///< w = (1 - (r/s)²)² for |r| < s, 0 beyond
 };
 
+/// Online refinement of the link models from the data (model_refinement.hpp; YAML keys refine_*:
+/// refine_model for `enabled`, refine_voxel_m, ...): where the model
+/// and the robot differ (another CAD revision, a cable, a simplified mesh), the surface the
+/// cameras see at well-known poses replaces the model's. SI units.
+struct ModelRefinementConfig {
+  /** On (the default) it runs whenever the model is said to be inexact (model_accuracy_m > 0). */
+  bool enabled = true;
+  /** The refined surface's cells (link frame), m. @pre > 0 */
+  double voxel_m = 0.005;
+  /** A cell becomes model surface once points fell into it in this many frames. @pre >= 1 */
+  int min_frames = 3;
+  /** An observed point is learned only where the pose (the reported joint std, through the
+      chain) puts its link's surface to this, m; the model is judged where to half max_offset_m.
+      @pre > 0 */
+  double max_point_std_m = 0.0005;
+  /** A model cell the cameras judge is dropped when its data sits further than this on average
+      (signed, along its normal: a surface the model has in the wrong place), m. @pre > 0 */
+  double max_offset_m = 0.004;
+  /** Or when, judged in at least min_frames frames, it found no data within this distance in
+      most (a surface the robot does not have), m. @pre > 0 */
+  double match_distance_m = 0.015;
+  /** How well a learned cell sits on the robot's surface, m: its std in the fit's model term
+      (LinkModel::accuracy_m; the cell size and the depth noise of the frames it was learned
+      from). @pre >= 0 */
+  double accuracy_m = 0.001;
+  /** The models are rebuilt from the cells on every n-th frame learned from. @pre >= 1 */
+  int every = 5;
+  /** The first frame after Reset is taken to show the robot at Reset's q0 (the start pose the
+      run or the controller gives), and is learned from at q0 before the fit, when the data
+      agrees with q0 (the fit's checks pass there). */
+  bool learn_at_reset = true;
+};
+
 struct ArticulatedConfig {
   // --- observations ---------------------------------------------------------------------------
   /** Depth frames to world points (pixel stride, workspace crop, table removal). Default: every
@@ -214,12 +247,35 @@ struct ArticulatedConfig {
       fraction is at least this and the model matches almost everywhere it is seen. @pre 0..1 */
   double min_occluded_inlier_fraction = 0.3;
   double min_occluded_model_match_fraction = 0.97;  ///< @pre 0..1
-  /** Lost when the RMS of the inlier residuals exceeds this, m. @pre > 0 */
-  double max_residual_m = 0.010;
+  /** Lost when the RMS of the inlier residuals exceeds this, m (0, the default: max_residual_sigmas
+      residual stds, MaxResidual()). @pre >= 0 */
+  double max_residual_m = 0;
+  /** The residual gate in stds of one residual, the sensor's (residual_sigma_m) and the
+      model's (model_accuracy_m) in quadrature: 2 x 5 mm = 10 mm for an exact model. @pre > 0 */
+  double max_residual_sigmas = 2;
   /** On a failed check, also try the wrist flip (q4 ± π, -q5, q6 ± π) of each start. */
   bool try_wrist_flips = true;
   /** Iterations per recovery hypothesis. @pre >= 1 */
   int recovery_iterations = 30;
+
+  // --- the model's accuracy ---------------------------------------------------------------------
+  /** How well the link models match the robot's surface, m: "my model is good to about N mm"
+      (0: exactly, as when the tracker holds the very meshes the simulator renders). Above 0 it
+      widens the residual gate (MaxResidual), enters the fit's std (SolveResult::q_std_model)
+      and starts the model's refinement from the data (refine, on by default). @pre >= 0 */
+  double model_accuracy_m = 0;
+  /** The length over which the model's shape error is alike, m: the fit's model term treats
+      each patch of this size on a link as misplaced as a whole, independently of the others (a
+      missing fillet, a face a few mm out; the whole link for a link that is shifted).
+      @pre > 0 */
+  double model_error_length_m = 0.05;
+  ModelRefinementConfig refine;
+
+  /// Refinement runs: refine.enabled and model_accuracy_m > 0.
+  bool Refines() const { return refine.enabled && model_accuracy_m > 0; }
+  /// The residual gate, m: max_residual_m, or when that is 0, max_residual_sigmas x
+  /// sqrt(residual_sigma_m² + model_accuracy_m²).
+  double MaxResidual() const;
 
   /// Throws config::ConfigError naming the field as the YAML spells it, in its units
   /// ("articulated.max_step_deg: expected > 0, got -1"; tracker/tracker_fields.cpp).

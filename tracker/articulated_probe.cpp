@@ -43,7 +43,7 @@ double O2MCost(const LinkModels& models, const ArticulatedConfig& config, const 
   double rho2 = 0, w = 0;
   Eigen::Vector3f n;
   Loss(config.loss, config.loss_scale_m, Residual(L, posed.T[m], i, p, n), rho2, w);
-  return w_o2m * rho2;
+  return w_o2m * detail::AccuracyWeight(L, i, config.residual_sigma_m) * rho2;
 }
 
 /// `cost` plus the model→observation pair costs (every stride-th, weighted by it), added in
@@ -83,7 +83,7 @@ double M2OCost(const LinkModels& models, const ArticulatedConfig& config, const 
           !(w_m2o > 0))
         continue;
       Loss(config.loss, config.loss_scale_m, Residual(lm[m], posed.T[m], i, partner, n), rho2, w);
-      pair_cost[v] = w_m2o * rho2;
+      pair_cost[v] = w_m2o * detail::AccuracyWeight(lm[m], i, config.residual_sigma_m) * rho2;
       paired[v] = 1;
     }
   });

@@ -8,6 +8,8 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <cstdint>
+#include <unordered_map>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -57,7 +59,8 @@ class SolveRun {
       : models_(models), lm_(models.models()), nm_(lm_.size()), config_(config), pool_(pool),
         obs_(obs), cost_only_(cost_only), stride_(stride), st_(static_cast<size_t>(stride)),
         max_shift_(static_cast<float>(config.ray_partner_max_shift_m)),
-        inv_s2_(1.0 / (config.residual_sigma_m * config.residual_sigma_m)) {
+        inv_s2_(1.0 / (config.residual_sigma_m * config.residual_sigma_m)),
+        inaccurate_(models.inaccurate()) {
     pairs_.reserve(obs.size() + 4096);
     // The work of one association, as one index range: u < n_o2m is observed point u·stride,
     // u = n_o2m + v the v-th visited sparse point of the moving models (model order, every
@@ -79,6 +82,11 @@ class SolveRun {
   double Evaluate(LinkSums* sums);
 
   const std::vector<Pair>& pairs() const { return pairs_; }
+  /// The models' inaccuracy as an information-like matrix M (dof x dof) at the current poses
+  /// and pairs: Σ_patches s sᵀ, s = Σ_pairs in the patch w a G (G = J_lᵀ g the pair's joint-space
+  /// gradient, a its model point's accuracy); empty when the models are exact.
+  Eigen::MatrixXd ModelTerm(const std::vector<Eigen::Matrix<double, 6, Eigen::Dynamic>>& J,
+                            int dof) const;
   size_t n_o2m() const { return n_o2m_; }
   int o2m_inliers() const { return o2m_inliers_; }
   int m2o_matched() const { return m2o_matched_; }
@@ -97,6 +105,10 @@ class SolveRun {
   void AssociateRange(size_t u0, size_t u1, std::vector<Pair>& out, Part& total) const;
   Eigen::Vector3f Lever(const Pair& pr) const;
   void Term(const Pair& pr, double& r, double& cost, double& ww, Vec6* g) const;
+  double Accuracy(const Pair& pr) const {
+    const LinkModel& m = lm_[pr.model];
+    return m.accuracy.empty() ? m.accuracy_m : m.accuracy[pr.point];
+  }
   void SumByLink(LinkSums* sums, double& cost);
 
   const LinkModels& models_;
@@ -110,6 +122,7 @@ class SolveRun {
   const size_t st_;
   const float max_shift_;
   const double inv_s2_;
+  const bool inaccurate_;
   size_t n_o2m_ = 0, n_work_ = 0;
   std::vector<size_t> m2o_begin_;
   PosedLinks posed_;
@@ -257,11 +270,13 @@ void SolveRun::Term(const Pair& pr, double& r, double& cost, double& ww, Vec6* g
   r = Residual(lm_[pr.model], Tm, pr.point, pr.p, n);
   double rho2, w;
   Loss(config_.loss, config_.loss_scale_m, r, rho2, w);
-  cost = pr.weight * rho2;
+  const double weight =
+      pr.weight * detail::AccuracyWeight(lm_[pr.model], pr.point, config_.residual_sigma_m);
+  cost = weight * rho2;
   if (!g) return;
   if (pr.grad_point != pr.point) n = Tm.R * lm_[pr.model].normals[pr.grad_point];
   *g = ResidualTwistGradient<float>(n, Lever(pr), Tm.t).cast<double>();
-  ww = pr.weight * w;
+  ww = weight * w;
 }
 
 double SolveRun::Evaluate(LinkSums* sums) {
@@ -333,9 +348,38 @@ void SolveRun::SumByLink(LinkSums* sums, double& cost) {
   });
 }
 
+Eigen::MatrixXd SolveRun::ModelTerm(const std::vector<Eigen::Matrix<double, 6, Eigen::Dynamic>>& J,
+                                    int dof) const {
+  if (!inaccurate_) return {};
+  // A patch: the model's cell of size model_error_length_m its pair's model point lies in.
+  const double inv_len = 1.0 / config_.model_error_length_m;
+  std::unordered_map<std::int64_t, size_t> patch_of;
+  std::vector<Eigen::VectorXd> s;
+  Vec6 g = Vec6::Zero();
+  double r = 0, c = 0, ww = 0;
+  for (const Pair& pr : pairs_) {
+    const double a = Accuracy(pr);
+    if (!(a > 0) || J[pr.model].cols() != dof) continue;
+    Term(pr, r, c, ww, &g);
+    const Eigen::Vector3i k =
+        (lm_[pr.model].points[pr.point].cast<double>() * inv_len).array().floor().cast<int>();
+    const std::int64_t key =
+        ((static_cast<std::int64_t>(pr.model) * 4096 + (k.x() + 2048)) * 4096 + (k.y() + 2048)) *
+            4096 +
+        (k.z() + 2048);
+    const auto [it, fresh] = patch_of.try_emplace(key, s.size());
+    if (fresh) s.push_back(Eigen::VectorXd::Zero(dof));
+    s[it->second].noalias() += (ww * a) * (J[pr.model].transpose() * g);
+  }
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(dof, dof);
+  for (const Eigen::VectorXd& v : s) M.noalias() += v * v.transpose();
+  return M;
+}
+
 /// The covariance and fit statistics of `out.q` from the last association and its sums.
 void Statistics(const SolveRun& run, const LinkSums& sums, const Eigen::MatrixXd& H_data,
-                const Eigen::VectorXd& P, int dof, SolveResult& out) {
+                const Eigen::VectorXd& P, int dof,
+                const std::vector<Eigen::Matrix<double, 6, Eigen::Dynamic>>& J, SolveResult& out) {
   // Statistics from the last association (at most one small step away from q).
   const std::vector<Pair>& pairs = run.pairs();
   const size_t n_o2m = run.n_o2m();
@@ -361,6 +405,15 @@ void Statistics(const SolveRun& run, const LinkSums& sums, const Eigen::MatrixXd
   out.q_std = cov.diagonal().cwiseMax(0).cwiseSqrt();
   out.q_std_conditional =
       info.diagonal().cwiseMax(1e-300).cwiseInverse().cwiseSqrt().cwiseMin(out.q_std);
+  // The models' inaccuracy: a patch of model surface moved by e along its normals changes its
+  // pairs' residuals by about e and the gradient by Σ w g e, so the fit moves by
+  // -C Σ_patch (Σ w G) e / σ̂² (C = info⁻¹ = cov, G joint-space). Each pair's e is its point's
+  // accuracy a times a unit normal variate common to its patch, independent between patches:
+  // the covariance C M C / σ̂⁴ (SolveRun::ModelTerm).
+  out.q_std_model = Eigen::VectorXd::Zero(dof);
+  const Eigen::MatrixXd M = run.ModelTerm(J, dof);
+  if (std::isfinite(var) && var > 0 && M.size() > 0)
+    out.q_std_model = (cov * M * cov).diagonal().cwiseMax(0).cwiseSqrt() / var;
   if (!(info.diagonal().maxCoeff() > 0)) {
     out.q_std.setConstant(std::numeric_limits<double>::infinity());
     out.q_std_conditional.setConstant(std::numeric_limits<double>::infinity());
@@ -484,6 +537,7 @@ SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in,
   double lambda = config_.initial_damping;
   Eigen::MatrixXd H_data(dof, dof);
   LinkSums sums;
+  std::vector<Eigen::Matrix<double, 6, Eigen::Dynamic>> jacobians;  // the last association's
   for (int it = 0; it < std::max(1, in.max_iterations); ++it) {
     const LinkPoses poses = ForwardKinematics(robot_, q);
     run.SetPoses(poses);
@@ -492,9 +546,11 @@ SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in,
     // Joint-space normal equations: H = Σ_links J_lᵀ A_l J_l (J_l: FrameJacobian), g = Σ J_lᵀ b_l.
     H_data.setZero();
     Eigen::VectorXd grad = Eigen::VectorXd::Zero(dof);
+    jacobians.assign(lm.size(), Eigen::Matrix<double, 6, Eigen::Dynamic>());
     for (size_t m = 0; m < lm.size(); ++m) {
       if (!lm[m].moving) continue;
-      const Eigen::Matrix<double, 6, Eigen::Dynamic> J = FrameJacobian(robot_, poses, lm[m].link);
+      jacobians[m] = FrameJacobian(robot_, poses, lm[m].link);
+      const Eigen::Matrix<double, 6, Eigen::Dynamic>& J = jacobians[m];
       H_data.noalias() += J.transpose() * sums.A[m] * J;
       grad.noalias() += J.transpose() * sums.b[m];
     }
@@ -507,7 +563,7 @@ SolveResult ArticulatedSolver::Run(const Observation& obs, const SolveInput& in,
     if (TakeStep(robot_, config_, run, terms, H_data, grad, F, q, lambda, out)) break;
   }
   out.q = q;
-  Statistics(run, sums, H_data, terms.P, dof, out);
+  Statistics(run, sums, H_data, terms.P, dof, jacobians, out);
   return out;
 }
 

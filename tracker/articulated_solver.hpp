@@ -38,6 +38,11 @@ struct SolveResult {
   /// q_std; the ratio q_std / q_std_conditional is how much the coupling with the other joints
   /// widens a one-joint profile.
   Eigen::VectorXd q_std_conditional;
+  /// rad, what the link models' own inaccuracy (LinkModel::accuracy) adds to q_std, in
+  /// quadrature: each patch of surface (config model_error_length_m) misplaced along its normal
+  /// by its points' accuracy, independently of the others, propagated through the fit. Unlike the noise, it does
+  /// not average out over frames (it is a bias of the pose), so the filter does not fuse it.
+  Eigen::VectorXd q_std_model;
   /// Per joint: the data (and prior) could not fix it, so the fit held it where it started
   /// (config unobservable_std_rad; empty when no step was taken). Its q is no measurement.
   Eigen::Array<bool, Eigen::Dynamic, 1> held;

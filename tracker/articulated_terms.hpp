@@ -22,6 +22,17 @@ struct PoseF {
   Eigen::Vector3f t;
 };
 
+/// A pair's weight for its model point's accuracy a (LinkModel::accuracy, per point: what
+/// refinement measured): σ² / (σ² + a²), the residual's variance grown by the model's, so that
+/// a surface never checked against the data (a = model_accuracy_m) pulls little beside the
+/// checked and learned ones. 1 without per-point accuracies (a uniform accuracy alone changes
+/// only the std, SolveResult::q_std_model).
+inline double AccuracyWeight(const LinkModel& L, int i, double sigma) {
+  if (L.accuracy.empty()) return 1;
+  const double a = L.accuracy[static_cast<size_t>(i)];
+  return sigma * sigma / (sigma * sigma + a * a);
+}
+
 /// 2ρ(r) (so that it is r² near 0) and the IRLS weight ρ'(r)/r.
 inline void Loss(RobustLoss loss, double s, double r, double& rho2, double& w) {
   const double a = std::abs(r);

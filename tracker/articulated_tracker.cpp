@@ -26,8 +26,15 @@ ArticulatedTracker::ArticulatedTracker(const RobotModel& robot,
   const int threads = std::min(config_.threads,
                                static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   if (threads > 1) pool_ = std::make_unique<WorkerPool>(threads);
-  models_ =
-      models ? std::move(models) : std::make_shared<const LinkModels>(robot_, config_, pool_.get());
+  if (config_.Refines()) {
+    // Refined models are this tracker's alone: never the shared ones.
+    own_models_ = std::make_shared<LinkModels>(robot_, config_, pool_.get());
+    refiner_ = std::make_unique<ModelRefiner>(robot_, *own_models_, config_);
+    models_ = own_models_;
+  } else {
+    models_ = models ? std::move(models)
+                     : std::make_shared<const LinkModels>(robot_, config_, pool_.get());
+  }
   fine_config_ = config_;
   if (config_.fine_loss_scale_m > 0) {
     fine_config_.loss_scale_m = config_.fine_loss_scale_m;
@@ -61,7 +68,7 @@ void ArticulatedTracker::Reset(const Eigen::VectorXd& q0) {
 bool ArticulatedTracker::Passes(const SolveResult& s) const {
   // Both fractions high: a good fit. Extra points (an occluder, a person) lower only the inlier
   // fraction: then the model must match where it is seen almost perfectly.
-  if (s.residual_m > config_.max_residual_m) return false;
+  if (s.residual_m > config_.MaxResidual()) return false;
   if (s.inlier_fraction >= config_.min_inlier_fraction)
     return s.model_match_fraction >= config_.min_model_match_fraction;
   return s.inlier_fraction >= config_.min_occluded_inlier_fraction &&
@@ -362,6 +369,9 @@ void ArticulatedTracker::Accept(const SolveResult& best, const Confirmation& con
   result.q_std = z_std.cwiseMax(confirmation.profile_std * config_.measurement_std_scale);
   result.q_std =
       (result.q_std.cwiseProduct(result.q_std) + (last_good_ - best.q).cwiseAbs2()).cwiseSqrt();
+  // The models' inaccuracy, a bias of the pose the filter cannot average away, in quadrature.
+  if (best.q_std_model.size() == robot_.dof() && (best.q_std_model.array() > 0).any())
+    result.q_std = (result.q_std.cwiseAbs2() + best.q_std_model.cwiseAbs2()).cwiseSqrt();
   for (int j = 0; j < robot_.dof(); ++j) {
     if (unconfirmed[j]) result.q_std[j] = std::max(result.q_std[j], config_.confirm_step_rad);
     if (!std::isfinite(z_filter[j])) result.q_std[j] = std::max(result.q_std[j], filter_std[j]);
@@ -420,6 +430,16 @@ TrackResult ArticulatedTracker::Update(const FrameSet& frames, const Prior* prio
     in.q_prediction = in.q_start;
     in.prior = prior;
     in.max_iterations = fresh ? config_.recovery_iterations : config_.max_iterations;
+    if (refiner_ && config_.refine.learn_at_reset && !started_ && !lost_) {
+      // The first frame after Reset shows the robot at q0: learned from there, before the fit,
+      // when the data agrees with q0.
+      SolveInput at_q0 = in;
+      at_q0.max_iterations = 0;
+      if (Passes(solver_->Solve(obs, at_q0))) {
+        refiner_->Learn(obs, last_good_, Eigen::VectorXd::Zero(robot_.dof()),
+                        config_.refine.min_frames, true, pool_.get());
+      }
+    }
     int iterations = 0;
     SolveResult best = Fit(obs, in, prior, iterations);
     const Eigen::Array<bool, Eigen::Dynamic, 1> found = Search(obs, in, best, iterations, t);
@@ -431,6 +451,8 @@ TrackResult ArticulatedTracker::Update(const FrameSet& frames, const Prior* prio
     working_ = best.q;
     if (Passes(best)) {
       Accept(best, confirmation, found, fresh, t, result);
+      if (refiner_ && !result.unconfirmed)
+        refiner_->Learn(obs, result.q, result.q_std, 1, false, pool_.get());
     } else {
       lost_ = true;
     }

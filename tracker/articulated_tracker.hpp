@@ -12,6 +12,7 @@
 #include "tracker/articulated_config.hpp"
 #include "tracker/joint_filter.hpp"
 #include "tracker/link_models.hpp"
+#include "tracker/model_refinement.hpp"
 #include "tracker/tracker.hpp"
 #include "tracker/worker_pool.hpp"
 
@@ -83,6 +84,10 @@ class ArticulatedTracker : public Tracker {
   RobotModel robot_;
   ArticulatedConfig config_;
   std::shared_ptr<const LinkModels> models_;
+  /// With config refine.enabled: the tracker's own models (models_ points at them), which the
+  /// refiner rebuilds from the data.
+  std::shared_ptr<LinkModels> own_models_;
+  std::unique_ptr<ModelRefiner> refiner_;
   std::unique_ptr<WorkerPool> pool_;  ///< config threads > 1 only
   /// config_ with loss_scale_m = fine_loss_scale_m when that is set: solver_'s, for the fit's
   /// continuation, the scan and the probes; coarse_solver_ (only then) fits with config_.

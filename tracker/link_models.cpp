@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 #include <unordered_map>
 
 namespace armsight::tracker {
@@ -111,7 +112,9 @@ struct LinkModels::Field {
 };
 
 LinkModels::LinkModels(const RobotModel& robot, const ArticulatedConfig& config, WorkerPool* pool)
-    : search_(config.search), margin_(static_cast<float>(config.max_correspondence_m)) {
+    : search_(config.search), margin_(static_cast<float>(config.max_correspondence_m)),
+      field_voxel_(static_cast<float>(config.field_voxel_m)),
+      sparse_spacing_(config.model_to_observation_spacing_m) {
   LinkCloudOptions options;
   options.resolution = config.model_resolution_m;
   options.view_subdivisions = config.model_view_subdivisions;
@@ -138,37 +141,62 @@ LinkModels::LinkModels(const RobotModel& robot, const ArticulatedConfig& config,
     m.bounds.min().array() -= margin_;
     m.bounds.max().array() += margin_;
     m.sparse = Thin(m.points, config.model_to_observation_spacing_m);
+    m.accuracy_m = config.model_accuracy_m;
     models_.push_back(std::move(m));
   }
-  for (const LinkModel& m : models_) {
-    trees_.push_back(std::make_unique<KdTree>(m.points));
-    if (search_ != CorrespondenceSearch::kDistanceField) continue;
-    auto f = std::make_unique<Field>();
-    const float voxel = static_cast<float>(config.field_voxel_m);
-    f->origin = m.bounds.min();
-    f->inv_voxel = 1.0f / voxel;
-    f->dims = (m.bounds.sizes() / voxel).array().ceil().cast<int>().max(1);
-    f->bricks = (f->dims.array() + 3) / 4;
-    f->Allocate(static_cast<size_t>(f->bricks.prod()) * 64, m.points.size());
-    // Keep a voxel's answer when its nearest point may be within the margin of some query in it.
-    const float reach = margin_ + 0.5f * std::sqrt(3.0f) * voxel;
-    const KdTree& tree = *trees_.back();
-    // Slabs of whole bricks (4 z-planes) side by side: each a contiguous part of the field.
-    ForChunks(pool, static_cast<size_t>(f->bricks.z()), [&](size_t b0, size_t b1, int) {
-      for (int z = static_cast<int>(4 * b0); z < std::min(f->dims.z(), static_cast<int>(4 * b1));
-           ++z) {
-        for (int y = 0; y < f->dims.y(); ++y) {
-          for (int x = 0; x < f->dims.x(); ++x) {
-            const Eigen::Vector3f c =
-                f->origin + voxel * Eigen::Vector3f(x + 0.5f, y + 0.5f, z + 0.5f);
-            const int i = tree.Nearest(c);
-            if (i >= 0 && (m.points[i] - c).norm() <= reach) { f->Store(f->Index(x, y, z), i); }
-          }
+  trees_.resize(models_.size());
+  fields_.resize(models_.size());
+  for (size_t m = 0; m < models_.size(); ++m) BuildSearch(m, pool);
+}
+
+void LinkModels::BuildSearch(size_t index, WorkerPool* pool) {
+  const LinkModel& m = models_[index];
+  trees_[index] = std::make_unique<KdTree>(m.points);
+  fields_[index].reset();
+  if (search_ != CorrespondenceSearch::kDistanceField) return;
+  auto f = std::make_unique<Field>();
+  const float voxel = field_voxel_;
+  f->origin = m.bounds.min();
+  f->inv_voxel = 1.0f / voxel;
+  f->dims = (m.bounds.sizes() / voxel).array().ceil().cast<int>().max(1);
+  f->bricks = (f->dims.array() + 3) / 4;
+  f->Allocate(static_cast<size_t>(f->bricks.prod()) * 64, m.points.size());
+  // Keep a voxel's answer when its nearest point may be within the margin of some query in it.
+  const float reach = margin_ + 0.5f * std::sqrt(3.0f) * voxel;
+  const KdTree& tree = *trees_[index];
+  // Slabs of whole bricks (4 z-planes) side by side: each a contiguous part of the field.
+  ForChunks(pool, static_cast<size_t>(f->bricks.z()), [&](size_t b0, size_t b1, int) {
+    for (int z = static_cast<int>(4 * b0); z < std::min(f->dims.z(), static_cast<int>(4 * b1));
+         ++z) {
+      for (int y = 0; y < f->dims.y(); ++y) {
+        for (int x = 0; x < f->dims.x(); ++x) {
+          const Eigen::Vector3f c =
+              f->origin + voxel * Eigen::Vector3f(x + 0.5f, y + 0.5f, z + 0.5f);
+          const int i = tree.Nearest(c);
+          if (i >= 0 && (m.points[i] - c).norm() <= reach) { f->Store(f->Index(x, y, z), i); }
         }
       }
-    });
-    fields_.push_back(std::move(f));
-  }
+    }
+  });
+  fields_[index] = std::move(f);
+}
+
+void LinkModels::SetSurface(size_t index, std::vector<Eigen::Vector3f> points,
+                            std::vector<Eigen::Vector3f> normals, std::vector<float> accuracy,
+                            WorkerPool* pool) {
+  if (index >= models_.size() || points.size() != normals.size() || points.empty() ||
+      accuracy.size() != points.size())
+    throw std::invalid_argument("LinkModels::SetSurface: bad model index or point set");
+  LinkModel& m = models_[index];
+  m.points = std::move(points);
+  m.normals = std::move(normals);
+  m.bounds.setEmpty();
+  for (const Eigen::Vector3f& p : m.points) m.bounds.extend(p);
+  m.bounds.min().array() -= margin_;
+  m.bounds.max().array() += margin_;
+  m.sparse = Thin(m.points, sparse_spacing_);
+  m.accuracy = std::move(accuracy);
+  BuildSearch(index, pool);
 }
 
 LinkModels::~LinkModels() = default;
@@ -178,6 +206,16 @@ int LinkModels::Nearest(int m, const Eigen::Vector3f& p_link) const {
   if (search_ == CorrespondenceSearch::kDistanceField) return fields_[m]->Lookup(p_link);
   const int i = trees_[m]->Nearest(p_link);
   return i >= 0 && (models_[m].points[i] - p_link).squaredNorm() <= margin_ * margin_ ? i : -1;
+}
+
+bool LinkModels::inaccurate() const {
+  for (const LinkModel& m : models_) {
+    if (m.accuracy_m > 0) return true;
+    for (float a : m.accuracy) {
+      if (a > 0) return true;
+    }
+  }
+  return false;
 }
 
 size_t LinkModels::total_points() const {

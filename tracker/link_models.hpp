@@ -21,6 +21,11 @@ struct LinkModel {
   std::vector<Eigen::Vector3f> normals;  ///< unit, outward, link frame
   std::vector<int> sparse;               ///< indices of the model→observation subset
   Eigen::AlignedBox3f bounds;            ///< of the points, grown by the search margin
+  /// How far the surface may sit from the robot's, m: config model_accuracy_m for every point,
+  /// or per point (`accuracy`, when not empty) what refinement measured. The fit's std counts
+  /// it as a misplacement of each patch of surface (ArticulatedSolver, SolveResult::q_std_model).
+  double accuracy_m = 0;
+  std::vector<float> accuracy;
 };
 
 class LinkModels {
@@ -42,6 +47,16 @@ class LinkModels {
   /// beyond it (tests/tracker/link_models_test.cpp checks both against brute force).
   int Nearest(int m, const Eigen::Vector3f& p_link) const;
   CorrespondenceSearch search() const { return search_; }
+  /// Some point has a non-zero accuracy (the fit then computes its model term).
+  bool inaccurate() const;
+  /// Replaces model `index`'s surface (link frame; unit outward normals) and rebuilds its
+  /// model→observation subset, bounds and search structure, with each point's accuracy (m): what online
+  /// refinement
+  /// (model_refinement.hpp) learned. Throws std::invalid_argument for a bad index, an empty
+  /// surface or sizes that differ.
+  void SetSurface(size_t index, std::vector<Eigen::Vector3f> points,
+                  std::vector<Eigen::Vector3f> normals, std::vector<float> accuracy,
+                  WorkerPool* pool = nullptr);
   size_t total_points() const;
 
  private:
@@ -50,8 +65,11 @@ class LinkModels {
   std::vector<LinkModel> models_;
   std::vector<std::unique_ptr<Field>> fields_;
   std::vector<std::unique_ptr<KdTree>> trees_;
+  void BuildSearch(size_t index, WorkerPool* pool);
   CorrespondenceSearch search_;
   float margin_;
+  float field_voxel_;
+  double sparse_spacing_;
 };
 
 }  // namespace armsight::tracker

@@ -36,6 +36,22 @@ const std::vector<config::Field<CloudFilterConfig>>& CloudFilterFields() {
   return f;
 }
 
+const std::vector<config::Field<ModelRefinementConfig>>& ModelRefinementFields() {
+  using R = ModelRefinementConfig;
+  static const std::vector<config::Field<R>> f = {
+      config::Flag("refine_model", &R::enabled),
+      config::Number("refine_voxel_m", &R::voxel_m, kPositive),
+      config::Integer("refine_min_frames", &R::min_frames, Range::Closed(1, 100000)),
+      config::Number("refine_max_point_std_m", &R::max_point_std_m, kPositive),
+      config::Number("refine_max_offset_m", &R::max_offset_m, kPositive),
+      config::Number("refine_match_distance_m", &R::match_distance_m, kPositive),
+      config::Number("refine_accuracy_m", &R::accuracy_m, kNonNegative),
+      config::Integer("refine_every", &R::every, Range::Closed(1, 100000)),
+      config::Flag("refine_at_reset", &R::learn_at_reset),
+  };
+  return f;
+}
+
 const std::vector<config::Field<ArticulatedConfig>>& ArticulatedFields() {
   using A = ArticulatedConfig;
   static const std::vector<config::Field<A>> f = config::Concat<A>(
@@ -102,12 +118,16 @@ const std::vector<config::Field<ArticulatedConfig>>& ArticulatedFields() {
                          kFraction),
           config::Number("min_occluded_model_match_fraction", &A::min_occluded_model_match_fraction,
                          kFraction),
-          config::Number("max_residual_m", &A::max_residual_m, kPositive),
+          config::Number("max_residual_m", &A::max_residual_m, kNonNegative),
+          config::Number("max_residual_sigmas", &A::max_residual_sigmas, kPositive),
+          config::Number("model_accuracy_m", &A::model_accuracy_m, kNonNegative),
+          config::Number("model_error_length_m", &A::model_error_length_m, kPositive),
           config::Flag("try_wrist_flips", &A::try_wrist_flips),
           config::Angle("unobservable_std_deg", &A::unobservable_std_rad, kPositive),
           config::Integer("recovery_iterations", &A::recovery_iterations, Range::Closed(1, 10000)),
       },
-      config::Nested(&A::back_projection, BackProjectionFields()));
+      config::Concat(config::Nested(&A::back_projection, BackProjectionFields()),
+                     config::Nested(&A::refine, ModelRefinementFields())));
   return f;
 }
 

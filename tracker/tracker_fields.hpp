@@ -14,7 +14,9 @@ namespace armsight::tracker {
 
 const std::vector<config::Field<BackProjectionConfig>>& BackProjectionFields();
 const std::vector<config::Field<CloudFilterConfig>>& CloudFilterFields();
-/// With the back-projection fields.
+/// Keyed refine_* in the tracker's map (refine_model, refine_voxel_m, ...).
+const std::vector<config::Field<ModelRefinementConfig>>& ModelRefinementFields();
+/// With the back-projection and refinement fields.
 const std::vector<config::Field<ArticulatedConfig>>& ArticulatedFields();
 /// With the back-projection and filter fields.
 const std::vector<config::Field<PaperIcpConfig>>& PaperIcpFields();
