@@ -84,9 +84,10 @@ class SolveRun {
   const std::vector<Pair>& pairs() const { return pairs_; }
   /// The models' inaccuracy as an information-like matrix M (dof x dof) at the current poses
   /// and pairs: Σ_patches s sᵀ, s = Σ_pairs in the patch w a G (G = J_lᵀ g the pair's joint-space
-  /// gradient, a its model point's accuracy); empty when the models are exact.
-  Eigen::MatrixXd ModelTerm(const std::vector<Eigen::Matrix<double, 6, Eigen::Dynamic>>& J,
-                            int dof) const;
+  /// gradient, a its model point's accuracy), plus the patch's misfit beyond the residual
+  /// variance `var` (m²); empty when the models are exact.
+  Eigen::MatrixXd ModelTerm(const std::vector<Eigen::Matrix<double, 6, Eigen::Dynamic>>& J, int dof,
+                            double var) const;
   size_t n_o2m() const { return n_o2m_; }
   int o2m_inliers() const { return o2m_inliers_; }
   int m2o_matched() const { return m2o_matched_; }
@@ -349,17 +350,20 @@ void SolveRun::SumByLink(LinkSums* sums, double& cost) {
 }
 
 Eigen::MatrixXd SolveRun::ModelTerm(const std::vector<Eigen::Matrix<double, 6, Eigen::Dynamic>>& J,
-                                    int dof) const {
+                                    int dof, double var) const {
   if (!inaccurate_) return {};
   // A patch: the model's cell of size model_error_length_m its pair's model point lies in.
+  struct Patch {
+    Eigen::VectorXd s_a, s_g;  // Σ w a G, Σ w G
+    double wr2 = 0, w = 0;     // Σ w r², Σ w
+  };
   const double inv_len = 1.0 / config_.model_error_length_m;
   std::unordered_map<std::int64_t, size_t> patch_of;
-  std::vector<Eigen::VectorXd> s;
+  std::vector<Patch> patches;
   Vec6 g = Vec6::Zero();
   double r = 0, c = 0, ww = 0;
   for (const Pair& pr : pairs_) {
-    const double a = Accuracy(pr);
-    if (!(a > 0) || J[pr.model].cols() != dof) continue;
+    if (J[pr.model].cols() != dof) continue;
     Term(pr, r, c, ww, &g);
     const Eigen::Vector3i k =
         (lm_[pr.model].points[pr.point].cast<double>() * inv_len).array().floor().cast<int>();
@@ -367,12 +371,24 @@ Eigen::MatrixXd SolveRun::ModelTerm(const std::vector<Eigen::Matrix<double, 6, E
         ((static_cast<std::int64_t>(pr.model) * 4096 + (k.x() + 2048)) * 4096 + (k.y() + 2048)) *
             4096 +
         (k.z() + 2048);
-    const auto [it, fresh] = patch_of.try_emplace(key, s.size());
-    if (fresh) s.push_back(Eigen::VectorXd::Zero(dof));
-    s[it->second].noalias() += (ww * a) * (J[pr.model].transpose() * g);
+    const auto [it, fresh] = patch_of.try_emplace(key, patches.size());
+    if (fresh) patches.push_back({Eigen::VectorXd::Zero(dof), Eigen::VectorXd::Zero(dof)});
+    Patch& P = patches[it->second];
+    const Eigen::VectorXd G = J[pr.model].transpose() * g;
+    P.s_a.noalias() += (ww * Accuracy(pr)) * G;
+    P.s_g.noalias() += ww * G;
+    P.wr2 += ww * r * r;
+    P.w += ww;
   }
+  // Each patch misplaced by its points' accuracy, and, where its data fits it worse than the
+  // fit's residuals do overall (data the model has no surface for, pulling on the nearest),
+  // by that excess too: e² = Σ w r² / Σ w − σ̂², an independent offset common to the patch.
   Eigen::MatrixXd M = Eigen::MatrixXd::Zero(dof, dof);
-  for (const Eigen::VectorXd& v : s) M.noalias() += v * v.transpose();
+  for (const Patch& P : patches) {
+    M.noalias() += P.s_a * P.s_a.transpose();
+    const double excess = P.w > 0 ? P.wr2 / P.w - var : 0;
+    if (excess > 0) M.noalias() += excess * (P.s_g * P.s_g.transpose());
+  }
   return M;
 }
 
@@ -411,7 +427,7 @@ void Statistics(const SolveRun& run, const LinkSums& sums, const Eigen::MatrixXd
   // accuracy a times a unit normal variate common to its patch, independent between patches:
   // the covariance C M C / σ̂⁴ (SolveRun::ModelTerm).
   out.q_std_model = Eigen::VectorXd::Zero(dof);
-  const Eigen::MatrixXd M = run.ModelTerm(J, dof);
+  const Eigen::MatrixXd M = run.ModelTerm(J, dof, var);
   if (std::isfinite(var) && var > 0 && M.size() > 0)
     out.q_std_model = (cov * M * cov).diagonal().cwiseMax(0).cwiseSqrt() / var;
   if (!(info.diagonal().maxCoeff() > 0)) {
