@@ -211,7 +211,6 @@ bool ModelRefiner::Learn(const Observation& obs, const Eigen::VectorXd& q,
   }
   ++calls_;
   if (!rebuild && calls_ % config_.refine.every != 0) return false;
-  learned_ = kept_ = dropped_ = 0;
   bool rebuilt = false;
   for (size_t m = 0; m < nm; ++m) {
     if (!links_[m].changed) continue;
@@ -227,7 +226,6 @@ void ModelRefiner::Rebuild(size_t m, WorkerPool* pool) {
   // Judged wrong: the model's own points leave for good; a learned surface starts over.
   for (auto& [key, c] : L.cells) {
     if (!Contradicted(c)) continue;
-    ++dropped_;
     if (!c.original_dropped) {
       c.original_dropped = true;
     } else {
@@ -257,7 +255,6 @@ void ModelRefiner::Rebuild(size_t m, WorkerPool* pool) {
     cell_of.push_back(&c);
     learned_point.push_back(false);
   }
-  kept_ += static_cast<int>(own.size());
   // A learned cell: the centroid of its points, with the normal of the plane through the
   // neighbouring cells' centroids (5x5x5 cells), turned to the cameras that saw it (their mean
   // direction where too few).
@@ -292,7 +289,6 @@ void ModelRefiner::Rebuild(size_t m, WorkerPool* pool) {
     normals.push_back(n.cast<float>());
     cell_of.push_back(&c);
     learned_point.push_back(true);
-    ++learned_;
   }
   // Each point's accuracy, for the fit's model term, per patch of model_error_length_m: the RMS
   // over the patch's judged cells of their (averaged) offsets from the data (a surface tilted or

@@ -44,12 +44,6 @@ class ModelRefiner {
   bool Learn(const Observation& obs, const Eigen::VectorXd& q, const Eigen::VectorXd& q_std,
              int frames, bool rebuild, WorkerPool* pool);
 
-  /// At the last rebuild: cells learned from the data, cells of the model's own kept, cells
-  /// judged wrong.
-  int learned_cells() const { return learned_; }
-  int kept_cells() const { return kept_; }
-  int dropped_cells() const { return dropped_; }
-
  private:
   struct Cell {
     Eigen::Vector3d sum_p = Eigen::Vector3d::Zero();     ///< observed points, link frame
@@ -102,7 +96,6 @@ class ModelRefiner {
   const ArticulatedConfig& config_;
   std::vector<Link> links_;  ///< per link model
   int frame_ = 0, calls_ = 0;
-  int learned_ = 0, kept_ = 0, dropped_ = 0;
 };
 
 }  // namespace armsight::tracker
