@@ -7,7 +7,7 @@
 # strikes the person (summary.json "safety".contacts_with_people).
 #   build/bin/armsight run scenarios/human_enters_workspace.yaml --out out/human
 name: human_enters_workspace
-robot: {path: ../robots/irb120}
+robot: {path: ../robots/irb120_cad}
 rig: rigs/paper_2xr200.yaml
 environment:
   table: {size: [1.2, 0.8, 0.75], offset_xy: [0.1, 0.0]}

@@ -3,7 +3,7 @@
 # from the start pose to a working pose, then all main axes swinging at 30 deg/s.
 # README's first command runs it:  build/bin/armsight run scenarios/paper_2xr200.yaml --out out/paper_2xr200
 name: paper_2xr200
-robot: {path: ../robots/irb120}          # no tool: joint 6 only turns the flange disc
+robot: {path: ../robots/irb120_cad}          # no tool: joint 6 only turns the flange disc
 rig: rigs/paper_2xr200.yaml
 environment:
   table: {size: [1.2, 0.8, 0.75], offset_xy: [0.1, 0.0]}

@@ -6,7 +6,7 @@
 # servo.csv, plots/servo_tcp_error.png).
 #   build/bin/armsight run scenarios/servo_encoder_offsets.yaml --out out/servo
 name: servo_encoder_offsets
-robot: {path: ../robots/irb120}
+robot: {path: ../robots/irb120_cad}
 rig: rigs/paper_2xr200.yaml
 environment:
   table: {size: [1.2, 0.8, 0.75], offset_xy: [0.1, 0.0]}

@@ -7,8 +7,8 @@ out=${1:-out/default}
 bash tools/setup.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$(nproc)"
-# The bundled IRB 120 with the gripper: link cloud models and kinematics at a working pose.
-build/bin/armsight model --robot robots/irb120 --tool gripper --q 20,30,10,0,40,45 --out "$out/model" --force
+# The bundled IRB 120 (ABB's CAD) with the gripper: link cloud models and kinematics at a working pose.
+build/bin/armsight model --robot robots/irb120_cad --tool gripper --q 20,30,10,0,40,45 --out "$out/model" --force
 # The default scenario: the paper's two R200 cameras, the robot moving, the articulated tracker
 # scored against the simulator's truth (about 3 minutes on 2 cores). --force: a rerun replaces
 # the earlier result (only once the new one is complete).

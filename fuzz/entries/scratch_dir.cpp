@@ -18,7 +18,7 @@ void Link(const fs::path& target, const fs::path& link) {
 }
 
 // Mirrors the source tree's scenarios/ (real folders, linked files) so that relative paths in
-// fuzzed scenarios and sweeps (../robots/irb120, rigs/..., ../paper_2xr200.yaml) and URDFs
+// fuzzed scenarios and sweeps (../robots/irb120_cad, rigs/..., ../paper_2xr200.yaml) and URDFs
 // (package://irb120/..., meshes/...) resolve.
 void Populate(const fs::path& dir) {
   const fs::path src = ARMSIGHT_SOURCE_DIR;

@@ -18,8 +18,10 @@
 namespace armsight::sim {
 namespace {
 
-void SimulatedCamera(benchmark::State& state, const std::string& rig_file, bool physics) {
-  static const RobotModel robot = LoadRobot(std::string(ARMSIGHT_SOURCE_DIR) + "/robots/irb120");
+// robot_folder: robots/irb120_cad (ABB's CAD, the default) or robots/irb120 (procedural).
+void SimulatedCamera(benchmark::State& state, const std::string& rig_file, bool physics,
+                     const std::string& robot_folder) {
+  const RobotModel robot = LoadRobot(std::string(ARMSIGHT_SOURCE_DIR) + "/robots/" + robot_folder);
   const Environment env;
   Scene scene = BuildScene(robot, env);
   auto rig = LoadRig(std::string(ARMSIGHT_SOURCE_DIR) + "/scenarios/rigs/" + rig_file);
@@ -44,23 +46,44 @@ void SimulatedCamera(benchmark::State& state, const std::string& rig_file, bool 
   }
   state.counters["frames_per_s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-  state.SetLabel(rig[0].sensor.preset + (physics ? " physical " : " ") +
+  state.SetLabel(robot_folder + " " + rig[0].sensor.preset + (physics ? " physical " : " ") +
                  std::to_string(rig[0].intrinsics.width) + "x" +
                  std::to_string(rig[0].intrinsics.height));
 }
 
-BENCHMARK_CAPTURE(SimulatedCamera, r200, std::string("paper_2xr200.yaml"), false)
+BENCHMARK_CAPTURE(SimulatedCamera, r200, std::string("paper_2xr200.yaml"), false,
+                  std::string("irb120_cad"))
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
-BENCHMARK_CAPTURE(SimulatedCamera, kinect_v2, std::string("tof_2x.yaml"), false)
+BENCHMARK_CAPTURE(SimulatedCamera, kinect_v2, std::string("tof_2x.yaml"), false,
+                  std::string("irb120_cad"))
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 // The physical path (sensor.physics: true): infrared images rendered and matched, or ToF
 // correlation samples unwrapped. The other camera of the rig lights the scene too.
-BENCHMARK_CAPTURE(SimulatedCamera, r200_physical, std::string("paper_2xr200.yaml"), true)
+BENCHMARK_CAPTURE(SimulatedCamera, r200_physical, std::string("paper_2xr200.yaml"), true,
+                  std::string("irb120_cad"))
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
-BENCHMARK_CAPTURE(SimulatedCamera, kinect_v2_physical, std::string("tof_2x.yaml"), true)
+BENCHMARK_CAPTURE(SimulatedCamera, kinect_v2_physical, std::string("tof_2x.yaml"), true,
+                  std::string("irb120_cad"))
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+// The procedural model (robots/irb120, about 2k triangles against the CAD's 40k), the baseline.
+BENCHMARK_CAPTURE(SimulatedCamera, r200_procedural, std::string("paper_2xr200.yaml"), false,
+                  std::string("irb120"))
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(SimulatedCamera, kinect_v2_procedural, std::string("tof_2x.yaml"), false,
+                  std::string("irb120"))
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(SimulatedCamera, r200_physical_procedural, std::string("paper_2xr200.yaml"), true,
+                  std::string("irb120"))
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(SimulatedCamera, kinect_v2_physical_procedural, std::string("tof_2x.yaml"), true,
+                  std::string("irb120"))
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
@@ -82,8 +105,8 @@ void SimulatedFrameSet(benchmark::State& state, const std::string& scenario, boo
       benchmark::Counter(static_cast<double>(cameras), benchmark::Counter::kIsRate);
   state.counters["sets_per_s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-  state.SetLabel(scenario + (physics ? " physical" : "") + ", " +
-                 std::to_string(state.range(0)) + " thread(s)");
+  state.SetLabel(scenario + (physics ? " physical" : "") + ", " + std::to_string(state.range(0)) +
+                 " thread(s)");
 }
 
 BENCHMARK_CAPTURE(SimulatedFrameSet, paper_2xr200, std::string("paper_2xr200.yaml"), false)
@@ -100,8 +123,7 @@ BENCHMARK_CAPTURE(SimulatedFrameSet, tof_2x, std::string("tof_2x.yaml"), false)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(3.0);
-BENCHMARK_CAPTURE(SimulatedFrameSet, paper_2xr200_physical, std::string("paper_2xr200.yaml"),
-                  true)
+BENCHMARK_CAPTURE(SimulatedFrameSet, paper_2xr200_physical, std::string("paper_2xr200.yaml"), true)
     ->ArgName("threads")
     ->Arg(1)
     ->Arg(2)

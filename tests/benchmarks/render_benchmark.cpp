@@ -1,4 +1,6 @@
-// Rendering speed: frames/s at 640x480 with the bundled IRB 120 on a table.
+// Rendering speed: frames/s at 640x480 with the bundled IRB 120 on a table: ABB's CAD
+// (robots/irb120_cad, the default robot, about 40k triangles) and the procedural model
+// (robots/irb120, about 2k), measured in the same run.
 //   build/bin/armsight_benchmarks --benchmark_filter=Render
 #include "robots/kinematics.hpp"
 #include "robots/primitives.hpp"
@@ -13,9 +15,10 @@ namespace armsight::sim {
 namespace {
 
 struct Fixture {
-  RobotModel robot = LoadRobot(std::string(ARMSIGHT_SOURCE_DIR) + "/robots/irb120");
+  RobotModel robot;
   Scene scene;
-  Fixture() {
+  explicit Fixture(const std::string& robot_folder)
+      : robot(LoadRobot(std::string(ARMSIGHT_SOURCE_DIR) + "/robots/" + robot_folder)) {
     scene.AddRobot(robot);
     Eigen::VectorXd q(6);
     q << 0.3, 0.4, -0.3, 0.5, 0.8, 0.2;
@@ -29,8 +32,8 @@ struct Fixture {
   }
 };
 
-void Render640x480(benchmark::State& state, bool distorted) {
-  static Fixture f;
+void Render640x480(benchmark::State& state, const std::string& robot_folder, bool distorted) {
+  const Fixture f(robot_folder);
   Renderer renderer;
   CameraIntrinsics K;  // 640x480, f = 525 px
   if (distorted) K.distortion = Distortion{-0.1, 0.02, 0, 0, 0};
@@ -49,8 +52,18 @@ void Render640x480(benchmark::State& state, bool distorted) {
   state.counters["triangles"] = static_cast<double>(f.scene.TriangleCount());
 }
 
-BENCHMARK_CAPTURE(Render640x480, pinhole, false)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(Render640x480, brown_conrady, true)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(Render640x480, cad_pinhole, std::string("irb120_cad"), false)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(Render640x480, cad_brown_conrady, std::string("irb120_cad"), true)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(Render640x480, procedural_pinhole, std::string("irb120"), false)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(Render640x480, procedural_brown_conrady, std::string("irb120"), true)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace armsight::sim

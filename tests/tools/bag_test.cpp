@@ -218,7 +218,12 @@ TEST_F(Bags, A32FC1RunBagTrackedThroughBagIsTheRunItself) {
 
 TEST_F(Bags, A16UC1RunBagTrackedThroughBagIsTheRenderTrackedThroughDir) {
   const RunSummary& run = Run(bags::DepthEncoding::kMono16Mm);
-  const TrackSummary bag = Track("bag:" + RunBag(bags::DepthEncoding::kMono16Mm), "track16");
+  // The scenario's tracker settings (paper_2xr200.yaml smooths the R200's depth), as the run had
+  // them, so that the millimetre rounding is the only difference from the run.
+  TrackOptions smoothed;
+  smoothed.set = {"tracker.articulated.smooth_depth=true"};
+  const TrackSummary bag =
+      Track("bag:" + RunBag(bags::DepthEncoding::kMono16Mm), "track16", smoothed);
   // Two routes to the same millimetre frames: the run's bag and the render's PNGs, whose
   // timestamps.csv is rounded to the nanosecond as a ROS 1 time holds it.
   fs::copy(*dir_ / "render", *dir_ / "render_ns", fs::copy_options::recursive);
@@ -233,7 +238,7 @@ TEST_F(Bags, A16UC1RunBagTrackedThroughBagIsTheRenderTrackedThroughDir) {
       f << rows[k][0] << "," << t << "\n";
     }
   }
-  const TrackSummary dir = Track("dir:" + (*dir_ / "render_ns"), "track_dir");
+  const TrackSummary dir = Track("dir:" + (*dir_ / "render_ns"), "track_dir", smoothed);
   ASSERT_TRUE(bag.error.empty()) << bag.error;
   ASSERT_TRUE(dir.error.empty()) << dir.error;
   const auto a = test::ReadCsv(*dir_ / "track16/estimates.csv"),

@@ -10,7 +10,9 @@ namespace {
 TEST(Calibrate, PaperRigRobotTargetWithinTwoMillimetresAndFifthOfADegree) {
   const Scenario s = LoadScenario(test::SourceDir() + "/scenarios/paper_2xr200.yaml");
   CalibrateOptions o;
-  o.robot_poses = 3;
+  // ABB's CAD robot (the scenario's): 3 poses leave the front camera 2.3 mm / 0.14 deg off, 5
+  // poses 1.2 mm / 0.05 deg (docs/cli.md, "calibrate").
+  o.robot_poses = 5;
   const auto result = CalibrateScenario(s, o);
   ASSERT_EQ(result.size(), 2u);
   for (const auto& r : result) {

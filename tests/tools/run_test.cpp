@@ -340,7 +340,7 @@ TEST(Run, ProvenanceSaysHowItRanAndIsAllThatDiffersBetweenTwoRunsIntoOtherFolder
   EXPECT_EQ(sc["timing"]["predict"], false);
   EXPECT_EQ(sc["timing"]["mode"], "lockstep");  // the base's, beside the --set key
   EXPECT_EQ(sc["robot"]["path"],
-            test::SourceDir() + "/robots/irb120");  // the base's, made absolute
+            test::SourceDir() + "/robots/irb120_cad");  // the base's, made absolute
   EXPECT_EQ(sc["scoring"]["joints"], nlohmann::ordered_json({1, 2, 3, 4, 5}));  // the base's
   EXPECT_EQ(sc["joints_deg"], nlohmann::ordered_json({0, 0, 0, 0, 0, 0}));      // the file's own
   EXPECT_FALSE(sc.contains("extends"));

@@ -93,6 +93,9 @@ TEST_F(TrackDir, MatchesTheRunOfTheSameScenarioToTheDepthQuantisation) {
   TrackOptions o;
   o.sources = {"dir:" + (*dir_ / "render")};
   o.overlays = 1;
+  // The scenario's tracker settings, which a render folder does not carry (paper_2xr200.yaml
+  // smooths the R200's depth): the millimetre rounding is then the only difference.
+  o.set = {"tracker.articulated.smooth_depth=true"};
   const TrackSummary t = TrackSources(o, *dir_ / "track");
   EXPECT_TRUE(t.error.empty()) << t.error;
   EXPECT_TRUE(t.has_truth);

@@ -6,7 +6,7 @@
 
 namespace armsight::harness {
 
-std::string BundledRobotPath() { return std::string(ARMSIGHT_SOURCE_DIR) + "/robots/irb120"; }
+std::string BundledRobotPath() { return std::string(ARMSIGHT_SOURCE_DIR) + "/robots/irb120_cad"; }
 std::string BundledGripperPath() {
   return std::string(ARMSIGHT_SOURCE_DIR) + "/robots/end_effectors/two_finger_gripper";
 }

@@ -7,7 +7,8 @@
 
 namespace armsight::harness {
 
-/// The bundled IRB 120 folder (robots/irb120 in the source tree).
+/// The bundled IRB 120 folder: robots/irb120_cad in the source tree (ABB's CAD meshes; the
+/// procedural robots/irb120 is the named variant for speed).
 std::string BundledRobotPath();
 /// The bundled two-finger gripper folder.
 std::string BundledGripperPath();
