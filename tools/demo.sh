@@ -10,7 +10,7 @@ cmake --build build -j"$(nproc)"
 # The bundled IRB 120 (ABB's CAD) with the gripper: link cloud models and kinematics at a working pose.
 build/bin/armsight model --robot robots/irb120_cad --tool gripper --q 20,30,10,0,40,45 --out "$out/model" --force
 # The default scenario: the paper's two R200 cameras, the robot moving, the articulated tracker
-# scored against the simulator's truth (about 3 minutes on 2 cores). --force: a rerun replaces
+# scored against the simulator's truth (about 1.5 minutes on 2 cores). --force: a rerun replaces
 # the earlier result (only once the new one is complete).
 build/bin/armsight run scenarios/paper_2xr200.yaml --out "$out/paper_2xr200" --force
 echo

@@ -88,9 +88,12 @@ BENCHMARK_CAPTURE(SimulatedCamera, kinect_v2_physical_procedural, std::string("t
     ->UseRealTime();
 
 // frames_per_s: camera frames (a frame set of two cameras is two); sets_per_s: frame sets.
-void SimulatedFrameSet(benchmark::State& state, const std::string& scenario, bool physics) {
+// procedural: the scenario with the procedural robots/irb120 instead of its CAD robot.
+void SimulatedFrameSet(benchmark::State& state, const std::string& scenario, bool physics,
+                       bool procedural = false) {
   std::vector<std::string> set{"duration_s=1000"};
   if (physics) set.push_back("sensor.physics=true");
+  if (procedural) set.push_back("robot.path=../robots/irb120");
   const harness::Scenario s =
       harness::LoadScenario(std::string(ARMSIGHT_SOURCE_DIR) + "/scenarios/" + scenario, set);
   harness::SimFrameSource source(s);
@@ -105,8 +108,8 @@ void SimulatedFrameSet(benchmark::State& state, const std::string& scenario, boo
       benchmark::Counter(static_cast<double>(cameras), benchmark::Counter::kIsRate);
   state.counters["sets_per_s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-  state.SetLabel(scenario + (physics ? " physical" : "") + ", " + std::to_string(state.range(0)) +
-                 " thread(s)");
+  state.SetLabel(scenario + (physics ? " physical" : "") + (procedural ? " procedural" : "") +
+                 ", " + std::to_string(state.range(0)) + " thread(s)");
 }
 
 BENCHMARK_CAPTURE(SimulatedFrameSet, paper_2xr200, std::string("paper_2xr200.yaml"), false)
@@ -124,6 +127,14 @@ BENCHMARK_CAPTURE(SimulatedFrameSet, tof_2x, std::string("tof_2x.yaml"), false)
     ->UseRealTime()
     ->MinTime(3.0);
 BENCHMARK_CAPTURE(SimulatedFrameSet, paper_2xr200_physical, std::string("paper_2xr200.yaml"), true)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(3.0);
+BENCHMARK_CAPTURE(SimulatedFrameSet, paper_2xr200_procedural, std::string("paper_2xr200.yaml"),
+                  false, true)
     ->ArgName("threads")
     ->Arg(1)
     ->Arg(2)
