@@ -135,13 +135,20 @@ struct ArticulatedConfig {
       moving wrist: docs/journal/performance.md, "Session 33"). @pre >= 0 */
   double fine_loss_scale_m = 0.0;
   /** A model point counts as hidden from a camera whose depth at its pixel is this much nearer
-      than the point, m (occluded by another link or an object). @pre >= 0 */
+      than the point, m (occluded by another link or an object; a neighbouring link's surface
+      nearer than this is told apart by model_to_observation_own_link). @pre >= 0 */
   double occlusion_margin_m = 0.02;
   /** Weight of each observation→model residual (observed point to the posed model). @pre >= 0 */
   double observation_to_model_weight = 1.0;
   /** Weight of each model→observation residual (visible model point to the nearest observed
       point): pulls the model onto data it misses. @pre >= 0 */
   double model_to_observation_weight = 1.0;
+  /** A visible model point is paired with the observed point at its pixel only when that point
+      lies nearer this link's model than any other's (detail::NearerAnotherLink): a point hidden
+      a few mm behind a neighbouring link, within occlusion_margin_m, is otherwise pulled onto
+      that link's surface (ABB's CAD wrist inside its fork: docs/performance.md, "The CAD
+      robot's cost"). */
+  bool model_to_observation_own_link = true;
 
   // --- Levenberg–Marquardt --------------------------------------------------------------------
   /** Iterations per update (each re-associates). @pre >= 1 */
@@ -198,6 +205,11 @@ struct ArticulatedConfig {
       it, its std grows, and its velocity decays with this time constant, s (0: never; see
       JointFilter::set_unobserved_velocity_decay). @pre >= 0 */
   double unobserved_velocity_decay_s = 0.2;
+  /** How long a joint's reported std remembers the recent frames' (up to unobservable_std), s:
+      the time constant of its decay (0: not at all). A joint whose fits alternate between a
+      well-pinned basin and a flat one (a wrist seen past the robot's own body) does not report
+      the pinned frame's std for a fit that may sit in the wrong basin. @pre >= 0 */
+  double disagreement_memory_s = 0.1;
   /** Velocity uncertainty after a Reset or a recovery, rad/s. @pre > 0 */
   double initial_velocity_std = 3.0;
   /** The filter's innovation gate, in standard deviations: a fit further than this from the

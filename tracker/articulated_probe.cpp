@@ -82,6 +82,9 @@ double M2OCost(const LinkModels& models, const ArticulatedConfig& config, const 
       if (obs.ProjectiveMatch(mw, nw, margin, max_d, partner) != Observation::Match::kMatched ||
           !(w_m2o > 0))
         continue;
+      if (config.model_to_observation_own_link && (partner - mw).dot(nw) > 0 &&
+          detail::NearerAnotherLink(models, posed, m, partner))
+        continue;  // as Run's association (SolveRun::AssociateRange)
       Loss(config.loss, config.loss_scale_m, Residual(lm[m], posed.T[m], i, partner, n), rho2, w);
       pair_cost[v] = w_m2o * detail::AccuracyWeight(lm[m], i, config.residual_sigma_m) * rho2;
       paired[v] = 1;

@@ -155,6 +155,7 @@ void SolveRun::AssociateRange(size_t u0, size_t u1, std::vector<Pair>& out, Part
   const float w_m2o =
       static_cast<float>(config_.model_to_observation_weight) * static_cast<float>(stride_);
   const float margin = static_cast<float>(config_.occlusion_margin_m);
+  const bool own_link = config_.model_to_observation_own_link;
   Part counts;  // here, not in `total`: the parts of other threads' chunks share its cache line
   for (size_t u = u0; u < std::min(u1, n_o2m); ++u) {
     const size_t k = u * st;
@@ -210,6 +211,10 @@ void SolveRun::AssociateRange(size_t u0, size_t u1, std::vector<Pair>& out, Part
     const Eigen::Vector3f mw = T[m].R * lm[m].points[i] + T[m].t;
     const Eigen::Vector3f nw = T[m].R * lm[m].normals[i];
     const Observation::Match match = obs.ProjectiveMatch(mw, nw, margin, max_d, partner);
+    // Hidden by the link its data belongs to: neither matched nor missed.
+    if (match == Observation::Match::kMatched && own_link && (partner - mw).dot(nw) > 0 &&
+        detail::NearerAnotherLink(models_, posed_, m, partner))
+      continue;
     if (match == Observation::Match::kMatched) {
       if (w_m2o > 0) out.push_back({static_cast<int>(m), i, partner, w_m2o, -1, i});
       ++counts.m2o_matched;

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace armsight::tracker::detail {
@@ -119,6 +120,21 @@ inline int NearestOn(const LinkModels& models, const PosedLinks& P, size_t m,
   const int i = models.Nearest(static_cast<int>(m), pl);
   if (i >= 0) d2 = (pl - models.models()[m].points[i]).squaredNorm();
   return i;
+}
+
+/// Whether the world point q lies nearer another link model than model m: the observed point at
+/// a model point of m's pixel then belongs to that link, which hides the model point (a wrist
+/// housing inside its fork, a few mm behind the fork's surface: within the occlusion margin, so
+/// the depth alone cannot tell), and pairing the two would pull m onto the other link.
+inline bool NearerAnotherLink(const LinkModels& models, const PosedLinks& P, size_t m,
+                              const Eigen::Vector3f& q) {
+  float own = std::numeric_limits<float>::infinity();
+  NearestOn(models, P, m, q, own);
+  for (size_t k = 0; k < models.models().size(); ++k) {
+    float d2 = std::numeric_limits<float>::infinity();
+    if (k != m && NearestOn(models, P, k, q, d2) >= 0 && d2 < own) return true;
+  }
+  return false;
 }
 
 /// The point where the plane of posed model point i (of link model L, posed T) crosses the ray

@@ -62,6 +62,8 @@ void ArticulatedTracker::Reset(const Eigen::VectorXd& q0) {
   seen_well_ = Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(robot_.dof(), false);
   well_q_ = q0;
   well_t_ = Eigen::VectorXd::Constant(robot_.dof(), std::numeric_limits<double>::quiet_NaN());
+  disagreement_ = Eigen::VectorXd::Zero(robot_.dof());
+  disagreement_t_ = std::numeric_limits<double>::quiet_NaN();
   updates_ = 0;
 }
 
@@ -369,6 +371,19 @@ void ArticulatedTracker::Accept(const SolveResult& best, const Confirmation& con
   result.q_std = z_std.cwiseMax(confirmation.profile_std * config_.measurement_std_scale);
   result.q_std =
       (result.q_std.cwiseProduct(result.q_std) + (last_good_ - best.q).cwiseAbs2()).cwiseSqrt();
+  // The std remembered (disagreement_memory_s): a frame's std is at least the recent frames',
+  // each decayed by exp(-age / τ). A joint whose fits alternate between a well-pinned basin and
+  // a flat one (a wrist seen past the robot's own body) does not report the pinned frame's std
+  // for a fit that may sit in the wrong basin. Only up to unobservable_std: a joint the data
+  // could not fix for a frame (its std huge) does not stay so.
+  if (config_.disagreement_memory_s > 0) {
+    const double decay = std::isfinite(disagreement_t_)
+                             ? std::exp(-(t - disagreement_t_) / config_.disagreement_memory_s)
+                             : 0.0;
+    result.q_std = result.q_std.cwiseMax(disagreement_ * decay);
+    disagreement_ = result.q_std.cwiseMin(config_.unobservable_std_rad);
+    disagreement_t_ = t;
+  }
   // The models' inaccuracy, a bias of the pose the filter cannot average away, in quadrature.
   if (best.q_std_model.size() == robot_.dof() && (best.q_std_model.array() > 0).any())
     result.q_std = (result.q_std.cwiseAbs2() + best.q_std_model.cwiseAbs2()).cwiseSqrt();

@@ -424,11 +424,13 @@ TEST(Run, ThePaperTrackerBySetOnTheCommandLine) {
       << missing.err;
 }
 
-// The still-scene settings (scenarios/paper_2xr200_static_precise.yaml: 2 mm link models and
-// fields, link-balanced thinning, the filter's still model) against the defaults, 1 s of the
-// home pose held still: joint 4's error, mostly a bias with the defaults, falls below 0.2 deg
-// and within 2x its Cramer-Rao bound, and no joint gets worse by more than noise.
-TEST(Run, TheStillSceneSettingsBringJoint4WithinTwiceItsBoundAtTheStillHomePose) {
+// The still home pose, 1 s, with the defaults (scenarios/paper_2xr200_static.yaml) and with the
+// still-scene settings (paper_2xr200_static_precise.yaml: 2 mm link models and fields, link-
+// balanced thinning, the filter's still model): every joint within 0.2 deg, the wrist within 2x
+// its Cramer-Rao bound, and the settings no worse than the defaults by more than noise. (With
+// the procedural robot the defaults' joint 4 carried a bias the settings removed; on ABB's CAD,
+// with model_to_observation_own_link, the defaults hold it too.)
+TEST(Run, TheDefaultsAndTheStillSceneSettingsHoldTheStillHomePoseWithinTwiceItsBound) {
   TempDir dir;
   const std::string scenarios = test::SourceDir() + "/scenarios/";
   for (const char* name : {"paper_2xr200_static", "paper_2xr200_static_precise"}) {
@@ -441,19 +443,19 @@ TEST(Run, TheStillSceneSettingsBringJoint4WithinTwiceItsBoundAtTheStillHomePose)
   const auto rms = [](const nlohmann::json& j, int joint) {
     return j["joint_rms_deg"][joint - 1].get<double>();
   };
-  std::printf(
-      "still home pose, 1 s, joint 4 RMS: defaults %.3f deg, still-scene settings %.3f deg (bound "
-      "%.3f deg)\n",
-      rms(plain, 4), rms(precise, 4), precise["cramer_rao"]["per_frame_set_deg"][3].get<double>());
-  // With the R200's depth smoothed (paper_2xr200.yaml) the defaults give 0.197 deg (0.22 deg with
-  // the one-model filter before session 32, 0.31 deg before the smoothing); the settings 0.166.
-  EXPECT_GT(rms(plain, 4), rms(precise, 4) + 0.02)
-      << "the defaults' joint 4 bias is what this test is about";
-  EXPECT_LT(rms(precise, 4), 0.2);
-  EXPECT_LT(precise["cramer_rao"]["rms_over_bound"][3].get<double>(), 2.0);
+  for (const nlohmann::json* j : {&plain, &precise}) {
+    std::printf("still home pose, 1 s, %s: joint RMS", (*j)["scenario"].get<std::string>().c_str());
+    for (int joint = 1; joint <= 5; ++joint) std::printf(" %.3f", rms(*j, joint));
+    std::printf(" deg; joints 4, 5 at %.2fx, %.2fx their bound\n",
+                (*j)["cramer_rao"]["rms_over_bound"][3].get<double>(),
+                (*j)["cramer_rao"]["rms_over_bound"][4].get<double>());
+    for (int joint = 1; joint <= 5; ++joint) EXPECT_LT(rms(*j, joint), 0.2) << "joint " << joint;
+    EXPECT_LT((*j)["cramer_rao"]["rms_over_bound"][3].get<double>(), 2.0);
+    EXPECT_LT((*j)["cramer_rao"]["rms_over_bound"][4].get<double>(), 2.0);
+    EXPECT_EQ((*j)["frames_wrong_unflagged"].get<int>(), 0);
+  }
   for (int joint = 1; joint <= 5; ++joint)
     EXPECT_LT(rms(precise, joint), rms(plain, joint) + 0.02) << "joint " << joint;
-  EXPECT_EQ(precise["frames_wrong_unflagged"].get<int>(), 0);
 }
 
 }  // namespace
