@@ -61,7 +61,10 @@ double M2OCost(const LinkModels& models, const ArticulatedConfig& config, const 
   const float max_d = static_cast<float>(config.max_correspondence_m);
   const float w_m2o =
       static_cast<float>(config.model_to_observation_weight) * static_cast<float>(stride);
-  auto computed = [&](size_t m) { return lm[m].moving && (!moved || (*moved)[m]); };
+  // With model_to_observation_own_link a link's pairs depend on where the other links are
+  // (detail::NearerAnotherLink): every moving link's are computed again.
+  const bool own_link = config.model_to_observation_own_link;
+  auto computed = [&](size_t m) { return lm[m].moving && (!moved || own_link || (*moved)[m]); };
   // The visited sparse points of the computed models as one index range: model m's are
   // [begin[m], begin[m + 1]).
   std::vector<size_t> begin(nm + 1, 0);
@@ -82,7 +85,7 @@ double M2OCost(const LinkModels& models, const ArticulatedConfig& config, const 
       if (obs.ProjectiveMatch(mw, nw, margin, max_d, partner) != Observation::Match::kMatched ||
           !(w_m2o > 0))
         continue;
-      if (config.model_to_observation_own_link && (partner - mw).dot(nw) > 0 &&
+      if (own_link && (partner - mw).dot(nw) > 0 &&
           detail::NearerAnotherLink(models, posed, m, partner))
         continue;  // as Run's association (SolveRun::AssociateRange)
       Loss(config.loss, config.loss_scale_m, Residual(lm[m], posed.T[m], i, partner, n), rho2, w);

@@ -291,10 +291,12 @@ TEST(ArticulatedTracker, Joint6IsUnobservableWithoutToolAndObservableWithGripper
       ra.q_std[5] / kDeg, median_std6, std::sqrt(rms6), Row(rb.q_std.head(5) / kDeg).c_str());
   EXPECT_GT(ra.q_std[5], 10 * kDeg);  // the flange is a symmetric disc
   EXPECT_LT(ra.q_std.head(5).maxCoeff(), 2 * kDeg);
-  // Measured a median of 2.1 deg: the information matrix alone says 0.8 deg, but the cost rises
+  // Measured a median of 3.1 deg: the information matrix alone says 0.8 deg, but the cost rises
   // over the ±5-15 deg probes only as a 2 deg Gaussian would (the fingers are small): the profile
-  // std (ArticulatedTracker::Confirm), conservative here, is what the data supports.
-  EXPECT_LT(median_std6, 3.0);
+  // std (ArticulatedTracker::Confirm), conservative here, is what the data supports; and the
+  // std's memory (disagreement_memory_s) carries its jumps to 8 deg into the next frames (2.1
+  // deg without it).
+  EXPECT_LT(median_std6, 4.0);
   // Measured 0.9 deg RMS (errors 0.3-1.5 deg); a tracker that kept its start would be 7.1 deg
   // off.
   EXPECT_LT(std::sqrt(rms6), 2.0);
