@@ -62,8 +62,8 @@ void ArticulatedTracker::Reset(const Eigen::VectorXd& q0) {
   seen_well_ = Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(robot_.dof(), false);
   well_q_ = q0;
   well_t_ = Eigen::VectorXd::Constant(robot_.dof(), std::numeric_limits<double>::quiet_NaN());
-  disagreement_ = Eigen::VectorXd::Zero(robot_.dof());
-  disagreement_t_ = std::numeric_limits<double>::quiet_NaN();
+  remembered_std_ = Eigen::VectorXd::Zero(robot_.dof());
+  remembered_std_t_ = std::numeric_limits<double>::quiet_NaN();
   updates_ = 0;
 }
 
@@ -377,12 +377,12 @@ void ArticulatedTracker::Accept(const SolveResult& best, const Confirmation& con
   // for a fit that may sit in the wrong basin. Only up to unobservable_std: a joint the data
   // could not fix for a frame (its std huge) does not stay so.
   if (config_.disagreement_memory_s > 0) {
-    const double decay = std::isfinite(disagreement_t_)
-                             ? std::exp(-(t - disagreement_t_) / config_.disagreement_memory_s)
+    const double decay = std::isfinite(remembered_std_t_)
+                             ? std::exp(-(t - remembered_std_t_) / config_.disagreement_memory_s)
                              : 0.0;
-    result.q_std = result.q_std.cwiseMax(disagreement_ * decay);
-    disagreement_ = result.q_std.cwiseMin(config_.unobservable_std_rad);
-    disagreement_t_ = t;
+    result.q_std = result.q_std.cwiseMax(remembered_std_ * decay);
+    remembered_std_ = result.q_std.cwiseMin(config_.unobservable_std_rad);
+    remembered_std_t_ = t;
   }
   // The models' inaccuracy, a bias of the pose the filter cannot average away, in quadrature.
   if (best.q_std_model.size() == robot_.dof() && (best.q_std_model.array() > 0).any())

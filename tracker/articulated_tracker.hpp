@@ -105,10 +105,10 @@ class ArticulatedTracker : public Tracker {
   /// Per joint, where and when (frame time) it was last seen well: a scan covers only what the
   /// joint's speed limit allows since then.
   Eigen::VectorXd well_q_, well_t_;
-  /// Per joint, the fit's recent distance from the estimate, decaying (disagreement_memory_s),
-  /// as of disagreement_t_ (NaN: none since Reset).
-  Eigen::VectorXd disagreement_;
-  double disagreement_t_ = 0;
+  /// Per joint, the last reported std (up to unobservable_std), decayed from remembered_std_t_
+  /// (NaN: none since Reset) by disagreement_memory_s.
+  Eigen::VectorXd remembered_std_;
+  double remembered_std_t_ = 0;
   long updates_ = 0;  ///< Update calls since Reset (search_every's clock)
   bool lost_ = false;
   bool unseen_ = false;      ///< the last frame(s) had no observation

@@ -51,41 +51,24 @@ void SimulatedCamera(benchmark::State& state, const std::string& rig_file, bool 
                  std::to_string(rig[0].intrinsics.height));
 }
 
-BENCHMARK_CAPTURE(SimulatedCamera, r200, std::string("paper_2xr200.yaml"), false,
-                  std::string("irb120_cad"))
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
-BENCHMARK_CAPTURE(SimulatedCamera, kinect_v2, std::string("tof_2x.yaml"), false,
-                  std::string("irb120_cad"))
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
-// The physical path (sensor.physics: true): infrared images rendered and matched, or ToF
-// correlation samples unwrapped. The other camera of the rig lights the scene too.
-BENCHMARK_CAPTURE(SimulatedCamera, r200_physical, std::string("paper_2xr200.yaml"), true,
-                  std::string("irb120_cad"))
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
-BENCHMARK_CAPTURE(SimulatedCamera, kinect_v2_physical, std::string("tof_2x.yaml"), true,
-                  std::string("irb120_cad"))
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
-// The procedural model (robots/irb120, about 2k triangles against the CAD's 40k), the baseline.
-BENCHMARK_CAPTURE(SimulatedCamera, r200_procedural, std::string("paper_2xr200.yaml"), false,
-                  std::string("irb120"))
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
-BENCHMARK_CAPTURE(SimulatedCamera, kinect_v2_procedural, std::string("tof_2x.yaml"), false,
-                  std::string("irb120"))
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
-BENCHMARK_CAPTURE(SimulatedCamera, r200_physical_procedural, std::string("paper_2xr200.yaml"), true,
-                  std::string("irb120"))
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
-BENCHMARK_CAPTURE(SimulatedCamera, kinect_v2_physical_procedural, std::string("tof_2x.yaml"), true,
-                  std::string("irb120"))
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+// Each preset on ABB's CAD (the default robot) and on the procedural model (robots/irb120, about
+// 2k triangles against the CAD's 40k, the baseline: `_procedural`). `_physical`: the physical
+// path (sensor.physics: true): infrared images rendered and matched, or ToF correlation samples
+// unwrapped; the other camera of the rig lights the scene too.
+const bool kSimulatedCameraRegistered = [] {
+  for (const auto& [robot, suffix] : {std::pair<std::string, std::string>{"irb120_cad", ""},
+                                      std::pair<std::string, std::string>{"irb120", "_procedural"}})
+    for (const auto& [name, rig] :
+         {std::pair<std::string, std::string>{"r200", "paper_2xr200.yaml"},
+          std::pair<std::string, std::string>{"kinect_v2", "tof_2x.yaml"}})
+      for (const bool physics : {false, true})
+        benchmark::RegisterBenchmark(
+            ("SimulatedCamera/" + name + (physics ? "_physical" : "") + suffix).c_str(),
+            SimulatedCamera, rig, physics, robot)
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
+  return true;
+}();
 
 // frames_per_s: camera frames (a frame set of two cameras is two); sets_per_s: frame sets.
 // procedural: the scenario with the procedural robots/irb120 instead of its CAD robot.
