@@ -258,8 +258,14 @@ Eigen::Array<bool, Eigen::Dynamic, 1> ArticulatedTracker::Search(const Observati
     probe.q_start =
         s.q;  // the new fit's cost at its own q (Solve's cost is at its last association)
     // Accepted only as a clear measurement: not held, pinned by the data, and clearly better.
+    // Pinned counts the model's error too: with a model centimetres off, a wrist mostly hidden
+    // fits a wrong pose 135 deg away better (occlusion_tcp_negative_y with the procedural model
+    // of the CAD robot), with a data std below 3 deg but a model std far above it.
+    const double std_j = s.q_std_model.size() == robot_.dof()
+                             ? std::hypot(s.q_std[j], s.q_std_model[j])
+                             : s.q_std[j];
     const bool pinned =
-        s.held.size() == robot_.dof() && !s.held[j] && s.q_std[j] < config_.search_min_std_rad;
+        s.held.size() == robot_.dof() && !s.held[j] && std_j < config_.search_min_std_rad;
     if (pinned && Passes(s) &&
         (F0 - solver_->Cost(obs, probe)) * to_chi2 >= config_.search_min_chi2_drop) {
       best = std::move(s);

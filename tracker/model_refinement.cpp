@@ -5,6 +5,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -294,8 +295,11 @@ void ModelRefiner::Rebuild(size_t m, WorkerPool* pool) {
   // over the patch's judged cells of their (averaged) offsets from the data (a surface tilted or
   // bent within the patch counts, not only its mean offset; the noise of the averages makes it
   // conservative), with, for a learned cell, the pose's std where it was learned and the floor
-  // refine.accuracy_m; a patch of the model's own never judged is as good as the model is said
-  // to be (model_accuracy_m).
+  // refine.accuracy_m. The model's own surface stays as good as the model is said to be
+  // (model_accuracy_m) even where the data agrees with it, worse where it does not: the fit put
+  // it where it agrees, so its agreement says little of how well it sits (with a wrist whose
+  // few patches set the pose, taken as its accuracy it let joint 4 run 6-10 deg off with a
+  // std of 1.7 deg: docs/journal/robot_model.md, session 4).
   auto patch_of = [&](const Eigen::Vector3f& p) {
     return Pack((p.cast<double>() / config_.model_error_length_m).array().floor().cast<int>());
   };
@@ -313,8 +317,7 @@ void ModelRefiner::Rebuild(size_t m, WorkerPool* pool) {
     const double own_a = config_.model_accuracy_m;
     const double a2 = learned_point[i]
                           ? bias2 + LearnedAccuracy(*cell_of[i]) * LearnedAccuracy(*cell_of[i])
-                      : n > 0 ? bias2
-                              : own_a * own_a;
+                          : std::max(bias2, own_a * own_a);
     accuracy[i] = static_cast<float>(std::sqrt(a2));
   }
   if (!points.empty())
